@@ -1,0 +1,16 @@
+#pragma once
+/// \file directional_light.hpp
+#include "lightlab/lights/incident.hpp"
+
+namespace lightlab {
+
+/// Directional light (seed: "Richtungslichtquelle: jeder Punkt im Raum wird aus derselben Richtung
+/// bestrahlt", e.g. the sun). No position, no attenuation.
+struct DirectionalLight {
+    Vec3 direction{0, 0, 1};   ///< unit, pointing TOWARD the light: this is l itself
+    Color intensity{1, 1, 1};  ///< I, linear RGB
+};
+
+template <class Real> IncidentT<Real> incidentAt(const DirectionalLight&, const Vec3T<Real>& x);
+
+}  // namespace lightlab

@@ -1,0 +1,323 @@
+// Scene files (docs/scene-format.md, DESIGN section 5). Every field is read through FieldReader, so
+// every error names the file, the field path and the value.
+#include "lightlab/scene_io.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "field_reader.hpp"
+
+namespace lightlab {
+
+using detail::FieldReader;
+using detail::Json;
+
+namespace {
+
+LocalizedText readText(FieldReader& r, const std::string& key) {
+    LocalizedText text;
+    if (!r.has(key)) return text;
+    const Json& v = r.raw(key);
+    if (v.is_string()) {
+        text.en = v.get<std::string>();
+        return text;
+    }
+    FieldReader t(v, r.file(), r.pathOf(key));
+    text.en = t.string("en", "");
+    text.de = t.string("de", "");
+    t.finish("en, de");
+    return text;
+}
+
+Attenuation readAttenuation(FieldReader& r) {
+    Attenuation a;
+    if (!r.has("attenuation")) return a;
+    const Json& v = r.raw("attenuation");
+    if (!v.is_array() || v.size() != 3)
+        r.fail("attenuation", detail::describeValue(v) + " is not allowed, expected [kc, kl, kq]");
+    const Vec3 k = r.vec3("attenuation");
+    if (k.x < 0 || k.y < 0 || k.z < 0)
+        r.fail("attenuation", detail::describeValue(v) + " has a negative coefficient, expected kc, kl, kq >= 0");
+    if (k.x == 0 && k.y == 0 && k.z == 0)
+        r.fail("attenuation", "[0, 0, 0] would divide by zero, expected at least one of kc, kl, kq > 0");
+    a.constant = k.x;
+    a.linear = k.y;
+    a.quadratic = k.z;
+    return a;
+}
+
+Camera readCamera(FieldReader& r) {
+    Camera c;
+    c.position = r.vec3("position", c.position);
+    c.target = r.vec3("target", c.target);
+    c.up = r.direction("up", c.up);
+    c.fovDeg = r.numberInRange("fov_deg", c.fovDeg, 0, 179, true, "(0, 179]");
+    c.orthoHeight = r.numberInRange("ortho_height", c.orthoHeight, 0, 1e9, true, "(0, 1e9]");
+    const std::string projection = r.string("projection", "perspective");
+    if (projection == "perspective") c.projection = Projection::Perspective;
+    else if (projection == "orthographic") c.projection = Projection::Orthographic;
+    else r.fail("projection", "\"" + projection + "\" is not a projection, expected \"perspective\" or \"orthographic\"");
+    const std::string viewer = r.string("viewer", "local");
+    if (auto v = parseViewerMode(viewer)) c.viewer = *v;
+    else r.fail("viewer", "\"" + viewer + "\" is not a viewer, expected \"local\" or \"infinite\"");
+    if (!tryNormalize(c.target - c.position))
+        r.fail("target", "equals the camera position, expected a target the camera can look at");
+    if (glm::length(glm::cross(c.forward(), c.up)) < 1e-9)
+        r.fail("up", "is parallel to the viewing direction, expected an up vector that is not");
+    r.finish("position, target, up, fov_deg, ortho_height, projection, viewer");
+    return c;
+}
+
+GoniometricTable readTable(FieldReader& r) {
+    GoniometricTable t;
+    auto readAngles = [&](const std::string& key, double hi, std::vector<double>& out) {
+        const Json& v = r.raw(key);
+        if (!v.is_array() || v.empty()) r.fail(key, detail::describeValue(v) + " is not allowed, expected a non-empty array of angles in degrees");
+        for (std::size_t i = 0; i < v.size(); ++i) {
+            if (!v[i].is_number() || !std::isfinite(v[i].get<double>()))
+                r.fail(key + "[" + std::to_string(i) + "]", detail::describeValue(v[i]) + " is not a finite number");
+            const double a = v[i].get<double>();
+            if (a < 0 || a > hi)
+                r.fail(key + "[" + std::to_string(i) + "]", detail::describeValue(v[i]) + " is out of range, expected [0, " + detail::describeValue(Json(hi)) + "]");
+            if (!out.empty() && !(a > out.back()))
+                r.fail(key + "[" + std::to_string(i) + "]", detail::describeValue(v[i]) + " does not increase, expected strictly ascending angles");
+            out.push_back(a);
+        }
+    };
+    readAngles("theta_deg", 180, t.thetaDeg);
+    readAngles("phi_deg", 360, t.phiDeg);
+    const Json& rows = r.raw("values");
+    if (!rows.is_array() || rows.size() != t.phiDeg.size())
+        r.fail("values", "expected one row per phi angle (" + std::to_string(t.phiDeg.size()) + " rows), got " +
+                             (rows.is_array() ? std::to_string(rows.size()) + " rows" : "a " + detail::jsonTypeName(rows)));
+    for (std::size_t p = 0; p < rows.size(); ++p) {
+        const std::string rowPath = "values[" + std::to_string(p) + "]";
+        if (!rows[p].is_array() || rows[p].size() != t.thetaDeg.size())
+            r.fail(rowPath, "expected " + std::to_string(t.thetaDeg.size()) + " values (one per theta angle), got " +
+                                detail::describeValue(rows[p]));
+        for (std::size_t i = 0; i < rows[p].size(); ++i) {
+            const Json& v = rows[p][i];
+            const std::string cell = rowPath + "[" + std::to_string(i) + "]";
+            if (!v.is_number() || !std::isfinite(v.get<double>())) r.fail(cell, detail::describeValue(v) + " is not a finite number");
+            if (v.get<double>() < 0) r.fail(cell, detail::describeValue(v) + " is negative, expected an intensity >= 0");
+            t.values.push_back(v.get<double>());
+        }
+    }
+    const std::string interpolation = r.string("interpolation", "bilinear");
+    if (interpolation == "nearest") t.interpolation = TableInterpolation::Nearest;
+    else if (interpolation == "bilinear") t.interpolation = TableInterpolation::Bilinear;
+    else if (interpolation == "catmull-rom") t.interpolation = TableInterpolation::CatmullRom;
+    else r.fail("interpolation", "\"" + interpolation + "\" is not known, expected \"nearest\", \"bilinear\" or \"catmull-rom\"");
+    r.finish("theta_deg, phi_deg, values, interpolation");
+    return t;
+}
+
+Light readLight(const Json& json, const std::string& file, const std::string& path, int index) {
+    FieldReader r(json, file, path);
+    Light light;
+    const std::string type = r.string("type");
+    light.name = r.string("name", type + std::to_string(index));
+    light.enabled = r.boolean("enabled", true);
+    const std::string common = "type, name, enabled, ";
+    if (type == "point") {
+        PointLight p;
+        p.position = r.vec3("position");
+        p.intensity = r.color("intensity", p.intensity);
+        p.attenuation = readAttenuation(r);
+        light.kind = p;
+        r.finish(common + "position, intensity, attenuation");
+    } else if (type == "directional") {
+        DirectionalLight d;
+        d.direction = r.direction("direction");
+        d.intensity = r.color("intensity", d.intensity);
+        light.kind = d;
+        r.finish(common + "direction, intensity");
+    } else if (type == "spot") {
+        SpotLight s;
+        s.position = r.vec3("position");
+        s.axis = r.direction("axis");
+        s.cutoffDeg = r.numberInRange("cutoff_deg", s.cutoffDeg, 0, 180, true, "(0, 180] degrees");
+        s.exponent = r.numberInRange("exponent", s.exponent, 0, 1e9, false, "[0, 1e9]");
+        s.intensity = r.color("intensity", s.intensity);
+        s.attenuation = readAttenuation(r);
+        light.kind = s;
+        r.finish(common + "position, axis, cutoff_deg, exponent, intensity, attenuation");
+    } else if (type == "goniometric") {
+        GoniometricLight g;
+        g.position = r.vec3("position");
+        g.axis = r.direction("axis", g.axis);
+        Vec3 phiZero = r.direction("phi_zero", anyPerpendicular(g.axis));
+        phiZero -= glm::dot(phiZero, g.axis) * g.axis;  // make the frame orthonormal
+        auto unit = tryNormalize(phiZero);
+        if (!unit || glm::length(phiZero) < 1e-9) r.fail("phi_zero", "is parallel to the axis, expected a vector perpendicular to it");
+        g.phiZero = *unit;
+        g.intensity = r.color("intensity", g.intensity);
+        g.attenuation = readAttenuation(r);
+        if (!r.has("table")) r.fail("table", "missing, expected a table {theta_deg, phi_deg, values}");
+        FieldReader t(r.raw("table"), file, r.pathOf("table"));
+        g.table = readTable(t);
+        light.kind = g;
+        r.finish(common + "position, axis, phi_zero, intensity, attenuation, table");
+    } else if (type == "area") {
+        AreaLight a;
+        const std::string shape = r.string("shape", "rectangle");
+        if (shape != "rectangle") r.fail("shape", "\"" + shape + "\" is not an area-light shape, expected \"rectangle\"");
+        a.center = r.vec3("center");
+        a.edgeU = r.vec3("u", a.edgeU);
+        a.edgeV = r.vec3("v", a.edgeV);
+        if (!(glm::length(glm::cross(a.edgeU, a.edgeV)) > 1e-12))
+            r.fail("v", "spans no area with u (zero or parallel edges), expected two non-parallel edge vectors");
+        a.radiance = r.color("radiance", a.radiance);
+        a.samples = r.integer("samples", a.samples, 1, 65536);
+        a.twoSided = r.boolean("two_sided", a.twoSided);
+        light.kind = a;
+        r.finish(common + "shape, center, u, v, radiance, samples, two_sided");
+    } else {
+        r.fail("type", "\"" + type + "\" is not a light type, expected \"point\", \"directional\", \"spot\", \"goniometric\" or \"area\"");
+    }
+    return light;
+}
+
+Material readMaterial(FieldReader& r) {
+    Material m;
+    m.diffuse = r.color("diffuse", m.diffuse);
+    m.specular = r.color("specular", m.specular);
+    m.shininess = r.numberInRange("shininess", m.shininess, 0, 1e9, false, "[0, 1e9]");
+    r.finish("diffuse, specular, shininess");
+    return m;
+}
+
+SceneObject readObject(const Json& json, const std::string& file, const std::string& path, int index) {
+    FieldReader r(json, file, path);
+    SceneObject object;
+    const std::string shape = r.string("shape");
+    object.name = r.string("name", shape + std::to_string(index));
+    std::string fields = "name, shape, material, ";
+    if (shape == "sphere") {
+        Sphere s;
+        s.center = r.vec3("center", s.center);
+        s.radius = r.numberInRange("radius", s.radius, 0, 1e15, true, "(0, 1e15]");
+        object.shape = s;
+        fields += "center, radius";
+    } else if (shape == "plane") {
+        Plane p;
+        p.point = r.vec3("point", p.point);
+        p.normal = r.direction("normal", p.normal);
+        p.halfSize = r.numberInRange("half_size", p.halfSize, 0, 1e15, false, "[0, 1e15] (0: infinite)");
+        object.shape = p;
+        fields += "point, normal, half_size";
+    } else if (shape == "box") {
+        Box b;
+        b.center = r.vec3("center", b.center);
+        b.size = r.vec3("size", b.size);
+        if (!(b.size.x > 0 && b.size.y > 0 && b.size.z > 0))
+            r.fail("size", detail::describeValue(r.raw("size")) + " is not allowed, expected three positive edge lengths");
+        object.shape = b;
+        fields += "center, size";
+    } else {
+        r.fail("shape", "\"" + shape + "\" is not a shape, expected \"sphere\", \"plane\" or \"box\"");
+    }
+    if (r.has("material")) {
+        FieldReader m(r.raw("material"), file, r.pathOf("material"));
+        object.material = readMaterial(m);
+    }
+    r.finish(fields);
+    return object;
+}
+
+template <class ReadOne>
+void readArray(FieldReader& r, const std::string& key, ReadOne readOne) {
+    if (!r.has(key)) return;
+    const Json& v = r.raw(key);
+    if (!v.is_array()) r.fail(key, detail::describeValue(v) + " is a " + detail::jsonTypeName(v) + ", expected an array [...]");
+    for (std::size_t i = 0; i < v.size(); ++i) readOne(v[i], r.pathOf(key) + "[" + std::to_string(i) + "]", int(i));
+}
+
+Scene readScene(const Json& root, const std::string& file, const std::string& pathPrefix, bool allowVariants) {
+    FieldReader r(root, file, pathPrefix);
+    Scene scene;
+    scene.sourceFile = file;
+    scene.title = readText(r, "title");
+    scene.description = readText(r, "description");
+    if (r.has("camera")) {
+        FieldReader c(r.raw("camera"), file, r.pathOf("camera"));
+        scene.camera = readCamera(c);
+    }
+    if (r.has("image")) {
+        FieldReader i(r.raw("image"), file, r.pathOf("image"));
+        scene.width = i.integer("width", scene.width, 1, 16384);
+        scene.height = i.integer("height", scene.height, 1, 16384);
+        i.finish("width, height");
+    }
+    const std::string model = r.string("model", std::string(toString(scene.model)));
+    if (auto m = parseLightingModel(model)) scene.model = *m;
+    else r.fail("model", "\"" + model + "\" is not a model, expected \"lambert\", \"phong\" or \"blinn-phong\"");
+    const std::string display = r.string("display", std::string(toString(scene.display)));
+    if (auto d = parseDisplayMode(display)) scene.display = *d;
+    else r.fail("display", "\"" + display + "\" is not a display step, expected \"clamp\" or \"preserve-hue\"");
+    scene.ambient = r.color("ambient", scene.ambient);
+    scene.background = r.color("background", scene.background);
+    readArray(r, "lights", [&](const Json& j, const std::string& path, int i) { scene.lights.push_back(readLight(j, file, path, i)); });
+    readArray(r, "objects", [&](const Json& j, const std::string& path, int i) { scene.objects.push_back(readObject(j, file, path, i)); });
+    std::string fields = "title, description, camera, image, model, display, ambient, background, lights, objects";
+    if (allowVariants) {
+        fields += ", variants";
+        Json base = root;
+        base.erase("variants");
+        readArray(r, "variants", [&](const Json& j, const std::string& path, int) {
+            FieldReader v(j, file, path);
+            SceneVariant variant;
+            variant.name = v.string("name");
+            variant.label = readText(v, "label");
+            if (variant.label.en.empty()) variant.label.en = variant.name;
+            Json patched = base;
+            const Json& patch = v.raw("patch");
+            if (!patch.is_object()) v.fail("patch", detail::describeValue(patch) + " is a " + detail::jsonTypeName(patch) + ", expected an object (a JSON merge patch)");
+            patched.merge_patch(patch);
+            variant.scene = std::make_shared<Scene>(readScene(patched, file, v.pathOf("patch"), false));
+            v.finish("name, label, patch");
+            scene.variants.push_back(std::move(variant));
+        });
+    }
+    r.finish(fields);
+    return scene;
+}
+
+/// nlohmann's message without its "[json.exception.parse_error.101] " prefix; it already says line and column.
+std::string syntaxMessage(const nlohmann::json::parse_error& e) {
+    std::string what = e.what();
+    const auto close = what.find("] ");
+    if (close != std::string::npos) what = what.substr(close + 2);
+    return what;
+}
+
+}  // namespace
+
+Scene parseScene(const std::string& text, const std::string& fileName) {
+    Json root;
+    try {
+        root = Json::parse(text);
+    } catch (const nlohmann::json::parse_error& e) {
+        throw InputError(fileName, "", "not valid JSON: " + syntaxMessage(e));
+    }
+    try {
+        return readScene(root, fileName, "", true);
+    } catch (const nlohmann::json::exception& e) {  // a type the reader did not expect: still name the file
+        throw InputError(fileName, "", std::string("unexpected JSON content: ") + e.what());
+    }
+}
+
+Scene loadScene(const std::string& path) {
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) throw InputError(path, "", "no such file");
+    if (std::filesystem::is_directory(path, ec)) throw InputError(path, "", "is a folder, expected a scene file (.json)");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path, "", "cannot be opened for reading");
+    std::ostringstream text;
+    text << in.rdbuf();
+    return parseScene(text.str(), path);
+}
+
+}  // namespace lightlab

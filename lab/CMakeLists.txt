@@ -1,0 +1,24 @@
+# lab: the `lightlab` program. Headless subcommands (commands/) and the interactive lab (app/).
+file(GLOB LIGHTLAB_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
+add_library(lightlab_commands STATIC ${LIGHTLAB_COMMAND_SOURCES})
+target_include_directories(lightlab_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lightlab_commands PUBLIC lightlab::core)
+
+# The interactive application: everything under app/ (added to by the lab's panels).
+file(GLOB_RECURSE LIGHTLAB_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
+add_library(lightlab_app STATIC ${LIGHTLAB_APP_SOURCES})
+target_include_directories(lightlab_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lightlab_app PUBLIC lightlab::core)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/app.cmake)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/app/app.cmake)   # SFML / ImGui / OpenGL wiring of the lab
+endif()
+
+add_executable(lightlab main.cpp)
+target_link_libraries(lightlab PRIVATE lightlab_commands lightlab_app lightlab::core)
+if(TARGET lightlab_bench)
+  target_link_libraries(lightlab PRIVATE lightlab_bench)
+  target_compile_definitions(lightlab PRIVATE LIGHTLAB_HAVE_BENCH)
+endif()
+if(TARGET lightlab_fast)
+  target_link_libraries(lightlab PRIVATE lightlab_fast)
+endif()

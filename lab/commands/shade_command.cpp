@@ -1,0 +1,67 @@
+// lightlab shade SCENE.json --pixel X,Y
+// lightlab shade SCENE.json --at X,Y,Z --normal X,Y,Z [--object NAME]
+// Prints every vector and term of the explained double path as JSON (DESIGN section 5).
+#include <iostream>
+
+#include "command_line.hpp"
+#include "commands.hpp"
+#include "lightlab/display.hpp"
+#include "lightlab/errors.hpp"
+#include "lightlab/hit_buffer.hpp"
+#include "lightlab/shade_explained.hpp"
+#include "lightlab/shade_json.hpp"
+#include "scene_argument.hpp"
+
+namespace lightlab::cli {
+
+int shadeCommand(const std::vector<std::string>& argv) {
+    Arguments args(argv);
+    const auto pixel = args.take("--pixel");
+    const auto at = args.take("--at");
+    const auto normal = args.take("--normal");
+    const auto objectName = args.take("--object");
+    const auto size = args.take("--size");
+    const std::string variant = args.take("--variant").value_or("");
+    const auto files = args.positionals("shade");
+    if (files.size() != 1 || (!pixel && !at) || (pixel && at) || (at.has_value() != normal.has_value())) {
+        std::cerr << "usage: lightlab shade SCENE.json --pixel X,Y [--size WxH]\n"
+                     "       lightlab shade SCENE.json --at X,Y,Z --normal X,Y,Z [--object NAME]\n";
+        return 2;
+    }
+    const Scene scene = loadSceneArgument(files[0], variant);
+    ShadeOrigin origin;
+    SurfacePointT<double> point;
+    if (pixel) {
+        int width = scene.width, height = scene.height;
+        if (size) parseSize("--size", *size, width, height);
+        parsePixel("--pixel", *pixel, origin.pixelX, origin.pixelY);
+        if (origin.pixelX < 0 || origin.pixelY < 0 || origin.pixelX >= width || origin.pixelY >= height)
+            throw InputError("command line", "--pixel", "'" + *pixel + "' lies outside the " + std::to_string(width) + "x" +
+                                                            std::to_string(height) + " image");
+        const PixelHit hit = tracePixel(scene, origin.pixelX, origin.pixelY, width, height);
+        if (!hit.hit()) {
+            const Color bg = applyDisplay(DisplayMode::Clamp, scene.background);
+            std::cout << "{\n  \"pixel\": [" << origin.pixelX << ", " << origin.pixelY
+                      << "],\n  \"hit\": false,\n  \"display\": [" << bg.r << ", " << bg.g << ", " << bg.b << "]\n}\n";
+            return 0;
+        }
+        origin.object = hit.object;
+        point = {hit.position, hit.normal, scene.objects[std::size_t(hit.object)].material};
+    } else {
+        point.x = parseTriple("--at", *at);
+        point.n = parseTriple("--normal", *normal);
+        if (!tryNormalize(point.n)) throw InputError("command line", "--normal", "'" + *normal + "' has no direction (length 0)");
+        if (objectName) {
+            origin.object = scene.findObject(*objectName);
+            if (origin.object < 0) throw InputError(scene.sourceFile, "--object", "no object named '" + *objectName + "'");
+        } else if (!scene.objects.empty()) {
+            origin.object = 0;
+        }
+        if (origin.object >= 0) point.material = scene.objects[std::size_t(origin.object)].material;
+    }
+    const ShadeResult result = shadeExplained(scene, point);
+    std::cout << shadeResultToJson(scene, result, origin) << "\n";
+    return 0;
+}
+
+}  // namespace lightlab::cli
