@@ -41,6 +41,11 @@ add_subdirectory(core)
 if(EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()
+# The student's exercise code as a library for `--impl student` and the lab's student mode
+# (LIGHTLAB_STUDENT_DIR, default exercises/). Added before lab/ so the program can link it.
+if(EXISTS ${CMAKE_SOURCE_DIR}/exercises/CMakeLists.txt)
+  add_subdirectory(exercises)
+endif()
 add_subdirectory(lab)
 
 if(LIGHTLAB_BUILD_TESTS)
