@@ -285,12 +285,11 @@ Scene readScene(const Json& root, const std::string& file, const std::string& pa
     return scene;
 }
 
-/// nlohmann's message without its "[json.exception.parse_error.101] " prefix; it already says line and column.
-std::string syntaxMessage(const nlohmann::json::parse_error& e) {
-    std::string what = e.what();
+/// nlohmann's message without its "[json.exception.parse_error.101] " prefix (it already says line and column).
+std::string withoutExceptionId(const nlohmann::json::exception& e) {
+    const std::string what = e.what();
     const auto close = what.find("] ");
-    if (close != std::string::npos) what = what.substr(close + 2);
-    return what;
+    return close == std::string::npos ? what : what.substr(close + 2);
 }
 
 }  // namespace
@@ -300,7 +299,9 @@ Scene parseScene(const std::string& text, const std::string& fileName) {
     try {
         root = Json::parse(text);
     } catch (const nlohmann::json::parse_error& e) {
-        throw InputError(fileName, "", "not valid JSON: " + syntaxMessage(e));
+        throw InputError(fileName, "", "not valid JSON: " + withoutExceptionId(e));
+    } catch (const nlohmann::json::out_of_range& e) {  // e.g. 1e999: too large for a double
+        throw InputError(fileName, "", "not valid JSON: " + withoutExceptionId(e) + " (every number must be finite)");
     }
     try {
         return readScene(root, fileName, "", true);
