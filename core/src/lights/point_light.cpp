@@ -6,7 +6,9 @@ template <class Real>
 IncidentT<Real> incidentAt(const PointLight& light, const Vec3T<Real>& x) {
     IncidentT<Real> in;
     const Vec3T<Real> toLight = Vec3T<Real>(light.position) - x;
-    in.distance = glm::length(toLight);
+    // scaledLength, not glm::length: a light 2e19 away would be at distance ∞ in float
+    // (docs/numerics.md, "Lengths and directions").
+    in.distance = scaledLength(toLight);
     auto l = tryNormalize(toLight);
     if (!l) {  // the light sits on the point: no direction to light from
         in.skipped = SkipReason::LightAtSurfacePoint;
@@ -15,7 +17,8 @@ IncidentT<Real> incidentAt(const PointLight& light, const Vec3T<Real>& x) {
     }
     in.l = *l;
     in.attenuation = attenuationFactor<Real>(light.attenuation, in.distance);
-    in.delivered = ColorT<Real>(light.intensity) * in.attenuation;
+    // Saturated: I · 1e30 (the attenuation cap) can exceed float's range (docs/numerics.md, "Overflow").
+    in.delivered = saturateOverflow(saturatingConvert<Real>(light.intensity) * in.attenuation);
     if (isBlack(in.delivered)) in.skipped = SkipReason::ZeroIntensity;
     return in;
 }

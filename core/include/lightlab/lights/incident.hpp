@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "lightlab/color.hpp"
+#include "lightlab/lighting_terms.hpp"
 #include "lightlab/skip_reason.hpp"
 #include "lightlab/vector_math.hpp"
 
@@ -20,5 +21,24 @@ struct IncidentT {
     ColorT<Real> delivered;     ///< f_j = I · attenuation · emission
     SkipReason skipped = SkipReason::None;  ///< set when the light delivers nothing here, and why
 };
+
+/// The part every positioned light shares: l toward `position`, the distance and the attenuation
+/// (delivered is left black for the light to fill in). A light on the point itself has no l: it is
+/// marked LightAtSurfacePoint with distance 0.
+template <class Real>
+IncidentT<Real> incidentTowardPosition(const Point3& position, const Attenuation& attenuation, const Vec3T<Real>& x) {
+    IncidentT<Real> in;
+    const Vec3T<Real> toLight = Vec3T<Real>(position) - x;
+    auto l = tryNormalize(toLight);
+    if (!l) {
+        in.skipped = SkipReason::LightAtSurfacePoint;
+        in.distance = 0;
+        return in;
+    }
+    in.l = *l;
+    in.distance = glm::length(toLight);
+    in.attenuation = attenuationFactor<Real>(attenuation, in.distance);
+    return in;
+}
 
 }  // namespace lightlab
