@@ -29,7 +29,9 @@ Ray Camera::rayThroughPixel(double px, double py, int width, int height) const {
     }
     const double tanHalf = std::tan(fovDeg * std::numbers::pi / 360.0);
     const Vec3 dir = forward() + right * (sx * tanHalf) + trueUp * (sy * tanHalf);
-    return {position, glm::normalize(dir)};
+    // |dir| ≥ 1 (forward is unit and perpendicular to the rest), but normalise guarded anyway: a camera
+    // built in code with a NaN field must not spread NaN silently (docs/numerics.md).
+    return {position, normalizeOr(dir, forward())};
 }
 
 bool Camera::projectToPixel(const Point3& p, int width, int height, double& px, double& py) const {

@@ -19,12 +19,17 @@ std::optional<Hit> intersectSphere(const Sphere& s, const Ray& ray, double tMin)
     const double discriminant = s.radius * s.radius - glm::dot(perpendicular, perpendicular);
     if (discriminant < 0) return std::nullopt;
     const double root = std::sqrt(discriminant);
-    for (double t : {-b - root, -b + root}) {
+    const double roots[2] = {-b - root, -b + root};  // where the ray enters, where it leaves
+    for (int k = 0; k < 2; ++k) {
+        const double t = roots[k];
         if (t > tMin) {
             Hit hit;
             hit.t = t;
             hit.position = ray.origin + t * ray.direction;
             hit.normal = normalizeOr(hit.position - s.center, -ray.direction);
+            // The ray leaves the sphere here: the camera is inside. The wall it sees faces inward, so
+            // a light inside lights it (docs/numerics.md, "Camera inside a sphere").
+            if (k == 1) hit.normal = -hit.normal;
             return hit;
         }
     }
@@ -65,14 +70,16 @@ std::optional<Hit> intersectBox(const Box& b, const Ray& ray, double tMin) {
     if (tNear > tFar) return std::nullopt;
     double t = tNear;
     int axis = nearAxis;
-    if (!(t > tMin)) { t = tFar; axis = farAxis; }
+    bool leaving = false;
+    if (!(t > tMin)) { t = tFar; axis = farAxis; leaving = true; }
     if (!(t > tMin)) return std::nullopt;
     Hit hit;
     hit.t = t;
     hit.position = ray.origin + t * ray.direction;
     Vec3 n(0);
     n[axis] = hit.position[axis] > b.center[axis] ? 1 : -1;
-    hit.normal = n;
+    // Leaving the box (the camera inside): the inner wall faces inward, like the sphere's.
+    hit.normal = leaving ? -n : n;
     return hit;
 }
 }  // namespace

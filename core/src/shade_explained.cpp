@@ -23,18 +23,22 @@ void accumulateIncident(const IncidentT<Real>& in, const Vec3T<Real>& n, const V
     if (in.skipped != SkipReason::None && in.skipped != SkipReason::ZeroIntensity) return;
     const Real nDotL = glm::dot(n, in.l);
     if (!(nDotL > Real(0))) return;  // seed: "n·l < 0: das Licht befindet sich hinter der Fläche"
-    const ColorT<Real> rd(material.diffuse), rs(material.specular);
-    terms.diffuse += in.delivered * rd * nDotL;  // Lambert: I0 · max(0, n·l)
+    // Every product saturates instead of overflowing (docs/numerics.md, "Overflow"): ∞ · r_d = NaN
+    // where a channel of r_d is 0.
+    const ColorT<Real> f = saturateOverflow(in.delivered);
+    const ColorT<Real> rd = saturatingConvert<Real>(material.diffuse), rs = saturatingConvert<Real>(material.specular);
+    terms.diffuse = saturateOverflow(terms.diffuse + saturateOverflow(f * rd) * nDotL);  // Lambert: I0 · max(0, n·l)
     if (model == LightingModel::Lambert || isBlack(rs)) return;
+    // The specular power from the vectors (cosinePower): accurate for large p and q.
     Real factor = 0;
     if (model == LightingModel::Phong) {
         const Vec3T<Real> r = reflectAboutNormal(n, in.l);
-        factor = phongSpecularFactor(nDotL, glm::dot(r, e), Real(material.shininess));
+        factor = phongSpecularFactor(nDotL, r, e, Real(material.shininess));
     } else {
         const Vec3T<Real> h = halfVector(in.l, e, n);
-        factor = blinnPhongSpecularFactor(nDotL, glm::dot(n, h), Real(material.shininess));
+        factor = blinnPhongSpecularFactor(nDotL, n, h, Real(material.shininess));
     }
-    terms.specular += in.delivered * rs * factor;
+    terms.specular = saturateOverflow(terms.specular + saturateOverflow(f * rs) * factor);
 }
 
 /// Fill the geometric fields (l, r, h, dot products, factors) of `terms` for direction l.
@@ -50,11 +54,11 @@ void describeGeometry(const Vec3T<Real>& l, const Vec3T<Real>& n, const Vec3T<Re
     terms.lambert = lambertFactor(terms.nDotL);
     const Real p = Real(material.shininess);
     if (model == LightingModel::Phong) {
-        terms.specularBase = std::max(Real(0), terms.rDotE);
-        terms.specularFactor = phongSpecularFactor(terms.nDotL, terms.rDotE, p);
+        terms.specularBase = clampedCosine(terms.rDotE);
+        terms.specularFactor = phongSpecularFactor(terms.nDotL, terms.r, e, p);
     } else if (model == LightingModel::BlinnPhong) {
-        terms.specularBase = std::max(Real(0), terms.nDotH);
-        terms.specularFactor = blinnPhongSpecularFactor(terms.nDotL, terms.nDotH, p);
+        terms.specularBase = clampedCosine(terms.nDotH);
+        terms.specularFactor = blinnPhongSpecularFactor(terms.nDotL, n, terms.h, p);
     }
 }
 
@@ -80,7 +84,7 @@ LightTermsT<Real> pointLikeTerms(const IncidentT<Real>& in, const Vec3T<Real>& n
     terms.attenuation = in.attenuation;
     terms.spot = in.emission;
     terms.cosAlpha = in.cosAlpha;
-    terms.delivered = in.delivered;
+    terms.delivered = saturateOverflow(in.delivered);
     if (in.skipped != SkipReason::LightAtSurfacePoint) describeGeometry(in.l, n, e, material, model, terms);
     classifySkips(in, material, model, terms);
     accumulateIncident(in, n, e, material, model, terms);
@@ -96,7 +100,7 @@ LightTermsT<Real> areaTerms(const AreaLight& light, const Vec3T<Real>& x, const 
     terms.samples = int(samples.size());
     bool anyFacing = false, anyInFront = false;
     for (const auto& in : samples) {
-        terms.delivered += in.delivered;
+        terms.delivered = saturateOverflow(terms.delivered + saturateOverflow(in.delivered));
         if (in.skipped == SkipReason::None) {
             anyFacing = true;
             if (glm::dot(n, in.l) > Real(0)) anyInFront = true;
@@ -165,15 +169,15 @@ ShadeResultT<Real> shadeExplainedWithEye(const Scene& scene, const SurfacePointT
     result.model = scene.model;
     result.displayMode = scene.display;
     // Ambient: r_d ∘ I_a (seed: "Füge für alle Objekte einen ambienten Beleuchtungsterm ein").
-    result.ambient = ColorT<Real>(point.material.diffuse) * ColorT<Real>(scene.ambient);
+    result.ambient = saturateOverflow(saturatingConvert<Real>(point.material.diffuse) * saturatingConvert<Real>(scene.ambient));
     result.lights.reserve(scene.lights.size());
     for (int j = 0; j < int(scene.lights.size()); ++j) {
         LightTermsT<Real> terms = shadeOneLight(scene, j, result.x, result.n, result.e, point.material);
-        result.diffuseSum += terms.diffuse;
-        result.specularSum += terms.specular;
+        result.diffuseSum = saturateOverflow(result.diffuseSum + terms.diffuse);
+        result.specularSum = saturateOverflow(result.specularSum + terms.specular);
         result.lights.push_back(terms);
     }
-    result.total = result.ambient + result.diffuseSum + result.specularSum;
+    result.total = saturateOverflow(result.ambient + result.diffuseSum + result.specularSum);
     result.displayed = applyDisplay(scene.display, result.total);
     return result;
 }

@@ -6,6 +6,7 @@
 /// Größen hängen eigtl. von λ ab").
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace lightlab {
 
@@ -48,6 +49,24 @@ template <class Real> constexpr Real minChannel(const ColorT<Real>& c) { return 
 template <class Real> constexpr bool isBlack(const ColorT<Real>& c) { return c.r == 0 && c.g == 0 && c.b == 0; }
 template <class Real> bool isFinite(const ColorT<Real>& c) {
     return std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b);
+}
+
+/// Overflow saturates: a channel beyond the largest finite value of Real (+∞ after an overflow)
+/// becomes that value, so that a later · 0 gives 0 instead of NaN and the display step shows white
+/// (docs/numerics.md, "Overflow"). From scene files, only the float paths can get here (a light
+/// 1e-15 from the surface with kc = 0: 1e30 · 1e30 > 3.4e38). NaN is left alone: core never makes one.
+template <class Real> ColorT<Real> saturateOverflow(ColorT<Real> c) {
+    constexpr Real top = std::numeric_limits<Real>::max();
+    for (int i = 0; i < ColorT<Real>::kChannels; ++i) {
+        if (c[i] > top) c[i] = top;
+        if (c[i] < -top) c[i] = -top;
+    }
+    return c;
+}
+
+/// A colour in the precision Real, saturated (a double of 1e300 is +∞ as a float).
+template <class Real, class Other> ColorT<Real> saturatingConvert(const ColorT<Other>& c) {
+    return saturateOverflow(ColorT<Real>(c));
 }
 
 using Color = ColorT<double>;   ///< the reference precision

@@ -30,7 +30,8 @@ std::string_view shapeName(const Shape&);
 struct Hit {
     double t = 0;       ///< distance along the ray
     Point3 position;    ///< x
-    Vec3 normal;        ///< n, unit (outward; for a plane toward the ray's side)
+    Vec3 normal;        ///< n, unit: outward where the ray enters a solid, inward where it leaves it
+                        ///< (camera inside a sphere or box); for a plane toward the ray's side
 };
 
 /// Closest hit with t > tMin, if any.

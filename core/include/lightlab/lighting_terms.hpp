@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "lightlab/color.hpp"
 #include "lightlab/vector_math.hpp"
@@ -18,11 +19,34 @@ template <class Real> Real clampedDot(const Vec3T<Real>& a, const Vec3T<Real>& b
 }
 
 /// x^p for x ≥ 0 with the limit a student expects: 0^0 = 1 (exponent 0 means "no falloff"),
-/// and 0^p = 0 for p > 0. std::pow already does this; the name states that it is intended.
+/// and 0^p = 0 for p > 0. An exponent that is not positive (negative or NaN: scene files reject
+/// both, code could still pass them) counts as 0, so that 0^−1 = ∞ never happens
+/// (docs/numerics.md, "Exponents").
 template <class Real> Real powerWithZeroToZeroIsOne(Real x, Real p) {
-    if (p == Real(0)) return Real(1);
-    if (x <= Real(0)) return Real(0);
+    if (!(p > Real(0))) return Real(1);
+    if (!(x > Real(0))) return Real(0);
     return std::pow(x, p);
+}
+
+/// A cosine of two unit vectors, clamped to [0, 1]: max(0, ·) is the seed's convention, and the
+/// upper clamp undoes rounding (1 + 6e-8 in float), which an exponent of 1e9 would turn into
+/// e^60 -- a "cosine" power of 1e26 (docs/numerics.md, "Exponents").
+template <class Real> Real clampedCosine(Real c) { return std::clamp(c, Real(0), Real(1)); }
+
+/// cos^p θ for the angle θ between the unit vectors a and b, with max(0, cos θ) and 0^0 = 1.
+/// Why not pow(a·b, p): near θ = 0 the dot product is 1 − θ²/2 rounded to ±ε (6e-8 in float), and
+/// the exponent multiplies that error by p -- 6% at p = 1e6. For unit vectors
+/// 1 − cos θ = |a − b|²/2 exactly, and the chord keeps its relative accuracy at small θ, so
+/// cos^p θ = exp(p · log1p(−|a − b|²/2)) is accurate for any p (docs/numerics.md, "Exponents").
+template <class Real> Real cosinePower(const Vec3T<Real>& a, const Vec3T<Real>& b, Real p) {
+    if (!(p > Real(0))) return Real(1);
+    const Real c = glm::dot(a, b);
+    if (!(c > Real(0))) return Real(0);
+    const Vec3T<Real> chord = a - b;
+    const Real oneMinusCos = glm::dot(chord, chord) / Real(2);
+    // Beyond 60° the dot product itself is accurate (relative error ≤ 2ε) and the chord is not needed.
+    if (!(oneMinusCos < Real(0.5))) return std::pow(clampedCosine(c), p);
+    return std::exp(p * std::log1p(-oneMinusCos));
 }
 
 /// Reflection of l about n (seed: r is the ideal mirror direction): r = 2 (n·l) n − l.
@@ -52,20 +76,56 @@ template <class Real> Real lambertFactor(Real nDotL) { return std::max(Real(0), 
 /// Phong's specular factor (seed: I_spec = r_s I0 (r·e)^p), zero for a light behind the surface.
 template <class Real> Real phongSpecularFactor(Real nDotL, Real rDotE, Real p) {
     if (!(nDotL > Real(0))) return Real(0);
-    return powerWithZeroToZeroIsOne(std::max(Real(0), rDotE), p);
+    return powerWithZeroToZeroIsOne(clampedCosine(rDotE), p);
+}
+/// The same from the vectors r and e (unit): accurate for large p, see cosinePower.
+template <class Real> Real phongSpecularFactor(Real nDotL, const Vec3T<Real>& r, const Vec3T<Real>& e, Real p) {
+    if (!(nDotL > Real(0))) return Real(0);
+    return cosinePower(r, e, p);
 }
 
 /// Blinn-Phong's specular factor (seed: I'_spec = r_s I0 (h·n)^q), zero for a light behind the surface.
 template <class Real> Real blinnPhongSpecularFactor(Real nDotL, Real nDotH, Real q) {
     if (!(nDotL > Real(0))) return Real(0);
-    return powerWithZeroToZeroIsOne(std::max(Real(0), nDotH), q);
+    return powerWithZeroToZeroIsOne(clampedCosine(nDotH), q);
+}
+/// The same from the vectors n and h (unit): accurate for large q, see cosinePower.
+template <class Real> Real blinnPhongSpecularFactor(Real nDotL, const Vec3T<Real>& n, const Vec3T<Real>& h, Real q) {
+    if (!(nDotL > Real(0))) return Real(0);
+    return cosinePower(n, h, q);
 }
 
 /// Spot falloff (seed: "Strahler"): 0 if cos α < cos Θ, else cos^n α (with 0^0 = 1).
 /// cosAlpha is the cosine between the spot axis and the direction from the light to the point (−l).
 template <class Real> Real spotFactor(Real cosAlpha, Real cosCutoff, Real exponent) {
     if (cosAlpha < cosCutoff) return Real(0);
-    return powerWithZeroToZeroIsOne(std::max(Real(0), cosAlpha), exponent);
+    return powerWithZeroToZeroIsOne(clampedCosine(cosAlpha), exponent);
+}
+
+/// Whether a point lies inside a spot's cone: α ≤ Θ, with α the angle between the unit axis and the
+/// direction from the light to the point, w = −l (l unit, toward the light).
+/// Compared as chords, not as cosines: for a 0.01° cone cos Θ = 1 − 1.5e-8 rounds to 1 in float and
+/// the cone would vanish. |axis − w|² = 4 sin²(α/2) keeps small angles, |axis + w|² = 4 cos²(α/2)
+/// keeps angles near 180° (docs/numerics.md, "Spot cone"). Θ is clamped to [0°, 180°]: 0° lights
+/// only the axis itself, 180° every direction.
+template <class Real> bool insideSpotCone(const Vec3T<Real>& axis, const Vec3T<Real>& l, double cutoffDeg) {
+    if (cutoffDeg >= 180) return true;
+    const double halfCutoff = std::max(0.0, cutoffDeg) * std::numbers::pi / 360.0;  // Θ/2 in radians
+    if (cutoffDeg <= 90) {
+        const Vec3T<Real> towardAxis = axis + l;  // axis − w
+        const double s = 2 * std::sin(halfCutoff);
+        return double(glm::dot(towardAxis, towardAxis)) <= s * s;
+    }
+    const Vec3T<Real> awayFromAxis = axis - l;  // axis + w
+    const double c = 2 * std::cos(halfCutoff);
+    return double(glm::dot(awayFromAxis, awayFromAxis)) >= c * c;
+}
+
+/// The spot factor from the vectors: 0 outside the cone, else max(0, cos α)^n with 0^0 = 1, both
+/// accurate for small cones and large n (insideSpotCone, cosinePower).
+template <class Real> Real spotFactor(const Vec3T<Real>& axis, const Vec3T<Real>& l, double cutoffDeg, Real exponent) {
+    if (!insideSpotCone(axis, l, cutoffDeg)) return Real(0);
+    return cosinePower(axis, Vec3T<Real>(-l), exponent);
 }
 
 /// Distance attenuation [kc, kl, kq]: 1 / (kc + kl d + kq d²). Scene validation guarantees that
@@ -76,10 +136,16 @@ struct Attenuation {
     bool isNone() const { return constant == 1 && linear == 0 && quadratic == 0; }
 };
 template <class Real> Real attenuationFactor(const Attenuation& a, Real d) {
-    const Real denominator = Real(a.constant) + Real(a.linear) * d + Real(a.quadratic) * d * d;
+    // A term with a zero coefficient is left out, not multiplied: when d overflows (a light 1e20
+    // away in float) 0 · ∞ would make the whole factor NaN (docs/numerics.md, "Attenuation").
+    Real denominator = Real(a.constant);
+    if (a.linear != 0) denominator += Real(a.linear) * d;
+    if (a.quadratic != 0) denominator += Real(a.quadratic) * d * d;
     // With kc = 0 a light very close to the surface divides by (almost) zero; the limit is +∞.
-    // We cap the factor at 1e30 so that no Inf or NaN reaches an image (docs/numerics.md).
-    return Real(1) / std::max(denominator, Real(kMinAttenuationDenominator));
+    // We cap the factor at 1e30 so that no Inf or NaN reaches an image (docs/numerics.md). The same
+    // cap holds for what only code can construct: kc = kl = kq = 0, or negative coefficients.
+    if (!(denominator > Real(kMinAttenuationDenominator))) return Real(1 / kMinAttenuationDenominator);
+    return Real(1) / denominator;
 }
 
 }  // namespace lightlab

@@ -4,17 +4,8 @@ namespace lightlab {
 
 template <class Real>
 IncidentT<Real> incidentAt(const SpotLight& light, const Vec3T<Real>& x) {
-    IncidentT<Real> in;
-    const Vec3T<Real> toLight = Vec3T<Real>(light.position) - x;
-    in.distance = scaledLength(toLight);  // no overflow to ∞ (docs/numerics.md, "Lengths and directions")
-    auto l = tryNormalize(toLight);
-    if (!l) {
-        in.skipped = SkipReason::LightAtSurfacePoint;
-        in.distance = 0;
-        return in;
-    }
-    in.l = *l;
-    in.attenuation = attenuationFactor<Real>(light.attenuation, in.distance);
+    IncidentT<Real> in = incidentTowardPosition(light.position, light.attenuation, x);
+    if (in.skipped == SkipReason::LightAtSurfacePoint) return in;
     // α is the angle between the cone axis and the ray from the light to x, i.e. −l. The cone test and
     // cos^n α use the chord |axis + l|, not 1 − cos α: a 0.01° cone or n = 1e6 stay accurate in float
     // (docs/numerics.md, "Spot cone", "Exponents").

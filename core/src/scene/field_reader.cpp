@@ -105,6 +105,9 @@ Vec3 FieldReader::vec3(const std::string& key) {
                           "], expected 3 numbers");
         out[i] = v[std::size_t(i)].get<double>();
         if (!std::isfinite(out[i])) fail(key, describeValue(v) + " has a component that is not a finite number");
+        // Beyond this, float (the fast path, the lab) cannot hold squared distances (docs/numerics.md, "Input ranges").
+        if (std::abs(out[i]) > kMaxCoordinate)
+            fail(key, describeValue(v) + " has a component beyond 1e15, expected components within [-1e15, 1e15]");
     }
     return out;
 }
@@ -132,6 +135,9 @@ Color FieldReader::color(const std::string& key) {
         c[i] = channel.get<double>();
         if (!std::isfinite(c[i])) fail(key, describeValue(v) + " has a channel that is not a finite number");
         if (c[i] < 0) fail(key, describeValue(v) + " has a negative channel, expected values >= 0 (linear RGB)");
+        // Beyond this, I · r_d overflows float (docs/numerics.md, "Input ranges").
+        if (c[i] > kMaxColorChannel)
+            fail(key, describeValue(v) + " has a channel above 1e30, expected values from 0 to 1e30 (linear RGB)");
     }
     return c;
 }

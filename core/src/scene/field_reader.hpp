@@ -16,6 +16,12 @@ namespace lightlab::detail {
 
 using Json = nlohmann::json;
 
+/// The ranges of scene-file numbers that the float paths (fast path, lab) can carry
+/// (docs/numerics.md, "Input ranges"): vector components within ±1e15, so that squared distances
+/// (≤ 1.2e31) still fit a float; colour channels up to 1e30, so that every colour is a finite float.
+inline constexpr double kMaxCoordinate = 1e15;
+inline constexpr double kMaxColorChannel = 1e30;
+
 /// Short text of a JSON value for messages ("[0, 0, 0]", "\"spto\"", "1e+999").
 std::string describeValue(const Json& value);
 /// "number", "string", "array", "object", "boolean", "null".

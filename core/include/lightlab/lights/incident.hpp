@@ -36,7 +36,9 @@ IncidentT<Real> incidentTowardPosition(const Point3& position, const Attenuation
         return in;
     }
     in.l = *l;
-    in.distance = glm::length(toLight);
+    // scaledLength, not glm::length: squaring overflows, so a light 2e19 away would be at distance ∞
+    // in float and its attenuation NaN (docs/numerics.md, "Lengths and directions").
+    in.distance = scaledLength(toLight);
     in.attenuation = attenuationFactor<Real>(attenuation, in.distance);
     return in;
 }
