@@ -1,17 +1,22 @@
 #!/usr/bin/env bash
 # Every test of LightLab, in the order a failure is easiest to read: the Release ctest suite
-# (unit, lab under xvfb-run, graders, fast path, stress, photometry), then whatever extra stages
-# the parts add under tests/stages/ (sanitizer build, fuzz runs). Ends with one summary line
-# "N passed, N failed".
+# (unit, CLI, lab under xvfb-run, graders, fast path, stress, photometry), then the extra stages the
+# parts add under tests/stages/ (sanitizer build, fuzz runs). Each stage that runs ctest has its
+# counts added up; the last line is the summary "tests: N passed, N failed".
 set -uo pipefail
 cd "$(dirname "$0")/.."
 
-passed=0
-failed=0
-stage() {  # stage NAME COMMAND...: run one stage, count it
+log_dir=$(mktemp -d)
+stages_failed=0
+stage() {  # stage NAME COMMAND...: run one stage, keep its output for the counts
     local name=$1; shift
     echo "== $name"
-    if "$@"; then passed=$((passed + 1)); echo "== $name: passed"; else failed=$((failed + 1)); echo "== $name: FAILED"; fi
+    if "$@" 2>&1 | tee "$log_dir/$(echo "$name" | tr -c 'a-zA-Z0-9\n' '_').log"; then
+        echo "== $name: passed"
+    else
+        stages_failed=$((stages_failed + 1))
+        echo "== $name: FAILED"
+    fi
 }
 
 stage "ctest (Release)" ctest --preset release -j2
@@ -20,5 +25,15 @@ for extra in tests/stages/*.sh; do
     stage "$(basename "$extra" .sh)" bash "$extra"
 done
 
-echo "stages: $passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+# ctest closes with "NN% tests passed, F tests failed out of T"; add them up over all stages.
+passed=0
+failed=0
+while read -r f t; do
+    passed=$((passed + t - f))
+    failed=$((failed + f))
+done < <(grep -hoE '[0-9]+ tests failed out of [0-9]+' "$log_dir"/*.log | awk '{print $1, $6}')
+rm -rf "$log_dir"
+# A stage that failed without a ctest line (a build error, a fuzz crash) counts as one failed test.
+[ "$stages_failed" -gt 0 ] && [ "$failed" -eq 0 ] && failed=$stages_failed
+echo "tests: $passed passed, $failed failed"
+[ "$stages_failed" -eq 0 ]
