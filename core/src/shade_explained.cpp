@@ -7,6 +7,7 @@
 
 #include "lightlab/display.hpp"
 #include "lightlab/lighting_terms.hpp"
+#include "lightlab/photometry/area_irradiance.hpp"
 
 namespace lightlab {
 
@@ -95,8 +96,11 @@ template <class Real>
 LightTermsT<Real> areaTerms(const AreaLight& light, const Vec3T<Real>& x, const Vec3T<Real>& n,
                             const Vec3T<Real>& e, const Material& material, LightingModel model) {
     // Superposition over the light's samples (seed: I = Σ_j I_j), each sample a small point emitter.
+    // With the closed-form estimator the diffuse term is exact, r_d ∘ L · ∫ max(0, n·l) dω
+    // (photometry/area_irradiance.hpp), and only the specular term comes from the samples.
     LightTermsT<Real> terms;
-    const auto samples = sampleIncidents(light, x);
+    const bool closedForm = light.diffuseEstimator == AreaEstimator::ClosedForm;
+    const auto samples = sampleIncidents(light, x, closedForm ? light.specularEstimator : light.diffuseEstimator);
     terms.samples = int(samples.size());
     bool anyFacing = false, anyInFront = false;
     for (const auto& in : samples) {
@@ -106,6 +110,18 @@ LightTermsT<Real> areaTerms(const AreaLight& light, const Vec3T<Real>& x, const 
             if (glm::dot(n, in.l) > Real(0)) anyInFront = true;
         }
         accumulateIncident(in, n, e, material, model, terms);
+    }
+    if (!closedForm && light.specularEstimator != light.diffuseEstimator) {  // a second sample set for specular
+        LightTermsT<Real> specular;
+        for (const auto& in : sampleIncidents(light, x, light.specularEstimator))
+            accumulateIncident(in, n, e, material, model, specular);
+        terms.specular = specular.specular;
+    }
+    if (closedForm) {
+        const double omega = projectedSolidAngle(light, Vec3(x), Vec3(n));
+        terms.diffuse = ColorT<Real>(material.diffuse) * ColorT<Real>(light.radiance) * Real(omega);
+        anyFacing = seesEmittingSide(light, Vec3(x));
+        anyInFront = omega > 0;
     }
     // The vectors shown are those toward the light's centre.
     const Vec3T<Real> toCenter = Vec3T<Real>(light.center) - x;

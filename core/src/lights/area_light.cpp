@@ -1,69 +1,113 @@
 #include "lightlab/lights/area_light.hpp"
 
 #include <cmath>
-#include <cstdint>
+#include <numbers>
+
+#include "lightlab/photometry/area_sampling.hpp"
 
 namespace lightlab {
 
-Vec3 AreaLight::normal() const { return normalizeOr(glm::cross(edgeU, edgeV), Vec3(0, 0, 1)); }
-double AreaLight::area() const { return glm::length(glm::cross(edgeU, edgeV)); }
-
-namespace {
-
-/// A fixed jitter in [0, 1) for stratum (i, j): a small integer hash, the same for every point x,
-/// so the estimate is smooth across the image (no noise), yet not the aliasing-prone grid centre.
-double jitter(std::uint32_t i, std::uint32_t j, std::uint32_t axis) {
-    std::uint32_t h = i * 0x9E3779B1u ^ (j + 0x7F4A7C15u) * 0x85EBCA77u ^ axis * 0xC2B2AE3Du;
-    h ^= h >> 16; h *= 0x7FEB352Du; h ^= h >> 15; h *= 0x846CA68Bu; h ^= h >> 16;
-    return double(h >> 8) / double(1u << 24);
+std::string_view toString(AreaShape s) {
+    switch (s) {
+        case AreaShape::Rectangle: return "rectangle";
+        case AreaShape::Disk: return "disk";
+        case AreaShape::Polygon: return "polygon";
+    }
+    return "rectangle";
 }
 
-}  // namespace
+std::string_view toString(AreaEstimator e) {
+    switch (e) {
+        case AreaEstimator::ClosedForm: return "closed-form";
+        case AreaEstimator::Stratified: return "stratified";
+        case AreaEstimator::UniformArea: return "uniform";
+        case AreaEstimator::SolidAngle: return "solid-angle";
+    }
+    return "stratified";
+}
+
+Vec3 AreaLight::normal() const {
+    switch (shape) {
+        case AreaShape::Rectangle: return normalizeOr(glm::cross(edgeU, edgeV), Vec3(0, 0, 1));
+        case AreaShape::Disk: return normalizeOr(diskNormal, Vec3(0, 0, 1));
+        case AreaShape::Polygon: {  // Newell's normal: robust for any planar polygon, front by the winding
+            Vec3 sum(0);
+            for (std::size_t i = 0; i < polygonOffsets.size(); ++i)
+                sum += glm::cross(polygonOffsets[i], polygonOffsets[(i + 1) % polygonOffsets.size()]);
+            return normalizeOr(sum, Vec3(0, 0, 1));
+        }
+    }
+    return Vec3(0, 0, 1);
+}
+
+double AreaLight::area() const {
+    switch (shape) {
+        case AreaShape::Rectangle: return glm::length(glm::cross(edgeU, edgeV));
+        case AreaShape::Disk: return std::numbers::pi * radius * radius;
+        case AreaShape::Polygon: {
+            Vec3 sum(0);
+            for (std::size_t i = 0; i < polygonOffsets.size(); ++i)
+                sum += glm::cross(polygonOffsets[i], polygonOffsets[(i + 1) % polygonOffsets.size()]);
+            return 0.5 * glm::length(sum);
+        }
+    }
+    return 0;
+}
+
+std::vector<Point3> AreaLight::corners() const {
+    std::vector<Point3> c;
+    if (shape == AreaShape::Rectangle) {
+        const Vec3 hu = 0.5 * edgeU, hv = 0.5 * edgeV;
+        c = {center - hu - hv, center + hu - hv, center + hu + hv, center - hu + hv};
+    } else if (shape == AreaShape::Polygon) {
+        for (const Vec3& o : polygonOffsets) c.push_back(center + o);
+    }
+    return c;
+}
+
+void AreaLight::tangents(Vec3& first, Vec3& second) const {
+    const Vec3 m = normal();
+    first = shape == AreaShape::Rectangle ? normalizeOr(edgeU, anyPerpendicular(m))
+          : shape == AreaShape::Polygon && !polygonOffsets.empty() ? normalizeOr(polygonOffsets[0], anyPerpendicular(m))
+                                                                   : anyPerpendicular(m);
+    first = normalizeOr(first - glm::dot(first, m) * m, anyPerpendicular(m));
+    second = glm::cross(m, first);
+}
+
+template <class Real>
+std::vector<IncidentT<Real>> sampleIncidents(const AreaLight& light, const Vec3T<Real>& x, AreaEstimator estimator) {
+    const std::vector<AreaSample> samples = sampleAreaLight(light, Vec3(x), estimator, light.samples, 0);
+    std::vector<IncidentT<Real>> incidents;
+    incidents.reserve(samples.size());
+    for (const AreaSample& s : samples) {
+        IncidentT<Real> in;
+        in.l = Vec3T<Real>(s.l);
+        in.distance = Real(s.distance);
+        if (s.status != AreaSampleStatus::Emits) {
+            in.skipped = s.distance > 0 ? SkipReason::AreaLightFacingAway : SkipReason::LightAtSurfacePoint;
+            incidents.push_back(in);
+            continue;
+        }
+        // A small emitter of weight w toward x delivers L · w. Shown as the inverse-square law times an
+        // "emission" w d² (= cos θ' · A/N for the area estimators: the patch's intensity L cos θ' dA / L).
+        in.attenuation = Real(1) / (in.distance * in.distance);
+        in.emission = Real(s.weight * s.distance * s.distance);
+        const double cosEmitter = glm::dot(light.normal(), -s.l);
+        in.cosAlpha = Real(light.twoSided ? std::abs(cosEmitter) : cosEmitter);
+        in.delivered = ColorT<Real>(light.radiance) * Real(s.weight);
+        incidents.push_back(in);
+    }
+    return incidents;
+}
 
 template <class Real>
 std::vector<IncidentT<Real>> sampleIncidents(const AreaLight& light, const Vec3T<Real>& x) {
-    const int k = std::max(1, int(std::ceil(std::sqrt(double(std::max(1, light.samples))))));
-    const int count = k * k;
-    const Vec3T<Real> lightNormal(light.normal());
-    const Real sampleArea = Real(light.area() / count);
-    std::vector<IncidentT<Real>> samples;
-    samples.reserve(std::size_t(count));
-    for (int i = 0; i < k; ++i) {
-        for (int j = 0; j < k; ++j) {
-            const double s = (i + jitter(std::uint32_t(i), std::uint32_t(j), 0)) / k - 0.5;
-            const double t = (j + jitter(std::uint32_t(i), std::uint32_t(j), 1)) / k - 0.5;
-            const Vec3T<Real> y(light.center + s * light.edgeU + t * light.edgeV);
-            IncidentT<Real> in;
-            const Vec3T<Real> toLight = y - x;
-            in.distance = glm::length(toLight);
-            auto l = tryNormalize(toLight);
-            if (!l) {
-                in.skipped = SkipReason::LightAtSurfacePoint;
-                samples.push_back(in);
-                continue;
-            }
-            in.l = *l;
-            // cos θ' at the emitter: between its normal and the direction toward x (= −l).
-            Real cosEmitter = glm::dot(lightNormal, -in.l);
-            if (light.twoSided) cosEmitter = std::abs(cosEmitter);
-            in.cosAlpha = cosEmitter;
-            if (!(cosEmitter > Real(0))) {
-                in.skipped = SkipReason::AreaLightFacingAway;
-                samples.push_back(in);
-                continue;
-            }
-            // A small emitter of area A/N and radiance L has intensity L cos θ' A/N toward x;
-            // the inverse square law turns it into what arrives (a physical, not optional, falloff).
-            in.attenuation = Real(1) / (in.distance * in.distance);
-            in.emission = cosEmitter * sampleArea;
-            in.delivered = ColorT<Real>(light.radiance) * (in.emission * in.attenuation);
-            samples.push_back(in);
-        }
-    }
-    return samples;
+    return sampleIncidents(light, x, samplingEstimatorOf(light));
 }
 
 template std::vector<IncidentT<float>> sampleIncidents(const AreaLight&, const Vec3T<float>&);
 template std::vector<IncidentT<double>> sampleIncidents(const AreaLight&, const Vec3T<double>&);
+template std::vector<IncidentT<float>> sampleIncidents(const AreaLight&, const Vec3T<float>&, AreaEstimator);
+template std::vector<IncidentT<double>> sampleIncidents(const AreaLight&, const Vec3T<double>&, AreaEstimator);
 
 }  // namespace lightlab

@@ -7,17 +7,8 @@ namespace lightlab {
 
 template <class Real>
 IncidentT<Real> incidentAt(const GoniometricLight& light, const Vec3T<Real>& x) {
-    IncidentT<Real> in;
-    const Vec3T<Real> toLight = Vec3T<Real>(light.position) - x;
-    in.distance = glm::length(toLight);
-    auto l = tryNormalize(toLight);
-    if (!l) {
-        in.skipped = SkipReason::LightAtSurfacePoint;
-        in.distance = 0;
-        return in;
-    }
-    in.l = *l;
-    in.attenuation = attenuationFactor<Real>(light.attenuation, in.distance);
+    IncidentT<Real> in = incidentTowardPosition(light.position, light.attenuation, x);
+    if (in.skipped == SkipReason::LightAtSurfacePoint) return in;
 
     // The direction of emission, −l, in the light's frame: θ from the axis, φ around it from phiZero.
     // atan2 of (sine, cosine) instead of acos: accurate near 0° and 180° (docs/numerics.md).
@@ -30,7 +21,8 @@ IncidentT<Real> incidentAt(const GoniometricLight& light, const Vec3T<Real>& x) 
     if (phiDeg < 0) phiDeg += 360.0;
     in.cosAlpha = Real(along);
     in.emission = Real(light.table.sample(thetaDeg, phiDeg));
-    in.delivered = ColorT<Real>(light.intensity) * (in.attenuation * in.emission);
+    // Saturated like the point light: candela × the attenuation cap can exceed float's range.
+    in.delivered = saturateOverflow(saturatingConvert<Real>(light.intensity) * (in.attenuation * in.emission));
     if (!light.table.contains(thetaDeg, phiDeg))
         in.skipped = SkipReason::OutsideGoniometricTable;
     else if (isBlack(in.delivered))

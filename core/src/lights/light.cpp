@@ -49,8 +49,10 @@ std::string describe(const Light& light) {
                        if (!g.sourceFile.empty()) out << " from " << g.sourceFile;
                    },
                    [&](const AreaLight& a) {
-                       out << "rectangle at " << vec(a.center) << ", area " << a.area() << ", " << a.samples
-                           << " samples, L = (" << a.radiance.r << ", " << a.radiance.g << ", " << a.radiance.b << ")";
+                       out << toString(a.shape) << " at " << vec(a.center) << ", area " << a.area() << ", diffuse "
+                           << toString(a.diffuseEstimator) << ", specular " << toString(a.specularEstimator) << " ("
+                           << a.samples << " samples), L = (" << a.radiance.r << ", " << a.radiance.g << ", "
+                           << a.radiance.b << ")" << (a.twoSided ? ", two-sided" : "");
                    },
                },
                light.kind);

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "field_reader.hpp"
+#include "photometry/light_fields.hpp"
 
 namespace lightlab {
 
@@ -70,50 +71,6 @@ Camera readCamera(FieldReader& r) {
     return c;
 }
 
-GoniometricTable readTable(FieldReader& r) {
-    GoniometricTable t;
-    auto readAngles = [&](const std::string& key, double hi, std::vector<double>& out) {
-        const Json& v = r.raw(key);
-        if (!v.is_array() || v.empty()) r.fail(key, detail::describeValue(v) + " is not allowed, expected a non-empty array of angles in degrees");
-        for (std::size_t i = 0; i < v.size(); ++i) {
-            if (!v[i].is_number() || !std::isfinite(v[i].get<double>()))
-                r.fail(key + "[" + std::to_string(i) + "]", detail::describeValue(v[i]) + " is not a finite number");
-            const double a = v[i].get<double>();
-            if (a < 0 || a > hi)
-                r.fail(key + "[" + std::to_string(i) + "]", detail::describeValue(v[i]) + " is out of range, expected [0, " + detail::describeValue(Json(hi)) + "]");
-            if (!out.empty() && !(a > out.back()))
-                r.fail(key + "[" + std::to_string(i) + "]", detail::describeValue(v[i]) + " does not increase, expected strictly ascending angles");
-            out.push_back(a);
-        }
-    };
-    readAngles("theta_deg", 180, t.thetaDeg);
-    readAngles("phi_deg", 360, t.phiDeg);
-    const Json& rows = r.raw("values");
-    if (!rows.is_array() || rows.size() != t.phiDeg.size())
-        r.fail("values", "expected one row per phi angle (" + std::to_string(t.phiDeg.size()) + " rows), got " +
-                             (rows.is_array() ? std::to_string(rows.size()) + " rows" : "a " + detail::jsonTypeName(rows)));
-    for (std::size_t p = 0; p < rows.size(); ++p) {
-        const std::string rowPath = "values[" + std::to_string(p) + "]";
-        if (!rows[p].is_array() || rows[p].size() != t.thetaDeg.size())
-            r.fail(rowPath, "expected " + std::to_string(t.thetaDeg.size()) + " values (one per theta angle), got " +
-                                detail::describeValue(rows[p]));
-        for (std::size_t i = 0; i < rows[p].size(); ++i) {
-            const Json& v = rows[p][i];
-            const std::string cell = rowPath + "[" + std::to_string(i) + "]";
-            if (!v.is_number() || !std::isfinite(v.get<double>())) r.fail(cell, detail::describeValue(v) + " is not a finite number");
-            if (v.get<double>() < 0) r.fail(cell, detail::describeValue(v) + " is negative, expected an intensity >= 0");
-            t.values.push_back(v.get<double>());
-        }
-    }
-    const std::string interpolation = r.string("interpolation", "bilinear");
-    if (interpolation == "nearest") t.interpolation = TableInterpolation::Nearest;
-    else if (interpolation == "bilinear") t.interpolation = TableInterpolation::Bilinear;
-    else if (interpolation == "catmull-rom") t.interpolation = TableInterpolation::CatmullRom;
-    else r.fail("interpolation", "\"" + interpolation + "\" is not known, expected \"nearest\", \"bilinear\" or \"catmull-rom\"");
-    r.finish("theta_deg, phi_deg, values, interpolation");
-    return t;
-}
-
 Light readLight(const Json& json, const std::string& file, const std::string& path, int index) {
     FieldReader r(json, file, path);
     Light light;
@@ -144,36 +101,16 @@ Light readLight(const Json& json, const std::string& file, const std::string& pa
         s.attenuation = readAttenuation(r);
         light.kind = s;
         r.finish(common + "position, axis, cutoff_deg, exponent, intensity, attenuation");
-    } else if (type == "goniometric") {
-        GoniometricLight g;
-        g.position = r.vec3("position");
-        g.axis = r.direction("axis", g.axis);
-        Vec3 phiZero = r.direction("phi_zero", anyPerpendicular(g.axis));
-        phiZero -= glm::dot(phiZero, g.axis) * g.axis;  // make the frame orthonormal
-        auto unit = tryNormalize(phiZero);
-        if (!unit || glm::length(phiZero) < 1e-9) r.fail("phi_zero", "is parallel to the axis, expected a vector perpendicular to it");
-        g.phiZero = *unit;
-        g.intensity = r.color("intensity", g.intensity);
+    } else if (type == "goniometric") {  // fields: photometry/light_fields.cpp, docs/photometry.md
+        std::string fields;
+        GoniometricLight g = detail::readGoniometricLight(r, file, fields);
         g.attenuation = readAttenuation(r);
-        if (!r.has("table")) r.fail("table", "missing, expected a table {theta_deg, phi_deg, values}");
-        FieldReader t(r.raw("table"), file, r.pathOf("table"));
-        g.table = readTable(t);
         light.kind = g;
-        r.finish(common + "position, axis, phi_zero, intensity, attenuation, table");
+        r.finish(common + fields);
     } else if (type == "area") {
-        AreaLight a;
-        const std::string shape = r.string("shape", "rectangle");
-        if (shape != "rectangle") r.fail("shape", "\"" + shape + "\" is not an area-light shape, expected \"rectangle\"");
-        a.center = r.vec3("center");
-        a.edgeU = r.vec3("u", a.edgeU);
-        a.edgeV = r.vec3("v", a.edgeV);
-        if (!(glm::length(glm::cross(a.edgeU, a.edgeV)) > 1e-12))
-            r.fail("v", "spans no area with u (zero or parallel edges), expected two non-parallel edge vectors");
-        a.radiance = r.color("radiance", a.radiance);
-        a.samples = r.integer("samples", a.samples, 1, 65536);
-        a.twoSided = r.boolean("two_sided", a.twoSided);
-        light.kind = a;
-        r.finish(common + "shape, center, u, v, radiance, samples, two_sided");
+        std::string fields;
+        light.kind = detail::readAreaLight(r, fields);
+        r.finish(common + fields);
     } else {
         r.fail("type", "\"" + type + "\" is not a light type, expected \"point\", \"directional\", \"spot\", \"goniometric\" or \"area\"");
     }

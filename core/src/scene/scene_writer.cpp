@@ -50,6 +50,12 @@ Json lightJson(const Light& light) {
                        j["phi_zero"] = vec(g.phiZero);
                        j["intensity"] = rgb(g.intensity);
                        j["attenuation"] = attenuation(g.attenuation);
+                       if (!g.iesPath.empty()) {  // read back from the file, as the scene named it
+                           j["ies"] = g.iesPath;
+                           j["interpolation"] = std::string(toString(g.table.interpolation));
+                           if (g.tiltDeg != 0) j["tilt_deg"] = g.tiltDeg;
+                           return;
+                       }
                        Json rows = Json::array();
                        for (std::size_t p = 0; p < g.table.phiDeg.size(); ++p) {
                            Json row = Json::array();
@@ -58,15 +64,33 @@ Json lightJson(const Light& light) {
                        }
                        j["table"] = Json{{"theta_deg", g.table.thetaDeg}, {"phi_deg", g.table.phiDeg}, {"values", rows},
                                          {"interpolation", std::string(toString(g.table.interpolation))}};
+                       if (g.table.system != PhotometricSystem::TypeC) j["table"]["system"] = std::string(toString(g.table.system));
                    },
                    [&](const AreaLight& a) {
-                       j["shape"] = "rectangle";
-                       j["center"] = vec(a.center);
-                       j["u"] = vec(a.edgeU);
-                       j["v"] = vec(a.edgeV);
+                       j["shape"] = std::string(toString(a.shape));
+                       switch (a.shape) {
+                           case AreaShape::Rectangle:
+                               j["center"] = vec(a.center);
+                               j["u"] = vec(a.edgeU);
+                               j["v"] = vec(a.edgeV);
+                               break;
+                           case AreaShape::Disk:
+                               j["center"] = vec(a.center);
+                               j["normal"] = vec(a.diskNormal);
+                               j["radius"] = a.radius;
+                               break;
+                           case AreaShape::Polygon: {
+                               Json vertices = Json::array();
+                               for (const Point3& p : a.corners()) vertices.push_back(vec(p));
+                               j["vertices"] = vertices;
+                               break;
+                           }
+                       }
                        j["radiance"] = rgb(a.radiance);
                        j["samples"] = a.samples;
                        j["two_sided"] = a.twoSided;
+                       j["estimator"] = std::string(toString(a.diffuseEstimator));
+                       j["specular_estimator"] = std::string(toString(a.specularEstimator));
                    },
                },
                light.kind);

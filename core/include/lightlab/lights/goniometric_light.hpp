@@ -8,9 +8,12 @@
 
 namespace lightlab {
 
-/// Goniometric light: a point source whose intensity in each direction comes from a table.
+/// Goniometric light: a point source whose intensity in each direction comes from a table, written
+/// inline in the scene or read from an IES LM-63 file (photometry/ies_file.hpp).
 /// The frame: θ = 0 along `axis` (where the lamp points), φ = 0 toward `phiZero`, φ = 90° toward
-/// axis × phiZero.
+/// axis × phiZero. For an IES file the table holds candela, so with intensity [1, 1, 1] and
+/// attenuation [0, 0, 1] (the inverse-square law, d in metres) f_j · cos θ is the illuminance in lux
+/// (docs/photometry.md, "Units").
 struct GoniometricLight {
     Point3 position{0, 0, 0};
     Vec3 axis{0, -1, 0};        ///< unit, θ = 0
@@ -18,7 +21,9 @@ struct GoniometricLight {
     Color intensity{1, 1, 1};   ///< colour and scale: I(θ, φ) = intensity · table(θ, φ)
     Attenuation attenuation;
     GoniometricTable table;
-    std::string sourceFile;     ///< the IES file it was read from, if any
+    std::string sourceFile;     ///< the IES file it was read from (resolved path), if any
+    std::string iesPath;        ///< that file as the scene names it (relative to the scene file); "" for an inline table
+    double tiltDeg = 0;         ///< the luminaire's tilt for an IES file's TILT data (0: as measured)
 };
 
 template <class Real> IncidentT<Real> incidentAt(const GoniometricLight&, const Vec3T<Real>& x);

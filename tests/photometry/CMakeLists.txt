@@ -1,0 +1,38 @@
+# Photometry (issue 7): IES LM-63 files, goniometric tables, area lights with closed-form references.
+# One test executable; every TEST_CASE is its own ctest test (catch_discover_tests).
+add_executable(lightlab_photometry_tests
+  test_ies_real_files.cpp
+  test_ies_reader.cpp
+  test_ies_malformed.cpp
+  test_ies_table.cpp
+  test_flux.cpp
+  test_interpolation.cpp
+  test_area_closed_form.cpp
+  test_area_sampling.cpp
+  test_area_limit.cpp
+  test_photometry_scenes.cpp
+  test_polar_plot.cpp
+  test_check_command.cpp)
+target_include_directories(lightlab_photometry_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lightlab_photometry_tests PRIVATE lightlab::core lightlab_catch_main)
+target_compile_definitions(lightlab_photometry_tests PRIVATE LIGHTLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+if(TARGET lightlab)
+  # The CLI test runs the real program (`lightlab check FILE.ies`), built by the same build.
+  target_compile_definitions(lightlab_photometry_tests PRIVATE LIGHTLAB_EXECUTABLE="$<TARGET_FILE:lightlab>")
+endif()
+catch_discover_tests(lightlab_photometry_tests TEST_PREFIX "photometry: ")
+
+# The measurement tool behind docs/images/photometry-*.png (not a test: it measures, it does not judge).
+#   lightlab_photometry_report [--quick] [--out DIR]   (default DIR: docs/images of the source tree)
+add_executable(lightlab_photometry_report
+  report/report_main.cpp
+  report/interpolation_study.cpp
+  report/area_study.cpp
+  report/ies_flux_study.cpp
+  report/plot.cpp)
+target_include_directories(lightlab_photometry_report PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/report)
+target_link_libraries(lightlab_photometry_report PRIVATE lightlab::core PkgConfig::STB)
+target_compile_definitions(lightlab_photometry_report PRIVATE LIGHTLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# Smoke test: the tool runs and writes its files (its numbers are checked by the unit tests above).
+add_test(NAME "photometry: report tool writes its CSV and PNG files (quick)"
+         COMMAND lightlab_photometry_report --quick --out ${CMAKE_CURRENT_BINARY_DIR}/report-quick)
