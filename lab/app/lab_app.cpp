@@ -1,14 +1,19 @@
-// Placeholder until the interactive lab lands (issue "The interactive lab"): it says so plainly.
+// The interactive lab (issue 3): `lightlab` without a subcommand. Parses the lab's options and the
+// script (both checked before a window opens, so a typo fails fast with a clear message), then runs
+// the window (lab_window.cpp).
 #include "lab_app.hpp"
 
-#include <iostream>
+#include "lab_options.hpp"
+#include "lab_window.hpp"
+#include "script.hpp"
 
 namespace lightlab::lab {
 
-int runLab(const std::vector<std::string>&) {
-    std::cerr << "The interactive lab is not built yet. Use `lightlab render PRESET -o out.png` "
-                 "(see `lightlab presets`).\n";
-    return 2;
+int runLab(const std::vector<std::string>& args) {
+    const LabOptions options = parseLabOptions(args);  // InputError -> `error: ...`, exit 1 (main.cpp)
+    std::vector<ScriptAction> script;
+    if (!options.script.empty()) script = loadScript(options.script);
+    return runLabWindow(options, std::move(script));
 }
 
 }  // namespace lightlab::lab

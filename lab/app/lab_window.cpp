@@ -1,0 +1,194 @@
+#include "lab_window.hpp"
+
+#include <chrono>
+#include <iostream>
+#include <thread>
+
+#include <SFML/Graphics/RenderWindow.hpp>
+#include <SFML/Graphics/Texture.hpp>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include "app_context.hpp"
+#include "imgui_sfml_adapter.hpp"
+#include "preset_actions.hpp"
+#include "script_runner.hpp"
+#include "ui/panels.hpp"
+
+namespace lightlab::lab {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+
+// Per-frame render budgets (ms): what the images may take so the frame stays above 30 fps with
+// ImGui and the swap (5-8 ms under llvmpipe) on top.
+constexpr double kInteractiveBudgetMs = 14;
+constexpr double kRefineBudgetMs = 16;
+
+/// When no preset can be found (no scenes/ folder): one ball and one light, so the lab still opens.
+Scene fallbackScene() {
+    Scene s;
+    s.title = {"Built-in scene (no presets found; set $LIGHTLAB_SCENES)", "Eingebaute Szene (keine Presets gefunden; $LIGHTLAB_SCENES setzen)"};
+    s.width = 640;
+    s.height = 480;
+    s.camera.position = {0, 0, 6};
+    s.camera.fovDeg = 30;
+    s.ambient = {0.05, 0.05, 0.05};
+    Light key;
+    key.name = "key";
+    key.kind = PointLight{{2, 2, 3}, {1, 1, 1}, {}};
+    s.lights.push_back(key);
+    SceneObject ball;
+    ball.name = "ball";
+    ball.shape = Sphere{};
+    ball.material.diffuse = {0.7, 0.5, 0.4};
+    ball.material.specular = {0.5, 0.5, 0.5};
+    s.objects.push_back(ball);
+    return s;
+}
+
+void openInitialScene(AppContext& ctx, const LabOptions& opt) {
+    try {
+        ctx.presets = listPresets();
+    } catch (const std::exception& e) {
+        std::cerr << "warning: " << e.what() << "\n";
+    }
+    bool ok = false;
+    if (!opt.sceneFile.empty()) ok = openFile(ctx, opt.sceneFile);
+    else if (!opt.preset.empty()) ok = openPresetNamed(ctx, opt.preset);
+    if (!ok) {
+        const std::string error = ctx.state.error;
+        if (!error.empty()) std::cerr << "error: " << error << "\n";
+        if (!ctx.presets.empty() && openPresetAt(ctx, 0)) {
+        } else {
+            ctx.state.scene = ctx.state.loaded = fallbackScene();
+            ctx.state.revisions.geometryChanged();
+        }
+        ctx.state.error = error;  // shown in the banner: the lab runs, the message stays visible
+    }
+}
+
+void buildUi(AppContext& ctx) {
+    ctx.state.hover.reset();
+    ui::handleShortcuts(ctx);
+    if (!ctx.state.presentation) ui::drawMenuBar(ctx);
+    ctx.layout = computeLayout(ImGui::GetIO().DisplaySize, ctx.layout.menuHeight, ctx.state.presentation);
+    ui::drawMainArea(ctx);
+    if (!ctx.state.presentation) {
+        ui::drawBottomPanel(ctx);
+        ui::drawInspector(ctx);
+        ui::drawCrossSection(ctx);
+    }
+    ui::drawFileDialogs(ctx);
+    ui::drawHelpWindow(ctx);
+    // The step index stays within the selected pin's steps.
+    const auto steps = ui::currentSteps(ctx);
+    ctx.state.step = steps.empty() ? 0 : std::clamp(ctx.state.step, 0, int(steps.size()) - 1);
+}
+
+bool saveWindow(sf::RenderWindow& window, const std::string& path) {
+    sf::Texture capture;
+    if (!capture.create(window.getSize().x, window.getSize().y)) return false;
+    capture.update(window);
+    return capture.copyToImage().saveToFile(path);
+}
+}  // namespace
+
+int runLabWindow(const LabOptions& opt, std::vector<ScriptAction> script) {
+    const sf::VideoMode desktop = sf::VideoMode::getDesktopMode();
+    const unsigned width = opt.windowWidth > 0 ? unsigned(opt.windowWidth) : std::min(1600u, desktop.width);
+    const unsigned height = opt.windowHeight > 0 ? unsigned(opt.windowHeight) : std::min(900u, desktop.height);
+    // Default context settings: a compatibility profile, which SFML's fixed-function drawing needs
+    // (research/stack.md: never ask for a Core profile).
+    sf::RenderWindow window(sf::VideoMode(width, height), "LightLab", sf::Style::Default);
+    window.setPosition({0, 0});  // SFML 2.5 places new windows half off-screen on a screen without WM
+    window.setVerticalSyncEnabled(false);
+
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;  // the layout is fixed; no imgui.ini next to the user's files
+    ImGuiSfmlAdapter adapter(io);
+
+    AppContext ctx;
+    ctx.tr.setLang(opt.lang);
+    ctx.fonts = ui::loadFonts(io);
+    ui::applyStyle();
+    if (!ImGui_ImplOpenGL3_Init("#version 130")) {
+        std::cerr << "error: the OpenGL renderer of Dear ImGui could not start (is there an OpenGL 3 context?)\n";
+        return 1;
+    }
+    ctx.state.presentation = opt.presentation;
+    openInitialScene(ctx, opt);
+
+    const bool scripted = !script.empty();
+    ScriptRunner runner(std::move(script), opt.script, [&window](const std::string& path) { return saveWindow(window, path); });
+    const bool headless = scripted || opt.frames > 0;
+    int exitCode = 0;
+    auto last = Clock::now();
+    const auto start = last;
+    for (long frame = 0; window.isOpen(); ++frame) {
+        const auto frameStart = Clock::now();
+        sf::Event event;
+        while (window.pollEvent(event)) {
+            if (event.type == sf::Event::Closed) ctx.requestQuit = true;
+            if (event.type == sf::Event::Resized)
+                window.setView(sf::View(sf::FloatRect(0, 0, float(event.size.width), float(event.size.height))));
+            adapter.handleEvent(event);
+        }
+        FramePlan plan;
+        if (scripted) runner.beginFrame(ctx, plan);
+        for (const auto& e : plan.events) adapter.handleEvent(e);
+        // --frames N: the last frame is finished at full resolution and saved (after the script).
+        const bool lastFrame = opt.frames > 0 && runner.finished() && frame >= opt.frames - 1;
+        const bool complete = plan.complete || lastFrame;
+
+        const float dt = std::chrono::duration<float>(frameStart - last).count();
+        last = frameStart;
+        ctx.timeSeconds = std::chrono::duration<double>(frameStart - start).count();
+        // A frame that must show finished images (screenshot, state dump) is built twice: the first
+        // pass tells which images the panels show and finishes them; the second draws them, with
+        // every label (preview, refining) telling the truth.
+        for (int pass = complete ? 0 : 1; pass < 2; ++pass) {
+            adapter.newFrame(window.getSize(), pass == 0 ? dt : 1e-4f);
+            ImGui_ImplOpenGL3_NewFrame();
+            ImGui::NewFrame();
+            buildUi(ctx);
+            if (ctx.state.revisions.lighting != ctx.lastSeenLighting || ctx.state.revisions.geometry != ctx.lastSeenGeometry) {
+                ctx.lastChangeSeconds = ctx.timeSeconds;
+                ctx.lastSeenLighting = ctx.state.revisions.lighting;
+                ctx.lastSeenGeometry = ctx.state.revisions.geometry;
+            }
+            ctx.images.process(ctx.interacting(), ctx.interacting() ? kInteractiveBudgetMs : kRefineBudgetMs, complete);
+            ui::updateDifferenceImage(ctx);
+            ctx.images.endFrame();
+            if (pass == 0) ImGui::EndFrame();
+        }
+        ImGui::Render();
+
+        window.clear(sf::Color(10, 10, 12));
+        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        window.resetGLStates();
+        for (auto& hook : plan.afterRender) hook();
+        if (lastFrame && !opt.screenshot.empty() && !saveWindow(window, opt.screenshot)) {
+            std::cerr << "error: cannot write the screenshot " << opt.screenshot << "\n";
+            exitCode = 1;
+        }
+        window.display();
+        ctx.frames.add(std::chrono::duration<double, std::milli>(Clock::now() - frameStart).count());
+
+        if (ctx.requestQuit || lastFrame) window.close();
+        if (!headless && window.isOpen()) {
+            // Interactive and idle: about 60 frames per second is plenty; leave the cores to shading.
+            const auto spent = Clock::now() - frameStart;
+            if (spent < std::chrono::milliseconds(16) && ctx.images.allRefined())
+                std::this_thread::sleep_for(std::chrono::milliseconds(16) - spent);
+        }
+    }
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui::DestroyContext();
+    if (runner.failures() > 0) exitCode = 1;
+    return exitCode;
+}
+
+}  // namespace lightlab::lab

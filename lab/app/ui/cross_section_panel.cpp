@@ -1,0 +1,242 @@
+// The 2D cross-section (the lecture's figures): the plane through the inspected point spanned by n and
+// e (or n and l), the surface's curve, the vectors with their angles, the light and the eye as
+// handles that can be dragged (moving the light or the camera in the scene), and the reflection
+// lobe as a polar plot. Lobe values are core's (cross_section.cpp: sampleLobe).
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "../inspection.hpp"
+#include "draw_helpers.hpp"
+#include "panels.hpp"
+
+namespace lightlab::lab::ui {
+
+namespace {
+constexpr ImGuiWindowFlags kFixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                                    ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoSavedSettings;
+
+struct Canvas {
+    ImVec2 origin;
+    float scale;  // pixels per scene unit (unit vectors are `scale` long)
+    ImVec2 at(const glm::dvec2& p) const { return ImVec2(origin.x + float(p.x) * scale, origin.y - float(p.y) * scale); }
+    glm::dvec2 from(ImVec2 s) const { return {(s.x - origin.x) / scale, -(s.y - origin.y) / scale}; }
+};
+
+void drawAngleArc(ImDrawList* dl, const Canvas& c, glm::dvec2 a, glm::dvec2 b, float radius, ImU32 col, const std::string& label) {
+    if (glm::length(a) < 1e-6 || glm::length(b) < 1e-6) return;
+    double t0 = std::atan2(a.y, a.x), t1 = std::atan2(b.y, b.x);
+    double d = t1 - t0;
+    while (d > std::numbers::pi) d -= 2 * std::numbers::pi;
+    while (d < -std::numbers::pi) d += 2 * std::numbers::pi;
+    const int n = 24;
+    ImVec2 pts[n + 1];
+    for (int i = 0; i <= n; ++i) {
+        const double t = t0 + d * i / n;
+        pts[i] = ImVec2(c.origin.x + radius * float(std::cos(t)), c.origin.y - radius * float(std::sin(t)));
+    }
+    dl->AddPolyline(pts, n + 1, col, 0, 1.5f);
+    const double tm = t0 + d / 2;
+    drawLabel(dl, ImVec2(c.origin.x + (radius + 6) * float(std::cos(tm)) - 8, c.origin.y - (radius + 6) * float(std::sin(tm)) - 8), col, label);
+}
+
+/// Move light j so that, seen from x, it lies in direction `l` (its distance from x is kept).
+void placeLight(Light& light, const Point3& x, const Vec3& l, double distance) {
+    if (std::holds_alternative<DirectionalLight>(light.kind)) setLightPositionOrDirection(light, l);
+    else setLightPositionOrDirection(light, x + l * distance);
+}
+}  // namespace
+
+void drawCrossSection(AppContext& ctx) {
+    const Rect& area = ctx.layout.crossSection;
+    if (area.size.x <= 0) return;
+    LabState& st = ctx.state;
+    Scene& scene = st.scene;
+    ImGui::SetNextWindowPos(area.min);
+    ImGui::SetNextWindowSize(area.size);
+    ImGui::Begin((std::string(ctx.tr("panel.cross_section")) + "###cross").c_str(), nullptr, kFixed | ImGuiWindowFlags_NoScrollbar);
+
+    const Pin* pin = ctx.crossDrag.kind != CrossSectionDrag::Kind::None ? st.selected() : ctx.inspected();
+    const auto point = pin ? surfacePointOf(scene, *pin) : std::nullopt;
+    if (!point) {
+        ImGui::TextWrapped("%s", ctx.tr("cross.nothing"));
+        ImGui::End();
+        return;
+    }
+    const ShadeResult r = shadeExplained(scene, *point);
+
+    // Controls.
+    int plane = int(st.plane);
+    ImGui::SetNextItemWidth(110);
+    const char* planes[] = {ctx.tr("cross.plane_ne"), ctx.tr("cross.plane_nl")};
+    if (ImGui::Combo("##plane", &plane, planes, 2)) st.plane = CrossSectionPlane(plane);
+    if (!scene.lights.empty()) {
+        st.selectedLight = std::clamp(st.selectedLight, 0, int(scene.lights.size()) - 1);
+        ImGui::SameLine();
+        ImGui::SetNextItemWidth(150);
+        if (ImGui::BeginCombo("##light", scene.lights[std::size_t(st.selectedLight)].name.c_str())) {
+            for (int j = 0; j < int(scene.lights.size()); ++j)
+                if (ImGui::Selectable((scene.lights[std::size_t(j)].name + "##l" + std::to_string(j)).c_str(), j == st.selectedLight))
+                    st.selectedLight = j;
+            ImGui::EndCombo();
+        }
+        ImGui::SameLine();
+        ImGui::Checkbox(ctx.tr("cross.all_lights"), &st.lobeAllLights);
+    }
+    ImGui::SameLine();
+    helpMarker(ctx.tr("cross.help"));
+    if (scene.lights.empty()) {
+        ImGui::TextWrapped("%s", ctx.tr("cross.no_lights"));
+        ImGui::End();
+        return;
+    }
+    const int j = st.selectedLight;
+    const LightTermsT<double>& t = r.lights[std::size_t(j)];
+
+    // The plane (frozen while a handle is dragged).
+    const Vec3 along = st.plane == CrossSectionPlane::NormalEye ? r.e : t.l;
+    const PlaneFrame frame = ctx.crossDrag.kind != CrossSectionDrag::Kind::None ? ctx.crossDrag.frame : makePlaneFrame(r.x, r.n, along);
+
+    const ImVec2 avail = ImGui::GetContentRegionAvail();
+    const ImVec2 topLeft = ImGui::GetCursorScreenPos();
+    const float legendHeight = ImGui::GetTextLineHeightWithSpacing() * 2;
+    const float h = std::max(60.0f, avail.y - legendHeight);
+    Canvas c{ImVec2(std::floor(topLeft.x + avail.x * 0.5f), std::floor(topLeft.y + h * 0.70f)), std::min(avail.x * 0.30f, h * 0.46f)};
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    dl->PushClipRect(topLeft, ImVec2(topLeft.x + avail.x, topLeft.y + h), true);
+    dl->AddRectFilled(topLeft, ImVec2(topLeft.x + avail.x, topLeft.y + h), IM_COL32(14, 14, 18, 255));
+
+    // The surface's curve in this plane.
+    const Shape& shape = scene.objects[std::size_t(pin->hit.object)].shape;
+    for (const auto& run : surfaceCurve(shape, frame, 2.2)) {
+        std::vector<ImVec2> pts;
+        for (const auto& p : run) pts.push_back(c.at(p));
+        dl->AddPolyline(pts.data(), int(pts.size()), IM_COL32(170, 170, 170, 255), 0, 2.0f);
+    }
+
+    // The reflection lobe (polar plot): distance from x = what the surface sends in that direction.
+    const auto lobe = sampleLobe(scene, *point, frame, st.lobeAllLights ? -1 : j, 91);
+    double peak = 0;
+    for (const auto& s : lobe) peak = std::max(peak, s.total());
+    if (peak > 0) {
+        const double k = 0.95 / peak;
+        auto curve = [&](auto value, ImU32 col, float thickness) {
+            std::vector<ImVec2> pts;
+            for (const auto& s : lobe) pts.push_back(c.at(toPlane(frame, s.direction) * (k * value(s))));
+            dl->AddPolyline(pts.data(), int(pts.size()), col, 0, thickness);
+        };
+        curve([](const LobeSample& s) { return s.diffuse; }, diffuseLobeColor(), 1.5f);
+        curve([](const LobeSample& s) { return s.specular; }, specularLobeColor(), 1.5f);
+        curve([](const LobeSample& s) { return s.total(); }, totalLobeColor(), 2.5f);
+    }
+
+    // Vectors (in-plane parts; dashed when they leave the plane by more than 3°).
+    const auto steps = currentSteps(ctx);
+    const Step* step = ctx.inspectingHover() ? nullptr : currentStep(ctx, steps);
+    auto vector = [&](const Vec3& v, VectorTag tag, const std::string& label, bool forLight) {
+        const glm::dvec2 p = toPlane(frame, v);
+        const bool lit = step && step->vector == tag && (!forLight || step->light < 0 || step->light == j);
+        const ImVec2 tip = c.at(p);
+        if (lit) dl->AddLine(c.origin, tip, IM_COL32(255, 255, 255, 70), 9);
+        if (std::abs(outOfPlane(frame, v)) > std::sin(3 * std::numbers::pi / 180)) {
+            // Leaves the plane: dashed, with only the head solid.
+            drawDashedLine(dl, c.origin, tip, vectorColor(tag), lit ? 4.0f : 2.0f);
+            drawArrow(dl, ImVec2(c.origin.x + (tip.x - c.origin.x) * 0.85f, c.origin.y + (tip.y - c.origin.y) * 0.85f), tip,
+                      vectorColor(tag), lit ? 4.0f : 2.0f);
+        } else {
+            drawArrow(dl, c.origin, tip, vectorColor(tag), lit ? 4.0f : 2.0f);
+        }
+        drawLabel(dl, ImVec2(tip.x + 4, tip.y - 10), vectorColor(tag), label);
+    };
+    const bool front = t.nDotL > 0;
+    vector(r.n, VectorTag::N, "n", false);
+    vector(r.e, VectorTag::E, "e", false);
+    vector(t.l, VectorTag::L, "l", true);
+    if (front) {
+        vector(t.r, VectorTag::R, "r", true);
+        vector(t.h, VectorTag::H, "h", true);
+    }
+    // Angles, from core's cosines.
+    drawAngleArc(dl, c, toPlane(frame, r.n), toPlane(frame, t.l), c.scale * 0.28f, vectorColor(VectorTag::L),
+                 "φ=" + degreesText(phiDegrees(t)));
+    if (front && r.model == LightingModel::Phong)
+        drawAngleArc(dl, c, toPlane(frame, t.r), toPlane(frame, r.e), c.scale * 0.42f, vectorColor(VectorTag::R),
+                     "Θ=" + degreesText(thetaDegrees(r, t)));
+    else if (front && r.model == LightingModel::BlinnPhong)
+        drawAngleArc(dl, c, toPlane(frame, r.n), toPlane(frame, t.h), c.scale * 0.42f, vectorColor(VectorTag::H),
+                     "θ/2=" + degreesText(thetaDegrees(r, t)));
+
+    // Handles: the light and the eye, at 1.25 units along l and e.
+    const ImVec2 lightHandle = c.at(glm::normalize(toPlane(frame, t.l) + glm::dvec2(1e-12)) * 1.25);
+    const ImVec2 eyeHandle = c.at(glm::normalize(toPlane(frame, r.e) + glm::dvec2(1e-12)) * 1.25);
+    dl->AddCircleFilled(lightHandle, 9, lightGizmoColor(scene.lights[std::size_t(j)]));
+    dl->AddCircle(lightHandle, 10, IM_COL32(0, 0, 0, 255), 0, 1.5f);
+    drawLabel(dl, ImVec2(lightHandle.x + 12, lightHandle.y - 8), IM_COL32(255, 255, 255, 255), scene.lights[std::size_t(j)].name);
+    dl->AddCircleFilled(eyeHandle, 8, vectorColor(VectorTag::E));
+    dl->AddCircleFilled(eyeHandle, 3, IM_COL32(0, 0, 0, 255));
+    drawLabel(dl, ImVec2(eyeHandle.x + 12, eyeHandle.y - 8), IM_COL32(255, 255, 255, 255), ctx.tr("cross.eye"));
+    dl->AddCircleFilled(c.origin, 3.5f, IM_COL32(255, 255, 255, 255));
+    // Say which vector leaves the plane (e in the n-l plane, l in the n-e plane) and by how much.
+    float noteY = topLeft.y + 4;
+    for (const auto& [v, name] : {std::pair<Vec3, const char*>{t.l, "l"}, std::pair<Vec3, const char*>{r.e, "e"}}) {
+        const double out = std::abs(outOfPlane(frame, v));
+        if (out <= std::sin(3 * std::numbers::pi / 180)) continue;
+        drawLabel(dl, ImVec2(topLeft.x + 6, noteY), IM_COL32(220, 220, 220, 255),
+                  format(ctx.tr("cross.out_of_plane"), {name, degreesText(std::asin(std::min(out, 1.0)) * 180 / std::numbers::pi)}));
+        noteY += ImGui::GetTextLineHeight() + 2;
+    }
+    dl->PopClipRect();
+
+    // Dragging the handles.
+    ImGui::SetCursorScreenPos(topLeft);
+    ImGui::InvisibleButton("##crosscanvas", ImVec2(avail.x, h));
+    const ImVec2 mouse = ImGui::GetIO().MousePos;
+    auto near = [&](ImVec2 p) { return (p.x - mouse.x) * (p.x - mouse.x) + (p.y - mouse.y) * (p.y - mouse.y) < 14 * 14; };
+    if (ImGui::IsItemActivated()) {
+        ctx.crossDrag.frame = frame;
+        if (near(lightHandle)) {
+            ctx.crossDrag.kind = CrossSectionDrag::Kind::Light;
+            ctx.crossDrag.out = outOfPlane(frame, t.l);
+            ctx.crossDrag.distance = std::isfinite(t.distance) ? t.distance : 1.0;
+        } else if (near(eyeHandle)) {
+            ctx.crossDrag.kind = CrossSectionDrag::Kind::Eye;
+            ctx.crossDrag.out = outOfPlane(frame, r.e);
+            const Point3 anchor = scene.camera.viewer == ViewerMode::Infinite ? scene.camera.target : r.x;
+            ctx.crossDrag.distance = glm::length(scene.camera.position - anchor);
+        }
+    }
+    if (ImGui::IsItemActive() && ctx.crossDrag.kind != CrossSectionDrag::Kind::None) {
+        const glm::dvec2 d = c.from(mouse);
+        if (glm::length(d) > 0.05) {
+            const Vec3 dir = fromPlane(ctx.crossDrag.frame, d, ctx.crossDrag.out);
+            if (ctx.crossDrag.kind == CrossSectionDrag::Kind::Light) {
+                placeLight(scene.lights[std::size_t(j)], r.x, dir, ctx.crossDrag.distance);
+                st.revisions.lightingChanged();
+            } else {
+                const Point3 anchor = scene.camera.viewer == ViewerMode::Infinite ? scene.camera.target : r.x;
+                scene.camera.position = anchor + dir * ctx.crossDrag.distance;
+                st.revisions.geometryChanged();
+            }
+        }
+    }
+    if (ImGui::IsItemDeactivated()) ctx.crossDrag.kind = CrossSectionDrag::Kind::None;
+
+    // Legend of the lobe.
+    auto swatch = [&](ImU32 col, const char* key) {
+        const ImVec2 p = ImGui::GetCursorScreenPos();
+        const float lh = ImGui::GetTextLineHeight();
+        dl->AddRectFilled(ImVec2(p.x, p.y + lh * 0.5f - 1.5f), ImVec2(p.x + 16, p.y + lh * 0.5f + 1.5f), col);
+        ImGui::Dummy(ImVec2(18, lh));
+        ImGui::SameLine(0, 2);
+        ImGui::TextUnformatted(ctx.tr(key));
+        ImGui::SameLine(0, 12);
+    };
+    swatch(diffuseLobeColor(), "cross.lobe_diffuse");
+    swatch(specularLobeColor(), "cross.lobe_specular");
+    swatch(totalLobeColor(), "cross.lobe_total");
+    ImGui::NewLine();
+    ImGui::TextDisabled("%s", ctx.tr("cross.lobe_note"));
+    ImGui::End();
+}
+
+}  // namespace lightlab::lab::ui

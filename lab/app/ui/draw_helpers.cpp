@@ -1,0 +1,146 @@
+#include "draw_helpers.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "../view_camera.hpp"
+
+namespace lightlab::lab::ui {
+
+void drawArrow(ImDrawList* dl, ImVec2 a, ImVec2 b, ImU32 color, float thickness) {
+    dl->AddLine(a, b, color, thickness);
+    const float dx = b.x - a.x, dy = b.y - a.y;
+    const float len = std::sqrt(dx * dx + dy * dy);
+    if (len < 1) return;
+    const float ux = dx / len, uy = dy / len;
+    const float head = std::min(len * 0.35f, 6.0f + 2.0f * thickness);
+    const ImVec2 p1(b.x - ux * head + uy * head * 0.5f, b.y - uy * head - ux * head * 0.5f);
+    const ImVec2 p2(b.x - ux * head - uy * head * 0.5f, b.y - uy * head + ux * head * 0.5f);
+    dl->AddTriangleFilled(b, p1, p2, color);
+}
+
+void drawDashedLine(ImDrawList* dl, ImVec2 a, ImVec2 b, ImU32 color, float thickness, float dash) {
+    const float dx = b.x - a.x, dy = b.y - a.y;
+    const float len = std::sqrt(dx * dx + dy * dy);
+    if (len < 1) return;
+    for (float s = 0; s < len; s += 2 * dash) {
+        const float e = std::min(len, s + dash);
+        dl->AddLine(ImVec2(a.x + dx * s / len, a.y + dy * s / len), ImVec2(a.x + dx * e / len, a.y + dy * e / len), color, thickness);
+    }
+}
+
+void drawLabel(ImDrawList* dl, ImVec2 at, ImU32 color, const std::string& text) {
+    for (int ox = -1; ox <= 1; ++ox)
+        for (int oy = -1; oy <= 1; ++oy)
+            if (ox || oy) dl->AddText(ImVec2(at.x + float(ox), at.y + float(oy)), IM_COL32(0, 0, 0, 220), text.c_str());
+    dl->AddText(at, color, text.c_str());
+}
+
+std::optional<ImVec2> projectToScreen(const Camera& camera, const Point3& p, const ViewGeometry& view) {
+    double px = 0, py = 0;
+    if (!view.valid() || !camera.projectToPixel(p, view.renderWidth, view.renderHeight, px, py)) return std::nullopt;
+    return ImVec2(view.image.min.x + float(px * view.image.size.x / view.renderWidth),
+                  view.image.min.y + float(py * view.image.size.y / view.renderHeight));
+}
+
+std::optional<std::pair<int, int>> scenePixelAt(const Scene& scene, const Rect& image, ImVec2 s) {
+    if (!image.contains(s) || image.size.x <= 0 || image.size.y <= 0) return std::nullopt;
+    const int px = std::clamp(int((s.x - image.min.x) / image.size.x * float(scene.width)), 0, scene.width - 1);
+    const int py = std::clamp(int((s.y - image.min.y) / image.size.y * float(scene.height)), 0, scene.height - 1);
+    return std::make_pair(px, py);
+}
+
+ImVec2 screenOfScenePixel(const Scene& scene, const Rect& image, double px, double py) {
+    return ImVec2(image.min.x + float((px + 0.5) / scene.width * image.size.x),
+                  image.min.y + float((py + 0.5) / scene.height * image.size.y));
+}
+
+Rect fitImage(const Rect& area, int sceneWidth, int sceneHeight) {
+    const float aspect = float(sceneWidth) / float(std::max(1, sceneHeight));
+    float w = std::floor(std::min(area.size.x, area.size.y * aspect));
+    float h = std::floor(w / aspect);
+    if (h > area.size.y) {
+        h = std::floor(area.size.y);
+        w = std::floor(h * aspect);
+    }
+    w = std::max(w, 1.0f);
+    h = std::max(h, 1.0f);
+    return {{std::floor(area.min.x + (area.size.x - w) / 2), std::floor(area.min.y + (area.size.y - h) / 2)}, {w, h}};
+}
+
+Rect drawBankImage(ManagedImage& m, ImVec2 box, int sceneWidth, int sceneHeight) {
+    const ImVec2 cursor = ImGui::GetCursorScreenPos();
+    const Rect fitted = fitImage({cursor, box}, sceneWidth, sceneHeight);
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    if (m.texture.valid()) dl->AddImage(m.texture.id(), fitted.min, fitted.max());
+    else dl->AddRectFilled(fitted.min, fitted.max(), IM_COL32(30, 30, 34, 255));
+    ImGui::Dummy(box);
+    return fitted;
+}
+
+std::optional<Gizmo> gizmoOnScreen(const AppContext& ctx, int i) {
+    const Scene& scene = ctx.state.scene;
+    if (i < 0 || i >= int(scene.lights.size())) return std::nullopt;
+    auto p = projectToScreen(scene.camera, gizmoAnchor(scene.camera, scene.lights[std::size_t(i)]), ctx.view);
+    if (!p) return std::nullopt;
+    Gizmo gz{i, *p};
+    const Rect& img = ctx.view.image;
+    const float inset = 12;
+    const ImVec2 lo(img.min.x + inset, img.min.y + inset), hi(img.max().x - inset, img.max().y - inset);
+    if (p->x < lo.x || p->y < lo.y || p->x > hi.x || p->y > hi.y) {
+        gz.offscreen = true;
+        gz.at = ImVec2(std::clamp(p->x, lo.x, hi.x), std::clamp(p->y, lo.y, hi.y));
+        const float dx = p->x - gz.at.x, dy = p->y - gz.at.y, len = std::max(1e-3f, std::sqrt(dx * dx + dy * dy));
+        gz.outward = ImVec2(dx / len, dy / len);
+    }
+    return gz;
+}
+
+ImU32 lightGizmoColor(const Light& light) {
+    Color c{1, 1, 1};
+    std::visit([&](const auto& l) {
+        if constexpr (requires { l.intensity; }) c = l.intensity;
+        else if constexpr (requires { l.radiance; }) c = l.radiance;
+    }, light.kind);
+    const double m = std::max({c.r, c.g, c.b, 1e-9});
+    auto level = [&](double v) { return int(std::clamp(60.0 + 195.0 * v / m, 0.0, 255.0)); };
+    return IM_COL32(level(c.r), level(c.g), level(c.b), 255);
+}
+
+void helpMarker(const char* text) {
+    ImGui::SameLine();
+    ImGui::TextDisabled("(?)");
+    if (ImGui::IsItemHovered()) {
+        ImGui::BeginTooltip();
+        ImGui::PushTextWrapPos(ImGui::GetFontSize() * 32.0f);
+        ImGui::TextUnformatted(text);
+        ImGui::PopTextWrapPos();
+        ImGui::EndTooltip();
+    }
+}
+
+RenderRequest sceneRequest(const AppContext& ctx, int width, int height, Term term) {
+    RenderRequest r;
+    r.scene = &ctx.state.scene;
+    r.width = width;
+    r.height = height;
+    r.term = term;
+    r.geometryKey = ctx.state.revisions.geometry;
+    r.lightingKey = ctx.state.revisions.lighting;
+    r.falseColour = ctx.state.falseColour && term == Term::Total;
+    return r;
+}
+
+RenderRequest variantRequest(const AppContext& ctx, const Scene& variant, int width, int height, Term term) {
+    RenderRequest r;
+    r.scene = &variant;
+    r.width = width;
+    r.height = height;
+    r.term = term;
+    r.geometryKey = ctx.sceneGeneration;
+    r.lightingKey = ctx.sceneGeneration;
+    r.falseColour = false;
+    return r;
+}
+
+}  // namespace lightlab::lab::ui

@@ -1,0 +1,53 @@
+#pragma once
+/// \file draw_helpers.hpp
+/// Small drawing and projection helpers shared by the views.
+#include <optional>
+#include <string>
+
+#include <imgui.h>
+
+#include "../app_context.hpp"
+#include "lightlab/camera.hpp"
+
+namespace lightlab::lab::ui {
+
+void drawArrow(ImDrawList*, ImVec2 from, ImVec2 to, ImU32 color, float thickness);
+void drawDashedLine(ImDrawList*, ImVec2 from, ImVec2 to, ImU32 color, float thickness, float dash = 6);
+/// Text with a dark outline, readable on any image.
+void drawLabel(ImDrawList*, ImVec2 at, ImU32 color, const std::string& text);
+
+/// A world point on the screen, through the view's image rectangle; nullopt when behind the camera.
+std::optional<ImVec2> projectToScreen(const Camera&, const Point3&, const ViewGeometry&);
+/// The scene pixel (scene.width × scene.height) under a screen point of an image rectangle.
+std::optional<std::pair<int, int>> scenePixelAt(const Scene&, const Rect& image, ImVec2 screen);
+/// The screen point of the centre of a scene pixel in an image rectangle.
+ImVec2 screenOfScenePixel(const Scene&, const Rect& image, double px, double py);
+
+/// The largest rectangle of the scene's aspect ratio inside `area`, centred, on whole pixels.
+Rect fitImage(const Rect& area, int sceneWidth, int sceneHeight);
+/// An image of the bank, fitted into a box; a placeholder while it has no pixels yet. Returns the
+/// rectangle drawn.
+Rect drawBankImage(ManagedImage&, ImVec2 boxSize, int sceneWidth, int sceneHeight);
+
+/// Where the 3D view draws light j's marker. A light outside the picture keeps a marker at the
+/// image's edge (pointing outward), so it can still be seen and grabbed.
+struct Gizmo {
+    int light = -1;
+    ImVec2 at;
+    bool offscreen = false;
+    ImVec2 outward{0, 0};
+};
+std::optional<Gizmo> gizmoOnScreen(const AppContext&, int lightIndex);
+
+/// The colour a light is drawn with (its intensity scaled so the largest channel is 1).
+ImU32 lightGizmoColor(const Light&);
+
+/// A (?) marker with a tooltip, e.g. the equation a widget edits.
+void helpMarker(const char* text);
+
+/// The request for a scene image with the state's revisions.
+RenderRequest sceneRequest(const AppContext&, int width, int height, Term term);
+/// The request for a variant's image (variants never change until another file is opened).
+RenderRequest variantRequest(const AppContext&, const Scene& variant, int width, int height, Term term);
+
+}  // namespace lightlab::lab::ui

@@ -1,0 +1,123 @@
+// The menu bar: File, Presets (also as one-click numbered buttons), View, Language, Help; on the
+// right the frame time, the render resolution and which core path shades the images.
+#include <cstdio>
+
+#include "../preset_actions.hpp"
+#include "../scene_session.hpp"
+#include "draw_helpers.hpp"
+#include "panels.hpp"
+
+namespace lightlab::lab::ui {
+
+namespace {
+std::string presetKey(int index) {
+    // Keys 1..9, 0 for the first ten presets, Shift+1.. for the next ones.
+    if (index < 9) return std::to_string(index + 1);
+    if (index == 9) return "0";
+    return "Shift+" + std::to_string(index - 9);
+}
+
+void presetMenu(AppContext& ctx) {
+    const std::string lang(langCode(ctx.tr.lang()));
+    for (int i = 0; i < int(ctx.presets.size()); ++i) {
+        const PresetInfo& p = ctx.presets[std::size_t(i)];
+        if (ImGui::MenuItem(p.title.get(lang).c_str(), presetKey(i).c_str(), p.name == ctx.state.presetName)) openPresetAt(ctx, i);
+        if (ImGui::IsItemHovered() && !p.description.get(lang).empty()) {
+            ImGui::BeginTooltip();
+            ImGui::PushTextWrapPos(ImGui::GetFontSize() * 30);
+            ImGui::TextUnformatted(p.description.get(lang).c_str());
+            ImGui::PopTextWrapPos();
+            ImGui::EndTooltip();
+        }
+    }
+    if (ctx.presets.empty()) ImGui::TextDisabled("%s", ctx.tr("menu.no_presets"));
+}
+}  // namespace
+
+void drawMenuBar(AppContext& ctx) {
+    LabState& st = ctx.state;
+    const auto& tr = ctx.tr;
+    if (!ImGui::BeginMainMenuBar()) return;
+    ctx.layout.menuHeight = ImGui::GetWindowSize().y;
+    if (ImGui::BeginMenu((std::string(tr("menu.file")) + "###file").c_str())) {
+        if (ImGui::MenuItem(tr("menu.open"), "Ctrl+O")) ctx.openFileDialog = true;
+        if (ImGui::MenuItem(tr("menu.save"), "Ctrl+S")) ctx.saveFileDialog = true;
+        if (ImGui::MenuItem(tr("menu.reset_scene"))) selectVariant(st, st.variant);
+        if (ImGui::MenuItem(tr("menu.reset_camera"))) resetCamera(st);
+        ImGui::Separator();
+        if (ImGui::MenuItem(tr("menu.quit"), "Ctrl+Q")) ctx.requestQuit = true;
+        ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu((std::string(tr("menu.presets")) + "###presets").c_str())) {
+        presetMenu(ctx);
+        ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu((std::string(tr("menu.view")) + "###view").c_str())) {
+        if (ImGui::MenuItem(tr("menu.presentation"), "P / F11", st.presentation)) st.presentation = !st.presentation;
+        if (ImGui::MenuItem(tr("menu.false_colour"), "F", st.falseColour)) { st.falseColour = !st.falseColour; st.revisions.lightingChanged(); }
+        if (ImGui::MenuItem(tr("menu.arrows"), "A", st.showArrows)) st.showArrows = !st.showArrows;
+        ImGui::Separator();
+        if (ImGui::MenuItem(tr("menu.main_3d"), "V", ctx.mainView == MainView::Scene3D)) ctx.mainView = MainView::Scene3D;
+        if (ImGui::MenuItem(tr("menu.main_table"), "T", ctx.mainView == MainView::TermTable)) ctx.mainView = MainView::TermTable;
+        if (ImGui::MenuItem(tr("menu.main_compare"), "C", ctx.mainView == MainView::Compare)) ctx.mainView = MainView::Compare;
+        ImGui::Separator();
+        if (!st.loaded.variants.empty()) {
+            if (ImGui::MenuItem(tr("menu.next_variant"), tr("key.down"))) stepVariant(ctx, +1);
+            if (ImGui::MenuItem(tr("menu.previous_variant"), tr("key.up"))) stepVariant(ctx, -1);
+        }
+        ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu((std::string(tr("menu.language")) + "###lang").c_str())) {
+        if (ImGui::MenuItem("English", "L", ctx.tr.lang() == Lang::En)) ctx.tr.setLang(Lang::En);
+        if (ImGui::MenuItem("Deutsch", "L", ctx.tr.lang() == Lang::De)) ctx.tr.setLang(Lang::De);
+        ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu((std::string(tr("menu.help")) + "###help").c_str())) {
+        if (ImGui::MenuItem(tr("menu.keys"), "F1")) ctx.showHelp = true;
+        ImGui::EndMenu();
+    }
+    // One click per preset.
+    ImGui::TextDisabled("|");
+    const std::string lang(langCode(ctx.tr.lang()));
+    for (int i = 0; i < int(ctx.presets.size()); ++i) {
+        const bool current = ctx.presets[std::size_t(i)].name == st.presetName;
+        if (current) ImGui::PushStyleColor(ImGuiCol_Button, ImVec4(0.75f, 0.55f, 0.10f, 1));
+        if (ImGui::SmallButton((std::to_string(i + 1) + "##preset").c_str())) openPresetAt(ctx, i);
+        if (current) ImGui::PopStyleColor();
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s  [%s]", ctx.presets[std::size_t(i)].title.get(lang).c_str(), presetKey(i).c_str());
+    }
+    ImGui::TextUnformatted(st.scene.title.get(lang).c_str());
+
+    // Frame time, render resolution, core path.
+    char status[200];
+    const double ms = ctx.frames.medianMs();
+    const ManagedImage* main = ctx.images.find("main");
+    const char* impl = main ? std::string_view(toString(main->image.impl())).data() : "explained";
+    if (main && !main->image.refined())
+        std::snprintf(status, sizeof status, "%.1f ms (%.0f fps) · %d×%d · 1/%d · %s", ms, ms > 0 ? 1000.0 / ms : 0.0,
+                      main->image.width(), main->image.height(), main->image.previewScale(), impl);
+    else
+        std::snprintf(status, sizeof status, "%.1f ms (%.0f fps) · %d×%d · %s", ms, ms > 0 ? 1000.0 / ms : 0.0,
+                      main ? main->image.width() : 0, main ? main->image.height() : 0, impl);
+    const float w = ImGui::CalcTextSize(status).x;
+    ImGui::SameLine(ImGui::GetWindowWidth() - w - 12);
+    ImGui::TextUnformatted(status);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("menu.status_tip"));
+    ImGui::EndMainMenuBar();
+}
+
+void drawHelpWindow(AppContext& ctx) {
+    if (!ctx.showHelp) return;
+    ImGui::SetNextWindowSize(ImVec2(560, 0), ImGuiCond_Appearing);
+    ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x * 0.5f, ImGui::GetIO().DisplaySize.y * 0.5f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+    if (ImGui::Begin((std::string(ctx.tr("help.title")) + "###help").c_str(), &ctx.showHelp, ImGuiWindowFlags_NoSavedSettings)) {
+        ImGui::PushTextWrapPos(0);
+        ImGui::TextUnformatted(ctx.tr("help.keys"));
+        ImGui::Separator();
+        ImGui::TextUnformatted(ctx.tr("help.mouse"));
+        ImGui::PopTextWrapPos();
+    }
+    ImGui::End();
+}
+
+}  // namespace lightlab::lab::ui

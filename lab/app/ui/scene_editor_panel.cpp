@@ -1,0 +1,286 @@
+// The scene editor: model, viewer and display step; ambient light; every light (add, remove, edit
+// each type's parameters); each object's material; load and save scene files. Widgets write straight
+// into LabState::scene and report what they changed (lighting or geometry) to Revisions. Values that
+// the scene format forbids (a zero axis, attenuation [0, 0, 0]) are not accepted: the old value stays.
+#include <cmath>
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include "../preset_actions.hpp"
+#include "../scene_session.hpp"
+#include "draw_helpers.hpp"
+#include "panels.hpp"
+
+namespace lightlab::lab::ui {
+
+namespace {
+
+bool editVec3(const char* label, Vec3& v, float speed = 0.02f) {
+    double tmp[3] = {v.x, v.y, v.z};
+    if (!ImGui::DragScalarN(label, ImGuiDataType_Double, tmp, 3, speed, nullptr, nullptr, "%.3f")) return false;
+    for (double x : tmp)
+        if (!std::isfinite(x)) return false;
+    v = Vec3(tmp[0], tmp[1], tmp[2]);
+    return true;
+}
+
+/// A direction: edited as three numbers, kept unit; a zero vector is refused.
+bool editDirection(const char* label, Vec3& v) {
+    Vec3 tmp = v;
+    if (!editVec3(label, tmp, 0.01f)) return false;
+    auto unit = tryNormalize(tmp);
+    if (!unit) return false;
+    v = *unit;
+    return true;
+}
+
+/// A colour that may exceed 1 (intensities, HDR), never negative.
+bool editColor(const char* label, Color& c) {
+    float tmp[3] = {float(c.r), float(c.g), float(c.b)};
+    if (!ImGui::ColorEdit3(label, tmp, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR)) return false;
+    c = Color(std::max(0.0f, tmp[0]), std::max(0.0f, tmp[1]), std::max(0.0f, tmp[2]));
+    return true;
+}
+
+bool editDouble(const char* label, double& v, double lo, double hi, const char* fmt = "%.3f", bool logarithmic = false) {
+    double tmp = v;
+    if (!ImGui::SliderScalar(label, ImGuiDataType_Double, &tmp, &lo, &hi, fmt,
+                             logarithmic ? ImGuiSliderFlags_Logarithmic : ImGuiSliderFlags_None))
+        return false;
+    if (!std::isfinite(tmp)) return false;
+    v = std::clamp(tmp, lo, hi);
+    return true;
+}
+
+bool editAttenuation(const AppContext& ctx, Attenuation& a) {
+    double k[3] = {a.constant, a.linear, a.quadratic};
+    const double zero = 0, big = 100;
+    if (!ImGui::DragScalarN(ctx.tr("editor.attenuation"), ImGuiDataType_Double, k, 3, 0.01f, &zero, &big, "%.3f")) return false;
+    for (double& x : k) x = std::clamp(x, 0.0, 100.0);
+    if (k[0] == 0 && k[1] == 0 && k[2] == 0) return false;  // 1/0: not a valid attenuation
+    a.constant = k[0];
+    a.linear = k[1];
+    a.quadratic = k[2];
+    return true;
+}
+
+Light newLight(int type, const Scene& scene) {
+    Light light;
+    const Point3 above = scene.camera.target + Vec3(1.5, 2.0, 2.0);
+    const Vec3 toward = normalizeOr(scene.camera.target - above, Vec3(0, -1, 0));
+    switch (type) {
+        case 0: light.kind = PointLight{above, {0.8, 0.8, 0.8}, {1, 0, 0}}; break;
+        case 1: light.kind = DirectionalLight{normalizeOr(Vec3(0.4, 0.7, 0.6), Vec3(0, 1, 0)), {0.8, 0.8, 0.8}}; break;
+        case 2: light.kind = SpotLight{above, toward, 25, 10, {1, 1, 1}, {1, 0, 0}}; break;
+        case 3: {
+            GoniometricLight g;
+            g.position = above;
+            g.axis = toward;
+            g.phiZero = anyPerpendicular(toward);
+            g.intensity = {1, 1, 1};
+            // A simple table: bright along the axis, falling to zero at 90° (a downlight).
+            g.table.thetaDeg = {0, 30, 60, 90};
+            g.table.phiDeg = {0};
+            g.table.values = {1.0, 0.8, 0.35, 0.0};
+            light.kind = g;
+            break;
+        }
+        default: {
+            AreaLight a;
+            a.center = above;
+            a.edgeU = Vec3(1, 0, 0);
+            a.edgeV = glm::cross(toward, a.edgeU) * -1.0;
+            a.edgeV = normalizeOr(a.edgeV, Vec3(0, 0, 1));
+            // Face the target: the front is cross(edgeU, edgeV).
+            if (glm::dot(glm::cross(a.edgeU, a.edgeV), toward) < 0) a.edgeV = -a.edgeV;
+            a.radiance = {1, 1, 1};
+            a.samples = 16;
+            light.kind = a;
+        }
+    }
+    static const char* names[] = {"point", "sun", "spot", "gonio", "area"};
+    light.name = std::string(names[std::clamp(type, 0, 4)]) + std::to_string(scene.lights.size() + 1);
+    return light;
+}
+
+void lightEditor(AppContext& ctx, Light& light, bool& changed) {
+    const auto& tr = ctx.tr;
+    std::visit([&](auto& l) {
+        using T = std::decay_t<decltype(l)>;
+        if constexpr (std::is_same_v<T, PointLight>) {
+            changed |= editVec3(tr("editor.position"), l.position);
+            changed |= editColor(tr("editor.intensity"), l.intensity);
+            changed |= editAttenuation(ctx, l.attenuation);
+        } else if constexpr (std::is_same_v<T, DirectionalLight>) {
+            changed |= editDirection(tr("editor.direction"), l.direction);
+            helpMarker(tr("editor.direction_tip"));
+            changed |= editColor(tr("editor.intensity"), l.intensity);
+        } else if constexpr (std::is_same_v<T, SpotLight>) {
+            changed |= editVec3(tr("editor.position"), l.position);
+            changed |= editDirection(tr("editor.axis"), l.axis);
+            changed |= editDouble(tr("editor.cutoff"), l.cutoffDeg, 0.5, 180, "%.1f°");
+            changed |= editDouble(tr("editor.exponent"), l.exponent, 0, 500, "%.1f", true);
+            helpMarker(tr("editor.spot_tip"));
+            changed |= editColor(tr("editor.intensity"), l.intensity);
+            changed |= editAttenuation(ctx, l.attenuation);
+        } else if constexpr (std::is_same_v<T, GoniometricLight>) {
+            changed |= editVec3(tr("editor.position"), l.position);
+            if (editDirection(tr("editor.axis"), l.axis)) {
+                // Keep φ = 0 perpendicular to the axis.
+                l.phiZero = normalizeOr(l.phiZero - glm::dot(l.phiZero, l.axis) * l.axis, anyPerpendicular(l.axis));
+                changed = true;
+            }
+            changed |= editColor(tr("editor.intensity"), l.intensity);
+            changed |= editAttenuation(ctx, l.attenuation);
+            int interp = int(l.table.interpolation);
+            const char* names[] = {"nearest", "bilinear", "catmull-rom"};
+            if (ImGui::Combo(tr("editor.interpolation"), &interp, names, 3)) {
+                l.table.interpolation = TableInterpolation(interp);
+                changed = true;
+            }
+            ImGui::TextDisabled("%s", format(tr("editor.table_info"), {std::to_string(l.table.thetaDeg.size()), std::to_string(l.table.phiDeg.size()),
+                                                                      l.sourceFile.empty() ? std::string("—") : l.sourceFile}).c_str());
+        } else if constexpr (std::is_same_v<T, AreaLight>) {
+            changed |= editVec3(tr("editor.center"), l.center);
+            Vec3 u = l.edgeU, v = l.edgeV;
+            if (editVec3(tr("editor.edge_u"), u) && glm::length(glm::cross(u, l.edgeV)) > 1e-6) { l.edgeU = u; changed = true; }
+            if (editVec3(tr("editor.edge_v"), v) && glm::length(glm::cross(l.edgeU, v)) > 1e-6) { l.edgeV = v; changed = true; }
+            changed |= editColor(tr("editor.radiance"), l.radiance);
+            int samples = l.samples;
+            if (ImGui::SliderInt(tr("editor.samples"), &samples, 1, 256)) { l.samples = std::clamp(samples, 1, 256); changed = true; }
+            changed |= ImGui::Checkbox(tr("editor.two_sided"), &l.twoSided);
+        }
+    }, light.kind);
+}
+
+}  // namespace
+
+void drawSceneEditor(AppContext& ctx) {
+    LabState& st = ctx.state;
+    Scene& scene = st.scene;
+    const auto& tr = ctx.tr;
+    bool lighting = false, geometry = false;
+    ImGui::BeginChild("##editor");
+    ImGui::PushItemWidth(-150);
+
+    // Files.
+    if (ImGui::CollapsingHeader(tr("editor.file"), ImGuiTreeNodeFlags_DefaultOpen)) {
+        if (ctx.filePath.empty()) ctx.filePath = st.scenePath;
+        ImGui::InputText(tr("editor.path"), &ctx.filePath);
+        if (ImGui::Button(tr("editor.load"))) {
+            openFile(ctx, ctx.filePath);
+        }
+        ImGui::SameLine();
+        if (ImGui::Button(tr("editor.save"))) saveSceneFile(st, ctx.filePath);
+        ImGui::SameLine();
+        if (ImGui::Button(tr("editor.reset"))) {
+            selectVariant(st, st.variant);
+        }
+        helpMarker(tr("editor.save_tip"));
+        if (!st.status.empty()) ImGui::TextColored(ImVec4(0.5f, 1, 0.5f, 1), "%s", format(tr("editor.saved"), {st.status}).c_str());
+        if (!st.loaded.variants.empty()) {
+            const std::string current = variantLabel(st, st.variant, tr);
+            if (ImGui::BeginCombo(tr("editor.variant"), st.variant < 0 ? tr("editor.base_scene") : current.c_str())) {
+                if (ImGui::Selectable(tr("editor.base_scene"), st.variant < 0)) selectVariant(st, -1);
+                for (int k = 0; k < int(st.loaded.variants.size()); ++k)
+                    if (ImGui::Selectable((variantLabel(st, k, tr) + "##v" + std::to_string(k)).c_str(), k == st.variant)) selectVariant(st, k);
+                ImGui::EndCombo();
+            }
+        }
+    }
+
+    // The model.
+    if (ImGui::CollapsingHeader(tr("editor.model_section"), ImGuiTreeNodeFlags_DefaultOpen)) {
+        int model = int(scene.model);
+        const char* models[] = {tr("model.lambert"), tr("model.phong"), tr("model.blinn_phong")};
+        if (ImGui::Combo(tr("editor.model"), &model, models, 3)) { scene.model = LightingModel(model); lighting = true; }
+        helpMarker(tr("editor.model_tip"));
+        int viewer = int(scene.camera.viewer);
+        const char* viewers[] = {tr("viewer.local"), tr("viewer.infinite")};
+        if (ImGui::Combo(tr("editor.viewer"), &viewer, viewers, 2)) { scene.camera.viewer = ViewerMode(viewer); lighting = true; }
+        helpMarker(tr("editor.viewer_tip"));
+        int display = int(scene.display);
+        const char* displays[] = {tr("display.clamp"), tr("display.preserve_hue")};
+        if (ImGui::Combo(tr("editor.display"), &display, displays, 2)) { scene.display = DisplayMode(display); lighting = true; }
+        helpMarker(tr("editor.display_tip"));
+        if (ImGui::Checkbox(tr("editor.false_colour"), &st.falseColour)) lighting = true;
+        helpMarker(tr("editor.false_colour_tip"));
+        lighting |= editColor(tr("editor.ambient"), scene.ambient);
+        helpMarker(tr("editor.ambient_tip"));
+        lighting |= editColor(tr("editor.background"), scene.background);
+    }
+
+    // Materials.
+    if (ImGui::CollapsingHeader(tr("editor.materials"), ImGuiTreeNodeFlags_DefaultOpen)) {
+        for (int i = 0; i < int(scene.objects.size()); ++i) {
+            SceneObject& object = scene.objects[std::size_t(i)];
+            ImGui::PushID(i);
+            ImGui::TextColored(ImVec4(1, 0.85f, 0.4f, 1), "%s (%s)", object.name.c_str(), std::string(shapeName(object.shape)).c_str());
+            lighting |= editColor(tr("editor.r_d"), object.material.diffuse);
+            lighting |= editColor(tr("editor.r_s"), object.material.specular);
+            lighting |= editDouble(scene.model == LightingModel::BlinnPhong ? tr("editor.shininess_q") : tr("editor.shininess_p"),
+                                   object.material.shininess, 0, 2048, "%.1f", true);
+            ImGui::PopID();
+        }
+    }
+
+    // Lights.
+    if (ImGui::CollapsingHeader(tr("editor.lights"), ImGuiTreeNodeFlags_DefaultOpen)) {
+        int& addType = ctx.addLightType;
+        const char* types[] = {tr("light.point"), tr("light.directional"), tr("light.spot"), tr("light.goniometric"), tr("light.area")};
+        ImGui::SetNextItemWidth(140);
+        ImGui::Combo("##addtype", &addType, types, 5);
+        ImGui::SameLine();
+        if (ImGui::Button(tr("editor.add_light"))) {
+            scene.lights.push_back(newLight(addType, scene));
+            st.selectedLight = int(scene.lights.size()) - 1;
+            lighting = true;
+        }
+        int remove = -1;
+        for (int j = 0; j < int(scene.lights.size()); ++j) {
+            Light& light = scene.lights[std::size_t(j)];
+            ImGui::PushID(1000 + j);
+            lighting |= ImGui::Checkbox("##on", &light.enabled);
+            ImGui::SameLine();
+            const std::string header = std::to_string(j + 1) + ". " + light.name + "  (" + tr(std::string("light.") + std::string(lightTypeName(light))) + ")###light";
+            const bool open = ImGui::TreeNodeEx(header.c_str(), j == st.selectedLight ? ImGuiTreeNodeFlags_DefaultOpen : 0);
+            if (ImGui::IsItemClicked()) st.selectedLight = j;
+            if (open) {
+                std::string name = light.name;
+                if (ImGui::InputText(tr("editor.name"), &name) && !name.empty()) light.name = name;
+                bool changed = false;
+                lightEditor(ctx, light, changed);
+                lighting |= changed;
+                if (ImGui::Button(tr("editor.remove_light"))) remove = j;
+                ImGui::TreePop();
+            }
+            ImGui::PopID();
+        }
+        if (remove >= 0) {
+            scene.lights.erase(scene.lights.begin() + remove);
+            st.selectedLight = std::clamp(st.selectedLight, 0, std::max(0, int(scene.lights.size()) - 1));
+            st.step = 0;
+            lighting = true;
+        }
+    }
+
+    // Camera.
+    if (ImGui::CollapsingHeader(tr("editor.camera"))) {
+        geometry |= editVec3(tr("editor.camera_position"), scene.camera.position);
+        geometry |= editVec3(tr("editor.camera_target"), scene.camera.target);
+        geometry |= editDouble(tr("editor.fov"), scene.camera.fovDeg, 1, 120, "%.1f°");
+        if (ImGui::Button(tr("editor.reset_camera"))) resetCamera(st);
+    }
+    ImGui::PopItemWidth();
+    ImGui::EndChild();
+    if (geometry) {
+        // A target at the camera's position would leave no viewing direction.
+        if (!tryNormalize(scene.camera.target - scene.camera.position)) scene.camera.target = scene.camera.position + Vec3(0, 0, -1);
+        st.revisions.geometryChanged();
+    } else if (lighting) {
+        st.revisions.lightingChanged();
+    }
+}
+
+}  // namespace lightlab::lab::ui

@@ -1,0 +1,56 @@
+// Keyboard shortcuts (for live lectures: one key per preset; arrows step presets in presentation
+// mode and steps otherwise). Ignored while a text field has the keyboard.
+#include <SFML/Window/Keyboard.hpp>
+
+#include "../preset_actions.hpp"
+#include "panels.hpp"
+
+namespace lightlab::lab::ui {
+
+namespace {
+bool pressed(sf::Keyboard::Key key) { return ImGui::IsKeyPressed(int(key), false); }
+bool pressedRepeat(sf::Keyboard::Key key) { return ImGui::IsKeyPressed(int(key), true); }
+}  // namespace
+
+void handleShortcuts(AppContext& ctx) {
+    const ImGuiIO& io = ImGui::GetIO();
+    if (io.WantTextInput) return;
+    LabState& st = ctx.state;
+    using K = sf::Keyboard;
+    // Presets: 1..9, 0; Shift+1.. for the eleventh and later.
+    for (int d = 0; d <= 9; ++d) {
+        if (!pressed(K::Key(K::Num0 + d))) continue;
+        const int index = d == 0 ? 9 : d - 1;
+        openPresetAt(ctx, io.KeyShift ? 9 + d : index);
+    }
+    if (io.KeyCtrl && pressed(K::O)) ctx.openFileDialog = true;
+    if (io.KeyCtrl && pressed(K::S)) ctx.saveFileDialog = true;
+    if (io.KeyCtrl && pressed(K::Q)) ctx.requestQuit = true;
+    if (io.KeyCtrl) return;
+    if (pressed(K::P) || pressed(K::F11)) {
+        st.presentation = !st.presentation;
+        if (!st.presentation && ctx.mainView == MainView::TermTable) ctx.mainView = MainView::Scene3D;
+        if (st.presentation && st.presetName == "phong-table") ctx.mainView = MainView::TermTable;
+    }
+    if (pressed(K::Escape) && st.presentation) st.presentation = false;
+    if (pressed(K::F1)) ctx.showHelp = !ctx.showHelp;
+    if (pressed(K::F)) { st.falseColour = !st.falseColour; st.revisions.lightingChanged(); }
+    if (pressed(K::A)) st.showArrows = !st.showArrows;
+    if (pressed(K::L)) ctx.tr.setLang(ctx.tr.lang() == Lang::En ? Lang::De : Lang::En);
+    if (pressed(K::V)) ctx.mainView = MainView::Scene3D;
+    if (pressed(K::T)) ctx.mainView = ctx.mainView == MainView::TermTable ? MainView::Scene3D : MainView::TermTable;
+    if (pressed(K::C)) ctx.mainView = ctx.mainView == MainView::Compare ? MainView::Scene3D : MainView::Compare;
+    if (pressed(K::PageDown)) stepPreset(ctx, +1);
+    if (pressed(K::PageUp)) stepPreset(ctx, -1);
+    if (pressedRepeat(K::Down)) stepVariant(ctx, +1);
+    if (pressedRepeat(K::Up)) stepVariant(ctx, -1);
+    if (st.presentation) {
+        if (pressed(K::Right) || pressed(K::Space)) stepPreset(ctx, +1);
+        if (pressed(K::Left) || pressed(K::BackSpace)) stepPreset(ctx, -1);
+    } else {
+        if (pressedRepeat(K::Right)) ++st.step;  // clamped where the steps are known
+        if (pressedRepeat(K::Left) && st.step > 0) --st.step;
+    }
+}
+
+}  // namespace lightlab::lab::ui

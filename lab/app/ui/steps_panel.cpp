@@ -1,0 +1,132 @@
+// The step-through of the selected pin: Next / Previous, the current step's sentence, and the whole
+// list (click a step to jump there). The step's vector and terms are highlighted in the 3D view,
+// the cross-section and the formula.
+#include "../inspection.hpp"
+#include "draw_helpers.hpp"
+#include "panels.hpp"
+
+namespace lightlab::lab::ui {
+
+void drawStepsTab(AppContext& ctx) {
+    LabState& st = ctx.state;
+    const auto steps = currentSteps(ctx);
+    if (steps.empty()) {
+        ImGui::TextWrapped("%s", ctx.tr("steps.nothing"));
+        return;
+    }
+    st.step = std::clamp(st.step, 0, int(steps.size()) - 1);
+    if (ImGui::Button((std::string("◀ ") + ctx.tr("steps.previous")).c_str()) && st.step > 0) --st.step;
+    ImGui::SameLine();
+    if (ImGui::Button((std::string(ctx.tr("steps.next")) + " ▶").c_str()) && st.step + 1 < int(steps.size())) ++st.step;
+    ImGui::SameLine();
+    ImGui::Text("%s", format(ctx.tr("steps.counter"), {std::to_string(st.step + 1), std::to_string(steps.size())}).c_str());
+    helpMarker(ctx.tr("steps.keys"));
+
+    const Step& step = steps[std::size_t(st.step)];
+    ImGui::BeginChild("##current", ImVec2(0, ImGui::GetTextLineHeightWithSpacing() * 4.2f), true);
+    ImGui::PushTextWrapPos(0);
+    ImGui::TextColored(ImVec4(1, 0.85f, 0.35f, 1), "%s", ctx.tr("step.title." + step.id));
+    ImGui::TextUnformatted(step.sentence.c_str());
+    ImGui::PopTextWrapPos();
+    ImGui::EndChild();
+
+    ImGui::BeginChild("##list");
+    for (int i = 0; i < int(steps.size()); ++i) {
+        const Step& s = steps[std::size_t(i)];
+        std::string label = std::to_string(i + 1) + ". ";
+        if (s.light >= 0) label += "[" + st.scene.lights[std::size_t(s.light)].name + "] ";
+        label += ctx.tr("step.title." + s.id);
+        if (s.vector != VectorTag::None) {
+            ImGui::TextColored(vectorColorVec4(s.vector), "■");
+            ImGui::SameLine();
+        } else {
+            ImGui::TextDisabled("·");
+            ImGui::SameLine();
+        }
+        if (ImGui::Selectable((label + "##step" + std::to_string(i)).c_str(), i == st.step)) st.step = i;
+        if (ImGui::IsItemHovered()) {
+            ImGui::BeginTooltip();
+            ImGui::PushTextWrapPos(ImGui::GetFontSize() * 30);
+            ImGui::TextUnformatted(s.sentence.c_str());
+            ImGui::PopTextWrapPos();
+            ImGui::EndTooltip();
+        }
+        if (i == st.step && (ImGui::IsWindowAppearing() || ctx.stepScrolledTo != st.step)) {
+            ImGui::SetScrollHereY();
+            ctx.stepScrolledTo = st.step;
+        }
+    }
+    ImGui::EndChild();
+}
+
+void drawPinsTab(AppContext& ctx) {
+    LabState& st = ctx.state;
+    if (st.pins.empty()) {
+        ImGui::TextWrapped("%s", ctx.tr("pins.none"));
+        return;
+    }
+    if (ImGui::Button(ctx.tr("pins.clear"))) {
+        st.pins.clear();
+        st.selectedPin = -1;
+        st.step = 0;
+        return;
+    }
+    ImGui::SameLine();
+    ImGui::TextDisabled("%s", ctx.tr("pins.hint"));
+    // One column per pin: the numbers that explain a colour, side by side.
+    const int n = int(st.pins.size());
+    if (!ImGui::BeginTable("##pins", n + 1, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_ScrollX |
+                                                ImGuiTableFlags_ScrollY | ImGuiTableFlags_SizingFixedFit))
+        return;
+    ImGui::TableSetupScrollFreeze(1, 1);
+    ImGui::TableSetupColumn(ctx.tr("values.quantity"));
+    for (int i = 0; i < n; ++i) ImGui::TableSetupColumn((std::string("#") + std::to_string(i + 1)).c_str());
+    ImGui::TableHeadersRow();
+    std::vector<std::optional<ShadeResult>> results;
+    for (const Pin& p : st.pins) results.push_back(inspectPin(st.scene, p));
+
+    auto rowLabel = [&](const std::string& label) {
+        ImGui::TableNextRow();
+        ImGui::TableSetColumnIndex(0);
+        ImGui::TextUnformatted(label.c_str());
+    };
+    rowLabel(ctx.tr("values.pixel"));
+    for (int i = 0; i < n; ++i) {
+        ImGui::TableSetColumnIndex(i + 1);
+        const Pin& p = st.pins[std::size_t(i)];
+        if (ImGui::Selectable((std::to_string(p.px) + ", " + std::to_string(p.py) + "##sel" + std::to_string(i)).c_str(), i == st.selectedPin)) {
+            st.selectedPin = i;
+            st.step = 0;
+        }
+    }
+    ImGui::PushFont(ctx.fonts.mono);
+    auto colourRow = [&](const char* key, auto get) {
+        rowLabel(ctx.tr(key));
+        for (int i = 0; i < n; ++i) {
+            ImGui::TableSetColumnIndex(i + 1);
+            if (results[std::size_t(i)]) ImGui::TextUnformatted(rgbText(get(*results[std::size_t(i)])).c_str());
+            else ImGui::TextDisabled("%s", ctx.tr("inspector.no_object"));
+        }
+    };
+    colourRow("values.ambient", [](const ShadeResult& r) { return r.ambient; });
+    colourRow("values.diffuse_sum", [](const ShadeResult& r) { return r.diffuseSum; });
+    colourRow("values.specular_sum", [](const ShadeResult& r) { return r.specularSum; });
+    colourRow("values.total", [](const ShadeResult& r) { return r.total; });
+    colourRow("values.display", [](const ShadeResult& r) { return r.displayed; });
+    for (std::size_t j = 0; j < st.scene.lights.size(); ++j) {
+        rowLabel(format(ctx.tr("pins.phi_of"), {st.scene.lights[j].name}));
+        for (int i = 0; i < n; ++i) {
+            ImGui::TableSetColumnIndex(i + 1);
+            if (results[std::size_t(i)]) ImGui::Text("%s°", num(phiDegrees(results[std::size_t(i)]->lights[j])).c_str());
+        }
+        rowLabel(format(ctx.tr("pins.theta_of"), {st.scene.lights[j].name}));
+        for (int i = 0; i < n; ++i) {
+            ImGui::TableSetColumnIndex(i + 1);
+            if (results[std::size_t(i)]) ImGui::Text("%s°", num(thetaDegrees(*results[std::size_t(i)], results[std::size_t(i)]->lights[j])).c_str());
+        }
+    }
+    ImGui::PopFont();
+    ImGui::EndTable();
+}
+
+}  // namespace lightlab::lab::ui

@@ -1,0 +1,87 @@
+// Term images: ambient, diffuse, specular and total side by side (core's renderImage with
+// --term), and the table of them per variant -- for the phong-table preset, the lecture's Phong table
+// (rows φ = 60°, 25°, 0°; columns ambient, diffuse, specular, total).
+#include "draw_helpers.hpp"
+#include "panels.hpp"
+
+namespace lightlab::lab::ui {
+
+namespace {
+const Term kTerms[4] = {Term::Ambient, Term::Diffuse, Term::Specular, Term::Total};
+const char* kTermKeys[4] = {"term.ambient", "term.diffuse", "term.specular", "term.total"};
+const char* kTermFormulaKeys[4] = {"term.ambient_formula", "term.diffuse_formula", "term.specular_formula", "term.total_formula"};
+
+/// Hovering a term image inspects that pixel, as in the 3D view.
+void hoverToInspect(AppContext& ctx, const Rect& drawn) {
+    if (!ImGui::IsItemHovered()) return;
+    const Scene& scene = ctx.state.scene;
+    if (auto p = scenePixelAt(scene, drawn, ImGui::GetIO().MousePos)) {
+        Pin hover{p->first, p->second, tracePixel(scene, p->first, p->second, scene.width, scene.height)};
+        if (hover.hit.hit()) ctx.state.hover = hover;
+    }
+}
+}  // namespace
+
+void drawTermImages(AppContext& ctx, ImVec2 size) {
+    const Scene& scene = ctx.state.scene;
+    const float spacing = ImGui::GetStyle().ItemSpacing.x;
+    const float labelHeight = ImGui::GetTextLineHeightWithSpacing() * 2;
+    const float cellWidth = std::floor((size.x - 3 * spacing) / 4);
+    const ImVec2 box(cellWidth, std::max(20.0f, size.y - labelHeight - 4));
+    const Rect fitted = fitImage({{0, 0}, box}, scene.width, scene.height);
+    for (int k = 0; k < 4; ++k) {
+        if (k) ImGui::SameLine();
+        ImGui::BeginGroup();
+        ImGui::TextUnformatted(ctx.tr(kTermKeys[k]));
+        ImGui::TextDisabled("%s", ctx.tr(kTermFormulaKeys[k]));
+        ManagedImage& m = ctx.images.request(std::string("term.") + std::string(toString(kTerms[k])),
+                                             sceneRequest(ctx, int(fitted.size.x), int(fitted.size.y), kTerms[k]), 10 + k);
+        const Rect drawn = drawBankImage(m, box, scene.width, scene.height);
+        hoverToInspect(ctx, drawn);
+        ImGui::EndGroup();
+    }
+}
+
+void drawTermTable(AppContext& ctx, ImVec2 size) {
+    const LabState& st = ctx.state;
+    const auto& variants = st.loaded.variants;
+    if (variants.empty()) {
+        ImGui::TextWrapped("%s", ctx.tr("table.no_variants"));
+        return;
+    }
+    const bool phongTable = st.presetName == "phong-table";
+    ImGui::TextUnformatted(phongTable ? ctx.tr("table.phong_title") : ctx.tr("table.title"));
+    const float rowLabelWidth = std::min(170.0f, size.x * 0.18f);
+    const float spacing = ImGui::GetStyle().ItemSpacing.x;
+    const float headerHeight = ImGui::GetTextLineHeightWithSpacing() * 2;
+    const int rows = int(variants.size());
+    const float cellWidth = std::floor((size.x - rowLabelWidth - 4 * spacing) / 4);
+    const float cellHeight = std::floor((size.y - headerHeight - float(rows) * ImGui::GetStyle().ItemSpacing.y) / float(rows));
+    const ImVec2 box(cellWidth, std::max(16.0f, cellHeight));
+    // Column headings (the lecture's ρ_ambient, ρ_diffuse, ρ_specular, ρ_total), then one row per variant.
+    const ImVec2 origin = ImGui::GetCursorScreenPos();
+    auto cellX = [&](int k) { return origin.x + rowLabelWidth + spacing + float(k) * (cellWidth + spacing); };
+    for (int k = 0; k < 4; ++k) {
+        ImGui::SetCursorScreenPos(ImVec2(cellX(k), origin.y));
+        ImGui::TextUnformatted(ctx.tr(kTermKeys[k]));
+    }
+    float y = origin.y + ImGui::GetTextLineHeightWithSpacing();
+    for (int v = 0; v < rows; ++v) {
+        const Scene& variant = *variants[std::size_t(v)].scene;
+        const Rect fitted = fitImage({{0, 0}, box}, variant.width, variant.height);
+        ImGui::SetCursorScreenPos(ImVec2(origin.x, y + box.y * 0.4f));
+        ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + rowLabelWidth);
+        ImGui::TextUnformatted(variants[std::size_t(v)].label.get(langCode(ctx.tr.lang())).c_str());
+        ImGui::PopTextWrapPos();
+        for (int k = 0; k < 4; ++k) {
+            ImGui::SetCursorScreenPos(ImVec2(cellX(k), y));
+            ManagedImage& m = ctx.images.request("table." + std::to_string(v) + "." + std::string(toString(kTerms[k])),
+                                                 variantRequest(ctx, variant, int(fitted.size.x), int(fitted.size.y), kTerms[k]), 30 + 4 * v + k);
+            drawBankImage(m, box, variant.width, variant.height);
+        }
+        y += box.y + ImGui::GetStyle().ItemSpacing.y;
+    }
+    ImGui::SetCursorScreenPos(ImVec2(origin.x, y));
+}
+
+}  // namespace lightlab::lab::ui

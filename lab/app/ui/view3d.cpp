@@ -1,0 +1,286 @@
+// The 3D view: core's image of the scene, the vectors n, e, l, r, h at the hovered and pinned points,
+// light gizmos that can be dragged, numbered pins, and an orbit/zoom camera.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "../inspection.hpp"
+#include "../scene_session.hpp"
+#include "../view_camera.hpp"
+#include "draw_helpers.hpp"
+#include "panels.hpp"
+
+namespace lightlab::lab::ui {
+
+namespace {
+
+constexpr float kGizmoPickRadius = 12.0f;
+constexpr float kClickSlop = 4.0f;
+
+/// World length of the arrows at x: a fixed share of the visible height there.
+double arrowWorldLength(const Camera& camera, const Point3& x) {
+    if (camera.projection == Projection::Orthographic) return 0.16 * camera.orthoHeight;
+    const double depth = std::max(1e-3, glm::dot(x - camera.position, camera.forward()));
+    return 0.16 * 2.0 * depth * std::tan(camera.fovDeg * std::numbers::pi / 360.0);
+}
+
+std::vector<Gizmo> gizmoPositions(const AppContext& ctx) {
+    std::vector<Gizmo> g;
+    for (int i = 0; i < int(ctx.state.scene.lights.size()); ++i)
+        if (auto gz = gizmoOnScreen(ctx, i)) g.push_back(*gz);
+    return g;
+}
+
+int gizmoUnder(const std::vector<Gizmo>& gizmos, ImVec2 mouse) {
+    int best = -1;
+    float bestD = kGizmoPickRadius * kGizmoPickRadius;
+    for (const auto& g : gizmos) {
+        const float dx = g.at.x - mouse.x, dy = g.at.y - mouse.y;
+        if (dx * dx + dy * dy <= bestD) {
+            bestD = dx * dx + dy * dy;
+            best = g.light;
+        }
+    }
+    return best;
+}
+
+void drawGizmos(ImDrawList* dl, const AppContext& ctx, const std::vector<Gizmo>& gizmos) {
+    const Scene& scene = ctx.state.scene;
+    for (const auto& g : gizmos) {
+        const Light& light = scene.lights[std::size_t(g.light)];
+        const ImU32 col = light.enabled ? lightGizmoColor(light) : IM_COL32(90, 90, 90, 255);
+        const bool selected = g.light == ctx.state.selectedLight || (ctx.drag.kind == ViewDrag::Kind::Light && ctx.drag.light == g.light);
+        if (g.offscreen) {
+            const ImVec2 o = g.outward, side(-o.y, o.x);
+            dl->AddTriangleFilled(ImVec2(g.at.x + o.x * 10, g.at.y + o.y * 10), ImVec2(g.at.x + side.x * 7, g.at.y + side.y * 7),
+                                  ImVec2(g.at.x - side.x * 7, g.at.y - side.y * 7), col);
+            dl->AddCircle(g.at, 6, selected ? highlightColor() : IM_COL32(0, 0, 0, 255), 0, 1.5f);
+            drawLabel(dl, ImVec2(g.at.x - o.x * 30 - 10, g.at.y - o.y * 22 - 8), IM_COL32(235, 235, 235, 255), light.name);
+            continue;
+        }
+        if (auto* d = std::get_if<DirectionalLight>(&light.kind)) {
+            // A sun: rays around a disc, and an arrow the way the light travels (−l).
+            for (int k = 0; k < 8; ++k) {
+                const float a = float(k) * std::numbers::pi_v<float> / 4.0f;
+                dl->AddLine(ImVec2(g.at.x + 9 * std::cos(a), g.at.y + 9 * std::sin(a)),
+                            ImVec2(g.at.x + 14 * std::cos(a), g.at.y + 14 * std::sin(a)), col, 2);
+            }
+            const Point3 anchor = gizmoAnchor(scene.camera, light);
+            if (auto tip = projectToScreen(scene.camera, anchor - d->direction * (0.5 * glm::length(anchor - scene.camera.target)), ctx.view))
+                drawArrow(dl, g.at, *tip, col, 1.5f);
+        } else if (auto* s = std::get_if<SpotLight>(&light.kind)) {
+            const double len = arrowWorldLength(scene.camera, s->position) * 1.5;
+            if (auto tip = projectToScreen(scene.camera, s->position + s->axis * len, ctx.view)) drawArrow(dl, g.at, *tip, col, 1.5f);
+        } else if (auto* gl = std::get_if<GoniometricLight>(&light.kind)) {
+            const double len = arrowWorldLength(scene.camera, gl->position) * 1.2;
+            if (auto tip = projectToScreen(scene.camera, gl->position + gl->axis * len, ctx.view)) drawArrow(dl, g.at, *tip, col, 1.5f);
+        } else if (auto* a = std::get_if<AreaLight>(&light.kind)) {
+            const Point3 c = a->center;
+            const Point3 corners[4] = {c - a->edgeU * 0.5 - a->edgeV * 0.5, c + a->edgeU * 0.5 - a->edgeV * 0.5,
+                                       c + a->edgeU * 0.5 + a->edgeV * 0.5, c - a->edgeU * 0.5 + a->edgeV * 0.5};
+            ImVec2 pts[4];
+            bool ok = true;
+            for (int k = 0; k < 4; ++k) {
+                auto p = projectToScreen(scene.camera, corners[k], ctx.view);
+                if (!p) ok = false;
+                else pts[k] = *p;
+            }
+            if (ok) dl->AddPolyline(pts, 4, col, ImDrawFlags_Closed, 2);
+        }
+        dl->AddCircleFilled(g.at, 7, col);
+        dl->AddCircle(g.at, selected ? 10.0f : 8.0f, selected ? highlightColor() : IM_COL32(0, 0, 0, 255), 0, selected ? 2.5f : 1.5f);
+        drawLabel(dl, ImVec2(g.at.x + 12, g.at.y - 18), IM_COL32(235, 235, 235, 255), light.name);
+    }
+}
+
+/// n, e and per light l, r, h at a shaded point; the step's vector thicker.
+void drawPointArrows(ImDrawList* dl, const AppContext& ctx, const ShadeResult& r, const Step* step, float alpha) {
+    const Scene& scene = ctx.state.scene;
+    const auto origin = projectToScreen(scene.camera, r.x, ctx.view);
+    if (!origin) return;
+    const double len = arrowWorldLength(scene.camera, r.x);
+    auto arrow = [&](const Vec3& v, VectorTag tag, int light, const std::string& label, float a) {
+        const auto tip = projectToScreen(scene.camera, r.x + v * len, ctx.view);
+        if (!tip) return;
+        const bool lit = step && step->vector == tag && (step->light < 0 || light < 0 || step->light == light);
+        float thickness = lit ? 4.0f : 2.0f;
+        if (lit) dl->AddLine(*origin, *tip, IM_COL32(255, 255, 255, 70), 9.0f);
+        drawArrow(dl, *origin, *tip, vectorColor(tag, a * alpha), thickness);
+        drawLabel(dl, ImVec2(tip->x + 3, tip->y - 8), vectorColor(tag, a * alpha), label);
+    };
+    const bool many = r.lights.size() > 3;
+    for (const auto& t : r.lights) {
+        const int j = t.lightIndex;
+        if (t.skipped() == SkipReason::LightDisabled) continue;
+        const std::string suffix = r.lights.size() > 1 ? std::to_string(j + 1) : "";
+        const bool front = t.nDotL > 0;
+        arrow(t.l, VectorTag::L, j, "l" + suffix, front ? 1.0f : 0.45f);
+        if (many && j != ctx.state.selectedLight && !(step && step->light == j)) continue;
+        if (r.model != LightingModel::Lambert || (step && step->light == j)) {
+            arrow(t.r, VectorTag::R, j, "r" + suffix, front ? (r.model == LightingModel::Phong ? 1.0f : 0.55f) : 0.3f);
+            arrow(t.h, VectorTag::H, j, "h" + suffix, front ? (r.model == LightingModel::BlinnPhong ? 1.0f : 0.55f) : 0.3f);
+        }
+    }
+    arrow(r.e, VectorTag::E, -1, "e", 1.0f);
+    arrow(r.n, VectorTag::N, -1, "n", 1.0f);
+    dl->AddCircleFilled(*origin, 3.5f, IM_COL32(255, 255, 255, int(255 * alpha)));
+}
+
+std::string pinLabel(int index) {
+    std::string s = "#";
+    s += std::to_string(index + 1);
+    return s;
+}
+
+void drawPins(ImDrawList* dl, const AppContext& ctx) {
+    const Scene& scene = ctx.state.scene;
+    for (int i = 0; i < int(ctx.state.pins.size()); ++i) {
+        const Pin& pin = ctx.state.pins[std::size_t(i)];
+        std::optional<ImVec2> at = pin.hit.hit() ? projectToScreen(scene.camera, pin.hit.position, ctx.view)
+                                                 : std::optional<ImVec2>(screenOfScenePixel(scene, ctx.view.image, pin.px, pin.py));
+        if (!at) continue;
+        const bool selected = i == ctx.state.selectedPin;
+        dl->AddCircle(*at, selected ? 9.0f : 7.0f, selected ? highlightColor() : IM_COL32(255, 255, 255, 230), 0, 2.0f);
+        drawLabel(dl, ImVec2(at->x + 8, at->y + 2), selected ? highlightColor() : IM_COL32(255, 255, 255, 230), pinLabel(i));
+    }
+}
+
+void handleMouse(AppContext& ctx, const Rect& img, const std::vector<Gizmo>& gizmos, bool hovered) {
+    LabState& st = ctx.state;
+    Scene& scene = st.scene;
+    const ImGuiIO& io = ImGui::GetIO();
+    const ImVec2 mouse = io.MousePos;
+    auto renderCoords = [&](ImVec2 s) {
+        return std::make_pair(double(s.x - img.min.x) * ctx.view.renderWidth / img.size.x,
+                              double(s.y - img.min.y) * ctx.view.renderHeight / img.size.y);
+    };
+    if (hovered && ctx.drag.kind == ViewDrag::Kind::None) {
+        if (auto p = scenePixelAt(scene, img, mouse)) {
+            Pin hover{p->first, p->second, tracePixel(scene, p->first, p->second, scene.width, scene.height)};
+            if (hover.hit.hit()) st.hover = hover;
+        }
+    }
+    if (ImGui::IsItemActivated() && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+        const int g = gizmoUnder(gizmos, mouse);
+        ctx.drag.kind = g >= 0 ? ViewDrag::Kind::Light : ViewDrag::Kind::Pending;
+        ctx.drag.light = g;
+        ctx.drag.start = ctx.drag.last = mouse;
+        ctx.drag.addPin = io.KeyShift || io.KeyCtrl;
+        if (g >= 0) st.selectedLight = g;
+    }
+    if (ImGui::IsItemActive() && ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+        if (ctx.drag.kind == ViewDrag::Kind::Pending) {
+            const float dx = mouse.x - ctx.drag.start.x, dy = mouse.y - ctx.drag.start.y;
+            if (dx * dx + dy * dy > kClickSlop * kClickSlop) ctx.drag.kind = ViewDrag::Kind::Orbit;
+        }
+        if (ctx.drag.kind == ViewDrag::Kind::Light && (mouse.x != ctx.drag.last.x || mouse.y != ctx.drag.last.y)) {
+            const auto [fx, fy] = renderCoords(mouse);
+            dragLightToPixel(scene, ctx.drag.light, fx, fy, ctx.view.renderWidth, ctx.view.renderHeight);
+            st.revisions.lightingChanged();
+        } else if (ctx.drag.kind == ViewDrag::Kind::Orbit && (mouse.x != ctx.drag.last.x || mouse.y != ctx.drag.last.y)) {
+            orbitCamera(scene.camera, 0.4 * (mouse.x - ctx.drag.last.x), 0.4 * (mouse.y - ctx.drag.last.y));
+            st.revisions.geometryChanged();
+        }
+        ctx.drag.last = mouse;
+    }
+    if (ImGui::IsItemDeactivated()) {
+        if (ctx.drag.kind == ViewDrag::Kind::Pending) {
+            if (auto p = scenePixelAt(scene, img, ctx.drag.start)) pinPixel(st, p->first, p->second, ctx.drag.addPin);
+        }
+        ctx.drag.kind = ViewDrag::Kind::None;
+    }
+    if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Right)) {
+        // Right click removes the pin nearest the mouse.
+        int best = -1;
+        float bestD = 14 * 14;
+        for (int i = 0; i < int(st.pins.size()); ++i) {
+            const Pin& pin = st.pins[std::size_t(i)];
+            auto at = pin.hit.hit() ? projectToScreen(scene.camera, pin.hit.position, ctx.view)
+                                    : std::optional<ImVec2>(screenOfScenePixel(scene, img, pin.px, pin.py));
+            if (!at) continue;
+            const float d = (at->x - mouse.x) * (at->x - mouse.x) + (at->y - mouse.y) * (at->y - mouse.y);
+            if (d < bestD) { bestD = d; best = i; }
+        }
+        if (best >= 0) {
+            st.pins.erase(st.pins.begin() + best);
+            st.selectedPin = st.pins.empty() ? -1 : std::min(st.selectedPin, int(st.pins.size()) - 1);
+            st.step = 0;
+        }
+    }
+    if (hovered && io.MouseWheel != 0) {
+        zoomCamera(scene.camera, std::pow(0.87, double(io.MouseWheel)));
+        st.revisions.geometryChanged();
+    }
+}
+
+void drawLegend(AppContext& ctx) {
+    const auto& tr = ctx.tr;
+    const std::pair<VectorTag, const char*> items[] = {{VectorTag::N, "legend.n"}, {VectorTag::E, "legend.e"},
+                                                       {VectorTag::L, "legend.l"}, {VectorTag::R, "legend.r"},
+                                                       {VectorTag::H, "legend.h"}};
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    for (const auto& [tag, key] : items) {
+        const ImVec2 p = ImGui::GetCursorScreenPos();
+        const float h = ImGui::GetTextLineHeight();
+        dl->AddRectFilled(ImVec2(p.x, p.y + h * 0.45f - 2), ImVec2(p.x + 18, p.y + h * 0.45f + 2), vectorColor(tag));
+        ImGui::Dummy(ImVec2(22, h));
+        ImGui::SameLine(0, 2);
+        ImGui::TextUnformatted(tr(key));
+        ImGui::SameLine(0, 14);
+    }
+    ImGui::NewLine();
+    ImGui::TextDisabled("%s", tr("view3d.hints"));
+}
+
+}  // namespace
+
+void drawView3D(AppContext& ctx, const Rect& area) {
+    LabState& st = ctx.state;
+    Scene& scene = st.scene;
+    const bool presentation = st.presentation;
+    const float legendHeight = presentation ? 0.0f : ImGui::GetTextLineHeightWithSpacing() * 2.2f;
+    const Rect imageArea{area.min, {area.size.x, std::max(16.0f, area.size.y - legendHeight)}};
+    const Rect img = fitImage(imageArea, scene.width, scene.height);
+    ctx.view = {img, int(img.size.x), int(img.size.y)};
+
+    ManagedImage& m = ctx.images.request("main", sceneRequest(ctx, ctx.view.renderWidth, ctx.view.renderHeight, Term::Total), 0);
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    if (m.texture.valid()) dl->AddImage(m.texture.id(), img.min, img.max());
+    else dl->AddRectFilled(img.min, img.max(), IM_COL32(20, 20, 24, 255));
+
+    ImGui::SetCursorScreenPos(img.min);
+    ImGui::InvisibleButton("##view3d", img.size, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
+    ImGui::SetItemAllowOverlap();  // the error banner's button above the image still gets clicks
+    const bool hovered = ImGui::IsItemHovered();
+    const auto gizmos = gizmoPositions(ctx);
+    handleMouse(ctx, img, gizmos, hovered);
+
+    dl->PushClipRect(img.min, img.max(), true);
+    const auto steps = currentSteps(ctx);
+    const Step* step = currentStep(ctx, steps);
+    if (st.showArrows) {
+        if (const Pin* pin = st.selected()) {
+            if (auto r = inspectPin(scene, *pin)) drawPointArrows(dl, ctx, *r, step, ctx.inspectingHover() ? 0.6f : 1.0f);
+        }
+        if (st.hover && ctx.followMouse) {
+            if (auto r = inspectPin(scene, *st.hover)) drawPointArrows(dl, ctx, *r, nullptr, 1.0f);
+        }
+    }
+    drawPins(dl, ctx);
+    drawGizmos(dl, ctx, gizmos);
+    // What the image is right now: a preview while moving, refining when still.
+    if (!m.image.refined() && m.image.width() > 0) {
+        const std::string note = format(ctx.tr("view3d.preview"), {std::to_string(m.image.previewScale()),
+                                                                   std::to_string(100 * m.image.refinedRows() / std::max(1, m.image.height()))});
+        drawLabel(dl, ImVec2(img.min.x + 6, img.max().y - 22), IM_COL32(255, 230, 150, 255), note);
+    }
+    if (st.falseColour) drawLabel(dl, ImVec2(img.min.x + 6, img.min.y + 6), IM_COL32(255, 120, 120, 255), ctx.tr("view3d.false_colour_legend"));
+    dl->PopClipRect();
+
+    if (!presentation) {
+        ImGui::SetCursorScreenPos(ImVec2(area.min.x + 6, imageArea.max().y + 2));
+        drawLegend(ctx);
+    }
+}
+
+}  // namespace lightlab::lab::ui
