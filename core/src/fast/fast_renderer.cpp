@@ -1,0 +1,201 @@
+// The fast path's frame (fast_renderer.hpp): plan once, then every span on whichever worker is free:
+// set up its lights (tile culling), shade it with the SIMD kernel, add what goes to core's scalar
+// code, apply the display step, copy it into the image run by run.
+#include "lightlab/fast/fast_renderer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <stdexcept>
+
+#include "kernel_interface.hpp"
+#include "lightlab/display.hpp"
+#include "lightlab/parallel.hpp"
+#include "scalar_fallback.hpp"
+#include "span_setup.hpp"
+#include "worker_pool.hpp"
+
+namespace lightlab::fast {
+
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::int64_t capFor(const std::string& request) {
+    if (request.empty() || request == "best") return 0;
+    for (int shift = 0; shift <= 62; ++shift) {
+        const std::int64_t bit = std::int64_t(1) << shift;
+        if (kernel::targetName(bit) == request) return bit;
+    }
+    resolveSimdTarget(request);  // throws the message that lists the known names
+    return 0;
+}
+
+/// One worker's buffers, reused from span to span and frame to frame.
+struct Scratch {
+    SpanWork work;
+    AlignedFloats r, g, b, ex, ey, ez, ne;
+    std::vector<std::uint32_t> packed;
+    std::size_t shaded = 0, culled = 0, scalarPixelLights = 0;
+};
+
+}  // namespace
+
+struct FastRenderer::Impl {
+    HitBuffer hits;
+    FastGeometry geometry;
+    ShadingPlan plan;
+    kernel::Target target;
+    std::unique_ptr<WorkerPool> pool;
+    std::vector<Scratch> scratch;
+
+    void configure(const FastOptions& options) {
+        const char* env = std::getenv("LIGHTLAB_SIMD");
+        const std::string request = !options.simdTarget.empty() ? options.simdTarget : (env ? env : "");
+        target = kernel::chooseTarget(capFor(request));
+        const unsigned threads = options.threads != 0 ? options.threads : workerThreadCount();
+        if (!pool || pool->size() != threads) pool = std::make_unique<WorkerPool>(threads);
+        scratch.resize(threads);
+    }
+
+    /// Shade one span into the worker's r, g, b (linear, before the display step).
+    void shadeSpan(const Scene& scene, const Span& span, Scratch& s) {
+        const std::size_t n = std::max<std::size_t>(span.paddedCount, 1);
+        if (s.r.size() < n) {
+            s.r.resize(n);
+            s.g.resize(n);
+            s.b.resize(n);
+            s.ex.resize(n);
+            s.ey.resize(n);
+            s.ez.resize(n);
+            s.ne.resize(n);
+            s.packed.resize(n);
+        }
+        setupSpan(scene, plan, geometry, span, s.work);
+        if (s.work.scalarOnly) {
+            s.scalarPixelLights += shadeSpanScalar(scene, plan, hits, geometry, span, s.r.data(), s.g.data(), s.b.data());
+            return;
+        }
+        kernel::Span& k = s.work.kernel;
+        k.count = span.paddedCount;
+        k.x = geometry.x.data() + span.begin;
+        k.y = geometry.y.data() + span.begin;
+        k.z = geometry.z.data() + span.begin;
+        k.nx = geometry.nx.data() + span.begin;
+        k.ny = geometry.ny.data() + span.begin;
+        k.nz = geometry.nz.data() + span.begin;
+        k.outR = s.r.data();
+        k.outG = s.g.data();
+        k.outB = s.b.data();
+        k.ex = s.ex.data();
+        k.ey = s.ey.data();
+        k.ez = s.ez.data();
+        k.ne = s.ne.data();
+        kernel::shadeSpan(target, k);
+        s.shaded += s.work.lights.size();
+        s.culled += std::size_t(s.work.culled);
+        s.scalarPixelLights +=
+            addScalarLights(scene, plan, hits, geometry, span, s.work.scalarLights, s.r.data(), s.g.data(), s.b.data());
+    }
+
+    template <class Output>
+    void frame(const Scene& scene, Term term, const FastOptions& options, FrameStats& stats, Output&& output) {
+        if (scene.objects.empty() && geometry.coveredPixels > 0)
+            throw std::invalid_argument("fast path: the hit buffer covers objects the scene does not have");
+        for (const Span& span : geometry.spans)
+            if (std::size_t(span.object) >= scene.objects.size())
+                throw std::invalid_argument("fast path: the hit buffer refers to object " + std::to_string(span.object) +
+                                            ", the scene has " + std::to_string(scene.objects.size()));
+        const auto t0 = std::chrono::steady_clock::now();
+        plan = makeShadingPlan(scene, term, options);
+        stats.planSeconds = secondsSince(t0);
+        const auto t1 = std::chrono::steady_clock::now();
+        for (Scratch& s : scratch) s.shaded = s.culled = s.scalarPixelLights = 0;
+        pool->run(geometry.spans.size(), [&](std::size_t i, unsigned worker) {
+            const Span& span = geometry.spans[i];
+            Scratch& s = scratch[worker];
+            shadeSpan(scene, span, s);
+            output(span, s);
+        });
+        stats.shadeSeconds = secondsSince(t1);
+        stats.spans = geometry.spans.size();
+        stats.lightSpansShaded = stats.lightSpansCulled = stats.scalarPixelLights = 0;
+        for (const Scratch& s : scratch) {
+            stats.lightSpansShaded += s.shaded;
+            stats.lightSpansCulled += s.culled;
+            stats.scalarPixelLights += s.scalarPixelLights;
+        }
+        stats.simdTarget = kernel::targetName(target.hwyTarget);
+        stats.threads = pool->size();
+    }
+};
+
+FastRenderer::FastRenderer(FastOptions options) : options_(std::move(options)), impl_(std::make_unique<Impl>()) {
+    impl_->configure(options_);
+}
+
+FastRenderer::~FastRenderer() = default;
+
+void FastRenderer::setOptions(const FastOptions& options) {
+    options_ = options;
+    impl_->configure(options_);
+}
+
+void FastRenderer::setGeometry(HitBuffer hits) {
+    impl_->geometry = prepareGeometry(hits);
+    impl_->hits = std::move(hits);
+}
+
+const HitBuffer& FastRenderer::hits() const { return impl_->hits; }
+const FastGeometry& FastRenderer::geometry() const { return impl_->geometry; }
+const ShadingPlan& FastRenderer::lastPlan() const { return impl_->plan; }
+
+void FastRenderer::shadeLinear(const Scene& scene, Term term, std::vector<Color>& out) {
+    const FastGeometry& g = impl_->geometry;
+    out.resize(std::size_t(g.width) * std::size_t(g.height));
+    for (const PixelRun& run : g.backgroundRuns)
+        std::fill_n(out.begin() + run.imageIndex, run.length, scene.background);
+    impl_->frame(scene, term, options_, stats_, [&](const Span& span, const Scratch& s) {
+        std::uint32_t k = 0;
+        for (std::uint32_t r = 0; r < span.runCount; ++r) {
+            const PixelRun& run = g.runs[span.firstRun + r];
+            for (std::uint32_t t = 0; t < run.length; ++t, ++k) out[run.imageIndex + t] = Color(s.r[k], s.g[k], s.b[k]);
+        }
+    });
+}
+
+void FastRenderer::shadeRgba8(const Scene& scene, Term term, std::vector<std::uint8_t>& rgba) {
+    const FastGeometry& g = impl_->geometry;
+    rgba.resize(std::size_t(g.width) * std::size_t(g.height) * 4);
+    // The background, as core's toRgba8 shows it (clamped, whatever the display mode).
+    const Color bg = applyDisplay(DisplayMode::Clamp, scene.background);
+    const std::uint8_t bgPixel[4] = {toLevel8(bg.r), toLevel8(bg.g), toLevel8(bg.b), 255};
+    std::uint32_t bgPacked = 0;
+    std::memcpy(&bgPacked, bgPixel, 4);
+    std::uint8_t* image = rgba.data();
+    for (const PixelRun& run : g.backgroundRuns)
+        for (std::uint32_t t = 0; t < run.length; ++t) std::memcpy(image + 4 * (run.imageIndex + t), &bgPacked, 4);
+    const int displayMode = scene.display == DisplayMode::PreserveHue ? 1 : 0;
+    impl_->frame(scene, term, options_, stats_, [&](const Span& span, Scratch& s) {
+        kernel::finishRgba8(impl_->target, s.r.data(), s.g.data(), s.b.data(), span.paddedCount, displayMode,
+                            s.packed.data());
+        std::uint32_t k = 0;
+        for (std::uint32_t r = 0; r < span.runCount; ++r) {
+            const PixelRun& run = g.runs[span.firstRun + r];
+            std::memcpy(image + 4 * std::size_t(run.imageIndex), s.packed.data() + k, run.length * sizeof(std::uint32_t));
+            k += run.length;
+        }
+    });
+}
+
+void shadeBufferFast(const Scene& scene, const HitBuffer& hits, Term term, std::vector<Color>& out,
+                     const FastOptions& options) {
+    FastRenderer renderer(options);
+    renderer.setGeometry(hits);
+    renderer.shadeLinear(scene, term, out);
+}
+
+}  // namespace lightlab::fast

@@ -1,0 +1,60 @@
+// The instruction sets of the fast path (simd_targets.hpp).
+#include "lightlab/fast/simd_targets.hpp"
+
+#include <cstdint>
+
+#include "hwy/targets.h"
+#include "kernel_interface.hpp"
+#include "lightlab/errors.hpp"
+
+namespace lightlab::fast {
+
+namespace {
+
+std::string labelFor(const std::string& name, int lanes) {
+    std::string what = name == "avx3" || name == "avx3_dl" ? "AVX-512"
+                       : name == "emu128"                   ? "portable C++"
+                                                            : name;
+    if (what == name)
+        for (char& c : what) c = char(c >= 'a' && c <= 'z' ? c - 'a' + 'A' : c);
+    return what + " (" + std::to_string(lanes) + (lanes == 1 ? " float)" : " floats)");
+}
+
+SimdTargetInfo infoFor(const kernel::Target& t) {
+    SimdTargetInfo info;
+    info.name = kernel::targetName(t.hwyTarget);
+    info.floatLanes = kernel::floatLanes(t);
+    info.label = labelFor(info.name, info.floatLanes);
+    return info;
+}
+
+}  // namespace
+
+std::vector<SimdTargetInfo> availableSimdTargets() {
+    std::vector<SimdTargetInfo> out;
+    const std::int64_t mask = kernel::supportedTargetsMask();
+    for (std::int64_t rest = mask; rest != 0; rest &= rest - 1) {
+        const std::int64_t bit = rest & -rest;  // lowest bit first: the widest target
+        out.push_back(infoFor(kernel::chooseTarget(bit)));
+    }
+    return out;
+}
+
+SimdTargetInfo resolveSimdTarget(const std::string& request) {
+    if (request.empty() || request == "best") return infoFor(kernel::chooseTarget(0));
+    // Every target Highway knows on this architecture, supported here or not, can be named as a cap.
+    for (int shift = 0; shift <= 62; ++shift) {
+        const std::int64_t bit = std::int64_t(1) << shift;
+        const std::string name = kernel::targetName(bit);
+        if (name == "unknown") continue;
+        if (name == request) return infoFor(kernel::chooseTarget(bit));
+    }
+    std::string known;
+    for (const auto& t : availableSimdTargets()) {
+        if (!known.empty()) known += ", ";
+        known += t.name;
+    }
+    throw InputError("options", "simd target", "'" + request + "' is not an instruction set, expected best or one of " + known);
+}
+
+}  // namespace lightlab::fast

@@ -1,0 +1,31 @@
+#pragma once
+// Per span and frame: which lights can reach the span (tile culling), and the kernel's view of them
+// (float, relative to the span's origin, colours folded with the span's material).
+#include <vector>
+
+#include "kernel_interface.hpp"
+#include "lightlab/fast/fast_geometry.hpp"
+#include "lightlab/fast/shading_plan.hpp"
+
+namespace lightlab::fast {
+
+struct SpanWork {
+    kernel::Span kernel;                 ///< ready for shadeSpan (pointers filled by the caller)
+    std::vector<kernel::Light> lights;   ///< kernel.lights points here
+    std::vector<int> scalarLights;       ///< scene light indices for core's scalar code
+    bool scalarOnly = false;             ///< the whole span goes to core's scalar code
+    int culled = 0;                      ///< lights skipped by tile culling
+};
+
+/// Whether light j provably delivers nothing to any pixel of the span (conservative, in double):
+/// behind every surface point (max n·l ≤ 0 over the span's position and normal bounds), or, for a
+/// spot, outside its cone everywhere in the span's bounding box.
+bool lightCannotReach(const Light& light, const Span& span);
+
+/// Fill `work` for one span. Keeps the vectors' capacity (one SpanWork per worker thread).
+void setupSpan(const Scene&, const ShadingPlan&, const FastGeometry&, const Span&, SpanWork& work);
+
+/// The kernel's form of a power plan; `ofSquare`: the base will be (n·h)², so halve the exponent.
+kernel::Power kernelPower(const PowerPlan&, bool ofSquare);
+
+}  // namespace lightlab::fast

@@ -1,0 +1,47 @@
+#pragma once
+// Persistent worker threads for the fast path: a frame is ~1000 spans of a few microseconds each,
+// and starting threads per frame (core's parallelFor) costs more than some frames take.
+#include <atomic>
+#include <condition_variable>
+#include <cstddef>
+#include <exception>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace lightlab::fast {
+
+class WorkerPool {
+public:
+    /// `threads` ≥ 1 workers in all, the calling thread included (threads − 1 are started).
+    explicit WorkerPool(unsigned threads);
+    ~WorkerPool();
+    WorkerPool(const WorkerPool&) = delete;
+    WorkerPool& operator=(const WorkerPool&) = delete;
+
+    unsigned size() const { return unsigned(threads_.size()) + 1; }
+
+    /// Calls task(i, worker) for every i in [0, count), handed out one index at a time to whichever
+    /// worker is free (worker 0 is the caller), with denormals flushed to zero (DenormalsAreZero).
+    /// Returns when all are done; rethrows the first exception a task threw.
+    void run(std::size_t count, const std::function<void(std::size_t, unsigned)>& task);
+
+private:
+    void workerLoop(unsigned worker);
+    void participate(unsigned worker);
+
+    std::vector<std::thread> threads_;
+    std::mutex mutex_;
+    std::condition_variable wake_, done_;
+    std::size_t generation_ = 0;
+    bool stopping_ = false;
+    // The job in progress.
+    std::size_t count_ = 0;
+    std::atomic<std::size_t> next_{0};
+    unsigned busy_ = 0;
+    const std::function<void(std::size_t, unsigned)>* task_ = nullptr;
+    std::exception_ptr error_;
+};
+
+}  // namespace lightlab::fast

@@ -1,0 +1,137 @@
+// The fast path against the explained double path: every preset, randomised scenes, every SIMD
+// instruction set this machine has, every term image. Exact variants must agree to ≤ 1 level of
+// 8-bit output away from spot cone edges (and to float accuracy before the display step).
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+
+#include "agreement.hpp"
+#include "lightlab/presets.hpp"
+#include "lightlab/scene_io.hpp"
+#include "random_scenes.hpp"
+
+using namespace lightlab;
+using namespace lightlab::fast;
+using namespace lightlab::fast::testing;
+
+namespace {
+
+/// Linear agreement expected of an exact variant: float rounding of the sums and the powers
+/// (exponents up to a few hundred): relative 2e-4 of (1 + |value|).
+constexpr double kExactRelativeTolerance = 2e-4;
+
+void requireExactAgreement(const Scene& scene, const Renders& r, const std::string& what) {
+    const Agreement a = compare(scene, r.hits, r.reference, r.fast);
+    INFO("scene: " << sceneToJson(scene));
+    INFO(what << ": " << a.comparedPixels << " pixels compared, " << a.edgePixels << " at a cone edge; worst " << a.worst
+              << "; max linear error " << a.maxAbsError);
+    CHECK(a.maxLevelDiff <= 1);
+    CHECK(a.maxRelativeError <= kExactRelativeTolerance);
+}
+
+/// A preset at a size that keeps the reference quick, with the preset's aspect ratio.
+void presetSize(const Scene& scene, int& w, int& h) {
+    w = 200;
+    h = std::max(1, int(200.0 * scene.height / std::max(1, scene.width)));
+}
+
+}  // namespace
+
+TEST_CASE("every preset: fast exact agrees with the explained double path on every SIMD target", "[fast][agreement]") {
+    const auto presets = listPresets();
+    REQUIRE(!presets.empty());
+    for (const auto& preset : presets) {
+        const Scene scene = loadScene(preset.path);
+        int w = 0, h = 0;
+        presetSize(scene, w, h);
+        const HitBuffer hits = traceHitBuffer(scene, w, h);
+        std::vector<Color> reference;
+        shadeBufferExplained(scene, hits, Term::Total, reference);
+        for (const std::string& target : targetsToTest()) {
+            FastOptions options;
+            options.simdTarget = target;
+            FastRenderer renderer(options);
+            renderer.setGeometry(hits);
+            Renders r{hits, reference, {}};
+            renderer.shadeLinear(scene, Term::Total, r.fast);
+            requireExactAgreement(scene, r, preset.name + " on " + target);
+        }
+    }
+}
+
+TEST_CASE("every preset: the ambient, diffuse and specular images agree too", "[fast][agreement][terms]") {
+    for (const auto& preset : listPresets()) {
+        const Scene scene = loadScene(preset.path);
+        for (Term term : {Term::Ambient, Term::Diffuse, Term::Specular}) {
+            const Renders r = render(scene, 96, 72, {}, term);
+            requireExactAgreement(scene, r, preset.name + ", " + std::string(toString(term)) + " term");
+        }
+    }
+}
+
+TEST_CASE("every preset's variants agree", "[fast][agreement][variants]") {
+    for (const auto& preset : listPresets()) {
+        const Scene scene = loadScene(preset.path);
+        for (const SceneVariant& variant : scene.variants) {
+            const Renders r = render(*variant.scene, 96, 72);
+            requireExactAgreement(*variant.scene, r, preset.name + ", variant " + variant.name);
+        }
+    }
+}
+
+TEST_CASE("randomised scenes: fast exact agrees with the explained double path on every SIMD target", "[fast][agreement][random]") {
+    // $LIGHTLAB_FAST_TEST_SCENES and _SEED run more or other scenes (for a longer hunt by hand).
+    const char* countEnv = std::getenv("LIGHTLAB_FAST_TEST_SCENES");
+    const char* seedEnv = std::getenv("LIGHTLAB_FAST_TEST_SEED");
+    SceneDice dice(seedEnv ? unsigned(std::atol(seedEnv)) : 20261214u);
+    const int count = countEnv ? std::atoi(countEnv) : 60;
+    const auto targets = targetsToTest();
+    for (int k = 0; k < count; ++k) {
+        const Scene scene = dice.scene();
+        const HitBuffer hits = traceHitBuffer(scene, 64, 48);
+        std::vector<Color> reference;
+        shadeBufferExplained(scene, hits, Term::Total, reference);
+        for (const std::string& target : targets) {
+            FastOptions options;
+            options.simdTarget = target;
+            FastRenderer renderer(options);
+            renderer.setGeometry(hits);
+            Renders r{hits, reference, {}};
+            renderer.shadeLinear(scene, Term::Total, r.fast);
+            requireExactAgreement(scene, r, "random scene " + std::to_string(k) + " on " + target);
+        }
+    }
+}
+
+TEST_CASE("S1 at full size: ≤ 1 level everywhere but at the spot cone edges", "[fast][agreement][S1]") {
+    const Scene s1 = loadScene(LIGHTLAB_SOURCE_DIR "/bench/S1.json");
+    const Renders r = render(s1, s1.width, s1.height);
+    const Agreement a = compare(s1, r.hits, r.reference, r.fast);
+    INFO("worst " << a.worst);
+    CHECK(a.comparedPixels + a.edgePixels == 823592);  // the benchmark README's figure
+    CHECK(a.maxLevelDiff <= 1);
+    CHECK(a.maxRelativeError <= kExactRelativeTolerance);
+    // The edge band is thin: a few pixels per cone, not a visible part of the image.
+    CHECK(a.edgePixels < 200);
+}
+
+TEST_CASE("the 8-bit image is the display step of the linear image", "[fast][rgba]") {
+    // shadeRgba8 applies the display step in SIMD; it must give core's toRgba8 of shadeLinear.
+    SceneDice dice(7);
+    for (int k = 0; k < 15; ++k) {
+        const Scene scene = dice.scene();
+        const HitBuffer hits = traceHitBuffer(scene, 48, 40);
+        FastRenderer renderer;
+        renderer.setGeometry(hits);
+        std::vector<Color> linear;
+        std::vector<std::uint8_t> rgba;
+        renderer.shadeLinear(scene, Term::Total, linear);
+        renderer.shadeRgba8(scene, Term::Total, rgba);
+        const std::vector<std::uint8_t> expected = toRgba8(scene, hits, linear, Term::Total);
+        REQUIRE(rgba.size() == expected.size());
+        int worst = 0;
+        for (std::size_t i = 0; i < rgba.size(); ++i) worst = std::max(worst, std::abs(int(rgba[i]) - int(expected[i])));
+        // float vs double rounding of 255 v + 0.5 can differ by one level exactly at a half.
+        CHECK(worst <= 1);
+    }
+}
