@@ -12,6 +12,9 @@
 #ifdef LIGHTLAB_HAVE_BENCH
 #include "lightlab/bench/bench_command.hpp"
 #endif
+#ifdef LIGHTLAB_HAVE_FAST
+#include "lightlab/fast/register_fast_shader.hpp"  // `--impl fast` and the lab's 3D view (issue 5)
+#endif
 
 namespace lightlab::cli {
 
@@ -37,6 +40,9 @@ void printUsage() {
 
 int main(int argc, char** argv) {
     using namespace lightlab;
+#ifdef LIGHTLAB_HAVE_FAST
+    fast::registerFastShader();
+#endif
     std::vector<std::string> args(argv + 1, argv + argc);
     const std::string command = args.empty() ? "" : args[0];
     std::vector<std::string> rest = args.empty() ? args : std::vector<std::string>(args.begin() + 1, args.end());
