@@ -35,7 +35,7 @@ void concentricDisk(double u1, double u2, double& x, double& y) {
 }
 
 /// An area sample at y: l, distance and the weight A cos θ' / (count d²) (pdf 1/A per point).
-AreaSample areaSample(const AreaLight& light, const Vec3& x, const Point3& y, double area, int count) {
+AreaSample areaSample(const AreaLight& light, const Vec3& m, const Vec3& x, const Point3& y, double area, int count) {
     AreaSample s;
     s.y = y;
     const Vec3 toLight = y - x;
@@ -45,7 +45,7 @@ AreaSample areaSample(const AreaLight& light, const Vec3& x, const Point3& y, do
         return s;
     }
     s.l = toLight / s.distance;
-    double cosEmitter = glm::dot(light.normal(), -s.l);  // θ' at the emitter, toward x
+    double cosEmitter = glm::dot(m, -s.l);  // θ' at the emitter, toward x (m: the light's unit normal)
     if (light.twoSided) cosEmitter = std::abs(cosEmitter);
     if (!(cosEmitter > 0)) {
         s.status = AreaSampleStatus::BackOfLight;
@@ -56,30 +56,91 @@ AreaSample areaSample(const AreaLight& light, const Vec3& x, const Point3& y, do
 }
 
 /// Arvo (1995), "Stratified sampling of spherical triangles": (u1, u2) ↦ a direction uniform over the
-/// spherical triangle ABC (unit vectors), with `area` its solid angle.
-Vec3 sampleSphericalTriangle(const Vec3& A, const Vec3& B, const Vec3& C, double u1, double u2) {
-    auto angleAt = [](const Vec3& P, const Vec3& Q, const Vec3& R) {  // the triangle's angle at vertex P
-        const Vec3 a = glm::cross(P, Q), b = glm::cross(P, R);
-        return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
-    };
-    const double alpha = angleAt(A, B, C), beta = angleAt(B, C, A), gamma = angleAt(C, A, B);
-    const double area = alpha + beta + gamma - kPi;
-    const double subArea = u1 * area;  // the sub-triangle A B Ĉ of this area
-    const double s = std::sin(subArea - alpha), t = std::cos(subArea - alpha);
-    const double u = t - std::cos(alpha);
-    const double v = s + std::sin(alpha) * glm::dot(A, B);  // cos c, c the arc AB
-    const double denominator = (v * s + u * t) * std::sin(alpha);
-    const double q = denominator != 0 ? std::clamp(((v * t - u * s) * std::cos(alpha) - v) / denominator, -1.0, 1.0) : 1.0;
-    const Vec3 Cperp = normalizeOr(C - glm::dot(C, A) * A, anyPerpendicular(A));
-    const Vec3 Chat = q * A + std::sqrt(std::max(0.0, 1 - q * q)) * Cperp;
-    const double z = 1 - u2 * (1 - glm::dot(Chat, B));
-    const Vec3 Bperp = normalizeOr(Chat - glm::dot(Chat, B) * B, anyPerpendicular(B));
-    return glm::normalize(z * B + std::sqrt(std::max(0.0, 1 - z * z)) * Bperp);
+/// spherical triangle ABC (unit vectors). What depends only on the triangle is computed once.
+struct SphericalTriangle {
+    Vec3 A, B, C, Cperp;   ///< Cperp: the unit part of C perpendicular to A
+    double alpha = 0, area = 0, cosAlpha = 1, sinAlpha = 0, cosC = 1;
+
+    SphericalTriangle(const Vec3& a, const Vec3& b, const Vec3& c) : A(a), B(b), C(c) {
+        auto angleAt = [](const Vec3& P, const Vec3& Q, const Vec3& R) {  // the triangle's angle at vertex P
+            const Vec3 u = glm::cross(P, Q), v = glm::cross(P, R);
+            return std::atan2(glm::length(glm::cross(u, v)), glm::dot(u, v));
+        };
+        alpha = angleAt(A, B, C);
+        area = alpha + angleAt(B, C, A) + angleAt(C, A, B) - kPi;  // Girard: the spherical excess
+        cosAlpha = std::cos(alpha);
+        sinAlpha = std::sin(alpha);
+        cosC = glm::dot(A, B);  // cos of the arc c = AB
+        Cperp = normalizeOr(C - glm::dot(C, A) * A, anyPerpendicular(A));
+    }
+
+    Vec3 sample(double u1, double u2) const {
+        const double subArea = u1 * area;  // the sub-triangle A B Ĉ of this area
+        const double s = std::sin(subArea - alpha), t = std::cos(subArea - alpha);
+        const double u = t - cosAlpha;
+        const double v = s + sinAlpha * cosC;
+        const double denominator = (v * s + u * t) * sinAlpha;
+        const double q = denominator != 0 ? std::clamp(((v * t - u * s) * cosAlpha - v) / denominator, -1.0, 1.0) : 1.0;
+        const Vec3 Chat = q * A + std::sqrt(std::max(0.0, 1 - q * q)) * Cperp;  // the new third vertex
+        const double z = 1 - u2 * (1 - glm::dot(Chat, B));                      // cos of the angle from B along B Ĉ
+        const Vec3 Bperp = normalizeOr(Chat - glm::dot(Chat, B) * B, anyPerpendicular(B));
+        return glm::normalize(z * B + std::sqrt(std::max(0.0, 1 - z * z)) * Bperp);
+    }
+};
+
+/// Choose one of several parts by a cumulative weight table with u, and reuse u within the part.
+std::size_t choosePart(const std::vector<double>& cumulative, double& u) {
+    const double total = cumulative.back();
+    std::size_t k = std::size_t(std::lower_bound(cumulative.begin(), cumulative.end(), u * total) - cumulative.begin());
+    k = std::min(k, cumulative.size() - 1);
+    const double lo = k == 0 ? 0 : cumulative[k - 1];
+    const double span = cumulative[k] - lo;
+    u = span > 0 ? std::clamp((u * total - lo) / span, 0.0, 1.0) : 0.5;
+    return k;
 }
 
+/// Uniform points on the light's area from the unit square, with the polygon's fan prepared once.
+class AreaPointMap {
+public:
+    explicit AreaPointMap(const AreaLight& light) : light_(light) {
+        if (light.shape == AreaShape::Polygon) {
+            corners_ = light.corners();
+            double total = 0;
+            for (std::size_t i = 1; i + 1 < corners_.size(); ++i) {
+                total += 0.5 * glm::length(glm::cross(corners_[i] - corners_[0], corners_[i + 1] - corners_[0]));
+                cumulative_.push_back(total);
+            }
+        } else if (light.shape == AreaShape::Disk) {
+            light.tangents(t1_, t2_);
+        }
+    }
+    Point3 operator()(double u1, double u2) const {
+        switch (light_.shape) {
+            case AreaShape::Rectangle: return light_.center + (u1 - 0.5) * light_.edgeU + (u2 - 0.5) * light_.edgeV;
+            case AreaShape::Disk: {
+                double a, b;
+                concentricDisk(u1, u2, a, b);
+                return light_.center + light_.radius * (a * t1_ + b * t2_);
+            }
+            case AreaShape::Polygon: {
+                const std::size_t tri = choosePart(cumulative_, u1);
+                // The square-root map of the unit square onto a triangle (uniform in area).
+                const double r = std::sqrt(u1);
+                return (1 - r) * corners_[0] + r * (1 - u2) * corners_[tri + 1] + r * u2 * corners_[tri + 2];
+            }
+        }
+        return light_.center;
+    }
+
+private:
+    const AreaLight& light_;
+    std::vector<Point3> corners_;
+    std::vector<double> cumulative_;
+    Vec3 t1_{1, 0, 0}, t2_{0, 1, 0};
+};
+
 /// Where the ray x + s ω (s > 0) meets the light's plane; false if it runs parallel or away.
-bool hitPlane(const AreaLight& light, const Vec3& x, const Vec3& omega, Point3& y) {
-    const Vec3 m = light.normal();
+bool hitPlane(const AreaLight& light, const Vec3& m, const Vec3& x, const Vec3& omega, Point3& y) {
     const double denom = glm::dot(m, omega);
     if (denom == 0) return false;
     const double s = glm::dot(m, light.center - x) / denom;
@@ -88,11 +149,11 @@ bool hitPlane(const AreaLight& light, const Vec3& x, const Vec3& omega, Point3& 
     return true;
 }
 
-AreaSample directionSample(const AreaLight& light, const Vec3& x, const Vec3& omega, double weight, bool emits) {
+AreaSample directionSample(const AreaLight& light, const Vec3& m, const Vec3& x, const Vec3& omega, double weight, bool emits) {
     AreaSample s;
     s.l = omega;
     Point3 y;
-    if (!hitPlane(light, x, omega, y)) {
+    if (!hitPlane(light, m, x, omega, y)) {
         s.status = AreaSampleStatus::MissedLight;
         s.y = x + omega;
         return s;
@@ -115,6 +176,7 @@ std::vector<AreaSample> solidAngleSamples(const AreaLight& light, const Vec3& x,
     std::vector<AreaSample> samples;
     samples.reserve(std::size_t(count));
     const bool emits = seesEmittingSide(light, x);
+    const Vec3 m = light.normal();
     if (light.shape == AreaShape::Disk) {
         // The disk's solid angle is a spherical ellipse; we sample the circumscribing cone of its
         // bounding sphere uniformly and let the directions that miss the disk weigh 0 (still unbiased).
@@ -136,29 +198,26 @@ std::vector<AreaSample> solidAngleSamples(const AreaLight& light, const Vec3& x,
             const double cosTheta = 1 - random.next() * (1 - cosMax), phi = 2 * kPi * random.next();
             const double sinTheta = std::sqrt(std::max(0.0, 1 - cosTheta * cosTheta));
             const Vec3 omega = cosTheta * axis + sinTheta * (std::cos(phi) * t1 + std::sin(phi) * t2);
-            samples.push_back(directionSample(light, x, omega, coneSolidAngle / count, emits));
+            samples.push_back(directionSample(light, m, x, omega, coneSolidAngle / count, emits));
         }
         return samples;
     }
     // Polygons: the fan of spherical triangles (corner 0, i, i + 1), one chosen by its solid angle.
     std::vector<Vec3> p = light.corners();
     for (Vec3& v : p) v = glm::normalize(v - x);
+    std::vector<SphericalTriangle> triangles;
     std::vector<double> cumulative;
     double total = 0;
     for (std::size_t i = 1; i + 1 < p.size(); ++i) {
-        total += polygonSolidAngle({p[0], p[i], p[i + 1]});
+        triangles.emplace_back(p[0], p[i], p[i + 1]);
+        total += polygonSolidAngle({p[0], p[i], p[i + 1]});  // Van Oosterom–Strackee: accurate for small ones
         cumulative.push_back(total);
     }
     for (int k = 0; k < count; ++k) {
         double u1 = random.next();
         const double u2 = random.next();
-        std::size_t tri = std::size_t(std::lower_bound(cumulative.begin(), cumulative.end(), u1 * total) - cumulative.begin());
-        tri = std::min(tri, cumulative.size() - 1);
-        const double lo = tri == 0 ? 0 : cumulative[tri - 1];
-        const double span = cumulative[tri] - lo;
-        u1 = span > 0 ? std::clamp((u1 * total - lo) / span, 0.0, 1.0) : 0.5;  // reuse u1 within the triangle
-        const Vec3 omega = sampleSphericalTriangle(p[0], p[tri + 1], p[tri + 2], u1, u2);
-        samples.push_back(directionSample(light, x, omega, total / count, emits));
+        const std::size_t tri = choosePart(cumulative, u1);
+        samples.push_back(directionSample(light, m, x, triangles[tri].sample(u1, u2), total / count, emits));
     }
     return samples;
 }
@@ -167,36 +226,7 @@ std::vector<AreaSample> solidAngleSamples(const AreaLight& light, const Vec3& x,
 
 double AreaSample::diffuseWeight(const Vec3& n) const { return weight * std::max(0.0, glm::dot(n, l)); }
 
-Point3 pointOnAreaLight(const AreaLight& light, double u1, double u2) {
-    switch (light.shape) {
-        case AreaShape::Rectangle: return light.center + (u1 - 0.5) * light.edgeU + (u2 - 0.5) * light.edgeV;
-        case AreaShape::Disk: {
-            double a, b;
-            concentricDisk(u1, u2, a, b);
-            Vec3 t1, t2;
-            light.tangents(t1, t2);
-            return light.center + light.radius * (a * t1 + b * t2);
-        }
-        case AreaShape::Polygon: {
-            const std::vector<Point3> v = light.corners();
-            double total = 0;
-            std::vector<double> cumulative;
-            for (std::size_t i = 1; i + 1 < v.size(); ++i) {
-                total += 0.5 * glm::length(glm::cross(v[i] - v[0], v[i + 1] - v[0]));
-                cumulative.push_back(total);
-            }
-            std::size_t tri = std::size_t(std::lower_bound(cumulative.begin(), cumulative.end(), u1 * total) - cumulative.begin());
-            tri = std::min(tri, cumulative.size() - 1);
-            const double lo = tri == 0 ? 0 : cumulative[tri - 1];
-            const double span = cumulative[tri] - lo;
-            const double s = span > 0 ? std::clamp((u1 * total - lo) / span, 0.0, 1.0) : 0.5;
-            // The square-root map of the unit square onto a triangle (uniform in area).
-            const double r = std::sqrt(s);
-            return (1 - r) * v[0] + r * (1 - u2) * v[tri + 1] + r * u2 * v[tri + 2];
-        }
-    }
-    return light.center;
-}
+Point3 pointOnAreaLight(const AreaLight& light, double u1, double u2) { return AreaPointMap(light)(u1, u2); }
 
 std::vector<AreaSample> sampleAreaLight(const AreaLight& light, const Vec3& x, AreaEstimator estimator, int count,
                                         std::uint64_t seed) {
@@ -204,6 +234,8 @@ std::vector<AreaSample> sampleAreaLight(const AreaLight& light, const Vec3& x, A
     SampleSequence random(seed);
     std::vector<AreaSample> samples;
     const double area = light.area();
+    const AreaPointMap pointOnLight(light);
+    const Vec3 m = light.normal();
     switch (estimator) {
         case AreaEstimator::ClosedForm:  // not a sampler: the shading path never asks; give the stratified set
         case AreaEstimator::Stratified: {
@@ -212,7 +244,7 @@ std::vector<AreaSample> sampleAreaLight(const AreaLight& light, const Vec3& x, A
             for (int i = 0; i < k; ++i)
                 for (int j = 0; j < k; ++j) {
                     const double u1 = (i + random.next()) / k, u2 = (j + random.next()) / k;
-                    samples.push_back(areaSample(light, x, pointOnAreaLight(light, u1, u2), area, k * k));
+                    samples.push_back(areaSample(light, m, x, pointOnLight(u1, u2), area, k * k));
                 }
             return samples;
         }
@@ -220,7 +252,7 @@ std::vector<AreaSample> sampleAreaLight(const AreaLight& light, const Vec3& x, A
             samples.reserve(std::size_t(count));
             for (int i = 0; i < count; ++i) {
                 const double u1 = random.next(), u2 = random.next();
-                samples.push_back(areaSample(light, x, pointOnAreaLight(light, u1, u2), area, count));
+                samples.push_back(areaSample(light, m, x, pointOnLight(u1, u2), area, count));
             }
             return samples;
         }

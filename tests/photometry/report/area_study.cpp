@@ -77,7 +77,7 @@ void areaStudy(const Options& options) {
         for (int e = 0; e < 3; ++e) {
             Series byCount{std::string(toString(estimators[e])), {}, {}, colours[e]}, byTime = byCount;
             for (int n : counts) {
-                const int trials = options.quick ? 40 : (n <= 1024 ? 400 : 100);
+                const int trials = options.quick ? 40 : (n <= 1024 ? 2000 : 400);
                 double sum2 = 0;
                 const auto start = std::chrono::steady_clock::now();
                 for (int t = 0; t < trials; ++t) {

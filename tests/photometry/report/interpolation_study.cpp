@@ -83,14 +83,16 @@ void interpolationStudy(const Options& options) {
         rmsChart.series.push_back(rms);
         maxChart.series.push_back(mx);
     }
-    // Reference slopes through the 10° points: h¹, h², h³.
-    const Rgb grey{120, 120, 120};
+    // Reference slopes through each method's 10° point (a little above it): h¹, h², h³.
     for (Chart* c : {&rmsChart, &maxChart}) {
+        c->legendAtBottom = true;
         const char* labels[] = {"slope 1 (h)", "slope 2 (h^2)", "slope 3 (h^3)"};
         for (int m = 0; m < 3; ++m) {
             const auto& s = c->series[std::size_t(m)];
             const double y10 = s.y[3];  // step 10°
-            c->series.push_back(slopeLine(labels[m], m + 1, 10, y10 * 1.6, 0.5, 30, grey));
+            const Rgb light{(unsigned char)((colours[m].r + 255) / 2), (unsigned char)((colours[m].g + 255) / 2),
+                            (unsigned char)((colours[m].b + 255) / 2)};
+            c->series.push_back(slopeLine(labels[m], m + 1, 10, y10 * 1.6, 0.5, 30, light));
         }
     }
     writeChartsPng({rmsChart, maxChart}, 2, options.outDir + "/photometry-interpolation.png");

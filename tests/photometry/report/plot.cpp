@@ -166,8 +166,8 @@ void drawChart(Canvas& canvas, const Chart& chart, int ox, int oy, int w, int h)
     double widest = 0;
     for (const Series& s : chart.series) widest = std::max(widest, Canvas::textWidth(s.label, scale));
     for (const auto& n : chart.notes) widest = std::max(widest, Canvas::textWidth(n, scale) - 34);
-    const double lx = right - widest - 52, ly = top + 8;
     const double rows = double(chart.series.size() + chart.notes.size());
+    const double lx = right - widest - 52, ly = chart.legendAtBottom ? bottom - rows * 20 - 10 : top + 8;
     canvas.fillRect(lx - 8, ly - 6, right - 4, ly + rows * 20 + 2, Rgb{255, 255, 255});
     double row = ly;
     for (const Series& s : chart.series) {

@@ -22,6 +22,7 @@ struct Chart {
     std::string title, xLabel, yLabel;
     std::vector<Series> series;
     std::vector<std::string> notes;  ///< extra lines under the legend
+    bool legendAtBottom = false;     ///< bottom-right instead of top-right (where the data leave room)
 };
 
 /// Charts side by side in a grid of `columns`, each `width` × `height` pixels, saved as PNG.
