@@ -1,9 +1,12 @@
 # lightlab_fast: core's fast path (DESIGN section 2). Its SIMD kernels are compiled once per
 # instruction set by Google Highway (foreach_target) and chosen at run time, so a release build needs
 # no -march flag and runs on any x86-64 or ARM64 (docs/performance.md, "Why Highway").
+# Global: lightlab_fast is static, so whoever links it (lab/, bench/, tests/) links libhwy too.
 find_package(hwy CONFIG QUIET)
-if(NOT TARGET hwy::hwy)
-  pkg_check_modules(HWY REQUIRED IMPORTED_TARGET libhwy)
+if(TARGET hwy::hwy)
+  set_target_properties(hwy::hwy PROPERTIES IMPORTED_GLOBAL TRUE)
+else()
+  pkg_check_modules(HWY REQUIRED IMPORTED_TARGET GLOBAL libhwy)
   add_library(hwy::hwy ALIAS PkgConfig::HWY)
 endif()
 

@@ -1,0 +1,99 @@
+// `lightlab bench` as scripts use it (DESIGN section 4): the CSV's contract columns, one row per
+// scene, path and variant, the exact variant named "exact", and the pictures written. Run with
+// --smoke (tiny images): this checks the pipeline, never a speed.
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+std::vector<std::string> splitCsvLine(const std::string& line) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) cells.push_back(cell);
+    if (!line.empty() && line.back() == ',') cells.push_back("");
+    return cells;
+}
+
+int run(const std::string& command) { return std::system(command.c_str()); }
+
+}  // namespace
+
+TEST_CASE("lightlab bench --smoke writes the contract CSV, the growth CSV and both pictures", "[fast][bench]") {
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "lightlab-bench-test";
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    const std::string csv = (dir / "out.csv").string(), png = (dir / "out.png").string();
+    const std::string command = std::string(LIGHTLAB_BIN) + " bench --smoke --csv " + csv + " --plot " + png + " > " +
+                                (dir / "stdout.txt").string() + " 2> " + (dir / "stderr.txt").string();
+    REQUIRE(run(command) == 0);
+
+    std::ifstream in(csv);
+    std::string header;
+    REQUIRE(std::getline(in, header));
+    const std::string contract = "scene,path,variant,threads,pixel_lights_per_s,ns_per_pixel_light,max_abs_err,rms_err,"
+                                 "max_level_diff,speedup_vs_naive";
+    CHECK(header.rfind(contract, 0) == 0);
+    const auto columns = splitCsvLine(header);
+    std::set<std::string> keys, paths;
+    bool s1Exact = false, s1Naive = false;
+    std::string line;
+    while (std::getline(in, line)) {
+        const auto cells = splitCsvLine(line);
+        REQUIRE(cells.size() == columns.size());
+        INFO(line);
+        CHECK(keys.insert(cells[0] + "," + cells[1] + "," + cells[2]).second);  // one row per scene, path, variant
+        paths.insert(cells[1]);
+        CHECK(std::stod(cells[4]) > 0);                                       // pixel_lights_per_s
+        CHECK(std::stod(cells[5]) == Approx(1e9 / std::stod(cells[4])).epsilon(1e-4));  // ns per pixel-light
+        CHECK(std::stoi(cells[3]) >= 1);
+        if (cells[0] == "S1" && cells[1] == "fast" && cells[2] == "exact") {
+            s1Exact = true;
+            CHECK(std::stoi(cells[8]) <= 1);   // the exact variant: ≤ 1 level off the cone edges
+            CHECK(!cells[9].empty());           // a naive baseline was measured in the same run
+        }
+        if (cells[0] == "S1" && cells[1] == "naive") {
+            s1Naive = true;
+            CHECK(std::stod(cells[9]) == Approx(1.0));
+        }
+        if (cells[1] == "explained" && cells[2] == "double") CHECK(std::stod(cells[6]) == 0);  // it is the reference
+    }
+    CHECK(s1Exact);
+    CHECK(s1Naive);
+    CHECK(paths == std::set<std::string>{"naive", "explained", "fast"});
+
+    std::ifstream growth((dir / "out-growth.csv").string());
+    std::string growthHeader;
+    REQUIRE(std::getline(growth, growthHeader));
+    CHECK(growthHeader.rfind("kind,path,variant,threads,lights,width,height", 0) == 0);
+    int growthRows = 0;
+    while (std::getline(growth, line)) ++growthRows;
+    CHECK(growthRows >= 4);
+
+    for (const auto& picture : {dir / "out.png", dir / "out-growth.png"}) {
+        REQUIRE(std::filesystem::exists(picture));
+        std::ifstream f(picture, std::ios::binary);
+        char magic[8] = {};
+        f.read(magic, 8);
+        CHECK(std::string(magic + 1, 3) == "PNG");
+    }
+    // The table goes to stdout, with the summary.
+    std::ifstream out((dir / "stdout.txt").string());
+    const std::string text((std::istreambuf_iterator<char>(out)), std::istreambuf_iterator<char>());
+    CHECK(text.find("S1, exact:") != std::string::npos);
+    CHECK(text.find("arithmetic bound") != std::string::npos);
+}
+
+TEST_CASE("lightlab bench rejects what it does not know", "[fast][bench]") {
+    CHECK(run(std::string(LIGHTLAB_BIN) + " bench --frobnicate > /dev/null 2>&1") != 0);
+    CHECK(run(std::string(LIGHTLAB_BIN) + " bench --threads zero > /dev/null 2>&1") != 0);
+    CHECK(run(std::string(LIGHTLAB_BIN) + " bench --smoke --no-growth /nonexistent/scene.json > /dev/null 2>&1") != 0);
+}
