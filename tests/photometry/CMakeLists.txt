@@ -29,6 +29,7 @@ add_executable(lightlab_photometry_report
   report/interpolation_study.cpp
   report/area_study.cpp
   report/ies_flux_study.cpp
+  report/polar_study.cpp
   report/plot.cpp)
 target_include_directories(lightlab_photometry_report PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/report)
 target_link_libraries(lightlab_photometry_report PRIVATE lightlab::core PkgConfig::STB)

@@ -189,6 +189,63 @@ void drawChart(Canvas& canvas, const Chart& chart, int ox, int oy, int w, int h)
 
 }  // namespace
 
+void writePolarPng(const std::vector<PolarChart>& charts, int columns, const std::string& path, int size) {
+    const int rows = (int(charts.size()) + columns - 1) / columns;
+    Canvas canvas(size * std::min(columns, int(charts.size())), (size + 60) * rows);
+    const Rgb ink{40, 40, 40}, grid{215, 215, 215};
+    const double scale = 2.0, pi = 3.14159265358979323846;
+    for (std::size_t k = 0; k < charts.size(); ++k) {
+        const PolarChart& chart = charts[k];
+        const double ox = double(k % std::size_t(columns)) * size, oy = double(k / std::size_t(columns)) * (size + 60);
+        const double cx = ox + size / 2.0, cy = oy + 70 + size / 2.0, radius = size / 2.0 - 40;
+        double peak = 0;
+        for (const auto& c : chart.curves)
+            for (double v : c.value) peak = std::max(peak, v);
+        // A round scale: the peak up to 1, 2 or 5 × 10^k, rings at quarters.
+        const double decade = std::pow(10.0, std::floor(std::log10(std::max(peak, 1e-300))));
+        double top = decade;
+        for (double m : {1.0, 2.0, 2.5, 5.0, 10.0})
+            if (m * decade >= peak) { top = m * decade; break; }
+        for (int ring = 1; ring <= 4; ++ring) {
+            const double r = radius * ring / 4;
+            for (int i = 0; i < 180; ++i) {
+                const double a0 = 2 * pi * i / 180, a1 = 2 * pi * (i + 1) / 180;
+                canvas.line(cx + r * std::cos(a0), cy + r * std::sin(a0), cx + r * std::cos(a1), cy + r * std::sin(a1), 1, grid);
+            }
+            char label[48];
+            std::snprintf(label, sizeof label, "%g %s", top * ring / 4, chart.unit.c_str());
+            canvas.text(cx + 0.71 * r + 4, cy - 0.71 * r - 12, label, 1.5, Rgb{120, 120, 120});  // beside the 135° spoke
+        }
+        for (int a = 0; a < 360; a += 30) {  // spokes every 30° from the axis (down)
+            const double t = a * pi / 180;
+            canvas.line(cx, cy, cx + radius * std::sin(t), cy + radius * std::cos(t), 1, grid);
+        }
+        canvas.text(cx - 6, cy + radius + 6, "0", 1.5, Rgb{120, 120, 120});
+        canvas.text(cx + radius + 4, cy - 6, "90", 1.5, Rgb{120, 120, 120});
+        canvas.text(cx - 10, cy - radius - 16, "180", 1.5, Rgb{120, 120, 120});
+        for (const auto& c : chart.curves)
+            for (std::size_t i = 0; i + 1 < c.angleDeg.size(); ++i) {
+                auto at = [&](std::size_t j, double& x, double& y) {
+                    const double t = c.angleDeg[j] * pi / 180, r = radius * c.value[j] / top;
+                    x = cx + r * std::sin(t);
+                    y = cy + r * std::cos(t);  // the axis points down the page
+                };
+                double ax, ay, bx, by;
+                at(i, ax, ay);
+                at(i + 1, bx, by);
+                canvas.line(ax, ay, bx, by, 2.5, c.color);
+            }
+        canvas.text(ox + 12, oy + 10, chart.title, scale, ink);
+        double row = oy + 36;
+        for (const auto& c : chart.curves) {
+            canvas.line(ox + 12, row + 7, ox + 36, row + 7, 2.5, c.color);
+            canvas.text(ox + 42, row, c.label, scale, ink);
+            row += 20;
+        }
+    }
+    writePng(path, canvas.width(), canvas.height(), canvas.rgba());
+}
+
 Series slopeLine(const std::string& label, double slope, double x0, double y0, double xMin, double xMax, Rgb color) {
     Series s;
     s.label = label;

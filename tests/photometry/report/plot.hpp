@@ -29,6 +29,18 @@ struct Chart {
 /// Both axes are logarithmic (every value must be > 0; others are skipped).
 void writeChartsPng(const std::vector<Chart>& charts, int columns, const std::string& path, int width = 760, int height = 560);
 
+/// A polar diagram as on luminaire data sheets: the light's axis points down, angles from it.
+struct PolarCurve {
+    std::string label;
+    std::vector<double> angleDeg, value;  ///< signed angle from the axis (right: +), value ≥ 0
+    Rgb color;
+};
+struct PolarChart {
+    std::string title, unit;  ///< unit for the ring labels ("cd")
+    std::vector<PolarCurve> curves;
+};
+void writePolarPng(const std::vector<PolarChart>& charts, int columns, const std::string& path, int size = 560);
+
 /// A reference line y = y0 · (x / x0)^slope over [xMin, xMax], for "N^-1/2" and the like.
 Series slopeLine(const std::string& label, double slope, double x0, double y0, double xMin, double xMax, Rgb color);
 

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
         lightlab::report::interpolationStudy(options);
         lightlab::report::areaStudy(options);
         lightlab::report::iesFluxStudy(options);
+        lightlab::report::polarStudy(options);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return 1;

@@ -15,6 +15,8 @@ struct Options {
 void interpolationStudy(const Options&);
 /// Error of each area-light estimator against the closed form, per sample count and per time.
 void areaStudy(const Options&);
+/// Polar diagrams (C0–C180 and C90–C270 sections) of four real IES files, through polarSection.
+void polarStudy(const Options&);
 /// The integrated flux of the real IES files by each interpolation, next to the declared lumens.
 void iesFluxStudy(const Options&);
 
