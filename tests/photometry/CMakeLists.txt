@@ -20,7 +20,7 @@ if(TARGET lightlab)
   # The CLI test runs the real program (`lightlab check FILE.ies`), built by the same build.
   target_compile_definitions(lightlab_photometry_tests PRIVATE LIGHTLAB_EXECUTABLE="$<TARGET_FILE:lightlab>")
 endif()
-catch_discover_tests(lightlab_photometry_tests TEST_PREFIX "photometry: ")
+catch_discover_tests(lightlab_photometry_tests TEST_PREFIX "photometry.")
 
 # The measurement tool behind docs/images/photometry-*.png (not a test: it measures, it does not judge).
 #   lightlab_photometry_report [--quick] [--out DIR]   (default DIR: docs/images of the source tree)
@@ -35,5 +35,5 @@ target_include_directories(lightlab_photometry_report PRIVATE ${CMAKE_CURRENT_SO
 target_link_libraries(lightlab_photometry_report PRIVATE lightlab::core PkgConfig::STB)
 target_compile_definitions(lightlab_photometry_report PRIVATE LIGHTLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # Smoke test: the tool runs and writes its files (its numbers are checked by the unit tests above).
-add_test(NAME "photometry: report tool writes its CSV and PNG files (quick)"
+add_test(NAME "photometry.report tool writes its CSV and PNG files (quick)"
          COMMAND lightlab_photometry_report --quick --out ${CMAKE_CURRENT_BINARY_DIR}/report-quick)

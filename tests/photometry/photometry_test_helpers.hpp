@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <unistd.h>
 #include <string>
 #include <vector>
 
@@ -12,13 +13,23 @@ namespace lightlab::test {
 inline std::string iesDir() { return std::string(LIGHTLAB_SOURCE_DIR) + "/data/ies"; }
 inline std::string iesPath(const std::string& name) { return iesDir() + "/" + name; }
 
-/// A fresh, empty folder under the system's temp folder for files a test writes.
-inline std::filesystem::path scratchDir(const std::string& name) {
-    const auto dir = std::filesystem::temp_directory_path() / ("lightlab-photometry-" + name);
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
-    return dir;
-}
+/// A fresh, empty folder under the system's temp folder for the files a test writes, removed again
+/// when it goes out of scope; the process id keeps tests that ctest runs in parallel (one process
+/// each) out of each other's way.
+struct ScratchDir : std::filesystem::path {
+    explicit ScratchDir(const std::string& name)
+        : std::filesystem::path(std::filesystem::temp_directory_path() /
+                                ("lightlab-photometry-" + name + "-" + std::to_string(::getpid()))) {
+        std::filesystem::remove_all(*this);
+        std::filesystem::create_directories(*this);
+    }
+    ScratchDir(const ScratchDir&) = delete;
+    ScratchDir& operator=(const ScratchDir&) = delete;
+    ~ScratchDir() {
+        std::error_code ignored;
+        std::filesystem::remove_all(*this, ignored);
+    }
+};
 
 inline void writeFile(const std::filesystem::path& path, const std::string& bytes) {
     std::ofstream out(path, std::ios::binary);

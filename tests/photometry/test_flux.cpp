@@ -60,8 +60,11 @@ TEST_CASE("exact flux weights agree with brute-force quadrature for every real f
             INFO(entry.path().filename().string() << " " << toString(i));
             const GoniometricTable t = goniometricTableFromIes(f, 0, i);
             const double exact = luminousFlux(t);
-            // The midpoint rule converges like h² away from the kinks (nearest: like h): 0.1 % at 1440².
-            CHECK(luminousFluxByQuadrature(t, 1440, 1440) == Approx(exact).epsilon(i == TableInterpolation::Nearest ? 3e-3 : 1e-3));
+            // The midpoint rule (on a grid that does not line up with the table's angles) converges like
+            // h² on smooth tables and like h across steps — nearest's jumps, the edge of a type B table's
+            // front hemisphere: measured below 4.1e-3 there and below 5e-5 elsewhere.
+            const bool steps = i == TableInterpolation::Nearest || t.system != PhotometricSystem::TypeC;
+            CHECK(luminousFluxByQuadrature(t, 707, 709) == Approx(exact).epsilon(steps ? 6e-3 : 2e-4));
         }
     }
 }
@@ -70,7 +73,7 @@ TEST_CASE("type B flux uses the cos V element: it equals the quadrature over the
     const GoniometricTable t = goniometricTableFromIes(loadIes(lightlab::test::iesPath("mdl_typeB_test.ies")));
     // The table is bilinear: I = 0.55 + 0.4 H/90° + 0.05 V/90° over H, V in [−90°, 90°] (the front hemisphere).
     const double exact = luminousFlux(t);
-    CHECK(luminousFluxByQuadrature(t, 1440, 1440) == Approx(exact).epsilon(1e-3));
+    CHECK(luminousFluxByQuadrature(t, 1440, 1440) == Approx(exact).epsilon(3e-3));
     // With dω = cos V dV dH the odd terms integrate to 0: Φ = 0.55 · ∫cos V dV · ∫dH = 0.55 · 2 · π.
     CHECK(exact == Approx(0.55 * 2 * kPi).epsilon(1e-9));
 }

@@ -105,7 +105,7 @@ TEST_CASE("TILT=INCLUDE: geometry, angles and factors are read and scale the tab
 }
 
 TEST_CASE("TILT=<file> reads the tilt data from a file next to the IES file", "[ies][reader][tilt]") {
-    const auto dir = lightlab::test::scratchDir("tilt-file");
+    const lightlab::test::ScratchDir dir("tilt-file");
     lightlab::test::writeFile(dir / "lamp.tlt", "2\r\n2\r\n0 90\r\n1 0.6\r\n");
     const std::string ies = "IESNA:LM-63-1995\n[TEST] t\n[MANUFAC] m\n" + body("TILT=lamp.tlt");
     lightlab::test::writeFile(dir / "lum.ies", ies);

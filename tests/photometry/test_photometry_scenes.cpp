@@ -24,21 +24,21 @@ std::string errorOfLight(const fs::path& dir, const std::string& light) {
     return lightlab::test::errorOf([&] { sceneWithLight(dir, light); });
 }
 
-fs::path sceneDirWithIes() {
-    const fs::path dir = lightlab::test::scratchDir("scenes");
+/// Fills `dir` with the IES files the scene tests name.
+void addIesFiles(const fs::path& dir) {
     fs::create_directories(dir / "ies");
     fs::copy_file(lightlab::test::iesPath("ael_asa_roadway_ASA_15M_R2.ies"), dir / "ies" / "road.ies");
     fs::copy_file(lightlab::test::iesPath("mdl_typeB_test_file_format_error.ies"), dir / "ies" / "broken.ies");
     lightlab::test::writeFile(dir / "ies" / "tilted.ies",
                               "IESNA:LM-63-1995\n[TEST] t\n[MANUFAC] m\nTILT=INCLUDE\n1\n2\n0 90\n1 0.5\n"
                               "1 1000 1 2 1 1 2 0 0 0\n1 1 10\n0 90\n0\n100 100\n");
-    return dir;
 }
 
 }  // namespace
 
 TEST_CASE("\"ies\" is read relative to the scene file, with frame, scale and interpolation", "[scene][goniometric]") {
-    const fs::path dir = sceneDirWithIes();
+    const lightlab::test::ScratchDir dir("scenes");
+    addIesFiles(dir);
     const Scene scene = sceneWithLight(dir, R"({"type": "goniometric", "name": "road", "position": [0, 5, 0],
         "axis": [0, -1, 0], "phi_zero": [0, 0, 1], "intensity": [0.001, 0.001, 0.001], "attenuation": [0, 0, 1],
         "ies": "ies/road.ies", "interpolation": "catmull-rom"})");
@@ -61,7 +61,8 @@ TEST_CASE("\"ies\" is read relative to the scene file, with frame, scale and int
 }
 
 TEST_CASE("tilt_deg scales an IES file with TILT data by its factor at that tilt", "[scene][goniometric][tilt]") {
-    const fs::path dir = sceneDirWithIes();
+    const lightlab::test::ScratchDir dir("scenes");
+    addIesFiles(dir);
     const Scene scene = sceneWithLight(dir, R"({"type": "goniometric", "position": [0, 1, 0], "ies": "ies/tilted.ies", "tilt_deg": 45})");
     const auto& tilted = std::get<GoniometricLight>(scene.lights[0].kind);
     CHECK(tilted.tiltDeg == 45);
@@ -69,7 +70,8 @@ TEST_CASE("tilt_deg scales an IES file with TILT data by its factor at that tilt
 }
 
 TEST_CASE("bad goniometric fields are errors naming the file, the field and the problem", "[scene][goniometric][errors]") {
-    const fs::path dir = sceneDirWithIes();
+    const lightlab::test::ScratchDir dir("scenes");
+    addIesFiles(dir);
     const std::string scene = (dir / "scene.json").string();
     struct Case {
         const char* light;
@@ -108,7 +110,7 @@ TEST_CASE("bad goniometric fields are errors naming the file, the field and the 
 }
 
 TEST_CASE("area lights: rectangle, disk and polygon with sides and estimators", "[scene][area]") {
-    const fs::path dir = lightlab::test::scratchDir("area-scenes");
+    const lightlab::test::ScratchDir dir("area-scenes");
     const Scene scene = parseScene(R"({"lights": [
         {"type": "area", "shape": "rectangle", "center": [0, 2, 0], "u": [1, 0, 0], "v": [0, 0, 1], "estimator": "closed-form"},
         {"type": "area", "shape": "disk", "center": [0, 2, 0], "normal": [0, -2, 0], "radius": 0.25, "two_sided": true,
@@ -139,7 +141,7 @@ TEST_CASE("area lights: rectangle, disk and polygon with sides and estimators", 
 }
 
 TEST_CASE("bad area fields are errors naming the field and the value", "[scene][area][errors]") {
-    const fs::path dir = lightlab::test::scratchDir("area-errors");
+    const lightlab::test::ScratchDir dir("area-errors");
     struct Case {
         const char* light;
         std::vector<std::string> expected;
@@ -174,7 +176,8 @@ TEST_CASE("bad area fields are errors naming the field and the value", "[scene][
 }
 
 TEST_CASE("goniometric and area lights survive a save and reload", "[scene][roundtrip]") {
-    const fs::path dir = sceneDirWithIes();
+    const lightlab::test::ScratchDir dir("scenes");
+    addIesFiles(dir);
     const std::string path = (dir / "scene.json").string();
     const Scene original = parseScene(R"({"lights": [
         {"type": "goniometric", "position": [0, 5, 0], "ies": "ies/road.ies", "interpolation": "nearest", "phi_zero": [0, 0, 1]},
