@@ -62,6 +62,9 @@ struct CrossSectionDrag {
 struct FrameStats {
     std::deque<double> recentMs;  ///< the last 120 frames
     std::vector<double> sessionMs; ///< since the last reset (script: reset_frame_stats)
+    /// Where the time of the session's frames went: building the UI, rendering images, drawing + swap.
+    double sessionUiMs = 0, sessionImagesMs = 0, sessionDrawMs = 0;
+    void reset() { sessionMs.clear(); sessionUiMs = sessionImagesMs = sessionDrawMs = 0; }
     void add(double ms);
     double averageMs() const;
     double medianMs() const;  ///< of the recent frames (what the status line shows: robust to one slow frame)

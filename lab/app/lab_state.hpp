@@ -36,7 +36,7 @@ enum class CrossSectionPlane { NormalEye, NormalLight };
 /// The two sides of the comparison: -1 is the scene as edited now, k ≥ 0 the scene's variant k.
 struct CompareSelection {
     int a = -1, b = 0;
-    float gain = 4;  ///< the difference image shows gain · |A − B|
+    float gain = 2;  ///< the difference image shows gain · |A − B|
 };
 
 struct LabState {

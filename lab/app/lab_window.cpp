@@ -153,7 +153,10 @@ int runLabWindow(const LabOptions& opt, std::vector<ScriptAction> script) {
             adapter.newFrame(window.getSize(), pass == 0 ? dt : 1e-4f);
             ImGui_ImplOpenGL3_NewFrame();
             ImGui::NewFrame();
+            const auto uiStart = Clock::now();
             buildUi(ctx);
+            const auto imagesStart = Clock::now();
+            ctx.frames.sessionUiMs += std::chrono::duration<double, std::milli>(imagesStart - uiStart).count();
             if (ctx.state.revisions.lighting != ctx.lastSeenLighting || ctx.state.revisions.geometry != ctx.lastSeenGeometry) {
                 ctx.lastChangeSeconds = ctx.timeSeconds;
                 ctx.lastSeenLighting = ctx.state.revisions.lighting;
@@ -162,8 +165,10 @@ int runLabWindow(const LabOptions& opt, std::vector<ScriptAction> script) {
             ctx.images.process(ctx.interacting(), ctx.interacting() ? kInteractiveBudgetMs : kRefineBudgetMs, complete);
             ui::updateDifferenceImage(ctx);
             ctx.images.endFrame();
+            ctx.frames.sessionImagesMs += std::chrono::duration<double, std::milli>(Clock::now() - imagesStart).count();
             if (pass == 0) ImGui::EndFrame();
         }
+        const auto drawStart = Clock::now();
         ImGui::Render();
 
         window.clear(sf::Color(10, 10, 12));
@@ -175,6 +180,7 @@ int runLabWindow(const LabOptions& opt, std::vector<ScriptAction> script) {
             exitCode = 1;
         }
         window.display();
+        ctx.frames.sessionDrawMs += std::chrono::duration<double, std::milli>(Clock::now() - drawStart).count();
         ctx.frames.add(std::chrono::duration<double, std::milli>(Clock::now() - frameStart).count());
 
         if (ctx.requestQuit || lastFrame) window.close();

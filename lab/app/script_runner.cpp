@@ -1,5 +1,6 @@
 #include "script_runner.hpp"
 
+#include <cmath>
 #include <iostream>
 #include <map>
 
@@ -17,16 +18,16 @@ using Json = nlohmann::json;
 sf::Event mouseMove(ImVec2 p) {
     sf::Event e;
     e.type = sf::Event::MouseMoved;
-    e.mouseMove.x = int(p.x);
-    e.mouseMove.y = int(p.y);
+    e.mouseMove.x = int(std::lround(p.x));
+    e.mouseMove.y = int(std::lround(p.y));
     return e;
 }
 sf::Event mouseButton(bool down, ImVec2 p) {
     sf::Event e;
     e.type = down ? sf::Event::MouseButtonPressed : sf::Event::MouseButtonReleased;
     e.mouseButton.button = sf::Mouse::Left;
-    e.mouseButton.x = int(p.x);
-    e.mouseButton.y = int(p.y);
+    e.mouseButton.x = int(std::lround(p.x));
+    e.mouseButton.y = int(std::lround(p.y));
     return e;
 }
 sf::Event keyEvent(bool down, sf::Keyboard::Key code, bool shift) {
@@ -282,10 +283,12 @@ void ScriptRunner::run(const ScriptAction& a, AppContext& ctx, FramePlan& plan) 
         plan.events.push_back(keyEvent(true, *key, shift));
         plan.events.push_back(keyEvent(false, *key, shift));
         if (shift) plan.events.push_back(keyEvent(false, sf::Keyboard::LShift, false));
+        // ImGui 1.86 sees a key pressed again only after a frame with it up.
+        pending_.push_back([](AppContext&, FramePlan&) {});
     } else if (name == "wait_frames") {
         wait_ = std::max(0, int(number(j, "n")));
     } else if (name == "reset_frame_stats") {
-        ctx.frames.sessionMs.clear();
+        ctx.frames.reset();
     } else if (name == "dump_state") {
         const std::string file = text(j, "file");
         plan.complete = true;

@@ -56,6 +56,9 @@ Json frameJson(const FrameStats& f) {
         j["session_median_ms"] = s[s.size() / 2];
         j["session_p95_ms"] = s[std::min(s.size() - 1, s.size() * 95 / 100)];
         j["session_max_ms"] = s.back();
+        j["session_ui_ms_per_frame"] = f.sessionUiMs / double(s.size());
+        j["session_images_ms_per_frame"] = f.sessionImagesMs / double(s.size());
+        j["session_draw_ms_per_frame"] = f.sessionDrawMs / double(s.size());
     }
     return j;
 }

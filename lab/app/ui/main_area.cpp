@@ -23,13 +23,19 @@ void drawMainArea(AppContext& ctx) {
     switch (ctx.mainView) {
         case MainView::Scene3D: drawView3D(ctx, content); break;
         case MainView::TermTable:
-            ImGui::SetCursorScreenPos(ImVec2(content.min.x + 8, content.min.y + 8));
-            drawTermTable(ctx, ImVec2(content.size.x - 16, content.size.y - 16));
+        case MainView::Compare: {
+            // The big versions of the image panels, with the usual padding.
+            ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(10, 10));
+            ImGui::BeginChild("##mainpanel", inner, false, ImGuiWindowFlags_AlwaysUseWindowPadding | ImGuiWindowFlags_NoScrollbar);
+            const ImVec2 avail = ImGui::GetContentRegionAvail();
+            if (ctx.state.presentation) ImGui::Dummy(ImVec2(1, 90));  // below the presentation title
+            const ImVec2 rest = ImGui::GetContentRegionAvail();
+            if (ctx.mainView == MainView::TermTable) drawTermTable(ctx, ctx.state.presentation ? rest : avail);
+            else drawComparison(ctx, ctx.state.presentation ? rest : avail);
+            ImGui::EndChild();
+            ImGui::PopStyleVar();
             break;
-        case MainView::Compare:
-            ImGui::SetCursorScreenPos(ImVec2(content.min.x + 8, content.min.y + 8));
-            drawComparison(ctx, ImVec2(content.size.x - 16, content.size.y - 16));
-            break;
+        }
     }
     drawErrorBanner(ctx, content);
     if (ctx.state.presentation) drawPresentationOverlay(ctx);

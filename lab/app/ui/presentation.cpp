@@ -23,10 +23,13 @@ void drawPresentationOverlay(AppContext& ctx) {
     ImGui::PopFont();
     const std::string description = st.scene.description.get(lang);
     if (!description.empty()) {
-        const float wrap = display.x * 0.42f;
+        ImGui::PushFont(ctx.fonts.medium);
+        const float wrap = display.x * 0.55f;
         const ImVec2 size = ImGui::CalcTextSize(description.c_str(), nullptr, false, wrap);
         dl->AddRectFilled(ImVec2(14, 56), ImVec2(26 + size.x, 62 + size.y), IM_COL32(0, 0, 0, 150), 4);
-        dl->AddText(nullptr, 0, ImVec2(20, 59), IM_COL32(235, 235, 235, 255), description.c_str(), nullptr, wrap);
+        dl->AddText(ctx.fonts.medium, ctx.fonts.medium->FontSize, ImVec2(20, 59), IM_COL32(235, 235, 235, 255), description.c_str(),
+                    nullptr, wrap);
+        ImGui::PopFont();
     }
 
     // The formula, bottom, in a window so it can use the layout code of the inspector.

@@ -60,12 +60,13 @@ Fonts loadFonts(ImGuiIO& io) {
         fonts.normal = fonts.mono = io.Fonts->AddFontDefault();
         ImFontConfig big;
         big.SizePixels = 26;
-        fonts.large = fonts.largeMono = io.Fonts->AddFontDefault(&big);
+        fonts.large = fonts.largeMono = fonts.medium = io.Fonts->AddFontDefault(&big);
         return fonts;
     }
     fonts.hasUnicode = true;
     fonts.normal = io.Fonts->AddFontFromFileTTF(sans.c_str(), 16.0f, nullptr, glyphRanges());
     fonts.mono = io.Fonts->AddFontFromFileTTF((mono.empty() ? sans : mono).c_str(), 15.0f, nullptr, glyphRanges());
+    fonts.medium = io.Fonts->AddFontFromFileTTF(sans.c_str(), 22.0f, nullptr, glyphRanges());
     fonts.large = io.Fonts->AddFontFromFileTTF(sans.c_str(), 30.0f, nullptr, glyphRanges());
     fonts.largeMono = io.Fonts->AddFontFromFileTTF((mono.empty() ? sans : mono).c_str(), 26.0f, nullptr, glyphRanges());
     return fonts;

@@ -20,6 +20,7 @@ ImU32 highlightColor();  ///< the step-through's highlight (formula background, 
 struct Fonts {
     ImFont* normal = nullptr;
     ImFont* mono = nullptr;
+    ImFont* medium = nullptr;  ///< presentation mode's running text
     ImFont* large = nullptr;
     ImFont* largeMono = nullptr;
     bool hasUnicode = false;  ///< false when no TTF was found and ImGui's built-in font is used

@@ -1,0 +1,95 @@
+#include "lab_process.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+#include <sys/wait.h>
+
+#define STBI_ONLY_PNG
+#include <stb_image.h>
+
+namespace lab_process {
+
+std::string quote(const std::string& s) {
+    std::string q = "'";
+    for (char c : s) q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+
+int run(const std::string& command) {
+    const int status = std::system(command.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+namespace {
+std::string environment() { return "LIGHTLAB_SCENES=" + quote(LIGHTLAB_SOURCE_DIR "/scenes") + " "; }
+}  // namespace
+
+int runLab(const std::string& args, const std::string& stderrFile) {
+    return run(environment() + "xvfb-run -a -s '-screen 0 1600x900x24' " + quote(LIGHTLAB_BIN) + " " + args +
+               (stderrFile.empty() ? " 2>/dev/null" : " 2>" + quote(stderrFile)) + " >/dev/null");
+}
+
+int runCli(const std::string& args, const std::string& stdoutFile) {
+    return run(environment() + quote(LIGHTLAB_BIN) + " " + args + (stdoutFile.empty() ? " >/dev/null" : " >" + quote(stdoutFile)) +
+               " 2>/dev/null");
+}
+
+std::string tempPath(const std::string& name) { return std::string(LIGHTLAB_TEST_TMP) + "/" + name; }
+
+void writeText(const std::string& path, const std::string& text) {
+    std::ofstream out(path);
+    out << text;
+    if (!out) throw std::runtime_error("cannot write " + path);
+}
+
+std::string readText(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw std::runtime_error("cannot read " + path);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+nlohmann::json readJson(const std::string& path) { return nlohmann::json::parse(readText(path)); }
+
+Image readPng(const std::string& path) {
+    Image img;
+    int channels = 0;
+    unsigned char* data = stbi_load(path.c_str(), &img.width, &img.height, &channels, 4);
+    if (!data) throw std::runtime_error("cannot read the PNG " + path);
+    img.rgba.assign(data, data + std::size_t(img.width) * std::size_t(img.height) * 4);
+    stbi_image_free(data);
+    return img;
+}
+
+double matchingFraction(const Image& screen, int x0, int y0, const Image& reference, int tolerance) {
+    std::size_t same = 0, total = 0;
+    for (int y = 0; y < reference.height; ++y)
+        for (int x = 0; x < reference.width; ++x) {
+            if (x0 + x >= screen.width || y0 + y >= screen.height) continue;
+            const auto* a = screen.at(x0 + x, y0 + y);
+            const auto* b = reference.at(x, y);
+            ++total;
+            if (std::abs(int(a[0]) - int(b[0])) <= tolerance && std::abs(int(a[1]) - int(b[1])) <= tolerance &&
+                std::abs(int(a[2]) - int(b[2])) <= tolerance)
+                ++same;
+        }
+    return total ? double(same) / double(total) : 0.0;
+}
+
+double changedFraction(const Image& a, const Image& b, int x0, int y0, int w, int h, int tolerance) {
+    std::size_t changed = 0, total = 0;
+    for (int y = y0; y < y0 + h && y < a.height && y < b.height; ++y)
+        for (int x = x0; x < x0 + w && x < a.width && x < b.width; ++x) {
+            const auto* p = a.at(x, y);
+            const auto* q = b.at(x, y);
+            ++total;
+            if (std::abs(int(p[0]) - int(q[0])) > tolerance || std::abs(int(p[1]) - int(q[1])) > tolerance ||
+                std::abs(int(p[2]) - int(q[2])) > tolerance)
+                ++changed;
+        }
+    return total ? double(changed) / double(total) : 0.0;
+}
+
+}  // namespace lab_process
