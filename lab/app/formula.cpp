@@ -72,18 +72,32 @@ Formula buildFormula(const Scene& scene, const Material& material, const ShadeRe
             f.lines.push_back(line);
             continue;
         }
-        if (std::holds_alternative<AreaLight>(light.kind)) {
-            add("f = Σ_k f_k = " + rgbText(t.delivered), TermTag::Intensity);
+        if (auto* area = std::get_if<AreaLight>(&light.kind)) {
+            // Sums over the light's samples (each with its own l): the factors do not multiply out,
+            // so the line names the sums and gives their values.
+            const bool closed = area->diffuseEstimator == AreaEstimator::ClosedForm;
+            add(closed ? "r_d∘L·∫max(0, n·l)dω" : "Σ_k f_k∘r_d·max(0, n·l_k)", TermTag::Diffuse);
+            if (result.model != LightingModel::Lambert) {
+                add(" + ");
+                add("Σ_k f_k∘r_s·S_k", TermTag::Specular);
+            }
+            add(" = ");
+            add(rgbText(t.diffuse), TermTag::Diffuse);
+            if (result.model != LightingModel::Lambert) {
+                add(" + ");
+                add(rgbText(t.specular), TermTag::Specular);
+            }
             add(format(tr("formula.area_samples"), {std::to_string(t.samples)}));
-        } else {
-            std::visit([&](const auto& l) {
-                if constexpr (requires { l.intensity; }) add(rgbText(l.intensity), TermTag::Intensity);
-            }, light.kind);
-            add("·");
-            add(num(t.attenuation), TermTag::Attenuation);
-            add("·");
-            add(num(t.spot), TermTag::Spot);
+            f.lines.push_back(line);
+            continue;
         }
+        std::visit([&](const auto& l) {
+            if constexpr (requires { l.intensity; }) add(rgbText(l.intensity), TermTag::Intensity);
+        }, light.kind);
+        add("·");
+        add(num(t.attenuation), TermTag::Attenuation);
+        add("·");
+        add(num(t.spot), TermTag::Spot);
         add(result.model == LightingModel::Lambert ? " ∘ " : " ∘ (");
         add(rgbText(material.diffuse) + "·", TermTag::Diffuse);
         add(num(t.lambert), TermTag::NDotL);

@@ -28,6 +28,8 @@ const std::vector<std::pair<std::string, std::string>>& scriptActions() {
         {"step", "n (may be negative)"},
         {"step_to", "index (0-based)"},
         {"select_light", "light (name or index)"},
+        {"add_light", "type: point|directional|spot|goniometric|area"},
+        {"remove_light", "light (name or index)"},
         {"drag_light", "light, and to_pixel [x, y] or position [x, y, z] or by [dx, dy, dz]"},
         {"orbit", "yaw, pitch (degrees)"},
         {"zoom", "factor"},

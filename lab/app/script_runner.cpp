@@ -5,6 +5,7 @@
 #include <map>
 
 #include "preset_actions.hpp"
+#include "scene_edits.hpp"
 #include "scene_session.hpp"
 #include "state_dump.hpp"
 #include "ui/draw_helpers.hpp"
@@ -228,6 +229,17 @@ void ScriptRunner::run(const ScriptAction& a, AppContext& ctx, FramePlan& plan) 
         st.step = std::max(0, int(number(j, "index")));
     } else if (name == "select_light") {
         st.selectedLight = lightIndex(st.scene, j);
+    } else if (name == "add_light") {
+        const auto type = parseLightType(text(j, "type"));
+        if (!type) throw std::invalid_argument("\"type\" must be point, directional, spot, goniometric or area");
+        st.scene.lights.push_back(newLight(*type, st.scene));
+        st.selectedLight = int(st.scene.lights.size()) - 1;
+        st.revisions.lightingChanged();
+    } else if (name == "remove_light") {
+        st.scene.lights.erase(st.scene.lights.begin() + lightIndex(st.scene, j));
+        st.selectedLight = 0;
+        st.step = 0;
+        st.revisions.lightingChanged();
     } else if (name == "drag_light") {
         const int i = lightIndex(st.scene, j);
         Light& light = st.scene.lights[std::size_t(i)];

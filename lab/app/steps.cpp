@@ -60,8 +60,20 @@ void lightSteps(const Scene& scene, const ShadeResult& result, const LightTerms&
     add("light", VectorTag::L, {TermTag::Intensity}, lightSentence);
 
     // Attenuation.
-    if (std::holds_alternative<AreaLight>(light.kind)) {
+    if (auto* area = std::get_if<AreaLight>(&light.kind)) {
         add("attenuation", VectorTag::None, {TermTag::Attenuation}, format(tr("step.att.area"), {rgbText(t.delivered)}));
+        // The terms are sums over the light's samples (or, for diffuse, the closed form), so the
+        // centre's n·l, r and h only show the way; the sentences say what was summed.
+        add("n_dot_l", VectorTag::L, {TermTag::NDotL}, format(tr("step.ndotl.area"), {num(t.nDotL), num(phiDegrees(t))}));
+        const bool closed = area->diffuseEstimator == AreaEstimator::ClosedForm;
+        add("diffuse", VectorTag::None, {TermTag::Diffuse, TermTag::NDotL},
+            t.skippedDiffuse != SkipReason::None ? format(tr("step.diffuse.skipped"), {skipText(t.skippedDiffuse, tr)})
+            : closed ? format(tr("step.diffuse.area_closed"), {rgbText(material.diffuse), rgbText(area->radiance), rgbText(t.diffuse)})
+                     : format(tr("step.diffuse.area_sampled"), {std::to_string(t.samples), rgbText(t.diffuse)}));
+        add("specular", VectorTag::None, {TermTag::Specular, TermTag::SpecularPower},
+            t.skippedSpecular != SkipReason::None ? format(tr("step.specular.skipped"), {skipText(t.skippedSpecular, tr)})
+                                                  : format(tr("step.specular.area"), {std::to_string(t.samples), rgbText(t.specular)}));
+        return;
     } else if (const Attenuation* a = attenuationOf(light); a && !a->isNone()) {
         add("attenuation", VectorTag::None, {TermTag::Attenuation},
             format(tr("step.att"), {numShort(a->constant), numShort(a->linear), numShort(a->quadratic), num(t.distance), num(t.attenuation)}));

@@ -150,18 +150,19 @@ TEST_CASE("pinning a pixel and stepping shows exactly the numbers of `lightlab s
         const Json shade = readJson(shadeFile);
         CHECK(pin["object"] == shade["object"]);
         CHECK(compareWithShade(pin["values"], shade) >= 10 + 18);
-        // The step-through went 5 steps on: the 6th step is the first light's attenuation.
+        // The step-through went 5 steps on: hit, eye, ambient, light, attenuation, then the spot factor
+        // (an area light has none: its n·l toward the centre comes next).
         CHECK(dump["steps"]["index"] == 5);
         CHECK(dump["steps"]["all"][0]["id"] == "hit");
         CHECK(dump["steps"]["current"]["id"] == dump["steps"]["all"][5]["id"]);
-        CHECK(dump["steps"]["current"]["id"] == "spot");
+        CHECK(dump["steps"]["current"]["id"] == (cases[i].preset == "area-light" ? "n_dot_l" : "spot"));
         CHECK(dump["steps"]["all"].back()["id"] == "display");
         CHECK(dump["formula"]["highlighted"].size() >= 1);
         CHECK(dump["cross_section"]["lobe"].size() == 10);
     }
 }
 
-TEST_CASE("dragging a light by its marker or by the script action moves it and changes the image", "[lab][xvfb]") {
+TEST_CASE("dragging a light by its marker or by the script action moves it and changes the image and the edited scene saves", "[lab][xvfb]") {
     std::vector<Json> script = {
         act("set_preset", {{"name", "point-vs-directional"}}),
         act("dump_state", {{"file", tempPath("drag_0.json")}}),
@@ -171,7 +172,9 @@ TEST_CASE("dragging a light by its marker or by the script action moves it and c
         act("dump_state", {{"file", tempPath("drag_1.json")}}),
         act("screenshot", {{"file", tempPath("drag_1.png")}}),
         act("drag_light", {{"light", 0}, {"position", Json::array({-1.5, 1.0, 1.5})}}),
+        act("add_light", {{"type", "spot"}}),
         act("dump_state", {{"file", tempPath("drag_2.json")}}),
+        act("save_scene", {{"path", tempPath("drag_saved.json")}}),
         act("quit"),
     };
     REQUIRE(runScript("drag", script) == 0);
@@ -179,6 +182,13 @@ TEST_CASE("dragging a light by its marker or by the script action moves it and c
     const Json moved = readJson(tempPath("drag_2.json"));
     CHECK(before["lights"][0]["position"] != after["lights"][0]["position"]);
     CHECK(moved["lights"][0]["position"] == Json::array({-1.5, 1.0, 1.5}));
+    REQUIRE(moved["lights"].size() == 2);
+    CHECK(moved["lights"][1]["type"] == "spot");
+    // What was saved is the scene as edited, and core reads it back.
+    const lightlab::Scene saved = lightlab::loadScene(tempPath("drag_saved.json"));
+    REQUIRE(saved.lights.size() == 2);
+    CHECK(std::get<lightlab::PointLight>(saved.lights[0].kind).position.x == Approx(-1.5));
+    CHECK(std::holds_alternative<lightlab::SpotLight>(saved.lights[1].kind));
     // The bulb is now under the pixel it was dragged to (scene pixels).
     lightlab::Scene scene = lightlab::loadScene(std::string(LIGHTLAB_SOURCE_DIR) + "/scenes/01-point-vs-directional.json");
     const auto& p = after["lights"][0]["position"];

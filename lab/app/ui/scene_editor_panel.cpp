@@ -8,6 +8,7 @@
 #include <imgui_stdlib.h>
 
 #include "../preset_actions.hpp"
+#include "../scene_edits.hpp"
 #include "../scene_session.hpp"
 #include "draw_helpers.hpp"
 #include "panels.hpp"
@@ -65,45 +66,6 @@ bool editAttenuation(const AppContext& ctx, Attenuation& a) {
     return true;
 }
 
-Light newLight(int type, const Scene& scene) {
-    Light light;
-    const Point3 above = scene.camera.target + Vec3(1.5, 2.0, 2.0);
-    const Vec3 toward = normalizeOr(scene.camera.target - above, Vec3(0, -1, 0));
-    switch (type) {
-        case 0: light.kind = PointLight{above, {0.8, 0.8, 0.8}, {1, 0, 0}}; break;
-        case 1: light.kind = DirectionalLight{normalizeOr(Vec3(0.4, 0.7, 0.6), Vec3(0, 1, 0)), {0.8, 0.8, 0.8}}; break;
-        case 2: light.kind = SpotLight{above, toward, 25, 10, {1, 1, 1}, {1, 0, 0}}; break;
-        case 3: {
-            GoniometricLight g;
-            g.position = above;
-            g.axis = toward;
-            g.phiZero = anyPerpendicular(toward);
-            g.intensity = {1, 1, 1};
-            // A simple table: bright along the axis, falling to zero at 90° (a downlight).
-            g.table.thetaDeg = {0, 30, 60, 90};
-            g.table.phiDeg = {0};
-            g.table.values = {1.0, 0.8, 0.35, 0.0};
-            light.kind = g;
-            break;
-        }
-        default: {
-            AreaLight a;
-            a.center = above;
-            a.edgeU = Vec3(1, 0, 0);
-            a.edgeV = glm::cross(toward, a.edgeU) * -1.0;
-            a.edgeV = normalizeOr(a.edgeV, Vec3(0, 0, 1));
-            // Face the target: the front is cross(edgeU, edgeV).
-            if (glm::dot(glm::cross(a.edgeU, a.edgeV), toward) < 0) a.edgeV = -a.edgeV;
-            a.radiance = {1, 1, 1};
-            a.samples = 16;
-            light.kind = a;
-        }
-    }
-    static const char* names[] = {"point", "sun", "spot", "gonio", "area"};
-    light.name = std::string(names[std::clamp(type, 0, 4)]) + std::to_string(scene.lights.size() + 1);
-    return light;
-}
-
 void lightEditor(AppContext& ctx, Light& light, bool& changed) {
     const auto& tr = ctx.tr;
     std::visit([&](auto& l) {
@@ -142,13 +104,40 @@ void lightEditor(AppContext& ctx, Light& light, bool& changed) {
             ImGui::TextDisabled("%s", format(tr("editor.table_info"), {std::to_string(l.table.thetaDeg.size()), std::to_string(l.table.phiDeg.size()),
                                                                       l.sourceFile.empty() ? std::string("—") : l.sourceFile}).c_str());
         } else if constexpr (std::is_same_v<T, AreaLight>) {
+            int shape = int(l.shape);
+            const char* shapes[] = {tr("editor.shape_rectangle"), tr("editor.shape_disk"), tr("editor.shape_polygon")};
+            // A polygon's vertices come from a file; switching to one here would have none.
+            if (ImGui::Combo(tr("editor.shape"), &shape, shapes, l.polygonOffsets.size() >= 3 ? 3 : 2)) {
+                l.shape = AreaShape(shape);
+                changed = true;
+            }
             changed |= editVec3(tr("editor.center"), l.center);
-            Vec3 u = l.edgeU, v = l.edgeV;
-            if (editVec3(tr("editor.edge_u"), u) && glm::length(glm::cross(u, l.edgeV)) > 1e-6) { l.edgeU = u; changed = true; }
-            if (editVec3(tr("editor.edge_v"), v) && glm::length(glm::cross(l.edgeU, v)) > 1e-6) { l.edgeV = v; changed = true; }
+            if (l.shape == AreaShape::Rectangle) {
+                Vec3 u = l.edgeU, v = l.edgeV;
+                if (editVec3(tr("editor.edge_u"), u) && glm::length(glm::cross(u, l.edgeV)) > 1e-6) { l.edgeU = u; changed = true; }
+                if (editVec3(tr("editor.edge_v"), v) && glm::length(glm::cross(l.edgeU, v)) > 1e-6) { l.edgeV = v; changed = true; }
+            } else if (l.shape == AreaShape::Disk) {
+                changed |= editDirection(tr("editor.disk_normal"), l.diskNormal);
+                changed |= editDouble(tr("editor.radius"), l.radius, 0.01, 20, "%.3f", true);
+            } else {
+                ImGui::TextDisabled("%s", format(tr("editor.polygon_info"), {std::to_string(l.polygonOffsets.size())}).c_str());
+            }
             changed |= editColor(tr("editor.radiance"), l.radiance);
             int samples = l.samples;
             if (ImGui::SliderInt(tr("editor.samples"), &samples, 1, 256)) { l.samples = std::clamp(samples, 1, 256); changed = true; }
+            // Diffuse may use the closed form; specular is always sampled.
+            const char* estimators[] = {"closed-form", "stratified", "uniform", "solid-angle"};
+            int diffuse = int(l.diffuseEstimator);
+            if (ImGui::Combo(tr("editor.diffuse_estimator"), &diffuse, estimators, 4)) {
+                l.diffuseEstimator = AreaEstimator(diffuse);
+                changed = true;
+            }
+            int specular = int(l.specularEstimator) - 1;
+            if (ImGui::Combo(tr("editor.specular_estimator"), &specular, estimators + 1, 3)) {
+                l.specularEstimator = AreaEstimator(specular + 1);
+                changed = true;
+            }
+            helpMarker(tr("editor.estimator_tip"));
             changed |= ImGui::Checkbox(tr("editor.two_sided"), &l.twoSided);
         }
     }, light.kind);
@@ -233,7 +222,7 @@ void drawSceneEditor(AppContext& ctx) {
         ImGui::Combo("##addtype", &addType, types, 5);
         ImGui::SameLine();
         if (ImGui::Button(tr("editor.add_light"))) {
-            scene.lights.push_back(newLight(addType, scene));
+            scene.lights.push_back(newLight(LightType(addType), scene));
             st.selectedLight = int(scene.lights.size()) - 1;
             lighting = true;
         }

@@ -75,17 +75,23 @@ void drawGizmos(ImDrawList* dl, const AppContext& ctx, const std::vector<Gizmo>&
             const double len = arrowWorldLength(scene.camera, gl->position) * 1.2;
             if (auto tip = projectToScreen(scene.camera, gl->position + gl->axis * len, ctx.view)) drawArrow(dl, g.at, *tip, col, 1.5f);
         } else if (auto* a = std::get_if<AreaLight>(&light.kind)) {
-            const Point3 c = a->center;
-            const Point3 corners[4] = {c - a->edgeU * 0.5 - a->edgeV * 0.5, c + a->edgeU * 0.5 - a->edgeV * 0.5,
-                                       c + a->edgeU * 0.5 + a->edgeV * 0.5, c - a->edgeU * 0.5 + a->edgeV * 0.5};
-            ImVec2 pts[4];
-            bool ok = true;
-            for (int k = 0; k < 4; ++k) {
-                auto p = projectToScreen(scene.camera, corners[k], ctx.view);
-                if (!p) ok = false;
-                else pts[k] = *p;
+            // The light's outline: its corners, or for a disk a polygon of 32 points on its rim.
+            std::vector<Point3> outline = a->corners();
+            if (outline.empty()) {
+                Vec3 t1, t2;
+                a->tangents(t1, t2);
+                for (int k = 0; k < 32; ++k) {
+                    const double phi = 2 * std::numbers::pi * k / 32;
+                    outline.push_back(a->center + (t1 * std::cos(phi) + t2 * std::sin(phi)) * a->radius);
+                }
             }
-            if (ok) dl->AddPolyline(pts, 4, col, ImDrawFlags_Closed, 2);
+            std::vector<ImVec2> pts;
+            for (const auto& corner : outline)
+                if (auto p = projectToScreen(scene.camera, corner, ctx.view)) pts.push_back(*p);
+            if (pts.size() == outline.size() && pts.size() >= 3) dl->AddPolyline(pts.data(), int(pts.size()), col, ImDrawFlags_Closed, 2);
+            // The front side's normal.
+            const double len = arrowWorldLength(scene.camera, a->center);
+            if (auto tip = projectToScreen(scene.camera, a->center + a->normal() * len, ctx.view)) drawArrow(dl, g.at, *tip, col, 1.5f);
         }
         dl->AddCircleFilled(g.at, 7, col);
         dl->AddCircle(g.at, selected ? 10.0f : 8.0f, selected ? highlightColor() : IM_COL32(0, 0, 0, 255), 0, selected ? 2.5f : 1.5f);
