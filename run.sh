@@ -10,7 +10,7 @@ cd "$(dirname "$0")"
 # Why each package is here: README "Dependencies".
 PACKAGES=(build-essential cmake pkg-config git
           libglm-dev nlohmann-json3-dev libstb-dev libhwy-dev
-          libsfml-dev libimgui-dev libgl1-mesa-dri
+          libsfml-dev libimgui-dev libgl1-mesa-dri fonts-dejavu-core
           catch2 xvfb xauth clang libclang-rt-14-dev)
 
 deps() {

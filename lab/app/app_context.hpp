@@ -65,6 +65,9 @@ struct FrameStats {
     /// Where the time of the session's frames went: building the UI, rendering images, drawing + swap.
     double sessionUiMs = 0, sessionImagesMs = 0, sessionDrawMs = 0;
     void reset() { sessionMs.clear(); sessionUiMs = sessionImagesMs = sessionDrawMs = 0; }
+    /// What a frame costs besides rendering images (UI, drawing, swap): a moving average.
+    double overheadMs = 8;
+    void learnOverhead(double ms) { overheadMs = 0.8 * overheadMs + 0.2 * ms; }
     void add(double ms);
     double averageMs() const;
     double medianMs() const;  ///< of the recent frames (what the status line shows: robust to one slow frame)

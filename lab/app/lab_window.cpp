@@ -1,5 +1,6 @@
 #include "lab_window.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <thread>
@@ -20,9 +21,12 @@ namespace lightlab::lab {
 namespace {
 using Clock = std::chrono::steady_clock;
 
-// Per-frame render budgets (ms): what the images may take so the frame stays above 30 fps with
-// ImGui and the swap (5-8 ms under llvmpipe) on top.
-constexpr double kInteractiveBudgetMs = 14;
+// Per-frame render budgets (ms). While the user drags, the images get what is left of a 28 ms frame
+// (above 30 fps) after drawing the UI and swapping, which under llvmpipe grows with the window's
+// pixels and the machine's load -- so the budget follows the measured overhead. When still, the
+// refinement takes a fixed share so the UI stays responsive while the image sharpens.
+constexpr double kTargetFrameMs = 28;
+constexpr double kMinInteractiveBudgetMs = 3, kMaxInteractiveBudgetMs = 16;
 constexpr double kRefineBudgetMs = 16;
 
 /// When no preset can be found (no scenes/ folder): one ball and one light, so the lab still opens.
@@ -149,6 +153,7 @@ int runLabWindow(const LabOptions& opt, std::vector<ScriptAction> script) {
         // A frame that must show finished images (screenshot, state dump) is built twice: the first
         // pass tells which images the panels show and finishes them; the second draws them, with
         // every label (preview, refining) telling the truth.
+        Clock::duration uiTime{};
         for (int pass = complete ? 0 : 1; pass < 2; ++pass) {
             adapter.newFrame(window.getSize(), pass == 0 ? dt : 1e-4f);
             ImGui_ImplOpenGL3_NewFrame();
@@ -156,13 +161,16 @@ int runLabWindow(const LabOptions& opt, std::vector<ScriptAction> script) {
             const auto uiStart = Clock::now();
             buildUi(ctx);
             const auto imagesStart = Clock::now();
+            uiTime = imagesStart - uiStart;
             ctx.frames.sessionUiMs += std::chrono::duration<double, std::milli>(imagesStart - uiStart).count();
             if (ctx.state.revisions.lighting != ctx.lastSeenLighting || ctx.state.revisions.geometry != ctx.lastSeenGeometry) {
                 ctx.lastChangeSeconds = ctx.timeSeconds;
                 ctx.lastSeenLighting = ctx.state.revisions.lighting;
                 ctx.lastSeenGeometry = ctx.state.revisions.geometry;
             }
-            ctx.images.process(ctx.interacting(), ctx.interacting() ? kInteractiveBudgetMs : kRefineBudgetMs, complete);
+            const double interactiveBudget =
+                std::clamp(kTargetFrameMs - ctx.frames.overheadMs, kMinInteractiveBudgetMs, kMaxInteractiveBudgetMs);
+            ctx.images.process(ctx.interacting(), ctx.interacting() ? interactiveBudget : kRefineBudgetMs, complete);
             ui::updateDifferenceImage(ctx);
             ctx.images.endFrame();
             ctx.frames.sessionImagesMs += std::chrono::duration<double, std::milli>(Clock::now() - imagesStart).count();
@@ -180,7 +188,9 @@ int runLabWindow(const LabOptions& opt, std::vector<ScriptAction> script) {
             exitCode = 1;
         }
         window.display();
-        ctx.frames.sessionDrawMs += std::chrono::duration<double, std::milli>(Clock::now() - drawStart).count();
+        const double drawMs = std::chrono::duration<double, std::milli>(Clock::now() - drawStart).count();
+        ctx.frames.sessionDrawMs += drawMs;
+        if (!complete) ctx.frames.learnOverhead(drawMs + std::chrono::duration<double, std::milli>(uiTime).count());
         ctx.frames.add(std::chrono::duration<double, std::milli>(Clock::now() - frameStart).count());
 
         if (ctx.requestQuit || lastFrame) window.close();

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "../preset_actions.hpp"
+#include "../progressive_image.hpp"
 #include "../scene_session.hpp"
 #include "draw_helpers.hpp"
 #include "panels.hpp"
@@ -91,14 +92,17 @@ void drawMenuBar(AppContext& ctx) {
     // Frame time, render resolution, core path.
     char status[200];
     const double ms = ctx.frames.medianMs();
-    const ManagedImage* main = ctx.images.find("main");
-    const char* impl = main ? std::string_view(toString(main->image.impl())).data() : "explained";
+    // The 3D view's resolution only while it is shown (else its image is not kept up to date).
+    const ManagedImage* main = ctx.mainView == MainView::Scene3D ? ctx.images.find("main") : nullptr;
+    const char* impl = toString(preferredShadingImpl()).data();
     if (main && !main->image.refined())
         std::snprintf(status, sizeof status, "%.1f ms (%.0f fps) · %d×%d · 1/%d · %s", ms, ms > 0 ? 1000.0 / ms : 0.0,
                       main->image.width(), main->image.height(), main->image.previewScale(), impl);
-    else
+    else if (main)
         std::snprintf(status, sizeof status, "%.1f ms (%.0f fps) · %d×%d · %s", ms, ms > 0 ? 1000.0 / ms : 0.0,
-                      main ? main->image.width() : 0, main ? main->image.height() : 0, impl);
+                      main->image.width(), main->image.height(), impl);
+    else
+        std::snprintf(status, sizeof status, "%.1f ms (%.0f fps) · %s", ms, ms > 0 ? 1000.0 / ms : 0.0, impl);
     const float w = ImGui::CalcTextSize(status).x;
     ImGui::SameLine(ImGui::GetWindowWidth() - w - 12);
     ImGui::TextUnformatted(status);

@@ -1,6 +1,8 @@
 // Term images: ambient, diffuse, specular and total side by side (core's renderImage with
 // --term), and the table of them per variant -- for the phong-table preset, the lecture's Phong table
 // (rows φ = 60°, 25°, 0°; columns ambient, diffuse, specular, total).
+#include <cmath>
+
 #include "draw_helpers.hpp"
 #include "panels.hpp"
 
@@ -50,6 +52,9 @@ void drawTermTable(AppContext& ctx, ImVec2 size) {
         return;
     }
     const bool phongTable = st.presetName == "phong-table";
+    // Large type when it fills the window in presentation mode.
+    const bool large = st.presentation && ctx.mainView == MainView::TermTable;
+    if (large) ImGui::PushFont(ctx.fonts.medium);
     ImGui::TextUnformatted(phongTable ? ctx.tr("table.phong_title") : ctx.tr("table.title"));
     const float rowLabelWidth = std::min(170.0f, size.x * 0.18f);
     const float spacing = ImGui::GetStyle().ItemSpacing.x;
@@ -62,7 +67,8 @@ void drawTermTable(AppContext& ctx, ImVec2 size) {
     const ImVec2 origin = ImGui::GetCursorScreenPos();
     auto cellX = [&](int k) { return origin.x + rowLabelWidth + spacing + float(k) * (cellWidth + spacing); };
     for (int k = 0; k < 4; ++k) {
-        ImGui::SetCursorScreenPos(ImVec2(cellX(k), origin.y));
+        const float w = ImGui::CalcTextSize(ctx.tr(kTermKeys[k])).x;
+        ImGui::SetCursorScreenPos(ImVec2(std::floor(cellX(k) + (cellWidth - w) / 2), origin.y));
         ImGui::TextUnformatted(ctx.tr(kTermKeys[k]));
     }
     float y = origin.y + ImGui::GetTextLineHeightWithSpacing();
@@ -82,6 +88,7 @@ void drawTermTable(AppContext& ctx, ImVec2 size) {
         y += box.y + ImGui::GetStyle().ItemSpacing.y;
     }
     ImGui::SetCursorScreenPos(ImVec2(origin.x, y));
+    if (large) ImGui::PopFont();
 }
 
 }  // namespace lightlab::lab::ui
