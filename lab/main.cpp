@@ -15,6 +15,9 @@
 #ifdef LIGHTLAB_HAVE_FAST
 #include "lightlab/fast/register_fast_shader.hpp"  // `--impl fast` and the lab's 3D view (issue 5)
 #endif
+#ifdef LIGHTLAB_HAVE_STUDENT
+#include "lightlab_student/student_mode.hpp"  // `--impl student` and the lab's student mode (issue 4)
+#endif
 
 namespace lightlab::cli {
 
@@ -42,6 +45,9 @@ int main(int argc, char** argv) {
     using namespace lightlab;
 #ifdef LIGHTLAB_HAVE_FAST
     fast::registerFastShader();
+#endif
+#ifdef LIGHTLAB_HAVE_STUDENT
+    student::registerStudentShader();
 #endif
     std::vector<std::string> args(argv + 1, argv + argc);
     const std::string command = args.empty() ? "" : args[0];

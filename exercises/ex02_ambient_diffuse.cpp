@@ -1,0 +1,27 @@
+// Exercise 02: Ambient + diffuse (lecture: "Diffuse Reflexion (ambienter Term)").
+// Replace the `throw` with your implementation; `tests/grade` checks it, the lab shows it.
+#include <algorithm>
+
+#include "lightlab_exercise/types.hpp"
+
+namespace lightlab::exercise {
+
+namespace {
+// Helpers of your own go here: inside this unnamed namespace they cannot clash with other files.
+}  // namespace
+
+/// Ambient plus diffuse (seed: "Füge für alle Objekte einen ambienten Beleuchtungsterm ein:
+/// I = I_a + I0 · n·l"; with the material colour of the full model, I = r_d I_a + r_d cos φ I_j):
+///
+///     result = r_d ∘ I_a + r_d ∘ I · max(0, n·l)
+///
+/// n, l, rd, I as in ex01; Ia is the ambient light I_a. The surface reflects the ambient light with
+/// its diffuse colour r_d too.
+///
+/// Edge cases: the ambient term does not depend on the light: a light behind the surface still leaves
+/// r_d ∘ I_a; I = 0 gives exactly the ambient term.
+Color ambientPlusDiffuse(Vec3 n, Vec3 l, Color rd, Color Ia, Color I) {
+    throw NotImplemented("ex02", "add rd * Ia to your Lambert term from ex01");
+}
+
+}  // namespace lightlab::exercise

@@ -1,0 +1,121 @@
+// lightlab_grade: the grader program behind tests/grade (DESIGN section 4). See docs/grading.md.
+// Exit status: 0 whenever grading ran, whatever the score; 2 for a wrong command line; 3 when the
+// grader itself failed (no configuration, no compiler). With --require-full ID it is 1 unless ID got
+// all its points (for GitHub Classroom's pass/fail test steps).
+#include <cstdlib>
+#include <exception>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "lightlab_grading/checks.hpp"
+#include "lightlab_grading/config.hpp"
+#include "lightlab_grading/grade.hpp"
+#include "lightlab_grading/manifest.hpp"
+#include "lightlab_grading/reports.hpp"
+
+namespace {
+
+void usage(std::ostream& out) {
+    out << "usage: lightlab_grade [STUDENT_DIR] --config FILE --cache DIR [--json FILE] [--junit FILE]\n"
+           "                      [--replace FILE]... [--only exNN]... [--visible-only] [--time-limit SECONDS]\n"
+           "                      [--jobs N] [--work DIR] [--keep-work] [--no-details] [--warnings] [--quiet]\n"
+           "                      [--require-full exNN]\n"
+           "Normally run through tests/grade, which builds it and passes --config and --cache.\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    using namespace lightlab::grading;
+    std::vector<std::string> args(argv + 1, argv + argc);
+    GradeOptions options;
+    std::string configPath, jsonPath, junitPath, requireFull;
+    bool quiet = false;
+    TableOptions table;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string& a = args[i];
+        auto value = [&]() -> std::string {
+            if (i + 1 >= args.size()) {
+                std::cerr << "lightlab_grade: " << a << " needs a value\n";
+                usage(std::cerr);
+                std::exit(2);
+            }
+            return args[++i];
+        };
+        if (a == "--config") configPath = value();
+        else if (a == "--cache") options.cacheDir = value();
+        else if (a == "--json") jsonPath = value();
+        else if (a == "--junit") junitPath = value();
+        else if (a == "--replace") options.replacements.push_back(value());
+        else if (a == "--only") options.only.push_back(value());
+        else if (a == "--visible-only") options.visibleOnly = true;
+        else if (a == "--time-limit") options.timeLimitSeconds = std::atof(value().c_str());
+        else if (a == "--jobs") options.jobs = std::max(1, std::atoi(value().c_str()));
+        else if (a == "--work") options.workDir = value();
+        else if (a == "--keep-work") options.keepWorkDir = true;
+        else if (a == "--no-details") table.details = false;
+        else if (a == "--warnings") table.warnings = true;
+        else if (a == "--quiet") quiet = true;
+        else if (a == "--require-full") requireFull = value();
+        else if (a == "-h" || a == "--help") {
+            usage(std::cout);
+            return 0;
+        } else if (!a.empty() && a[0] == '-') {
+            std::cerr << "lightlab_grade: unknown option " << a << "\n";
+            usage(std::cerr);
+            return 2;
+        } else if (options.studentDir.empty()) {
+            options.studentDir = a;
+        } else {
+            std::cerr << "lightlab_grade: more than one STUDENT_DIR (" << options.studentDir << ", " << a << ")\n";
+            return 2;
+        }
+    }
+    if (configPath.empty() || options.cacheDir.empty()) {
+        usage(std::cerr);
+        return 2;
+    }
+    try {
+        const GraderConfig config = loadConfig(configPath);
+        const Manifest manifest = loadManifest(config.manifest);
+        if (options.studentDir.empty()) options.studentDir = (std::filesystem::path(config.repoRoot) / "exercises").string();
+        if (!std::filesystem::is_directory(options.studentDir)) {
+            std::cerr << "lightlab_grade: " << options.studentDir << " is not a folder (expected the one holding ex01_*.cpp ...)\n";
+            return 2;
+        }
+        for (const std::string& id : options.only)
+            if (!manifest.find(id)) {
+                std::cerr << "lightlab_grade: --only " << id << ": no such exercise in " << config.manifest << "\n";
+                return 2;
+            }
+        for (const std::string& file : options.replacements)
+            if (!manifest.findByFile(std::filesystem::path(file).filename().string())) {
+                std::cerr << "lightlab_grade: --replace " << file << ": its name is not one of the exercise files\n";
+                return 2;
+            }
+        for (const ExerciseInfo& e : manifest.exercises)
+            if (!checksFor(e.id)) throw std::runtime_error(config.manifest + ": " + e.id + " has no checks in this grader");
+
+        const GradeReport report = gradeSubmission(config, manifest, options);
+        if (!quiet) printScoreTable(std::cout, report, table);
+        if (!jsonPath.empty()) writeTextFile(jsonPath, gradescopeJson(report));
+        if (!junitPath.empty()) writeTextFile(junitPath, junitXml(report));
+        if (!requireFull.empty()) {
+            for (const ExerciseResult& e : report.exercises)
+                if (e.info.id == requireFull) return e.score() == e.maxScore() && e.maxScore() > 0 ? 0 : 1;
+            return 1;
+        }
+        return 0;
+    } catch (const std::exception& e) {
+        std::cerr << "lightlab_grade: the grader failed: " << e.what() << "\n";
+        if (!jsonPath.empty()) {
+            try {
+                writeTextFile(jsonPath, gradescopeErrorJson(e.what()));
+            } catch (...) {
+            }
+        }
+        return 3;
+    }
+}

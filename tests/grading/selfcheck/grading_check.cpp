@@ -1,0 +1,220 @@
+// lightlab_grading_check: the checks of the checks (ctest, tests/grading/CMakeLists.txt). Grades a
+// submission with the grader library and asserts what the result must be, e.g. that a deliberately
+// wrong implementation loses points in its own exercise and nowhere else, with the right hint.
+//
+//   lightlab_grading_check --config C --cache D STUDENT_DIR [--replace FILE] [--time-limit S] EXPECTATION
+//   EXPECTATION: --expect-total N | --expect-full | --expect-all-zero | --expect-loses ID | --expect-zero ID
+//                [--expect-message TEXT]   (the exercise's messages contain TEXT, case-insensitive)
+//   or, for files tests/grade wrote:   --check-json FILE --check-junit FILE --expect-total N
+//   or --compare-docs STUBS SOLUTIONS (same doc comments), --check-classroom WORKFLOW (points as the manifest)
+// Exit 0 when every expectation holds; else 1 with the reason and the score table.
+#include <algorithm>
+#include <cctype>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "lightlab_grading/config.hpp"
+#include "lightlab_grading/grade.hpp"
+#include "lightlab_grading/manifest.hpp"
+#include "lightlab_grading/reports.hpp"
+
+namespace {
+
+using namespace lightlab::grading;
+
+std::string lower(std::string s) {
+    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return s;
+}
+
+std::string allText(const ExerciseResult& e) {
+    std::string s = e.problem + "\n" + e.problemDetails + "\n";
+    for (const CheckResult& c : e.checks) s += c.summary + "\n" + c.details + "\n";
+    return s;
+}
+
+bool full(const ExerciseResult& e) { return e.maxScore() > 0 && e.score() == e.maxScore(); }
+
+int failWith(const std::string& why, const GradeReport* report) {
+    std::cerr << "EXPECTATION FAILED: " << why << "\n\n";
+    if (report) printScoreTable(std::cerr, *report);
+    return 1;
+}
+
+int checkFiles(const std::string& jsonPath, const std::string& junitPath, double expectTotal) {
+    std::ifstream in(jsonPath);
+    if (!in) return failWith("no results file " + jsonPath, nullptr);
+    nlohmann::json results;
+    try {
+        results = nlohmann::json::parse(in);
+    } catch (const std::exception& e) {
+        return failWith(jsonPath + " is not valid JSON: " + e.what(), nullptr);
+    }
+    if (!results.contains("tests") || !results["tests"].is_array() || results["tests"].empty())
+        return failWith(jsonPath + " has no tests array", nullptr);
+    double sum = 0;
+    bool hidden = false;
+    for (const auto& t : results["tests"]) {
+        for (const char* key : {"name", "score", "max_score", "status", "output", "visibility"})
+            if (!t.contains(key)) return failWith(std::string(jsonPath) + ": a test without \"" + key + "\"", nullptr);
+        sum += t["score"].get<double>();
+        const std::string visibility = t["visibility"];
+        if (visibility != "visible" && visibility != "after_due_date") return failWith("unexpected visibility " + visibility, nullptr);
+        if (visibility == "after_due_date") hidden = true;
+    }
+    if (!hidden) return failWith(jsonPath + ": no test is marked after_due_date (the hidden checks)", nullptr);
+    if (results.contains("score")) return failWith(jsonPath + ": a top-level score would reveal the hidden checks", nullptr);
+    if (expectTotal >= 0 && std::abs(sum - expectTotal) > 1e-9)
+        return failWith(jsonPath + ": the tests' scores sum to " + std::to_string(sum) + ", expected " + std::to_string(expectTotal), nullptr);
+    std::ifstream x(junitPath);
+    if (!x) return failWith("no JUnit file " + junitPath, nullptr);
+    std::stringstream text;
+    text << x.rdbuf();
+    const std::string xml = text.str();
+    if (xml.rfind("<?xml", 0) != 0 || xml.find("<testsuites") == std::string::npos || xml.find("</testsuites>") == std::string::npos)
+        return failWith(junitPath + " is not a JUnit document", nullptr);
+    std::size_t count = 0;
+    for (std::size_t at = xml.find("<testcase "); at != std::string::npos; at = xml.find("<testcase ", at + 1)) ++count;
+    if (count != results["tests"].size()) return failWith(junitPath + ": " + std::to_string(count) + " test cases, results.json has " +
+                                                          std::to_string(results["tests"].size()), nullptr);
+    std::cout << "results.json and JUnit XML are well-formed; score " << sum << "\n";
+    return 0;
+}
+
+/// The doc comment of an exercise file: its last block of `///` lines (the one on the function;
+/// a solution's helpers may carry their own).
+std::string docComment(const std::string& path) {
+    std::ifstream in(path);
+    std::string line, block, last;
+    while (std::getline(in, line)) {
+        if (line.rfind("///", 0) == 0) {
+            block += line + "\n";
+        } else if (!block.empty()) {
+            last = block;
+            block.clear();
+        }
+    }
+    return block.empty() ? last : block;
+}
+
+/// Stubs and solutions must state the same contract; a stub must throw, a solution must not.
+int compareDocs(const Manifest& manifest, const std::string& stubs, const std::string& solutions) {
+    for (const ExerciseInfo& e : manifest.exercises) {
+        const std::string stub = stubs + "/" + e.file, solution = solutions + "/" + e.file;
+        const std::string a = docComment(stub), b = docComment(solution);
+        if (a.empty()) return failWith(stub + " has no doc comment", nullptr);
+        if (a != b) return failWith(stub + " and " + solution + " have different doc comments", nullptr);
+        std::ifstream s1(stub), s2(solution);
+        std::stringstream t1, t2;
+        t1 << s1.rdbuf();
+        t2 << s2.rdbuf();
+        if (t1.str().find("throw NotImplemented(\"" + e.id + "\"") == std::string::npos)
+            return failWith(stub + " does not throw NotImplemented(\"" + e.id + "\", ...)", nullptr);
+        if (t2.str().find("NotImplemented") != std::string::npos) return failWith(solution + " still throws NotImplemented", nullptr);
+    }
+    std::cout << manifest.exercises.size() << " stubs and solutions share their doc comments\n";
+    return 0;
+}
+
+/// The GitHub Classroom workflow gives each exercise its visible points (edge + random).
+int checkClassroom(const Manifest& manifest, const std::string& path) {
+    std::ifstream in(path);
+    if (!in) return failWith("cannot read " + path, nullptr);
+    std::string line, current;
+    std::map<std::string, double> points;
+    while (std::getline(in, line)) {
+        const std::size_t only = line.find("--only ");
+        if (only != std::string::npos) current = line.substr(only + 7, 4);
+        const std::size_t score = line.find("max-score:");
+        if (score != std::string::npos && !current.empty()) points[current] = std::atof(line.c_str() + score + 10);
+    }
+    for (const ExerciseInfo& e : manifest.exercises) {
+        const double visible = e.points.edge + e.points.random;
+        if (!points.count(e.id)) return failWith(path + " has no step for " + e.id, nullptr);
+        if (points[e.id] != visible)
+            return failWith(path + ": " + e.id + " max-score " + std::to_string(points[e.id]) + ", the manifest's visible points are " +
+                                std::to_string(visible), nullptr);
+    }
+    if (points.size() != manifest.exercises.size()) return failWith(path + " has steps for exercises not in the manifest", nullptr);
+    std::cout << path << " matches the manifest\n";
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::vector<std::string> args(argv + 1, argv + argc);
+    GradeOptions options;
+    std::string config, expect, expectId, message, jsonPath, junitPath, docsStubs, docsSolutions, classroom;
+    double expectTotal = -1;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string& a = args[i];
+        auto value = [&] {
+            if (i + 1 >= args.size()) {
+                std::cerr << a << " needs a value\n";
+                std::exit(2);
+            }
+            return args[++i];
+        };
+        if (a == "--config") config = value();
+        else if (a == "--cache") options.cacheDir = value();
+        else if (a == "--replace") options.replacements.push_back(value());
+        else if (a == "--time-limit") options.timeLimitSeconds = std::atof(value().c_str());
+        else if (a == "--expect-total") expectTotal = std::atof(value().c_str());
+        else if (a == "--expect-full" || a == "--expect-all-zero") expect = a;
+        else if (a == "--expect-loses" || a == "--expect-zero") {
+            expect = a;
+            expectId = value();
+        } else if (a == "--expect-message") message = lower(value());
+        else if (a == "--check-json") jsonPath = value();
+        else if (a == "--check-junit") junitPath = value();
+        else if (a == "--check-classroom") classroom = value();
+        else if (a == "--compare-docs") {
+            docsStubs = value();
+            docsSolutions = value();
+        }
+        else if (!a.empty() && a[0] != '-') options.studentDir = a;
+        else {
+            std::cerr << "unknown option " << a << "\n";
+            return 2;
+        }
+    }
+    if (!jsonPath.empty()) return checkFiles(jsonPath, junitPath, expectTotal);
+
+    const GraderConfig cfg = loadConfig(config);
+    const Manifest manifest = loadManifest(cfg.manifest);
+    if (!docsStubs.empty()) return compareDocs(manifest, docsStubs, docsSolutions);
+    if (!classroom.empty()) return checkClassroom(manifest, classroom);
+    const GradeReport report = gradeSubmission(cfg, manifest, options);
+    std::cout << "graded " << options.studentDir;
+    for (const std::string& r : options.replacements) std::cout << " with " << r;
+    std::cout << ": " << report.score() << " / " << report.maxScore() << " in " << report.seconds << " s\n";
+
+    if (expectTotal >= 0 && std::abs(report.score() - expectTotal) > 1e-9)
+        return failWith("total " + std::to_string(report.score()) + ", expected " + std::to_string(expectTotal), &report);
+    for (const ExerciseResult& e : report.exercises) {
+        const bool target = e.info.id == expectId;
+        if (expect == "--expect-full" && !full(e)) return failWith(e.info.id + " did not get all its points", &report);
+        if (expect == "--expect-all-zero") {
+            if (e.score() != 0) return failWith(e.info.id + " scored " + std::to_string(e.score()), &report);
+            if (!message.empty() && lower(allText(e)).find(message) == std::string::npos)
+                return failWith(e.info.id + "'s messages do not contain \"" + message + "\"", &report);
+        }
+        if ((expect == "--expect-loses" || expect == "--expect-zero") && !target && !full(e))
+            return failWith(e.info.id + " lost points, but only " + expectId + " should", &report);
+        if (target) {
+            if (expect == "--expect-loses" && full(e)) return failWith(expectId + " got all its points but should lose some", &report);
+            if (expect == "--expect-zero" && e.score() != 0) return failWith(expectId + " scored " + std::to_string(e.score()) + ", expected 0", &report);
+            if (!message.empty() && lower(allText(e)).find(message) == std::string::npos)
+                return failWith(expectId + "'s messages do not contain \"" + message + "\":\n" + allText(e), &report);
+        }
+    }
+    if (!expectId.empty() && !manifest.find(expectId)) return failWith("no exercise " + expectId, &report);
+    std::cout << "as expected\n";
+    return 0;
+}
