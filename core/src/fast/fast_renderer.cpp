@@ -24,16 +24,6 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-std::int64_t capFor(const std::string& request) {
-    if (request.empty() || request == "best") return 0;
-    for (int shift = 0; shift <= 62; ++shift) {
-        const std::int64_t bit = std::int64_t(1) << shift;
-        if (kernel::targetName(bit) == request) return bit;
-    }
-    resolveSimdTarget(request);  // throws the message that lists the known names
-    return 0;
-}
-
 /// One worker's buffers, reused from span to span and frame to frame.
 struct Scratch {
     SpanWork work;
@@ -55,7 +45,7 @@ struct FastRenderer::Impl {
     void configure(const FastOptions& options) {
         const char* env = std::getenv("LIGHTLAB_SIMD");
         const std::string request = !options.simdTarget.empty() ? options.simdTarget : (env ? env : "");
-        target = kernel::chooseTarget(capFor(request));
+        target = kernel::chooseTarget(request);
         const unsigned threads = options.threads != 0 ? options.threads : workerThreadCount();
         if (!pool || pool->size() != threads) pool = std::make_unique<WorkerPool>(threads);
         scratch.resize(threads);

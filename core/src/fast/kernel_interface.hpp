@@ -70,6 +70,9 @@ struct Target {
 
 /// The widest compiled target this CPU supports that is no wider than `cap` (0 = no cap).
 Target chooseTarget(std::int64_t cap);
+/// The same with the cap given by name ("" or "best": no cap; "avx2", "emu128", ...); throws
+/// InputError listing the known names for a name that is not a target.
+Target chooseTarget(const std::string& capName);
 /// Lower-case name of a Highway target bit ("avx3", "avx2", "sse4", "neon", "emu128", ...).
 std::string targetName(std::int64_t hwyTarget);
 /// Every compiled target this CPU supports, widest first (Highway bits).

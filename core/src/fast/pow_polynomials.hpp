@@ -4,9 +4,9 @@
 //   log2(1 + u) ≈ u (c1 + u (c2 + u (c3 + u (c4 + u c5)))),  u = m − 1, m in [0.75, 1.5):
 //       absolute error ≤ 1.3e-5
 //   2^f ≈ 1 + f (c1 + f (c2 + f (c3 + f c4))),  f in [−0.5, 0.5]:  relative error ≤ 2.9e-6
-// Hence, with float rounding, for x in (0, 1]:
-//   |approx(x^p) / x^p − 1| ≤ kPolynomialPowRelativeErrorPerExponent · p + kPolynomialPowRelativeErrorBase
-// (ln 2 · 1.3e-5 = 9.1e-6 per unit of p; tests/fast checks the bound on a sweep of x and p).
+// Hence, with float rounding, for x in (0, 1]: |approx(x^p) / x^p − 1| ≤ 1e-5 p + 5e-6
+// (ln 2 · 1.3e-5 = 9.1e-6 per unit of p): polynomialPowRelativeError in
+// lightlab/fast/approximation_bounds.hpp; tests/fast checks it on a sweep of x and p.
 namespace lightlab::fast::polynomials {
 
 inline constexpr float kLog2C1 = 1.4424947699301411f;
@@ -19,8 +19,5 @@ inline constexpr float kExp2C1 = 0.6931241895204452f;
 inline constexpr float kExp2C2 = 0.24024096914955828f;
 inline constexpr float kExp2C3 = 0.05590645348137401f;
 inline constexpr float kExp2C4 = 0.0095829553674411f;
-
-inline constexpr double kPolynomialPowRelativeErrorPerExponent = 1.0e-5;
-inline constexpr double kPolynomialPowRelativeErrorBase = 5.0e-6;
 
 }  // namespace lightlab::fast::polynomials

@@ -409,6 +409,8 @@ HWY_AFTER_NAMESPACE();
 // target bits grow as targets get narrower).
 #include <cstdlib>
 
+#include "lightlab/errors.hpp"
+
 namespace lightlab::fast::kernel {
 
 namespace {
@@ -465,6 +467,22 @@ Target chooseTarget(std::int64_t cap) {
         if (usable(i)) return Target{kEntries[i].target, i};
     }
     return Target{kEntries[kFallbackIndex].target, kFallbackIndex};
+}
+
+Target chooseTarget(const std::string& capName) {
+    if (capName.empty() || capName == "best") return chooseTarget(std::int64_t(0));
+    for (int shift = 0; shift <= 62; ++shift) {
+        const std::int64_t bit = std::int64_t(1) << shift;
+        if (targetName(bit) == capName) return chooseTarget(bit);
+    }
+    std::string known;
+    for (int i = 0; i <= kFallbackIndex; ++i) {
+        if (!usable(i)) continue;
+        if (!known.empty()) known += ", ";
+        known += targetName(kEntries[i].target);
+    }
+    throw InputError("options", "simd target",
+                     std::string("'").append(capName).append("' is not an instruction set, expected best or one of ").append(known));
 }
 
 std::int64_t supportedTargetsMask() {

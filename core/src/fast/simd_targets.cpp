@@ -3,9 +3,7 @@
 
 #include <cstdint>
 
-#include "hwy/targets.h"
 #include "kernel_interface.hpp"
-#include "lightlab/errors.hpp"
 
 namespace lightlab::fast {
 
@@ -40,21 +38,6 @@ std::vector<SimdTargetInfo> availableSimdTargets() {
     return out;
 }
 
-SimdTargetInfo resolveSimdTarget(const std::string& request) {
-    if (request.empty() || request == "best") return infoFor(kernel::chooseTarget(0));
-    // Every target Highway knows on this architecture, supported here or not, can be named as a cap.
-    for (int shift = 0; shift <= 62; ++shift) {
-        const std::int64_t bit = std::int64_t(1) << shift;
-        const std::string name = kernel::targetName(bit);
-        if (name == "unknown") continue;
-        if (name == request) return infoFor(kernel::chooseTarget(bit));
-    }
-    std::string known;
-    for (const auto& t : availableSimdTargets()) {
-        if (!known.empty()) known += ", ";
-        known += t.name;
-    }
-    throw InputError("options", "simd target", "'" + request + "' is not an instruction set, expected best or one of " + known);
-}
+SimdTargetInfo resolveSimdTarget(const std::string& request) { return infoFor(kernel::chooseTarget(request)); }
 
 }  // namespace lightlab::fast
