@@ -74,7 +74,7 @@ TEST_CASE("I_a = 0: no ambient term", "[fast][plan]") {
     CHECK(planVsGeneral(dark, 96, 96) <= 1e-5);
 }
 
-TEST_CASE("light and eye at infinity: h once per frame; a local viewer keeps e per pixel", "[fast][plan]") {
+TEST_CASE("light and eye at infinity: h once per frame, while a local viewer keeps e per pixel", "[fast][plan]") {
     const Scene directional = loadScene(LIGHTLAB_SOURCE_DIR "/bench/S1-directional.json");
     const ShadingPlan plan = makeShadingPlan(directional, Term::Total, {});
     CHECK(plan.viewerAtInfinity);
@@ -89,7 +89,7 @@ TEST_CASE("light and eye at infinity: h once per frame; a local viewer keeps e p
     CHECK(planVsGeneral(directional, 96, 96) <= 1e-5);
 }
 
-TEST_CASE("no cone test without spots; point lights skip the attenuation they do not have", "[fast][plan]") {
+TEST_CASE("no cone test without spots, and point lights skip the attenuation they do not have", "[fast][plan]") {
     Scene points = s1();
     for (Light& l : points.lights)
         if (auto* s = std::get_if<SpotLight>(&l.kind)) l.kind = PointLight{s->position, s->intensity, s->attenuation};
@@ -115,7 +115,7 @@ TEST_CASE("fractional exponents use exp/log, integer ones repeated squaring, 0 i
     }
 }
 
-TEST_CASE("switched-off and black lights are skipped; goniometric, area and hair-thin spot lights go to core's scalar code", "[fast][plan]") {
+TEST_CASE("switched-off and black lights are skipped, while goniometric, area and hair-thin spot lights go to core's scalar code", "[fast][plan]") {
     Scene scene = s1();
     scene.lights[1].enabled = false;
     std::get<PointLight>(scene.lights[2].kind).intensity = Color(0, 0, 0);
