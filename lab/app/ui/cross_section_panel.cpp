@@ -97,7 +97,7 @@ void drawCrossSection(AppContext& ctx) {
     const Vec3 along = st.plane == CrossSectionPlane::NormalEye ? r.e : t.l;
     const PlaneFrame frame = ctx.crossDrag.kind != CrossSectionDrag::Kind::None ? ctx.crossDrag.frame : makePlaneFrame(r.x, r.n, along);
 
-    const ImVec2 avail = ImGui::GetContentRegionAvail();
+    const ImVec2 avail(std::max(40.0f, ImGui::GetContentRegionAvail().x), ImGui::GetContentRegionAvail().y);
     const ImVec2 topLeft = ImGui::GetCursorScreenPos();
     const float legendHeight = ImGui::GetTextLineHeightWithSpacing() * 2;
     const float h = std::max(60.0f, avail.y - legendHeight);

@@ -29,11 +29,12 @@ void drawDashedLine(ImDrawList* dl, ImVec2 a, ImVec2 b, ImU32 color, float thick
     }
 }
 
-void drawLabel(ImDrawList* dl, ImVec2 at, ImU32 color, const std::string& text) {
+void drawLabel(ImDrawList* dl, ImVec2 at, ImU32 color, const std::string& text, float wrapWidth) {
     for (int ox = -1; ox <= 1; ++ox)
         for (int oy = -1; oy <= 1; ++oy)
-            if (ox || oy) dl->AddText(ImVec2(at.x + float(ox), at.y + float(oy)), IM_COL32(0, 0, 0, 220), text.c_str());
-    dl->AddText(at, color, text.c_str());
+            if (ox || oy)
+                dl->AddText(nullptr, 0, ImVec2(at.x + float(ox), at.y + float(oy)), IM_COL32(0, 0, 0, 220), text.c_str(), nullptr, wrapWidth);
+    dl->AddText(nullptr, 0, at, color, text.c_str(), nullptr, wrapWidth);
 }
 
 std::optional<ImVec2> projectToScreen(const Camera& camera, const Point3& p, const ViewGeometry& view) {
@@ -119,7 +120,7 @@ void helpMarker(const char* text) {
     }
 }
 
-RenderRequest sceneRequest(const AppContext& ctx, int width, int height, Term term) {
+RenderRequest sceneRequest(const AppContext& ctx, int width, int height, Term term, bool allowFalseColour) {
     RenderRequest r;
     r.scene = &ctx.state.scene;
     r.width = width;
@@ -127,7 +128,7 @@ RenderRequest sceneRequest(const AppContext& ctx, int width, int height, Term te
     r.term = term;
     r.geometryKey = ctx.state.revisions.geometry;
     r.lightingKey = ctx.state.revisions.lighting;
-    r.falseColour = ctx.state.falseColour && term == Term::Total;
+    r.falseColour = allowFalseColour && ctx.state.falseColour && term == Term::Total;
     return r;
 }
 

@@ -14,7 +14,7 @@ namespace lightlab::lab::ui {
 void drawArrow(ImDrawList*, ImVec2 from, ImVec2 to, ImU32 color, float thickness);
 void drawDashedLine(ImDrawList*, ImVec2 from, ImVec2 to, ImU32 color, float thickness, float dash = 6);
 /// Text with a dark outline, readable on any image.
-void drawLabel(ImDrawList*, ImVec2 at, ImU32 color, const std::string& text);
+void drawLabel(ImDrawList*, ImVec2 at, ImU32 color, const std::string& text, float wrapWidth = 0);
 
 /// A world point on the screen, through the view's image rectangle; nullopt when behind the camera.
 std::optional<ImVec2> projectToScreen(const Camera&, const Point3&, const ViewGeometry&);
@@ -45,8 +45,8 @@ ImU32 lightGizmoColor(const Light&);
 /// A (?) marker with a tooltip, e.g. the equation a widget edits.
 void helpMarker(const char* text);
 
-/// The request for a scene image with the state's revisions.
-RenderRequest sceneRequest(const AppContext&, int width, int height, Term term);
+/// The request for a scene image with the state's revisions (false colour only where asked: the 3D view).
+RenderRequest sceneRequest(const AppContext&, int width, int height, Term term, bool allowFalseColour = false);
 /// The request for a variant's image (variants never change until another file is opened).
 RenderRequest variantRequest(const AppContext&, const Scene& variant, int width, int height, Term term);
 

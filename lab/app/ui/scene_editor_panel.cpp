@@ -40,6 +40,8 @@ bool editDirection(const char* label, Vec3& v) {
 bool editColor(const char* label, Color& c) {
     float tmp[3] = {float(c.r), float(c.g), float(c.b)};
     if (!ImGui::ColorEdit3(label, tmp, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR)) return false;
+    for (float v : tmp)
+        if (!std::isfinite(v)) return false;
     c = Color(std::max(0.0f, tmp[0]), std::max(0.0f, tmp[1]), std::max(0.0f, tmp[2]));
     return true;
 }
@@ -58,7 +60,10 @@ bool editAttenuation(const AppContext& ctx, Attenuation& a) {
     double k[3] = {a.constant, a.linear, a.quadratic};
     const double zero = 0, big = 100;
     if (!ImGui::DragScalarN(ctx.tr("editor.attenuation"), ImGuiDataType_Double, k, 3, 0.01f, &zero, &big, "%.3f")) return false;
-    for (double& x : k) x = std::clamp(x, 0.0, 100.0);
+    for (double& x : k) {
+        if (!std::isfinite(x)) return false;
+        x = std::clamp(x, 0.0, 100.0);
+    }
     if (k[0] == 0 && k[1] == 0 && k[2] == 0) return false;  // 1/0: not a valid attenuation
     a.constant = k[0];
     a.linear = k[1];

@@ -249,7 +249,7 @@ void drawView3D(AppContext& ctx, const Rect& area) {
     const Rect img = fitImage(imageArea, scene.width, scene.height);
     ctx.view = {img, int(img.size.x), int(img.size.y)};
 
-    ManagedImage& m = ctx.images.request("main", sceneRequest(ctx, ctx.view.renderWidth, ctx.view.renderHeight, Term::Total), 0);
+    ManagedImage& m = ctx.images.request("main", sceneRequest(ctx, ctx.view.renderWidth, ctx.view.renderHeight, Term::Total, true), 0);
     ImDrawList* dl = ImGui::GetWindowDrawList();
     if (m.texture.valid()) dl->AddImage(m.texture.id(), img.min, img.max());
     else dl->AddRectFilled(img.min, img.max(), IM_COL32(20, 20, 24, 255));
@@ -280,7 +280,8 @@ void drawView3D(AppContext& ctx, const Rect& area) {
                                                                    std::to_string(100 * m.image.refinedRows() / std::max(1, m.image.height()))});
         drawLabel(dl, ImVec2(img.min.x + 6, img.max().y - 22), IM_COL32(255, 230, 150, 255), note);
     }
-    if (st.falseColour) drawLabel(dl, ImVec2(img.min.x + 6, img.min.y + 6), IM_COL32(255, 120, 120, 255), ctx.tr("view3d.false_colour_legend"));
+    if (st.falseColour)
+        drawLabel(dl, ImVec2(img.min.x + 6, img.min.y + 6), IM_COL32(255, 150, 150, 255), ctx.tr("view3d.false_colour_legend"), img.size.x - 12);
     dl->PopClipRect();
 
     if (!presentation) {
