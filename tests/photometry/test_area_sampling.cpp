@@ -220,3 +220,14 @@ TEST_CASE("the lab's sample points for a pixel are the explained path's samples"
         CHECK(incidents[i].delivered.r == Approx(points[i].weight * r.radiance.r));
     }
 }
+
+TEST_CASE("a polygon light without vertices (built in code) adds nothing and does not crash", "[area][sampling][degenerate]") {
+    AreaLight p;
+    p.shape = AreaShape::Polygon;
+    for (AreaEstimator e : kSamplers) CHECK(sampleAreaLight(p, Vec3(0, 0, 1), e, 16, 0).empty());
+    CHECK(projectedSolidAngle(p, Vec3(0, 0, 1), Vec3(0, 0, -1)) == 0.0);
+    CHECK(p.area() == 0.0);
+    p.polygonOffsets = {{0, 0, 0}, {1, 0, 0}};  // two vertices: still no area
+    CHECK(sampleAreaLight(p, Vec3(0, 0, 1), AreaEstimator::UniformArea, 4, 0).empty());
+    CHECK(pointOnAreaLight(p, 0.3, 0.3) == p.center);
+}

@@ -123,6 +123,7 @@ public:
                 return light_.center + light_.radius * (a * t1_ + b * t2_);
             }
             case AreaShape::Polygon: {
+                if (cumulative_.empty()) return light_.center;  // fewer than 3 vertices: no area
                 const std::size_t tri = choosePart(cumulative_, u1);
                 // The square-root map of the unit square onto a triangle (uniform in area).
                 const double r = std::sqrt(u1);
@@ -231,6 +232,8 @@ Point3 pointOnAreaLight(const AreaLight& light, double u1, double u2) { return A
 std::vector<AreaSample> sampleAreaLight(const AreaLight& light, const Vec3& x, AreaEstimator estimator, int count,
                                         std::uint64_t seed) {
     count = std::max(1, count);
+    // A polygon needs 3 vertices to have an area (the scene reader ensures it; code building lights may not).
+    if (light.shape == AreaShape::Polygon && light.polygonOffsets.size() < 3) return {};
     SampleSequence random(seed);
     std::vector<AreaSample> samples;
     const double area = light.area();

@@ -508,7 +508,8 @@ IesFile parseIes(std::string_view bytes, const std::string& fileName) {
     readAngles(in, f, nHorizontal, "horizontal", typeC ? 0 : -180, typeC ? 360 : 180, f.horizontalDeg, hFirst, hLast);
     checkHorizontalRange(f, hFirst, hLast);
 
-    f.candela.reserve(std::size_t(nVertical) * std::size_t(nHorizontal));
+    // Reserve no more than the numbers that are there: a short file must not allocate what it claims.
+    f.candela.reserve(std::min(std::size_t(nVertical) * std::size_t(nHorizontal), in.remaining()));
     for (int h = 0; h < nHorizontal; ++h) {
         for (int v = 0; v < nVertical; ++v) {
             const int at = in.line();
