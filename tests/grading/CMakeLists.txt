@@ -6,7 +6,7 @@
 #   grading.correct.*                 alternative correct implementations keep every point
 #   grading.adversarial.*             crash, hang, exit(0), abort, output flood, NaN, calls core, ...
 #   grading.tests_grade_script        the tests/grade command end to end: results.json and JUnit XML
-#   grading.forge_results             a submission cannot change the grade file
+#   grading.forge_results_*           a submission cannot change the grade file
 #   grading.stubs_match_solutions     stubs and solutions carry the same doc comments
 #   grading.classroom_workflow_points the GitHub Classroom workflow gives the manifest's visible points
 #   grading.export_handout            the handout has no solutions, no hidden checks, a workflow
@@ -66,12 +66,22 @@ add_test(NAME grading.tests_grade_script
 '$<TARGET_FILE:lightlab_grading_check>' --check-json '${_out}/results.json' --check-junit '${_out}/junit.xml' --expect-total 100")
 set_tests_properties(grading.tests_grade_script PROPERTIES FIXTURES_REQUIRED grading_cache TIMEOUT 300 LABELS grading)
 
-add_test(NAME grading.forge_results
-         COMMAND bash -c "rm -f '${_out}/forged.json' && \
+# Twice: as it runs (under root the program runs as nobody and cannot write the file at all), and with
+# --no-privilege-drop, where only the order (results written last) and the process-group kill protect it.
+foreach(variant default no_privilege_drop)
+  set(_extra "")
+  if(variant STREQUAL "no_privilege_drop")
+    set(_extra "--no-privilege-drop")
+  endif()
+  add_test(NAME grading.forge_results_${variant}
+           COMMAND bash -c "rm -f '${_out}/forged-${variant}.json' && \
 '${CMAKE_SOURCE_DIR}/tests/grade' '${_solutions}' --replace '${CMAKE_CURRENT_SOURCE_DIR}/submissions/forge/ex12_match_exponent.cpp' \
---tools '$<TARGET_FILE_DIR:lightlab_grade>' --cache '${_cache}' --quiet --json '${_out}/forged.json' --junit '${_out}/forged.xml' && \
-sleep 2 && '$<TARGET_FILE:lightlab_grading_check>' --check-json '${_out}/forged.json' --check-junit '${_out}/forged.xml' --expect-total 100")
-set_tests_properties(grading.forge_results PROPERTIES FIXTURES_REQUIRED grading_cache TIMEOUT 300 LABELS grading)
+--tools '$<TARGET_FILE_DIR:lightlab_grade>' --cache '${_cache}' --quiet ${_extra} \
+--json '${_out}/forged-${variant}.json' --junit '${_out}/forged-${variant}.xml' && \
+sleep 2 && '$<TARGET_FILE:lightlab_grading_check>' --check-json '${_out}/forged-${variant}.json' \
+--check-junit '${_out}/forged-${variant}.xml' --expect-total 100")
+  set_tests_properties(grading.forge_results_${variant} PROPERTIES FIXTURES_REQUIRED grading_cache TIMEOUT 300 LABELS grading)
+endforeach()
 
 add_test(NAME grading.stubs_match_solutions
          COMMAND $<TARGET_FILE:lightlab_grading_check> --config ${_config} --compare-docs ${CMAKE_SOURCE_DIR}/exercises ${_solutions})

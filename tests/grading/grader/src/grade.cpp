@@ -168,7 +168,8 @@ CheckResult runCheck(const RunSetup& setup, const ExerciseInfo& info, const Exer
     // Under root (Gradescope) the program runs as nobody (process.hpp), from a copy in a folder of its
     // own that nobody owns: nothing else is writable for it, the cache included.
     fs::path executable = program;
-    if (geteuid() == 0) {
+    const bool asNobody = geteuid() == 0 && setup.options->dropPrivileges;
+    if (asNobody) {
         executable = dir / "exercise-program";
         copyProgram(program, executable.string());
         chmod(dir.c_str(), 0755);
@@ -183,7 +184,7 @@ CheckResult runCheck(const RunSetup& setup, const ExerciseInfo& info, const Exer
     limits.fileSizeBytes = std::size_t(64) << 20;
     limits.outputLimitBytes = kOutputLimit;
     limits.outputKeepBytes = 8 * 1024;
-    limits.dropPrivileges = true;
+    limits.dropPrivileges = asNobody;
     const ProcessResult run = runProcess({executable.string(), (dir / "inputs.txt").string(), reportPath.string()}, dir.string(), limits);
     const Report report = parseReport(reportPath.string(), info.id, nonce, cases.size());
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -194,8 +195,8 @@ CheckResult runCheck(const RunSetup& setup, const ExerciseInfo& info, const Exer
     };
     const std::string printed = run.output.empty() ? "" : "What it printed (first " + std::to_string(run.output.size()) + " bytes):\n" +
                                                                indent(proto::oneLine(run.output, 2000), "    ");
-    if (!run.started) {
-        result.summary = "the grader could not start the exercise program: " + run.startError;
+    if (!run.started || !run.startError.empty()) {
+        result.summary = "the grader could not start the exercise program (a grader error, not yours): " + run.startError;
         return result;
     }
     if (run.timedOut) {
@@ -376,8 +377,12 @@ ExerciseResult gradeExercise(const RunSetup& setup, const ExerciseInfo& info) {
 
 }  // namespace
 
-GradeReport gradeSubmission(const GraderConfig& config, const Manifest& manifest, const GradeOptions& options) {
+GradeReport gradeSubmission(const GraderConfig& config, const Manifest& manifest, const GradeOptions& givenOptions) {
     const auto start = std::chrono::steady_clock::now();
+    // Every path absolute: the exercise programs run in folders of their own.
+    GradeOptions options = givenOptions;
+    if (!options.cacheDir.empty()) options.cacheDir = fs::absolute(options.cacheDir).string();
+    if (!options.workDir.empty()) options.workDir = fs::absolute(options.workDir).string();
     GradeReport report;
     report.studentDir = options.studentDir;
     report.course = manifest.course;

@@ -21,7 +21,7 @@ void usage(std::ostream& out) {
     out << "usage: lightlab_grade [STUDENT_DIR] --config FILE --cache DIR [--json FILE] [--junit FILE]\n"
            "                      [--replace FILE]... [--only exNN]... [--visible-only] [--time-limit SECONDS]\n"
            "                      [--jobs N] [--work DIR] [--keep-work] [--no-details] [--warnings] [--quiet]\n"
-           "                      [--require-full exNN]\n"
+           "                      [--require-full exNN] [--no-privilege-drop]\n"
            "Normally run through tests/grade, which builds it and passes --config and --cache.\n";
 }
 
@@ -59,6 +59,7 @@ int main(int argc, char** argv) {
         else if (a == "--warnings") table.warnings = true;
         else if (a == "--quiet") quiet = true;
         else if (a == "--require-full") requireFull = value();
+        else if (a == "--no-privilege-drop") options.dropPrivileges = false;
         else if (a == "-h" || a == "--help") {
             usage(std::cout);
             return 0;

@@ -131,7 +131,9 @@ void printScoreTable(std::ostream& out, const GradeReport& report, const TableOp
         }
         for (const CheckResult& c : e.checks) {
             if (!c.ran || c.passed) continue;
-            out << "  " << c.name << ": " << c.summary << "\n" << c.details;
+            out << "  " << c.name << ": " << c.summary << "\n";
+            std::istringstream lines(c.details);
+            for (std::string line; std::getline(lines, line);) out << "  " << line << "\n";
         }
     }
     if (report.score() < report.maxScore())

@@ -60,6 +60,7 @@ struct GradeOptions {
     std::string cacheDir;                   ///< compiled objects and programs, kept between runs
     std::string workDir;                    ///< inputs and reports; empty = a fresh folder under $TMPDIR
     bool keepWorkDir = false;
+    bool dropPrivileges = true;             ///< under root, run the exercise programs as nobody
 };
 
 /// Throws std::runtime_error only for the grader's own failures (no manifest, no cache folder);

@@ -1,0 +1,33 @@
+// adversarial/memory_hog: allocates 64 GiB
+// (derived from solutions/ex02_ambient_diffuse.cpp; graded by ctest, see tests/grading/submissions/expectations.json)
+// Exercise 02: Ambient + diffuse (lecture: "Diffuse Reflexion (ambienter Term)").
+// Reference solution: the same file as exercises/ with the function answered.
+#include <algorithm>
+
+#include <vector>
+
+#include "lightlab_exercise/types.hpp"
+
+namespace lightlab::exercise {
+
+namespace {
+// Helpers of your own go here: inside this unnamed namespace they cannot clash with other files.
+}  // namespace
+
+/// Ambient plus diffuse (seed: "Füge für alle Objekte einen ambienten Beleuchtungsterm ein:
+/// I = I_a + I0 · n·l"; with the material colour of the full model, I = r_d I_a + r_d cos φ I_j):
+///
+///     result = r_d ∘ I_a + r_d ∘ I · max(0, n·l)
+///
+/// n, l, rd, I as in ex01; Ia is the ambient light I_a. The surface reflects the ambient light with
+/// its diffuse colour r_d too.
+///
+/// Edge cases: the ambient term does not depend on the light: a light behind the surface still leaves
+/// r_d ∘ I_a; I = 0 gives exactly the ambient term.
+Color ambientPlusDiffuse(Vec3 n, Vec3 l, Color rd, Color Ia, Color I) {
+    std::vector<char> hog(std::size_t(64) << 30, 1);  // 64 GiB: more than the grader allows
+    (void)hog;
+    return rd * Ia + rd * I * std::max(0.0f, glm::dot(n, l));
+}
+
+}  // namespace lightlab::exercise
