@@ -36,6 +36,7 @@ struct Light {
     float specularColor[3] = {0, 0, 0};///< I ∘ r_s
     float kc = 1, kl = 0, kq = 0;      ///< attenuation 1 / (kc + kl d + kq d²)
     std::int32_t attenuated = 0;
+    std::int32_t floorDenominator = 0; ///< kc < 1e-30: the denominator can approach 0, floor it (core caps at 1e30)
     float axis[3] = {0, 0, -1};        ///< Spot: unit, the way it shines
     float cosCutoff = -2;              ///< Spot: cos Θ; −2 = no cone (every direction inside)
     Power spotPower;                   ///< Spot: cos^n α

@@ -76,6 +76,20 @@ HWY_INLINE void Accumulate(const Arrays& a, std::size_t i, const LightColors& c,
     hn::Store(b, d, a.b + i);
 }
 
+// Software pipelining (the lecture's hint: "split the light loop into phases so that independent
+// work overlaps"). A positional light's pass runs in three stages per block of pixels:
+//   1. geometry and the square root,   2. the division,   3. powers, masks and sums,
+// and step s issues stage 1 of block s, stage 2 of block s − kLag and stage 3 of block s − 2 kLag.
+// The stages hand their values over through a small ring of buffers. Each stage's inputs are long
+// ready when it is issued, so the processor's scheduler is not filled with work waiting on a square
+// root or division (each ~20 cycles), and the divider and the multiply-add units stay busy together.
+// Without this the same code runs at about half the speed (docs/performance.md).
+constexpr std::size_t kLag = 4;           // blocks between stages
+constexpr std::size_t kRing = 16;         // blocks kept (a power of two > 2 kLag)
+constexpr std::size_t kStageLanes = 16;   // = kMaxLanes, the most floats per block
+
+HWY_INLINE std::size_t Slot(std::size_t block) { return (block & (kRing - 1)) * kStageLanes; }
+
 /// e and n·e per pixel (they do not depend on the light), and the colours start at r_d ∘ I_a.
 template <bool kApproximate>
 HWY_NOINLINE void PreparePixels(const Span& span, bool needEye) {
@@ -93,24 +107,41 @@ HWY_NOINLINE void PreparePixels(const Span& span, bool needEye) {
         hn::Store(ab, d, a.b + i);
     }
     if (!needEye) return;
-    for (std::size_t i = 0; i < a.count; i += N) {
-        VF ex = eyeX, ey = eyeY, ez = eyeZ;
-        if (!atInfinity) {
-            // e = (eye − x) / |eye − x|; a pixel at the eye itself takes the camera's backward axis.
+    if (atInfinity) {
+        for (std::size_t i = 0; i < a.count; i += N) {
+            hn::Store(eyeX, d, a.ex + i);
+            hn::Store(eyeY, d, a.ey + i);
+            hn::Store(eyeZ, d, a.ez + i);
+            hn::Store(Dot3(hn::Load(d, a.nx + i), hn::Load(d, a.ny + i), hn::Load(d, a.nz + i), eyeX, eyeY, eyeZ), d, a.ne + i);
+        }
+        return;
+    }
+    // e = (eye − x) / |eye − x|, pipelined like the light passes: the square root of block s is
+    // issued with the division of block s − kLag. A pixel at the eye itself takes the camera's
+    // backward axis.
+    HWY_ALIGN float length[kRing * kStageLanes];
+    const std::size_t blocks = a.count / N;
+    for (std::size_t step = 0; step < blocks + kLag; ++step) {
+        if (step < blocks) {
+            const std::size_t i = step * N;
             const VF Ex = hn::Sub(eyeX, hn::Load(d, a.x + i));
             const VF Ey = hn::Sub(eyeY, hn::Load(d, a.y + i));
             const VF Ez = hn::Sub(eyeZ, hn::Load(d, a.z + i));
-            const VF EE = Dot3(Ex, Ey, Ez, Ex, Ey, Ez);
-            const MF valid = hn::Gt(EE, zero);
-            const VF inv = ReciprocalSqrt<kApproximate>(EE);
-            ex = hn::IfThenElse(valid, hn::Mul(Ex, inv), fbX);
-            ey = hn::IfThenElse(valid, hn::Mul(Ey, inv), fbY);
-            ez = hn::IfThenElse(valid, hn::Mul(Ez, inv), fbZ);
+            hn::Store(SquareRoot<kApproximate>(Dot3(Ex, Ey, Ez, Ex, Ey, Ez)), d, length + Slot(step));
         }
-        hn::Store(ex, d, a.ex + i);
-        hn::Store(ey, d, a.ey + i);
-        hn::Store(ez, d, a.ez + i);
-        hn::Store(Dot3(hn::Load(d, a.nx + i), hn::Load(d, a.ny + i), hn::Load(d, a.nz + i), ex, ey, ez), d, a.ne + i);
+        if (step >= kLag) {
+            const std::size_t block = step - kLag, i = block * N;
+            const VF len = hn::Load(d, length + Slot(block));
+            const MF valid = hn::Gt(len, zero);
+            const VF inv = Reciprocal<kApproximate>(len);
+            const VF ex = hn::IfThenElse(valid, hn::Mul(hn::Sub(eyeX, hn::Load(d, a.x + i)), inv), fbX);
+            const VF ey = hn::IfThenElse(valid, hn::Mul(hn::Sub(eyeY, hn::Load(d, a.y + i)), inv), fbY);
+            const VF ez = hn::IfThenElse(valid, hn::Mul(hn::Sub(eyeZ, hn::Load(d, a.z + i)), inv), fbZ);
+            hn::Store(ex, d, a.ex + i);
+            hn::Store(ey, d, a.ey + i);
+            hn::Store(ez, d, a.ez + i);
+            hn::Store(Dot3(hn::Load(d, a.nx + i), hn::Load(d, a.ny + i), hn::Load(d, a.nz + i), ex, ey, ez), d, a.ne + i);
+        }
     }
 }
 
@@ -118,34 +149,50 @@ HWY_NOINLINE void PreparePixels(const Span& span, bool needEye) {
 // square root and division of one step with the multiply-adds of the next, and every branch inside
 // (the exponent's squaring loop) takes the same way in every step.
 
+/// Every directional light with a constant h, in one pass: no square root, no division and no long
+/// chain, so the colours stay in registers across the lights and n is loaded once per pixel.
 template <SpecularModel kSpecular, bool kApproximate>
-HWY_NOINLINE void DirectionalConstantHPass(const Span& span, const Light& light) {
+HWY_NOINLINE void DirectionalConstantHPass(const Span& span, const Light* lights, int count) {
     const DF d;
     const Arrays a(span);
-    const LightColors colors(light);
     const std::size_t N = hn::Lanes(d);
     const VF zero = hn::Zero(d);
-    const VF lx = hn::Set(d, light.position[0]), ly = hn::Set(d, light.position[1]), lz = hn::Set(d, light.position[2]);
-    const VF hx = hn::Set(d, light.h[0]), hy = hn::Set(d, light.h[1]), hz = hn::Set(d, light.h[2]);
-    const VF minusLe = hn::Set(d, -light.lDotE);
     const Power power = span.specularPowerOfCos;
     for (std::size_t i = 0; i < a.count; i += N) {
         const VF nx = hn::Load(d, a.nx + i), ny = hn::Load(d, a.ny + i), nz = hn::Load(d, a.nz + i);
-        const VF nl = Dot3(nx, ny, nz, lx, ly, lz);
-        const MF lit = hn::Gt(nl, zero);  // seed: no light from behind the surface
-        VF ws = zero;
-        if constexpr (kSpecular == SpecularModel::BlinnPhong) {
-            const VF nh = ClampCosine(Dot3(nx, ny, nz, hx, hy, hz));  // h once per frame
-            ws = hn::IfThenElseZero(lit, RaisePower<kApproximate>(nh, power));
-        } else if constexpr (kSpecular == SpecularModel::Phong) {
-            // r·e = 2 (n·l)(n·e) − l·e
-            const VF re = hn::MulAdd(hn::Add(nl, nl), hn::Load(d, a.ne + i), minusLe);
-            ws = hn::IfThenElseZero(lit, RaisePower<kApproximate>(ClampCosine(re), power));
+        VF ne = zero;
+        if constexpr (kSpecular == SpecularModel::Phong) ne = hn::Load(d, a.ne + i);
+        VF r = hn::Load(d, a.r + i), g = hn::Load(d, a.g + i), b = hn::Load(d, a.b + i);
+        for (int k = 0; k < count; ++k) {
+            const Light& light = lights[k];
+            const VF nl = Dot3(nx, ny, nz, light.position);
+            const MF lit = hn::Gt(nl, zero);  // seed: no light from behind the surface
+            const VF wd = hn::IfThenElseZero(lit, nl);
+            r = hn::MulAdd(hn::Set(d, light.diffuseColor[0]), wd, r);
+            g = hn::MulAdd(hn::Set(d, light.diffuseColor[1]), wd, g);
+            b = hn::MulAdd(hn::Set(d, light.diffuseColor[2]), wd, b);
+            if constexpr (kSpecular != SpecularModel::None) {
+                VF base;
+                if constexpr (kSpecular == SpecularModel::BlinnPhong) {
+                    base = ClampCosine(Dot3(nx, ny, nz, light.h));  // h once per frame
+                } else {
+                    // r·e = 2 (n·l)(n·e) − l·e
+                    base = ClampCosine(hn::MulAdd(hn::Add(nl, nl), ne, hn::Set(d, -light.lDotE)));
+                }
+                const VF ws = hn::IfThenElseZero(lit, RaisePower<kApproximate>(base, power));
+                r = hn::MulAdd(hn::Set(d, light.specularColor[0]), ws, r);
+                g = hn::MulAdd(hn::Set(d, light.specularColor[1]), ws, g);
+                b = hn::MulAdd(hn::Set(d, light.specularColor[2]), ws, b);
+            }
         }
-        Accumulate<kSpecular != SpecularModel::None>(a, i, colors, hn::IfThenElseZero(lit, nl), ws);
+        hn::Store(r, d, a.r + i);
+        hn::Store(g, d, a.g + i);
+        hn::Store(b, d, a.b + i);
     }
 }
 
+/// A directional light with e per pixel (a local viewer). For Blinn-Phong one division per pixel,
+/// pipelined: the division of block s is issued with the power and sums of block s − kLag.
 template <SpecularModel kSpecular, bool kApproximate>
 HWY_NOINLINE void DirectionalPass(const Span& span, const Light& light) {
     const DF d;
@@ -154,50 +201,44 @@ HWY_NOINLINE void DirectionalPass(const Span& span, const Light& light) {
     const std::size_t N = hn::Lanes(d);
     const VF zero = hn::Zero(d), tiny = hn::Set(d, 1e-30f);
     const VF lx = hn::Set(d, light.position[0]), ly = hn::Set(d, light.position[1]), lz = hn::Set(d, light.position[2]);
-    const Power powerOfSquare = span.specularPowerOfSquare, powerOfCos = span.specularPowerOfCos;
-    for (std::size_t i = 0; i < a.count; i += N) {
-        const VF nx = hn::Load(d, a.nx + i), ny = hn::Load(d, a.ny + i), nz = hn::Load(d, a.nz + i);
-        const VF nl = Dot3(nx, ny, nz, lx, ly, lz);
-        const MF lit = hn::Gt(nl, zero);
-        VF ws = zero;
-        if constexpr (kSpecular != SpecularModel::None) {
-            const VF ne = hn::Load(d, a.ne + i);
-            VF factor;
+    const Power power = kSpecular == SpecularModel::BlinnPhong ? span.specularPowerOfSquare : span.specularPowerOfCos;
+    HWY_ALIGN float nlStage[kRing * kStageLanes], baseStage[kRing * kStageLanes];
+    const std::size_t blocks = a.count / N, lag = kSpecular == SpecularModel::None ? 0 : kLag;
+    for (std::size_t step = 0; step < blocks + lag; ++step) {
+        if (step < blocks) {
+            const std::size_t i = step * N, k = Slot(step);
+            const VF nl = Dot3(hn::Load(d, a.nx + i), hn::Load(d, a.ny + i), hn::Load(d, a.nz + i), lx, ly, lz);
+            hn::Store(nl, d, nlStage + k);
             if constexpr (kSpecular == SpecularModel::BlinnPhong) {
                 // (n·h)² = (n·l + n·e)² / |l + e|². |l + e|² is 2 + 2 l·e for unit vectors, but summed
                 // as a squared length it keeps its digits where l ≈ −e (2 + 2 l·e would cancel). The
                 // floor keeps l = −e (0/0) finite; the clamp to 1 then gives that limit's value
-                // (n·h → 1 as n·l → 0), as core's halfVector does.
+                // (n·h → 1 as n·l → 0), as core's halfVector does. n·h ≤ 0 (t ≤ 0) makes the base 0,
+                // not the factor: with exponent 0 the factor is 1 (0^0 = 1).
                 const VF sx = hn::Add(lx, hn::Load(d, a.ex + i));
                 const VF sy = hn::Add(ly, hn::Load(d, a.ey + i));
                 const VF sz = hn::Add(lz, hn::Load(d, a.ez + i));
-                const VF t = hn::Add(nl, ne);
+                const VF t = hn::Add(nl, hn::Load(d, a.ne + i));
                 const VF hh = hn::Max(Dot3(sx, sy, sz, sx, sy, sz), tiny);
-                // n·h ≤ 0 (t ≤ 0) makes the base 0, not the factor: with exponent 0 the factor is 1 (0^0 = 1).
                 const VF nh2 = ClampCosine(hn::Mul(hn::Mul(t, t), Reciprocal<kApproximate>(hh)));
-                factor = RaisePower<kApproximate>(hn::IfThenElseZero(hn::Gt(t, zero), nh2), powerOfSquare);
-            } else {
+                hn::Store(hn::IfThenElseZero(hn::Gt(t, zero), nh2), d, baseStage + k);
+            } else if constexpr (kSpecular == SpecularModel::Phong) {
                 const VF le = Dot3(hn::Load(d, a.ex + i), hn::Load(d, a.ey + i), hn::Load(d, a.ez + i), lx, ly, lz);
-                const VF re = hn::Sub(hn::Mul(hn::Add(nl, nl), ne), le);
-                factor = RaisePower<kApproximate>(ClampCosine(re), powerOfCos);
+                const VF re = hn::Sub(hn::Mul(hn::Add(nl, nl), hn::Load(d, a.ne + i)), le);  // r·e = 2 (n·l)(n·e) − l·e
+                hn::Store(ClampCosine(re), d, baseStage + k);
             }
-            ws = hn::IfThenElseZero(lit, factor);
         }
-        Accumulate<kSpecular != SpecularModel::None>(a, i, colors, hn::IfThenElseZero(lit, nl), ws);
+        if (step >= lag) {
+            const std::size_t block = step - lag, i = block * N, k = Slot(block);
+            const VF nl = hn::Load(d, nlStage + k);
+            const MF lit = hn::Gt(nl, zero);  // seed: no light from behind the surface
+            VF ws = zero;
+            if constexpr (kSpecular != SpecularModel::None)
+                ws = hn::IfThenElseZero(lit, RaisePower<kApproximate>(hn::Load(d, baseStage + k), power));
+            Accumulate<kSpecular != SpecularModel::None>(a, i, colors, hn::IfThenElseZero(lit, nl), ws);
+        }
     }
 }
-
-// Software pipelining (the lecture's hint: "split the light loop into phases so that independent
-// work overlaps"). A positional light's pass runs in three stages per block of pixels:
-//   1. geometry and the square root,   2. the division,   3. powers, masks and sums,
-// and step s issues stage 1 of block s, stage 2 of block s − kLag and stage 3 of block s − 2 kLag.
-// The stages hand their values over through a small ring of buffers. Each stage's inputs are long
-// ready when it is issued, so the processor's scheduler is not filled with work waiting on a square
-// root or division (each ~20 cycles), and the divider and the multiply-add units stay busy together.
-// Without this the same code runs at about half the speed (docs/performance.md).
-constexpr std::size_t kLag = 4;           // blocks between stages
-constexpr std::size_t kRing = 16;         // blocks kept (a power of two > 2 kLag)
-constexpr std::size_t kStageLanes = 16;   // = kMaxLanes, the most floats per block
 
 /// Per block: what the stages of a positional light hand on.
 struct PositionalStage {
@@ -215,7 +256,6 @@ struct PositionalStage {
     HWY_ALIGN float inCone[kRing * kStageLanes];      // spot: (cos α − cos Θ) d, ≥ 0 inside
 };
 
-HWY_INLINE std::size_t Slot(std::size_t block) { return (block & (kRing - 1)) * kStageLanes; }
 
 /// Point and spot lights: one square root and one division per light and pixel.
 template <SpecularModel kSpecular, bool kApproximate, bool kSpot>
@@ -230,7 +270,7 @@ HWY_NOINLINE void PositionalPass(const Span& span, const Light& light) {
     const VF kc = hn::Set(d, light.kc), kl = hn::Set(d, light.kl), kq = hn::Set(d, light.kq);
     const VF cosCutoff = hn::Set(d, light.cosCutoff);
     const VF denFloor = hn::Set(d, 1e-30f), hFloor = hn::Set(d, 1e-20f);
-    const bool attenuated = light.attenuated != 0;
+    const bool attenuated = light.attenuated != 0, floorDenominator = light.floorDenominator != 0;
     const bool cone = light.cosCutoff > -1.5f;
     const Power spotPower = light.spotPower;
     const Power specularPower = kSpecular == SpecularModel::BlinnPhong ? span.specularPowerOfSquare : span.specularPowerOfCos;
@@ -263,8 +303,10 @@ HWY_NOINLINE void PositionalPass(const Span& span, const Light& light) {
         const VF dist = hn::Load(d, st.dist + k), d2 = hn::Load(d, st.d2 + k), nL = hn::Load(d, st.nL + k);
         VF den = one;
         if (attenuated) {
-            // 1 / (kc + kl d + kq d²), the denominator floored at 1e-30 as core caps the factor at 1e30.
-            den = hn::Max(hn::MulAdd(kq, d2, hn::MulAdd(kl, dist, kc)), denFloor);
+            // 1 / (kc + kl d + kq d²); with kc = 0 the denominator is floored at 1e-30, as core caps
+            // the factor at 1e30 (kc > 0 bounds it from below already).
+            den = hn::MulAdd(kq, d2, hn::MulAdd(kl, dist, kc));
+            if (floorDenominator) den = hn::Max(den, denFloor);
         }
         const VF A = attenuated ? hn::Mul(dist, den) : dist;  // d · den
         VF attOverDist;
@@ -333,7 +375,8 @@ template <SpecularModel kSpecular, bool kApproximate>
 void ShadeSpanFor(const Span& span) {
     PreparePixels<kApproximate>(span, kSpecular != SpecularModel::None);
     const Light* light = span.lights;
-    for (int k = 0; k < span.directionalConstH; ++k) DirectionalConstantHPass<kSpecular, kApproximate>(span, *light++);
+    if (span.directionalConstH > 0) DirectionalConstantHPass<kSpecular, kApproximate>(span, light, span.directionalConstH);
+    light += span.directionalConstH;
     for (int k = 0; k < span.directional; ++k) DirectionalPass<kSpecular, kApproximate>(span, *light++);
     for (int k = 0; k < span.point; ++k) PositionalPass<kSpecular, kApproximate, false>(span, *light++);
     for (int k = 0; k < span.spot; ++k) PositionalPass<kSpecular, kApproximate, true>(span, *light++);

@@ -212,6 +212,7 @@ void setupSpan(const Scene& scene, const ShadingPlan& plan, const FastGeometry&,
                                kl.kc = f(p.attenuation.constant);
                                kl.kl = f(p.attenuation.linear);
                                kl.kq = f(p.attenuation.quadratic);
+                               kl.floorDenominator = p.attenuation.constant < 1e-30 ? 1 : 0;
                                // The general plan tests a cone even here: one that every direction is in.
                                if (plan.general) kl.cosCutoff = kConeContainingEverything;
                                scalar = !floatSafe(p.position, p.attenuation, span);
@@ -227,6 +228,7 @@ void setupSpan(const Scene& scene, const ShadingPlan& plan, const FastGeometry&,
                                kl.kc = f(s.attenuation.constant);
                                kl.kl = f(s.attenuation.linear);
                                kl.kq = f(s.attenuation.quadratic);
+                               kl.floorDenominator = s.attenuation.constant < 1e-30 ? 1 : 0;
                                kl.cosCutoff = s.cutoffDeg < 180 ? f(std::cos(s.cutoffDeg * std::numbers::pi / 180.0))
                                               : plan.general ? kConeContainingEverything
                                                              : kNoCone;
