@@ -1,4 +1,7 @@
 // The hit buffer → the fast path's tiles and spans (fast_geometry.hpp).
+// Two passes over the pixels, both in parallel over rows of tiles: the first counts each tile's
+// pixels per object and takes their bounds, the second writes them where the counts put them.
+// Nothing is appended and nothing is copied afterwards: the lab re-prepares on every camera move.
 #include "lightlab/fast/fast_geometry.hpp"
 
 #include <algorithm>
@@ -13,80 +16,163 @@ namespace lightlab::fast {
 
 namespace {
 
-/// One tile row's share, built in parallel and appended in order afterwards.
-struct RowPart {
-    AlignedFloats x, y, z, nx, ny, nz;
-    std::vector<Span> spans;   // begin/firstRun relative to this part
-    std::vector<PixelRun> runs;
-    std::string error;         // the first bad pixel, if any
-};
-
-void checkPixel(const PixelHit& p, int px, int py, std::string& error) {
-    if (!error.empty()) return;
-    const bool finitePosition = isFinite(p.position);
-    const bool usableNormal = isFinite(p.normal) && glm::dot(p.normal, p.normal) > 0;
-    if (finitePosition && usableNormal) return;
-    error = "fast path: hit buffer pixel (" + std::to_string(px) + ", " + std::to_string(py) + "): " +
-            (finitePosition ? "the normal has no direction (zero or not finite)" : "the position is not finite");
+/// n / |n|, or false when n has no direction (zero or not finite); the explained path normalises too.
+/// Core's hit buffers hold unit normals already: those pass unchanged (normalising would move them by
+/// less than 1e-12, far below float's 6e-8), which keeps this pass free of square roots.
+bool unitNormal(const Vec3& n, Vec3& unit) {
+    const double len2 = glm::dot(n, n);
+    if (std::abs(len2 - 1) < 1e-12) {
+        unit = n;
+        return true;
+    }
+    if (!(len2 > 0) || !std::isfinite(len2)) {
+        // |n|² can overflow (or underflow) for a usable n; let core's careful normalisation decide.
+        if (!isFinite(n)) return false;
+        const auto u = tryNormalize(n);
+        if (!u) return false;
+        unit = *u;
+        return true;
+    }
+    unit = n / std::sqrt(len2);
+    return true;
 }
 
-void appendSpan(const HitBuffer& hits, int tileX0, int tileY0, int tileX1, int tileY1, int object, RowPart& part) {
-    Span span;
-    span.object = object;
-    // Bounds first: the origin (their centre) must be known before positions are stored relative to it.
-    Point3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
-    Vec3 nlo(std::numeric_limits<double>::infinity()), nhi(-std::numeric_limits<double>::infinity());
-    for (int y = tileY0; y < tileY1; ++y) {
-        for (int x = tileX0; x < tileX1; ++x) {
-            const PixelHit& p = hits.at(x, y);
-            if (p.object != object) continue;
-            checkPixel(p, x, y, part.error);
-            const Vec3 n = normalizeOr(p.normal, Vec3(0, 0, 1));
-            lo = glm::min(lo, p.position);
-            hi = glm::max(hi, p.position);
-            nlo = glm::min(nlo, n);
-            nhi = glm::max(nhi, n);
-        }
-    }
-    span.boundsMin = lo;
-    span.boundsMax = hi;
-    span.normalMin = nlo;
-    span.normalMax = nhi;
-    span.origin = (lo + hi) * 0.5;
-    if (!isFinite(span.origin)) span.origin = Point3(0);
+/// One tile's pixels of one object, as pass 1 finds them.
+struct SpanInfo {
+    int object = 0;
+    std::uint32_t count = 0, runs = 0;
+    std::uint32_t lastIndex = 0;  // to see where a run continues
+    Point3 lo{std::numeric_limits<double>::infinity()}, hi{-std::numeric_limits<double>::infinity()};
+    Vec3 nlo{std::numeric_limits<double>::infinity()}, nhi{-std::numeric_limits<double>::infinity()};
+};
 
-    span.begin = std::uint32_t(part.x.size());
-    span.firstRun = std::uint32_t(part.runs.size());
-    for (int y = tileY0; y < tileY1; ++y) {
-        for (int x = tileX0; x < tileX1; ++x) {
-            const PixelHit& p = hits.at(x, y);
-            if (p.object != object) continue;
-            const std::uint32_t index = std::uint32_t(y) * std::uint32_t(hits.width) + std::uint32_t(x);
-            if (span.runCount > 0 && part.runs.back().imageIndex + part.runs.back().length == index &&
-                x != tileX0) {
-                ++part.runs.back().length;
-            } else {
-                part.runs.push_back({index, 1});
-                ++span.runCount;
-            }
-            const Vec3 rel = p.position - span.origin;
-            const Vec3 n = normalizeOr(p.normal, Vec3(0, 0, 1));
-            part.x.push_back(float(rel.x));
-            part.y.push_back(float(rel.y));
-            part.z.push_back(float(rel.z));
-            part.nx.push_back(float(n.x));
-            part.ny.push_back(float(n.y));
-            part.nz.push_back(float(n.z));
-            ++span.count;
+/// What pass 1 finds in one row of tiles.
+struct TileRow {
+    std::vector<SpanInfo> spans;           // tile by tile, objects in order of first appearance
+    std::vector<int> spansPerTile;
+    std::vector<PixelRun> background;
+    std::string error;                     // the first bad pixel
+};
+
+void badPixel(std::string& error, int x, int y, bool positionOk) {
+    if (!error.empty()) return;
+    error = "fast path: hit buffer pixel (" + std::to_string(x) + ", " + std::to_string(y) + "): " +
+            (positionOk ? "the normal has no direction (zero or not finite)" : "the position is not finite");
+}
+
+/// The index of `object`'s entry among this tile's spans (they start at `first`), added if new.
+std::size_t spanOf(std::vector<SpanInfo>& spans, std::size_t first, int object, std::size_t& cached) {
+    if (cached < spans.size() && spans[cached].object == object) return cached;
+    for (std::size_t k = first; k < spans.size(); ++k)
+        if (spans[k].object == object) return cached = k;
+    SpanInfo s;
+    s.object = object;
+    spans.push_back(s);
+    return cached = spans.size() - 1;
+}
+
+void countRow(const HitBuffer& hits, int tileSize, int ty, TileRow& row) {
+    const int y0 = ty * tileSize, y1 = std::min(hits.height, y0 + tileSize);
+    const int tilesX = (hits.width + tileSize - 1) / tileSize;
+    for (int y = y0; y < y1; ++y) {
+        const std::size_t rowStart = std::size_t(y) * std::size_t(hits.width);
+        for (int x = 0; x < hits.width; ++x) {
+            if (hits.pixels[rowStart + std::size_t(x)].hit()) continue;
+            const auto index = std::uint32_t(rowStart + std::size_t(x));
+            if (!row.background.empty() && x > 0 && row.background.back().imageIndex + row.background.back().length == index)
+                ++row.background.back().length;
+            else
+                row.background.push_back({index, 1});
         }
     }
-    // Pad to whole SIMD steps with copies of the last pixel (finite, so the padding computes
-    // harmless numbers that are never written out).
-    span.paddedCount = (span.count + kMaxLanes - 1) / kMaxLanes * kMaxLanes;
-    for (std::uint32_t k = span.count; k < span.paddedCount; ++k) {
-        for (AlignedFloats* a : {&part.x, &part.y, &part.z, &part.nx, &part.ny, &part.nz}) a->push_back(a->back());
+    for (int tx = 0; tx < tilesX; ++tx) {
+        const std::size_t first = row.spans.size();
+        std::size_t cached = first;
+        const int x0 = tx * tileSize, x1 = std::min(hits.width, x0 + tileSize);
+        for (int y = y0; y < y1; ++y) {
+            for (int x = x0; x < x1; ++x) {
+                const auto index = std::uint32_t(std::size_t(y) * std::size_t(hits.width) + std::size_t(x));
+                const PixelHit& p = hits.pixels[index];
+                if (!p.hit()) continue;
+                Vec3 n;
+                const bool positionOk = isFinite(p.position);
+                if (!positionOk || !unitNormal(p.normal, n)) {
+                    badPixel(row.error, x, y, positionOk);
+                    continue;
+                }
+                SpanInfo& s = row.spans[spanOf(row.spans, first, p.object, cached)];
+                if (s.count == 0 || s.lastIndex + 1 != index || x == x0) ++s.runs;
+                s.lastIndex = index;
+                ++s.count;
+                s.lo = glm::min(s.lo, p.position);
+                s.hi = glm::max(s.hi, p.position);
+                s.nlo = glm::min(s.nlo, n);
+                s.nhi = glm::max(s.nhi, n);
+            }
+        }
+        row.spansPerTile.push_back(int(row.spans.size() - first));
     }
-    part.spans.push_back(span);
+}
+
+/// Pass 2: the pixels of one row of tiles into their spans (whose offsets pass 1 fixed).
+void fillRow(const HitBuffer& hits, int tileSize, int ty, Span* spans, std::vector<PixelRun>& runs, FastGeometry& g,
+             const std::vector<int>& spansPerTile) {
+    const int y0 = ty * tileSize, y1 = std::min(hits.height, y0 + tileSize);
+    for (std::size_t tx = 0; tx < spansPerTile.size(); ++tx) {
+        const int count = spansPerTile[tx];
+        // Per span of this tile: the next entry and the next run to write.
+        std::uint32_t entry[16], run[16];
+        std::uint32_t lastIndex[16];
+        const int x0 = int(tx) * tileSize, x1 = std::min(hits.width, x0 + tileSize);
+        auto fillSpans = [&](int begin, int end) {
+            for (int k = begin; k < end; ++k) {
+                entry[k - begin] = spans[k].begin;
+                run[k - begin] = spans[k].firstRun;
+                lastIndex[k - begin] = 0;
+            }
+            for (int y = y0; y < y1; ++y) {
+                for (int x = x0; x < x1; ++x) {
+                    const auto index = std::uint32_t(std::size_t(y) * std::size_t(hits.width) + std::size_t(x));
+                    const PixelHit& p = hits.pixels[index];
+                    if (!p.hit()) continue;
+                    int k = begin;
+                    while (k < end && spans[k].object != p.object) ++k;
+                    if (k == end) continue;  // handled by another group of this tile
+                    Span& s = spans[k];
+                    const int local = k - begin;
+                    Vec3 n(0, 0, 1);
+                    unitNormal(p.normal, n);
+                    const std::uint32_t e = entry[local]++;
+                    const Vec3 rel = p.position - s.origin;
+                    g.x[e] = float(rel.x);
+                    g.y[e] = float(rel.y);
+                    g.z[e] = float(rel.z);
+                    g.nx[e] = float(n.x);
+                    g.ny[e] = float(n.y);
+                    g.nz[e] = float(n.z);
+                    if (e == s.begin || lastIndex[local] + 1 != index || x == x0) runs[run[local]++] = {index, 1};
+                    else ++runs[run[local] - 1].length;
+                    lastIndex[local] = index;
+                }
+            }
+            // Pad to whole SIMD steps with copies of the last pixel (finite, so the padding computes
+            // harmless numbers that are never written out).
+            for (int k = begin; k < end; ++k) {
+                const Span& s = spans[k];
+                const std::uint32_t last = s.begin + s.count - 1;
+                for (std::uint32_t e = s.begin + s.count; e < s.begin + s.paddedCount; ++e) {
+                    g.x[e] = g.x[last];
+                    g.y[e] = g.y[last];
+                    g.z[e] = g.z[last];
+                    g.nx[e] = g.nx[last];
+                    g.ny[e] = g.ny[last];
+                    g.nz[e] = g.nz[last];
+                }
+            }
+        };
+        for (int begin = 0; begin < count; begin += 16) fillSpans(begin, std::min(count, begin + 16));
+        spans += count;
+    }
 }
 
 }  // namespace
@@ -97,76 +183,61 @@ std::size_t FastGeometry::maxSpanPixels() const {
     return most;
 }
 
-FastGeometry prepareGeometry(const HitBuffer& hits, int tileSize) {
+void prepareGeometry(const HitBuffer& hits, FastGeometry& g, int tileSize) {
     if (tileSize < 1) throw std::invalid_argument("prepareGeometry: tile size must be at least 1");
-    if (hits.pixels.size() != std::size_t(hits.width) * std::size_t(hits.height))
+    if (hits.width < 0 || hits.height < 0 || hits.pixels.size() != std::size_t(hits.width) * std::size_t(hits.height))
         throw std::invalid_argument("prepareGeometry: the hit buffer has " + std::to_string(hits.pixels.size()) +
                                     " pixels, not width x height = " + std::to_string(hits.width) + " x " +
                                     std::to_string(hits.height));
-    FastGeometry g;
     g.width = hits.width;
     g.height = hits.height;
     g.tileSize = tileSize;
-    const int tilesX = (hits.width + tileSize - 1) / tileSize;
+    g.coveredPixels = 0;
     const int tilesY = (hits.height + tileSize - 1) / tileSize;
-    std::vector<RowPart> parts(std::size_t(std::max(tilesY, 0)));
-
-    parallelFor(parts.size(), 1, [&](std::size_t begin, std::size_t end) {
-        for (std::size_t ty = begin; ty < end; ++ty) {
-            RowPart& part = parts[ty];
-            const int y0 = int(ty) * tileSize, y1 = std::min(hits.height, y0 + tileSize);
-            for (int tx = 0; tx < tilesX; ++tx) {
-                const int x0 = tx * tileSize, x1 = std::min(hits.width, x0 + tileSize);
-                // The objects present in this tile, in order of first appearance.
-                std::vector<int> objects;
-                for (int y = y0; y < y1; ++y)
-                    for (int x = x0; x < x1; ++x) {
-                        const int o = hits.at(x, y).object;
-                        if (o >= 0 && std::find(objects.begin(), objects.end(), o) == objects.end()) objects.push_back(o);
-                    }
-                for (int o : objects) appendSpan(hits, x0, y0, x1, y1, o, part);
-            }
-        }
+    std::vector<TileRow> rows(std::size_t(std::max(tilesY, 0)));
+    parallelFor(rows.size(), 1, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t ty = begin; ty < end; ++ty) countRow(hits, tileSize, int(ty), rows[ty]);
     });
 
-    std::size_t floats = 0, spans = 0, runs = 0;
-    for (const RowPart& p : parts) {
-        if (!p.error.empty()) throw std::invalid_argument(p.error);
-        floats += p.x.size();
-        spans += p.spans.size();
-        runs += p.runs.size();
-    }
-    for (AlignedFloats* a : {&g.x, &g.y, &g.z, &g.nx, &g.ny, &g.nz}) a->reserve(floats);
-    g.spans.reserve(spans);
-    g.runs.reserve(runs);
-    for (const RowPart& p : parts) {
-        const auto floatOffset = std::uint32_t(g.x.size()), runOffset = std::uint32_t(g.runs.size());
-        g.x.insert(g.x.end(), p.x.begin(), p.x.end());
-        g.y.insert(g.y.end(), p.y.begin(), p.y.end());
-        g.z.insert(g.z.end(), p.z.begin(), p.z.end());
-        g.nx.insert(g.nx.end(), p.nx.begin(), p.nx.end());
-        g.ny.insert(g.ny.end(), p.ny.begin(), p.ny.end());
-        g.nz.insert(g.nz.end(), p.nz.begin(), p.nz.end());
-        g.runs.insert(g.runs.end(), p.runs.begin(), p.runs.end());
-        for (Span s : p.spans) {
-            s.begin += floatOffset;
-            s.firstRun += runOffset;
+    // Offsets: each span starts on a whole SIMD step.
+    g.spans.clear();
+    g.backgroundRuns.clear();
+    std::size_t floats = 0, runs = 0;
+    std::vector<std::size_t> firstSpanOfRow;
+    for (const TileRow& row : rows) {
+        if (!row.error.empty()) throw std::invalid_argument(row.error);
+        firstSpanOfRow.push_back(g.spans.size());
+        for (const SpanInfo& info : row.spans) {
+            Span s;
+            s.object = info.object;
+            s.begin = std::uint32_t(floats);
+            s.count = info.count;
+            s.paddedCount = (info.count + kMaxLanes - 1) / kMaxLanes * kMaxLanes;
+            s.firstRun = std::uint32_t(runs);
+            s.runCount = info.runs;
+            s.boundsMin = info.lo;
+            s.boundsMax = info.hi;
+            s.normalMin = info.nlo;
+            s.normalMax = info.nhi;
+            s.origin = (info.lo + info.hi) * 0.5;  // positions are stored relative to the centre
+            floats += s.paddedCount;
+            runs += s.runCount;
             g.coveredPixels += s.count;
             g.spans.push_back(s);
         }
+        g.backgroundRuns.insert(g.backgroundRuns.end(), row.background.begin(), row.background.end());
     }
-    // Runs of background pixels, so that a frame can write the background without touching the rest.
-    for (int y = 0; y < hits.height; ++y) {
-        for (int x = 0; x < hits.width; ++x) {
-            if (hits.at(x, y).hit()) continue;
-            const std::uint32_t index = std::uint32_t(y) * std::uint32_t(hits.width) + std::uint32_t(x);
-            if (!g.backgroundRuns.empty() && x > 0 &&
-                g.backgroundRuns.back().imageIndex + g.backgroundRuns.back().length == index)
-                ++g.backgroundRuns.back().length;
-            else
-                g.backgroundRuns.push_back({index, 1});
-        }
-    }
+    for (AlignedFloats* a : {&g.x, &g.y, &g.z, &g.nx, &g.ny, &g.nz}) a->resize(floats);
+    g.runs.resize(runs);
+    parallelFor(rows.size(), 1, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t ty = begin; ty < end; ++ty)
+            fillRow(hits, tileSize, int(ty), g.spans.data() + firstSpanOfRow[ty], g.runs, g, rows[ty].spansPerTile);
+    });
+}
+
+FastGeometry prepareGeometry(const HitBuffer& hits, int tileSize) {
+    FastGeometry g;
+    prepareGeometry(hits, g, tileSize);
     return g;
 }
 

@@ -35,7 +35,9 @@ struct Scratch {
 }  // namespace
 
 struct FastRenderer::Impl {
-    HitBuffer hits;
+    HitBuffer ownHits;
+    const HitBuffer* hitsInUse = &ownHits;  // ownHits, or a caller's buffer during shadeLinearOnce
+    bool hasGeometry = false;
     FastGeometry geometry;
     ShadingPlan plan;
     kernel::Target target;
@@ -66,7 +68,7 @@ struct FastRenderer::Impl {
         }
         setupSpan(scene, plan, geometry, span, s.work);
         if (s.work.scalarOnly) {
-            s.scalarPixelLights += shadeSpanScalar(scene, plan, hits, geometry, span, s.r.data(), s.g.data(), s.b.data());
+            s.scalarPixelLights += shadeSpanScalar(scene, plan, *hitsInUse, geometry, span, s.r.data(), s.g.data(), s.b.data());
             return;
         }
         kernel::Span& k = s.work.kernel;
@@ -88,11 +90,12 @@ struct FastRenderer::Impl {
         s.shaded += s.work.lights.size();
         s.culled += std::size_t(s.work.culled);
         s.scalarPixelLights +=
-            addScalarLights(scene, plan, hits, geometry, span, s.work.scalarLights, s.r.data(), s.g.data(), s.b.data());
+            addScalarLights(scene, plan, *hitsInUse, geometry, span, s.work.scalarLights, s.r.data(), s.g.data(), s.b.data());
     }
 
     template <class Output>
     void frame(const Scene& scene, Term term, const FastOptions& options, FrameStats& stats, Output&& output) {
+        if (!hasGeometry) throw std::logic_error("FastRenderer: no geometry (call setGeometry first)");
         if (scene.objects.empty() && geometry.coveredPixels > 0)
             throw std::invalid_argument("fast path: the hit buffer covers objects the scene does not have");
         for (const Span& span : geometry.spans)
@@ -135,11 +138,14 @@ void FastRenderer::setOptions(const FastOptions& options) {
 }
 
 void FastRenderer::setGeometry(HitBuffer hits) {
-    impl_->geometry = prepareGeometry(hits);
-    impl_->hits = std::move(hits);
+    impl_->hasGeometry = false;
+    impl_->ownHits = std::move(hits);
+    impl_->hitsInUse = &impl_->ownHits;
+    prepareGeometry(impl_->ownHits, impl_->geometry);
+    impl_->hasGeometry = true;
 }
 
-const HitBuffer& FastRenderer::hits() const { return impl_->hits; }
+const HitBuffer& FastRenderer::hits() const { return *impl_->hitsInUse; }
 const FastGeometry& FastRenderer::geometry() const { return impl_->geometry; }
 const ShadingPlan& FastRenderer::lastPlan() const { return impl_->plan; }
 
@@ -181,11 +187,26 @@ void FastRenderer::shadeRgba8(const Scene& scene, Term term, std::vector<std::ui
     });
 }
 
+void FastRenderer::shadeLinearOnce(const Scene& scene, const HitBuffer& hits, Term term, std::vector<Color>& out) {
+    impl_->hasGeometry = false;
+    impl_->ownHits = HitBuffer{};
+    impl_->hitsInUse = &hits;
+    prepareGeometry(hits, impl_->geometry);
+    impl_->hasGeometry = true;
+    struct Forget {  // the caller's buffer is not ours to keep
+        Impl& impl;
+        ~Forget() {
+            impl.hasGeometry = false;
+            impl.hitsInUse = &impl.ownHits;
+        }
+    } forget{*impl_};
+    shadeLinear(scene, term, out);
+}
+
 void shadeBufferFast(const Scene& scene, const HitBuffer& hits, Term term, std::vector<Color>& out,
                      const FastOptions& options) {
     FastRenderer renderer(options);
-    renderer.setGeometry(hits);
-    renderer.shadeLinear(scene, term, out);
+    renderer.shadeLinearOnce(scene, hits, term, out);
 }
 
 }  // namespace lightlab::fast

@@ -61,5 +61,7 @@ struct FastGeometry {
 /// pixel when a covered pixel has a normal without a direction (zero, NaN) or a position that is
 /// not finite, like the explained path does.
 FastGeometry prepareGeometry(const HitBuffer&, int tileSize = 32);
+/// The same into an existing FastGeometry, reusing its memory (no page faults for a new camera).
+void prepareGeometry(const HitBuffer&, FastGeometry& into, int tileSize = 32);
 
 }  // namespace lightlab::fast

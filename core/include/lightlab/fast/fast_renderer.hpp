@@ -40,8 +40,8 @@ public:
     FastRenderer(const FastRenderer&) = delete;
     FastRenderer& operator=(const FastRenderer&) = delete;
 
-    /// Keep the hit buffer (needed by the scalar fallback) and build its SoA view. Call again when
-    /// the camera or the geometry changes.
+    /// Keep the hit buffer (core's scalar fallback reads it) and build its SoA view. Call again when
+    /// the camera or the geometry changes; pass it with std::move to spare the copy.
     void setGeometry(HitBuffer hits);
     const HitBuffer& hits() const;
     const FastGeometry& geometry() const;
@@ -51,6 +51,9 @@ public:
     /// 8-bit RGBA after the scene's display step (the lab's texture). Background pixels are written
     /// with the background colour; covered pixels are shaded.
     void shadeRgba8(const Scene&, Term, std::vector<std::uint8_t>& rgba);
+    /// One frame of a hit buffer that is not kept (core's PixelShader): prepares it in this
+    /// renderer's memory and shades it; afterwards the renderer has no geometry until setGeometry.
+    void shadeLinearOnce(const Scene&, const HitBuffer&, Term, std::vector<Color>& out);
 
     const FastOptions& options() const { return options_; }
     void setOptions(const FastOptions&);
