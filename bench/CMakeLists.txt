@@ -10,5 +10,6 @@ target_include_directories(lightlab_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inc
                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # fma_peak.cpp re-includes itself through Highway's foreach_target.h.
 target_link_libraries(lightlab_bench PUBLIC lightlab::core PRIVATE lightlab::fast hwy::hwy PkgConfig::STB)
+target_compile_definitions(lightlab_bench PRIVATE "HWY_DISABLED_TARGETS=HWY_SSSE3")  # as in core/src/fast
 # The benchmark scenes (S1.json and the skip scenes) are found here unless $LIGHTLAB_BENCH_DIR says otherwise.
 target_compile_definitions(lightlab_bench PRIVATE LIGHTLAB_BENCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

@@ -17,5 +17,7 @@ add_library(lightlab::fast ALIAS lightlab_fast)
 target_include_directories(lightlab_fast PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lightlab_fast PUBLIC lightlab::core PRIVATE hwy::hwy)
 set_target_properties(lightlab_fast PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# SSSE3-only processors (before 2008) run the portable EMU128 code; not compiling SSSE3 saves build time.
+target_compile_definitions(lightlab_fast PRIVATE "HWY_DISABLED_TARGETS=HWY_SSSE3")
 # Whoever links the fast path (the lightlab program, tests, bench) can call registerFastShader().
 target_compile_definitions(lightlab_fast INTERFACE LIGHTLAB_HAVE_FAST)
