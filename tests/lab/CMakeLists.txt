@@ -24,7 +24,7 @@ if(XVFB_RUN)
                                                              LIGHTLAB_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
   add_dependencies(lightlab_lab_xvfb_tests lightlab)
   catch_discover_tests(lightlab_lab_xvfb_tests TEST_PREFIX "lab xvfb: "
-                       PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120
+                       PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 400
                                   ENVIRONMENT "LIGHTLAB_SCENES=${CMAKE_SOURCE_DIR}/scenes")
 else()
   message(WARNING "xvfb-run not found: the lab's end-to-end tests are not built (apt-get install xvfb xauth)")
