@@ -45,8 +45,8 @@ file(GLOB _bridge_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/student_
 add_library(lightlab_student_bridge OBJECT ${_bridge_sources})
 target_include_directories(lightlab_student_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/student_mode/include
                                                    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(lightlab_student_bridge PUBLIC lightlab::core)
+target_link_libraries(lightlab_student_bridge PUBLIC lightlab::core PRIVATE nlohmann_json::nlohmann_json)
 
 add_library(lightlab_student STATIC $<TARGET_OBJECTS:lightlab_student_bridge> $<TARGET_OBJECTS:lightlab_student_exercises>)
 target_include_directories(lightlab_student PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/student_mode/include)
-target_link_libraries(lightlab_student PUBLIC lightlab::core)
+target_link_libraries(lightlab_student PUBLIC lightlab::core PRIVATE nlohmann_json::nlohmann_json)

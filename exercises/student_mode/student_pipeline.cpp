@@ -145,8 +145,8 @@ struct Incoming {
 
 Incoming incomingLight(const Scene& scene, const LightPlan& plan, int j, const Vec3& x, IssueLog& log, Trace* trace) {
     const Light& light = scene.lights[std::size_t(j)];
-    const std::string prefix = "lights[" + std::to_string(j) + "] '" + light.name + "': ";
     const LightTermsT<double>* ref = trace && trace->reference ? &trace->reference->lights[std::size_t(j)] : nullptr;
+    const std::string prefix = ref ? "lights[" + std::to_string(j) + "] '" + light.name + "': " : std::string();  // rows only
     Incoming result;
     auto pointPart = [&](const Point3& position, const Color& intensity, const Attenuation& attenuation,
                          const IncidentT<double>& core) {
@@ -302,8 +302,8 @@ StudentShade evaluateWithStudent(const Scene& scene, const std::vector<LightPlan
     for (int j = 0; j < int(scene.lights.size()); ++j) {
         const Light& light = scene.lights[std::size_t(j)];
         if (!light.enabled) continue;
-        const std::string prefix = "lights[" + std::to_string(j) + "] '" + light.name + "': ";
         const LightTermsT<double>* refLight = ref ? &ref->lights[std::size_t(j)] : nullptr;
+        const std::string prefix = refLight ? "lights[" + std::to_string(j) + "] '" + light.name + "': " : std::string();
         if (const auto* area = std::get_if<AreaLight>(&light.kind)) {
             // Area light: core's sampled specular; the diffuse from ex13 where it applies.
             const LightTermsT<double> core = shadeOneLight<double>(scene, j, x, n, e, m);

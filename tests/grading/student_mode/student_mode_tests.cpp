@@ -114,6 +114,8 @@ TEST_CASE("a wrong exercise is found where it first departs from core", "[studen
     CHECK(v.quantity == "specular");
     CHECK(v.exercise == "ex04");
     CHECK(v.lightIndex == 0);
+    const std::string json = student::comparisonJson(c);
+    CHECK(json.find("\"first_difference\": \"lights[0] 'behind': specular\"") != std::string::npos);
 }
 
 TEST_CASE("heat map colours rise with the difference", "[student]") {

@@ -90,6 +90,10 @@ struct PointComparison {
 PointComparison compareAtPoint(const Scene&, const SurfacePointT<double>&);
 /// The same for one pixel of a hit buffer; nothing for a background pixel.
 std::optional<PointComparison> compareAtPixel(const Scene&, const HitBuffer&, int px, int py);
+/// The comparison as JSON (for a headless `shade --impl student`): {"first_difference": label or null,
+/// "missing": [ids], "issues": [...], "values": [{"label", "quantity", "exercise", "light", "student",
+/// "reference", "implemented", "differs", "note"}]}; scalars as numbers, vectors and colours as arrays.
+std::string comparisonJson(const PointComparison&);
 
 /// The difference image: per covered pixel the largest channel of |student − reference| (linear,
 /// before the display step), on a logarithmic colour scale.

@@ -87,6 +87,20 @@ bool within(const std::vector<double>& a, const std::vector<double>& b, const st
     return true;
 }
 
+/// A misconception's value that is NaN exactly where the student's is, and close elsewhere: that
+/// misconception explains the NaN (e.g. std::pow of an unclamped negative base).
+bool sameNonFinitePattern(const std::vector<double>& a, const std::vector<double>& b, const std::vector<double>& tolerance) {
+    if (a.size() != b.size()) return false;
+    bool anyNonFinite = false;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        const bool fa = std::isfinite(a[i]), fb = std::isfinite(b[i]);
+        if (fa != fb) return false;
+        if (!fa) anyNonFinite = true;
+        else if (std::abs(a[i] - b[i]) > tolerance[i]) return false;
+    }
+    return anyNonFinite;
+}
+
 }  // namespace
 
 Verdict compareOutputs(const std::vector<double>& expected, const std::vector<double>& tolerance,
@@ -101,6 +115,11 @@ Verdict compareOutputs(const std::vector<double>& expected, const std::vector<do
         return verdict;
     }
     if (std::any_of(got.begin(), got.end(), [](double v) { return !std::isfinite(v); })) {
+        for (const Misconception& m : misconceptions())
+            if (sameNonFinitePattern(m.value, got, tolerance)) {
+                verdict.hint = m.hint + " (that gives NaN here)";
+                return verdict;
+            }
         verdict.hint = "your result is NaN or infinite. Usual causes: normalizing a zero vector, dividing by a "
                        "length or distance of 0, std::pow of a negative base with a fractional exponent, or a "
                        "variable that was never initialised";

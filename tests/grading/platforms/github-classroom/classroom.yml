@@ -28,7 +28,7 @@ jobs:
             libglm-dev nlohmann-json3-dev libstb-dev libhwy-dev
       - name: Build the grader and show the score table
         run: tests/grade --no-details || true
-      - name: ex01 Lambert diffuse
+      - name: "ex01 Lambert diffuse"
         id: ex01
         uses: classroom-resources/autograding-command-grader@v1
         with:
@@ -36,7 +36,7 @@ jobs:
           command: "tests/grade --only ex01 --require-full ex01"
           timeout: 10
           max-score: 4
-      - name: ex02 Ambient + diffuse
+      - name: "ex02 Ambient + diffuse"
         id: ex02
         uses: classroom-resources/autograding-command-grader@v1
         with:
@@ -44,7 +44,7 @@ jobs:
           command: "tests/grade --only ex02 --require-full ex02"
           timeout: 10
           max-score: 4
-      - name: ex03 Reflection vector r
+      - name: "ex03 Reflection vector r"
         id: ex03
         uses: classroom-resources/autograding-command-grader@v1
         with:
@@ -52,7 +52,7 @@ jobs:
           command: "tests/grade --only ex03 --require-full ex03"
           timeout: 10
           max-score: 4
-      - name: ex04 Phong specular
+      - name: "ex04 Phong specular"
         id: ex04
         uses: classroom-resources/autograding-command-grader@v1
         with:
@@ -60,7 +60,7 @@ jobs:
           command: "tests/grade --only ex04 --require-full ex04"
           timeout: 10
           max-score: 6
-      - name: ex05 Half vector h
+      - name: "ex05 Half vector h"
         id: ex05
         uses: classroom-resources/autograding-command-grader@v1
         with:
@@ -68,7 +68,7 @@ jobs:
           command: "tests/grade --only ex05 --require-full ex05"
           timeout: 10
           max-score: 5
-      - name: ex06 Blinn-Phong specular
+      - name: "ex06 Blinn-Phong specular"
         id: ex06
         uses: classroom-resources/autograding-command-grader@v1
         with:
@@ -76,7 +76,7 @@ jobs:
           command: "tests/grade --only ex06 --require-full ex06"
           timeout: 10
           max-score: 5
-      - name: ex07 Point light: l and attenuation
+      - name: "ex07 Point light: l and attenuation"
         id: ex07
         uses: classroom-resources/autograding-command-grader@v1
         with:
@@ -84,7 +84,7 @@ jobs:
           command: "tests/grade --only ex07 --require-full ex07"
           timeout: 10
           max-score: 6
-      - name: ex08 Spot factor
+      - name: "ex08 Spot factor"
         id: ex08
         uses: classroom-resources/autograding-command-grader@v1
         with:
@@ -92,7 +92,7 @@ jobs:
           command: "tests/grade --only ex08 --require-full ex08"
           timeout: 10
           max-score: 6
-      - name: ex09 Goniometric table lookup
+      - name: "ex09 Goniometric table lookup"
         id: ex09
         uses: classroom-resources/autograding-command-grader@v1
         with:
@@ -100,7 +100,7 @@ jobs:
           command: "tests/grade --only ex09 --require-full ex09"
           timeout: 10
           max-score: 6
-      - name: ex10 Full model, several lights
+      - name: "ex10 Full model, several lights"
         id: ex10
         uses: classroom-resources/autograding-command-grader@v1
         with:
@@ -108,7 +108,7 @@ jobs:
           command: "tests/grade --only ex10 --require-full ex10"
           timeout: 10
           max-score: 7
-      - name: ex11 Hue-preserving display
+      - name: "ex11 Hue-preserving display"
         id: ex11
         uses: classroom-resources/autograding-command-grader@v1
         with:
@@ -116,7 +116,7 @@ jobs:
           command: "tests/grade --only ex11 --require-full ex11"
           timeout: 10
           max-score: 4
-      - name: ex12 Match Blinn-Phong q to Phong p
+      - name: "ex12 Match Blinn-Phong q to Phong p"
         id: ex12
         uses: classroom-resources/autograding-command-grader@v1
         with:
@@ -124,7 +124,7 @@ jobs:
           command: "tests/grade --only ex12 --require-full ex12"
           timeout: 10
           max-score: 6
-      - name: ex13 Area light: stratified diffuse
+      - name: "ex13 Area light: stratified diffuse"
         id: ex13
         uses: classroom-resources/autograding-command-grader@v1
         with:

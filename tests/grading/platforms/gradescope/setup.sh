@@ -14,12 +14,13 @@ $sudo apt-get update -q
 # Why each: compiler and CMake; GLM, nlohmann-json and stb for core; Highway if core's fast path is
 # configured; binutils (nm) comes with build-essential.
 $sudo apt-get install -y -q --no-install-recommends build-essential cmake pkg-config libglm-dev nlohmann-json3-dev libstb-dev \
-    libhwy-dev python3-pip
+    libhwy-dev
 
 need="3.25"
 have="$(cmake --version | head -n1 | awk '{print $3}')"
 if [ "$(printf '%s\n%s\n' "$need" "$have" | sort -V | head -n1)" != "$need" ]; then
     echo "setup.sh: CMake $have is older than $need; installing a newer one from PyPI"
+    $sudo apt-get install -y -q --no-install-recommends python3-pip
     $sudo pip3 install --break-system-packages "cmake>=3.25" 2>/dev/null || $sudo pip3 install "cmake>=3.25"
     hash -r
 fi
