@@ -45,31 +45,26 @@ struct Arrays {
           ex(s.ex), ey(s.ey), ez(s.ez), ne(s.ne) {}
 };
 
-/// A light's colours as vectors, loaded once per pass.
+/// A light's colours, copied out of the Light so that the compiler sees they cannot change while
+/// the pass stores colours (it then broadcasts them once). Plain floats: SVE vectors cannot be members.
 struct LightColors {
-    VF dr, dg, db, sr, sg, sb;
-    explicit LightColors(const Light& light) {
-        const DF d;
-        dr = hn::Set(d, light.diffuseColor[0]);
-        dg = hn::Set(d, light.diffuseColor[1]);
-        db = hn::Set(d, light.diffuseColor[2]);
-        sr = hn::Set(d, light.specularColor[0]);
-        sg = hn::Set(d, light.specularColor[1]);
-        sb = hn::Set(d, light.specularColor[2]);
-    }
+    float dr, dg, db, sr, sg, sb;
+    explicit LightColors(const Light& light)
+        : dr(light.diffuseColor[0]), dg(light.diffuseColor[1]), db(light.diffuseColor[2]),
+          sr(light.specularColor[0]), sg(light.specularColor[1]), sb(light.specularColor[2]) {}
 };
 
 /// Adds one light's share to the span's colours: out += (I ∘ r_d) w_d + (I ∘ r_s) w_s.
 template <bool kSpecular>
 HWY_INLINE void Accumulate(const Arrays& a, std::size_t i, const LightColors& c, VF wd, VF ws) {
     const DF d;
-    VF r = hn::MulAdd(c.dr, wd, hn::Load(d, a.r + i));
-    VF g = hn::MulAdd(c.dg, wd, hn::Load(d, a.g + i));
-    VF b = hn::MulAdd(c.db, wd, hn::Load(d, a.b + i));
+    VF r = hn::MulAdd(hn::Set(d, c.dr), wd, hn::Load(d, a.r + i));
+    VF g = hn::MulAdd(hn::Set(d, c.dg), wd, hn::Load(d, a.g + i));
+    VF b = hn::MulAdd(hn::Set(d, c.db), wd, hn::Load(d, a.b + i));
     if constexpr (kSpecular) {
-        r = hn::MulAdd(c.sr, ws, r);
-        g = hn::MulAdd(c.sg, ws, g);
-        b = hn::MulAdd(c.sb, ws, b);
+        r = hn::MulAdd(hn::Set(d, c.sr), ws, r);
+        g = hn::MulAdd(hn::Set(d, c.sg), ws, g);
+        b = hn::MulAdd(hn::Set(d, c.sb), ws, b);
     }
     hn::Store(r, d, a.r + i);
     hn::Store(g, d, a.g + i);
