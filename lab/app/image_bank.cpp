@@ -38,9 +38,10 @@ void ImageBank::process(bool interacting, double budgetMs, bool complete) {
             m->image.complete(m->request);
             changed = !before || !m->texture.valid();
         } else {
-            // The first image always gets its share; the others only what is left of the budget.
+            // The first image (the 3D view) always gets its share; the others only what is left of the
+            // budget -- while the user drags they may stay behind, and catch up once things are still.
             const double left = budgetMs - spent;
-            if (left <= 0.5 && m != order.front() && m->image.matches(m->request)) continue;
+            if (m != order.front() && left < 2.0 && (interacting || m->image.matches(m->request))) continue;
             changed = m->image.update(m->request, interacting, std::max(left, 2.0));
         }
         if (changed || (!m->texture.valid() && m->image.width() > 0))

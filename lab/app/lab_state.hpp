@@ -67,8 +67,6 @@ struct LabState {
     std::string error;           ///< the last error (shown in a banner until dismissed)
     std::string status;          ///< the last success message ("saved ...")
 
-    Lang lang = Lang::En;
-
     const Pin* selected() const {
         return selectedPin >= 0 && selectedPin < int(pins.size()) ? &pins[std::size_t(selectedPin)] : nullptr;
     }

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <iostream>
 #include <thread>
 
 #include <SFML/Graphics/RenderWindow.hpp>
+#include <SFML/OpenGL.hpp>
 #include <SFML/Graphics/Texture.hpp>
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
@@ -14,6 +16,7 @@
 #include "imgui_sfml_adapter.hpp"
 #include "preset_actions.hpp"
 #include "script_runner.hpp"
+#include "ui/draw_helpers.hpp"
 #include "ui/panels.hpp"
 
 namespace lightlab::lab {
@@ -90,6 +93,16 @@ void buildUi(AppContext& ctx) {
     ctx.state.step = steps.empty() ? 0 : std::clamp(ctx.state.step, 0, int(steps.size()) - 1);
 }
 
+/// ImGui samples its font atlas for every rectangle and glyph; glyphs are drawn 1:1 on whole pixels,
+/// so nearest filtering looks the same and is cheaper per pixel under llvmpipe.
+void useNearestFilteringForFonts() {
+    const auto texture = static_cast<GLuint>(reinterpret_cast<std::uintptr_t>(ImGui::GetIO().Fonts->TexID));
+    if (texture == 0) return;
+    glBindTexture(GL_TEXTURE_2D, texture);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+}
+
 bool saveWindow(sf::RenderWindow& window, const std::string& path) {
     sf::Texture capture;
     if (!capture.create(window.getSize().x, window.getSize().y)) return false;
@@ -157,6 +170,7 @@ int runLabWindow(const LabOptions& opt, std::vector<ScriptAction> script) {
         for (int pass = complete ? 0 : 1; pass < 2; ++pass) {
             adapter.newFrame(window.getSize(), pass == 0 ? dt : 1e-4f);
             ImGui_ImplOpenGL3_NewFrame();
+            if (frame == 0 && pass == (complete ? 0 : 1)) useNearestFilteringForFonts();  // the atlas exists now
             ImGui::NewFrame();
             const auto uiStart = Clock::now();
             buildUi(ctx);
@@ -179,7 +193,8 @@ int runLabWindow(const LabOptions& opt, std::vector<ScriptAction> script) {
         const auto drawStart = Clock::now();
         ImGui::Render();
 
-        window.clear(sf::Color(10, 10, 12));
+        window.clear(sf::Color(sf::Uint8(255 * ui::kPanelBackground[0]), sf::Uint8(255 * ui::kPanelBackground[1]),
+                               sf::Uint8(255 * ui::kPanelBackground[2])));
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         window.resetGLStates();
         for (auto& hook : plan.afterRender) hook();

@@ -99,22 +99,35 @@ void ProgressiveImage::renderPreview(const RenderRequest& req, int scale) {
     impl_ = preferredShadingImpl();
     const RenderedImage image = renderImage(*req.scene, hits, req.term, impl_);
     learn(shadeNsPerPixel_, millisecondsSince(shadeStart) * 1e6 / (double(pw) * ph));
-    // Nearest-neighbour upscale into the full-resolution buffers.
-    for (int y = 0; y < req.height; ++y) {
-        const int sy = std::min(ph - 1, y / scale);
-        for (int x = 0; x < req.width; ++x) {
-            const int sx = std::min(pw - 1, x / scale);
-            const std::size_t src = std::size_t(sy) * std::size_t(pw) + std::size_t(sx);
-            const std::size_t dst = std::size_t(y) * std::size_t(req.width) + std::size_t(x);
-            linear_[dst] = image.linear[src];
-            if (req.falseColour) falseColourPixel(image.linear[src], hits.pixels[src].hit(), &rgba_[4 * dst]);
-            else std::copy_n(&image.rgba8[4 * src], 4, &rgba_[4 * dst]);
-        }
+    previewWidth_ = pw;
+    previewHeight_ = ph;
+    previewRgba_.resize(std::size_t(pw) * std::size_t(ph) * 4);
+    for (std::size_t i = 0; i < hits.pixels.size(); ++i) {
+        if (req.falseColour) falseColourPixel(image.linear[i], hits.pixels[i].hit(), &previewRgba_[4 * i]);
+        else std::copy_n(&image.rgba8[4 * i], 4, &previewRgba_[4 * i]);
     }
+    previewing_ = true;
     previewScale_ = scale;
 }
 
+void ProgressiveImage::upscalePreview() {
+    // Once, when refinement starts: the preview, nearest-neighbour, under the rows still to come.
+    for (int y = 0; y < height_; ++y) {
+        const int sy = std::min(previewHeight_ - 1, y / previewScale_);
+        for (int x = 0; x < width_; ++x) {
+            const int sx = std::min(previewWidth_ - 1, x / previewScale_);
+            std::copy_n(&previewRgba_[4 * (std::size_t(sy) * std::size_t(previewWidth_) + std::size_t(sx))], 4,
+                        &rgba_[4 * (std::size_t(y) * std::size_t(width_) + std::size_t(x))]);
+        }
+    }
+    previewing_ = false;
+}
+
 void ProgressiveImage::refineRows(const RenderRequest& req, int rows) {
+    if (previewing_) {
+        if (nextRow_ == 0 && rows >= req.height) previewing_ = false;  // every row is new: nothing to keep
+        else upscalePreview();
+    }
     const Keys keys = keysOf(req);
     if (!fullHitsValidFor(keys)) {
         fullHits_.width = req.width;

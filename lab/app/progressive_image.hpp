@@ -37,10 +37,13 @@ public:
     /// Finish the request at full resolution now (however long it takes).
     void complete(const RenderRequest&);
 
-    int width() const { return width_; }
-    int height() const { return height_; }
-    const std::vector<std::uint8_t>& rgba() const { return rgba_; }
-    /// Linear colours before the display step, full resolution (upscaled preview while not refined).
+    /// The pixels to show: the preview at its reduced size while previewing (the GPU scales it up,
+    /// so a drag frame never touches every full-resolution pixel), else the full-resolution buffer
+    /// (during refinement: refined rows on top of the upscaled preview).
+    int width() const { return previewing_ ? previewWidth_ : width_; }
+    int height() const { return previewing_ ? previewHeight_ : height_; }
+    const std::vector<std::uint8_t>& rgba() const { return previewing_ ? previewRgba_ : rgba_; }
+    /// Linear colours before the display step at full resolution; complete once refined().
     const std::vector<Color>& linear() const { return linear_; }
     /// Whether the shown pixels are the full-resolution render of the last request.
     bool refined() const { return refined_; }
@@ -69,6 +72,7 @@ private:
     void refineRows(const RenderRequest&, int rows);
     bool fullHitsValidFor(const Keys&) const;
     void store(const RenderedImage&, const HitBuffer&, bool falseColour, int y0);
+    void upscalePreview();
 
     int width_ = 0, height_ = 0;
     std::vector<std::uint8_t> rgba_;
@@ -77,6 +81,9 @@ private:
     bool refined_ = false;
     bool hasContent_ = false;
     int previewScale_ = 1;
+    bool previewing_ = false;      // the shown pixels are previewRgba_
+    int previewWidth_ = 0, previewHeight_ = 0;
+    std::vector<std::uint8_t> previewRgba_;
     int nextRow_ = 0;              // refinement progress of shown_
     HitBuffer fullHits_;           // full-resolution hits of hitsKeys_, rows [0, tracedRows_)
     Keys hitsKeys_{};

@@ -25,6 +25,6 @@ void retracePins(LabState&);
 /// The scene of a comparison side (-1: the edited scene, k: variant k).
 const Scene& compareScene(const LabState&, int side);
 /// A variant's label in the current language, or the word for "current scene".
-std::string variantLabel(const LabState&, int side, const class Translator&);
+std::string variantLabel(const LabState&, int side, const Translator&);
 
 }  // namespace lightlab::lab

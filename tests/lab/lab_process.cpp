@@ -26,8 +26,20 @@ std::string environment() { return "LIGHTLAB_SCENES=" + quote(LIGHTLAB_SOURCE_DI
 }  // namespace
 
 int runLab(const std::string& args, const std::string& stderrFile) {
-    return run(environment() + "xvfb-run -a -s '-screen 0 1600x900x24' " + quote(LIGHTLAB_BIN) + " " + args +
-               (stderrFile.empty() ? " 2>/dev/null" : " 2>" + quote(stderrFile)) + " >/dev/null");
+    // xvfb-run -a picks a free display number, but two xvfb-runs started at the same moment (other
+    // test runs on the machine) can pick the same one; then Xvfb fails to start. That is not the
+    // lab's failure: try again, a few times.
+    const std::string err = stderrFile.empty() ? tempPath("xvfb_run_stderr.txt") : stderrFile;
+    int status = 0;
+    for (int attempt = 0; attempt < 4; ++attempt) {
+        status = run(environment() + "xvfb-run -a -s '-screen 0 1600x900x24' " + quote(LIGHTLAB_BIN) + " " + args + " 2>" +
+                     quote(err) + " >/dev/null");
+        if (status == 0) break;
+        const std::string output = readText(err);
+        if (output.find("Xvfb failed to start") == std::string::npos && output.find("xvfb-run: error") == std::string::npos) break;
+        run("sleep " + std::to_string(1 + attempt));
+    }
+    return status;
 }
 
 int runCli(const std::string& args, const std::string& stdoutFile) {

@@ -44,6 +44,8 @@ TEST_CASE("a preview while interacting then refinement band by band ends in core
     CHECK(image.update(req, true, 0.001));  // a tiny budget forces a preview
     CHECK_FALSE(image.refined());
     CHECK(image.previewScale() >= 2);
+    CHECK(image.width() == (48 + image.previewScale() - 1) / image.previewScale());  // shown small, scaled by the GPU
+    CHECK(image.rgba().size() == std::size_t(image.width()) * std::size_t(image.height()) * 4);
     CHECK_FALSE(image.update(req, true, 0.001));  // still moving: keep the preview
     int calls = 0;
     while (!image.refined() && calls < 100) {
@@ -51,6 +53,7 @@ TEST_CASE("a preview while interacting then refinement band by band ends in core
         ++calls;
     }
     CHECK(image.refined());
+    CHECK(image.width() == 48);
     CHECK(calls >= 40 / 4);
     CHECK(image.rgba() == coreImage(scene, 48, 40));
 

@@ -13,8 +13,7 @@
 namespace lightlab::lab::ui {
 
 namespace {
-constexpr ImGuiWindowFlags kFixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-                                    ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoSavedSettings;
+constexpr ImGuiWindowFlags kFixed = kFixedPanel;
 
 struct Canvas {
     ImVec2 origin;
@@ -104,7 +103,7 @@ void drawCrossSection(AppContext& ctx) {
     Canvas c{ImVec2(std::floor(topLeft.x + avail.x * 0.5f), std::floor(topLeft.y + h * 0.70f)), std::min(avail.x * 0.30f, h * 0.46f)};
     ImDrawList* dl = ImGui::GetWindowDrawList();
     dl->PushClipRect(topLeft, ImVec2(topLeft.x + avail.x, topLeft.y + h), true);
-    dl->AddRectFilled(topLeft, ImVec2(topLeft.x + avail.x, topLeft.y + h), IM_COL32(14, 14, 18, 255));
+    dl->AddRect(topLeft, ImVec2(topLeft.x + avail.x, topLeft.y + h), IM_COL32(45, 45, 52, 255));
 
     // The surface's curve in this plane.
     const Shape& shape = scene.objects[std::size_t(pin->hit.object)].shape;

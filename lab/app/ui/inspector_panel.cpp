@@ -10,8 +10,7 @@
 namespace lightlab::lab::ui {
 
 namespace {
-constexpr ImGuiWindowFlags kFixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-                                    ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoSavedSettings;
+constexpr ImGuiWindowFlags kFixed = kFixedPanel;
 
 void valueCell(const ValueRow& row) {
     char buf[160];

@@ -6,8 +6,7 @@
 namespace lightlab::lab::ui {
 
 namespace {
-constexpr ImGuiWindowFlags kFixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-                                    ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoSavedSettings;
+constexpr ImGuiWindowFlags kFixed = kFixedPanel;
 }
 
 void drawMainArea(AppContext& ctx) {
@@ -15,7 +14,6 @@ void drawMainArea(AppContext& ctx) {
     ImGui::SetNextWindowPos(area.min);
     ImGui::SetNextWindowSize(area.size);
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
-    ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0.03f, 0.03f, 0.04f, 1));
     ImGui::Begin("##main", nullptr, kFixed | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar |
                                         ImGuiWindowFlags_NoScrollWithMouse);
     const ImVec2 inner = ImGui::GetContentRegionAvail();
@@ -40,7 +38,6 @@ void drawMainArea(AppContext& ctx) {
     drawErrorBanner(ctx, content);
     if (ctx.state.presentation) drawPresentationOverlay(ctx);
     ImGui::End();
-    ImGui::PopStyleColor();
     ImGui::PopStyleVar();
 }
 

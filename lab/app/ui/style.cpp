@@ -80,7 +80,7 @@ void applyStyle() {
     s.WindowBorderSize = 1;
     s.ItemSpacing = ImVec2(8, 5);
     s.WindowPadding = ImVec2(8, 6);
-    s.Colors[ImGuiCol_WindowBg] = ImVec4(0.09f, 0.09f, 0.10f, 1);
+    s.Colors[ImGuiCol_WindowBg] = ImVec4(0.09f, 0.09f, 0.10f, 1);  // = kPanelBackground (draw_helpers.hpp)
 }
 
 }  // namespace lightlab::lab::ui
