@@ -43,6 +43,7 @@ struct FastRenderer::Impl {
     kernel::Target target;
     std::unique_ptr<WorkerPool> pool;
     std::vector<Scratch> scratch;
+    std::vector<std::uint32_t> backgroundRow;  // one image row of the packed background colour
 
     void configure(const FastOptions& options) {
         const char* env = std::getenv("LIGHTLAB_SIMD");
@@ -172,8 +173,11 @@ void FastRenderer::shadeRgba8(const Scene& scene, Term term, std::vector<std::ui
     std::uint32_t bgPacked = 0;
     std::memcpy(&bgPacked, bgPixel, 4);
     std::uint8_t* image = rgba.data();
+    // Background runs are written from a row of background pixels (one memcpy per run).
+    std::vector<std::uint32_t>& row = impl_->backgroundRow;
+    if (row.size() != std::size_t(g.width) || (!row.empty() && row[0] != bgPacked)) row.assign(std::size_t(g.width), bgPacked);
     for (const PixelRun& run : g.backgroundRuns)
-        for (std::uint32_t t = 0; t < run.length; ++t) std::memcpy(image + 4 * (run.imageIndex + t), &bgPacked, 4);
+        std::memcpy(image + 4 * std::size_t(run.imageIndex), row.data(), std::size_t(run.length) * 4);
     const int displayMode = scene.display == DisplayMode::PreserveHue ? 1 : 0;
     impl_->frame(scene, term, options_, stats_, [&](const Span& span, Scratch& s) {
         kernel::finishRgba8(impl_->target, s.r.data(), s.g.data(), s.b.data(), span.paddedCount, displayMode,

@@ -238,6 +238,7 @@ HWY_NOINLINE void DirectionalPass(const Span& span, const Light& light) {
 /// Per block: what the stages of a positional light hand on.
 struct PositionalStage {
     // stage 1 → 2
+    HWY_ALIGN float Lx[kRing * kStageLanes], Ly[kRing * kStageLanes], Lz[kRing * kStageLanes];  // L = p − x
     HWY_ALIGN float d2[kRing * kStageLanes];          // |L|²
     HWY_ALIGN float Le[kRing * kStageLanes];          // L·e
     HWY_ALIGN float minusAxisL[kRing * kStageLanes];  // spot: −axis·L = cos α · d
@@ -282,6 +283,11 @@ HWY_NOINLINE void PositionalPass(const Span& span, const Light& light) {
         if constexpr (kSpecular == SpecularModel::Phong)
             hn::Store(Dot3(Lx, Ly, Lz, hn::Load(d, a.ex + i), hn::Load(d, a.ey + i), hn::Load(d, a.ez + i)), d, st.Le + k);
         if constexpr (kSpot) hn::Store(hn::Neg(Dot3(Lx, Ly, Lz, ax, ay, az)), d, st.minusAxisL + k);
+        if constexpr (kSpecular == SpecularModel::BlinnPhong) {  // handed on: a store is cheaper than a subtraction
+            hn::Store(Lx, d, st.Lx + k);
+            hn::Store(Ly, d, st.Ly + k);
+            hn::Store(Lz, d, st.Lz + k);
+        }
         hn::Store(d2, d, st.d2 + k);
         if constexpr (kApproximate) {
             const VF invDist = ReciprocalSqrt<true>(d2);
@@ -308,11 +314,11 @@ HWY_NOINLINE void PositionalPass(const Span& span, const Light& light) {
         if constexpr (kSpecular == SpecularModel::BlinnPhong) {
             // d² |l + e|² = |L + d e|² (= 2 d (d + L·e), which cancels where l ≈ −e; the sum keeps
             // its digits), floored: l = −e has no half vector (core's halfVector then takes n·h → 1,
-            // which the clamp to 1 gives). L is recomputed: cheaper than handing it over.
+            // which the clamp to 1 gives).
             const VF ne = hn::Load(d, a.ne + i);
-            const VF sx = hn::MulAdd(dist, hn::Load(d, a.ex + i), hn::Sub(px, hn::Load(d, a.x + i)));
-            const VF sy = hn::MulAdd(dist, hn::Load(d, a.ey + i), hn::Sub(py, hn::Load(d, a.y + i)));
-            const VF sz = hn::MulAdd(dist, hn::Load(d, a.ez + i), hn::Sub(pz, hn::Load(d, a.z + i)));
+            const VF sx = hn::MulAdd(dist, hn::Load(d, a.ex + i), hn::Load(d, st.Lx + k));
+            const VF sy = hn::MulAdd(dist, hn::Load(d, a.ey + i), hn::Load(d, st.Ly + k));
+            const VF sz = hn::MulAdd(dist, hn::Load(d, a.ez + i), hn::Load(d, st.Lz + k));
             const VF B = hn::Max(Dot3(sx, sy, sz, sx, sy, sz), hFloor);
             const VF r = Reciprocal<kApproximate>(hn::Mul(A, B));  // one division for both denominators
             attOverDist = hn::Mul(r, B);
