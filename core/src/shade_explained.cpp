@@ -28,7 +28,7 @@ void accumulateIncident(const IncidentT<Real>& in, const Vec3T<Real>& n, const V
     // where a channel of r_d is 0.
     const ColorT<Real> f = saturateOverflow(in.delivered);
     const ColorT<Real> rd = saturatingConvert<Real>(material.diffuse), rs = saturatingConvert<Real>(material.specular);
-    terms.diffuse = saturateOverflow(terms.diffuse + saturateOverflow(f * rd) * nDotL);  // Lambert: I0 · max(0, n·l)
+    terms.diffuse = saturateOverflow(terms.diffuse + saturateOverflow(f * rd) * lambertFactor(nDotL));  // Lambert: I0 · max(0, n·l)
     if (model == LightingModel::Lambert || isBlack(rs)) return;
     // The specular power from the vectors (cosinePower): accurate for large p and q.
     Real factor = 0;

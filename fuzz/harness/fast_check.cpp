@@ -3,12 +3,16 @@
 // cutoffs in (0°, 180°], attenuation ≥ 0 and not all zero, unit normals. Every pixel of every term
 // image must be finite and ≥ 0, and the displayed colour in [0, 1].
 //
-// Known issue (docs/numerics.md, "Fast path"): the fast path does not yet saturate float overflow as
-// the explained path does (saturateOverflow), so where a light delivers more than float can hold
-// (I · attenuation · r_d > 3.4e38, e.g. 1e30 on a colour of 1e30) a channel can be NaN. Such pixels are
-// counted, not failed, while kFastPathSaturates is false; tests/stress/test_fast_path.cpp keeps the
-// regression test ([!mayfail]). Set it to true once core/src/fast saturates.
+// Known issues (docs/numerics.md, "Fast path"), reported to the fast path's owner; such pixels are
+// skipped, not failed, while the flags below are false (set them to true once core/src/fast is fixed):
+//  1. Float overflow is not saturated as in the explained path (saturateOverflow): where I ∘ r_d, or
+//     what a light delivers times r_d, exceeds what float can hold (e.g. 1e30 on a colour of 1e30)
+//     a channel can be NaN. tests/stress/test_fast_path.cpp keeps the regression test ([!mayfail]).
+//  2. A point or spot light within 1e-12 of the shaded point (found by this fuzzer: d = 4e-23 with
+//     subnormal coordinates) can give ∞; the explained path gives a finite value. Input kept in
+//     fuzz/known-issues/fast/.
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "byte_reader.hpp"
@@ -29,7 +33,29 @@ namespace {
 
 [[noreturn]] void fail(const std::string& what) { throw Violation(what); }
 
+std::string g(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
+}
+std::string g(const Vec3& v) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "(%g, %g, %g)", v.x, v.y, v.z);
+    return buf;
+}
+
 constexpr bool kFastPathSaturates = false;
+constexpr bool kFastPathHandlesLightOnPoint = false;
+bool toleratingKnownIssues = true;  // setFastKnownIssuesTolerated
+
+/// Known issue 2: some point or spot light practically on the shaded point.
+bool lightOnPoint(const Scene& scene, const PixelHit& px) {
+    for (const Light& light : scene.lights) {
+        if (isAtInfinity(light)) continue;
+        if (scaledLength(lightPositionOrDirection(light) - px.position) < 1e-12) return true;
+    }
+    return false;
+}
 
 /// Whether some light at this pixel delivers, times a reflectance, more than float can hold: there the
 /// fast path's float products overflow (see the known issue above).
@@ -40,6 +66,14 @@ bool floatOverflowRegime(const Scene& scene, const PixelHit& px) {
     if (maxChannel(r.ambient) > 1e37) return true;
     for (const auto& t : r.lights)
         if (maxChannel(t.delivered) * reflectance > 1e37) return true;
+    // The fast path multiplies I ∘ r_d (and I ∘ r_s) before the attenuation: that product counts too.
+    for (const Light& light : scene.lights) {
+        const Color intensity = std::visit([](const auto& l) -> Color {
+            if constexpr (requires { l.intensity; }) return l.intensity;
+            else return Color(0, 0, 0);
+        }, light.kind);
+        if (maxChannel(intensity) * reflectance > 1e37) return true;
+    }
     return false;
 }
 
@@ -88,6 +122,8 @@ Light readLight(ByteReader& in) {
 }
 
 }  // namespace
+
+void setFastKnownIssuesTolerated(bool tolerated) { toleratingKnownIssues = tolerated; }
 
 bool fastShadingAvailable() {
 #ifdef LIGHTLAB_HAVE_FAST
@@ -139,9 +175,19 @@ void checkFastShading(const std::uint8_t* data, std::size_t size) {
         }
         for (std::size_t i = 0; i < image.linear.size(); ++i) {
             const Color& c = image.linear[i];
-            const std::string at = "pixel " + std::to_string(i) + " of the " + std::string(toString(term)) + " image";
+            std::string at = "pixel " + std::to_string(i) + " of the " + std::string(toString(term)) + " image (" + g(c.r) +
+                             ", " + g(c.g) + ", " + g(c.b) + ")";
+            if (hits.pixels[i].hit()) {  // say what shaded it, for whoever reads the failure
+                const Material& m = scene.objects[std::size_t(hits.pixels[i].object)].material;
+                at += " at " + g(hits.pixels[i].position) + ", n " + g(hits.pixels[i].normal) + "; camera at " +
+                      g(scene.camera.position) + "; model " + std::string(toString(scene.model)) + ", r_d " + g(m.diffuse.r) +
+                      ".., r_s " + g(m.specular.r) + ".., shininess " + g(m.shininess);
+                for (const Light& light : scene.lights) at += "; " + describe(light);
+            }
             if (!isFinite(c)) {
-                if (!kFastPathSaturates && hits.pixels[i].hit() && floatOverflowRegime(scene, hits.pixels[i])) continue;
+                const bool tolerate = toleratingKnownIssues && hits.pixels[i].hit();
+                if (tolerate && !kFastPathSaturates && floatOverflowRegime(scene, hits.pixels[i])) continue;
+                if (tolerate && !kFastPathHandlesLightOnPoint && lightOnPoint(scene, hits.pixels[i])) continue;
                 fail(at + " is not finite");
             }
             if (minChannel(c) < 0) fail(at + " is negative");

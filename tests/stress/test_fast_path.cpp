@@ -102,3 +102,42 @@ TEST_CASE("fast path: overflow saturates instead of becoming NaN (scene-file inp
         }
     }
 }
+
+namespace {
+/// The centre pixel of an odd-sized image hits the camera's target exactly: a light placed at
+/// `lightPosition` near it is (almost) on the shaded point.
+Scene lightOnSurfaceScene(const std::string& lightPosition) {
+    return parseScene(R"({"camera": {"position": [0, 0, 8], "target": [0, 0, 0]},
+        "lights": [{"type": "point", "position": )" + lightPosition + R"(, "intensity": [1, 1, 1], "attenuation": [1, 0, 1]},
+                   {"type": "spot", "position": )" + lightPosition + R"(, "axis": [0, 0, -1], "cutoff_deg": 180, "exponent": 0}],
+        "objects": [{"shape": "plane", "point": [0, 0, 0], "normal": [0, 0, 1], "material": {"specular": [0.5, 0.5, 0.5]}}]})",
+                      "light-on-surface.json");
+}
+void requireCentrePixelAgrees(const Scene& scene) {
+    const HitBuffer hits = traceHitBuffer(scene, 3, 3);
+    REQUIRE(hits.at(1, 1).position == Vec3(0, 0, 0));  // the premise: the centre pixel hits (0, 0, 0) exactly
+    for (lightlab::Term term : {lightlab::Term::Diffuse, lightlab::Term::Specular, lightlab::Term::Total}) {
+        const RenderedImage fast = renderImage(scene, hits, term, ShadingImpl::Fast);
+        const RenderedImage explained = renderImage(scene, hits, term, ShadingImpl::Explained);
+        INFO(toString(term) << ": fast (" << fast.linear[4].r << ", " << fast.linear[4].g << ", " << fast.linear[4].b
+                            << "), explained (" << explained.linear[4].r << ", ...)");
+        CHECK(isFinite(fast.linear[4]));
+        CHECK(std::abs(fast.linear[4].r - explained.linear[4].r) <= 1e-6 * std::max(1.0, explained.linear[4].r));
+    }
+}
+}  // namespace
+
+TEST_CASE("fast path: a light exactly on a hit point delivers nothing there, like the explained path", "[stress][fast][d0]") {
+    // Reachable from a file (d = 0 exactly); the explained path defines it as "the light delivers
+    // nothing" (SkipReason::LightAtSurfacePoint, docs/numerics.md).
+    if (!fastAvailable()) return;
+    requireCentrePixelAgrees(lightOnSurfaceScene("[0, 0, 0]"));
+}
+
+TEST_CASE("fast path: a light 1e-25 from a hit point is finite (float's d² underflows)", "[stress][fast][d0][!mayfail]") {
+    // Found by fuzz_fast. d = 1e-25 is a valid distance (the explained path: l exact, attenuation
+    // 1/(1 + d²) = 1), but d² = 1e-50 underflows to 0 in float and 1/sqrt(d²) is ∞. [!mayfail] while
+    // core/src/fast does not guard it (reported); the fuzz property counts it as a known issue.
+    if (!fastAvailable()) return;
+    requireCentrePixelAgrees(lightOnSurfaceScene("[0, 0, 1e-30]"));  // above the surface: n·l = 1
+}

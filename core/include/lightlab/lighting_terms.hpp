@@ -70,8 +70,10 @@ template <class Real> Vec3T<Real> halfVector(const Vec3T<Real>& l, const Vec3T<R
     return anyPerpendicular(l);
 }
 
-/// Lambert's cosine law (seed: I = I0 cos θ = I0 · n·l): the diffuse factor max(0, n·l).
-template <class Real> Real lambertFactor(Real nDotL) { return std::max(Real(0), nDotL); }
+/// Lambert's cosine law (seed: I = I0 cos θ = I0 · n·l): the diffuse factor max(0, n·l), and at most 1:
+/// n·l of two unit vectors can round to 1 + ε, and diffuse must never exceed I0 · r_d (found by
+/// fuzz_shading; docs/numerics.md, "Exponents").
+template <class Real> Real lambertFactor(Real nDotL) { return clampedCosine(nDotL); }
 
 /// Phong's specular factor (seed: I_spec = r_s I0 (r·e)^p), zero for a light behind the surface.
 template <class Real> Real phongSpecularFactor(Real nDotL, Real rDotE, Real p) {

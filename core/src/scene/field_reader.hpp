@@ -33,7 +33,12 @@ public:
     FieldReader(const Json& object, std::string file, std::string path);
 
     const std::string& file() const { return file_; }
-    std::string pathOf(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+    /// The field path of `key` in this object. An empty key is written "" (as JSON spells it), so that a
+    /// message about {"": 1} still names its field (found by fuzz_scene; docs/numerics.md, "Fuzzing").
+    std::string pathOf(const std::string& key) const {
+        const std::string name = key.empty() ? std::string("\"\"") : key;
+        return path_.empty() ? name : path_ + "." + name;
+    }
     [[noreturn]] void fail(const std::string& key, const std::string& problem) const;
 
     bool has(const std::string& key) const;
