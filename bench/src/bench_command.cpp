@@ -142,16 +142,18 @@ void shadeBufferExplainedFloat(const Scene& scene, const HitBuffer& hits, std::v
         threads);
 }
 
+/// Samples per measurement: the fast path (each sample ≥ fastSampleSeconds of frames), the naive
+/// baseline (the speed-ups' denominator, so never a single run), the explained path (~0.5 s a frame).
 struct Budget {
-    int fastSamples, slowSamples;
+    int fastSamples, slowSamples, explainedSamples;
     double fastSampleSeconds;
 };
 
 Budget budgetFor(const Options& o) {
-    Budget b{15, 5, 0.04};
-    if (o.quick) b = {7, 3, 0.015};
-    if (o.smoke) b = {1, 1, 0.0};
-    if (o.samples > 0) b.fastSamples = b.slowSamples = o.samples;
+    Budget b{15, 5, 5, 0.04};
+    if (o.quick) b = {5, 3, 1, 0.015};
+    if (o.smoke) b = {1, 1, 1, 0.0};
+    if (o.samples > 0) b.fastSamples = b.slowSamples = b.explainedSamples = o.samples;
     return b;
 }
 
@@ -168,9 +170,15 @@ void measureScene(const BenchScene& bs, const Options& o, Report& report, Progre
     const HitBuffer hits = traceHitBuffer(scene, width, height);
     const double hitSeconds = secondsSince(t0);
     const std::vector<std::uint8_t> edges = coneEdgePixels(scene, hits);
+    // The reference, timed: in --quick its one run is also the explained double row's one sample.
     std::vector<Color> reference;
-    shadeBufferExplained(scene, hits, Term::Total, reference);
-    const std::vector<std::uint8_t> referenceRgba = toRgba8(scene, hits, reference, Term::Total);
+    std::vector<std::uint8_t> referenceRgba;
+    const Timing referenceTiming = timeFrames(
+        [&] {
+            shadeBufferExplained(scene, hits, Term::Total, reference);
+            referenceRgba = toRgba8(scene, hits, reference, Term::Total);
+        },
+        1, 0, /*warmUp=*/false);
 
     SceneFacts facts;
     facts.name = bs.name;
@@ -204,19 +212,23 @@ void measureScene(const BenchScene& bs, const Options& o, Report& report, Progre
     progress.step(bs.name + ": explained, double");
     std::vector<Color> linear;
     std::vector<std::uint8_t> rgba;
-    Timing t = timeFrames([&] { shadeBufferExplained(scene, hits, Term::Total, linear); rgba = toRgba8(scene, hits, linear, Term::Total); },
-                          budget.slowSamples, 0);
-    row("explained", "double", "scalar", threads, t, linear, rgba);
+    Timing t = referenceTiming;
+    if (budget.explainedSamples > 1)
+        t = timeFrames([&] { shadeBufferExplained(scene, hits, Term::Total, linear); rgba = toRgba8(scene, hits, linear, Term::Total); },
+                       budget.explainedSamples, 0);
+    row("explained", "double", "scalar", threads, t, reference, referenceRgba);
 
     progress.step(bs.name + ": explained, float");
-    t = timeFrames([&] { shadeBufferExplainedFloat(scene, hits, linear, threads); rgba = toRgba8(scene, hits, linear, Term::Total); },
-                   budget.slowSamples, 0);
-    row("explained", "float", "scalar", threads, t, linear, rgba);
+    if (!o.quick || bs.name == "S1") {
+        t = timeFrames([&] { shadeBufferExplainedFloat(scene, hits, linear, threads); rgba = toRgba8(scene, hits, linear, Term::Total); },
+                       budget.explainedSamples, 0, !o.quick);
+        row("explained", "float", "scalar", threads, t, linear, rgba);
+    }
 
     progress.step(bs.name + ": naive");
     if (naiveSupports(scene)) {
         t = timeFrames([&] { shadeNaive(scene, hits, linear); rgba = toRgba8(scene, hits, linear, Term::Total); },
-                       budget.slowSamples, 0);
+                       budget.slowSamples, 0, !o.quick);
         row("naive", "float", "scalar", 1, t, linear, rgba);
     } else {
         report.notes.push_back(bs.name + ": no naive row: the scene has goniometric or area lights, which the naive loop does not know");
@@ -371,7 +383,7 @@ int benchCommand(const std::vector<std::string>& args) {
     Progress progress(steps + 1);
     std::cerr << "lightlab bench" << (o.smoke ? " --smoke" : o.quick ? " --quick" : "") << ": " << scenes.size()
               << " scenes; medians of " << budgetFor(o).fastSamples << " samples (fast path), " << budgetFor(o).slowSamples
-              << " (naive, explained)\n";
+              << " (naive), " << budgetFor(o).explainedSamples << " (explained)\n";
     for (const BenchScene& s : scenes) measureScene(s, o, report, progress);
     if (o.growth) measureGrowth(o, report, progress);
     progress.step("arithmetic bound: peak FMA throughput");

@@ -8,9 +8,9 @@
 
 namespace lightlab::bench {
 
-Timing timeFrames(const std::function<void()>& frame, int samples, double minSampleSeconds) {
+Timing timeFrames(const std::function<void()>& frame, int samples, double minSampleSeconds, bool warmUp) {
     using Clock = std::chrono::steady_clock;
-    frame();  // warm-up: caches, page faults, thread start
+    if (warmUp) frame();  // caches, page faults, thread start
     std::vector<double> perFrame;
     int frames = 1;
     for (int s = 0; s < std::max(1, samples); ++s) {

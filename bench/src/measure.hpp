@@ -15,9 +15,9 @@ struct Timing {
     int framesPerSample = 1;
 };
 
-/// Times frame(): one warm-up call, then `samples` samples, each as many frames as fill
-/// minSampleSeconds (at least one); a sample's time is its average per frame.
-Timing timeFrames(const std::function<void()>& frame, int samples, double minSampleSeconds);
+/// Times frame(): one warm-up call (unless warmUp is false), then `samples` samples, each as many
+/// frames as fill minSampleSeconds (at least one); a sample's time is its average per frame.
+Timing timeFrames(const std::function<void()>& frame, int samples, double minSampleSeconds, bool warmUp = true);
 
 /// Pixels where float cannot decide a spot's cone test: some enabled spot's cone edge passes within
 /// 1e-6 (in cos α, computed in double) of the point (bench/README.md). 1 = edge pixel.

@@ -105,17 +105,17 @@ void placeLabel(Canvas& c, std::vector<Box>& placed, double x, double y, const s
 }  // namespace
 
 void writeParetoPlot(const std::string& file, const std::string& title, const std::vector<ParetoPoint>& points) {
-    Canvas c(1200, 800, kPaper);
+    Canvas c(1500, 820, kPaper);
     std::vector<double> xs, ys;
     for (const auto& p : points) {
         xs.push_back(p.nsPerPixelLight);
         if (p.error > 0) ys.push_back(p.error);
     }
-    LogPanel panel{150, 90, 1150, 690, 0, 1, 0, 1};
+    LogPanel panel{130, 110, 950, 700, 0, 1, 0, 1};
     LogPanel::range(xs, panel.xLo, panel.xHi);
     LogPanel::range(ys, panel.yLo, panel.yHi);
     panel.yLo -= 1;  // room for the reference's zero on the bottom edge
-    c.text(150, 20, title, kInk, 2.5);
+    c.text(130, 16, title, kInk, 2.5);
     panel.draw(c, "time: nanoseconds per pixel-light (wall clock, all threads)",
                "error: largest difference of a linear colour value from the double reference (log)");
     const double floorError = std::pow(10.0, panel.yLo);
@@ -146,25 +146,47 @@ void writeParetoPlot(const std::string& file, const std::string& title, const st
         c.line(ax, ay, bx, ay, frontColor, 3);
         c.line(bx, ay, bx, by, frontColor, 3);
     }
+    // Points carry numbers; the key on the right names them (labels beside crowded points would overlap).
     std::vector<Box> placed;
+    const double keyX = 980;
+    double keyY = 150;
+    const double scale = 1.7;
+    auto right = [&](double xRight, double y, const std::string& t, Rgb color) {
+        c.text(xRight - Canvas::textWidth(t, scale), y, t, color, scale);
+    };
+    c.text(keyX, 110, "#", kInk, scale);
+    c.text(keyX + 34, 110, "path, variant", kInk, scale);
+    right(keyX + 395, 110, "ns/pl", kInk);
+    right(keyX + 490, 110, "error", kInk);
+    int number = 1;
     for (std::size_t i : order) {
         const auto& p = points[i];
         const double x = panel.px(p.nsPerPixelLight), y = panel.py(yOf(p.error));
         const Rgb color = colorFor(p.path);
         if (front[i]) c.disk(x, y, 6, color);
         else c.ring(x, y, 5.5, color, 2);
-        placeLabel(c, placed, x, y, p.label + (p.error > 0 ? "" : " (error 0: the reference)"), color);
+        const std::string id = std::to_string(number);
+        placeLabel(c, placed, x, y, id, color);
+        char ns[32], err[32];
+        std::snprintf(ns, sizeof ns, "%.2f", p.nsPerPixelLight);
+        std::snprintf(err, sizeof err, "%.1e", p.error);
+        right(keyX + 22, keyY, id, color);
+        c.text(keyX + 34, keyY, p.label + (front[i] ? " *" : ""), color, scale);
+        right(keyX + 395, keyY, ns, color);
+        right(keyX + 490, keyY, p.error > 0 ? err : "0 (ref.)", color);
+        keyY += 20;
+        ++number;
     }
-    // Legend.
-    double lx = 170, ly = 110;
+    keyY += 12;
     for (const char* path : {"naive", "explained", "fast"}) {
-        c.disk(lx, ly + 6, 6, colorFor(path));
-        c.text(lx + 14, ly, path, kInk);
-        lx += 40 + Canvas::textWidth(path);
+        c.disk(keyX + 6, keyY + 6, 6, colorFor(path));
+        c.text(keyX + 18, keyY, path, kInk);
+        keyY += 22;
     }
-    c.line(lx, ly + 6, lx + 30, ly + 6, frontColor, 3);
-    c.text(lx + 38, ly, "Pareto front (filled: nothing is faster and more accurate)", kInk);
-    c.text(150, 760, "Errors are over covered pixels away from spot cone edges (bench/README.md). Log-log.", kInk);
+    c.line(keyX, keyY + 6, keyX + 30, keyY + 6, frontColor, 3);
+    c.text(keyX + 38, keyY, "Pareto front (filled, *): nothing", kInk, scale);
+    c.text(keyX + 38, keyY + 18, "else is both faster and more accurate", kInk, scale);
+    c.text(130, 780, "Errors over covered pixels away from spot cone edges (bench/README.md). Log-log.", kInk);
     c.savePng(file);
 }
 
