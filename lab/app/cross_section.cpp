@@ -50,8 +50,8 @@ std::vector<glm::dvec2> sphereCut(const Sphere& s, const PlaneFrame& f) {
     if (r2 <= 0) return pts;
     const double r = std::sqrt(r2);
     const glm::dvec2 c = pointToPlane(f, s.center - dc * f.b);
-    for (int i = 0; i <= 180; ++i) {
-        const double a = 2 * std::numbers::pi * i / 180.0;
+    for (int i = 0; i <= 96; ++i) {
+        const double a = 2 * std::numbers::pi * i / 96.0;
         pts.push_back(c + r * glm::dvec2(std::cos(a), std::sin(a)));
     }
     return pts;

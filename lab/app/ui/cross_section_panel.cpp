@@ -103,6 +103,9 @@ void drawCrossSection(AppContext& ctx) {
     Canvas c{ImVec2(std::floor(topLeft.x + avail.x * 0.5f), std::floor(topLeft.y + h * 0.70f)), std::min(avail.x * 0.30f, h * 0.46f)};
     ImDrawList* dl = ImGui::GetWindowDrawList();
     dl->PushClipRect(topLeft, ImVec2(topLeft.x + avail.x, topLeft.y + h), true);
+    // The plot's many line segments without anti-aliasing fringes: a third of the triangles.
+    const ImDrawListFlags savedFlags = dl->Flags;
+    dl->Flags &= ~ImDrawListFlags_AntiAliasedLines;
     dl->AddRect(topLeft, ImVec2(topLeft.x + avail.x, topLeft.y + h), IM_COL32(45, 45, 52, 255));
 
     // The surface's curve in this plane.
@@ -114,6 +117,7 @@ void drawCrossSection(AppContext& ctx) {
     }
 
     // The reflection lobe (polar plot): distance from x = what the surface sends in that direction.
+    // 2° steps: smooth enough for exponents into the hundreds, and few enough lines for llvmpipe.
     const auto lobe = sampleLobe(scene, *point, frame, st.lobeAllLights ? -1 : j, 91);
     double peak = 0;
     for (const auto& s : lobe) peak = std::max(peak, s.total());
@@ -184,6 +188,7 @@ void drawCrossSection(AppContext& ctx) {
                   format(ctx.tr("cross.out_of_plane"), {name, degreesText(std::asin(std::min(out, 1.0)) * 180 / std::numbers::pi)}));
         noteY += ImGui::GetTextLineHeight() + 2;
     }
+    dl->Flags = savedFlags;
     dl->PopClipRect();
 
     // Dragging the handles.

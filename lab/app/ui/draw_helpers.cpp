@@ -30,10 +30,10 @@ void drawDashedLine(ImDrawList* dl, ImVec2 a, ImVec2 b, ImU32 color, float thick
 }
 
 void drawLabel(ImDrawList* dl, ImVec2 at, ImU32 color, const std::string& text, float wrapWidth) {
-    for (int ox = -1; ox <= 1; ++ox)
-        for (int oy = -1; oy <= 1; ++oy)
-            if (ox || oy)
-                dl->AddText(nullptr, 0, ImVec2(at.x + float(ox), at.y + float(oy)), IM_COL32(0, 0, 0, 220), text.c_str(), nullptr, wrapWidth);
+    // A dark plate behind the text keeps it readable on any image (one quad, cheaper under llvmpipe
+    // than an outline of shifted copies).
+    const ImVec2 size = ImGui::CalcTextSize(text.c_str(), nullptr, false, wrapWidth > 0 ? wrapWidth : -1.0f);
+    dl->AddRectFilled(ImVec2(at.x - 2, at.y - 1), ImVec2(at.x + size.x + 2, at.y + size.y + 1), IM_COL32(0, 0, 0, 150), 2);
     dl->AddText(nullptr, 0, at, color, text.c_str(), nullptr, wrapWidth);
 }
 
