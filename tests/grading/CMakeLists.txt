@@ -102,8 +102,11 @@ test ! -e '${_handout}/tests/grading/hidden' && test ! -e '${_handout}/tests/gra
 echo 'the handout is complete and holds neither the hidden seeds nor the solutions'")
 set_tests_properties(grading.export_handout PROPERTIES TIMEOUT 120 LABELS grading)
 
-# Student mode's bridge with three sets of exercise files (student_mode/student_mode_tests.cpp).
+# Student mode's bridge with three sets of exercise files (student_mode/student_mode_tests.cpp, compiled
+# once; each program links a one-line file naming its set).
 if(TARGET lightlab_student_bridge)
+  add_library(lightlab_student_mode_tests_common OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/student_mode/student_mode_tests.cpp)
+  target_link_libraries(lightlab_student_mode_tests_common PRIVATE lightlab_student_bridge Catch2::Catch2)
   file(READ ${LIGHTLAB_REPO_ROOT}/exercises/manifest.json _manifest_json)
   string(JSON _count LENGTH "${_manifest_json}" exercises)
   math(EXPR _last "${_count} - 1")
@@ -124,10 +127,11 @@ if(TARGET lightlab_student_bridge)
     target_include_directories(${_target}_exercises PRIVATE ${LIGHTLAB_EXERCISE_INCLUDE_DIR})
     target_link_libraries(${_target}_exercises PRIVATE glm::glm)
     target_compile_options(${_target}_exercises PRIVATE -Wno-unused-parameter)
-    add_executable(${_target} ${CMAKE_CURRENT_SOURCE_DIR}/student_mode/student_mode_tests.cpp
-                              $<TARGET_OBJECTS:${_target}_exercises>)
+    set(_set_file ${CMAKE_CURRENT_BINARY_DIR}/student_set_${_target}.cpp)
+    file(WRITE ${_set_file}.tmp "extern const char* const kLightlabStudentSet;\nconst char* const kLightlabStudentSet = \"${set}\";\n")
+    file(COPY_FILE ${_set_file}.tmp ${_set_file} ONLY_IF_DIFFERENT)
+    add_executable(${_target} ${_set_file} $<TARGET_OBJECTS:lightlab_student_mode_tests_common> $<TARGET_OBJECTS:${_target}_exercises>)
     target_link_libraries(${_target} PRIVATE lightlab_student_bridge lightlab_catch_main)
-    target_compile_definitions(${_target} PRIVATE LIGHTLAB_STUDENT_SET="${set}")
     catch_discover_tests(${_target} TEST_PREFIX "student_mode.${set}." PROPERTIES LABELS grading)
   endforeach()
 endif()

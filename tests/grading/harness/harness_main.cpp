@@ -11,9 +11,11 @@
 #include <cstdlib>
 #include <exception>
 #include <fstream>
+#include <initializer_list>
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <typeinfo>
 
 #include "case_protocol.hpp"
@@ -94,6 +96,17 @@ private:
     int fd_;
 };
 
+/// The words joined by single spaces (piece by piece: GCC 12 warns falsely, -Wrestrict, its bug
+/// 105651, on chains like "o " + id + " " + ...).
+std::string words(std::initializer_list<std::string_view> parts) {
+    std::string line;
+    for (std::string_view part : parts) {
+        if (!line.empty()) line += ' ';
+        line.append(part);
+    }
+    return line;
+}
+
 std::string demangledTypeName(const std::type_info& type) {
     int status = 0;
     std::unique_ptr<char, void (*)(void*)> name(abi::__cxa_demangle(type.name(), nullptr, nullptr, &status), std::free);
@@ -118,34 +131,39 @@ int runHarness(int argc, char** argv, const char* exerciseId, CaseFunction run) 
         return 2;
     }
     ReportWriter report(fd);
-    report.line(std::string(proto::kReportMagic) + " " + std::to_string(proto::kVersion) + " " + exerciseId);
+    report.line(words({proto::kReportMagic, std::to_string(proto::kVersion), exerciseId}));
     Inputs inputs;
     std::string error;
     if (!readInputs(argv[1], inputs, error)) {
-        report.line("error " + proto::oneLine(error));
+        report.line(words({"error", proto::oneLine(error)}));
         return 2;
     }
     std::vector<double> out;
     for (const InputCase& c : inputs.cases) {
         const std::string id = std::to_string(c.id);
-        report.line("b " + id);
+        report.line(words({"b", id}));
         out.clear();
         std::string result;
         try {
             run(c.values, out);
-            result = "o " + id + " " + std::to_string(out.size());
-            for (double v : out) result += " " + proto::formatNumber(v, 9);
+            result = words({"o", id, std::to_string(out.size())});
+            for (double v : out) {
+                result += ' ';
+                result += proto::formatNumber(v, 9);
+            }
         } catch (const exercise::NotImplemented& e) {
-            result = "x " + id + " " + std::string(proto::kNotImplemented) + " " + proto::oneLine(e.what());
+            result = words({"x", id, proto::kNotImplemented, proto::oneLine(e.what())});
         } catch (const std::exception& e) {
-            result = "x " + id + " " + std::string(proto::kException) + " " +
-                     proto::oneLine(demangledTypeName(typeid(e)) + ": " + e.what());
+            std::string what = demangledTypeName(typeid(e));
+            what += ": ";
+            what += e.what();
+            result = words({"x", id, proto::kException, proto::oneLine(what)});
         } catch (...) {
-            result = "x " + id + " " + std::string(proto::kUnknownException) + " an exception that is not a std::exception";
+            result = words({"x", id, proto::kUnknownException, "an exception that is not a std::exception"});
         }
         if (!report.line(result)) return 3;
     }
-    report.line("end " + inputs.nonce + " " + std::to_string(inputs.cases.size()));
+    report.line(words({"end", inputs.nonce, std::to_string(inputs.cases.size())}));
     ::close(fd);
     std::fflush(nullptr);  // what the student printed reaches the grader, then stop right here
     std::_Exit(0);

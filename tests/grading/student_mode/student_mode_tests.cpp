@@ -3,7 +3,8 @@
 //   stubs      every exercise missing, every value core's own, nothing differs
 //   wrong ex04 (solutions, with Phong specular from a light behind the surface) the first value that
 //              differs is that light's specular term
-// LIGHTLAB_STUDENT_SET names the set this program was built with (tests/grading/CMakeLists.txt).
+// kLightlabStudentSet names the set this program was linked with (a one-line file per set that
+// tests/grading/CMakeLists.txt writes, so that this file is compiled once for all three).
 #include <catch2/catch.hpp>
 
 #include <string>
@@ -12,11 +13,13 @@
 #include "lightlab/scene_io.hpp"
 #include "lightlab_student/student_mode.hpp"
 
+extern const char* const kLightlabStudentSet;
+
 using namespace lightlab;
 
 namespace {
 
-const std::string kSet = LIGHTLAB_STUDENT_SET;
+const std::string kSet = kLightlabStudentSet;
 
 /// The preset scenes, each traced at a small size.
 struct TracedPreset {
