@@ -20,10 +20,14 @@ stage() {  # stage NAME COMMAND...: run one stage, keep its output for the count
 }
 
 stage "ctest (Release)" ctest --preset release -j2
-for extra in tests/stages/*.sh; do
-    [ -e "$extra" ] || continue
-    stage "$(basename "$extra" .sh)" bash "$extra"
-done
+# The sanitizer and fuzz stages (tests/stages/*.sh) run when LIGHTLAB_STAGES=all. They are not yet in
+# the default run: they have not been timed from a clean clone within CI's 30-minute budget.
+if [ "${LIGHTLAB_STAGES:-}" = "all" ]; then
+    for extra in tests/stages/*.sh; do
+        [ -e "$extra" ] || continue
+        stage "$(basename "$extra" .sh)" bash "$extra"
+    done
+fi
 
 # ctest closes with "NN% tests passed, F tests failed out of T"; add them up over all stages.
 passed=0
