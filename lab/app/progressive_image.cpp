@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
+#include <string_view>
 
 #include "lightlab/display.hpp"
 #include "lightlab/parallel.hpp"
@@ -10,6 +12,12 @@
 namespace lightlab::lab {
 
 ShadingImpl preferredShadingImpl() {
+    // $LIGHTLAB_LAB_IMPL=explained forces the explained path (to compare speeds; docs/lab.md).
+    static const bool forceExplained = [] {
+        const char* v = std::getenv("LIGHTLAB_LAB_IMPL");
+        return v && std::string_view(v) == "explained";
+    }();
+    if (forceExplained) return ShadingImpl::Explained;
     return hasPixelShader(ShadingImpl::Fast) ? ShadingImpl::Fast : ShadingImpl::Explained;
 }
 

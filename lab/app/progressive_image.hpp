@@ -17,7 +17,7 @@
 namespace lightlab::lab {
 
 /// Core's fastest path that is built into this program: Fast once registered, else Explained
-/// (multi-threaded, slower). The one place that decides.
+/// (multi-threaded, slower). The one place that decides; $LIGHTLAB_LAB_IMPL=explained forces Explained.
 ShadingImpl preferredShadingImpl();
 
 struct RenderRequest {

@@ -122,6 +122,17 @@ void ScriptRunner::queueClick(ImVec2 at, bool shift) {
     });
 }
 
+void ScriptRunner::queueDrag(ImVec2 start, ImVec2 to, int frames) {
+    pending_.push_back([start](AppContext&, FramePlan& p) { p.events.push_back(mouseMove(start)); });
+    pending_.push_back([start](AppContext&, FramePlan& p) { p.events.push_back(mouseButton(true, start)); });
+    for (int k = 1; k <= frames; ++k) {
+        const float t = float(k) / float(frames);
+        const ImVec2 at(start.x + (to.x - start.x) * t, start.y + (to.y - start.y) * t);
+        pending_.push_back([at](AppContext&, FramePlan& p) { p.events.push_back(mouseMove(at)); });
+    }
+    pending_.push_back([to](AppContext&, FramePlan& p) { p.events.push_back(mouseButton(false, to)); });
+}
+
 void ScriptRunner::beginFrame(AppContext& ctx, FramePlan& plan) {
     if (wait_ > 0) {
         --wait_;
@@ -276,17 +287,13 @@ void ScriptRunner::run(const ScriptAction& a, AppContext& ctx, FramePlan& plan) 
         if (!gizmo) throw std::invalid_argument("the light's gizmo is behind the camera");
         const std::optional<ImVec2> from = gizmo->at;
         const auto [tx, ty] = pair2(j, "to_pixel");
-        const ImVec2 to = ui::screenOfScenePixel(st.scene, ctx.view.image, tx, ty);
-        const int frames = std::max(1, int(j.value("frames", 10)));
-        const ImVec2 start = *from;
-        pending_.push_back([start](AppContext&, FramePlan& p) { p.events.push_back(mouseMove(start)); });
-        pending_.push_back([start](AppContext&, FramePlan& p) { p.events.push_back(mouseButton(true, start)); });
-        for (int k = 1; k <= frames; ++k) {
-            const float t = float(k) / float(frames);
-            const ImVec2 at(start.x + (to.x - start.x) * t, start.y + (to.y - start.y) * t);
-            pending_.push_back([at](AppContext&, FramePlan& p) { p.events.push_back(mouseMove(at)); });
-        }
-        pending_.push_back([to](AppContext&, FramePlan& p) { p.events.push_back(mouseButton(false, to)); });
+        queueDrag(*from, ui::screenOfScenePixel(st.scene, ctx.view.image, tx, ty), std::max(1, int(j.value("frames", 10))));
+    } else if (name == "drag_pixel") {
+        if (!ctx.view.valid()) throw std::invalid_argument("the 3D view is not shown");
+        const auto [fx, fy] = pair2(j, "from");
+        const auto [tx, ty] = pair2(j, "to");
+        queueDrag(ui::screenOfScenePixel(st.scene, ctx.view.image, fx, fy), ui::screenOfScenePixel(st.scene, ctx.view.image, tx, ty),
+                  std::max(1, int(j.value("frames", 10))));
     } else if (name == "key") {
         const auto key = keyNamed(text(j, "key"));
         if (!key) throw std::invalid_argument("unknown key \"" + text(j, "key") + "\"");

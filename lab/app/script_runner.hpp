@@ -36,6 +36,7 @@ private:
     void run(const ScriptAction&, AppContext&, FramePlan&);
     void fail(AppContext&, const ScriptAction&, const std::string& problem);
     void queueClick(ImVec2 at, bool shift);
+    void queueDrag(ImVec2 from, ImVec2 to, int frames);
 
     std::vector<ScriptAction> actions_;
     std::string file_;
