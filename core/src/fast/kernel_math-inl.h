@@ -9,6 +9,7 @@
 #endif
 
 #include <cstdint>
+#include <utility>
 
 #include "hwy/contrib/math/math-inl.h"
 #include "hwy/highway.h"
@@ -90,9 +91,46 @@ HWY_INLINE VF SquareRoot(VF x) {
     }
 }
 
+/// base^N by repeated squaring, unrolled at compile time.
+template <std::uint32_t N>
+HWY_INLINE VF PowConst(VF base) {
+    if constexpr (N == 1) {
+        return base;
+    } else if constexpr (N % 2 == 0) {
+        const VF half = PowConst<N / 2>(base);
+        return hn::Mul(half, half);
+    } else {
+        return hn::Mul(PowConst<N - 1>(base), base);
+    }
+}
+
 /// base^n for n ≥ 1 by repeated squaring (the plan's "integer exponents"): x^32 is five
-/// multiplications, x^20 five, and exact to float rounding.
+/// multiplications, x^20 five, and exact to float rounding. The exponents of typical scenes run
+/// straight-line code (a loop's branches on n cost more than its multiplications); others loop over
+/// n's bits.
 HWY_INLINE VF PowUint(VF base, std::uint32_t n) {
+    switch (n) {
+        case 1: return base;
+        case 2: return PowConst<2>(base);
+        case 3: return PowConst<3>(base);
+        case 4: return PowConst<4>(base);
+        case 5: return PowConst<5>(base);
+        case 6: return PowConst<6>(base);
+        case 7: return PowConst<7>(base);
+        case 8: return PowConst<8>(base);
+        case 10: return PowConst<10>(base);
+        case 12: return PowConst<12>(base);
+        case 16: return PowConst<16>(base);
+        case 20: return PowConst<20>(base);
+        case 24: return PowConst<24>(base);
+        case 25: return PowConst<25>(base);
+        case 32: return PowConst<32>(base);
+        case 50: return PowConst<50>(base);
+        case 64: return PowConst<64>(base);
+        case 100: return PowConst<100>(base);
+        case 128: return PowConst<128>(base);
+        default: break;
+    }
     while ((n & 1u) == 0) {
         base = hn::Mul(base, base);
         n >>= 1;

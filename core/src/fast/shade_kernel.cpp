@@ -272,9 +272,12 @@ HWY_NOINLINE void PositionalPass(const Span& span, const Light& light) {
     const Power specularPower = kSpecular == SpecularModel::BlinnPhong ? span.specularPowerOfSquare : span.specularPowerOfCos;
     PositionalStage st;
 
-    // Stage 1: L = p − x, |L|², n·L, L·e, −axis·L and d = √|L|².
-    auto geometry = [&](std::size_t block) HWY_ATTR {
-        const std::size_t i = block * N, k = Slot(block);
+    const std::size_t blocks = a.count / N;
+    for (std::size_t step = 0; step < blocks + 2 * kLag; ++step) {
+    // The three stages are written out in the loop (as lambdas GCC does not always inline them).
+    if (step < blocks) {
+        // Stage 1: L = p − x, |L|², n·L, L·e, −axis·L and d = √|L|².
+        const std::size_t block = step, i = block * N, k = Slot(block);
         const VF Lx = hn::Sub(px, hn::Load(d, a.x + i));
         const VF Ly = hn::Sub(py, hn::Load(d, a.y + i));
         const VF Lz = hn::Sub(pz, hn::Load(d, a.z + i));
@@ -296,11 +299,10 @@ HWY_NOINLINE void PositionalPass(const Span& span, const Light& light) {
         } else {
             hn::Store(hn::Sqrt(d2), d, st.dist + k);
         }
-    };
-
-    // Stage 2: attenuation, the one division, and what needs it: (n·h)², r·e, cos α.
-    auto divide = [&](std::size_t block) HWY_ATTR {
-        const std::size_t i = block * N, k = Slot(block);
+    }
+    if (step >= kLag && step < blocks + kLag) {
+        // Stage 2: attenuation, the one division, and what needs it: (n·h)², r·e, cos α.
+        const std::size_t block = step - kLag, i = block * N, k = Slot(block);
         const VF dist = hn::Load(d, st.dist + k), d2 = hn::Load(d, st.d2 + k), nL = hn::Load(d, st.nL + k);
         VF den = one;
         if (attenuated) {
@@ -344,11 +346,10 @@ HWY_NOINLINE void PositionalPass(const Span& span, const Light& light) {
             hn::Store(hn::NegMulAdd(cosCutoff, dist, minusAxisL), d, st.inCone + k);
         }
         hn::Store(attOverDist, d, st.attOverDist + k);
-    };
-
-    // Stage 3: spot factor, specular power, the lit mask and the sums.
-    auto finish = [&](std::size_t block) HWY_ATTR {
-        const std::size_t i = block * N, k = Slot(block);
+    }
+    if (step >= 2 * kLag) {
+        // Stage 3: spot factor, specular power, the lit mask and the sums.
+        const std::size_t block = step - 2 * kLag, i = block * N, k = Slot(block);
         const VF nL = hn::Load(d, st.nL + k);
         MF lit = hn::Gt(nL, zero);  // seed: no light from behind the surface
         VF delivered = hn::Load(d, st.attOverDist + k);  // f / (I d)
@@ -362,13 +363,7 @@ HWY_NOINLINE void PositionalPass(const Span& span, const Light& light) {
             ws = hn::IfThenElseZero(lit, hn::Mul(factor, hn::Mul(delivered, hn::Load(d, st.dist + k))));
         }
         Accumulate<kSpecular != SpecularModel::None>(a, i, colors, hn::IfThenElseZero(lit, hn::Mul(nL, delivered)), ws);
-    };
-
-    const std::size_t blocks = a.count / N;
-    for (std::size_t step = 0; step < blocks + 2 * kLag; ++step) {
-        if (step < blocks) geometry(step);
-        if (step >= kLag && step < blocks + kLag) divide(step - kLag);
-        if (step >= 2 * kLag) finish(step - 2 * kLag);
+    }
     }
 }
 
