@@ -391,6 +391,9 @@ int benchCommand(const std::vector<std::string>& args) {
     report.peakFlopsPerSecond = peak.flopsPerSecond;
     report.peakThreads = peak.threads;
     report.peakTarget = peak.target;
+    // One thread alone too: whether the threads really have FMA units of their own (two vCPUs of a
+    // virtual machine may be two hyperthreads of one core).
+    report.peakFlopsOneThread = peak.threads > 1 ? measureFmaPeak(1, o.smoke ? 0.02 : 0.3).flopsPerSecond : peak.flopsPerSecond;
     progress.finish();
 
     report.computeSpeedups();

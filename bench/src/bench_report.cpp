@@ -105,6 +105,11 @@ void Report::printTable(std::ostream& out) const {
         out << "  arithmetic bound: " << format("%.1f", peakFlopsPerSecond / 1e9) << " GFLOP/s measured peak FMA (" << peakTarget
             << ", " << peakThreads << " threads) / " << kS1FlopPerPixelLight << " FLOP per pixel-light = " << giga(bound)
             << " G pixel-light/s\n";
+        if (peakThreads > 1 && peakFlopsOneThread > 0)
+            out << "    (one thread alone: " << format("%.1f", peakFlopsOneThread / 1e9) << " GFLOP/s; the " << peakThreads
+                << " threads together reach " << format("%.2f", peakFlopsPerSecond / peakFlopsOneThread)
+                << "x that" << (peakFlopsPerSecond < 1.5 * peakFlopsOneThread ? ": they share FMA units (hyperthreads of one core?)" : "")
+                << ")\n";
         for (const char* variant : {"exact", "exact-noculling"}) {
             if (const Row* r = find("S1", "fast", variant))
                 out << "    S1 fast " << variant << " reaches " << format("%.0f", 100 * r->pixelLightsPerSecond() / bound)

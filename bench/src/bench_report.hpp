@@ -50,7 +50,7 @@ struct Report {
     std::vector<Row> rows;
     std::vector<GrowthRow> growth;
     std::vector<std::string> notes, planLines;
-    double peakFlopsPerSecond = 0;
+    double peakFlopsPerSecond = 0, peakFlopsOneThread = 0;
     unsigned peakThreads = 1;
     std::string peakTarget;
 
