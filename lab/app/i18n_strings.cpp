@@ -390,18 +390,18 @@ const std::vector<TranslationEntry>& translationTable() {
         {"help.title", "Keys and mouse", "Tasten und Maus"},
         {"help.keys",
          "1 … 9, 0: presets 1 to 10 (Shift+1, Shift+2: 11, 12)   PageDown / PageUp: next / previous preset\n"
-         "↓ / ↑: next / previous variant   → / ←: next / previous step (presentation mode: next / previous preset)\n"
+         "↓ / ↑: next / previous variant   → / ←: next / previous step (presentation mode: next / previous preset; N / B: steps)\n"
          "P or F11: presentation mode (Esc leaves)   T: term table   C: comparison   V: 3D view\n"
          "F: false colour   A: vectors on/off   L: English / Deutsch   Ctrl+O / Ctrl+S: open / save   F1: this help",
          "1 … 9, 0: Presets 1 bis 10 (Umschalt+1, Umschalt+2: 11, 12)   Bild↓ / Bild↑: nächstes / voriges Preset\n"
-         "↓ / ↑: nächste / vorige Variante   → / ←: nächster / voriger Schritt (Präsentationsmodus: nächstes / voriges Preset)\n"
+         "↓ / ↑: nächste / vorige Variante   → / ←: nächster / voriger Schritt (Präsentationsmodus: nächstes / voriges Preset; N / B: Schritte)\n"
          "P oder F11: Präsentationsmodus (Esc beendet)   T: Term-Tabelle   C: Vergleich   V: 3D-Ansicht\n"
          "F: Falschfarben   A: Vektoren an/aus   L: English / Deutsch   Strg+O / Strg+S: öffnen / speichern   F1: diese Hilfe"},
         {"help.mouse",
          "3D view: hover to inspect a pixel, click to pin it (Shift+click: another pin), right click removes a pin, drag to orbit, wheel to zoom, drag a light's marker to move it. 2D cross-section: drag the light or the eye.",
          "3D-Ansicht: zeigen untersucht ein Pixel, Klick pinnt es (Umschalt+Klick: weiterer Pin), Rechtsklick entfernt einen Pin, Ziehen dreht die Kamera, das Rad zoomt, Ziehen eines Lichtsymbols verschiebt das Licht. 2D-Querschnitt: Licht oder Auge ziehen."},
-        {"presentation.keys", "→ / ←: next / previous preset   ↓ / ↑: variant   T: table   Esc: leave",
-         "→ / ←: nächstes / voriges Preset   ↓ / ↑: Variante   T: Tabelle   Esc: beenden"},
+        {"presentation.keys", "→ / ←: next / previous preset   ↓ / ↑: variant   N / B: next / previous step   T: table   Esc: leave",
+         "→ / ←: nächstes / voriges Preset   ↓ / ↑: Variante   N / B: nächster / voriger Schritt   T: Tabelle   Esc: beenden"},
     };
     return table;
 }

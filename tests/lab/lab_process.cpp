@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <stdexcept>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #define STBI_ONLY_PNG
 #include <stb_image.h>
@@ -26,18 +27,23 @@ std::string environment() { return "LIGHTLAB_SCENES=" + quote(LIGHTLAB_SOURCE_DI
 }  // namespace
 
 int runLab(const std::string& args, const std::string& stderrFile) {
-    // xvfb-run -a picks a free display number, but two xvfb-runs started at the same moment (other
-    // test runs on the machine) can pick the same one; then Xvfb fails to start. That is not the
-    // lab's failure: try again, a few times.
+    // xvfb-run -a takes the first free display number from 99 on; several test runs starting at the
+    // same moment on one machine can collide there (Xvfb fails to start, or the display vanishes
+    // under the lab). So each attempt starts its search somewhere else, and an attempt that failed
+    // for want of a display -- not the lab's failure -- is repeated, a few times.
     const std::string err = stderrFile.empty() ? tempPath("xvfb_run_stderr.txt") : stderrFile;
     int status = 0;
-    for (int attempt = 0; attempt < 4; ++attempt) {
-        status = run(environment() + "xvfb-run -a -s '-screen 0 1600x900x24' " + quote(LIGHTLAB_BIN) + " " + args + " 2>" +
-                     quote(err) + " >/dev/null");
+    for (int attempt = 0; attempt < 8; ++attempt) {
+        const int firstDisplay = 100 + int((unsigned(getpid()) * 7u + unsigned(attempt) * 131u) % 800u);
+        status = run(environment() + "xvfb-run -a -n " + std::to_string(firstDisplay) + " -s '-screen 0 1600x900x24' " +
+                     quote(LIGHTLAB_BIN) + " " + args + " 2>" + quote(err) + " >/dev/null");
         if (status == 0) break;
         const std::string output = readText(err);
-        if (output.find("Xvfb failed to start") == std::string::npos && output.find("xvfb-run: error") == std::string::npos) break;
-        run("sleep " + std::to_string(1 + attempt));
+        const bool displayTrouble = output.find("Xvfb failed to start") != std::string::npos ||
+                                    output.find("xvfb-run: error") != std::string::npos ||
+                                    output.find("Failed to open X11 display") != std::string::npos;
+        if (!displayTrouble) break;
+        run("sleep " + std::to_string(2 * (attempt + 1)));
     }
     return status;
 }

@@ -47,6 +47,9 @@ void handleShortcuts(AppContext& ctx) {
     if (st.presentation) {
         if (pressed(K::Right) || pressed(K::Space)) stepPreset(ctx, +1);
         if (pressed(K::Left) || pressed(K::BackSpace)) stepPreset(ctx, -1);
+        // The arrows belong to the presets here; N / B walk through the pinned pixel's steps.
+        if (pressedRepeat(K::N)) ++st.step;
+        if (pressedRepeat(K::B) && st.step > 0) --st.step;
     } else {
         if (pressedRepeat(K::Right)) ++st.step;  // clamped where the steps are known
         if (pressedRepeat(K::Left) && st.step > 0) --st.step;

@@ -122,7 +122,7 @@ void drawPointArrows(ImDrawList* dl, const AppContext& ctx, const ShadeResult& r
         const bool front = t.nDotL > 0;
         arrow(t.l, VectorTag::L, j, "l" + suffix, front ? 1.0f : 0.45f);
         if (many && j != ctx.state.selectedLight && !(step && step->light == j)) continue;
-        if (r.model != LightingModel::Lambert || (step && step->light == j)) {
+        if (r.model != LightingModel::Lambert) {
             arrow(t.r, VectorTag::R, j, "r" + suffix, front ? (r.model == LightingModel::Phong ? 1.0f : 0.55f) : 0.3f);
             arrow(t.h, VectorTag::H, j, "h" + suffix, front ? (r.model == LightingModel::BlinnPhong ? 1.0f : 0.55f) : 0.3f);
         }
