@@ -45,6 +45,7 @@ const std::vector<TranslationEntry>& translationTable() {
         {"tab.terms", "Term images", "Term-Bilder"},
         {"tab.table", "Term table", "Term-Tabelle"},
         {"tab.compare", "Comparison", "Vergleich"},
+        {"panel.shown_above", "Shown in the big area above (V: back to the 3D view).", "Oben in der großen Ansicht zu sehen (V: zurück zur 3D-Ansicht)."},
         {"banner.error", "Error (the current scene was kept):", "Fehler (die aktuelle Szene bleibt):"},
 
         // 3D view.

@@ -35,10 +35,10 @@ void drawMainArea(AppContext& ctx) {
             break;
         }
     }
-    drawErrorBanner(ctx, content);
     if (ctx.state.presentation) drawPresentationOverlay(ctx);
     ImGui::End();
     ImGui::PopStyleVar();
+    drawErrorBanner(ctx, content);
 }
 
 void drawBottomPanel(AppContext& ctx) {
@@ -54,7 +54,11 @@ void drawBottomPanel(AppContext& ctx) {
             if (open) {
                 if (!ctx.bottomTabForced) ctx.bottomTab = which;
                 const ImVec2 avail = ImGui::GetContentRegionAvail();
-                if (which == BottomTab::Terms) drawTermImages(ctx, avail);
+                // A view already filling the big area above is not rendered a second time down here.
+                const bool above = (which == BottomTab::Table && ctx.mainView == MainView::TermTable) ||
+                                   (which == BottomTab::Compare && ctx.mainView == MainView::Compare);
+                if (above) ImGui::TextDisabled("%s", ctx.tr("panel.shown_above"));
+                else if (which == BottomTab::Terms) drawTermImages(ctx, avail);
                 else if (which == BottomTab::Table) drawTermTable(ctx, avail);
                 else drawComparison(ctx, avail);
                 ImGui::EndTabItem();
@@ -72,18 +76,24 @@ void drawBottomPanel(AppContext& ctx) {
 void drawErrorBanner(AppContext& ctx, const Rect& area) {
     std::string& message = ctx.state.error;
     if (message.empty()) return;
-    ImDrawList* dl = ImGui::GetWindowDrawList();
-    const float wrap = area.size.x - 60;
-    const ImVec2 textSize = ImGui::CalcTextSize(message.c_str(), nullptr, false, wrap);
-    const ImVec2 a(area.min.x + 8, area.min.y + 8);
-    const ImVec2 b(area.min.x + area.size.x - 8, a.y + textSize.y + ImGui::GetTextLineHeight() + 20);
-    dl->AddRectFilled(a, b, IM_COL32(120, 20, 20, 235), 4);
-    dl->AddRect(a, b, IM_COL32(255, 120, 120, 255), 4, 0, 1.5f);
-    dl->AddText(ImVec2(a.x + 10, a.y + 6), IM_COL32(255, 220, 220, 255), ctx.tr("banner.error"));
-    dl->AddText(nullptr, 0, ImVec2(a.x + 10, a.y + 8 + ImGui::GetTextLineHeight()), IM_COL32(255, 255, 255, 255),
-                message.c_str(), nullptr, wrap);
-    ImGui::SetCursorScreenPos(ImVec2(b.x - 30, a.y + 4));
+    // Its own window, submitted after the panels, so it lies above everything in the big area
+    // (child windows like the term table's would otherwise cover a banner drawn in the parent).
+    ImGui::SetNextWindowPos(ImVec2(area.min.x + 8, area.min.y + 8));
+    ImGui::SetNextWindowSize(ImVec2(area.size.x - 16, 0));
+    ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0.47f, 0.08f, 0.08f, 0.95f));
+    ImGui::PushStyleColor(ImGuiCol_Border, ImVec4(1.0f, 0.47f, 0.47f, 1));
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowRounding, 4);
+    ImGui::Begin("##errorbanner", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoSavedSettings |
+                                               ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav);
+    ImGui::TextColored(ImVec4(1, 0.86f, 0.86f, 1), "%s", ctx.tr("banner.error"));
+    ImGui::SameLine(ImGui::GetWindowContentRegionMax().x - 24);
     if (ImGui::SmallButton("x##dismiss")) message.clear();
+    ImGui::PushTextWrapPos(0);
+    ImGui::TextUnformatted(message.c_str());
+    ImGui::PopTextWrapPos();
+    ImGui::End();
+    ImGui::PopStyleVar();
+    ImGui::PopStyleColor(2);
 }
 
 }  // namespace lightlab::lab::ui
