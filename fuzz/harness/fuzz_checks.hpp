@@ -21,7 +21,8 @@ struct Violation : std::logic_error {
 void checkSceneText(const std::uint8_t* data, std::size_t size);
 
 /// IES LM-63 text: parseIes ends in an IesFile or an InputError(file, "line N", ...); the table made from
-/// it has ascending angles and finite values ≥ 0, samples to finite values ≥ 0 anywhere, finite flux.
+/// it has ascending angles and finite values ≥ 0, samples to finite values ≥ 0 anywhere, finite flux
+/// (bilinear).
 void checkIesText(const std::uint8_t* data, std::size_t size);
 
 /// Arbitrary floats as one surface point, one light, a material and a model: the explained path in

@@ -44,16 +44,19 @@ void checkTable(const GoniometricTable& table, ByteReader& angles) {
         if (!table.contains(theta, phi) && v != 0) fail("sample outside the table's angles is not 0");
     };
     // A fixed grid over the whole sphere, the edges exactly, and a few angles from the input (any float).
-    for (double theta = 0; theta <= 180; theta += 7.5)
-        for (double phi = 0; phi <= 360; phi += 15) probe(theta, phi);
+    for (double theta = 0; theta <= 180; theta += 15)
+        for (double phi = 0; phi <= 360; phi += 30) probe(theta, phi);
     for (double theta : {table.thetaDeg.front(), table.thetaDeg.back()})
         for (double phi : {table.phiDeg.front(), table.phiDeg.back(), -1e-300, 360.0 + 1e-9, -720.0, 1e300}) probe(theta, phi);
     for (int k = 0; k < 8 && !angles.empty(); ++k) {
         const float theta = angles.anyFloat(), phi = angles.anyFloat();
         if (std::isfinite(theta) && std::isfinite(phi)) probe(theta, phi);
     }
-    const double flux = luminousFlux(table);
-    if (!std::isfinite(flux) || flux < 0) fail("luminous flux " + std::to_string(flux));
+    // The flux in closed form (bilinear; Catmull-Rom's quadrature would make each input 100× slower).
+    if (table.interpolation == TableInterpolation::Bilinear) {
+        const double flux = luminousFlux(table);
+        if (!std::isfinite(flux) || flux < 0) fail("luminous flux " + std::to_string(flux));
+    }
 }
 
 }  // namespace

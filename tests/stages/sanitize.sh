@@ -24,9 +24,10 @@ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLIGHTLAB_SANITIZE=ON 
       -DCMAKE_CXX_FLAGS=-DHWY_DISABLED_TARGETS=6144 >/dev/null  # HWY_SSE4 | HWY_SSSE3 = 2^11 + 2^12
 
 # The core-level test executables that exist in this checkout (parts may not have been added yet).
+available=$(cmake --build "$build" --target help)
 targets=()
 for t in lightlab_unit_tests lightlab_stress_tests lightlab_photometry_tests lightlab_photometry_report; do
-    if cmake --build "$build" --target help | grep -qx "\.\.\. $t"; then targets+=("$t"); fi
+    if grep -qx "\.\.\. $t" <<<"$available"; then targets+=("$t"); fi
 done
 echo "sanitize: building ${targets[*]} (-j$jobs)"
 cmake --build "$build" -j"$jobs" --target "${targets[@]}"
@@ -35,6 +36,8 @@ built=$SECONDS
 # halt_on_error: the first report fails the test; detect_leaks: LeakSanitizer too.
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+# The error measurement in the stress tests on fewer samples: instrumented code is ~10× slower.
+export LIGHTLAB_STRESS_SAMPLES=${LIGHTLAB_STRESS_SAMPLES:-16384}
 # Only the tests of the executables built above (each part registers its tests with its prefix);
 # the photometry tests that run the `lightlab` program are left to the Release stage.
 ctest --test-dir "$build" -j2 --output-on-failure -R '^(unit:|stress:|photometry\.)' -E '^photometry\.lightlab check'

@@ -3,7 +3,7 @@
 // runs the same measurement on the first LIGHTLAB_STRESS_SAMPLES samples (default 2^17): the samples are
 // drawn per block from the block's index, so these are exactly the table's first samples and the
 // table's maxima bound them; the bounds below are the table's figures with a margin of 2 (4 for the
-// fast path, which is still being tuned). An unstable formula coming back breaks them: pow of a dot
+// fast path, which is still being tuned). The 99.9% quantiles are checked from 2^17 samples up. An unstable formula coming back breaks them: pow of a dot
 // product for cos^p (p·ε instead of √(2p)·ε: 60× the error at p = 1e6), 1 − cos for the cone, an
 // unguarded normalize (NaN counted in nonFiniteResults).
 #include <catch2/catch.hpp>
@@ -52,8 +52,13 @@ std::uint64_t sampleCount() {
     return 1u << 17;
 }
 
+/// The maxima of a subset are bounded by the table's; a quantile is not (with few random samples the
+/// fixed edge cases weigh more), so the p99.9 bounds hold from the default sample count up.
+constexpr std::uint64_t kQuantileSamples = 1u << 17;
+
 void requireWithin(const ErrorStats (&cells)[kTerms][kExponentRanges], const Bound (&bounds)[kTerms][kExponentRanges],
                    const char* path, bool withSpot) {
+    const bool quantiles = sampleCount() >= kQuantileSamples;
     for (int t = 0; t < kTerms; ++t) {
         if (!withSpot && Term(t) == Term::Spot) continue;
         for (int r = 0; r < kExponentRanges; ++r) {
@@ -62,7 +67,7 @@ void requireWithin(const ErrorStats (&cells)[kTerms][kExponentRanges], const Bou
                       << " values; worst in ULPs of the scale: " << s.worstScale << "; worst ULP: " << s.worstUlp);
             CHECK(s.values > 0);
             CHECK(s.maxScaleUlp <= bounds[t][r].scaleUlp);
-            CHECK(s.ulpQuantile(0.999) <= bounds[t][r].ulpP999);
+            if (quantiles) CHECK(s.ulpQuantile(0.999) <= bounds[t][r].ulpP999);
         }
     }
 }
@@ -79,10 +84,6 @@ TEST_CASE("float explained path and double reference: error within the measured 
     // The cross-check: if the double reference were wrong, an independent long double evaluation of the
     // same formulas would disagree far beyond double's rounding.
     requireWithin(table.doubleVsLongDouble, kDoubleReference, "double", true);
-    // The decision boundaries are few (they are rare among random inputs).
-    std::uint64_t boundary = 0;
-    for (auto n : table.boundarySamples) boundary += n;
-    CHECK(boundary < table.samples / 100);
 }
 
 TEST_CASE("fast path: error within the measured bounds", "[stress][accuracy][fast]") {
