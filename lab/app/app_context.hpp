@@ -88,6 +88,8 @@ struct AppContext {
     bool sideTabForced = false;
     ViewDrag drag;
     CrossSectionDrag crossDrag;
+    /// Where the cross-section drew its handles this frame (window coordinates; for scripts and the dump).
+    std::optional<ImVec2> crossLightHandle, crossEyeHandle, crossOrigin;
     FrameStats frames;
     double timeSeconds = 0;
     double lastChangeSeconds = -1;  ///< when the scene last changed (previews until still)

@@ -37,6 +37,8 @@ const std::vector<std::pair<std::string, std::string>>& scriptActions() {
         {"click", "x, y (window pixels), shift: bool"},
         {"click_pixel", "x, y (scene pixels): clicks the 3D view there"},
         {"drag_gizmo", "light, to_pixel [x, y] (scene pixels), frames: the mouse drags the light's gizmo"},
+        {"drag", "from [x, y], to [x, y] (window pixels), frames: a mouse drag anywhere"},
+        {"cross_plane", "plane: n-l|n-e (the cross-section's plane)"},
         {"drag_pixel", "from [x, y], to [x, y] (scene pixels), frames: a mouse drag over the 3D view (orbits)"},
         {"key", "key: Left|Right|Up|Down|PageUp|PageDown|Space|Escape|F1|F11|A-Z|0-9, shift: bool"},
         {"wait_frames", "n"},

@@ -288,6 +288,15 @@ void ScriptRunner::run(const ScriptAction& a, AppContext& ctx, FramePlan& plan) 
         const std::optional<ImVec2> from = gizmo->at;
         const auto [tx, ty] = pair2(j, "to_pixel");
         queueDrag(*from, ui::screenOfScenePixel(st.scene, ctx.view.image, tx, ty), std::max(1, int(j.value("frames", 10))));
+    } else if (name == "drag") {
+        const auto [fx, fy] = pair2(j, "from");
+        const auto [tx, ty] = pair2(j, "to");
+        queueDrag(ImVec2(float(fx), float(fy)), ImVec2(float(tx), float(ty)), std::max(1, int(j.value("frames", 10))));
+    } else if (name == "cross_plane") {
+        const std::string plane = text(j, "plane");
+        if (plane == "n-l") st.plane = CrossSectionPlane::NormalLight;
+        else if (plane == "n-e") st.plane = CrossSectionPlane::NormalEye;
+        else throw std::invalid_argument("\"plane\" must be n-l or n-e");
     } else if (name == "drag_pixel") {
         if (!ctx.view.valid()) throw std::invalid_argument("the 3D view is not shown");
         const auto [fx, fy] = pair2(j, "from");

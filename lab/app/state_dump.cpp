@@ -170,7 +170,11 @@ nlohmann::ordered_json stateDump(const AppContext& ctx) {
                 for (std::size_t k = 0; k < lobe.size(); k += 10)
                     lj.push_back({{"angle_deg", lobe[k].angleDeg}, {"direction", vec(lobe[k].direction)},
                                   {"diffuse", lobe[k].diffuse}, {"specular", lobe[k].specular}});
+                auto point2 = [](const std::optional<ImVec2>& p) { return p ? Json::array({p->x, p->y}) : Json(nullptr); };
                 j["cross_section"] = {{"plane", st.plane == CrossSectionPlane::NormalEye ? "n-e" : "n-l"},
+                                      {"origin", point2(ctx.crossOrigin)},
+                                      {"light_handle", point2(ctx.crossLightHandle)},
+                                      {"eye_handle", point2(ctx.crossEyeHandle)},
                                       {"light", light},
                                       {"u", vec(frame.u)},
                                       {"phi_deg", phiDegrees(t)},

@@ -329,3 +329,37 @@ TEST_CASE("a bad script is refused before the window opens and names the line", 
     // A script action that fails at run time (pixel outside the image) makes the run fail too.
     CHECK(runScript("outside", {act("set_preset", {{"name", "phong-table"}}), act("pin", {{"x", 5000}, {"y", 1}}), act("quit")}) == 1);
 }
+
+TEST_CASE("dragging the light's handle in the 2D cross-section moves the light around the point", "[lab][xvfb][cross]") {
+    std::vector<Json> script = {
+        act("set_preset", {{"name", "point-vs-directional"}}),
+        act("cross_plane", {{"plane", "n-e"}}),
+        act("pin", {{"x", 300}, {"y", 200}, {"follow_mouse", false}}),
+        act("dump_state", {{"file", tempPath("cross_0.json")}}),
+        act("quit"),
+    };
+    REQUIRE(runScript("cross_0", script) == 0);
+    const Json before = readJson(tempPath("cross_0.json"));
+    const Json& c = before["cross_section"];
+    REQUIRE(c["light_handle"].is_array());
+    const double ox = c["origin"][0], hx = c["light_handle"][0], hy = c["light_handle"][1];
+    // The same start, then the handle dragged to its mirror image across n (the plot's vertical axis).
+    script.pop_back();
+    script.push_back(act("drag", {{"from", Json::array({hx, hy})}, {"to", Json::array({2 * ox - hx, hy})}, {"frames", 6}}));
+    script.push_back(act("dump_state", {{"file", tempPath("cross_1.json")}}));
+    script.push_back(act("quit"));
+    REQUIRE(runScript("cross_1", script) == 0);
+    const Json after = readJson(tempPath("cross_1.json"));
+
+    auto vec = [](const Json& j) { return lightlab::Vec3(j[0], j[1], j[2]); };
+    const lightlab::Vec3 x = vec(before["pins"][0]["values"]["x"]), n = vec(before["pins"][0]["values"]["n"]);
+    const lightlab::Vec3 u = vec(c["u"]), b = glm::cross(u, n);
+    const lightlab::Vec3 p0 = vec(before["lights"][0]["position"]), p1 = vec(after["lights"][0]["position"]);
+    const lightlab::Vec3 l0 = vec(before["pins"][0]["values"]["lights[0].l"]), l1 = vec(after["pins"][0]["values"]["lights[0].l"]);
+    CHECK(glm::length(p1 - p0) > 0.5);
+    CHECK(glm::length(p1 - x) == Approx(glm::length(p0 - x)).epsilon(1e-6));  // its distance from x is kept
+    CHECK(glm::dot(l0, u) > 0.1);
+    CHECK(glm::dot(l1, u) < -0.1);                                            // now on the other side of n
+    CHECK(glm::dot(l1, b) == Approx(glm::dot(l0, b)).margin(1e-6));           // its part out of the plane is kept
+    CHECK(glm::dot(l1, n) == Approx(glm::dot(l0, n)).margin(0.03));           // mirrored: about the same φ
+}

@@ -55,6 +55,9 @@ void drawCrossSection(AppContext& ctx) {
     ImGui::SetNextWindowSize(area.size);
     ImGui::Begin((std::string(ctx.tr("panel.cross_section")) + "###cross").c_str(), nullptr, kFixed | ImGuiWindowFlags_NoScrollbar);
 
+    ctx.crossLightHandle.reset();
+    ctx.crossEyeHandle.reset();
+    ctx.crossOrigin.reset();
     const Pin* pin = ctx.crossDrag.kind != CrossSectionDrag::Kind::None ? st.selected() : ctx.inspected();
     const auto point = pin ? surfacePointOf(scene, *pin) : std::nullopt;
     if (!point) {
@@ -172,6 +175,9 @@ void drawCrossSection(AppContext& ctx) {
     // Handles: the light and the eye, at 1.25 units along l and e.
     const ImVec2 lightHandle = c.at(glm::normalize(toPlane(frame, t.l) + glm::dvec2(1e-12)) * 1.25);
     const ImVec2 eyeHandle = c.at(glm::normalize(toPlane(frame, r.e) + glm::dvec2(1e-12)) * 1.25);
+    ctx.crossLightHandle = lightHandle;
+    ctx.crossEyeHandle = eyeHandle;
+    ctx.crossOrigin = c.origin;
     dl->AddCircleFilled(lightHandle, 9, lightGizmoColor(scene.lights[std::size_t(j)]));
     dl->AddCircle(lightHandle, 10, IM_COL32(0, 0, 0, 255), 0, 1.5f);
     drawLabel(dl, ImVec2(lightHandle.x + 12, lightHandle.y - 8), IM_COL32(255, 255, 255, 255), scene.lights[std::size_t(j)].name);
