@@ -162,6 +162,7 @@ HWY_NOINLINE void DirectionalConstantHPass(const Span& span, const Light* lights
             const Light& light = lights[k];
             const VF nl = Dot3(nx, ny, nz, light.position);
             const MF lit = hn::Gt(nl, zero);  // seed: no light from behind the surface
+            if (hn::AllFalse(d, lit)) continue;  // behind the whole block
             const VF wd = hn::IfThenElseZero(lit, nl);
             r = hn::MulAdd(hn::Set(d, light.diffuseColor[0]), wd, r);
             g = hn::MulAdd(hn::Set(d, light.diffuseColor[1]), wd, g);
@@ -198,13 +199,17 @@ HWY_NOINLINE void DirectionalPass(const Span& span, const Light& light) {
     const VF lx = hn::Set(d, light.position[0]), ly = hn::Set(d, light.position[1]), lz = hn::Set(d, light.position[2]);
     const Power power = kSpecular == SpecularModel::BlinnPhong ? span.specularPowerOfSquare : span.specularPowerOfCos;
     HWY_ALIGN float nlStage[kRing * kStageLanes], baseStage[kRing * kStageLanes];
+    bool active[kRing] = {};
     const std::size_t blocks = a.count / N, lag = kSpecular == SpecularModel::None ? 0 : kLag;
     for (std::size_t step = 0; step < blocks + lag; ++step) {
         if (step < blocks) {
             const std::size_t i = step * N, k = Slot(step);
             const VF nl = Dot3(hn::Load(d, a.nx + i), hn::Load(d, a.ny + i), hn::Load(d, a.nz + i), lx, ly, lz);
+            active[step & (kRing - 1)] = !hn::AllFalse(d, hn::Gt(nl, zero));  // else the light is behind the whole block
             hn::Store(nl, d, nlStage + k);
-            if constexpr (kSpecular == SpecularModel::BlinnPhong) {
+            if (!active[step & (kRing - 1)]) {
+                // nothing more for this block
+            } else if constexpr (kSpecular == SpecularModel::BlinnPhong) {
                 // (n·h)² = (n·l + n·e)² / |l + e|². |l + e|² is 2 + 2 l·e for unit vectors, but summed
                 // as a squared length it keeps its digits where l ≈ −e (2 + 2 l·e would cancel). The
                 // floor keeps l = −e (0/0) finite; the clamp to 1 then gives that limit's value
@@ -223,7 +228,7 @@ HWY_NOINLINE void DirectionalPass(const Span& span, const Light& light) {
                 hn::Store(ClampCosine(re), d, baseStage + k);
             }
         }
-        if (step >= lag) {
+        if (step >= lag && active[(step - lag) & (kRing - 1)]) {
             const std::size_t block = step - lag, i = block * N, k = Slot(block);
             const VF nl = hn::Load(d, nlStage + k);
             const MF lit = hn::Gt(nl, zero);  // seed: no light from behind the surface
@@ -249,7 +254,8 @@ struct PositionalStage {
     HWY_ALIGN float attOverDist[kRing * kStageLanes]; // att / d
     HWY_ALIGN float base[kRing * kStageLanes];        // (n·h)² (Blinn-Phong) or r·e (Phong), clamped
     HWY_ALIGN float cosAlpha[kRing * kStageLanes];    // spot: cos α, clamped
-    HWY_ALIGN float inCone[kRing * kStageLanes];      // spot: (cos α − cos Θ) d, ≥ 0 inside
+    HWY_ALIGN float lit[kRing * kStageLanes];         // 1 where n·L > 0 (and inside the cone), else 0
+    bool active[kRing];                               // some pixel of the block is lit: else skip it
 };
 
 
@@ -264,7 +270,7 @@ HWY_NOINLINE void PositionalPass(const Span& span, const Light& light) {
     const VF px = hn::Set(d, light.position[0]), py = hn::Set(d, light.position[1]), pz = hn::Set(d, light.position[2]);
     const VF ax = hn::Set(d, light.axis[0]), ay = hn::Set(d, light.axis[1]), az = hn::Set(d, light.axis[2]);
     const VF kc = hn::Set(d, light.kc), kl = hn::Set(d, light.kl), kq = hn::Set(d, light.kq);
-    const VF cosCutoff = hn::Set(d, light.cosCutoff);
+    const VF coneSquared = hn::Set(d, light.cosCutoff * std::abs(light.cosCutoff));  // cos Θ |cos Θ|
     const VF denFloor = hn::Set(d, 1e-30f), hFloor = hn::Set(d, 1e-20f);
     const bool attenuated = light.attenuated != 0, floorDenominator = light.floorDenominator != 0;
     const bool cone = light.cosCutoff > -1.5f;
@@ -276,31 +282,47 @@ HWY_NOINLINE void PositionalPass(const Span& span, const Light& light) {
     for (std::size_t step = 0; step < blocks + 2 * kLag; ++step) {
     // The three stages are written out in the loop (as lambdas GCC does not always inline them).
     if (step < blocks) {
-        // Stage 1: L = p − x, |L|², n·L, L·e, −axis·L and d = √|L|².
+        // Stage 1: L = p − x, |L|², n·L, the lit mask (n·L > 0, inside the cone), L·e, d = √|L|².
+        // A block in which no pixel is lit skips everything after the mask (the model gives it 0):
+        // the tile culling's test, per SIMD block, where the tile as a whole could not be skipped.
         const std::size_t block = step, i = block * N, k = Slot(block);
         const VF Lx = hn::Sub(px, hn::Load(d, a.x + i));
         const VF Ly = hn::Sub(py, hn::Load(d, a.y + i));
         const VF Lz = hn::Sub(pz, hn::Load(d, a.z + i));
         const VF d2 = Dot3(Lx, Ly, Lz, Lx, Ly, Lz);
-        hn::Store(Dot3(hn::Load(d, a.nx + i), hn::Load(d, a.ny + i), hn::Load(d, a.nz + i), Lx, Ly, Lz), d, st.nL + k);
-        if constexpr (kSpecular == SpecularModel::Phong)
-            hn::Store(Dot3(Lx, Ly, Lz, hn::Load(d, a.ex + i), hn::Load(d, a.ey + i), hn::Load(d, a.ez + i)), d, st.Le + k);
-        if constexpr (kSpot) hn::Store(hn::Neg(Dot3(Lx, Ly, Lz, ax, ay, az)), d, st.minusAxisL + k);
-        if constexpr (kSpecular == SpecularModel::BlinnPhong) {  // handed on: a store is cheaper than a subtraction
-            hn::Store(Lx, d, st.Lx + k);
-            hn::Store(Ly, d, st.Ly + k);
-            hn::Store(Lz, d, st.Lz + k);
+        const VF nL = Dot3(hn::Load(d, a.nx + i), hn::Load(d, a.ny + i), hn::Load(d, a.nz + i), Lx, Ly, Lz);
+        MF lit = hn::Gt(nL, zero);  // seed: no light from behind the surface
+        VF minusAxisL = zero;
+        if constexpr (kSpot) {
+            minusAxisL = hn::Neg(Dot3(Lx, Ly, Lz, ax, ay, az));  // cos α · d
+            // cos α ≥ cos Θ ⇔ −axis·L ≥ cos Θ · d ⇔ m |m| ≥ cos Θ |cos Θ| d² (x|x| is increasing),
+            // which needs no square root, so the mask is known before d is.
+            if (cone) lit = hn::And(lit, hn::Ge(hn::Mul(minusAxisL, hn::Abs(minusAxisL)), hn::Mul(coneSquared, d2)));
         }
-        hn::Store(d2, d, st.d2 + k);
-        if constexpr (kApproximate) {
-            const VF invDist = ReciprocalSqrt<true>(d2);
-            hn::Store(invDist, d, st.invDist + k);
-            hn::Store(hn::Mul(d2, invDist), d, st.dist + k);
-        } else {
-            hn::Store(hn::Sqrt(d2), d, st.dist + k);
+        const bool active = !hn::AllFalse(d, lit);
+        st.active[block & (kRing - 1)] = active;
+        if (active) {
+            hn::Store(nL, d, st.nL + k);
+            hn::Store(hn::IfThenElseZero(lit, one), d, st.lit + k);
+            if constexpr (kSpecular == SpecularModel::Phong)
+                hn::Store(Dot3(Lx, Ly, Lz, hn::Load(d, a.ex + i), hn::Load(d, a.ey + i), hn::Load(d, a.ez + i)), d, st.Le + k);
+            if constexpr (kSpot) hn::Store(minusAxisL, d, st.minusAxisL + k);
+            if constexpr (kSpecular == SpecularModel::BlinnPhong) {  // handed on: a store is cheaper than a subtraction
+                hn::Store(Lx, d, st.Lx + k);
+                hn::Store(Ly, d, st.Ly + k);
+                hn::Store(Lz, d, st.Lz + k);
+            }
+            hn::Store(d2, d, st.d2 + k);
+            if constexpr (kApproximate) {
+                const VF invDist = ReciprocalSqrt<true>(d2);
+                hn::Store(invDist, d, st.invDist + k);
+                hn::Store(hn::Mul(d2, invDist), d, st.dist + k);
+            } else {
+                hn::Store(hn::Sqrt(d2), d, st.dist + k);
+            }
         }
     }
-    if (step >= kLag && step < blocks + kLag) {
+    if (step >= kLag && step < blocks + kLag && st.active[(step - kLag) & (kRing - 1)]) {
         // Stage 2: attenuation, the one division, and what needs it: (n·h)², r·e, cos α.
         const std::size_t block = step - kLag, i = block * N, k = Slot(block);
         const VF dist = hn::Load(d, st.dist + k), d2 = hn::Load(d, st.d2 + k), nL = hn::Load(d, st.nL + k);
@@ -340,23 +362,18 @@ HWY_NOINLINE void PositionalPass(const Span& span, const Light& light) {
             const VF re = hn::Mul(hn::Sub(hn::Mul(hn::Add(nL, nL), ne), Le), invDist);  // (2 n·L n·e − L·e) / d
             hn::Store(ClampCosine(re), d, st.base + k);
         }
-        if constexpr (kSpot) {
-            const VF minusAxisL = hn::Load(d, st.minusAxisL + k);
-            hn::Store(ClampCosine(hn::Mul(minusAxisL, invDist)), d, st.cosAlpha + k);
-            hn::Store(hn::NegMulAdd(cosCutoff, dist, minusAxisL), d, st.inCone + k);
-        }
+        if constexpr (kSpot)
+            hn::Store(ClampCosine(hn::Mul(hn::Load(d, st.minusAxisL + k), invDist)), d, st.cosAlpha + k);
         hn::Store(attOverDist, d, st.attOverDist + k);
     }
-    if (step >= 2 * kLag) {
+    if (step >= 2 * kLag && st.active[(step - 2 * kLag) & (kRing - 1)]) {
         // Stage 3: spot factor, specular power, the lit mask and the sums.
         const std::size_t block = step - 2 * kLag, i = block * N, k = Slot(block);
         const VF nL = hn::Load(d, st.nL + k);
-        MF lit = hn::Gt(nL, zero);  // seed: no light from behind the surface
+        const MF lit = hn::Gt(hn::Load(d, st.lit + k), zero);
         VF delivered = hn::Load(d, st.attOverDist + k);  // f / (I d)
-        if constexpr (kSpot) {
-            if (cone) lit = hn::And(lit, hn::Ge(hn::Load(d, st.inCone + k), zero));
+        if constexpr (kSpot)
             delivered = hn::Mul(delivered, RaisePower<kApproximate>(hn::Load(d, st.cosAlpha + k), spotPower));
-        }
         VF ws = zero;
         if constexpr (kSpecular != SpecularModel::None) {
             const VF factor = RaisePower<kApproximate>(hn::Load(d, st.base + k), specularPower);

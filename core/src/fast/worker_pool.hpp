@@ -1,6 +1,9 @@
 #pragma once
 // Persistent worker threads for the fast path: a frame is ~1000 spans of a few microseconds each,
 // and starting threads per frame (core's parallelFor) costs more than some frames take.
+// Between jobs a worker spins for a while before it sleeps: waking a sleeping thread goes through the
+// kernel (and, in a virtual machine, often through the hypervisor), which was measured to cost a
+// large part of a 4 ms frame; the lab and the benchmark shade frame after frame.
 #include <atomic>
 #include <condition_variable>
 #include <cstddef>
@@ -27,6 +30,9 @@ public:
     /// Returns when all are done; rethrows the first exception a task threw.
     void run(std::size_t count, const std::function<void(std::size_t, unsigned)>& task);
 
+    /// How long an idle worker spins before it sleeps.
+    static constexpr double kSpinSeconds = 0.002;
+
 private:
     void workerLoop(unsigned worker);
     void participate(unsigned worker);
@@ -34,12 +40,13 @@ private:
     std::vector<std::thread> threads_;
     std::mutex mutex_;
     std::condition_variable wake_, done_;
-    std::size_t generation_ = 0;
-    bool stopping_ = false;
+    std::atomic<std::size_t> generation_{0};
+    std::atomic<bool> stopping_{false};
+    std::atomic<unsigned> sleepers_{0};
     // The job in progress.
     std::size_t count_ = 0;
     std::atomic<std::size_t> next_{0};
-    unsigned busy_ = 0;
+    std::atomic<unsigned> busy_{0};
     const std::function<void(std::size_t, unsigned)>* task_ = nullptr;
     std::exception_ptr error_;
 };
