@@ -212,14 +212,17 @@ void measureScene(const BenchScene& bs, const Options& o, Report& report, Progre
     progress.step(bs.name + ": explained, double");
     std::vector<Color> linear;
     std::vector<std::uint8_t> rgba;
+    // The benchmark scenes get every row; the presets (many, some with area lights the explained
+    // path samples slowly) get the reference run as their explained timing and no float row.
+    const bool benchScene = bs.why.rfind("lecture preset", 0) != 0 && bs.why.rfind("given on", 0) != 0;
     Timing t = referenceTiming;
-    if (budget.explainedSamples > 1)
+    if (budget.explainedSamples > 1 && benchScene)
         t = timeFrames([&] { shadeBufferExplained(scene, hits, Term::Total, linear); rgba = toRgba8(scene, hits, linear, Term::Total); },
                        budget.explainedSamples, 0);
     row("explained", "double", "scalar", threads, t, reference, referenceRgba);
 
     progress.step(bs.name + ": explained, float");
-    if (!o.quick || bs.name == "S1") {
+    if ((!o.quick && benchScene) || bs.name == "S1") {
         t = timeFrames([&] { shadeBufferExplainedFloat(scene, hits, linear, threads); rgba = toRgba8(scene, hits, linear, Term::Total); },
                        budget.explainedSamples, 0, !o.quick);
         row("explained", "float", "scalar", threads, t, linear, rgba);
