@@ -62,10 +62,10 @@ void drawPresentationOverlay(AppContext& ctx) {
         ImGui::End();
     }
 
-    // Keys, bottom right.
+    // Keys, top right (the formula runs along the bottom).
     const char* hint = ctx.tr("presentation.keys");
     const ImVec2 size = ImGui::CalcTextSize(hint);
-    drawLabel(dl, ImVec2(display.x - size.x - 16, display.y - size.y - 10), IM_COL32(200, 200, 200, 255), hint);
+    drawLabel(dl, ImVec2(display.x - size.x - 16, 12), IM_COL32(200, 200, 200, 255), hint);
 }
 
 }  // namespace lightlab::lab::ui
