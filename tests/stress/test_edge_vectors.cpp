@@ -224,3 +224,13 @@ TEST_CASE("angles are measured with atan2, accurate near 0° and 180° where aco
     // and Θ, the angle between r and e: also 1e-6°
     CHECK(json["lights"][0]["theta_deg"].get<double>() == Approx(1e-6).epsilon(1e-6));
 }
+
+TEMPLATE_TEST_CASE("the camera exactly at the shaded point: e is the camera's backward axis", "[stress][edge][eye]", float, double) {
+    using Real = TestType;
+    Camera camera;
+    camera.position = {1, 2, 3};
+    camera.target = {1, 2, -5};
+    const Vec3T<Real> e = eyeDirection<Real>(camera, Vec3T<Real>(camera.position));
+    CHECK(e == Vec3T<Real>(0, 0, 1));
+    CHECK(isFinite(e));
+}
