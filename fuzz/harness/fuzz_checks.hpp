@@ -29,8 +29,6 @@ void checkIesText(const std::uint8_t* data, std::size_t size);
 /// float and double gives finite numbers in range for every finite input (or std::invalid_argument for a
 /// normal without direction).
 void checkExplainedShading(const std::uint8_t* data, std::size_t size);
-/// Whether checkExplainedShading skips inputs of the known issue in shading_check.cpp (true by default).
-void setShadingKnownIssuesTolerated(bool);
 
 /// Arbitrary floats as a few pixels and lights: the fast path's image is finite, and where the inputs
 /// stay within what scene files allow it matches the explained double path loosely. A no-op when the

@@ -19,33 +19,6 @@ namespace {
 
 [[noreturn]] void fail(const std::string& what) { throw Violation(what); }
 
-// Known issue (docs/numerics.md, "Known issues"), reported to the photometry owner: goniometric and
-// area lights (core/src/lights/goniometric_light.cpp, area_light.cpp) do not saturate
-// I · attenuation · table value or L · area / d² as core's other lights do, so beyond float's range
-// (and for table values near 1e300 also in double) what they deliver is ∞, and ∞ · 0 = NaN: e.g.
-// a table value of 1e30 with kc = 0 a little way from the light (attenuation capped at 1e30). Such inputs are skipped while
-// this is true; fuzz/known-issues/shading/ keeps the inputs, replayed strictly ([!mayfail]).
-bool toleratingKnownIssues = true;
-
-/// Whether some goniometric or area light can deliver more than float holds at x: the largest
-/// I · table value · attenuation, or L · area / d², d the distance
-/// from x to the light's plane (a bound of every sample's distance).
-bool photometricOverflowRegime(const Scene& scene, const Vec3& x) {
-    for (const Light& light : scene.lights) {
-        if (const auto* g = std::get_if<GoniometricLight>(&light.kind)) {
-            const Attenuation& k = g->attenuation;  // at most 1/kc, or the 1e30 cap (kc = 0, or negative terms)
-            const double attenuation = k.constant > 0 && k.linear >= 0 && k.quadratic >= 0 ? 1 / k.constant : 1e30;
-            if (!(std::max(1.0, maxChannel(g->intensity)) * std::max(1.0, g->table.maxValue()) * std::max(1.0, attenuation) < 1e37))
-                return true;
-        }
-        if (const auto* a = std::get_if<AreaLight>(&light.kind)) {
-            const double d = std::abs(glm::dot(x - a->center, a->normal()));
-            if (!(std::max(1.0, maxChannel(a->radiance)) * std::max(1.0, a->area()) < 1e37 * d * d)) return true;
-        }
-    }
-    return false;
-}
-
 Vec3 vec(ByteReader& in) { return Vec3(in.finiteFloat(), in.finiteFloat(), in.finiteFloat()); }
 Color color(ByteReader& in) { return Color(in.finiteFloat(), in.finiteFloat(), in.finiteFloat()); }
 Attenuation attenuation(ByteReader& in) { return {in.finiteFloat(), in.finiteFloat(), in.finiteFloat()}; }
@@ -171,8 +144,6 @@ bool nonNegative(const Color& c) { return c.r >= 0 && c.g >= 0 && c.b >= 0; }
 
 }  // namespace
 
-void setShadingKnownIssuesTolerated(bool tolerated) { toleratingKnownIssues = tolerated; }
-
 void checkExplainedShading(const std::uint8_t* data, std::size_t size) {
     ByteReader in(data, size);
     Scene scene;
@@ -206,16 +177,15 @@ void checkExplainedShading(const std::uint8_t* data, std::size_t size) {
         for (const Light& light : scene.lights) text += "; " + describe(light);
         return text;
     };
-    const bool knownIssue = toleratingKnownIssues && photometricOverflowRegime(scene, x);
     try {
         shadeAndCheck<float>(scene, x, n, e, m, allNonNegative);
     } catch (const Violation& v) {
-        if (!knownIssue) throw Violation(v.what() + context("float"));
+        throw Violation(v.what() + context("float"));
     }
     try {
         shadeAndCheck<double>(scene, x, n, e, m, allNonNegative);
     } catch (const Violation& v) {
-        if (!knownIssue) throw Violation(v.what() + context("double"));
+        throw Violation(v.what() + context("double"));
     }
 }
 

@@ -88,14 +88,6 @@ TEST_CASE("fuzz_fast: the fast path's known issues, strictly", "[stress][fuzz][f
     CHECK(n >= 1);
 }
 
-TEST_CASE("fuzz_shading: the goniometric and area lights' known issue, strictly", "[stress][fuzz][shading][!mayfail]") {
-    // Inputs of the known issue in fuzz/harness/shading_check.cpp (overflow not saturated by the
-    // goniometric and area lights), checked without tolerating it: fails until that is fixed.
-    fuzzcheck::setShadingKnownIssuesTolerated(false);
-    const int n = replay(filesIn({kSource / "fuzz/known-issues/shading"}), fuzzcheck::checkExplainedShading);
-    fuzzcheck::setShadingKnownIssuesTolerated(true);
-    CHECK(n >= 1);
-}
 
 TEST_CASE("the fuzz checks can fail: a broken property is reported, not swallowed", "[stress][fuzz][meta]") {
     // An InputError without a field for JSON text is what the scene property forbids...

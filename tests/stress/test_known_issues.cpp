@@ -10,12 +10,12 @@
 using namespace stress;
 
 TEMPLATE_TEST_CASE("goniometric light: I · attenuation · table value beyond the type's range saturates, never NaN",
-                   "[stress][known-issue][goniometric][!mayfail]", float, double) {
+                   "[stress][known-issue][goniometric]", float, double) {
     using Real = TestType;
     // From a valid scene file: a table value of 1e30 (double: 1e300), kc = 0, the light 1e-15 above the
-    // point, so the attenuation is capped at 1e30. core/src/lights/goniometric_light.cpp multiplies
-    // I · (attenuation · emission) unsaturated: ∞, and the green channel (I = 0 there) is 0 · ∞ = NaN.
-    // Point and spot lights saturate (saturateOverflow in color.hpp); found by fuzz_shading.
+    // point, so the attenuation is capped at 1e30. core/src/lights/goniometric_light.cpp multiplied
+    // I · (attenuation · emission) unsaturated: ∞, and the green channel (I = 0 there) was 0 · ∞ = NaN.
+    // Found by fuzz_shading; fixed (the scalar factor saturates first, like the point and spot lights).
     const std::string value = std::is_same_v<Real, float> ? "1e30" : "1e300";
     const Scene scene = parseScene(R"({"lights": [{"type": "goniometric", "position": [0, 0, 1e-15], "axis": [0, 0, -1],
         "intensity": [1, 0, 0], "attenuation": [0, 0, 1],

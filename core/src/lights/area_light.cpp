@@ -1,6 +1,8 @@
 #include "lightlab/lights/area_light.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "lightlab/photometry/area_sampling.hpp"
@@ -90,11 +92,15 @@ std::vector<IncidentT<Real>> sampleIncidents(const AreaLight& light, const Vec3T
         }
         // A small emitter of weight w toward x delivers L · w. Shown as the inverse-square law times an
         // "emission" w d² (= cos θ' · A/N for the area estimators: the patch's intensity L cos θ' dA / L).
-        in.attenuation = Real(1) / (in.distance * in.distance);
-        in.emission = Real(s.weight * s.distance * s.distance);
+        // Saturated (docs/numerics.md, "Overflow"): a point within ~1e-19 of a sample has a weight beyond
+        // float's range, and ∞ × a radiance channel of 0 would be NaN. The inverse square is capped
+        // at 1e30 like a point light's attenuation.
+        constexpr Real top = std::numeric_limits<Real>::max();
+        in.attenuation = Real(std::min(1.0 / (s.distance * s.distance), 1e30));
+        in.emission = Real(std::min(s.weight * s.distance * s.distance, double(top)));
         const double cosEmitter = glm::dot(light.normal(), -s.l);
         in.cosAlpha = Real(light.twoSided ? std::abs(cosEmitter) : cosEmitter);
-        in.delivered = ColorT<Real>(light.radiance) * Real(s.weight);
+        in.delivered = saturateOverflow(saturatingConvert<Real>(light.radiance) * Real(std::min(s.weight, double(top))));
         incidents.push_back(in);
     }
     return incidents;

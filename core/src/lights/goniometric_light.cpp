@@ -1,6 +1,8 @@
 #include "lightlab/lights/goniometric_light.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace lightlab {
@@ -21,8 +23,11 @@ IncidentT<Real> incidentAt(const GoniometricLight& light, const Vec3T<Real>& x) 
     if (phiDeg < 0) phiDeg += 360.0;
     in.cosAlpha = Real(along);
     in.emission = Real(light.table.sample(thetaDeg, phiDeg));
-    // Saturated like the point light: candela × the attenuation cap can exceed float's range.
-    in.delivered = saturateOverflow(saturatingConvert<Real>(light.intensity) * (in.attenuation * in.emission));
+    // Saturated like the point light: the attenuation cap (1e30) × a table value (up to 1e30 in a file)
+    // exceeds float's range, and ∞ × a channel of 0 would be NaN. So the scalar factor saturates
+    // first, then the colour (docs/numerics.md, "Overflow").
+    const Real factor = std::min(in.attenuation * in.emission, std::numeric_limits<Real>::max());
+    in.delivered = saturateOverflow(saturatingConvert<Real>(light.intensity) * factor);
     if (!light.table.contains(thetaDeg, phiDeg))
         in.skipped = SkipReason::OutsideGoniometricTable;
     else if (isBlack(in.delivered))
