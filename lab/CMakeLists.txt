@@ -9,6 +9,12 @@ file(GLOB_RECURSE LIGHTLAB_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_
 add_library(lightlab_app STATIC ${LIGHTLAB_APP_SOURCES})
 target_include_directories(lightlab_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lightlab_app PUBLIC lightlab::core)
+if(TARGET lightlab_student)
+  # Student mode (issue 4): the lab's code sees the student library's header; which student library
+  # it is linked with is the program's choice (lightlab: exercises/; the tests: wrong answers too).
+  target_include_directories(lightlab_app PUBLIC ${CMAKE_SOURCE_DIR}/exercises/student_mode/include)
+  target_compile_definitions(lightlab_app PUBLIC LIGHTLAB_HAVE_STUDENT)
+endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/app.cmake)
   include(${CMAKE_CURRENT_SOURCE_DIR}/app/app.cmake)   # SFML / ImGui / OpenGL wiring of the lab
 endif()

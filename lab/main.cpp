@@ -26,7 +26,7 @@ void printUsage() {
         "LightLab: the local lighting models of the lecture (Phong, Blinn-Phong), explorable.\n"
         "\n"
         "usage:\n"
-        "  lightlab [--preset NAME] [--lang en|de] [--screenshot FILE.png --frames N] [--script FILE]\n"
+        "  lightlab [--preset NAME] [--lang en|de] [--screenshot FILE.png --frames N] [--script FILE] [--student]\n"
         "                                       open the lab (a window)\n"
         "  lightlab render SCENE.json -o OUT.png [--size WxH] [--term ambient|diffuse|specular|total]\n"
         "                  [--impl explained|fast|student] [--variant NAME]\n"

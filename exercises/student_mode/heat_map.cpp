@@ -41,6 +41,7 @@ HeatMap differenceHeatMap(const HitBuffer& hits, const std::vector<Color>& stude
     map.height = hits.height;
     map.threshold = threshold;
     map.rgba8.assign(hits.pixels.size() * 4, 255);
+    map.difference.assign(hits.pixels.size(), 0.0f);
     for (std::size_t i = 0; i < hits.pixels.size(); ++i) {
         std::array<std::uint8_t, 3> c = kBackground;
         if (hits.pixels[i].hit() && i < student.size() && i < reference.size()) {
@@ -53,6 +54,7 @@ HeatMap differenceHeatMap(const HitBuffer& hits, const std::vector<Color>& stude
                 if (difference > threshold) ++map.differingPixels;
             }
             c = heatColor(difference);
+            map.difference[i] = float(difference);
         }
         for (std::size_t k = 0; k < 3; ++k) map.rgba8[4 * i + k] = c[k];
     }

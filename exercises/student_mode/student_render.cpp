@@ -100,12 +100,18 @@ std::optional<PointComparison> compareAtPixel(const Scene& scene, const HitBuffe
     return compareAtPoint(scene, {hit.position, hit.normal, scene.objects[std::size_t(hit.object)].material});
 }
 
-HeatMap renderDifferenceHeatMap(const Scene& scene, const HitBuffer& hits, Term term) {
+HeatMap renderDifferenceHeatMap(const Scene& scene, const HitBuffer& hits, Term term) { return checkImage(scene, hits, term).heat; }
+
+ImageCheck checkImage(const Scene& scene, const HitBuffer& hits, Term term) {
     IssueLog log;
     std::vector<Color> student, reference;
     shadeBufferStudent(scene, hits, term, student, log, false);
     shadeBufferExplained(scene, hits, term, reference);
-    return differenceHeatMap(hits, student, reference);
+    ImageCheck check;
+    check.heat = differenceHeatMap(hits, student, reference);
+    check.issues = log.summary();
+    check.missing = missingExercises();
+    return check;
 }
 
 }  // namespace lightlab::student

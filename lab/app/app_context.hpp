@@ -15,14 +15,15 @@
 #include "lab_state.hpp"
 #include "lightlab/presets.hpp"
 #include "steps.hpp"
+#include "student_session.hpp"
 #include "ui/style.hpp"
 
 namespace lightlab::lab {
 
 /// What fills the big area: the 3D view, the table of term images per variant, or the comparison.
-enum class MainView { Scene3D, TermTable, Compare };
-enum class BottomTab { Terms, Table, Compare };
-enum class SideTab { Steps, Values, Pins, Editor };
+enum class MainView { Scene3D, TermTable, Compare, StudentDifference };
+enum class BottomTab { Terms, Table, Compare, StudentDifference };
+enum class SideTab { Steps, Values, Pins, Editor, Student };
 
 struct Rect {
     ImVec2 min{0, 0}, size{0, 0};
@@ -109,6 +110,7 @@ struct AppContext {
     ui::GpuTexture diffTexture;
     std::uint64_t diffVersionA = 0, diffVersionB = 0;
     float diffGain = 0;
+    StudentSession student;         ///< student mode (issue 4): the student's functions against core
 
     bool interacting() const { return lastChangeSeconds >= 0 && timeSeconds - lastChangeSeconds < 0.25; }
     /// The pixel the inspector shows: the hovered one (when following the mouse), else the selected pin.

@@ -41,9 +41,10 @@ LabOptions parseLabOptions(const std::vector<std::string>& args) {
             o.windowWidth = positiveInt("--window", v.substr(0, x));
             o.windowHeight = positiveInt("--window", v.substr(x + 1));
         } else if (a == "--presentation") o.presentation = true;
+        else if (a == "--student") o.student = true;
         else
             throw InputError("command line", a, "is not an option of the lab, expected --preset, --scene, --lang, --screenshot, "
-                                                "--frames, --script, --window or --presentation (see `lightlab help`)");
+                                                "--frames, --script, --window, --presentation or --student (see `lightlab help`)");
     }
     if (!o.preset.empty() && !o.sceneFile.empty())
         throw InputError("command line", "--scene", "give either --preset or --scene, not both");

@@ -2,7 +2,7 @@
 /// \file lab_options.hpp
 /// The lab's command line (DESIGN section 4):
 ///   lightlab [--preset NAME | --scene FILE] [--lang en|de] [--screenshot FILE.png --frames N]
-///            [--script FILE] [--window WxH] [--presentation]
+///            [--script FILE] [--window WxH] [--presentation] [--student]
 #include <string>
 #include <vector>
 
@@ -19,6 +19,7 @@ struct LabOptions {
     std::string script;          ///< --script FILE
     int windowWidth = 0, windowHeight = 0;  ///< --window WxH (default: 1600x900, or the screen if smaller)
     bool presentation = false;   ///< --presentation
+    bool student = false;        ///< --student: student mode (the student's exercise functions, issue 4)
 };
 
 /// Throws InputError("command line", "--option", problem) for a bad or unknown option.

@@ -18,6 +18,7 @@
 #include "script_runner.hpp"
 #include "ui/draw_helpers.hpp"
 #include "ui/panels.hpp"
+#include "ui/student_panel.hpp"
 
 namespace lightlab::lab {
 
@@ -137,6 +138,9 @@ int runLabWindow(const LabOptions& opt, std::vector<ScriptAction> script) {
     }
     ctx.state.presentation = opt.presentation;
     openInitialScene(ctx, opt);
+    StudentSession::attach();
+    if (opt.student && !ui::setStudentMode(ctx, true))
+        std::cerr << "warning: --student: this lightlab was built without the student library (exercises/)\n";
 
     const bool scripted = !script.empty();
     ScriptRunner runner(std::move(script), opt.script, [&window](const std::string& path) { return saveWindow(window, path); });
@@ -186,6 +190,9 @@ int runLabWindow(const LabOptions& opt, std::vector<ScriptAction> script) {
                 std::clamp(kTargetFrameMs - ctx.frames.overheadMs, kMinInteractiveBudgetMs, kMaxInteractiveBudgetMs);
             ctx.images.process(ctx.interacting(), ctx.interacting() ? interactiveBudget : kRefineBudgetMs, complete);
             ui::updateDifferenceImage(ctx);
+            // Student mode checks the whole image once everything shown is finished (it costs a full
+            // student and reference render), or at once for a screenshot or state dump.
+            ctx.student.update(ctx.state, !ctx.interacting() && ctx.images.allRefined(), complete);
             ctx.images.endFrame();
             ctx.frames.sessionImagesMs += std::chrono::duration<double, std::milli>(Clock::now() - imagesStart).count();
             if (pass == 0) ImGui::EndFrame();

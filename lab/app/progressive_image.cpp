@@ -52,7 +52,7 @@ void falseColourPixel(const Color& c, bool covered, std::uint8_t* out) {
 }
 
 ProgressiveImage::Keys ProgressiveImage::keysOf(const RenderRequest& r) {
-    return {r.geometryKey, r.lightingKey, r.width, r.height, r.term, r.falseColour, r.scene};
+    return {r.geometryKey, r.lightingKey, r.width, r.height, r.term, r.falseColour, r.scene, r.impl};
 }
 
 bool ProgressiveImage::matches(const RenderRequest& r) const { return hasContent_ && shown_ == keysOf(r); }
@@ -104,7 +104,7 @@ void ProgressiveImage::renderPreview(const RenderRequest& req, int scale) {
         learn(traceNsPerPixel_, millisecondsSince(start) * 1e6 / (double(pw) * ph));
     }
     const auto shadeStart = Clock::now();
-    impl_ = preferredShadingImpl();
+    impl_ = req.impl.value_or(preferredShadingImpl());
     const RenderedImage image = renderImage(*req.scene, hits, req.term, impl_);
     learn(shadeNsPerPixel_, millisecondsSince(shadeStart) * 1e6 / (double(pw) * ph));
     previewWidth_ = pw;
@@ -167,7 +167,7 @@ void ProgressiveImage::refineRows(const RenderRequest& req, int rows) {
     band.pixels.assign(fullHits_.pixels.begin() + std::ptrdiff_t(y0) * req.width,
                        fullHits_.pixels.begin() + std::ptrdiff_t(y1) * req.width);
     const auto start = Clock::now();
-    impl_ = preferredShadingImpl();
+    impl_ = req.impl.value_or(preferredShadingImpl());
     const RenderedImage image = renderImage(*req.scene, band, req.term, impl_);
     learn(shadeNsPerPixel_, millisecondsSince(start) * 1e6 / (double(req.width) * band.height));
     store(image, band, req.falseColour, y0);

@@ -9,6 +9,7 @@
 /// Shading always goes through core's renderImage (traceHitBuffer / tracePixel for the hits), with
 /// the implementation chosen by preferredShadingImpl().
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "lightlab/hit_buffer.hpp"
@@ -27,6 +28,8 @@ struct RenderRequest {
     std::uint64_t geometryKey = 0;    ///< changes when camera or objects change (re-trace)
     std::uint64_t lightingKey = 0;    ///< changes when anything that affects shading changes
     bool falseColour = false;         ///< mark channels above 1 instead of showing the display step
+    /// Who shades: nothing = preferredShadingImpl(); ShadingImpl::Student in student mode (issue 4).
+    std::optional<ShadingImpl> impl;
 };
 
 class ProgressiveImage {
@@ -64,6 +67,7 @@ private:
         Term term = Term::Total;
         bool falseColour = false;
         const Scene* scene = nullptr;
+        std::optional<ShadingImpl> impl;
         bool operator==(const Keys&) const = default;
     };
     static Keys keysOf(const RenderRequest&);

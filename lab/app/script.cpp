@@ -19,8 +19,8 @@ const std::vector<std::pair<std::string, std::string>>& scriptActions() {
         {"set_viewer", "viewer: local|infinite"},
         {"false_colour", "on: true|false"},
         {"presentation", "on: true|false"},
-        {"main_view", "view: 3d|table|compare"},
-        {"tab", "name: steps|values|pins|editor (inspector) or terms|table|compare (images)"},
+        {"main_view", "view: 3d|table|compare|student-difference"},
+        {"tab", "name: steps|values|pins|editor (inspector) or terms|table|compare (images); student, difference in student mode"},
         {"compare", "a, b: variant names (or null for the edited scene)"},
         {"pin", "x, y (scene pixels), add: bool"},
         {"clear_pins", ""},
@@ -45,6 +45,7 @@ const std::vector<std::pair<std::string, std::string>>& scriptActions() {
         {"reset_frame_stats", ""},
         {"dump_state", "file"},
         {"screenshot", "file"},
+        {"student_mode", "on: true|false, term: ambient|diffuse|specular|total (the heat map's term)"},
         {"quit", ""},
     };
     return actions;

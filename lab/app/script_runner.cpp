@@ -9,6 +9,7 @@
 #include "scene_session.hpp"
 #include "state_dump.hpp"
 #include "ui/draw_helpers.hpp"
+#include "ui/student_panel.hpp"
 #include "view_camera.hpp"
 
 namespace lightlab::lab {
@@ -197,13 +198,16 @@ void ScriptRunner::run(const ScriptAction& a, AppContext& ctx, FramePlan& plan) 
         if (v == "3d") ctx.mainView = MainView::Scene3D;
         else if (v == "table") ctx.mainView = MainView::TermTable;
         else if (v == "compare") ctx.mainView = MainView::Compare;
-        else throw std::invalid_argument("\"view\" must be 3d, table or compare");
+        else if (v == "student-difference") ctx.mainView = MainView::StudentDifference;
+        else throw std::invalid_argument("\"view\" must be 3d, table, compare or student-difference");
     } else if (name == "tab") {
         const std::string t = text(j, "name");
         static const std::map<std::string, SideTab> side = {{"steps", SideTab::Steps}, {"values", SideTab::Values},
-                                                            {"pins", SideTab::Pins}, {"editor", SideTab::Editor}};
+                                                            {"pins", SideTab::Pins}, {"editor", SideTab::Editor},
+                                                            {"student", SideTab::Student}};
         static const std::map<std::string, BottomTab> bottom = {{"terms", BottomTab::Terms}, {"table", BottomTab::Table},
-                                                                {"compare", BottomTab::Compare}};
+                                                                {"compare", BottomTab::Compare},
+                                                                {"difference", BottomTab::StudentDifference}};
         if (auto it = side.find(t); it != side.end()) {
             ctx.sideTab = it->second;
             ctx.sideTabForced = true;
@@ -211,7 +215,7 @@ void ScriptRunner::run(const ScriptAction& a, AppContext& ctx, FramePlan& plan) 
             ctx.bottomTab = b->second;
             ctx.bottomTabForced = true;
         } else {
-            throw std::invalid_argument("\"name\" must be steps, values, pins, editor, terms, table or compare");
+            throw std::invalid_argument("\"name\" must be steps, values, pins, editor, student, terms, table, compare or difference");
         }
     } else if (name == "compare") {
         if (j.contains("a")) st.compare.a = variantIndex(st, j["a"]);
@@ -333,6 +337,13 @@ void ScriptRunner::run(const ScriptAction& a, AppContext& ctx, FramePlan& plan) 
         plan.afterRender.push_back([this, &ctx, file, a] {
             if (!capture_(file)) fail(ctx, a, "cannot write " + file);
         });
+    } else if (name == "student_mode") {
+        if (!ui::setStudentMode(ctx, j.value("on", true))) throw std::invalid_argument("this lightlab has no student library");
+        if (j.contains("term")) {
+            const auto term = parseTerm(text(j, "term"));
+            if (!term) throw std::invalid_argument("\"term\" must be ambient, diffuse, specular or total");
+            ctx.student.heatTerm = *term;
+        }
     } else if (name == "quit") {
         ctx.requestQuit = true;
     }

@@ -9,6 +9,7 @@
 #include "inspection.hpp"
 #include "preset_actions.hpp"
 #include "scene_session.hpp"
+#include "student_dump.hpp"
 #include "ui/panels.hpp"
 #include "value_rows.hpp"
 
@@ -68,6 +69,7 @@ const char* mainViewName(MainView v) {
         case MainView::Scene3D: return "3d";
         case MainView::TermTable: return "table";
         case MainView::Compare: return "compare";
+        case MainView::StudentDifference: return "student-difference";
     }
     return "3d";
 }
@@ -184,6 +186,7 @@ nlohmann::ordered_json stateDump(const AppContext& ctx) {
         }
     }
 
+    j["student"] = studentDump(ctx);
     j["compare"] = {{"a", variantLabel(st, st.compare.a, ctx.tr)},
                     {"b", variantLabel(st, st.compare.b, ctx.tr)},
                     {"ready", ctx.compareReady},

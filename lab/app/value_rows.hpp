@@ -25,6 +25,8 @@ struct ValueRow {
     VectorTag vector = VectorTag::None;
     int light = -1;
     std::string tooltip;            ///< the formula of the row (translated)
+    /// Student mode's second column (student_panel.cpp): how this value compares with core's.
+    enum class Mark { None, Same, Differs, FirstDifference, Core } mark = Mark::None;
 };
 
 std::vector<ValueRow> valueRows(const Scene&, const Pin&, const ShadeResult&, const Translator&);

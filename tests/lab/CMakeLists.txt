@@ -4,6 +4,9 @@
 add_executable(lightlab_lab_tests
   test_adapter.cpp test_i18n_script_options.cpp test_explain.cpp test_geometry_views.cpp test_images_session.cpp)
 target_link_libraries(lightlab_lab_tests PRIVATE lightlab_app lightlab::core lightlab_catch_main)
+if(TARGET lightlab_student)
+  target_link_libraries(lightlab_lab_tests PRIVATE lightlab_student)  # lightlab_app calls into student mode
+endif()
 if(TARGET lightlab_fast)
   target_link_libraries(lightlab_lab_tests PRIVATE lightlab_fast)
 endif()
@@ -28,4 +31,38 @@ if(XVFB_RUN)
                                   ENVIRONMENT "LIGHTLAB_SCENES=${CMAKE_SOURCE_DIR}/scenes")
 else()
   message(WARNING "xvfb-run not found: the lab's end-to-end tests are not built (apt-get install xvfb xauth)")
+endif()
+
+# Student mode (issue 4) with a deliberately wrong student: the lab's own objects (lightlab_commands,
+# lightlab_app, main.cpp) linked a second time, with a student library built from solutions/ and one
+# wrong file of the grader's submissions (the cutoff angle passed to std::cos in degrees: the spot's
+# cone shrinks from 25° to about 7.6°). Only main.cpp and the thirteen small exercise files are
+# compiled again; the student bridge's objects are shared with lightlab.
+if(TARGET lightlab_student_bridge AND EXISTS ${CMAKE_SOURCE_DIR}/solutions AND XVFB_RUN)
+  set(_wrong ${CMAKE_SOURCE_DIR}/tests/grading/submissions/wrong/ex08_degrees_as_radians/ex08_spot_factor.cpp)
+  file(READ ${CMAKE_SOURCE_DIR}/exercises/manifest.json _manifest_json)
+  string(JSON _count LENGTH "${_manifest_json}" exercises)
+  math(EXPR _last "${_count} - 1")
+  set(_files "")
+  foreach(i RANGE ${_last})
+    string(JSON _file GET "${_manifest_json}" exercises ${i} file)
+    if(_file STREQUAL "ex08_spot_factor.cpp")
+      list(APPEND _files ${_wrong})
+    else()
+      list(APPEND _files ${CMAKE_SOURCE_DIR}/solutions/${_file})
+    endif()
+  endforeach()
+  add_library(lightlab_lab_wrong_student_exercises OBJECT ${_files})
+  target_include_directories(lightlab_lab_wrong_student_exercises PRIVATE ${CMAKE_SOURCE_DIR}/exercises/include)
+  target_link_libraries(lightlab_lab_wrong_student_exercises PRIVATE glm::glm)
+  add_library(lightlab_lab_wrong_student STATIC $<TARGET_OBJECTS:lightlab_student_bridge>
+                                                $<TARGET_OBJECTS:lightlab_lab_wrong_student_exercises>)
+  target_link_libraries(lightlab_lab_wrong_student PUBLIC lightlab::core PRIVATE nlohmann_json::nlohmann_json)
+  add_executable(lightlab_wrong_student ${CMAKE_SOURCE_DIR}/lab/main.cpp)
+  target_link_libraries(lightlab_wrong_student PRIVATE lightlab_commands lightlab_app lightlab_lab_wrong_student lightlab::core)
+  if(TARGET lightlab_fast)
+    target_link_libraries(lightlab_wrong_student PRIVATE lightlab_fast)
+  endif()
+  target_compile_definitions(lightlab_lab_xvfb_tests PRIVATE LIGHTLAB_WRONG_STUDENT_BIN="$<TARGET_FILE:lightlab_wrong_student>")
+  add_dependencies(lightlab_lab_xvfb_tests lightlab_wrong_student)
 endif()

@@ -29,6 +29,7 @@ RenderRequest sideRequest(const AppContext& ctx, int side, int w, int h) {
     if (side < 0) {
         RenderRequest r = sceneRequest(ctx, w, h, Term::Total);
         r.falseColour = false;
+        r.impl.reset();  // variants are core's images: both sides from the same code, also in student mode
         return r;
     }
     return variantRequest(ctx, compareScene(ctx.state, side), w, h, Term::Total);

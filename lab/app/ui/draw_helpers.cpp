@@ -129,6 +129,7 @@ RenderRequest sceneRequest(const AppContext& ctx, int width, int height, Term te
     r.geometryKey = ctx.state.revisions.geometry;
     r.lightingKey = ctx.state.revisions.lighting;
     r.falseColour = allowFalseColour && ctx.state.falseColour && term == Term::Total;
+    if (ctx.student.on()) r.impl = ShadingImpl::Student;  // the student's functions, core where missing
     return r;
 }
 

@@ -6,6 +6,7 @@
 #include "../value_rows.hpp"
 #include "draw_helpers.hpp"
 #include "panels.hpp"
+#include "student_panel.hpp"
 
 namespace lightlab::lab::ui {
 
@@ -74,7 +75,20 @@ void drawValueTable(AppContext& ctx, const std::vector<ValueRow>& rows, const st
             ImGui::TableSetColumnIndex(2);
             for (const auto& other : *second)
                 if (other.key == row.key && other.kind == row.kind) {
+                    // Student mode: the first difference stands out, later differences are orange,
+                    // values still computed by core are grey.
+                    using M = ValueRow::Mark;
+                    if (other.mark == M::FirstDifference) ImGui::TableSetBgColor(ImGuiTableBgTarget_CellBg, IM_COL32(110, 32, 28, 255));
+                    const bool tinted = other.mark == M::Differs || other.mark == M::FirstDifference || other.mark == M::Core;
+                    if (tinted)
+                        ImGui::PushStyleColor(ImGuiCol_Text, other.mark == M::Core ? ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled)
+                                                             : other.mark == M::Differs ? ImVec4(1.0f, 0.75f, 0.35f, 1)
+                                                                                        : ImVec4(1.0f, 0.6f, 0.5f, 1));
                     valueCell(other);
+                    if (other.mark == M::FirstDifference) ImGui::TextUnformatted(ctx.tr("student.first_marker"));
+                    if (other.mark == M::Core) ImGui::TextUnformatted(ctx.tr("student.core_marker"));
+                    if (tinted) ImGui::PopStyleColor();
+                    if (!other.tooltip.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", other.tooltip.c_str());
                     break;
                 }
         }
@@ -94,7 +108,14 @@ void drawValuesTab(AppContext& ctx) {
         ImGui::TextWrapped("%s", format(ctx.tr("inspector.background"), {std::to_string(pin->px), std::to_string(pin->py)}).c_str());
         return;
     }
-    drawValueTable(ctx, valueRows(ctx.state.scene, *pin, *result, ctx.tr), nullptr, nullptr);
+    const auto rows = valueRows(ctx.state.scene, *pin, *result, ctx.tr);
+    if (ctx.student.on()) {
+        // Student mode: your value of each vector and term in a third column (student_panel.cpp).
+        const auto yours = studentValueRows(ctx, *pin);
+        drawValueTable(ctx, rows, &yours, ctx.tr("student.col_yours"));
+    } else {
+        drawValueTable(ctx, rows, nullptr, nullptr);
+    }
 }
 
 std::vector<Step> currentSteps(const AppContext& ctx) {
@@ -153,6 +174,7 @@ void drawInspector(AppContext& ctx) {
         tab(SideTab::Values, "tab.values", drawValuesTab);
         tab(SideTab::Pins, "tab.pins", drawPinsTab);
         tab(SideTab::Editor, "tab.editor", drawSceneEditor);
+        if (StudentSession::available()) tab(SideTab::Student, "tab.student", drawStudentTab);
         ctx.sideTabForced = false;
         ImGui::EndTabBar();
     }

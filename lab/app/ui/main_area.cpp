@@ -2,6 +2,7 @@
 // term images per variant (the Phong table), or the side-by-side comparison.
 #include "draw_helpers.hpp"
 #include "panels.hpp"
+#include "student_panel.hpp"
 
 namespace lightlab::lab::ui {
 
@@ -21,7 +22,8 @@ void drawMainArea(AppContext& ctx) {
     switch (ctx.mainView) {
         case MainView::Scene3D: drawView3D(ctx, content); break;
         case MainView::TermTable:
-        case MainView::Compare: {
+        case MainView::Compare:
+        case MainView::StudentDifference: {
             // The big versions of the image panels, with the usual padding.
             ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(10, 10));
             ImGui::BeginChild("##mainpanel", inner, false, ImGuiWindowFlags_AlwaysUseWindowPadding | ImGuiWindowFlags_NoScrollbar);
@@ -29,6 +31,7 @@ void drawMainArea(AppContext& ctx) {
             if (ctx.state.presentation) ImGui::Dummy(ImVec2(1, 90));  // below the presentation title
             const ImVec2 rest = ImGui::GetContentRegionAvail();
             if (ctx.mainView == MainView::TermTable) drawTermTable(ctx, ctx.state.presentation ? rest : avail);
+            else if (ctx.mainView == MainView::StudentDifference) drawStudentDifference(ctx, ctx.state.presentation ? rest : avail);
             else drawComparison(ctx, ctx.state.presentation ? rest : avail);
             ImGui::EndChild();
             ImGui::PopStyleVar();
@@ -38,7 +41,9 @@ void drawMainArea(AppContext& ctx) {
     if (ctx.state.presentation) drawPresentationOverlay(ctx);
     ImGui::End();
     ImGui::PopStyleVar();
-    drawErrorBanner(ctx, content);
+    // Student mode's banner first; the error banner (when there is one) goes below it.
+    const float studentBanner = drawStudentBanner(ctx, content);
+    drawErrorBanner(ctx, {{content.min.x, content.min.y + studentBanner}, {content.size.x, content.size.y - studentBanner}});
 }
 
 void drawBottomPanel(AppContext& ctx) {
@@ -56,10 +61,12 @@ void drawBottomPanel(AppContext& ctx) {
                 const ImVec2 avail = ImGui::GetContentRegionAvail();
                 // A view already filling the big area above is not rendered a second time down here.
                 const bool above = (which == BottomTab::Table && ctx.mainView == MainView::TermTable) ||
-                                   (which == BottomTab::Compare && ctx.mainView == MainView::Compare);
+                                   (which == BottomTab::Compare && ctx.mainView == MainView::Compare) ||
+                                   (which == BottomTab::StudentDifference && ctx.mainView == MainView::StudentDifference);
                 if (above) ImGui::TextDisabled("%s", ctx.tr("panel.shown_above"));
                 else if (which == BottomTab::Terms) drawTermImages(ctx, avail);
                 else if (which == BottomTab::Table) drawTermTable(ctx, avail);
+                else if (which == BottomTab::StudentDifference) drawStudentDifference(ctx, avail);
                 else drawComparison(ctx, avail);
                 ImGui::EndTabItem();
             }
@@ -67,6 +74,7 @@ void drawBottomPanel(AppContext& ctx) {
         tab(BottomTab::Terms, "tab.terms");
         tab(BottomTab::Table, "tab.table");
         tab(BottomTab::Compare, "tab.compare");
+        if (ctx.student.on()) tab(BottomTab::StudentDifference, "tab.student_diff");
         ctx.bottomTabForced = false;
         ImGui::EndTabBar();
     }

@@ -7,6 +7,7 @@
 #include "../scene_session.hpp"
 #include "draw_helpers.hpp"
 #include "panels.hpp"
+#include "student_panel.hpp"
 
 namespace lightlab::lab::ui {
 
@@ -62,6 +63,8 @@ void drawMenuBar(AppContext& ctx) {
         if (ImGui::MenuItem(tr("menu.main_table"), "T", ctx.mainView == MainView::TermTable)) ctx.mainView = MainView::TermTable;
         if (ImGui::MenuItem(tr("menu.main_compare"), "C", ctx.mainView == MainView::Compare)) ctx.mainView = MainView::Compare;
         ImGui::Separator();
+        drawStudentMenuItems(ctx);
+        ImGui::Separator();
         if (!st.loaded.variants.empty()) {
             if (ImGui::MenuItem(tr("menu.next_variant"), tr("key.down"))) stepVariant(ctx, +1);
             if (ImGui::MenuItem(tr("menu.previous_variant"), tr("key.up"))) stepVariant(ctx, -1);
@@ -94,7 +97,7 @@ void drawMenuBar(AppContext& ctx) {
     const double ms = ctx.frames.medianMs();
     // The 3D view's resolution only while it is shown (else its image is not kept up to date).
     const ManagedImage* main = ctx.mainView == MainView::Scene3D ? ctx.images.find("main") : nullptr;
-    const char* impl = toString(preferredShadingImpl()).data();
+    const char* impl = toString(ctx.student.on() ? ShadingImpl::Student : preferredShadingImpl()).data();
     if (main && !main->image.refined())
         std::snprintf(status, sizeof status, "%.1f ms (%.0f fps) · %d×%d · 1/%d · %s", ms, ms > 0 ? 1000.0 / ms : 0.0,
                       main->image.width(), main->image.height(), main->image.previewScale(), impl);

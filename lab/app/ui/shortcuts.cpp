@@ -4,6 +4,7 @@
 
 #include "../preset_actions.hpp"
 #include "panels.hpp"
+#include "student_panel.hpp"
 
 namespace lightlab::lab::ui {
 
@@ -36,6 +37,7 @@ void handleShortcuts(AppContext& ctx) {
     if (pressed(K::F1)) ctx.showHelp = !ctx.showHelp;
     if (pressed(K::F)) { st.falseColour = !st.falseColour; st.revisions.lightingChanged(); }
     if (pressed(K::A)) st.showArrows = !st.showArrows;
+    if (pressed(K::S)) setStudentMode(ctx, !ctx.student.on());
     if (pressed(K::L)) ctx.tr.setLang(ctx.tr.lang() == Lang::En ? Lang::De : Lang::En);
     if (pressed(K::V)) ctx.mainView = MainView::Scene3D;
     if (pressed(K::T)) ctx.mainView = ctx.mainView == MainView::TermTable ? MainView::Scene3D : MainView::TermTable;

@@ -100,6 +100,7 @@ std::string comparisonJson(const PointComparison&);
 struct HeatMap {
     int width = 0, height = 0;
     std::vector<std::uint8_t> rgba8;   ///< row-major RGBA
+    std::vector<float> difference;     ///< per pixel the value mapped (0 for the background, NaN where non-finite)
     double maxDifference = 0;          ///< over covered, finite pixels
     std::size_t differingPixels = 0;   ///< with a difference above `threshold`
     std::size_t nonFinitePixels = 0;   ///< the student's colour is NaN or Inf: magenta
@@ -113,5 +114,15 @@ HeatMap differenceHeatMap(const HitBuffer&, const std::vector<Color>& student, c
 HeatMap renderDifferenceHeatMap(const Scene&, const HitBuffer&, Term = Term::Total);
 /// The colour of a difference on that scale (for the legend).
 std::array<std::uint8_t, 3> heatColor(double difference);
+
+/// One pass over an image for the lab's student mode: the heat map and what the student's functions
+/// did (exceptions, NaNs) in one student render plus one reference render (renderWithStudent and
+/// renderDifferenceHeatMap would shade the student's image twice).
+struct ImageCheck {
+    HeatMap heat;
+    StudentIssues issues;              ///< NaN pixels are counted here as well as in heat.nonFinitePixels
+    std::vector<std::string> missing;  ///< exercise ids that fell back to core
+};
+ImageCheck checkImage(const Scene&, const HitBuffer&, Term = Term::Total);
 
 }  // namespace lightlab::student
