@@ -14,6 +14,7 @@
 #include "image_bank.hpp"
 #include "lab_state.hpp"
 #include "lightlab/presets.hpp"
+#include "photometry_view.hpp"
 #include "steps.hpp"
 #include "student_session.hpp"
 #include "ui/style.hpp"
@@ -22,7 +23,7 @@ namespace lightlab::lab {
 
 /// What fills the big area: the 3D view, the table of term images per variant, or the comparison.
 enum class MainView { Scene3D, TermTable, Compare, StudentDifference };
-enum class BottomTab { Terms, Table, Compare, StudentDifference };
+enum class BottomTab { Terms, Table, Compare, StudentDifference, Light };
 enum class SideTab { Steps, Values, Pins, Editor, Student };
 
 struct Rect {
@@ -110,6 +111,7 @@ struct AppContext {
     ui::GpuTexture diffTexture;
     std::uint64_t diffVersionA = 0, diffVersionB = 0;
     float diffGain = 0;
+    PhotometryUi photometry;        ///< the Light tab and the 3D view's photometry overlays (issue 7)
     StudentSession student;         ///< student mode (issue 4): the student's functions against core
 
     bool interacting() const { return lastChangeSeconds >= 0 && timeSeconds - lastChangeSeconds < 0.25; }

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <map>
 
+#include "photometry_view.hpp"
 #include "preset_actions.hpp"
 #include "scene_edits.hpp"
 #include "scene_session.hpp"
@@ -206,7 +207,7 @@ void ScriptRunner::run(const ScriptAction& a, AppContext& ctx, FramePlan& plan) 
                                                             {"pins", SideTab::Pins}, {"editor", SideTab::Editor},
                                                             {"student", SideTab::Student}};
         static const std::map<std::string, BottomTab> bottom = {{"terms", BottomTab::Terms}, {"table", BottomTab::Table},
-                                                                {"compare", BottomTab::Compare},
+                                                                {"compare", BottomTab::Compare}, {"light", BottomTab::Light},
                                                                 {"difference", BottomTab::StudentDifference}};
         if (auto it = side.find(t); it != side.end()) {
             ctx.sideTab = it->second;
@@ -215,7 +216,7 @@ void ScriptRunner::run(const ScriptAction& a, AppContext& ctx, FramePlan& plan) 
             ctx.bottomTab = b->second;
             ctx.bottomTabForced = true;
         } else {
-            throw std::invalid_argument("\"name\" must be steps, values, pins, editor, student, terms, table, compare or difference");
+            throw std::invalid_argument("\"name\" must be steps, values, pins, editor, student, terms, table, compare, light or difference");
         }
     } else if (name == "compare") {
         if (j.contains("a")) st.compare.a = variantIndex(st, j["a"]);
@@ -296,6 +297,8 @@ void ScriptRunner::run(const ScriptAction& a, AppContext& ctx, FramePlan& plan) 
         const auto [fx, fy] = pair2(j, "from");
         const auto [tx, ty] = pair2(j, "to");
         queueDrag(ImVec2(float(fx), float(fy)), ImVec2(float(tx), float(ty)), std::max(1, int(j.value("frames", 10))));
+    } else if (name == "photometry") {
+        photometryAction(ctx, j);
     } else if (name == "cross_plane") {
         const std::string plane = text(j, "plane");
         if (plane == "n-l") st.plane = CrossSectionPlane::NormalLight;

@@ -7,6 +7,7 @@
 #include "cross_section.hpp"
 #include "formula.hpp"
 #include "inspection.hpp"
+#include "photometry_view.hpp"
 #include "preset_actions.hpp"
 #include "scene_session.hpp"
 #include "student_dump.hpp"
@@ -186,6 +187,7 @@ nlohmann::ordered_json stateDump(const AppContext& ctx) {
         }
     }
 
+    j["photometry"] = photometryDump(ctx);
     j["student"] = studentDump(ctx);
     j["compare"] = {{"a", variantLabel(st, st.compare.a, ctx.tr)},
                     {"b", variantLabel(st, st.compare.b, ctx.tr)},

@@ -2,6 +2,7 @@
 
 #include "inspection.hpp"
 #include "lightlab/display.hpp"
+#include "photometry_view.hpp"
 #include "steps.hpp"
 
 namespace lightlab::lab {
@@ -76,6 +77,7 @@ std::vector<ValueRow> valueRows(const Scene& scene, const Pin& pin, const ShadeR
         row(p + "diffuse", "values.diffuse", K::Colour, rgb(t.diffuse), VectorTag::None, j, "tip.diffuse");
         row(p + "specular", "values.specular", K::Colour, rgb(t.specular), VectorTag::None, j, "tip.specular");
         if (t.samples > 1) row(p + "samples", "values.samples", K::Scalar, {double(t.samples)}, VectorTag::None, j);
+        appendAreaLightRows(rows, scene, pin, r, j, tr);  // closed form next to the estimate (area lights only)
         text(p + "skipped_diffuse", "values.skipped_diffuse",
              t.skippedDiffuse == SkipReason::None ? std::string("—") : skipText(t.skippedDiffuse, tr), j);
         text(p + "skipped_specular", "values.skipped_specular",

@@ -2,6 +2,7 @@
 // term images per variant (the Phong table), or the side-by-side comparison.
 #include "draw_helpers.hpp"
 #include "panels.hpp"
+#include "photometry_panels.hpp"
 #include "student_panel.hpp"
 
 namespace lightlab::lab::ui {
@@ -67,6 +68,7 @@ void drawBottomPanel(AppContext& ctx) {
                 else if (which == BottomTab::Terms) drawTermImages(ctx, avail);
                 else if (which == BottomTab::Table) drawTermTable(ctx, avail);
                 else if (which == BottomTab::StudentDifference) drawStudentDifference(ctx, avail);
+                else if (which == BottomTab::Light) drawLightTab(ctx, avail);
                 else drawComparison(ctx, avail);
                 ImGui::EndTabItem();
             }
@@ -75,6 +77,7 @@ void drawBottomPanel(AppContext& ctx) {
         tab(BottomTab::Table, "tab.table");
         tab(BottomTab::Compare, "tab.compare");
         if (ctx.student.on()) tab(BottomTab::StudentDifference, "tab.student_diff");
+        tab(BottomTab::Light, "tab.light");
         ctx.bottomTabForced = false;
         ImGui::EndTabBar();
     }

@@ -9,6 +9,7 @@
 #include "../view_camera.hpp"
 #include "draw_helpers.hpp"
 #include "panels.hpp"
+#include "photometry_panels.hpp"
 
 namespace lightlab::lab::ui {
 
@@ -272,6 +273,7 @@ void drawView3D(AppContext& ctx, const Rect& area) {
             if (auto r = inspectPin(scene, *st.hover)) drawPointArrows(dl, ctx, *r, nullptr, 1.0f);
         }
     }
+    drawPhotometryOverlays(dl, ctx);  // area-light samples of the pin, the goniometric solid
     drawPins(dl, ctx);
     drawGizmos(dl, ctx, gizmos);
     // What the image is right now: a preview while moving, refining when still.

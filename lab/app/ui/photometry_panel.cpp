@@ -1,0 +1,306 @@
+// The Light tab of the Images panel (issue 7): a goniometric light as on a luminaire's data sheet —
+// the polar diagram of two vertical sections (C-planes φ / φ + 180° and φ + 90° / φ + 270°, candela
+// rings), the photometric solid r(ω) = I(ω) ω to orbit, the IES file with its declared and
+// integrated lumens — and for an area light the pinned pixel's samples with core's closed form next
+// to the estimate. Every number comes from core (polarSection, distributionMesh, luminousFlux,
+// summarizeFlux, areaLightSamplePoints, shadeOneLight); this file only draws.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include <imgui.h>
+
+#include "../inspection.hpp"
+#include "../photometry_view.hpp"
+#include "draw_helpers.hpp"
+#include "lightlab/photometry/polar_plot.hpp"
+#include "photometry_panels.hpp"
+
+namespace lightlab::lab::ui {
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180;
+const ImU32 kPlaneColour[2] = {IM_COL32(255, 190, 70, 255), IM_COL32(110, 190, 255, 255)};
+const ImU32 kGrid = IM_COL32(90, 90, 100, 255);
+const ImU32 kGridText = IM_COL32(160, 160, 170, 255);
+
+/// 1, 2 or 5 times a power of ten, at least x.
+double niceStep(double x) {
+    if (!(x > 0)) return 1;
+    const double p = std::pow(10.0, std::floor(std::log10(x)));
+    for (double m : {1.0, 2.0, 5.0, 10.0})
+        if (m * p >= x) return m * p;
+    return 10 * p;
+}
+
+std::string candela(double v) {
+    char buf[32];
+    if (v >= 1000) std::snprintf(buf, sizeof buf, "%.0f", v);
+    else if (v >= 10) std::snprintf(buf, sizeof buf, "%.0f", v);
+    else std::snprintf(buf, sizeof buf, "%.3g", v);
+    return buf;
+}
+
+std::string planeName(double phi) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "C%g–C%g", std::fmod(phi, 360.0), std::fmod(phi + 180, 360.0));
+    return buf;
+}
+
+/// The polar diagram: rings of equal intensity, spokes every 30° from the axis (0° points down),
+/// the two sections on top. Returns the centre and the pixels of the largest intensity.
+void drawPolar(AppContext& ctx, const GoniometricLight& light, ImVec2 origin, float side) {
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    const auto& tr = ctx.tr;
+    const PolarSection a = polarSection(light.table, lightFramePhiOfCPlane(ctx.photometry.planeDeg), 360);
+    const PolarSection b = polarSection(light.table, lightFramePhiOfCPlane(ctx.photometry.planeDeg + 90), 360);
+    const double peak = std::max({a.maxIntensity, b.maxIntensity, 1e-12});
+    const ImVec2 c(origin.x + side / 2, origin.y + side / 2);
+    const float radius = side / 2 - 16;
+    // Rings at a round step, about four of them; the outermost covers the peak.
+    const double step = niceStep(peak / 4);
+    const int rings = int(std::ceil(peak / step - 1e-9));
+    const float scale = float(radius / (rings * step));
+    dl->AddRectFilled(origin, ImVec2(origin.x + side, origin.y + side), IM_COL32(16, 16, 20, 255), 4);
+    for (int k = 1; k <= rings; ++k) dl->AddCircle(c, float(k * step) * scale, kGrid, 64, 1.0f);
+    for (int deg = 0; deg < 360; deg += 30) {
+        const float s = float(std::sin(deg * kDeg)), co = float(std::cos(deg * kDeg));
+        const ImVec2 tip(c.x + s * radius, c.y + co * radius);  // 0° down the page, as on data sheets
+        dl->AddLine(c, tip, kGrid, 1.0f);
+        const int label = deg <= 180 ? deg : 360 - deg;
+        if (deg % 90 == 0) {
+            // Inside the box: 0° below the centre, 180° above it, 90° beside it (above the spoke).
+            char buf[16];
+            std::snprintf(buf, sizeof buf, "%d°", label);
+            const float w = ImGui::CalcTextSize(buf).x;
+            const ImVec2 at = deg == 0 ? ImVec2(tip.x + 3, tip.y - 2) : deg == 180 ? ImVec2(tip.x + 3, tip.y - 12)
+                              : deg == 90 ? ImVec2(tip.x - w, tip.y - 16) : ImVec2(tip.x, tip.y - 16);
+            dl->AddText(at, kGridText, buf);
+        }
+    }
+    // Ring labels along the 30° spoke to the lower right, where the curves of down-lights leave room.
+    for (int k = 1; k <= rings; ++k) {
+        const float r = float(k * step) * scale;
+        dl->AddText(ImVec2(c.x + r * 0.5f + 2, c.y - r * 0.866f), kGridText, candela(k * step).c_str());
+    }
+    const bool candelaUnits = !light.sourceFile.empty();
+    const char* unit = candelaUnits ? tr("photometry.unit_cd") : tr("photometry.unit_table");
+    dl->AddText(ImVec2(origin.x + side - 4 - ImGui::CalcTextSize(unit).x, origin.y + 4), kGridText, unit);
+    auto curve = [&](const PolarSection& s, ImU32 colour) {
+        std::vector<ImVec2> pts;
+        pts.reserve(s.points.size());
+        for (const auto& p : s.points) pts.push_back(ImVec2(c.x + float(p.x()) * scale, c.y - float(p.y()) * scale));
+        dl->AddPolyline(pts.data(), int(pts.size()), colour, 0, 2.0f);
+    };
+    curve(b, kPlaneColour[1]);
+    curve(a, kPlaneColour[0]);
+    dl->AddCircleFilled(c, 3, IM_COL32(255, 255, 255, 255));
+    // Legend: which curve is which plane pair.
+    for (int i = 0; i < 2; ++i) {
+        const ImVec2 at(origin.x + 6, origin.y + 4 + 16 * float(i));
+        dl->AddLine(ImVec2(at.x, at.y + 7), ImVec2(at.x + 16, at.y + 7), kPlaneColour[i], 2.5f);
+        dl->AddText(ImVec2(at.x + 20, at.y), kPlaneColour[i], planeName(ctx.photometry.planeDeg + 90 * i).c_str());
+    }
+    ctx.photometry.polarCentre = c;
+    ctx.photometry.polarRadius = float(peak) * scale;
+}
+
+/// The photometric solid in its own small orthographic view: at first as the 3D view's camera sees
+/// it (so it matches the light in the scene), turned by dragging.
+void drawSolid(AppContext& ctx, const GoniometricLight& light, ImVec2 origin, float side) {
+    PhotometryUi& ui = ctx.photometry;
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    ImGui::SetCursorScreenPos(origin);
+    ImGui::InvisibleButton("##solid", ImVec2(side, side));
+    if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0)) {
+        const ImVec2 d = ImGui::GetIO().MouseDelta;
+        ui.yawDeg += 0.5 * d.x;
+        ui.pitchDeg = std::clamp(ui.pitchDeg + 0.5 * d.y, -85.0, 85.0);
+    }
+    const bool hovered = ImGui::IsItemHovered();
+    const Camera& cam = ctx.state.scene.camera;
+    const Vec3 worldUp = normalizeOr(cam.up, Vec3(0, 1, 0));
+    // Orbit: yaw about the camera's up, pitch about its right axis (as the 3D view's orbit).
+    Vec3 forward = cam.forward();
+    auto rotate = [](const Vec3& v, const Vec3& k, double angle) {
+        return v * std::cos(angle) + glm::cross(k, v) * std::sin(angle) + k * glm::dot(k, v) * (1 - std::cos(angle));
+    };
+    forward = rotate(forward, worldUp, -ui.yawDeg * kDeg);
+    const Vec3 right0 = normalizeOr(glm::cross(forward, worldUp), anyPerpendicular(forward));
+    forward = normalizeOr(rotate(forward, right0, -ui.pitchDeg * kDeg), forward);
+    const Vec3 right = normalizeOr(glm::cross(forward, worldUp), right0);
+    const Vec3 up = glm::cross(right, forward);
+
+    const DistributionMesh mesh = distributionMesh(light.table, 24, 48);
+    const double peak = std::max(mesh.maxIntensity, 1e-12);
+    const ImVec2 c(origin.x + side / 2, origin.y + side / 2);
+    const float scale = float((side / 2 - 14) / peak);
+    dl->AddRectFilled(origin, ImVec2(origin.x + side, origin.y + side), IM_COL32(16, 16, 20, 255), 4);
+    struct P { ImVec2 s; double depth; };
+    std::vector<P> pts(mesh.points.size());
+    for (std::size_t k = 0; k < mesh.points.size(); ++k) {
+        const Vec3 w = lightFrameToWorld(light, mesh.points[k]);
+        pts[k] = {ImVec2(c.x + float(glm::dot(w, right)) * scale, c.y - float(glm::dot(w, up)) * scale), glm::dot(w, forward) / peak};
+    }
+    auto segment = [&](int i0, int i1) {
+        const double I = 0.5 * (mesh.intensity[std::size_t(i0)] + mesh.intensity[std::size_t(i1)]) / peak;
+        if (I <= 1e-4) return;
+        const double depth = 0.5 * (pts[std::size_t(i0)].depth + pts[std::size_t(i1)].depth);  // −1 near … +1 far
+        const int alpha = int(std::clamp(200 - 90 * depth, 60.0, 255.0));
+        const int level = int(120 + 135 * std::sqrt(I));
+        dl->AddLine(pts[std::size_t(i0)].s, pts[std::size_t(i1)].s, IM_COL32(level, int(level * 0.8), 90, alpha), 1.0f);
+    };
+    for (int i = 0; i <= mesh.thetaSteps; ++i)
+        for (int j = 0; j < mesh.phiSteps; ++j) segment(mesh.index(i, j), mesh.index(i, j + 1));
+    for (int j = 0; j < mesh.phiSteps; j += 2)
+        for (int i = 0; i < mesh.thetaSteps; ++i) segment(mesh.index(i, j), mesh.index(i + 1, j));
+    // The light's frame: its axis (θ = 0) and the C0 and C90 directions, the planes of the diagram.
+    auto axisArrow = [&](const Vec3& local, ImU32 colour, const char* label) {
+        const Vec3 w = lightFrameToWorld(light, local) * (peak * 1.0);
+        const ImVec2 tip(c.x + float(glm::dot(w, right)) * scale, c.y - float(glm::dot(w, up)) * scale);
+        drawArrow(dl, c, tip, colour, 1.5f);
+        drawLabel(dl, ImVec2(tip.x + 3, tip.y - 7), colour, label);
+    };
+    for (int i = 0; i < 2; ++i) {
+        const double c = ui.planeDeg + 90 * i, phi = lightFramePhiOfCPlane(c) * kDeg;
+        char label[24];
+        std::snprintf(label, sizeof label, "C%g", c);  // (not "C" + string: GCC 12's -Wrestrict false positive)
+        axisArrow(Vec3(std::cos(phi), std::sin(phi), 0), kPlaneColour[i], label);
+    }
+    axisArrow(Vec3(0, 0, 1), IM_COL32(255, 255, 255, 255), "θ=0");
+    dl->AddText(ImVec2(origin.x + 4, origin.y + 4), kGridText, ctx.tr("photometry.solid"));
+    dl->AddText(ImVec2(origin.x + 4, origin.y + side - 16), kGridText, ctx.tr("photometry.solid_drag"));
+    if (hovered) ImGui::SetTooltip("%s", ctx.tr("photometry.solid_tip"));
+    ui.solidCentre = c;
+}
+
+void goniometricPart(AppContext& ctx, int index, ImVec2 size) {
+    LabState& st = ctx.state;
+    const auto& tr = ctx.tr;
+    Light& light = st.scene.lights[std::size_t(index)];
+    auto& g = std::get<GoniometricLight>(light.kind);
+    const float side = std::max(120.0f, std::min(size.y - 6, size.x * 0.3f));
+    const ImVec2 start = ImGui::GetCursorScreenPos();
+    drawPolar(ctx, g, start, side);
+    drawSolid(ctx, g, ImVec2(start.x + side + 8, start.y), side);
+
+    // The controls and facts, right of the pictures.
+    ImGui::SetCursorScreenPos(ImVec2(start.x + 2 * side + 18, start.y));
+    ImGui::BeginGroup();
+    ImGui::PushItemWidth(std::max(80.0f, std::min(220.0f, size.x - 2 * side - 18 - 150)));
+    // Which goniometric light.
+    if (ImGui::BeginCombo(tr("photometry.light"), light.name.c_str())) {
+        for (int j = 0; j < int(st.scene.lights.size()); ++j)
+            if (std::holds_alternative<GoniometricLight>(st.scene.lights[std::size_t(j)].kind) &&
+                ImGui::Selectable((st.scene.lights[std::size_t(j)].name + "##pl" + std::to_string(j)).c_str(), j == index))
+                st.selectedLight = j;
+        for (int j = 0; j < int(st.scene.lights.size()); ++j)
+            if (std::holds_alternative<AreaLight>(st.scene.lights[std::size_t(j)].kind) &&
+                ImGui::Selectable((st.scene.lights[std::size_t(j)].name + " (" + tr("light.area") + ")##pa" + std::to_string(j)).c_str(), false))
+                st.selectedLight = j;
+        ImGui::EndCombo();
+    }
+    // The interpolation between table entries, as the scene sets it (the same field as the editor's).
+    int interp = int(g.table.interpolation);
+    const char* names[] = {tr("photometry.nearest"), tr("photometry.bilinear"), tr("photometry.catmull_rom")};
+    if (ImGui::Combo(tr("editor.interpolation"), &interp, names, 3)) {
+        g.table.interpolation = TableInterpolation(interp);
+        st.revisions.lightingChanged();
+    }
+    helpMarker(tr("photometry.interpolation_tip"));
+    double plane = ctx.photometry.planeDeg;
+    const double lo = 0, hi = 180;
+    if (ImGui::SliderScalar(tr("photometry.plane"), ImGuiDataType_Double, &plane, &lo, &hi, "C%.0f°")) ctx.photometry.planeDeg = std::clamp(plane, lo, hi);
+    helpMarker(tr("photometry.plane_tip"));
+    ImGui::Checkbox(tr("photometry.solid_in_view"), &ctx.photometry.solidInView);
+    ImGui::PopItemWidth();
+
+    const FluxFacts& f = fluxFacts(ctx.photometry, st.scene, index);
+    ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + std::max(120.0f, size.x - 2 * side - 24));
+    if (!f.file.empty()) ImGui::TextWrapped("%s", format(tr("photometry.file"), {f.file}).c_str());
+    else ImGui::TextWrapped("%s", tr("photometry.inline_table"));
+    if (!f.headline.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", f.headline.c_str());
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.1f lm", f.integratedLumens);
+    ImGui::TextWrapped("%s", format(tr("photometry.integrated"), {buf, std::string(toString(g.table.interpolation))}).c_str());
+    if (f.declaredLumens > 0) {
+        char d[64], r[32];
+        std::snprintf(d, sizeof d, "%.1f lm", f.declaredLumens);
+        std::snprintf(r, sizeof r, "%.1f %%", 100 * f.integratedBilinear / f.declaredLumens);
+        ImGui::TextWrapped("%s", format(tr("photometry.declared"), {d, r}).c_str());
+    } else if (!f.file.empty()) {
+        ImGui::TextWrapped("%s", tr("photometry.absolute"));
+    }
+    std::snprintf(buf, sizeof buf, "%.1f", f.peakCandela);
+    char k[64];
+    std::snprintf(k, sizeof k, "%.4g", double(g.intensity.g));
+    ImGui::TextWrapped("%s", format(tr("photometry.peak"), {buf, k}).c_str());
+    if (!f.error.empty()) ImGui::TextColored(ImVec4(1, 0.5f, 0.4f, 1), "%s", f.error.c_str());
+    ImGui::PopTextWrapPos();
+    ImGui::EndGroup();
+}
+
+void areaPart(AppContext& ctx, int index) {
+    LabState& st = ctx.state;
+    const auto& tr = ctx.tr;
+    const Light& light = st.scene.lights[std::size_t(index)];
+    const auto& a = std::get<AreaLight>(light.kind);
+    ImGui::Text("%s", format(tr("photometry.area_heading"), {light.name, std::string(toString(a.shape)), std::string(toString(a.diffuseEstimator)),
+                                                             std::to_string(a.samples)}).c_str());
+    const Pin* pin = st.selected();
+    if (!pin || !pin->hit.hit()) {
+        ImGui::TextWrapped("%s", tr("photometry.area_pin"));
+        return;
+    }
+    const auto p = surfacePointOf(st.scene, *pin);
+    if (!p) return;
+    const auto c = areaSampleCheck(st.scene, index, *p, eyeDirection(st.scene.camera, p->x));
+    if (!c) {
+        ImGui::TextWrapped("%s", tr("photometry.area_off"));
+        return;
+    }
+    ImGui::TextWrapped("%s", format(tr("photometry.area_samples"), {std::to_string(pin->px), std::to_string(pin->py),
+                                                                    std::to_string(c->samples.size()), std::string(toString(c->estimator)),
+                                                                    std::to_string(c->emitting), std::to_string(c->belowHorizon),
+                                                                    std::to_string(c->backOfLight + c->missed)}).c_str());
+    if (ImGui::BeginTable("##areacheck", 2, ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingStretchProp)) {
+        auto row = [&](const char* label, const Color& v) {
+            ImGui::TableNextRow();
+            ImGui::TableSetColumnIndex(0);
+            ImGui::TextUnformatted(label);
+            ImGui::TableSetColumnIndex(1);
+            ImGui::PushFont(ctx.fonts.mono);
+            char text[96];  // five digits: a few samples are often right to the third
+            std::snprintf(text, sizeof text, "(%.5g, %.5g, %.5g)", double(v.r), double(v.g), double(v.b));
+            ImGui::TextUnformatted(text);
+            ImGui::PopFont();
+        };
+        row(tr("values.diffuse_closed_form"), c->diffuseClosed);
+        row(tr("values.diffuse_sampled"), c->diffuseSampled);
+        row(tr("photometry.diffuse_shown"), c->diffuseShown);
+        ImGui::EndTable();
+    }
+    char e[32];
+    std::snprintf(e, sizeof e, "%.3g %%", 100 * c->relativeError);
+    ImGui::TextWrapped("%s", format(tr("photometry.area_error"), {e}).c_str());
+}
+
+}  // namespace
+
+void drawLightTab(AppContext& ctx, ImVec2 size) {
+    const Scene& scene = ctx.state.scene;
+    ctx.photometry.polarCentre.reset();
+    ctx.photometry.solidCentre.reset();
+    const int selected = ctx.state.selectedLight;
+    const bool areaSelected = selected >= 0 && selected < int(scene.lights.size()) &&
+                              std::holds_alternative<AreaLight>(scene.lights[std::size_t(selected)].kind);
+    const int g = shownGoniometricLight(scene, selected);
+    const int a = shownAreaLight(scene, selected);
+    if (!areaSelected && g >= 0) goniometricPart(ctx, g, size);
+    else if (a >= 0) areaPart(ctx, a);
+    else ImGui::TextWrapped("%s", ctx.tr("photometry.none"));
+}
+
+}  // namespace lightlab::lab::ui
