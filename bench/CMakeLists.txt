@@ -13,3 +13,4 @@ target_link_libraries(lightlab_bench PUBLIC lightlab::core PRIVATE lightlab::fas
 target_compile_definitions(lightlab_bench PRIVATE "HWY_DISABLED_TARGETS=HWY_SSSE3")  # as in core/src/fast
 # The benchmark scenes (S1.json and the skip scenes) are found here unless $LIGHTLAB_BENCH_DIR says otherwise.
 target_compile_definitions(lightlab_bench PRIVATE LIGHTLAB_BENCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+include(${CMAKE_CURRENT_SOURCE_DIR}/photometry.cmake)   # the photometry section (issue 7)

@@ -26,6 +26,7 @@
 #include "lightlab/shade_explained.hpp"
 #include "measure.hpp"
 #include "naive_shader.hpp"
+#include "photometry_section.hpp"
 
 namespace lightlab::bench {
 
@@ -397,6 +398,9 @@ int benchCommand(const std::vector<std::string>& args) {
     // One thread alone too: whether the threads really have FMA units of their own (two vCPUs of a
     // virtual machine may be two hyperthreads of one core).
     report.peakFlopsOneThread = peak.threads > 1 ? measureFmaPeak(1, o.smoke ? 0.02 : 0.3).flopsPerSecond : peak.flopsPerSecond;
+    progress.addSteps(1);
+    progress.step("photometry: area-light estimators and table interpolation");
+    const auto photometry = measurePhotometrySection({o.quick, o.smoke, o.csv, o.plot});
     progress.finish();
 
     report.computeSpeedups();
@@ -410,6 +414,7 @@ int benchCommand(const std::vector<std::string>& args) {
     std::cout << "\n";
     report.writePlots(o.plot, stemWith(o.plot, "-growth"));
     std::cout << "wrote " << o.plot << (report.growth.empty() ? "" : " and " + stemWith(o.plot, "-growth")) << "\n";
+    printPhotometrySection(*photometry, std::cout);
     return 0;
 }
 

@@ -25,15 +25,18 @@ catch_discover_tests(lightlab_photometry_tests TEST_PREFIX "photometry.")
 # The measurement tool behind docs/images/photometry-*.png (not a test: it measures, it does not judge).
 #   lightlab_photometry_report [--quick] [--out DIR]   (default DIR: docs/images of the source tree)
 # The studies are a library too, so that `lightlab bench` can run them (studies.hpp).
-add_library(lightlab_photometry_studies STATIC
-  report/interpolation_study.cpp
-  report/area_study.cpp
-  report/ies_flux_study.cpp
-  report/polar_study.cpp
-  report/plot.cpp)
-target_include_directories(lightlab_photometry_studies PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/report)
-target_link_libraries(lightlab_photometry_studies PUBLIC lightlab::core PRIVATE PkgConfig::STB)
-target_compile_definitions(lightlab_photometry_studies PRIVATE LIGHTLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# bench/photometry.cmake defines the library already when the benchmark is built.
+if(NOT TARGET lightlab_photometry_studies)
+  add_library(lightlab_photometry_studies STATIC
+    report/interpolation_study.cpp
+    report/area_study.cpp
+    report/ies_flux_study.cpp
+    report/polar_study.cpp
+    report/plot.cpp)
+  target_include_directories(lightlab_photometry_studies PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/report)
+  target_link_libraries(lightlab_photometry_studies PUBLIC lightlab::core PRIVATE PkgConfig::STB)
+  target_compile_definitions(lightlab_photometry_studies PRIVATE LIGHTLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endif()
 add_executable(lightlab_photometry_report report/report_main.cpp)
 target_link_libraries(lightlab_photometry_report PRIVATE lightlab_photometry_studies)
 target_compile_definitions(lightlab_photometry_report PRIVATE LIGHTLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -49,25 +49,28 @@ std::vector<Configuration> configurations() {
 
 }  // namespace
 
-void areaStudy(const Options& options) {
-    const std::vector<int> counts = options.quick ? std::vector<int>{1, 4, 16, 64, 256}
-                                                  : std::vector<int>{1, 4, 16, 64, 256, 1024, 4096, 16384};
+AreaStudy areaStudy(const Options& options) {
+    AreaStudy result;
+    const std::vector<int> counts = options.smoke   ? std::vector<int>{1, 4, 16, 64}
+                                    : options.quick ? std::vector<int>{1, 4, 16, 64, 256, 1024}
+                                                    : std::vector<int>{1, 4, 16, 64, 256, 1024, 4096, 16384};
     const AreaEstimator estimators[] = {AreaEstimator::UniformArea, AreaEstimator::Stratified, AreaEstimator::SolidAngle};
     const Rgb colours[] = {{200, 80, 40}, {40, 110, 200}, {30, 150, 70}};
-    const std::string csvPath = options.outDir + "/photometry-area-convergence.csv";
+    const std::string csvPath = options.csv("area-convergence.csv");
     std::ofstream csv(csvPath);
     csv << "configuration,estimator,samples,trials,rms_relative_error,ns_per_estimate,exact\n";
     std::vector<Chart> errorCharts, timeCharts;
     for (const Configuration& c : configurations()) {
         const double exact = projectedSolidAngle(c.light, c.x, c.n);
         // The closed form's own cost, for the time chart's note.
-        const int repeats = options.quick ? 2000 : 200000;
+        const int repeats = options.smoke ? 20 : options.quick ? 2000 : 200000;
         double sink = 0;
         const auto t0 = std::chrono::steady_clock::now();
         for (int i = 0; i < repeats; ++i) sink += projectedSolidAngle(c.light, c.x + Vec3(0, 0, 1e-12 * i), c.n);
         const double closedNs = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / repeats;
         csv << c.name << ",closed-form,0,0,0," << closedNs << "," << exact << "\n";
-        std::printf("area %s: closed form %.10f (%.0f ns; checksum %.3g)\n", c.name.c_str(), exact, closedNs, sink / repeats);
+        result.rows.push_back({c.name, "closed-form", 0, 0, 0, closedNs, exact});
+        if (options.verbose) std::printf("area %s: closed form %.10f (%.0f ns; checksum %.3g)\n", c.name.c_str(), exact, closedNs, sink / repeats);
 
         Chart errorChart{c.title, "samples N", "relative RMS error", {}, {}};
         Chart timeChart{c.title, "time per estimate (ns)", "relative RMS error", {}, {}};
@@ -77,7 +80,8 @@ void areaStudy(const Options& options) {
         for (int e = 0; e < 3; ++e) {
             Series byCount{std::string(toString(estimators[e])), {}, {}, colours[e]}, byTime = byCount;
             for (int n : counts) {
-                const int trials = options.quick ? 40 : (n <= 1024 ? 2000 : 400);
+                // Quick: enough trials that the measured slopes are within a few hundredths of the full run's.
+                const int trials = options.smoke ? 8 : options.quick ? (n <= 64 ? 400 : 100) : (n <= 1024 ? 2000 : 400);
                 double sum2 = 0;
                 const auto start = std::chrono::steady_clock::now();
                 for (int t = 0; t < trials; ++t) {
@@ -90,11 +94,12 @@ void areaStudy(const Options& options) {
                 // Stratified rounds N up to k × k: plot it at the count it really used.
                 const int used = estimators[e] == AreaEstimator::Stratified ? int(std::pow(std::ceil(std::sqrt(double(n)) - 1e-9), 2)) : n;
                 csv << c.name << "," << toString(estimators[e]) << "," << used << "," << trials << "," << error << "," << ns << "," << exact << "\n";
+                result.rows.push_back({c.name, std::string(toString(estimators[e])), used, trials, error, ns, exact});
                 byCount.x.push_back(used);
                 byCount.y.push_back(error);
                 byTime.x.push_back(ns);
                 byTime.y.push_back(error);
-                std::printf("  %-11s N = %5d: %.3e  (%.0f ns)\n", std::string(toString(estimators[e])).c_str(), used, error, ns);
+                if (options.verbose) std::printf("  %-11s N = %5d: %.3e  (%.0f ns)\n", std::string(toString(estimators[e])).c_str(), used, error, ns);
             }
             errorChart.series.push_back(byCount);
             timeChart.series.push_back(byTime);
@@ -109,9 +114,11 @@ void areaStudy(const Options& options) {
         errorCharts.push_back(errorChart);
         timeCharts.push_back(timeChart);
     }
-    writeChartsPng(errorCharts, 3, options.outDir + "/photometry-area-convergence.png");
-    writeChartsPng(timeCharts, 3, options.outDir + "/photometry-area-time.png");
-    std::printf("  wrote %s, photometry-area-convergence.png, photometry-area-time.png\n", csvPath.c_str());
+    writeChartsPng(errorCharts, 3, options.png("area-convergence.png"));
+    writeChartsPng(timeCharts, 3, options.png("area-time.png"));
+    result.files = {csvPath, options.png("area-convergence.png"), options.png("area-time.png")};
+    if (options.verbose) std::printf("  wrote %s, %s, %s\n", csvPath.c_str(), result.files[1].c_str(), result.files[2].c_str());
+    return result;
 }
 
 }  // namespace lightlab::report

@@ -18,7 +18,7 @@ void iesFluxStudy(const Options& options) {
     for (const auto& e : std::filesystem::directory_iterator(dir))
         if (e.path().extension() == ".ies") files.push_back(e.path());
     std::sort(files.begin(), files.end());
-    const std::string csvPath = options.outDir + "/photometry-ies-flux.csv";
+    const std::string csvPath = options.csv("ies-flux.csv");
     std::ofstream csv(csvPath);
     csv << "file,edition,type,symmetry,declared_lamp_lumens,flux_nearest,flux_bilinear,flux_catmull_rom,result\n";
     std::printf("IES files: integrated flux (lm) by interpolation\n");

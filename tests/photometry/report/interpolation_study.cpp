@@ -38,9 +38,10 @@ GoniometricTable tabulate(double step, TableInterpolation interpolation) {
 
 }  // namespace
 
-void interpolationStudy(const Options& options) {
+InterpolationStudy interpolationStudy(const Options& options) {
+    InterpolationStudy result;
     const std::vector<double> stepsDeg = {30, 20, 15, 10, 7.5, 5, 3, 2.5, 2, 1.5, 1, 0.5};
-    const int directions = options.quick ? 2000 : 40000;
+    const int directions = options.smoke ? 200 : options.quick ? 4000 : 40000;
     // The same random directions (uniform on the sphere) for every table.
     std::mt19937 rng(2024);
     std::uniform_real_distribution<double> u(0, 1);
@@ -50,14 +51,14 @@ void interpolationStudy(const Options& options) {
         dirs.push_back({std::acos(2 * u(rng) - 1) / kRadians, 360 * u(rng)});
         meanValue += analytic(dirs.back().first, dirs.back().second) / directions;
     }
-    const std::string csvPath = options.outDir + "/photometry-interpolation.csv";
+    const std::string csvPath = options.csv("interpolation.csv");
     std::ofstream csv(csvPath);
     csv << "interpolation,step_deg,table_entries,rms_error,max_error,relative_rms_error,ns_per_sample\n";
     const TableInterpolation methods[] = {TableInterpolation::Nearest, TableInterpolation::Bilinear, TableInterpolation::CatmullRom};
     const Rgb colours[] = {{200, 80, 40}, {40, 110, 200}, {30, 150, 70}};
     Chart rmsChart{"Interpolation error vs table step (smooth analytic I)", "table step (degrees)", "relative RMS error", {}, {}};
     Chart maxChart{"Largest error vs table step", "table step (degrees)", "max error / mean I", {}, {}};
-    std::printf("interpolation: relative RMS error (mean I = %.4f) over %d directions\n", meanValue, directions);
+    if (options.verbose) std::printf("interpolation: relative RMS error (mean I = %.4f) over %d directions\n", meanValue, directions);
     for (int m = 0; m < 3; ++m) {
         Series rms{std::string(toString(methods[m])), {}, {}, colours[m]}, mx = rms;
         for (double step : stepsDeg) {
@@ -73,11 +74,12 @@ void interpolationStudy(const Options& options) {
             const double rmsError = std::sqrt(sum2 / directions);
             csv << toString(methods[m]) << "," << step << "," << t.values.size() << "," << rmsError << "," << worst << ","
                 << rmsError / meanValue << "," << ns << "\n";
+            result.rows.push_back({std::string(toString(methods[m])), step, t.values.size(), rmsError, worst, rmsError / meanValue, ns});
             rms.x.push_back(step);
             rms.y.push_back(rmsError / meanValue);
             mx.x.push_back(step);
             mx.y.push_back(worst / meanValue);
-            std::printf("  %-12s step %5.2f°: %.3e (max %.3e)\n", std::string(toString(methods[m])).c_str(), step,
+            if (options.verbose) std::printf("  %-12s step %5.2f°: %.3e (max %.3e)\n", std::string(toString(methods[m])).c_str(), step,
                         rmsError / meanValue, worst / meanValue);
         }
         rmsChart.series.push_back(rms);
@@ -95,8 +97,10 @@ void interpolationStudy(const Options& options) {
             c->series.push_back(slopeLine(labels[m], m + 1, 10, y10 * 1.6, 0.5, 30, light));
         }
     }
-    writeChartsPng({rmsChart, maxChart}, 2, options.outDir + "/photometry-interpolation.png");
-    std::printf("  wrote %s and photometry-interpolation.png\n", csvPath.c_str());
+    writeChartsPng({rmsChart, maxChart}, 2, options.png("interpolation.png"));
+    result.files = {csvPath, options.png("interpolation.png")};
+    if (options.verbose) std::printf("  wrote %s and %s\n", csvPath.c_str(), result.files[1].c_str());
+    return result;
 }
 
 }  // namespace lightlab::report

@@ -1,4 +1,5 @@
 #include "plot.hpp"
+#include "studies.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -265,6 +266,21 @@ void writeChartsPng(const std::vector<Chart>& charts, int columns, const std::st
     for (std::size_t i = 0; i < charts.size(); ++i)
         drawChart(canvas, charts[i], int(i % std::size_t(columns)) * width, int(i / std::size_t(columns)) * height, width, height);
     writePng(path, canvas.width(), canvas.height(), canvas.rgba());
+}
+
+double logLogSlope(const std::vector<double>& x, const std::vector<double>& y, double xMin, double xMax) {
+    double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (std::size_t i = 0; i < x.size() && i < y.size(); ++i) {
+        if (!(x[i] >= xMin && x[i] <= xMax && x[i] > 0 && y[i] > 0)) continue;
+        const double lx = std::log(x[i]), ly = std::log(y[i]);
+        n += 1;
+        sx += lx;
+        sy += ly;
+        sxx += lx * lx;
+        sxy += lx * ly;
+    }
+    const double d = n * sxx - sx * sx;
+    return n >= 2 && d > 0 ? (n * sxy - sx * sy) / d : 0.0;
 }
 
 }  // namespace lightlab::report

@@ -42,7 +42,7 @@ void polarStudy(const Options& options) {
         }
         charts.push_back(chart);
     }
-    writePolarPng(charts, 4, options.outDir + "/photometry-polar.png");
+    writePolarPng(charts, 4, options.png("polar.png"));
     std::printf("polar diagrams: wrote photometry-polar.png\n");
 }
 
