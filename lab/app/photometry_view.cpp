@@ -10,6 +10,7 @@
 #include "lightlab/photometry/flux.hpp"
 #include "lightlab/photometry/ies_summary.hpp"
 #include "lightlab/photometry/polar_plot.hpp"
+#include "ui/draw_helpers.hpp"
 #include "value_rows.hpp"
 
 namespace lightlab::lab {
@@ -204,7 +205,8 @@ nlohmann::ordered_json photometryDump(const AppContext& ctx) {
         for (const auto& c : areaSampleChecks(scene, *pin)) {
             Json pts = Json::array();
             for (const auto& s : c.samples)
-                pts.push_back({{"y", vec(s.y)}, {"l", vec(s.l)}, {"weight", s.weight}, {"status", statusName(s.status)}});
+                pts.push_back({{"y", vec(s.y)}, {"l", vec(s.l)}, {"weight", s.weight}, {"status", statusName(s.status)},
+                               {"screen", point2(ui::projectToScreen(scene.camera, s.y, ctx.view))}});
             areas.push_back({{"light", c.light},
                              {"name", scene.lights[std::size_t(c.light)].name},
                              {"estimator", std::string(toString(c.estimator))},

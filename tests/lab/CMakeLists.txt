@@ -19,7 +19,7 @@ catch_discover_tests(lightlab_lab_tests TEST_PREFIX "lab: "
 find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN)
   pkg_check_modules(LAB_TEST_STB REQUIRED IMPORTED_TARGET stb)
-  add_executable(lightlab_lab_xvfb_tests test_lab_xvfb.cpp lab_process.cpp)
+  add_executable(lightlab_lab_xvfb_tests test_lab_xvfb.cpp test_photometry_xvfb.cpp lab_process.cpp)
   target_link_libraries(lightlab_lab_xvfb_tests PRIVATE lightlab::core lightlab_catch_main nlohmann_json::nlohmann_json
                                                         PkgConfig::LAB_TEST_STB)
   target_compile_definitions(lightlab_lab_xvfb_tests PRIVATE LIGHTLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
@@ -63,6 +63,24 @@ if(TARGET lightlab_student_bridge AND EXISTS ${CMAKE_SOURCE_DIR}/solutions AND X
   if(TARGET lightlab_fast)
     target_link_libraries(lightlab_wrong_student PRIVATE lightlab_fast)
   endif()
-  target_compile_definitions(lightlab_lab_xvfb_tests PRIVATE LIGHTLAB_WRONG_STUDENT_BIN="$<TARGET_FILE:lightlab_wrong_student>")
-  add_dependencies(lightlab_lab_xvfb_tests lightlab_wrong_student)
+endif()
+
+# Student mode's own tests: its lab-side logic without a display (in lightlab_lab_tests), and the
+# lab end to end under xvfb-run with the stubs and, where solutions/ exists, the wrong ex08 above.
+target_sources(lightlab_lab_tests PRIVATE test_student_mode.cpp)
+if(XVFB_RUN)
+  add_executable(lightlab_student_xvfb_tests test_student_xvfb.cpp lab_process.cpp)
+  target_link_libraries(lightlab_student_xvfb_tests PRIVATE lightlab::core lightlab_catch_main nlohmann_json::nlohmann_json
+                                                            PkgConfig::LAB_TEST_STB)
+  target_compile_definitions(lightlab_student_xvfb_tests PRIVATE LIGHTLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                                                 LIGHTLAB_BIN="$<TARGET_FILE:lightlab>"
+                                                                 LIGHTLAB_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
+  add_dependencies(lightlab_student_xvfb_tests lightlab)
+  if(TARGET lightlab_wrong_student)
+    target_compile_definitions(lightlab_student_xvfb_tests PRIVATE LIGHTLAB_WRONG_STUDENT_BIN="$<TARGET_FILE:lightlab_wrong_student>")
+    add_dependencies(lightlab_student_xvfb_tests lightlab_wrong_student)
+  endif()
+  catch_discover_tests(lightlab_student_xvfb_tests TEST_PREFIX "lab xvfb: "
+                       PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 400
+                                  ENVIRONMENT "LIGHTLAB_SCENES=${CMAKE_SOURCE_DIR}/scenes")
 endif()
