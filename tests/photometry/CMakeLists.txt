@@ -12,13 +12,18 @@ add_executable(lightlab_photometry_tests
   test_area_limit.cpp
   test_photometry_scenes.cpp
   test_polar_plot.cpp
-  test_check_command.cpp)
+  test_check_command.cpp
+  test_bench_photometry.cpp)
 target_include_directories(lightlab_photometry_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lightlab_photometry_tests PRIVATE lightlab::core lightlab_catch_main)
 target_compile_definitions(lightlab_photometry_tests PRIVATE LIGHTLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 if(TARGET lightlab)
   # The CLI test runs the real program (`lightlab check FILE.ies`), built by the same build.
   target_compile_definitions(lightlab_photometry_tests PRIVATE LIGHTLAB_EXECUTABLE="$<TARGET_FILE:lightlab>")
+  if(TARGET lightlab_bench)
+    # test_bench_photometry.cpp runs `lightlab bench --smoke` (the benchmark is built with the fast path).
+    target_compile_definitions(lightlab_photometry_tests PRIVATE LIGHTLAB_BENCH_BUILT)
+  endif()
 endif()
 catch_discover_tests(lightlab_photometry_tests TEST_PREFIX "photometry.")
 

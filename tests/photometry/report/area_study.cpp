@@ -58,6 +58,7 @@ AreaStudy areaStudy(const Options& options) {
     const Rgb colours[] = {{200, 80, 40}, {40, 110, 200}, {30, 150, 70}};
     const std::string csvPath = options.csv("area-convergence.csv");
     std::ofstream csv(csvPath);
+    csv.precision(10);
     csv << "configuration,estimator,samples,trials,rms_relative_error,ns_per_estimate,exact\n";
     std::vector<Chart> errorCharts, timeCharts;
     for (const Configuration& c : configurations()) {

@@ -53,6 +53,7 @@ InterpolationStudy interpolationStudy(const Options& options) {
     }
     const std::string csvPath = options.csv("interpolation.csv");
     std::ofstream csv(csvPath);
+    csv.precision(10);
     csv << "interpolation,step_deg,table_entries,rms_error,max_error,relative_rms_error,ns_per_sample\n";
     const TableInterpolation methods[] = {TableInterpolation::Nearest, TableInterpolation::Bilinear, TableInterpolation::CatmullRom};
     const Rgb colours[] = {{200, 80, 40}, {40, 110, 200}, {30, 150, 70}};
