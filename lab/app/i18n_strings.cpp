@@ -357,7 +357,7 @@ const std::vector<TranslationEntry>& translationTable() {
         {"editor.shape_polygon", "polygon", "Polygon"},
         {"editor.disk_normal", "front normal", "Normale der Vorderseite"},
         {"editor.radius", "radius", "Radius"},
-        {"editor.polygon_info", "{0} vertices (from the scene file)", "{0} Ecken (aus der Szenendatei)"},
+        {"editor.polygon_info", "{0} vertices", "{0} Ecken"},
         {"editor.diffuse_estimator", "diffuse: estimator", "diffus: Schätzer"},
         {"editor.specular_estimator", "specular: estimator", "spekulär: Schätzer"},
         {"editor.estimator_tip",
@@ -513,6 +513,9 @@ const std::vector<TranslationEntry>& translationTable() {
         // Goniometric and area lights (issue 7): the Light tab, the 3D view's samples, the area rows.
         {"tab.light", "Light distribution", "Lichtverteilung"},
         {"photometry.unit_cd", "I in cd", "I in cd"},
+        {"editor.polygon_scale", "size (drag)", "Größe (ziehen)"},
+        {"editor.polygon_scale_tip", "Drag to scale the polygon about its centre; its shape and plane stay.",
+         "Ziehen skaliert das Polygon um seine Mitte; Form und Ebene bleiben."},
         {"photometry.unit_table", "I (table units)", "I (Tabellenwerte)"},
         {"photometry.solid", "photometric solid I(ω)·ω", "Lichtstärkekörper I(ω)·ω"},
         {"photometry.solid_drag", "drag: turn", "ziehen: drehen"},

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 #include "app_context.hpp"
@@ -77,6 +78,46 @@ const FluxFacts& fluxFacts(PhotometryUi& ui, const Scene& scene, int index) {
     ui.cacheKey = key;
     ui.cached = f;
     return ui.cached;
+}
+
+bool setAreaShape(AreaLight& a, AreaShape shape) {
+    if (a.shape == shape) return false;
+    const double area = a.area();
+    Vec3 t1, t2;
+    a.tangents(t1, t2);  // cross(t1, t2) = the front normal
+    const Vec3 n = a.normal();
+    switch (shape) {
+        case AreaShape::Rectangle: {
+            const double side = std::sqrt(area);
+            a.edgeU = t1 * side;
+            a.edgeV = t2 * side;
+            break;
+        }
+        case AreaShape::Disk:
+            a.diskNormal = n;
+            a.radius = std::sqrt(area / std::numbers::pi);
+            break;
+        case AreaShape::Polygon: {
+            // A regular hexagon of circumradius R has the area (3√3 / 2) R².
+            const double R = std::sqrt(area / (1.5 * std::sqrt(3.0)));
+            a.polygonOffsets.clear();
+            for (int k = 0; k < 6; ++k) {
+                const double t = std::numbers::pi * k / 3;
+                a.polygonOffsets.push_back((t1 * std::cos(t) + t2 * std::sin(t)) * R);
+            }
+            break;
+        }
+    }
+    a.shape = shape;
+    return true;
+}
+
+void scaleAreaLight(AreaLight& a, double factor) {
+    if (!(factor > 0) || !std::isfinite(factor)) return;
+    a.edgeU *= factor;
+    a.edgeV *= factor;
+    a.radius *= factor;
+    for (Vec3& v : a.polygonOffsets) v *= factor;
 }
 
 std::optional<AreaSampleCheck> areaSampleCheck(const Scene& scene, int index, const SurfacePointT<double>& p, const Vec3& e) {
@@ -255,6 +296,28 @@ void photometryAction(AppContext& ctx, const nlohmann::json& args) {
             throw std::invalid_argument("\"orbit\" must be [yaw, pitch] (degrees)");
         ui.yawDeg += o[0].get<double>();
         ui.pitchDeg = std::clamp(ui.pitchDeg + o[1].get<double>(), -85.0, 85.0);
+    }
+    if (args.contains("area_shape") || args.contains("area_scale")) {
+        const int index = st.selectedLight;
+        if (index < 0 || index >= int(st.scene.lights.size()) || !std::holds_alternative<AreaLight>(st.scene.lights[std::size_t(index)].kind))
+            throw std::invalid_argument("\"area_shape\" and \"area_scale\" edit the selected light, which is not an area light");
+        auto& a = std::get<AreaLight>(st.scene.lights[std::size_t(index)].kind);
+        if (args.contains("area_shape")) {
+            const std::string name = args["area_shape"].is_string() ? args["area_shape"].get<std::string>() : "";
+            bool found = false;
+            for (auto s : {AreaShape::Rectangle, AreaShape::Disk, AreaShape::Polygon})
+                if (toString(s) == name) {
+                    setAreaShape(a, s);
+                    found = true;
+                }
+            if (!found) throw std::invalid_argument("\"area_shape\" must be rectangle, disk or polygon");
+        }
+        if (args.contains("area_scale")) {
+            if (!args["area_scale"].is_number() || !(args["area_scale"].get<double>() > 0))
+                throw std::invalid_argument("\"area_scale\" must be a number > 0");
+            scaleAreaLight(a, args["area_scale"].get<double>());
+        }
+        st.revisions.lightingChanged();
     }
     if (args.contains("interpolation")) {
         const int g = shownGoniometricLight(st.scene, st.selectedLight);

@@ -84,12 +84,20 @@ std::optional<AreaSampleCheck> areaSampleCheck(const Scene&, int light, const Su
 void appendAreaLightRows(std::vector<ValueRow>& rows, const Scene&, const Pin&, const ShadeResult&, int light,
                          const Translator&);
 
+/// Turn an area light into another shape with the same centre, front side and area (a disk of radius
+/// √(A/π); a regular hexagon, counter-clockwise seen from the front; a square), so that the editor can
+/// switch shapes without a file. Returns false (and changes nothing) for the shape it already has.
+bool setAreaShape(AreaLight&, AreaShape);
+/// Scale the light about its centre (edges, radius or vertices) by `factor` > 0.
+void scaleAreaLight(AreaLight&, double factor);
+
 /// `photometry` in the state dump: the Light tab's light, planes, sections (every 10th point),
 /// solid, flux; the selected pin's area samples; what was drawn where.
 nlohmann::ordered_json photometryDump(const AppContext&);
 
 /// The script action {"action": "photometry", "plane_deg": φ, "solid_in_view": bool,
-/// "interpolation": "nearest|bilinear|catmull-rom", "light": name or index, "orbit": [yaw, pitch]}.
+/// "interpolation": "nearest|bilinear|catmull-rom", "light": name or index, "orbit": [yaw, pitch],
+/// "area_shape": "rectangle|disk|polygon", "area_scale": factor} (the last two edit the selected area light).
 void photometryAction(AppContext&, const nlohmann::json& args);
 
 }  // namespace lightlab::lab

@@ -181,8 +181,29 @@ TEST_CASE("the pinned pixel's area-light samples are core's, drawn on the lights
         script.push_back(act("dump_state", {{"file", tempPath("area_" + variant + ".json")}}));
         script.push_back(act("screenshot", {{"file", tempPath("area_" + variant + ".png")}}));
     }
+    // The editor's shape switch: the rectangle becomes a hexagon of the same area, then half its size.
+    script.push_back(act("set_variant", {{"name", "stratified-4"}}));
+    script.push_back(act("select_light", {{"light", "rectangle"}}));
+    script.push_back(act("photometry", {{"area_shape", "polygon"}, {"area_scale", 0.5}}));
+    script.push_back(act("pin", {{"x", px}, {"y", py}}));
+    script.push_back(act("save_scene", {{"path", tempPath("area_polygon.json")}}));
+    script.push_back(act("dump_state", {{"file", tempPath("area_polygon_dump.json")}}));
     script.push_back(act("quit"));
     REQUIRE(runScript("area_samples", script) == 0);
+    {
+        INFO("the rectangle turned into a hexagon");
+        const Json saved = readJson(tempPath("area_polygon.json"));
+        CHECK(saved["lights"][0]["shape"] == "polygon");
+        CHECK(saved["lights"][0]["vertices"].size() == 6);
+        REQUIRE(runCli("check " + quote(tempPath("area_polygon.json"))) == 0);  // convex, planar, counter-clockwise
+        const std::string shadeFile = tempPath("area_polygon_shade.json");
+        REQUIRE(runCli("shade " + quote(tempPath("area_polygon.json")) + " --pixel " + std::to_string(px) + "," + std::to_string(py), shadeFile) == 0);
+        const Json shade = readJson(shadeFile), dump = readJson(tempPath("area_polygon_dump.json"));
+        const Json& values = dump["pins"][0]["values"];
+        for (int c = 0; c < 3; ++c)
+            CHECK(values["lights[0].diffuse_sampled"][c].get<double>() == Approx(shade["lights"][0]["diffuse"][c].get<double>()).epsilon(1e-12));
+        CHECK(dump["photometry"]["area_samples"][0]["count"] == 4);
+    }
 
     const std::string closedFile = tempPath("area_shade_closed.json");
     REQUIRE(runCli("shade area-shapes --variant closed-form --pixel " + std::to_string(px) + "," + std::to_string(py), closedFile) == 0);

@@ -7,6 +7,7 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include "../photometry_view.hpp"
 #include "../preset_actions.hpp"
 #include "../scene_edits.hpp"
 #include "../scene_session.hpp"
@@ -111,11 +112,8 @@ void lightEditor(AppContext& ctx, Light& light, bool& changed) {
         } else if constexpr (std::is_same_v<T, AreaLight>) {
             int shape = int(l.shape);
             const char* shapes[] = {tr("editor.shape_rectangle"), tr("editor.shape_disk"), tr("editor.shape_polygon")};
-            // A polygon's vertices come from a file; switching to one here would have none.
-            if (ImGui::Combo(tr("editor.shape"), &shape, shapes, l.polygonOffsets.size() >= 3 ? 3 : 2)) {
-                l.shape = AreaShape(shape);
-                changed = true;
-            }
+            // Switching keeps the centre, the front side and the area (a new polygon is a regular hexagon).
+            if (ImGui::Combo(tr("editor.shape"), &shape, shapes, 3)) changed |= setAreaShape(l, AreaShape(shape));
             changed |= editVec3(tr("editor.center"), l.center);
             if (l.shape == AreaShape::Rectangle) {
                 Vec3 u = l.edgeU, v = l.edgeV;
@@ -126,6 +124,13 @@ void lightEditor(AppContext& ctx, Light& light, bool& changed) {
                 changed |= editDouble(tr("editor.radius"), l.radius, 0.01, 20, "%.3f", true);
             } else {
                 ImGui::TextDisabled("%s", format(tr("editor.polygon_info"), {std::to_string(l.polygonOffsets.size())}).c_str());
+                // The vertices are edited as a whole: scaled about the centre (they stay convex and planar).
+                float factor = 1;
+                if (ImGui::DragFloat(tr("editor.polygon_scale"), &factor, 0.005f, 0.5f, 2.0f, "× %.3f") && factor > 0 && factor != 1) {
+                    scaleAreaLight(l, factor);
+                    changed = true;
+                }
+                helpMarker(tr("editor.polygon_scale_tip"));
             }
             changed |= editColor(tr("editor.radiance"), l.radiance);
             int samples = l.samples;
