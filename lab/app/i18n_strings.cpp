@@ -436,6 +436,7 @@ const std::vector<TranslationEntry>& translationTable() {
         {"student.col_yours", "Yours", "Deins"},
         {"student.col_core", "Core", "Kern"},
         {"student.core_marker", "(core: not implemented)", "(Kern: nicht implementiert)"},
+        {"student.core_tag", "core", "Kern"},
         {"student.first_marker", "◀ first difference", "◀ erste Abweichung"},
         {"student.differs_marker", "differs", "weicht ab"},
         {"student.light_heading", "Light {0} '{1}'", "Licht {0} '{1}'"},

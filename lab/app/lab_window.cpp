@@ -78,6 +78,7 @@ void openInitialScene(AppContext& ctx, const LabOptions& opt) {
 
 void buildUi(AppContext& ctx) {
     ctx.state.hover.reset();
+    ctx.student.bannerRect = ctx.student.heatRect = {};  // set again by whatever draws them this frame
     ui::handleShortcuts(ctx);
     if (!ctx.state.presentation) ui::drawMenuBar(ctx);
     ctx.layout = computeLayout(ImGui::GetIO().DisplaySize, ctx.layout.menuHeight, ctx.state.presentation);
@@ -171,6 +172,9 @@ int runLabWindow(const LabOptions& opt, std::vector<ScriptAction> script) {
         // pass tells which images the panels show and finishes them; the second draws them, with
         // every label (preview, refining) telling the truth.
         Clock::duration uiTime{};
+        // A frame that must be complete has its student check before the UI is built, so both passes
+        // lay the banner out with the same text.
+        if (complete) ctx.student.update(ctx.state, true, true);
         for (int pass = complete ? 0 : 1; pass < 2; ++pass) {
             adapter.newFrame(window.getSize(), pass == 0 ? dt : 1e-4f);
             ImGui_ImplOpenGL3_NewFrame();

@@ -1,6 +1,7 @@
 #include "student_dump.hpp"
 
 #include "lightlab/render.hpp"
+#include "ui/student_panel.hpp"
 
 namespace lightlab::lab {
 
@@ -49,6 +50,15 @@ nlohmann::ordered_json studentDump(const AppContext& ctx) {
     if (!s.on()) return j;
     const ManagedImage* main = ctx.images.find("main");
     j["main_impl"] = main ? Json(std::string(toString(main->image.impl()))) : Json(nullptr);
+    // The banner's lines as drawn when expanded (the UI draws exactly these), and where things are.
+    Json banner = Json::array();
+    for (const auto& line : ui::studentBannerLines(ctx)) banner.push_back(line.text);
+    j["banner"] = banner;
+    j["banner_collapsed"] = s.bannerCollapsed;
+    auto rect = [](const std::array<float, 4>& r) { return r[2] > 0 ? Json::array({r[0], r[1], r[2], r[3]}) : Json(nullptr); };
+    j["banner_rect"] = rect(s.bannerRect);
+    j["heat_map_rect"] = rect(s.heatRect);
+    j["heat_term"] = std::string(toString(s.heatTerm));
     const StudentCheck& c = s.check();
     j["check"] = {{"ready", c.ready},
                   {"term", std::string(toString(c.term))},

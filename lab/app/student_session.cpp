@@ -73,8 +73,15 @@ void StudentSession::update(const LabState& st, bool still, bool complete) {
     check_.issues = result.issues.lines;
     check_.ready = true;
     checked_ = keys;
-    texture_.upload(check_.width, check_.height, check_.rgba);
+    textureStale_ = true;
 #endif
+}
+
+ui::GpuTexture& StudentSession::heatTexture() {
+    if (!texture_) texture_ = std::make_unique<ui::GpuTexture>();
+    if (textureStale_ && check_.width > 0) texture_->upload(check_.width, check_.height, check_.rgba);
+    textureStale_ = false;
+    return *texture_;
 }
 
 #ifdef LIGHTLAB_HAVE_STUDENT

@@ -7,7 +7,9 @@
 /// inspected pixel. Every number comes from the student library (lightlab_student); the lab only
 /// shows them. Built without that library (LIGHTLAB_HAVE_STUDENT undefined), student mode is
 /// unavailable and says so.
+#include <array>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -67,7 +69,13 @@ public:
     /// the frame must be `complete` (screenshots, state dumps).
     void update(const LabState&, bool still, bool complete);
     const StudentCheck& check() const { return check_; }
-    ui::GpuTexture& heatTexture() { return texture_; }
+    /// The heat map on the GPU (uploaded here, when drawn: the check itself needs no GL context).
+    ui::GpuTexture& heatTexture();
+
+    // Where the UI drew things this frame (window pixels: x, y, w, h; w = 0 when not drawn), for
+    // scripts and the state dump; and the banner's state.
+    std::array<float, 4> bannerRect{}, heatRect{};
+    bool bannerCollapsed = false;
 
 #ifdef LIGHTLAB_HAVE_STUDENT
     /// The student's value of every vector and term next to core's at a pin (nothing for the background).
@@ -85,7 +93,8 @@ private:
     bool on_ = false;
     Keys checked_{};
     StudentCheck check_;
-    ui::GpuTexture texture_;
+    std::unique_ptr<ui::GpuTexture> texture_;  // made when first drawn (an sf::Texture needs a display)
+    bool textureStale_ = false;
 };
 
 }  // namespace lightlab::lab

@@ -26,7 +26,9 @@ namespace {
 std::string environment() { return "LIGHTLAB_SCENES=" + quote(LIGHTLAB_SOURCE_DIR "/scenes") + " "; }
 }  // namespace
 
-int runLab(const std::string& args, const std::string& stderrFile) {
+int runLab(const std::string& args, const std::string& stderrFile) { return runLabWith(LIGHTLAB_BIN, args, stderrFile); }
+
+int runLabWith(const std::string& binary, const std::string& args, const std::string& stderrFile) {
     // xvfb-run -a takes the first free display number from 99 on; several test runs starting at the
     // same moment on one machine can collide there (Xvfb fails to start, or the display vanishes
     // under the lab). So each attempt starts its search somewhere else, and an attempt that failed
@@ -36,7 +38,7 @@ int runLab(const std::string& args, const std::string& stderrFile) {
     for (int attempt = 0; attempt < 8; ++attempt) {
         const int firstDisplay = 100 + int((unsigned(getpid()) * 7u + unsigned(attempt) * 131u) % 800u);
         status = run(environment() + "xvfb-run -a -n " + std::to_string(firstDisplay) + " -s '-screen 0 1600x900x24' " +
-                     quote(LIGHTLAB_BIN) + " " + args + " 2>" + quote(err) + " >/dev/null");
+                     quote(binary) + " " + args + " 2>" + quote(err) + " >/dev/null");
         if (status == 0) break;
         const std::string output = readText(err);
         const bool displayTrouble = output.find("Xvfb failed to start") != std::string::npos ||
@@ -48,8 +50,10 @@ int runLab(const std::string& args, const std::string& stderrFile) {
     return status;
 }
 
-int runCli(const std::string& args, const std::string& stdoutFile) {
-    return run(environment() + quote(LIGHTLAB_BIN) + " " + args + (stdoutFile.empty() ? " >/dev/null" : " >" + quote(stdoutFile)) +
+int runCli(const std::string& args, const std::string& stdoutFile) { return runCliWith(LIGHTLAB_BIN, args, stdoutFile); }
+
+int runCliWith(const std::string& binary, const std::string& args, const std::string& stdoutFile) {
+    return run(environment() + quote(binary) + " " + args + (stdoutFile.empty() ? " >/dev/null" : " >" + quote(stdoutFile)) +
                " 2>/dev/null");
 }
 

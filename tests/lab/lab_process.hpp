@@ -16,8 +16,11 @@ std::string quote(const std::string& s);
 int run(const std::string& command);
 /// `lightlab ARGS` under xvfb-run (a 1600x900x24 screen); stderr goes to `stderrFile` if given.
 int runLab(const std::string& args, const std::string& stderrFile = "");
+/// The same with another build of the lab (student mode's test program with a wrong exercise).
+int runLabWith(const std::string& binary, const std::string& args, const std::string& stderrFile = "");
 /// `lightlab ARGS` without a display (render, shade, ...); stdout to `stdoutFile`.
 int runCli(const std::string& args, const std::string& stdoutFile = "");
+int runCliWith(const std::string& binary, const std::string& args, const std::string& stdoutFile = "");
 /// A fresh file path in the test's temporary folder.
 std::string tempPath(const std::string& name);
 void writeText(const std::string& path, const std::string& text);

@@ -67,6 +67,7 @@ void drawStudentMenuItems(AppContext& ctx) {
 #ifndef LIGHTLAB_HAVE_STUDENT
 
 float drawStudentBanner(AppContext&, const Rect&) { return 0; }
+std::vector<StudentBannerLine> studentBannerLines(const AppContext&) { return {}; }
 void drawStudentTab(AppContext& ctx) { offMessage(ctx); }
 void drawStudentDifference(AppContext& ctx, ImVec2) { offMessage(ctx); }
 std::vector<ValueRow> studentValueRows(const AppContext&, const Pin&) { return {}; }
@@ -114,10 +115,10 @@ void drawComparisonTable(AppContext& ctx, const student::PointComparison& c) {
                                                ImGuiTableFlags_ScrollY))
         return;
     ImGui::TableSetupScrollFreeze(0, 1);
-    ImGui::TableSetupColumn(ctx.tr("student.col_quantity"), ImGuiTableColumnFlags_WidthStretch, 1.1f);
-    ImGui::TableSetupColumn(ctx.tr("student.col_exercise"), ImGuiTableColumnFlags_WidthStretch, 0.35f);
-    ImGui::TableSetupColumn(ctx.tr("student.col_yours"), ImGuiTableColumnFlags_WidthStretch, 1.5f);
-    ImGui::TableSetupColumn(ctx.tr("student.col_core"), ImGuiTableColumnFlags_WidthStretch, 1.5f);
+    ImGui::TableSetupColumn(ctx.tr("student.col_quantity"), ImGuiTableColumnFlags_WidthStretch, 1.0f);
+    ImGui::TableSetupColumn(ctx.tr("student.col_exercise"), ImGuiTableColumnFlags_WidthFixed, ImGui::CalcTextSize("ex00 core ").x);
+    ImGui::TableSetupColumn(ctx.tr("student.col_yours"), ImGuiTableColumnFlags_WidthStretch, 1.4f);
+    ImGui::TableSetupColumn(ctx.tr("student.col_core"), ImGuiTableColumnFlags_WidthStretch, 1.4f);
     ImGui::TableHeadersRow();
     int light = -2;
     for (std::size_t i = 0; i < c.values.size(); ++i) {
@@ -142,13 +143,19 @@ void drawComparisonTable(AppContext& ctx, const student::PointComparison& c) {
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", ctx.tr("student.hint." + v.quantity));
         ImGui::TableSetColumnIndex(1);
         ImGui::TextColored(colour, "%s", v.exercise.c_str());
+        if (!v.implemented) {
+            // Core computed this value (the exercise is missing, failed here, or does not cover this light).
+            ImGui::SameLine(0, 4);
+            ImGui::TextDisabled("%s", ctx.tr("student.core_tag"));
+        }
+        if (!v.note.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", v.note.c_str());
         ImGui::TableSetColumnIndex(2);
         ImGui::PushFont(ctx.fonts.mono);
         ImGui::TextColored(colour, "%s", valueText(v, v.student).c_str());
         ImGui::PopFont();
+        if (!v.note.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", v.note.c_str());
         if (first) ImGui::TextColored(kFirstColour, "%s", ctx.tr("student.first_marker"));
-        else if (!v.implemented) ImGui::TextDisabled("%s", v.note.empty() ? ctx.tr("student.core_marker") : v.note.c_str());
-        else if (!v.note.empty()) ImGui::TextColored(kIssueColour, "%s", v.note.c_str());
+        else if (v.implemented && !v.note.empty()) ImGui::TextColored(kIssueColour, "%s", v.note.c_str());  // NaN
         ImGui::TableSetColumnIndex(3);
         ImGui::PushFont(ctx.fonts.mono);
         ImGui::TextUnformatted(valueText(v, v.reference).c_str());
@@ -159,11 +166,46 @@ void drawComparisonTable(AppContext& ctx, const student::PointComparison& c) {
 
 }  // namespace
 
-float drawStudentBanner(AppContext& ctx, const Rect& area) {
-    static bool collapsed = false;  // one banner per window; the user's choice lasts the session
-    if (!ctx.student.on()) return 0;
+std::vector<StudentBannerLine> studentBannerLines(const AppContext& ctx) {
+    using K = StudentBannerLine::Kind;
+    std::vector<StudentBannerLine> lines;
+    if (!ctx.student.on()) return lines;
     const StudentCheck& check = ctx.student.check();
     const auto missing = ctx.student.missing();
+    lines.push_back({K::Title, ctx.tr("student.banner_title"), ""});
+    if (missing.empty()) {
+        lines.push_back({K::Plain, ctx.tr("student.banner_all"), ""});
+    } else if (missing.size() <= 4) {
+        lines.push_back({K::Plain, format(ctx.tr("student.banner_missing"), {exerciseList(missing)}), ""});
+    } else {
+        // Many still missing (the stubs): the ids keep the banner to one line; their names on hover.
+        std::string ids, names;
+        for (const StudentExercise* e : missing) {
+            ids += (ids.empty() ? "" : ", ") + e->id;
+            names += e->id + "  " + e->title + "  (exercises/" + e->file + ")\n";
+        }
+        lines.push_back({K::Plain, format(ctx.tr("student.banner_missing"), {ids}), names});
+    }
+    const std::size_t differing = check.differingPixels + check.nonFinitePixels;
+    if (!check.ready) lines.push_back({K::Disabled, ctx.tr("student.banner_checking"), ""});
+    else if (differing == 0) lines.push_back({K::Good, format(ctx.tr("student.banner_same"), {ctx.tr(termKey(check.term))}), ""});
+    else
+        lines.push_back({K::Warn, format(ctx.tr("student.banner_differs"), {std::to_string(differing), ctx.tr(termKey(check.term)), num(check.maxDifference)}), ""});
+    if (check.ready && !check.issues.empty()) {
+        lines.push_back({K::Warn, ctx.tr("student.banner_issues"), ""});
+        for (const auto& line : check.issues) lines.push_back({K::Bullet, line, ""});
+        if (check.nonFinitePixels > 0) lines.push_back({K::Warn, ctx.tr("student.banner_magenta"), ""});
+    }
+    return lines;
+}
+
+float drawStudentBanner(AppContext& ctx, const Rect& area) {
+    // Over the 3D view only: the term table and the comparison show core's images of the variants,
+    // and the heat map view shows the same numbers itself.
+    if (!ctx.student.on() || ctx.mainView != MainView::Scene3D) return 0;
+    using K = StudentBannerLine::Kind;
+    bool& collapsed = ctx.student.bannerCollapsed;
+    const StudentCheck& check = ctx.student.check();
     ImGui::SetNextWindowPos(ImVec2(area.min.x + 8, area.min.y + 8));
     ImGui::SetNextWindowSize(ImVec2(area.size.x - 16, 0));
     ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0.08f, 0.17f, 0.32f, 0.92f));
@@ -171,42 +213,38 @@ float drawStudentBanner(AppContext& ctx, const Rect& area) {
     ImGui::PushStyleVar(ImGuiStyleVar_WindowRounding, 4);
     ImGui::Begin("##studentbanner", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoSavedSettings |
                                                  ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav);
-    const std::string pixels = !check.ready ? std::string(ctx.tr("student.diff_checking"))
-                               : check.differingPixels + check.nonFinitePixels == 0
-                                   ? std::string(ctx.tr("student.short_same"))
-                                   : format(ctx.tr("student.short_differs"), {std::to_string(check.differingPixels + check.nonFinitePixels)});
     ImGui::PushTextWrapPos(ImGui::GetWindowContentRegionMax().x - 70);
+    const ImVec4 title(0.75f, 0.85f, 1, 1);
     if (collapsed) {
-        ImGui::TextColored(ImVec4(0.75f, 0.85f, 1, 1), "%s",
-                           format(ctx.tr("student.banner_short"), {std::to_string(missing.size()), std::to_string(ctx.student.exercises().size()), pixels}).c_str());
+        const std::size_t differing = check.differingPixels + check.nonFinitePixels;
+        const std::string pixels = !check.ready ? std::string(ctx.tr("student.diff_checking"))
+                                   : differing == 0 ? std::string(ctx.tr("student.short_same"))
+                                                    : format(ctx.tr("student.short_differs"), {std::to_string(differing)});
+        ImGui::TextColored(title, "%s", format(ctx.tr("student.banner_short"), {std::to_string(ctx.student.missing().size()),
+                                                                                std::to_string(ctx.student.exercises().size()), pixels}).c_str());
     } else {
-        ImGui::TextColored(ImVec4(0.75f, 0.85f, 1, 1), "%s", ctx.tr("student.banner_title"));
-        if (missing.empty()) ImGui::TextUnformatted(ctx.tr("student.banner_all"));
-        else ImGui::TextUnformatted(format(ctx.tr("student.banner_missing"), {exerciseList(missing)}).c_str());
-        if (!check.ready) {
-            ImGui::TextDisabled("%s", ctx.tr("student.banner_checking"));
-        } else if (check.differingPixels + check.nonFinitePixels == 0) {
-            ImGui::TextColored(kSameColour, "%s", format(ctx.tr("student.banner_same"), {ctx.tr(termKey(check.term))}).c_str());
-        } else {
-            ImGui::TextColored(kDiffersColour, "%s", format(ctx.tr("student.banner_differs"),
-                                                            {std::to_string(check.differingPixels + check.nonFinitePixels),
-                                                             ctx.tr(termKey(check.term)), num(check.maxDifference)}).c_str());
-        }
-        if (check.ready && !check.issues.empty()) {
-            ImGui::TextColored(kIssueColour, "%s", ctx.tr("student.banner_issues"));
-            for (const auto& line : check.issues) ImGui::BulletText("%s", line.c_str());
-            if (check.nonFinitePixels > 0) ImGui::TextColored(kIssueColour, "%s", ctx.tr("student.banner_magenta"));
+        for (const auto& line : studentBannerLines(ctx)) {
+            switch (line.kind) {
+                case K::Title: ImGui::TextColored(title, "%s", line.text.c_str()); break;
+                case K::Plain: ImGui::TextUnformatted(line.text.c_str()); break;
+                case K::Good: ImGui::TextColored(kSameColour, "%s", line.text.c_str()); break;
+                case K::Warn: ImGui::TextColored(kDiffersColour, "%s", line.text.c_str()); break;
+                case K::Bullet: ImGui::BulletText("%s", line.text.c_str()); break;
+                case K::Disabled: ImGui::TextDisabled("%s", line.text.c_str()); break;
+            }
+            if (!line.tooltip.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", line.tooltip.c_str());
         }
     }
     ImGui::PopTextWrapPos();
     ImGui::SameLine(ImGui::GetWindowContentRegionMax().x - 60);
     ImGui::SetCursorPosY(ImGui::GetStyle().WindowPadding.y);
     if (ImGui::SmallButton((std::string(ctx.tr(collapsed ? "student.expand" : "student.collapse")) + "##studentbanner").c_str())) collapsed = !collapsed;
-    const float height = ImGui::GetWindowSize().y;
+    const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+    ctx.student.bannerRect = {pos.x, pos.y, size.x, size.y};
     ImGui::End();
     ImGui::PopStyleVar();
     ImGui::PopStyleColor(2);
-    return height + 6;
+    return size.y + 6;
 }
 
 void drawStudentTab(AppContext& ctx) {
@@ -249,6 +287,7 @@ void drawStudentDifference(AppContext& ctx, ImVec2 size) {
     const StudentCheck& check = session.check();
     // Which term's difference: ex10 computes the total on its own, so a wrong ex01 shows only in
     // the diffuse term's map.
+    ImGui::AlignTextToFramePadding();
     ImGui::TextUnformatted(ctx.tr("student.term"));
     ImGui::SameLine();
     ImGui::SetNextItemWidth(120);
@@ -261,14 +300,20 @@ void drawStudentDifference(AppContext& ctx, ImVec2 size) {
     ImGui::TextDisabled("%s", ctx.tr("student.diff_title"));
 
     const float lineHeight = ImGui::GetTextLineHeightWithSpacing();
-    const float legendHeight = lineHeight * 2.4f;
-    const ImVec2 box(size.x, std::max(16.0f, size.y - ImGui::GetFrameHeightWithSpacing() - legendHeight - lineHeight));
+    const float top = ImGui::GetCursorScreenPos().y;
+    const ImVec2 avail(size.x, std::max(16.0f, size.y - ImGui::GetFrameHeightWithSpacing()));
+    // Wide and low (the Images panel): the legend and the numbers beside the image; else below it.
+    const bool beside = avail.x > 2.2f * avail.y;
+    const float legendBlock = lineHeight * 5.5f;
+    const ImVec2 box = beside ? ImVec2(std::min(avail.x * 0.55f, avail.y * float(st.scene.width) / float(std::max(1, st.scene.height))), avail.y)
+                              : ImVec2(avail.x, std::max(16.0f, avail.y - legendBlock));
     const ImVec2 cursor = ImGui::GetCursorScreenPos();
     const Rect drawn = fitImage({cursor, box}, st.scene.width, st.scene.height);
     ImDrawList* dl = ImGui::GetWindowDrawList();
     ImGui::SetCursorScreenPos(drawn.min);
     ImGui::InvisibleButton("##heatmap", drawn.size);
     const bool hovered = ImGui::IsItemHovered(), clicked = ImGui::IsItemClicked(ImGuiMouseButton_Left);
+    session.heatRect = {drawn.min.x, drawn.min.y, drawn.size.x, drawn.size.y};
     if (session.heatTexture().valid()) {
         dl->AddImage(session.heatTexture().id(), drawn.min, drawn.max());
         if (!check.ready) dl->AddRectFilled(drawn.min, drawn.max(), IM_COL32(0, 0, 0, 120));  // stale: dimmed until checked again
@@ -298,11 +343,24 @@ void drawStudentDifference(AppContext& ctx, ImVec2 size) {
             if (clicked) pinPixel(st, p->first, p->second, ImGui::GetIO().KeyShift);
         }
     }
-    ImGui::SetCursorScreenPos(ImVec2(cursor.x, drawn.max().y + 4));
 
-    // The legend: heatColor's scale, one decade per step, then NaN and background.
+    // The pins, numbered as in the 3D view.
+    for (int i = 0; i < int(st.pins.size()); ++i) {
+        const Pin& pin = st.pins[std::size_t(i)];
+        const ImVec2 c = screenOfScenePixel(st.scene, drawn, pin.px, pin.py);
+        const ImU32 colour = i == st.selectedPin ? highlightColor() : IM_COL32(255, 255, 255, 230);
+        dl->AddCircle(c, 6, colour, 0, 2);
+        drawLabel(dl, ImVec2(c.x + 7, c.y + 1), colour, "#" + std::to_string(i + 1));
+    }
+
+    // The legend: heatColor's scale, one decade per step, then NaN and background; the numbers.
+    const float columnX = beside ? drawn.max().x + 16 : cursor.x;
+    const float columnWidth = beside ? cursor.x + size.x - columnX : size.x;
+    ImGui::SetCursorScreenPos(ImVec2(columnX, beside ? top : drawn.max().y + 6));
+    ImGui::BeginGroup();
+    ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + columnWidth);
     const ImVec2 at = ImGui::GetCursorScreenPos();
-    const float barWidth = std::min(360.0f, size.x * 0.5f), barHeight = 10;
+    const float barWidth = std::min(300.0f, columnWidth - 8), barHeight = 12;
     constexpr int kSteps = 60;
     for (int k = 0; k < kSteps; ++k) {
         const double d = std::pow(10.0, -5.0 + 5.0 * (k + 0.5) / kSteps);
@@ -310,24 +368,32 @@ void drawStudentDifference(AppContext& ctx, ImVec2 size) {
         dl->AddRectFilled(ImVec2(at.x + barWidth * float(k) / kSteps, at.y), ImVec2(at.x + barWidth * float(k + 1) / kSteps + 0.5f, at.y + barHeight),
                           IM_COL32(c[0], c[1], c[2], 255));
     }
-    const char* decades[6] = {"≤1e-5", "1e-4", "1e-3", "1e-2", "1e-1", "≥1"};
+    const char* decades[6] = {"1e-5", "1e-4", "1e-3", "1e-2", "1e-1", "≥1"};
     for (int k = 0; k <= 5; ++k) {
         const float x = at.x + barWidth * float(k) / 5;
         const float w = ImGui::CalcTextSize(decades[k]).x;
         dl->AddText(ImVec2(std::clamp(x - w / 2, at.x, at.x + barWidth - w), at.y + barHeight + 1), ImGui::GetColorU32(ImGuiCol_Text), decades[k]);
     }
-    auto swatch = [&](float x, std::array<std::uint8_t, 3> c, const char* label) {
-        dl->AddRectFilled(ImVec2(x, at.y), ImVec2(x + 14, at.y + barHeight), IM_COL32(c[0], c[1], c[2], 255));
-        dl->AddText(ImVec2(x + 18, at.y - 3), ImGui::GetColorU32(ImGuiCol_Text), label);
+    ImGui::Dummy(ImVec2(barWidth, barHeight + lineHeight));
+    auto swatch = [&](std::array<std::uint8_t, 3> c, const char* label) {
+        const ImVec2 p = ImGui::GetCursorScreenPos();
+        const float h = ImGui::GetTextLineHeight();
+        dl->AddRectFilled(ImVec2(p.x, p.y + 2), ImVec2(p.x + 14, p.y + h - 2), IM_COL32(c[0], c[1], c[2], 255));
+        ImGui::Dummy(ImVec2(18, h));
+        ImGui::SameLine(0, 2);
+        ImGui::TextUnformatted(label);
     };
-    swatch(at.x + barWidth + 16, student::heatColor(std::nan("")), ctx.tr("student.legend_nan"));
-    swatch(at.x + barWidth + 90, {40, 40, 40}, ctx.tr("student.legend_background"));
-    ImGui::Dummy(ImVec2(size.x, legendHeight - lineHeight * 0.6f));
+    swatch(student::heatColor(std::nan("")), ctx.tr("student.legend_nan"));
+    ImGui::SameLine(0, 16);
+    swatch({40, 40, 40}, ctx.tr("student.legend_background"));
     if (check.ready)
         ImGui::TextWrapped("%s", format(ctx.tr("student.diff_stats"), {num(check.maxDifference), std::to_string(check.differingPixels),
                                                                        std::to_string(check.coveredPixels), std::to_string(check.nonFinitePixels)}).c_str());
     else
         ImGui::TextDisabled("%s", ctx.tr("student.diff_checking"));
+    ImGui::TextDisabled("%s", ctx.tr("student.diff_hint"));
+    ImGui::PopTextWrapPos();
+    ImGui::EndGroup();
 }
 
 std::vector<ValueRow> studentValueRows(const AppContext& ctx, const Pin& pin) {

@@ -2,6 +2,7 @@
 /// \file student_panel.hpp
 /// Student mode's UI (issue 4; the numbers come from student_session.hpp): the banner above the big
 /// area, the inspector's tab "Yours vs core", the heat map of |yours − core|, the menu item.
+#include <string>
 #include <vector>
 
 #include "../app_context.hpp"
@@ -17,6 +18,13 @@ void drawStudentMenuItems(AppContext&);
 /// The banner at the top of `area` in student mode; returns its height (0 when off), so the error
 /// banner goes below it.
 float drawStudentBanner(AppContext&, const Rect& area);
+/// What the banner says, line by line (drawn by drawStudentBanner, written by the state dump).
+struct StudentBannerLine {
+    enum class Kind { Title, Plain, Good, Warn, Bullet, Disabled } kind = Kind::Plain;
+    std::string text;
+    std::string tooltip;
+};
+std::vector<StudentBannerLine> studentBannerLines(const AppContext&);
 /// The inspector's tab: every vector and term, yours next to core's, the first difference marked.
 void drawStudentTab(AppContext&);
 /// The heat map of |yours − core| with its legend and statistics; hovering inspects, a click pins.
