@@ -135,8 +135,19 @@ void drawSolid(AppContext& ctx, const GoniometricLight& light, ImVec2 origin, fl
 
     const DistributionMesh mesh = distributionMesh(light.table, 24, 48);
     const double peak = std::max(mesh.maxIntensity, 1e-12);
-    const ImVec2 c(origin.x + side / 2, origin.y + side / 2);
-    const float scale = float((side / 2 - 14) / peak);
+    // Fit what is seen (the projection's bounding box, centred), not the peak: a down-light's lobe
+    // fills the view instead of its lower half. The light itself sits at c.
+    double x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+    for (const Vec3& p : mesh.points) {
+        const Vec3 w = lightFrameToWorld(light, p);
+        x0 = std::min(x0, glm::dot(w, right));
+        x1 = std::max(x1, glm::dot(w, right));
+        y0 = std::min(y0, glm::dot(w, up));
+        y1 = std::max(y1, glm::dot(w, up));
+    }
+    const double extent = std::max({x1 - x0, y1 - y0, 1e-12}) / 2;
+    const float scale = float((side / 2 - 16) / extent);
+    const ImVec2 c(origin.x + side / 2 - float((x0 + x1) / 2) * scale, origin.y + side / 2 + float((y0 + y1) / 2) * scale);
     dl->AddRectFilled(origin, ImVec2(origin.x + side, origin.y + side), IM_COL32(16, 16, 20, 255), 4);
     struct P { ImVec2 s; double depth; };
     std::vector<P> pts(mesh.points.size());
@@ -158,7 +169,7 @@ void drawSolid(AppContext& ctx, const GoniometricLight& light, ImVec2 origin, fl
         for (int i = 0; i < mesh.thetaSteps; ++i) segment(mesh.index(i, j), mesh.index(i + 1, j));
     // The light's frame: its axis (θ = 0) and the C0 and C90 directions, the planes of the diagram.
     auto axisArrow = [&](const Vec3& local, ImU32 colour, const char* label) {
-        const Vec3 w = lightFrameToWorld(light, local) * (peak * 1.0);
+        const Vec3 w = lightFrameToWorld(light, local) * (extent * 0.9);
         const ImVec2 tip(c.x + float(glm::dot(w, right)) * scale, c.y - float(glm::dot(w, up)) * scale);
         drawArrow(dl, c, tip, colour, 1.5f);
         drawLabel(dl, ImVec2(tip.x + 3, tip.y - 7), colour, label);
@@ -170,8 +181,9 @@ void drawSolid(AppContext& ctx, const GoniometricLight& light, ImVec2 origin, fl
         axisArrow(Vec3(std::cos(phi), std::sin(phi), 0), kPlaneColour[i], label);
     }
     axisArrow(Vec3(0, 0, 1), IM_COL32(255, 255, 255, 255), "θ=0");
-    dl->AddText(ImVec2(origin.x + 4, origin.y + 4), kGridText, ctx.tr("photometry.solid"));
-    dl->AddText(ImVec2(origin.x + 4, origin.y + side - 16), kGridText, ctx.tr("photometry.solid_drag"));
+    dl->AddCircleFilled(c, 3, IM_COL32(255, 255, 255, 255));
+    const std::string caption = std::string(ctx.tr("photometry.solid")) + " · " + ctx.tr("photometry.solid_drag");
+    dl->AddText(ImVec2(origin.x + 4, origin.y + side - 16), kGridText, caption.c_str());
     if (hovered) ImGui::SetTooltip("%s", ctx.tr("photometry.solid_tip"));
     ui.solidCentre = c;
 }
