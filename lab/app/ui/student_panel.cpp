@@ -186,11 +186,13 @@ std::vector<StudentBannerLine> studentBannerLines(const AppContext& ctx) {
         }
         lines.push_back({K::Plain, format(ctx.tr("student.banner_missing"), {ids}), names});
     }
-    const std::size_t differing = check.differingPixels + check.nonFinitePixels;
+    // Finite differences here; NaN pixels get their own line below, with the problems.
     if (!check.ready) lines.push_back({K::Disabled, ctx.tr("student.banner_checking"), ""});
-    else if (differing == 0) lines.push_back({K::Good, format(ctx.tr("student.banner_same"), {ctx.tr(termKey(check.term))}), ""});
-    else
-        lines.push_back({K::Warn, format(ctx.tr("student.banner_differs"), {std::to_string(differing), ctx.tr(termKey(check.term)), num(check.maxDifference)}), ""});
+    else if (check.differingPixels + check.nonFinitePixels == 0)
+        lines.push_back({K::Good, format(ctx.tr("student.banner_same"), {ctx.tr(termKey(check.term))}), ""});
+    else if (check.differingPixels > 0)
+        lines.push_back({K::Warn, format(ctx.tr("student.banner_differs"), {std::to_string(check.differingPixels), ctx.tr(termKey(check.term)),
+                                                                            num(check.maxDifference)}), ""});
     if (check.ready && !check.issues.empty()) {
         lines.push_back({K::Warn, ctx.tr("student.banner_issues"), ""});
         for (const auto& line : check.issues) lines.push_back({K::Bullet, line, ""});
