@@ -38,8 +38,8 @@ endif()
 # wrong file of the grader's submissions (the cutoff angle passed to std::cos in degrees: the spot's
 # cone shrinks from 25° to about 7.6°). Only main.cpp and the thirteen small exercise files are
 # compiled again; the student bridge's objects are shared with lightlab.
-if(TARGET lightlab_student_bridge AND EXISTS ${CMAKE_SOURCE_DIR}/solutions AND XVFB_RUN)
-  set(_wrong ${CMAKE_SOURCE_DIR}/tests/grading/submissions/wrong/ex08_degrees_as_radians/ex08_spot_factor.cpp)
+set(_wrong ${CMAKE_SOURCE_DIR}/tests/grading/submissions/wrong/ex08_degrees_as_radians/ex08_spot_factor.cpp)
+if(TARGET lightlab_student_bridge AND EXISTS ${CMAKE_SOURCE_DIR}/solutions AND EXISTS ${_wrong} AND XVFB_RUN)
   file(READ ${CMAKE_SOURCE_DIR}/exercises/manifest.json _manifest_json)
   string(JSON _count LENGTH "${_manifest_json}" exercises)
   math(EXPR _last "${_count} - 1")

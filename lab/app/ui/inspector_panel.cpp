@@ -53,7 +53,8 @@ void drawValueTable(AppContext& ctx, const std::vector<ValueRow>& rows, const st
         return;
     ImGui::TableSetupScrollFreeze(0, 1);
     ImGui::TableSetupColumn(ctx.tr("values.quantity"), ImGuiTableColumnFlags_WidthStretch, 0.9f);
-    ImGui::TableSetupColumn(ctx.tr("values.value"), ImGuiTableColumnFlags_WidthStretch, 1.6f);
+    // Next to the student's column (student mode) these are core's values: say so.
+    ImGui::TableSetupColumn(second ? ctx.tr("student.col_core") : ctx.tr("values.value"), ImGuiTableColumnFlags_WidthStretch, 1.6f);
     if (second) ImGui::TableSetupColumn(secondTitle, ImGuiTableColumnFlags_WidthStretch, 1.6f);
     ImGui::TableHeadersRow();
     ImGui::PushFont(ctx.fonts.mono);
