@@ -76,11 +76,14 @@ std::pair<int, int> windowPixel(const Json& rect, const Json& sceneSize, int px,
 
 TEST_CASE("student mode with the stubs names every exercise in its banner and shows core's image", "[lab][xvfb][student]") {
     const std::string dumpFile = tempPath("student_stubs.json"), shotFile = tempPath("student_stubs.png");
+    const std::string offFile = tempPath("student_stubs_off.json");
     std::remove(dumpFile.c_str());
+    std::remove(offFile.c_str());
     REQUIRE(runScriptWith(LIGHTLAB_BIN, "student_stubs",
                           {act("set_preset", {{"name", "spot-light"}}), act("pin", {{"x", 320}, {"y", 300}, {"follow_mouse", false}}),
-                           act("dump_state", {{"file", dumpFile}}), act("screenshot", {{"file", shotFile}}), act("quit")},
-                          "--student") == 0);  // --student on the command line
+                           act("dump_state", {{"file", dumpFile}}), act("screenshot", {{"file", shotFile}}),
+                           act("key", {{"key", "S"}}), act("dump_state", {{"file", offFile}}), act("quit")},
+                          "--student") == 0);  // --student on the command line, the key S turns it off
     const Json dump = readJson(dumpFile);
     const Json& s = dump["student"];
     REQUIRE(s["available"] == true);
@@ -124,6 +127,12 @@ TEST_CASE("student mode with the stubs names every exercise in its banner and sh
     const std::string reference = tempPath("student_stubs_core.png");
     REQUIRE(runCli("render spot-light -o " + quote(reference) + " --size " + std::to_string(v.w) + "x" + std::to_string(v.h)) == 0);
     CHECK(matchBelowBanner(readPng(shotFile), dump, readPng(reference)) > 0.95);
+
+    // S again: student mode off, core's usual path shades the view again, no banner.
+    const Json off = readJson(offFile);
+    CHECK(off["student"]["on"] == false);
+    CHECK(off["render"]["impl"] != "student");
+    CHECK_FALSE(off["student"].contains("banner"));
 }
 
 #ifdef LIGHTLAB_WRONG_STUDENT_BIN
