@@ -206,9 +206,12 @@ float drawStudentBanner(AppContext& ctx, const Rect& area) {
     // and the heat map view shows the same numbers itself.
     if (!ctx.student.on() || ctx.mainView != MainView::Scene3D) return 0;
     using K = StudentBannerLine::Kind;
+    // In presentation mode one line, below the preset's title and description (which fill the top).
+    const bool presentation = ctx.state.presentation;
     bool& collapsed = ctx.student.bannerCollapsed;
+    const bool oneLine = collapsed || presentation;
     const StudentCheck& check = ctx.student.check();
-    ImGui::SetNextWindowPos(ImVec2(area.min.x + 8, area.min.y + 8));
+    ImGui::SetNextWindowPos(ImVec2(area.min.x + 8, area.min.y + (presentation ? 110 : 8)));
     ImGui::SetNextWindowSize(ImVec2(area.size.x - 16, 0));
     ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0.08f, 0.17f, 0.32f, 0.92f));
     ImGui::PushStyleColor(ImGuiCol_Border, ImVec4(0.45f, 0.65f, 1.0f, 1));
@@ -217,7 +220,7 @@ float drawStudentBanner(AppContext& ctx, const Rect& area) {
                                                  ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav);
     ImGui::PushTextWrapPos(ImGui::GetWindowContentRegionMax().x - 70);
     const ImVec4 title(0.75f, 0.85f, 1, 1);
-    if (collapsed) {
+    if (oneLine) {
         const std::size_t differing = check.differingPixels + check.nonFinitePixels;
         const std::string pixels = !check.ready ? std::string(ctx.tr("student.diff_checking"))
                                    : differing == 0 ? std::string(ctx.tr("student.short_same"))
@@ -238,9 +241,12 @@ float drawStudentBanner(AppContext& ctx, const Rect& area) {
         }
     }
     ImGui::PopTextWrapPos();
-    ImGui::SameLine(ImGui::GetWindowContentRegionMax().x - 60);
-    ImGui::SetCursorPosY(ImGui::GetStyle().WindowPadding.y);
-    if (ImGui::SmallButton((std::string(ctx.tr(collapsed ? "student.expand" : "student.collapse")) + "##studentbanner").c_str())) collapsed = !collapsed;
+    if (!presentation) {
+        ImGui::SameLine(ImGui::GetWindowContentRegionMax().x - 60);
+        ImGui::SetCursorPosY(ImGui::GetStyle().WindowPadding.y);
+        if (ImGui::SmallButton((std::string(ctx.tr(collapsed ? "student.expand" : "student.collapse")) + "##studentbanner").c_str()))
+            collapsed = !collapsed;
+    }
     const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
     ctx.student.bannerRect = {pos.x, pos.y, size.x, size.y};
     ImGui::End();
