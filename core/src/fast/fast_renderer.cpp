@@ -27,10 +27,28 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
 /// One worker's buffers, reused from span to span and frame to frame.
 struct Scratch {
     SpanWork work;
-    AlignedFloats r, g, b, ex, ey, ez, ne;
-    std::vector<std::uint32_t> packed;
+    AlignedFloats r, g, b;
+    std::vector<std::uint32_t, CacheLineAllocator<std::uint32_t>> packed;
+    bool packedReady = false;  // the kernel wrote `packed` itself (else r, g, b hold the span)
     std::size_t shaded = 0, culled = 0, scalarPixelLights = 0;
 };
+
+/// Copies n pixels (4 bytes each) into the image: 32-byte pieces and then the rest, which the compiler
+/// inlines as vector moves (a library memcpy per run of at most a tile's width costs more than the copy).
+inline void copyPixels(std::uint8_t* dst, const std::uint32_t* src, std::uint32_t n) {
+    for (; n >= 8; n -= 8, dst += 32, src += 8) std::memcpy(dst, src, 32);
+    if (n & 4) {
+        std::memcpy(dst, src, 16);
+        dst += 16;
+        src += 4;
+    }
+    if (n & 2) {
+        std::memcpy(dst, src, 8);
+        dst += 8;
+        src += 2;
+    }
+    if (n & 1) std::memcpy(dst, src, 4);
+}
 
 }  // namespace
 
@@ -54,19 +72,18 @@ struct FastRenderer::Impl {
         scratch.resize(threads);
     }
 
-    /// Shade one span into the worker's r, g, b (linear, before the display step).
-    void shadeSpan(const Scene& scene, const Span& span, Scratch& s) {
+    /// Shade one span into the worker's r, g, b (linear, before the display step), or, when
+    /// displayMode ≥ 0 and nothing is to be added after the SIMD kernel, straight into its packed
+    /// RGBA (s.packedReady).
+    void shadeSpan(const Scene& scene, const Span& span, Scratch& s, int displayMode) {
         const std::size_t n = std::max<std::size_t>(span.paddedCount, 1);
         if (s.r.size() < n) {
             s.r.resize(n);
             s.g.resize(n);
             s.b.resize(n);
-            s.ex.resize(n);
-            s.ey.resize(n);
-            s.ez.resize(n);
-            s.ne.resize(n);
             s.packed.resize(n);
         }
+        s.packedReady = false;
         setupSpan(scene, plan, geometry, span, s.work);
         if (s.work.scalarOnly) {
             s.scalarPixelLights += shadeSpanScalar(scene, plan, *hitsInUse, geometry, span, s.r.data(), s.g.data(), s.b.data());
@@ -83,10 +100,9 @@ struct FastRenderer::Impl {
         k.outR = s.r.data();
         k.outG = s.g.data();
         k.outB = s.b.data();
-        k.ex = s.ex.data();
-        k.ey = s.ey.data();
-        k.ez = s.ez.data();
-        k.ne = s.ne.data();
+        s.packedReady = displayMode >= 0 && s.work.scalarLights.empty();
+        k.packed = s.packedReady ? s.packed.data() : nullptr;
+        k.displayMode = displayMode;
         kernel::shadeSpan(target, k);
         s.shaded += s.work.lights.size();
         s.culled += std::size_t(s.work.culled);
@@ -95,7 +111,7 @@ struct FastRenderer::Impl {
     }
 
     template <class Output>
-    void frame(const Scene& scene, Term term, const FastOptions& options, FrameStats& stats, Output&& output) {
+    void frame(const Scene& scene, Term term, const FastOptions& options, FrameStats& stats, int displayMode, Output&& output) {
         if (!hasGeometry) throw std::logic_error("FastRenderer: no geometry (call setGeometry first)");
         if (scene.objects.empty() && geometry.coveredPixels > 0)
             throw std::invalid_argument("fast path: the hit buffer covers objects the scene does not have");
@@ -111,7 +127,7 @@ struct FastRenderer::Impl {
         pool->run(geometry.spans.size(), [&](std::size_t i, unsigned worker) {
             const Span& span = geometry.spans[i];
             Scratch& s = scratch[worker];
-            shadeSpan(scene, span, s);
+            shadeSpan(scene, span, s, displayMode);
             output(span, s);
         });
         stats.shadeSeconds = secondsSince(t1);
@@ -155,7 +171,7 @@ void FastRenderer::shadeLinear(const Scene& scene, Term term, std::vector<Color>
     out.resize(std::size_t(g.width) * std::size_t(g.height));
     for (const PixelRun& run : g.backgroundRuns)
         std::fill_n(out.begin() + run.imageIndex, run.length, scene.background);
-    impl_->frame(scene, term, options_, stats_, [&](const Span& span, const Scratch& s) {
+    impl_->frame(scene, term, options_, stats_, -1, [&](const Span& span, const Scratch& s) {
         std::uint32_t k = 0;
         for (std::uint32_t r = 0; r < span.runCount; ++r) {
             const PixelRun& run = g.runs[span.firstRun + r];
@@ -179,13 +195,14 @@ void FastRenderer::shadeRgba8(const Scene& scene, Term term, std::vector<std::ui
     for (const PixelRun& run : g.backgroundRuns)
         std::memcpy(image + 4 * std::size_t(run.imageIndex), row.data(), std::size_t(run.length) * 4);
     const int displayMode = scene.display == DisplayMode::PreserveHue ? 1 : 0;
-    impl_->frame(scene, term, options_, stats_, [&](const Span& span, Scratch& s) {
-        kernel::finishRgba8(impl_->target, s.r.data(), s.g.data(), s.b.data(), span.paddedCount, displayMode,
-                            s.packed.data());
+    impl_->frame(scene, term, options_, stats_, displayMode, [&](const Span& span, Scratch& s) {
+        if (!s.packedReady)
+            kernel::finishRgba8(impl_->target, s.r.data(), s.g.data(), s.b.data(), span.paddedCount, displayMode,
+                                s.packed.data());
         std::uint32_t k = 0;
         for (std::uint32_t r = 0; r < span.runCount; ++r) {
             const PixelRun& run = g.runs[span.firstRun + r];
-            std::memcpy(image + 4 * std::size_t(run.imageIndex), s.packed.data() + k, run.length * sizeof(std::uint32_t));
+            copyPixels(image + 4 * std::size_t(run.imageIndex), s.packed.data() + k, run.length);
             k += run.length;
         }
     });

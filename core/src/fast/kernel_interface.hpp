@@ -58,9 +58,11 @@ struct Span {
     std::int32_t rsqrtNewton = 0;     ///< Approximations::rsqrtNewton
     const Light* lights = nullptr;
     std::int32_t directionalConstH = 0, directional = 0, point = 0, spot = 0;
-    float *outR = nullptr, *outG = nullptr, *outB = nullptr;  ///< linear RGB, count entries
-    /// Scratch of count entries each: e and n·e per pixel (written by the kernel itself).
-    float *ex = nullptr, *ey = nullptr, *ez = nullptr, *ne = nullptr;
+    /// Output, count entries: packed 8-bit RGBA after the display step when `packed` is set
+    /// (nothing else is to be added to the span), else linear RGB in outR, outG, outB.
+    float *outR = nullptr, *outG = nullptr, *outB = nullptr;
+    std::uint32_t* packed = nullptr;
+    std::int32_t displayMode = 0;     ///< for `packed`: 0 = clamp, 1 = preserve hue
 };
 
 /// Which compiled instruction set runs the kernels.

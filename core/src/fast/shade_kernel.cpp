@@ -4,14 +4,24 @@
 //
 // The model (DESIGN section 1), per pixel and light j:
 //   I = r_d ∘ I_a + Σ_j f_j ∘ ( r_d max(0, n·l_j) + r_s S_j ),   f_j = I_j · att_j · spot_j
-// rewritten exactly so that every light costs one square root and one division:
+// rewritten exactly so that every positional light costs one square root and one division:
 //   L = p_j − x, d = |L|, den = kc + kl d + kq d²           (att = 1/den)
 //   n·l = n·L / d,  att · n·l = n·L / (d · den)             (one reciprocal ...)
 //   Blinn-Phong, with h·h = 2 + 2 l·e for unit l, e and n·h taken from n·l + n·e before normalising:
-//     (n·h)² = (n·L + (n·e) d)² / (2 d (d + L·e))          (... of the product of both denominators)
+//     (n·h)² = (n·L + (n·e) d)² / |L + d e|²               (... of the product of both denominators)
 //   Phong: r·e = 2 (n·l)(n·e) − l·e                        (no r vector)
 //   spot: cos α = −axis·L / d, inside when −axis·L ≥ cos Θ · d (no division for the test)
 // Powers with integer exponents go by repeated squaring; (n·h)^q = ((n·h)²)^(q/2).
+//
+// Structure (docs/performance.md, "How a frame is shaded"): the span is cut into groups of
+// kGroupPixels pixels (a few SIMD blocks). A group's colour sums and its eye vectors live in a small
+// array on the stack (always in the L1 cache), and the group is shaded light by light. A positional
+// light's work over the group is split into three phases (the lecture's hint: "split the light loop
+// into phases so that independent work overlaps"): geometry and the square root for every block of
+// the group, then the division for every block, then powers and sums. A square root or division
+// takes ~12–20 cycles; issued back to back for the group's blocks they keep the divider busy while
+// the multiply-add units work on the other phases, and no instruction waits long in the scheduler.
+// The group's colours leave the kernel once, as 8-bit RGBA where nothing else is to be added.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "shade_kernel.cpp"
 #include "hwy/foreach_target.h"  // IWYU pragma: keep
@@ -23,143 +33,101 @@ HWY_BEFORE_NAMESPACE();
 namespace lightlab::fast::kernel {
 namespace HWY_NAMESPACE {
 
-/// The span's arrays as local restrict pointers: the stores to the colours cannot change the
-/// pointers or the count (without this the compiler reloads them after every store).
-struct Arrays {
-    std::size_t count;
+/// Pixels shaded light by light together: enough SIMD blocks that one light's square roots and
+/// divisions overlap each other, few enough that the group's arrays stay in the L1 cache.
+constexpr std::size_t kGroupPixels = 128;
+static_assert(kGroupPixels % 16 == 0, "a group is whole SIMD blocks of every target (spans are padded to 16)");
+
+/// A group's per-pixel values that do not depend on the light, and its colour sums
+/// (plain floats: SVE vectors cannot be members).
+struct Group {
+    HWY_ALIGN float r[kGroupPixels], g[kGroupPixels], b[kGroupPixels];
+    HWY_ALIGN float ex[kGroupPixels], ey[kGroupPixels], ez[kGroupPixels];  // e, unit, toward the eye
+    HWY_ALIGN float ne[kGroupPixels];  // n·e
+};
+
+/// What the phases of one positional light hand on, per pixel of the group.
+struct LightStage {
+    HWY_ALIGN float nL[kGroupPixels];          // n·L, 0 where the pixel is not lit
+    HWY_ALIGN float d2[kGroupPixels];          // |L|²
+    HWY_ALIGN float dist[kGroupPixels];        // d
+    HWY_ALIGN float Lx[kGroupPixels], Ly[kGroupPixels], Lz[kGroupPixels];  // L (handed on: a store is cheaper than a subtraction)
+    HWY_ALIGN float minusAxisL[kGroupPixels];  // spot: −axis·L = cos α · d
+    HWY_ALIGN float attOverDist[kGroupPixels]; // att / d
+    HWY_ALIGN float base[kGroupPixels];        // (n·h)² (Blinn-Phong) or r·e (Phong), clamped
+    HWY_ALIGN float cosAlpha[kGroupPixels];    // spot: cos α, clamped
+    bool active[kGroupPixels];                 // per block: some pixel is lit (else the block is skipped)
+};
+
+/// colours += (I ∘ r_d) w_d + (I ∘ r_s) w_s for the block at j.
+template <bool kSpecular>
+HWY_INLINE void AddLight(Group& grp, std::size_t j, const Light& light, VF wd, VF ws) {
+    const DF d;
+    VF r = hn::MulAdd(hn::Set(d, light.diffuseColor[0]), wd, hn::Load(d, grp.r + j));
+    VF g = hn::MulAdd(hn::Set(d, light.diffuseColor[1]), wd, hn::Load(d, grp.g + j));
+    VF b = hn::MulAdd(hn::Set(d, light.diffuseColor[2]), wd, hn::Load(d, grp.b + j));
+    if constexpr (kSpecular) {
+        r = hn::MulAdd(hn::Set(d, light.specularColor[0]), ws, r);
+        g = hn::MulAdd(hn::Set(d, light.specularColor[1]), ws, g);
+        b = hn::MulAdd(hn::Set(d, light.specularColor[2]), ws, b);
+    }
+    hn::Store(r, d, grp.r + j);
+    hn::Store(g, d, grp.g + j);
+    hn::Store(b, d, grp.b + j);
+}
+
+/// The group's pixel pointers (the span's arrays from the group's first pixel).
+struct Pixels {
     const float* HWY_RESTRICT x;
     const float* HWY_RESTRICT y;
     const float* HWY_RESTRICT z;
     const float* HWY_RESTRICT nx;
     const float* HWY_RESTRICT ny;
     const float* HWY_RESTRICT nz;
-    float* HWY_RESTRICT r;
-    float* HWY_RESTRICT g;
-    float* HWY_RESTRICT b;
-    float* HWY_RESTRICT ex;
-    float* HWY_RESTRICT ey;
-    float* HWY_RESTRICT ez;
-    float* HWY_RESTRICT ne;
-    explicit Arrays(const Span& s)
-        : count(s.count), x(s.x), y(s.y), z(s.z), nx(s.nx), ny(s.ny), nz(s.nz), r(s.outR), g(s.outG), b(s.outB),
-          ex(s.ex), ey(s.ey), ez(s.ez), ne(s.ne) {}
+    std::size_t count;  // a multiple of the lanes
 };
 
-/// A light's colours, copied out of the Light so that the compiler sees they cannot change while
-/// the pass stores colours (it then broadcasts them once). Plain floats: SVE vectors cannot be members.
-struct LightColors {
-    float dr, dg, db, sr, sg, sb;
-    explicit LightColors(const Light& light)
-        : dr(light.diffuseColor[0]), dg(light.diffuseColor[1]), db(light.diffuseColor[2]),
-          sr(light.specularColor[0]), sg(light.specularColor[1]), sb(light.specularColor[2]) {}
-};
-
-/// Adds one light's share to the span's colours: out += (I ∘ r_d) w_d + (I ∘ r_s) w_s.
-template <bool kSpecular>
-HWY_INLINE void Accumulate(const Arrays& a, std::size_t i, const LightColors& c, VF wd, VF ws) {
-    const DF d;
-    VF r = hn::MulAdd(hn::Set(d, c.dr), wd, hn::Load(d, a.r + i));
-    VF g = hn::MulAdd(hn::Set(d, c.dg), wd, hn::Load(d, a.g + i));
-    VF b = hn::MulAdd(hn::Set(d, c.db), wd, hn::Load(d, a.b + i));
-    if constexpr (kSpecular) {
-        r = hn::MulAdd(hn::Set(d, c.sr), ws, r);
-        g = hn::MulAdd(hn::Set(d, c.sg), ws, g);
-        b = hn::MulAdd(hn::Set(d, c.sb), ws, b);
-    }
-    hn::Store(r, d, a.r + i);
-    hn::Store(g, d, a.g + i);
-    hn::Store(b, d, a.b + i);
-}
-
-// Software pipelining (the lecture's hint: "split the light loop into phases so that independent
-// work overlaps"). A positional light's pass runs in three stages per block of pixels:
-//   1. geometry and the square root,   2. the division,   3. powers, masks and sums,
-// and step s issues stage 1 of block s, stage 2 of block s − kLag and stage 3 of block s − 2 kLag.
-// The stages hand their values over through a small ring of buffers. Each stage's inputs are long
-// ready when it is issued, so the processor's scheduler is not filled with work waiting on a square
-// root or division (each ~20 cycles), and the divider and the multiply-add units stay busy together.
-// Without this the same code runs at about half the speed (docs/performance.md).
-constexpr std::size_t kLag = 4;           // blocks between stages
-constexpr std::size_t kRing = 16;         // blocks kept (a power of two > 2 kLag)
-constexpr std::size_t kStageLanes = 16;   // = kMaxLanes, the most floats per block
-
-HWY_INLINE std::size_t Slot(std::size_t block) { return (block & (kRing - 1)) * kStageLanes; }
-
-/// e and n·e per pixel (they do not depend on the light), and the colours start at r_d ∘ I_a.
-template <bool kApproximate>
-HWY_NOINLINE void PreparePixels(const Span& span, bool needEye) {
-    const DF d;
-    const Arrays a(span);
-    const std::size_t N = hn::Lanes(d);
-    const VF zero = hn::Zero(d);
-    const VF ar = hn::Set(d, span.ambient[0]), ag = hn::Set(d, span.ambient[1]), ab = hn::Set(d, span.ambient[2]);
-    const VF eyeX = hn::Set(d, span.eye[0]), eyeY = hn::Set(d, span.eye[1]), eyeZ = hn::Set(d, span.eye[2]);
-    const VF fbX = hn::Set(d, span.fallbackEye[0]), fbY = hn::Set(d, span.fallbackEye[1]), fbZ = hn::Set(d, span.fallbackEye[2]);
-    const bool atInfinity = span.eyeAtInfinity != 0;
-    for (std::size_t i = 0; i < a.count; i += N) {
-        hn::Store(ar, d, a.r + i);
-        hn::Store(ag, d, a.g + i);
-        hn::Store(ab, d, a.b + i);
-    }
-    if (!needEye) return;
-    if (atInfinity) {
-        for (std::size_t i = 0; i < a.count; i += N) {
-            hn::Store(eyeX, d, a.ex + i);
-            hn::Store(eyeY, d, a.ey + i);
-            hn::Store(eyeZ, d, a.ez + i);
-            hn::Store(Dot3(hn::Load(d, a.nx + i), hn::Load(d, a.ny + i), hn::Load(d, a.nz + i), eyeX, eyeY, eyeZ), d, a.ne + i);
-        }
-        return;
-    }
-    // e = (eye − x) / |eye − x|, pipelined like the light passes: the square root of block s is
-    // issued with the division of block s − kLag. A pixel at the eye itself takes the camera's
-    // backward axis.
-    HWY_ALIGN float length[kRing * kStageLanes];
-    const std::size_t blocks = a.count / N;
-    for (std::size_t step = 0; step < blocks + kLag; ++step) {
-        if (step < blocks) {
-            const std::size_t i = step * N;
-            const VF Ex = hn::Sub(eyeX, hn::Load(d, a.x + i));
-            const VF Ey = hn::Sub(eyeY, hn::Load(d, a.y + i));
-            const VF Ez = hn::Sub(eyeZ, hn::Load(d, a.z + i));
-            hn::Store(SquareRoot<kApproximate>(Dot3(Ex, Ey, Ez, Ex, Ey, Ez)), d, length + Slot(step));
-        }
-        if (step >= kLag) {
-            const std::size_t block = step - kLag, i = block * N;
-            const VF len = hn::Load(d, length + Slot(block));
-            const MF valid = hn::Gt(len, zero);
-            const VF inv = Reciprocal<kApproximate>(len);
-            const VF ex = hn::IfThenElse(valid, hn::Mul(hn::Sub(eyeX, hn::Load(d, a.x + i)), inv), fbX);
-            const VF ey = hn::IfThenElse(valid, hn::Mul(hn::Sub(eyeY, hn::Load(d, a.y + i)), inv), fbY);
-            const VF ez = hn::IfThenElse(valid, hn::Mul(hn::Sub(eyeZ, hn::Load(d, a.z + i)), inv), fbZ);
-            hn::Store(ex, d, a.ex + i);
-            hn::Store(ey, d, a.ey + i);
-            hn::Store(ez, d, a.ez + i);
-            hn::Store(Dot3(hn::Load(d, a.nx + i), hn::Load(d, a.ny + i), hn::Load(d, a.nz + i), ex, ey, ez), d, a.ne + i);
-        }
-    }
-}
-
-// One pass over the span per light: the iterations are independent, so the processor overlaps the
-// square root and division of one step with the multiply-adds of the next, and every branch inside
-// (the exponent's squaring loop) takes the same way in every step.
-
-/// Every directional light with a constant h, in one pass: no square root, no division and no long
-/// chain, so the colours stay in registers across the lights and n is loaded once per pixel.
+/// e, n·e and the ambient term for the group, and the directional lights with a constant h
+/// (the lecture's remark: light and eye at infinity): no square root, no division, so the colours
+/// stay in registers across those lights and n is loaded once.
 template <SpecularModel kSpecular, bool kApproximate>
-HWY_NOINLINE void DirectionalConstantHPass(const Span& span, const Light* lights, int count) {
+HWY_INLINE void StartGroup(const Span& span, const Pixels& px, Group& grp) {
     const DF d;
-    const Arrays a(span);
     const std::size_t N = hn::Lanes(d);
     const VF zero = hn::Zero(d);
-    const Power power = span.specularPowerOfCos;
-    for (std::size_t i = 0; i < a.count; i += N) {
-        const VF nx = hn::Load(d, a.nx + i), ny = hn::Load(d, a.ny + i), nz = hn::Load(d, a.nz + i);
+    const bool atInfinity = span.eyeAtInfinity != 0;
+    const Power& power = span.specularPowerOfCos;
+    for (std::size_t j = 0; j < px.count; j += N) {
+        const VF nx = hn::Load(d, px.nx + j), ny = hn::Load(d, px.ny + j), nz = hn::Load(d, px.nz + j);
         VF ne = zero;
-        if constexpr (kSpecular == SpecularModel::Phong) ne = hn::Load(d, a.ne + i);
-        VF r = hn::Load(d, a.r + i), g = hn::Load(d, a.g + i), b = hn::Load(d, a.b + i);
-        for (int k = 0; k < count; ++k) {
-            const Light& light = lights[k];
+        if constexpr (kSpecular != SpecularModel::None) {
+            VF ex, ey, ez;
+            if (atInfinity) {
+                ex = hn::Set(d, span.eye[0]);
+                ey = hn::Set(d, span.eye[1]);
+                ez = hn::Set(d, span.eye[2]);
+            } else {
+                // e = (eye − x) / |eye − x|; a pixel at the eye itself takes the camera's backward
+                // axis, as core does.
+                const VF Ex = hn::Sub(hn::Set(d, span.eye[0]), hn::Load(d, px.x + j));
+                const VF Ey = hn::Sub(hn::Set(d, span.eye[1]), hn::Load(d, px.y + j));
+                const VF Ez = hn::Sub(hn::Set(d, span.eye[2]), hn::Load(d, px.z + j));
+                const VF len = SquareRoot<kApproximate>(Dot3(Ex, Ey, Ez, Ex, Ey, Ez));
+                const MF valid = hn::Gt(len, zero);
+                const VF inv = Reciprocal<kApproximate>(len);
+                ex = hn::IfThenElse(valid, hn::Mul(Ex, inv), hn::Set(d, span.fallbackEye[0]));
+                ey = hn::IfThenElse(valid, hn::Mul(Ey, inv), hn::Set(d, span.fallbackEye[1]));
+                ez = hn::IfThenElse(valid, hn::Mul(Ez, inv), hn::Set(d, span.fallbackEye[2]));
+            }
+            ne = Dot3(nx, ny, nz, ex, ey, ez);
+            hn::Store(ex, d, grp.ex + j);
+            hn::Store(ey, d, grp.ey + j);
+            hn::Store(ez, d, grp.ez + j);
+            hn::Store(ne, d, grp.ne + j);
+        }
+        VF r = hn::Set(d, span.ambient[0]), g = hn::Set(d, span.ambient[1]), b = hn::Set(d, span.ambient[2]);  // r_d ∘ I_a
+        for (int k = 0; k < span.directionalConstH; ++k) {
+            const Light& light = span.lights[k];
             const VF nl = Dot3(nx, ny, nz, light.position);
             const MF lit = hn::Gt(nl, zero);  // seed: no light from behind the surface
             if (hn::AllFalse(d, lit)) continue;  // behind the whole block
@@ -172,7 +140,7 @@ HWY_NOINLINE void DirectionalConstantHPass(const Span& span, const Light* lights
                 if constexpr (kSpecular == SpecularModel::BlinnPhong) {
                     base = ClampCosine(Dot3(nx, ny, nz, light.h));  // h once per frame
                 } else {
-                    // r·e = 2 (n·l)(n·e) − l·e
+                    // r·e = 2 (n·l)(n·e) − l·e (e is unit at infinity)
                     base = ClampCosine(hn::MulAdd(hn::Add(nl, nl), ne, hn::Set(d, -light.lDotE)));
                 }
                 const VF ws = hn::IfThenElseZero(lit, RaisePower<kApproximate>(base, power));
@@ -181,157 +149,105 @@ HWY_NOINLINE void DirectionalConstantHPass(const Span& span, const Light* lights
                 b = hn::MulAdd(hn::Set(d, light.specularColor[2]), ws, b);
             }
         }
-        hn::Store(r, d, a.r + i);
-        hn::Store(g, d, a.g + i);
-        hn::Store(b, d, a.b + i);
+        hn::Store(r, d, grp.r + j);
+        hn::Store(g, d, grp.g + j);
+        hn::Store(b, d, grp.b + j);
     }
 }
 
-/// A directional light with e per pixel (a local viewer). For Blinn-Phong one division per pixel,
-/// pipelined: the division of block s is issued with the power and sums of block s − kLag.
+/// A directional light with a local viewer: for Blinn-Phong one division per pixel.
 template <SpecularModel kSpecular, bool kApproximate>
-HWY_NOINLINE void DirectionalPass(const Span& span, const Light& light) {
+HWY_INLINE void DirectionalLight(const Light& light, const Power& power, const Pixels& px, Group& grp) {
     const DF d;
-    const Arrays a(span);
-    const LightColors colors(light);
     const std::size_t N = hn::Lanes(d);
-    const VF zero = hn::Zero(d), tiny = hn::Set(d, 1e-30f);
+    const VF zero = hn::Zero(d), one = hn::Set(d, 1.0f);
     const VF lx = hn::Set(d, light.position[0]), ly = hn::Set(d, light.position[1]), lz = hn::Set(d, light.position[2]);
-    const Power power = kSpecular == SpecularModel::BlinnPhong ? span.specularPowerOfSquare : span.specularPowerOfCos;
-    HWY_ALIGN float nlStage[kRing * kStageLanes], baseStage[kRing * kStageLanes];
-    bool active[kRing] = {};
-    const std::size_t blocks = a.count / N, lag = kSpecular == SpecularModel::None ? 0 : kLag;
-    for (std::size_t step = 0; step < blocks + lag; ++step) {
-        if (step < blocks) {
-            const std::size_t i = step * N, k = Slot(step);
-            const VF nl = Dot3(hn::Load(d, a.nx + i), hn::Load(d, a.ny + i), hn::Load(d, a.nz + i), lx, ly, lz);
-            active[step & (kRing - 1)] = !hn::AllFalse(d, hn::Gt(nl, zero));  // else the light is behind the whole block
-            hn::Store(nl, d, nlStage + k);
-            if (!active[step & (kRing - 1)]) {
-                // nothing more for this block
-            } else if constexpr (kSpecular == SpecularModel::BlinnPhong) {
+    for (std::size_t j = 0; j < px.count; j += N) {
+        const VF nl = Dot3(hn::Load(d, px.nx + j), hn::Load(d, px.ny + j), hn::Load(d, px.nz + j), lx, ly, lz);
+        const MF lit = hn::Gt(nl, zero);  // seed: no light from behind the surface
+        if (hn::AllFalse(d, lit)) continue;
+        VF ws = zero;
+        if constexpr (kSpecular != SpecularModel::None) {
+            const VF ex = hn::Load(d, grp.ex + j), ey = hn::Load(d, grp.ey + j), ez = hn::Load(d, grp.ez + j);
+            const VF ne = hn::Load(d, grp.ne + j);
+            VF base;
+            if constexpr (kSpecular == SpecularModel::BlinnPhong) {
                 // (n·h)² = (n·l + n·e)² / |l + e|². |l + e|² is 2 + 2 l·e for unit vectors, but summed
                 // as a squared length it keeps its digits where l ≈ −e (2 + 2 l·e would cancel). The
                 // floor keeps l = −e (0/0) finite; the clamp to 1 then gives that limit's value
                 // (n·h → 1 as n·l → 0), as core's halfVector does. n·h ≤ 0 (t ≤ 0) makes the base 0,
                 // not the factor: with exponent 0 the factor is 1 (0^0 = 1).
-                const VF sx = hn::Add(lx, hn::Load(d, a.ex + i));
-                const VF sy = hn::Add(ly, hn::Load(d, a.ey + i));
-                const VF sz = hn::Add(lz, hn::Load(d, a.ez + i));
-                const VF t = hn::Add(nl, hn::Load(d, a.ne + i));
-                const VF hh = hn::Max(Dot3(sx, sy, sz, sx, sy, sz), tiny);
-                const VF nh2 = ClampCosine(hn::Mul(hn::Mul(t, t), Reciprocal<kApproximate>(hh)));
-                hn::Store(hn::IfThenElseZero(hn::Gt(t, zero), nh2), d, baseStage + k);
-            } else if constexpr (kSpecular == SpecularModel::Phong) {
-                const VF le = Dot3(hn::Load(d, a.ex + i), hn::Load(d, a.ey + i), hn::Load(d, a.ez + i), lx, ly, lz);
-                const VF re = hn::Sub(hn::Mul(hn::Add(nl, nl), hn::Load(d, a.ne + i)), le);  // r·e = 2 (n·l)(n·e) − l·e
-                hn::Store(ClampCosine(re), d, baseStage + k);
+                const VF sx = hn::Add(lx, ex), sy = hn::Add(ly, ey), sz = hn::Add(lz, ez);
+                const VF hh = hn::Max(Dot3(sx, sy, sz, sx, sy, sz), hn::Set(d, 1e-30f));
+                const VF t = hn::Max(hn::Add(nl, ne), zero);
+                base = hn::Min(hn::Mul(hn::Mul(t, t), Reciprocal<kApproximate>(hh)), one);
+            } else {
+                base = ClampCosine(hn::Sub(hn::Mul(hn::Add(nl, nl), ne), Dot3(ex, ey, ez, lx, ly, lz)));  // r·e = 2 (n·l)(n·e) − l·e
             }
+            ws = hn::IfThenElseZero(lit, RaisePower<kApproximate>(base, power));
         }
-        if (step >= lag && active[(step - lag) & (kRing - 1)]) {
-            const std::size_t block = step - lag, i = block * N, k = Slot(block);
-            const VF nl = hn::Load(d, nlStage + k);
-            const MF lit = hn::Gt(nl, zero);  // seed: no light from behind the surface
-            VF ws = zero;
-            if constexpr (kSpecular != SpecularModel::None)
-                ws = hn::IfThenElseZero(lit, RaisePower<kApproximate>(hn::Load(d, baseStage + k), power));
-            Accumulate<kSpecular != SpecularModel::None>(a, i, colors, hn::IfThenElseZero(lit, nl), ws);
-        }
+        AddLight<kSpecular != SpecularModel::None>(grp, j, light, hn::IfThenElseZero(lit, nl), ws);
     }
 }
 
-/// Per block: what the stages of a positional light hand on.
-struct PositionalStage {
-    // stage 1 → 2
-    HWY_ALIGN float Lx[kRing * kStageLanes], Ly[kRing * kStageLanes], Lz[kRing * kStageLanes];  // L = p − x
-    HWY_ALIGN float d2[kRing * kStageLanes];          // |L|²
-    HWY_ALIGN float Le[kRing * kStageLanes];          // L·e
-    HWY_ALIGN float minusAxisL[kRing * kStageLanes];  // spot: −axis·L = cos α · d
-    HWY_ALIGN float invDist[kRing * kStageLanes];     // rsqrt variant: 1/d from the estimate
-    // stage 1 → 3 and 2 → 3
-    HWY_ALIGN float nL[kRing * kStageLanes];          // n·L (the sign says lit)
-    HWY_ALIGN float dist[kRing * kStageLanes];        // d
-    HWY_ALIGN float attOverDist[kRing * kStageLanes]; // att / d
-    HWY_ALIGN float base[kRing * kStageLanes];        // (n·h)² (Blinn-Phong) or r·e (Phong), clamped
-    HWY_ALIGN float cosAlpha[kRing * kStageLanes];    // spot: cos α, clamped
-    HWY_ALIGN float lit[kRing * kStageLanes];         // 1 where n·L > 0 (and inside the cone), else 0
-    bool active[kRing];                               // some pixel of the block is lit: else skip it
-};
-
-
-/// Point and spot lights: one square root and one division per light and pixel.
+/// A point or spot light over the group, in three phases: one square root and one division per pixel.
 template <SpecularModel kSpecular, bool kApproximate, bool kSpot>
-HWY_NOINLINE void PositionalPass(const Span& span, const Light& light) {
+HWY_INLINE void PositionalLight(const Light& light, const Power& specularPower, const Pixels& px, Group& grp,
+                                LightStage& st) {
     const DF d;
-    const Arrays a(span);
-    const LightColors colors(light);
     const std::size_t N = hn::Lanes(d);
     const VF zero = hn::Zero(d), one = hn::Set(d, 1.0f);
-    const VF px = hn::Set(d, light.position[0]), py = hn::Set(d, light.position[1]), pz = hn::Set(d, light.position[2]);
-    const VF ax = hn::Set(d, light.axis[0]), ay = hn::Set(d, light.axis[1]), az = hn::Set(d, light.axis[2]);
-    const VF kc = hn::Set(d, light.kc), kl = hn::Set(d, light.kl), kq = hn::Set(d, light.kq);
-    const VF coneSquared = hn::Set(d, light.cosCutoff * std::abs(light.cosCutoff));  // cos Θ |cos Θ|
-    const VF denFloor = hn::Set(d, 1e-30f), hFloor = hn::Set(d, 1e-20f);
+    const VF Px = hn::Set(d, light.position[0]), Py = hn::Set(d, light.position[1]), Pz = hn::Set(d, light.position[2]);
     const bool attenuated = light.attenuated != 0, floorDenominator = light.floorDenominator != 0;
-    const bool cone = light.cosCutoff > -1.5f;
-    const Power spotPower = light.spotPower;
-    const Power specularPower = kSpecular == SpecularModel::BlinnPhong ? span.specularPowerOfSquare : span.specularPowerOfCos;
-    PositionalStage st;
+    const bool cone = kSpot && light.cosCutoff > -1.5f;
+    bool any = false;
 
-    const std::size_t blocks = a.count / N;
-    for (std::size_t step = 0; step < blocks + 2 * kLag; ++step) {
-    // The three stages are written out in the loop (as lambdas GCC does not always inline them).
-    if (step < blocks) {
-        // Stage 1: L = p − x, |L|², n·L, the lit mask (n·L > 0, inside the cone), L·e, d = √|L|².
-        // A block in which no pixel is lit skips everything after the mask (the model gives it 0):
-        // the tile culling's test, per SIMD block, where the tile as a whole could not be skipped.
-        const std::size_t block = step, i = block * N, k = Slot(block);
-        const VF Lx = hn::Sub(px, hn::Load(d, a.x + i));
-        const VF Ly = hn::Sub(py, hn::Load(d, a.y + i));
-        const VF Lz = hn::Sub(pz, hn::Load(d, a.z + i));
+    // Phase 1: L = p − x, |L|², n·L, the lit mask (n·L > 0, inside the cone), d = √|L|². A block in
+    // which no pixel is lit skips the other phases (the model gives it 0): the tile culling's test,
+    // per SIMD block, where the tile as a whole could not be skipped.
+    for (std::size_t j = 0, blk = 0; j < px.count; j += N, ++blk) {
+        const VF Lx = hn::Sub(Px, hn::Load(d, px.x + j));
+        const VF Ly = hn::Sub(Py, hn::Load(d, px.y + j));
+        const VF Lz = hn::Sub(Pz, hn::Load(d, px.z + j));
         const VF d2 = Dot3(Lx, Ly, Lz, Lx, Ly, Lz);
-        const VF nL = Dot3(hn::Load(d, a.nx + i), hn::Load(d, a.ny + i), hn::Load(d, a.nz + i), Lx, Ly, Lz);
+        const VF nL = Dot3(hn::Load(d, px.nx + j), hn::Load(d, px.ny + j), hn::Load(d, px.nz + j), Lx, Ly, Lz);
         MF lit = hn::Gt(nL, zero);  // seed: no light from behind the surface
-        VF minusAxisL = zero;
         if constexpr (kSpot) {
-            minusAxisL = hn::Neg(Dot3(Lx, Ly, Lz, ax, ay, az));  // cos α · d
+            const VF minusAxisL = hn::Neg(Dot3(Lx, Ly, Lz, light.axis));  // cos α · d
             // cos α ≥ cos Θ ⇔ −axis·L ≥ cos Θ · d ⇔ m |m| ≥ cos Θ |cos Θ| d² (x|x| is increasing),
             // which needs no square root, so the mask is known before d is.
-            if (cone) lit = hn::And(lit, hn::Ge(hn::Mul(minusAxisL, hn::Abs(minusAxisL)), hn::Mul(coneSquared, d2)));
+            if (cone) {
+                const VF coneSquared = hn::Set(d, light.cosCutoff * std::abs(light.cosCutoff));
+                lit = hn::And(lit, hn::Ge(hn::Mul(minusAxisL, hn::Abs(minusAxisL)), hn::Mul(coneSquared, d2)));
+            }
+            hn::Store(minusAxisL, d, st.minusAxisL + j);
         }
         const bool active = !hn::AllFalse(d, lit);
-        st.active[block & (kRing - 1)] = active;
-        if (active) {
-            hn::Store(nL, d, st.nL + k);
-            hn::Store(hn::IfThenElseZero(lit, one), d, st.lit + k);
-            if constexpr (kSpecular == SpecularModel::Phong)
-                hn::Store(Dot3(Lx, Ly, Lz, hn::Load(d, a.ex + i), hn::Load(d, a.ey + i), hn::Load(d, a.ez + i)), d, st.Le + k);
-            if constexpr (kSpot) hn::Store(minusAxisL, d, st.minusAxisL + k);
-            if constexpr (kSpecular == SpecularModel::BlinnPhong) {  // handed on: a store is cheaper than a subtraction
-                hn::Store(Lx, d, st.Lx + k);
-                hn::Store(Ly, d, st.Ly + k);
-                hn::Store(Lz, d, st.Lz + k);
-            }
-            hn::Store(d2, d, st.d2 + k);
-            if constexpr (kApproximate) {
-                const VF invDist = ReciprocalSqrt<true>(d2);
-                hn::Store(invDist, d, st.invDist + k);
-                hn::Store(hn::Mul(d2, invDist), d, st.dist + k);
-            } else {
-                hn::Store(hn::Sqrt(d2), d, st.dist + k);
-            }
+        st.active[blk] = active;
+        any |= active;
+        if (!active) continue;
+        hn::Store(hn::IfThenElseZero(lit, nL), d, st.nL + j);
+        hn::Store(d2, d, st.d2 + j);
+        if constexpr (kSpecular != SpecularModel::None) {
+            hn::Store(Lx, d, st.Lx + j);
+            hn::Store(Ly, d, st.Ly + j);
+            hn::Store(Lz, d, st.Lz + j);
         }
+        hn::Store(SquareRoot<kApproximate>(d2), d, st.dist + j);
     }
-    if (step >= kLag && step < blocks + kLag && st.active[(step - kLag) & (kRing - 1)]) {
-        // Stage 2: attenuation, the one division, and what needs it: (n·h)², r·e, cos α.
-        const std::size_t block = step - kLag, i = block * N, k = Slot(block);
-        const VF dist = hn::Load(d, st.dist + k), d2 = hn::Load(d, st.d2 + k), nL = hn::Load(d, st.nL + k);
+    if (!any) return;
+
+    // Phase 2: the attenuation, the one division, and what needs it: (n·h)² or r·e, cos α.
+    for (std::size_t j = 0, blk = 0; j < px.count; j += N, ++blk) {
+        if (!st.active[blk]) continue;
+        const VF dist = hn::Load(d, st.dist + j), d2 = hn::Load(d, st.d2 + j);
+        const VF nL = hn::Load(d, st.nL + j);  // = n·L where lit; where not, phase 3 masks the sums
         VF den = one;
         if (attenuated) {
             // 1 / (kc + kl d + kq d²); with kc = 0 the denominator is floored at 1e-30, as core caps
             // the factor at 1e30 (kc > 0 bounds it from below already).
-            den = hn::MulAdd(kq, d2, hn::MulAdd(kl, dist, kc));
-            if (floorDenominator) den = hn::Max(den, denFloor);
+            den = hn::MulAdd(hn::Set(d, light.kq), d2, hn::MulAdd(hn::Set(d, light.kl), dist, hn::Set(d, light.kc)));
+            if (floorDenominator) den = hn::Max(den, hn::Set(d, 1e-30f));
         }
         const VF A = attenuated ? hn::Mul(dist, den) : dist;  // d · den
         VF attOverDist;
@@ -339,60 +255,110 @@ HWY_NOINLINE void PositionalPass(const Span& span, const Light& light) {
             // d² |l + e|² = |L + d e|² (= 2 d (d + L·e), which cancels where l ≈ −e; the sum keeps
             // its digits), floored: l = −e has no half vector (core's halfVector then takes n·h → 1,
             // which the clamp to 1 gives).
-            const VF ne = hn::Load(d, a.ne + i);
-            const VF sx = hn::MulAdd(dist, hn::Load(d, a.ex + i), hn::Load(d, st.Lx + k));
-            const VF sy = hn::MulAdd(dist, hn::Load(d, a.ey + i), hn::Load(d, st.Ly + k));
-            const VF sz = hn::MulAdd(dist, hn::Load(d, a.ez + i), hn::Load(d, st.Lz + k));
-            const VF B = hn::Max(Dot3(sx, sy, sz, sx, sy, sz), hFloor);
+            const VF sx = hn::MulAdd(dist, hn::Load(d, grp.ex + j), hn::Load(d, st.Lx + j));
+            const VF sy = hn::MulAdd(dist, hn::Load(d, grp.ey + j), hn::Load(d, st.Ly + j));
+            const VF sz = hn::MulAdd(dist, hn::Load(d, grp.ez + j), hn::Load(d, st.Lz + j));
+            const VF B = hn::Max(Dot3(sx, sy, sz, sx, sy, sz), hn::Set(d, 1e-20f));
             const VF r = Reciprocal<kApproximate>(hn::Mul(A, B));  // one division for both denominators
             attOverDist = hn::Mul(r, B);
-            const VF t = hn::MulAdd(ne, dist, nL);  // d (n·l + n·e): n·h from n·l + n·e before normalising
-            const VF nh2 = hn::Min(hn::Mul(hn::Mul(t, t), hn::Mul(r, A)), one);
-            hn::Store(hn::IfThenElseZero(hn::Gt(t, zero), nh2), d, st.base + k);
+            // d (n·l + n·e): n·h from n·l + n·e before normalising; t ≤ 0 makes the base 0.
+            const VF t = hn::Max(hn::MulAdd(hn::Load(d, grp.ne + j), dist, nL), zero);
+            hn::Store(hn::Min(hn::Mul(hn::Mul(t, t), hn::Mul(r, A)), one), d, st.base + j);
+        } else if constexpr (kSpecular == SpecularModel::Phong) {
+            attOverDist = Reciprocal<kApproximate>(A);
+            const VF invDist = attenuated ? hn::Mul(attOverDist, den) : attOverDist;  // 1/d
+            const VF Le = Dot3(hn::Load(d, st.Lx + j), hn::Load(d, st.Ly + j), hn::Load(d, st.Lz + j), hn::Load(d, grp.ex + j),
+                               hn::Load(d, grp.ey + j), hn::Load(d, grp.ez + j));
+            const VF re = hn::Mul(hn::Sub(hn::Mul(hn::Add(nL, nL), hn::Load(d, grp.ne + j)), Le), invDist);  // (2 n·L n·e − L·e) / d
+            hn::Store(ClampCosine(re), d, st.base + j);
         } else {
             attOverDist = Reciprocal<kApproximate>(A);
         }
-        VF invDist = zero;
-        if constexpr (kSpot || kSpecular == SpecularModel::Phong) {
-            if constexpr (kApproximate) invDist = hn::Load(d, st.invDist + k);
-            else invDist = attenuated ? hn::Mul(attOverDist, den) : attOverDist;
+        if constexpr (kSpot) {
+            const VF invDist = attenuated ? hn::Mul(attOverDist, den) : attOverDist;  // 1/d
+            hn::Store(ClampCosine(hn::Mul(hn::Load(d, st.minusAxisL + j), invDist)), d, st.cosAlpha + j);
         }
-        if constexpr (kSpecular == SpecularModel::Phong) {
-            const VF ne = hn::Load(d, a.ne + i), Le = hn::Load(d, st.Le + k);
-            const VF re = hn::Mul(hn::Sub(hn::Mul(hn::Add(nL, nL), ne), Le), invDist);  // (2 n·L n·e − L·e) / d
-            hn::Store(ClampCosine(re), d, st.base + k);
-        }
-        if constexpr (kSpot)
-            hn::Store(ClampCosine(hn::Mul(hn::Load(d, st.minusAxisL + k), invDist)), d, st.cosAlpha + k);
-        hn::Store(attOverDist, d, st.attOverDist + k);
+        hn::Store(attOverDist, d, st.attOverDist + j);
     }
-    if (step >= 2 * kLag && st.active[(step - 2 * kLag) & (kRing - 1)]) {
-        // Stage 3: spot factor, specular power, the lit mask and the sums.
-        const std::size_t block = step - 2 * kLag, i = block * N, k = Slot(block);
-        const VF nL = hn::Load(d, st.nL + k);
-        const MF lit = hn::Gt(hn::Load(d, st.lit + k), zero);
-        VF delivered = hn::Load(d, st.attOverDist + k);  // f / (I d)
-        if constexpr (kSpot)
-            delivered = hn::Mul(delivered, RaisePower<kApproximate>(hn::Load(d, st.cosAlpha + k), spotPower));
+
+    // Phase 3: the spot factor, the specular power, the lit mask and the sums.
+    for (std::size_t j = 0, blk = 0; j < px.count; j += N, ++blk) {
+        if (!st.active[blk]) continue;
+        const VF nL = hn::Load(d, st.nL + j);
+        const MF lit = hn::Gt(nL, zero);
+        VF delivered = hn::Load(d, st.attOverDist + j);  // f / (I d)
+        if constexpr (kSpot) delivered = hn::Mul(delivered, RaisePower<kApproximate>(hn::Load(d, st.cosAlpha + j), light.spotPower));
         VF ws = zero;
         if constexpr (kSpecular != SpecularModel::None) {
-            const VF factor = RaisePower<kApproximate>(hn::Load(d, st.base + k), specularPower);
-            ws = hn::IfThenElseZero(lit, hn::Mul(factor, hn::Mul(delivered, hn::Load(d, st.dist + k))));
+            const VF factor = RaisePower<kApproximate>(hn::Load(d, st.base + j), specularPower);
+            ws = hn::IfThenElseZero(lit, hn::Mul(factor, hn::Mul(delivered, hn::Load(d, st.dist + j))));
         }
-        Accumulate<kSpecular != SpecularModel::None>(a, i, colors, hn::IfThenElseZero(lit, hn::Mul(nL, delivered)), ws);
-    }
+        // Masked: where not lit, d may be 0 and the factors infinite.
+        AddLight<kSpecular != SpecularModel::None>(grp, j, light, hn::IfThenElseZero(lit, hn::Mul(nL, delivered)), ws);
     }
 }
 
+/// The display step (core's applyDisplay) and round(255 v) (core's toLevel8), packed as RGBA
+/// (R in the lowest byte, A = 255).
+HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> PackRgba8(VF cr, VF cg, VF cb, int displayMode) {
+    const DF d;
+    const hn::RebindToSigned<DF> di;
+    const hn::RebindToUnsigned<DF> du;
+    const VF zero = hn::Zero(d), one = hn::Set(d, 1.0f);
+    // Negatives and NaN to 0 (!(c > 0)).
+    cr = hn::IfThenElseZero(hn::Gt(cr, zero), cr);
+    cg = hn::IfThenElseZero(hn::Gt(cg, zero), cg);
+    cb = hn::IfThenElseZero(hn::Gt(cb, zero), cb);
+    if (displayMode == 1) {
+        // Preserve hue: divide by the largest channel when it exceeds 1; an infinite channel
+        // becomes 1 and the others 0.
+        const VF largest = hn::Max(cr, hn::Max(cg, cb));
+        const MF over = hn::Gt(largest, one);
+        const VF inf = hn::Set(d, HUGE_VALF);
+        const MF infinite = hn::Eq(largest, inf);
+        const VF scale = hn::IfThenElse(over, hn::Div(one, largest), one);
+        cr = hn::IfThenElse(infinite, hn::IfThenElseZero(hn::Eq(cr, inf), one), hn::Mul(cr, scale));
+        cg = hn::IfThenElse(infinite, hn::IfThenElseZero(hn::Eq(cg, inf), one), hn::Mul(cg, scale));
+        cb = hn::IfThenElse(infinite, hn::IfThenElseZero(hn::Eq(cb, inf), one), hn::Mul(cb, scale));
+    }
+    const VF scale255 = hn::Set(d, 255.0f), half = hn::Set(d, 0.5f);
+    const auto lr = hn::BitCast(du, hn::ConvertTo(di, hn::MulAdd(hn::Min(cr, one), scale255, half)));
+    const auto lg = hn::BitCast(du, hn::ConvertTo(di, hn::MulAdd(hn::Min(cg, one), scale255, half)));
+    const auto lb = hn::BitCast(du, hn::ConvertTo(di, hn::MulAdd(hn::Min(cb, one), scale255, half)));
+    return hn::Or(hn::Or(lr, hn::ShiftLeft<8>(lg)), hn::Or(hn::ShiftLeft<16>(lb), hn::Set(du, 0xFF000000u)));
+}
+
+
+/// The whole span, group by group: e, the ambient term, every light, the output.
 template <SpecularModel kSpecular, bool kApproximate>
-void ShadeSpanFor(const Span& span) {
-    PreparePixels<kApproximate>(span, kSpecular != SpecularModel::None);
-    const Light* light = span.lights;
-    if (span.directionalConstH > 0) DirectionalConstantHPass<kSpecular, kApproximate>(span, light, span.directionalConstH);
-    light += span.directionalConstH;
-    for (int k = 0; k < span.directional; ++k) DirectionalPass<kSpecular, kApproximate>(span, *light++);
-    for (int k = 0; k < span.point; ++k) PositionalPass<kSpecular, kApproximate, false>(span, *light++);
-    for (int k = 0; k < span.spot; ++k) PositionalPass<kSpecular, kApproximate, true>(span, *light++);
+HWY_NOINLINE void ShadeSpanFor(const Span& span) {
+    const DF d;
+    const std::size_t N = hn::Lanes(d);
+    const Light* directional = span.lights + span.directionalConstH;
+    const Light* point = directional + span.directional;
+    const Light* spot = point + span.point;
+    // Blinn-Phong with a per-pixel h raises (n·h)²; the others raise the cosine itself.
+    const Power power = kSpecular == SpecularModel::BlinnPhong ? span.specularPowerOfSquare : span.specularPowerOfCos;
+    Group grp;
+    LightStage st;
+    for (std::size_t g0 = 0; g0 < span.count; g0 += kGroupPixels) {
+        const Pixels px{span.x + g0,  span.y + g0,  span.z + g0,
+                        span.nx + g0, span.ny + g0, span.nz + g0, std::min<std::size_t>(kGroupPixels, span.count - g0)};
+        StartGroup<kSpecular, kApproximate>(span, px, grp);
+        for (int k = 0; k < span.directional; ++k) DirectionalLight<kSpecular, kApproximate>(directional[k], power, px, grp);
+        for (int k = 0; k < span.point; ++k) PositionalLight<kSpecular, kApproximate, false>(point[k], power, px, grp, st);
+        for (int k = 0; k < span.spot; ++k) PositionalLight<kSpecular, kApproximate, true>(spot[k], power, px, grp, st);
+        for (std::size_t j = 0; j < px.count; j += N) {
+            const VF r = hn::Load(d, grp.r + j), g = hn::Load(d, grp.g + j), b = hn::Load(d, grp.b + j);
+            if (span.packed != nullptr) {
+                hn::StoreU(PackRgba8(r, g, b, span.displayMode), hn::RebindToUnsigned<DF>(), span.packed + g0 + j);
+            } else {
+                hn::StoreU(r, d, span.outR + g0 + j);
+                hn::StoreU(g, d, span.outG + g0 + j);
+                hn::StoreU(b, d, span.outB + g0 + j);
+            }
+        }
+    }
 }
 
 void ShadeSpan(const Span& span) {
@@ -408,42 +374,14 @@ void ShadeSpan(const Span& span) {
     }
 }
 
-/// The display step (core's applyDisplay) and round(255 v) (core's toLevel8), packed as RGBA.
+/// Linear RGB → packed RGBA after the display step (spans whose colours got core's scalar lights).
 void FinishRgba8(const float* r, const float* g, const float* b, std::uint32_t count, int displayMode,
                  std::uint32_t* packed) {
     const DF d;
-    const hn::RebindToSigned<DF> di;
-    const hn::RebindToUnsigned<DF> du;
     const std::size_t N = hn::Lanes(d);
-    const VF zero = hn::Zero(d), one = hn::Set(d, 1.0f);
-    const VF scale255 = hn::Set(d, 255.0f), half = hn::Set(d, 0.5f);
-    for (std::size_t i = 0; i < count; i += N) {
-        // Negatives and NaN to 0 (!(c > 0)).
-        VF cr = hn::Load(d, r + i), cg = hn::Load(d, g + i), cb = hn::Load(d, b + i);
-        cr = hn::IfThenElseZero(hn::Gt(cr, zero), cr);
-        cg = hn::IfThenElseZero(hn::Gt(cg, zero), cg);
-        cb = hn::IfThenElseZero(hn::Gt(cb, zero), cb);
-        if (displayMode == 1) {
-            // Preserve hue: divide by the largest channel when it exceeds 1; an infinite channel
-            // becomes 1 and the others 0.
-            const VF largest = hn::Max(cr, hn::Max(cg, cb));
-            const MF over = hn::Gt(largest, one);
-            const VF inf = hn::Set(d, HUGE_VALF);
-            const MF infinite = hn::Eq(largest, inf);
-            const VF scale = hn::IfThenElse(over, hn::Div(one, largest), one);
-            cr = hn::IfThenElse(infinite, hn::IfThenElseZero(hn::Eq(cr, inf), one), hn::Mul(cr, scale));
-            cg = hn::IfThenElse(infinite, hn::IfThenElseZero(hn::Eq(cg, inf), one), hn::Mul(cg, scale));
-            cb = hn::IfThenElse(infinite, hn::IfThenElseZero(hn::Eq(cb, inf), one), hn::Mul(cb, scale));
-        }
-        cr = hn::Min(cr, one);
-        cg = hn::Min(cg, one);
-        cb = hn::Min(cb, one);
-        const auto lr = hn::BitCast(du, hn::ConvertTo(di, hn::MulAdd(cr, scale255, half)));
-        const auto lg = hn::BitCast(du, hn::ConvertTo(di, hn::MulAdd(cg, scale255, half)));
-        const auto lb = hn::BitCast(du, hn::ConvertTo(di, hn::MulAdd(cb, scale255, half)));
-        const auto rgba = hn::Or(hn::Or(lr, hn::ShiftLeft<8>(lg)), hn::Or(hn::ShiftLeft<16>(lb), hn::Set(du, 0xFF000000u)));
-        hn::StoreU(rgba, du, packed + i);
-    }
+    for (std::size_t i = 0; i < count; i += N)
+        hn::StoreU(PackRgba8(hn::Load(d, r + i), hn::Load(d, g + i), hn::Load(d, b + i), displayMode),
+                   hn::RebindToUnsigned<DF>(), packed + i);
 }
 
 void EvaluatePower(const Power& power, const float* x, std::uint32_t count, float* out) {
