@@ -26,13 +26,23 @@ const ImU32 kPlaneColour[2] = {IM_COL32(255, 190, 70, 255), IM_COL32(110, 190, 2
 const ImU32 kGrid = IM_COL32(90, 90, 100, 255);
 const ImU32 kGridText = IM_COL32(160, 160, 170, 255);
 
-/// 1, 2 or 5 times a power of ten, at least x.
-double niceStep(double x) {
-    if (!(x > 0)) return 1;
-    const double p = std::pow(10.0, std::floor(std::log10(x)));
-    for (double m : {1.0, 2.0, 5.0, 10.0})
-        if (m * p >= x) return m * p;
-    return 10 * p;
+/// The ring step for a diagram whose largest value is `peak`: 1, 2, 2.5 or 5 times a power of ten,
+/// three to five rings, the outermost as close above the peak as possible (so the curve fills the plot).
+double ringStep(double peak) {
+    if (!(peak > 0)) return 1;
+    double best = 0, bestOuter = 0;
+    const double p = std::pow(10.0, std::floor(std::log10(peak)));
+    for (double scale : {p / 10, p})
+        for (double m : {1.0, 2.0, 2.5, 5.0}) {
+            const double step = m * scale;
+            const double rings = std::ceil(peak / step - 1e-9);
+            if (rings < 3 || rings > 5) continue;
+            if (best == 0 || rings * step < bestOuter) {
+                best = step;
+                bestOuter = rings * step;
+            }
+        }
+    return best > 0 ? best : peak / 4;
 }
 
 std::string candela(double v) {
@@ -60,7 +70,7 @@ void drawPolar(AppContext& ctx, const GoniometricLight& light, ImVec2 origin, fl
     const ImVec2 c(origin.x + side / 2, origin.y + side / 2);
     const float radius = side / 2 - 16;
     // Rings at a round step, about four of them; the outermost covers the peak.
-    const double step = niceStep(peak / 4);
+    const double step = ringStep(peak);
     const int rings = int(std::ceil(peak / step - 1e-9));
     const float scale = float(radius / (rings * step));
     dl->AddRectFilled(origin, ImVec2(origin.x + side, origin.y + side), IM_COL32(16, 16, 20, 255), 4);
@@ -81,7 +91,7 @@ void drawPolar(AppContext& ctx, const GoniometricLight& light, ImVec2 origin, fl
         }
     }
     // Ring labels along the 30° spoke to the lower right, where the curves of down-lights leave room.
-    for (int k = 1; k <= rings; ++k) {
+    for (int k = rings; k >= 1; k -= 2) {  // every other ring from the outermost: labels need room
         const float r = float(k * step) * scale;
         dl->AddText(ImVec2(c.x + r * 0.5f + 2, c.y - r * 0.866f), kGridText, candela(k * step).c_str());
     }
