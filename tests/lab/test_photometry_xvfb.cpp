@@ -188,6 +188,11 @@ TEST_CASE("the pinned pixel's area-light samples are core's, drawn on the lights
     script.push_back(act("pin", {{"x", px}, {"y", py}}));
     script.push_back(act("save_scene", {{"path", tempPath("area_polygon.json")}}));
     script.push_back(act("dump_state", {{"file", tempPath("area_polygon_dump.json")}}));
+    // Dragging an area light by its marker moves its centre under the mouse; a polygon's vertices follow.
+    script.push_back(act("drag_gizmo", {{"light", "hexagon"}, {"to_pixel", Json::array({560, 160})}, {"frames", 8}}));
+    script.push_back(act("wait_frames", {{"n", 2}}));
+    script.push_back(act("dump_state", {{"file", tempPath("area_dragged.json")}}));
+    script.push_back(act("save_scene", {{"path", tempPath("area_dragged_scene.json")}}));
     script.push_back(act("quit"));
     REQUIRE(runScript("area_samples", script) == 0);
     {
@@ -203,6 +208,27 @@ TEST_CASE("the pinned pixel's area-light samples are core's, drawn on the lights
         for (int c = 0; c < 3; ++c)
             CHECK(values["lights[0].diffuse_sampled"][c].get<double>() == Approx(shade["lights"][0]["diffuse"][c].get<double>()).epsilon(1e-12));
         CHECK(dump["photometry"]["area_samples"][0]["count"] == 4);
+    }
+    {
+        INFO("the hexagon dragged by its marker");
+        const Json before = readJson(tempPath("area_polygon_dump.json")), after = readJson(tempPath("area_dragged.json"));
+        REQUIRE(after["lights"][2]["name"] == "hexagon");
+        const auto& c = after["lights"][2]["position"];
+        CHECK(c != before["lights"][2]["position"]);
+        setenv("LIGHTLAB_SCENES", LIGHTLAB_SOURCE_DIR "/scenes", 1);
+        const lightlab::Scene scene = lightlab::loadScene(lightlab::presetPath("area-shapes"));
+        double sx = 0, sy = 0;
+        REQUIRE(scene.camera.projectToPixel({c[0], c[1], c[2]}, scene.width, scene.height, sx, sy));
+        CHECK(sx == Approx(560.5).margin(2.5));
+        CHECK(sy == Approx(160.5).margin(2.5));
+        const Json saved = readJson(tempPath("area_dragged_scene.json"));
+        const Json& vertices = saved["lights"][2]["vertices"];
+        REQUIRE(vertices.size() == 6);
+        for (int k = 0; k < 3; ++k) {
+            double mean = 0;
+            for (const auto& v : vertices) mean += v[k].get<double>() / 6;
+            CHECK(mean == Approx(c[k].get<double>()).margin(1e-9));
+        }
     }
 
     const std::string closedFile = tempPath("area_shade_closed.json");
