@@ -52,7 +52,9 @@ void usage() {
                  "  --threads N  threads for the explained and fast paths (default: all cores)\n"
                  "  --samples N  timing samples per measurement (the median is reported)\n"
                  "  --smoke      tiny images, one sample: checks that everything runs (figures meaningless)\n"
-                 "  SCENE.json   more scenes to measure (exact variants, naive, explained)\n";
+                 "  SCENE.json   more scenes to measure (exact variants, naive, explained)\n"
+                 "The run ends with the photometry studies (docs/photometry.md): their CSVs beside --csv FILE\n"
+                 "(FILE-photometry-*.csv), their pictures beside --plot FILE.png (FILE-photometry-*.png).\n";
 }
 
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
