@@ -513,10 +513,10 @@ const std::vector<TranslationEntry>& translationTable() {
 
         // Goniometric and area lights (issue 7): the Light tab, the 3D view's samples, the area rows.
         {"tab.light", "Light distribution", "Lichtverteilung"},
-        {"photometry.unit_cd", "I in cd", "I in cd"},
         {"editor.polygon_scale", "size (drag)", "Größe (ziehen)"},
         {"editor.polygon_scale_tip", "Drag to scale the polygon about its centre; its shape and plane stay.",
          "Ziehen skaliert das Polygon um seine Mitte; Form und Ebene bleiben."},
+        {"photometry.unit_cd", "I in cd", "I in cd"},
         {"photometry.unit_table", "I (table units)", "I (Tabellenwerte)"},
         {"photometry.solid", "photometric solid I(ω)·ω", "Lichtstärkekörper I(ω)·ω"},
         {"photometry.solid_drag", "drag: turn", "ziehen: drehen"},
@@ -543,6 +543,8 @@ const std::vector<TranslationEntry>& translationTable() {
         {"photometry.absolute", "Absolute photometry: the file declares no lamp lumens (−1).",
          "Absolutphotometrie: die Datei gibt keinen Lampenlichtstrom an (−1)."},
         {"photometry.peak", "Peak {0} cd, times the light's intensity {1} in the scene", "Maximum {0} cd, in der Szene mal der Intensität {1}"},
+        {"photometry.peak_table", "Peak {0} (the table's units), times the light's intensity {1} in the scene",
+         "Maximum {0} (Einheiten der Tabelle), in der Szene mal der Intensität {1}"},
         {"photometry.area_heading", "Area light '{0}': {1}, diffuse by {2}, {3} samples", "Flächenlicht '{0}': {1}, diffus per {2}, {3} Stichproben"},
         {"photometry.area_pin", "Pin a pixel: the 3D view then shows the sample points on the light, and here the closed form stands next to the estimate.",
          "Ein Pixel pinnen: dann zeigt die 3D-Ansicht die Stichprobenpunkte auf der Lichtquelle, und hier steht die geschlossene Form neben der Schätzung."},

@@ -81,11 +81,12 @@ void drawPolar(AppContext& ctx, const GoniometricLight& light, ImVec2 origin, fl
         dl->AddLine(c, tip, kGrid, 1.0f);
         const int label = deg <= 180 ? deg : 360 - deg;
         if (deg % 90 == 0) {
-            // Inside the box: 0° below the centre, 180° above it, 90° beside it (above the spoke).
+            // Inside the box: 0° below the centre (left of the spoke: the unit sits bottom right), 180° above it,
+            // 90° beside it (above the spoke).
             char buf[16];
             std::snprintf(buf, sizeof buf, "%d°", label);
             const float w = ImGui::CalcTextSize(buf).x;
-            const ImVec2 at = deg == 0 ? ImVec2(tip.x + 3, tip.y - 2) : deg == 180 ? ImVec2(tip.x + 3, tip.y - 12)
+            const ImVec2 at = deg == 0 ? ImVec2(tip.x - w - 3, tip.y - 2) : deg == 180 ? ImVec2(tip.x + 3, tip.y - 12)
                               : deg == 90 ? ImVec2(tip.x - w, tip.y - 16) : ImVec2(tip.x, tip.y - 16);
             dl->AddText(at, kGridText, buf);
         }
@@ -97,7 +98,7 @@ void drawPolar(AppContext& ctx, const GoniometricLight& light, ImVec2 origin, fl
     }
     const bool candelaUnits = !light.sourceFile.empty();
     const char* unit = candelaUnits ? tr("photometry.unit_cd") : tr("photometry.unit_table");
-    dl->AddText(ImVec2(origin.x + side - 4 - ImGui::CalcTextSize(unit).x, origin.y + 4), kGridText, unit);
+    dl->AddText(ImVec2(origin.x + side - 4 - ImGui::CalcTextSize(unit).x, origin.y + side - 16), kGridText, unit);
     auto curve = [&](const PolarSection& s, ImU32 colour) {
         std::vector<ImVec2> pts;
         pts.reserve(s.points.size());
@@ -245,7 +246,9 @@ void goniometricPart(AppContext& ctx, int index, ImVec2 size) {
     else ImGui::TextWrapped("%s", tr("photometry.inline_table"));
     if (!f.headline.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", f.headline.c_str());
     char buf[64];
-    std::snprintf(buf, sizeof buf, "%.1f lm", f.integratedLumens);
+    // An IES table holds candela, so its integral is in lumen; an inline table has units of its own.
+    const bool candela = !g.sourceFile.empty();
+    std::snprintf(buf, sizeof buf, candela ? "%.1f lm" : "%.4g", f.integratedLumens);
     ImGui::TextWrapped("%s", format(tr("photometry.integrated"), {buf, std::string(toString(g.table.interpolation))}).c_str());
     if (f.declaredLumens > 0) {
         char d[64], r[32];
@@ -258,7 +261,7 @@ void goniometricPart(AppContext& ctx, int index, ImVec2 size) {
     std::snprintf(buf, sizeof buf, "%.1f", f.peakCandela);
     char k[64];
     std::snprintf(k, sizeof k, "%.4g", double(g.intensity.g));
-    ImGui::TextWrapped("%s", format(tr("photometry.peak"), {buf, k}).c_str());
+    ImGui::TextWrapped("%s", format(tr(candela ? "photometry.peak" : "photometry.peak_table"), {buf, k}).c_str());
     if (!f.error.empty()) ImGui::TextColored(ImVec4(1, 0.5f, 0.4f, 1), "%s", f.error.c_str());
     ImGui::PopTextWrapPos();
     ImGui::EndGroup();
