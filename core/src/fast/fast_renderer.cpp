@@ -58,6 +58,7 @@ struct FastRenderer::Impl {
     bool hasGeometry = false;
     FastGeometry geometry;
     ShadingPlan plan;
+    FrameLights frameLights;  // the plan's lights in the kernel's form, once per frame
     kernel::Target target;
     std::unique_ptr<WorkerPool> pool;
     std::vector<Scratch> scratch;
@@ -84,7 +85,7 @@ struct FastRenderer::Impl {
             s.packed.resize(n);
         }
         s.packedReady = false;
-        setupSpan(scene, plan, geometry, span, s.work);
+        setupSpan(scene, plan, frameLights, span, s.work);
         if (s.work.scalarOnly) {
             s.scalarPixelLights += shadeSpanScalar(scene, plan, *hitsInUse, geometry, span, s.r.data(), s.g.data(), s.b.data());
             return;
@@ -121,6 +122,7 @@ struct FastRenderer::Impl {
                                             ", the scene has " + std::to_string(scene.objects.size()));
         const auto t0 = std::chrono::steady_clock::now();
         plan = makeShadingPlan(scene, term, options);
+        prepareFrameLights(scene, plan, frameLights);
         stats.planSeconds = secondsSince(t0);
         const auto t1 = std::chrono::steady_clock::now();
         for (Scratch& s : scratch) s.shaded = s.culled = s.scalarPixelLights = 0;

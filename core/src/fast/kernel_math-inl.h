@@ -209,6 +209,36 @@ HWY_INLINE VF RaisePower(VF base, const Power& power) {
     return hn::Set(d, 1.0f);
 }
 
+/// v[j] = op(v[j]) for every active block (active[block], a block is Lanes() floats).
+template <class Op>
+HWY_INLINE void RaiseEach(float* HWY_RESTRICT v, const bool* HWY_RESTRICT active, std::size_t count, const Op& op) {
+    const DF d;
+    const std::size_t N = hn::Lanes(d);
+    for (std::size_t j = 0, block = 0; j < count; j += N, ++block)
+        if (active[block]) hn::Store(op(hn::Load(d, v + j)), d, v + j);
+}
+
+/// RaisePower over a group's values. The choice among the ways to raise (and among the exponents
+/// with straight-line squaring) is made once here, not once per SIMD block: the loop that runs has
+/// no branch but its own, and the shading loops that call this stay small.
+template <bool kApproximate>
+HWY_NOINLINE void RaiseAll(const Power& power, float* HWY_RESTRICT v, const bool* HWY_RESTRICT active, std::size_t count) {
+#define LIGHTLAB_POW_CASE(K) \
+    case K: return RaiseEach(v, active, count, [](VF x) { return PowConst<K>(x); });
+    if (power.kind == PowerKind::Integer) {
+        switch (power.n) {
+            LIGHTLAB_POW_CASE(1) LIGHTLAB_POW_CASE(2) LIGHTLAB_POW_CASE(3) LIGHTLAB_POW_CASE(4) LIGHTLAB_POW_CASE(5)
+            LIGHTLAB_POW_CASE(6) LIGHTLAB_POW_CASE(7) LIGHTLAB_POW_CASE(8) LIGHTLAB_POW_CASE(10) LIGHTLAB_POW_CASE(12)
+            LIGHTLAB_POW_CASE(16) LIGHTLAB_POW_CASE(20) LIGHTLAB_POW_CASE(24) LIGHTLAB_POW_CASE(25) LIGHTLAB_POW_CASE(32)
+            LIGHTLAB_POW_CASE(50) LIGHTLAB_POW_CASE(64) LIGHTLAB_POW_CASE(100) LIGHTLAB_POW_CASE(128)
+            default: break;
+        }
+    }
+#undef LIGHTLAB_POW_CASE
+    const Power p = power;
+    RaiseEach(v, active, count, [p](VF x) { return RaisePower<kApproximate>(x, p); });
+}
+
 }  // namespace HWY_NAMESPACE
 }  // namespace lightlab::fast::kernel
 HWY_AFTER_NAMESPACE();

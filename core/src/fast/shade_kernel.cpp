@@ -281,18 +281,18 @@ HWY_INLINE void PositionalLight(const Light& light, const Power& specularPower, 
         hn::Store(attOverDist, d, st.attOverDist + j);
     }
 
-    // Phase 3: the spot factor, the specular power, the lit mask and the sums.
+    // Phase 3: the spot factor cos^n α, the specular power, the lit mask and the sums.
+    if constexpr (kSpot) RaiseAll<kApproximate>(light.spotPower, st.cosAlpha, st.active, px.count);
+    if constexpr (kSpecular != SpecularModel::None) RaiseAll<kApproximate>(specularPower, st.base, st.active, px.count);
     for (std::size_t j = 0, blk = 0; j < px.count; j += N, ++blk) {
         if (!st.active[blk]) continue;
         const VF nL = hn::Load(d, st.nL + j);
         const MF lit = hn::Gt(nL, zero);
         VF delivered = hn::Load(d, st.attOverDist + j);  // f / (I d)
-        if constexpr (kSpot) delivered = hn::Mul(delivered, RaisePower<kApproximate>(hn::Load(d, st.cosAlpha + j), light.spotPower));
+        if constexpr (kSpot) delivered = hn::Mul(delivered, hn::Load(d, st.cosAlpha + j));
         VF ws = zero;
-        if constexpr (kSpecular != SpecularModel::None) {
-            const VF factor = RaisePower<kApproximate>(hn::Load(d, st.base + j), specularPower);
-            ws = hn::IfThenElseZero(lit, hn::Mul(factor, hn::Mul(delivered, hn::Load(d, st.dist + j))));
-        }
+        if constexpr (kSpecular != SpecularModel::None)
+            ws = hn::IfThenElseZero(lit, hn::Mul(hn::Load(d, st.base + j), hn::Mul(delivered, hn::Load(d, st.dist + j))));
         // Masked: where not lit, d may be 0 and the factors infinite.
         AddLight<kSpecular != SpecularModel::None>(grp, j, light, hn::IfThenElseZero(lit, hn::Mul(nL, delivered)), ws);
     }

@@ -146,7 +146,71 @@ kernel::Power kernelPower(const PowerPlan& plan, bool ofSquare) {
     return k;
 }
 
-void setupSpan(const Scene& scene, const ShadingPlan& plan, const FastGeometry&, const Span& span, SpanWork& work) {
+void prepareFrameLights(const Scene& scene, const ShadingPlan& plan, FrameLights& frame) {
+    frame.lights.clear();
+    frame.scalarLights.clear();
+    // The kernel reads the lights grouped by path, in this order.
+    const LightPath order[] = {LightPath::DirectionalConstH, LightPath::Directional, LightPath::Point, LightPath::Spot};
+    for (int group = 0; group < 4; ++group) {
+        for (const LightPlan& lp : plan.lights) {
+            if (lp.path != order[group]) continue;
+            FrameLights::Entry e;
+            e.group = group;
+            e.lightIndex = lp.lightIndex;
+            kernel::Light& kl = e.kernel;
+            std::visit(Overloaded{
+                           [&](const DirectionalLight& d) {
+                               e.kind = FrameLights::Kind::Directional;
+                               e.intensity = d.intensity;
+                               e.direction = d.direction;
+                               for (int c = 0; c < 3; ++c) {
+                                   kl.position[c] = f(d.direction[c]);
+                                   kl.h[c] = f(lp.constantH[c]);
+                               }
+                               kl.lDotE = f(glm::dot(d.direction, plan.fixedEye));
+                           },
+                           [&](const PointLight& p) {
+                               e.kind = FrameLights::Kind::Point;
+                               e.intensity = p.intensity;
+                               e.position = p.position;
+                               e.attenuation = p.attenuation;
+                               kl.attenuated = lp.attenuated ? 1 : 0;
+                               kl.kc = f(p.attenuation.constant);
+                               kl.kl = f(p.attenuation.linear);
+                               kl.kq = f(p.attenuation.quadratic);
+                               kl.floorDenominator = p.attenuation.constant < 1e-30 ? 1 : 0;
+                               // The general plan tests a cone even here: one that every direction is in.
+                               if (plan.general) kl.cosCutoff = kConeContainingEverything;
+                           },
+                           [&](const SpotLight& s) {
+                               e.kind = FrameLights::Kind::Spot;
+                               e.intensity = s.intensity;
+                               e.position = s.position;
+                               e.attenuation = s.attenuation;
+                               e.spot = s;
+                               const Vec3 axis = normalizeOr(s.axis, Vec3(0, 0, -1));
+                               for (int c = 0; c < 3; ++c) kl.axis[c] = f(axis[c]);
+                               kl.attenuated = lp.attenuated ? 1 : 0;
+                               kl.kc = f(s.attenuation.constant);
+                               kl.kl = f(s.attenuation.linear);
+                               kl.kq = f(s.attenuation.quadratic);
+                               kl.floorDenominator = s.attenuation.constant < 1e-30 ? 1 : 0;
+                               kl.cosCutoff = s.cutoffDeg < 180 ? f(std::cos(s.cutoffDeg * std::numbers::pi / 180.0))
+                                              : plan.general ? kConeContainingEverything
+                                                             : kNoCone;
+                               kl.spotPower = kernelPower(lp.spotPower, false);
+                           },
+                           [&](const auto&) { e.kind = FrameLights::Kind::Scalar; },
+                       },
+                       scene.lights[std::size_t(lp.lightIndex)].kind);
+            frame.lights.push_back(e);
+        }
+    }
+    for (const LightPlan& lp : plan.lights)
+        if (lp.path == LightPath::Scalar) frame.scalarLights.push_back(lp.lightIndex);
+}
+
+void setupSpan(const Scene& scene, const ShadingPlan& plan, const FrameLights& frame, const Span& span, SpanWork& work) {
     work.lights.clear();
     work.scalarLights.clear();
     work.culled = 0;
@@ -183,71 +247,41 @@ void setupSpan(const Scene& scene, const ShadingPlan& plan, const FastGeometry&,
     k.specularPowerOfSquare = kernelPower(mp.specularPower, true);
     k.rsqrtNewton = plan.approx.rsqrtNewton ? 1 : 0;
 
-    // The kernel reads the lights grouped by path, in this order.
-    const LightPath order[] = {LightPath::DirectionalConstH, LightPath::Directional, LightPath::Point, LightPath::Spot};
     std::int32_t* counts[] = {&k.directionalConstH, &k.directional, &k.point, &k.spot};
-    for (int group = 0; group < 4; ++group) {
-        for (const LightPlan& lp : plan.lights) {
-            if (lp.path != order[group]) continue;
-            const Light& light = scene.lights[std::size_t(lp.lightIndex)];
-            if (plan.cullTiles && lightCannotReach(light, span)) {
+    for (const FrameLights::Entry& e : frame.lights) {
+        if (e.kind == FrameLights::Kind::Scalar) {
+            work.scalarLights.push_back(e.lightIndex);
+            continue;
+        }
+        // Tile culling (lightCannotReach, with the frame's prepared light).
+        if (plan.cullTiles) {
+            bool cannot = false;
+            if (e.kind == FrameLights::Kind::Directional) {
+                double most = 0;
+                for (int i = 0; i < 3; ++i)
+                    most += maxProduct(span.normalMin[i], span.normalMax[i], e.direction[i], e.direction[i]);
+                cannot = most <= 0;  // behind every pixel: n·l ≤ 0
+            } else {
+                cannot = maxNDotToward(e.position, span) <= 0 || (e.kind == FrameLights::Kind::Spot && outsideCone(e.spot, span));
+            }
+            if (cannot) {
                 ++work.culled;
                 continue;
             }
-            kernel::Light kl;
-            bool scalar = false;
-            std::visit(Overloaded{
-                           [&](const DirectionalLight& d) {
-                               setColors(kl, d.intensity, plan, mp, material);
-                               for (int c = 0; c < 3; ++c) {
-                                   kl.position[c] = f(d.direction[c]);
-                                   kl.h[c] = f(lp.constantH[c]);
-                               }
-                               kl.lDotE = f(glm::dot(d.direction, plan.fixedEye));
-                           },
-                           [&](const PointLight& p) {
-                               setColors(kl, p.intensity, plan, mp, material);
-                               for (int c = 0; c < 3; ++c) kl.position[c] = f(p.position[c] - span.origin[c]);
-                               kl.attenuated = lp.attenuated ? 1 : 0;
-                               kl.kc = f(p.attenuation.constant);
-                               kl.kl = f(p.attenuation.linear);
-                               kl.kq = f(p.attenuation.quadratic);
-                               kl.floorDenominator = p.attenuation.constant < 1e-30 ? 1 : 0;
-                               // The general plan tests a cone even here: one that every direction is in.
-                               if (plan.general) kl.cosCutoff = kConeContainingEverything;
-                               scalar = !floatSafe(p.position, p.attenuation, span);
-                           },
-                           [&](const SpotLight& s) {
-                               setColors(kl, s.intensity, plan, mp, material);
-                               const Vec3 axis = normalizeOr(s.axis, Vec3(0, 0, -1));
-                               for (int c = 0; c < 3; ++c) {
-                                   kl.position[c] = f(s.position[c] - span.origin[c]);
-                                   kl.axis[c] = f(axis[c]);
-                               }
-                               kl.attenuated = lp.attenuated ? 1 : 0;
-                               kl.kc = f(s.attenuation.constant);
-                               kl.kl = f(s.attenuation.linear);
-                               kl.kq = f(s.attenuation.quadratic);
-                               kl.floorDenominator = s.attenuation.constant < 1e-30 ? 1 : 0;
-                               kl.cosCutoff = s.cutoffDeg < 180 ? f(std::cos(s.cutoffDeg * std::numbers::pi / 180.0))
-                                              : plan.general ? kConeContainingEverything
-                                                             : kNoCone;
-                               kl.spotPower = kernelPower(lp.spotPower, false);
-                               scalar = !floatSafe(s.position, s.attenuation, span);
-                           },
-                           [&](const auto&) { scalar = true; },
-                       },
-                       light.kind);
-            if (scalar) {
-                work.scalarLights.push_back(lp.lightIndex);
+        }
+        kernel::Light& kl = work.lights.emplace_back(e.kernel);
+        setColors(kl, e.intensity, plan, mp, material);
+        if (e.kind != FrameLights::Kind::Directional) {
+            for (int c = 0; c < 3; ++c) kl.position[c] = f(e.position[c] - span.origin[c]);
+            if (!floatSafe(e.position, e.attenuation, span)) {
+                work.lights.pop_back();
+                work.scalarLights.push_back(e.lightIndex);
                 continue;
             }
-            work.lights.push_back(kl);
-            ++*counts[group];
         }
+        ++*counts[e.group];
     }
-    for (const LightPlan& lp : plan.lights)
-        if (lp.path == LightPath::Scalar) work.scalarLights.push_back(lp.lightIndex);
+    work.scalarLights.insert(work.scalarLights.end(), frame.scalarLights.begin(), frame.scalarLights.end());
     k.lights = work.lights.data();
 }
 

@@ -22,8 +22,29 @@ struct SpanWork {
 /// spot, outside its cone everywhere in the span's bounding box.
 bool lightCannotReach(const Light& light, const Span& span);
 
+/// The plan's lights in the kernel's form, made once per frame: what does not depend on the span
+/// (attenuation, cone cosine, spot power, constant h), in the kernel's order (constant-h directional,
+/// directional, point, spot), then the lights that go to core's scalar code.
+struct FrameLights {
+    enum class Kind { Directional, Point, Spot, Scalar };
+    struct Entry {
+        Kind kind = Kind::Scalar;
+        int group = 0;             ///< index into the kernel's four groups
+        int lightIndex = 0;
+        kernel::Light kernel;      ///< without colours and without the span-relative position
+        Color intensity{0, 0, 0};
+        Vec3 direction{0, 0, 1};   ///< Directional
+        Point3 position{0, 0, 0};  ///< Point, Spot (absolute)
+        Attenuation attenuation;
+        SpotLight spot;            ///< Spot: for the cone culling
+    };
+    std::vector<Entry> lights;
+    std::vector<int> scalarLights;  ///< LightPath::Scalar: every span hands them to core
+};
+void prepareFrameLights(const Scene&, const ShadingPlan&, FrameLights&);
+
 /// Fill `work` for one span. Keeps the vectors' capacity (one SpanWork per worker thread).
-void setupSpan(const Scene&, const ShadingPlan&, const FastGeometry&, const Span&, SpanWork& work);
+void setupSpan(const Scene&, const ShadingPlan&, const FrameLights&, const Span&, SpanWork& work);
 
 /// The kernel's form of a power plan; `ofSquare`: the base will be (n·h)², so halve the exponent.
 kernel::Power kernelPower(const PowerPlan&, bool ofSquare);
