@@ -91,7 +91,7 @@ TEST_CASE("every quantity of the comparison has a label and a hint in English an
     Translator tr;
     for (const auto& q : quantities) {
         INFO(q);
-        for (const std::string key : {"student.q." + q, "student.hint." + q}) {
+        for (const std::string& key : {"student.q." + q, "student.hint." + q}) {
             CHECK(std::string(tr.in(Lang::En, key)) != key);
             CHECK(std::string(tr.in(Lang::De, key)) != key);
         }

@@ -358,7 +358,8 @@ void drawStudentDifference(AppContext& ctx, ImVec2 size) {
         const ImVec2 c = screenOfScenePixel(st.scene, drawn, pin.px, pin.py);
         const ImU32 colour = i == st.selectedPin ? highlightColor() : IM_COL32(255, 255, 255, 230);
         dl->AddCircle(c, 6, colour, 0, 2);
-        drawLabel(dl, ImVec2(c.x + 7, c.y + 1), colour, "#" + std::to_string(i + 1));
+        // std::string("#").append(...), not "#" + std::to_string(...): GCC 12 warns falsely (-Wrestrict) on the latter.
+        drawLabel(dl, ImVec2(c.x + 7, c.y + 1), colour, std::string("#").append(std::to_string(i + 1)));
     }
 
     // The legend: heatColor's scale, one decade per step, then NaN and background; the numbers.
