@@ -209,22 +209,24 @@ HWY_INLINE VF RaisePower(VF base, const Power& power) {
     return hn::Set(d, 1.0f);
 }
 
-/// v[j] = op(v[j]) for every active block (active[block], a block is Lanes() floats).
-template <class Op>
-HWY_INLINE void RaiseEach(float* HWY_RESTRICT v, const bool* HWY_RESTRICT active, std::size_t count, const Op& op) {
-    const DF d;
-    const std::size_t N = hn::Lanes(d);
-    for (std::size_t j = 0, block = 0; j < count; j += N, ++block)
-        if (active[block]) hn::Store(op(hn::Load(d, v + j)), d, v + j);
-}
-
-/// RaisePower over a group's values. The choice among the ways to raise (and among the exponents
-/// with straight-line squaring) is made once here, not once per SIMD block: the loop that runs has
-/// no branch but its own, and the shading loops that call this stay small.
+/// A power as a function object: base^K with straight-line squaring, or RaisePower for the rest.
+template <std::uint32_t K>
+struct PowConstOp {
+    HWY_INLINE VF operator()(VF x) const { return PowConst<K>(x); }
+};
 template <bool kApproximate>
-HWY_NOINLINE void RaiseAll(const Power& power, float* HWY_RESTRICT v, const bool* HWY_RESTRICT active, std::size_t count) {
+struct RaisePowerOp {
+    Power power;
+    HWY_INLINE VF operator()(VF x) const { return RaisePower<kApproximate>(x, power); }
+};
+
+/// Calls f(op) with the power as a function object. The choice among the ways to raise (and among
+/// the exponents with straight-line squaring) is made here, once for a loop, not once per SIMD block:
+/// the loop in f then has no branch but its own.
+template <bool kApproximate, class F>
+HWY_INLINE void WithPower(const Power& power, const F& f) {
 #define LIGHTLAB_POW_CASE(K) \
-    case K: return RaiseEach(v, active, count, [](VF x) { return PowConst<K>(x); });
+    case K: return f(PowConstOp<K>());
     if (power.kind == PowerKind::Integer) {
         switch (power.n) {
             LIGHTLAB_POW_CASE(1) LIGHTLAB_POW_CASE(2) LIGHTLAB_POW_CASE(3) LIGHTLAB_POW_CASE(4) LIGHTLAB_POW_CASE(5)
@@ -235,8 +237,22 @@ HWY_NOINLINE void RaiseAll(const Power& power, float* HWY_RESTRICT v, const bool
         }
     }
 #undef LIGHTLAB_POW_CASE
-    const Power p = power;
-    RaiseEach(v, active, count, [p](VF x) { return RaisePower<kApproximate>(x, p); });
+    f(RaisePowerOp<kApproximate>{power});
+}
+
+/// v[j] = op(v[j]) for every active block (active[block], a block is Lanes() floats).
+template <class Op>
+HWY_INLINE void RaiseEach(float* HWY_RESTRICT v, const bool* HWY_RESTRICT active, std::size_t count, const Op& op) {
+    const DF d;
+    const std::size_t N = hn::Lanes(d);
+    for (std::size_t j = 0, block = 0; j < count; j += N, ++block)
+        if (active[block]) hn::Store(op(hn::Load(d, v + j)), d, v + j);
+}
+
+/// v[j] = power(v[j]) for every active block.
+template <bool kApproximate>
+HWY_NOINLINE void RaiseAll(const Power& power, float* HWY_RESTRICT v, const bool* HWY_RESTRICT active, std::size_t count) {
+    WithPower<kApproximate>(power, [v, active, count](const auto& op) { RaiseEach(v, active, count, op); });
 }
 
 }  // namespace HWY_NAMESPACE

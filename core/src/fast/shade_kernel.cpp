@@ -87,6 +87,125 @@ struct Pixels {
     std::size_t count;  // a multiple of the lanes
 };
 
+/// The display step (core's applyDisplay) and round(255 v) (core's toLevel8), packed as RGBA
+/// (R in the lowest byte, A = 255).
+HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> PackRgba8(VF cr, VF cg, VF cb, int displayMode) {
+    const DF d;
+    const hn::RebindToSigned<DF> di;
+    const hn::RebindToUnsigned<DF> du;
+    const VF zero = hn::Zero(d), one = hn::Set(d, 1.0f);
+    // Negatives and NaN to 0 (!(c > 0)).
+    cr = hn::IfThenElseZero(hn::Gt(cr, zero), cr);
+    cg = hn::IfThenElseZero(hn::Gt(cg, zero), cg);
+    cb = hn::IfThenElseZero(hn::Gt(cb, zero), cb);
+    if (displayMode == 1) {
+        // Preserve hue: divide by the largest channel when it exceeds 1; an infinite channel
+        // becomes 1 and the others 0.
+        const VF largest = hn::Max(cr, hn::Max(cg, cb));
+        const MF over = hn::Gt(largest, one);
+        const VF inf = hn::Set(d, HUGE_VALF);
+        const MF infinite = hn::Eq(largest, inf);
+        const VF scale = hn::IfThenElse(over, hn::Div(one, largest), one);
+        cr = hn::IfThenElse(infinite, hn::IfThenElseZero(hn::Eq(cr, inf), one), hn::Mul(cr, scale));
+        cg = hn::IfThenElse(infinite, hn::IfThenElseZero(hn::Eq(cg, inf), one), hn::Mul(cg, scale));
+        cb = hn::IfThenElse(infinite, hn::IfThenElseZero(hn::Eq(cb, inf), one), hn::Mul(cb, scale));
+    }
+    const VF scale255 = hn::Set(d, 255.0f), half = hn::Set(d, 0.5f);
+    const auto lr = hn::BitCast(du, hn::ConvertTo(di, hn::MulAdd(hn::Min(cr, one), scale255, half)));
+    const auto lg = hn::BitCast(du, hn::ConvertTo(di, hn::MulAdd(hn::Min(cg, one), scale255, half)));
+    const auto lb = hn::BitCast(du, hn::ConvertTo(di, hn::MulAdd(hn::Min(cb, one), scale255, half)));
+    return hn::Or(hn::Or(lr, hn::ShiftLeft<8>(lg)), hn::Or(hn::ShiftLeft<16>(lb), hn::Set(du, 0xFF000000u)));
+}
+
+
+/// e and n·e for the group (they do not depend on the light).
+template <bool kApproximate>
+HWY_INLINE void EyeVectors(const Span& span, const Pixels& px, Group& grp) {
+    const DF d;
+    const std::size_t N = hn::Lanes(d);
+    const VF zero = hn::Zero(d);
+    const bool atInfinity = span.eyeAtInfinity != 0;
+    for (std::size_t j = 0; j < px.count; j += N) {
+        VF ex, ey, ez;
+        if (atInfinity) {
+            ex = hn::Set(d, span.eye[0]);
+            ey = hn::Set(d, span.eye[1]);
+            ez = hn::Set(d, span.eye[2]);
+        } else {
+            // e = (eye − x) / |eye − x|; a pixel at the eye itself takes the camera's backward
+            // axis, as core does.
+            const VF Ex = hn::Sub(hn::Set(d, span.eye[0]), hn::Load(d, px.x + j));
+            const VF Ey = hn::Sub(hn::Set(d, span.eye[1]), hn::Load(d, px.y + j));
+            const VF Ez = hn::Sub(hn::Set(d, span.eye[2]), hn::Load(d, px.z + j));
+            const VF len = SquareRoot<kApproximate>(Dot3(Ex, Ey, Ez, Ex, Ey, Ez));
+            const MF valid = hn::Gt(len, zero);
+            const VF inv = Reciprocal<kApproximate>(len);
+            ex = hn::IfThenElse(valid, hn::Mul(Ex, inv), hn::Set(d, span.fallbackEye[0]));
+            ey = hn::IfThenElse(valid, hn::Mul(Ey, inv), hn::Set(d, span.fallbackEye[1]));
+            ez = hn::IfThenElse(valid, hn::Mul(Ez, inv), hn::Set(d, span.fallbackEye[2]));
+        }
+        hn::Store(ex, d, grp.ex + j);
+        hn::Store(ey, d, grp.ey + j);
+        hn::Store(ez, d, grp.ez + j);
+        hn::Store(Dot3(hn::Load(d, px.nx + j), hn::Load(d, px.ny + j), hn::Load(d, px.nz + j), ex, ey, ez), d, grp.ne + j);
+    }
+}
+
+/// The output of one block: packed 8-bit RGBA after the display step, or linear RGB.
+HWY_INLINE void StoreBlock(const Span& span, std::size_t i, VF r, VF g, VF b) {
+    const DF d;
+    if (span.packed != nullptr) {
+        hn::StoreU(PackRgba8(r, g, b, span.displayMode), hn::RebindToUnsigned<DF>(), span.packed + i);
+    } else {
+        hn::StoreU(r, d, span.outR + i);
+        hn::StoreU(g, d, span.outG + i);
+        hn::StoreU(b, d, span.outB + i);
+    }
+}
+
+/// The ambient term and the directional lights with a constant h (the lecture's remark: light and
+/// eye at infinity): no square root, no division, so the colours stay in registers across those
+/// lights and n is loaded once. (Writing the block out in this same loop, when no other light
+/// follows, measured 10 % slower on AVX-512 than the separate output pass.)
+template <SpecularModel kSpecular, bool kApproximate>
+HWY_INLINE void AmbientAndConstantH(const Span& span, const Pixels& px, Group& grp) {
+    WithPower<kApproximate>(span.specularPowerOfCos, [&](const auto& power) {
+        const DF d;
+        const std::size_t N = hn::Lanes(d);
+        const VF zero = hn::Zero(d);
+        for (std::size_t j = 0; j < px.count; j += N) {
+            const VF nx = hn::Load(d, px.nx + j), ny = hn::Load(d, px.ny + j), nz = hn::Load(d, px.nz + j);
+            VF r = hn::Set(d, span.ambient[0]), g = hn::Set(d, span.ambient[1]), b = hn::Set(d, span.ambient[2]);  // r_d ∘ I_a
+            for (int k = 0; k < span.directionalConstH; ++k) {
+                const Light& light = span.lights[k];
+                const VF nl = Dot3(nx, ny, nz, light.position);
+                const MF lit = hn::Gt(nl, zero);  // seed: no light from behind the surface
+                if (hn::AllFalse(d, lit)) continue;  // behind the whole block
+                const VF wd = hn::IfThenElseZero(lit, nl);
+                r = hn::MulAdd(hn::Set(d, light.diffuseColor[0]), wd, r);
+                g = hn::MulAdd(hn::Set(d, light.diffuseColor[1]), wd, g);
+                b = hn::MulAdd(hn::Set(d, light.diffuseColor[2]), wd, b);
+                if constexpr (kSpecular != SpecularModel::None) {
+                    VF base;
+                    if constexpr (kSpecular == SpecularModel::BlinnPhong) {
+                        base = ClampCosine(Dot3(nx, ny, nz, light.h));  // h once per frame
+                    } else {
+                        // r·e = 2 (n·l)(n·e) − l·e (e is unit at infinity)
+                        base = ClampCosine(hn::MulAdd(hn::Add(nl, nl), hn::Load(d, grp.ne + j), hn::Set(d, -light.lDotE)));
+                    }
+                    const VF ws = hn::IfThenElseZero(lit, power(base));
+                    r = hn::MulAdd(hn::Set(d, light.specularColor[0]), ws, r);
+                    g = hn::MulAdd(hn::Set(d, light.specularColor[1]), ws, g);
+                    b = hn::MulAdd(hn::Set(d, light.specularColor[2]), ws, b);
+                }
+            }
+            hn::Store(r, d, grp.r + j);
+            hn::Store(g, d, grp.g + j);
+            hn::Store(b, d, grp.b + j);
+        }
+    });
+}
+
 /// e, n·e and the ambient term for the group, and the directional lights with a constant h
 /// (the lecture's remark: light and eye at infinity): no square root, no division, so the colours
 /// stay in registers across those lights and n is loaded once.
@@ -298,37 +417,6 @@ HWY_INLINE void PositionalLight(const Light& light, const Power& specularPower, 
     }
 }
 
-/// The display step (core's applyDisplay) and round(255 v) (core's toLevel8), packed as RGBA
-/// (R in the lowest byte, A = 255).
-HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> PackRgba8(VF cr, VF cg, VF cb, int displayMode) {
-    const DF d;
-    const hn::RebindToSigned<DF> di;
-    const hn::RebindToUnsigned<DF> du;
-    const VF zero = hn::Zero(d), one = hn::Set(d, 1.0f);
-    // Negatives and NaN to 0 (!(c > 0)).
-    cr = hn::IfThenElseZero(hn::Gt(cr, zero), cr);
-    cg = hn::IfThenElseZero(hn::Gt(cg, zero), cg);
-    cb = hn::IfThenElseZero(hn::Gt(cb, zero), cb);
-    if (displayMode == 1) {
-        // Preserve hue: divide by the largest channel when it exceeds 1; an infinite channel
-        // becomes 1 and the others 0.
-        const VF largest = hn::Max(cr, hn::Max(cg, cb));
-        const MF over = hn::Gt(largest, one);
-        const VF inf = hn::Set(d, HUGE_VALF);
-        const MF infinite = hn::Eq(largest, inf);
-        const VF scale = hn::IfThenElse(over, hn::Div(one, largest), one);
-        cr = hn::IfThenElse(infinite, hn::IfThenElseZero(hn::Eq(cr, inf), one), hn::Mul(cr, scale));
-        cg = hn::IfThenElse(infinite, hn::IfThenElseZero(hn::Eq(cg, inf), one), hn::Mul(cg, scale));
-        cb = hn::IfThenElse(infinite, hn::IfThenElseZero(hn::Eq(cb, inf), one), hn::Mul(cb, scale));
-    }
-    const VF scale255 = hn::Set(d, 255.0f), half = hn::Set(d, 0.5f);
-    const auto lr = hn::BitCast(du, hn::ConvertTo(di, hn::MulAdd(hn::Min(cr, one), scale255, half)));
-    const auto lg = hn::BitCast(du, hn::ConvertTo(di, hn::MulAdd(hn::Min(cg, one), scale255, half)));
-    const auto lb = hn::BitCast(du, hn::ConvertTo(di, hn::MulAdd(hn::Min(cb, one), scale255, half)));
-    return hn::Or(hn::Or(lr, hn::ShiftLeft<8>(lg)), hn::Or(hn::ShiftLeft<16>(lb), hn::Set(du, 0xFF000000u)));
-}
-
-
 /// The whole span, group by group: e, the ambient term, every light, the output.
 template <SpecularModel kSpecular, bool kApproximate>
 HWY_NOINLINE void ShadeSpanFor(const Span& span) {
@@ -344,20 +432,20 @@ HWY_NOINLINE void ShadeSpanFor(const Span& span) {
     for (std::size_t g0 = 0; g0 < span.count; g0 += kGroupPixels) {
         const Pixels px{span.x + g0,  span.y + g0,  span.z + g0,
                         span.nx + g0, span.ny + g0, span.nz + g0, std::min<std::size_t>(kGroupPixels, span.count - g0)};
+        if (span.directional + span.point + span.spot == 0) {
+            // Only directional lights with a constant h: one pass, written out at once.
+            if (kSpecular == SpecularModel::Phong) EyeVectors<kApproximate>(span, px, grp);
+            AmbientAndConstantH<kSpecular, kApproximate>(span, px, grp);
+            for (std::size_t j = 0; j < px.count; j += N)
+                StoreBlock(span, g0 + j, hn::Load(d, grp.r + j), hn::Load(d, grp.g + j), hn::Load(d, grp.b + j));
+            continue;
+        }
         StartGroup<kSpecular, kApproximate>(span, px, grp);
         for (int k = 0; k < span.directional; ++k) DirectionalLight<kSpecular, kApproximate>(directional[k], power, px, grp);
         for (int k = 0; k < span.point; ++k) PositionalLight<kSpecular, kApproximate, false>(point[k], power, px, grp, st);
         for (int k = 0; k < span.spot; ++k) PositionalLight<kSpecular, kApproximate, true>(spot[k], power, px, grp, st);
-        for (std::size_t j = 0; j < px.count; j += N) {
-            const VF r = hn::Load(d, grp.r + j), g = hn::Load(d, grp.g + j), b = hn::Load(d, grp.b + j);
-            if (span.packed != nullptr) {
-                hn::StoreU(PackRgba8(r, g, b, span.displayMode), hn::RebindToUnsigned<DF>(), span.packed + g0 + j);
-            } else {
-                hn::StoreU(r, d, span.outR + g0 + j);
-                hn::StoreU(g, d, span.outG + g0 + j);
-                hn::StoreU(b, d, span.outB + g0 + j);
-            }
-        }
+        for (std::size_t j = 0; j < px.count; j += N)
+            StoreBlock(span, g0 + j, hn::Load(d, grp.r + j), hn::Load(d, grp.g + j), hn::Load(d, grp.b + j));
     }
 }
 
