@@ -20,9 +20,10 @@ stage() {  # stage NAME COMMAND...: run one stage, keep its output for the count
 }
 
 stage "ctest (Release)" ctest --preset release -j2
-# The sanitizer and fuzz stages (tests/stages/*.sh) run when LIGHTLAB_STAGES=all. They are not yet in
-# the default run: they have not been timed from a clean clone within CI's 30-minute budget.
-if [ "${LIGHTLAB_STAGES:-}" = "all" ]; then
+# Then the extra stages (tests/stages/*.sh): the whole suite again under ASan + UBSan, and a short
+# libFuzzer run of each fuzz target. They are part of every run, CI's included (from a clean clone on
+# 2 cores: docs/numerics.md, "Test times"); LIGHTLAB_STAGES=none leaves them out for a quick local run.
+if [ "${LIGHTLAB_STAGES:-all}" != "none" ]; then
     for extra in tests/stages/*.sh; do
         [ -e "$extra" ] || continue
         stage "$(basename "$extra" .sh)" bash "$extra"

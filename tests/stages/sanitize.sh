@@ -7,7 +7,8 @@
 # graders, the fast path, student mode, stress and photometry. The Debian libraries (SFML, ImGui,
 # Mesa) are not instrumented; ASan still sees every access our code makes to their memory.
 #
-# To stay within CI's budget on 2 cores: -O1 instead of -O2, and the fast path's SIMD kernel compiled
+# To stay within CI's budget on 2 cores: -O1 instead of -O2, -g1 (line tables: reports name file and
+# line, but no variables), and the fast path's SIMD kernel compiled
 # for AVX3 (AVX-512), AVX2 and the portable fallback only (Highway's SSSE3 and SSE4 targets off).
 # Locally: bash tests/stages/sanitize.sh   (LIGHTLAB_SANITIZE_JOBS=N to build with N jobs)
 set -euo pipefail
@@ -18,7 +19,7 @@ build=build-sanitize
 start=$SECONDS
 
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLIGHTLAB_SANITIZE=ON \
-      -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g" \
+      -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1" \
       -DCMAKE_CXX_FLAGS=-DHWY_DISABLED_TARGETS=6144 >/dev/null  # HWY_SSE4 | HWY_SSSE3 = 2^11 + 2^12
 echo "sanitize: building everything (-j$jobs)"
 cmake --build "$build" -j"$jobs"
