@@ -417,9 +417,17 @@ HWY_INLINE void PositionalLight(const Light& light, const Power& specularPower, 
     }
 }
 
+// GCC 12 stops with an internal compiler error (in its induction-variable pass, ivopts) on this
+// function for SVE's scalable vectors; the pass is switched off there, for the SVE targets only.
+#if HWY_ARCH_ARM_A64 && HWY_COMPILER_GCC_ACTUAL && (HWY_TARGET & (HWY_SVE | HWY_SVE2 | HWY_SVE_256 | HWY_SVE2_128))
+#define LIGHTLAB_NO_IVOPTS __attribute__((optimize("no-ivopts")))
+#else
+#define LIGHTLAB_NO_IVOPTS
+#endif
+
 /// The whole span, group by group: e, the ambient term, every light, the output.
 template <SpecularModel kSpecular, bool kApproximate>
-HWY_NOINLINE void ShadeSpanFor(const Span& span) {
+LIGHTLAB_NO_IVOPTS HWY_NOINLINE void ShadeSpanFor(const Span& span) {
     const DF d;
     const std::size_t N = hn::Lanes(d);
     const Light* directional = span.lights + span.directionalConstH;
@@ -448,6 +456,8 @@ HWY_NOINLINE void ShadeSpanFor(const Span& span) {
             StoreBlock(span, g0 + j, hn::Load(d, grp.r + j), hn::Load(d, grp.g + j), hn::Load(d, grp.b + j));
     }
 }
+
+#undef LIGHTLAB_NO_IVOPTS
 
 void ShadeSpan(const Span& span) {
     const bool approximate = span.rsqrtNewton != 0;
