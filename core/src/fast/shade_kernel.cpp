@@ -34,8 +34,9 @@ namespace lightlab::fast::kernel {
 namespace HWY_NAMESPACE {
 
 /// Pixels shaded light by light together: enough SIMD blocks that one light's square roots and
-/// divisions overlap each other, few enough that the group's arrays stay in the L1 cache.
-constexpr std::size_t kGroupPixels = 128;
+/// divisions overlap each other, few enough that the group's arrays (17 KiB) stay in the L1 cache.
+/// Measured on S1 against 128 pixels: 1 % faster, S1-matte 4.5 % (AVX-512); 64 and 512 were slower.
+constexpr std::size_t kGroupPixels = 256;
 static_assert(kGroupPixels % 16 == 0, "a group is whole SIMD blocks of every target (spans are padded to 16)");
 
 /// A group's per-pixel values that do not depend on the light, and its colour sums
