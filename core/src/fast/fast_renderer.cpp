@@ -111,8 +111,11 @@ struct FastRenderer::Impl {
             addScalarLights(scene, plan, *hitsInUse, geometry, span, s.work.scalarLights, s.r.data(), s.g.data(), s.b.data());
     }
 
-    template <class Output>
-    void frame(const Scene& scene, Term term, const FastOptions& options, FrameStats& stats, int displayMode, Output&& output) {
+    /// One frame: the plan, then on the workers `extraTasks` calls extra(t) (work that is not a span,
+    /// such as writing the background) and every span, each followed by output(span, scratch).
+    template <class Extra, class Output>
+    void frame(const Scene& scene, Term term, const FastOptions& options, FrameStats& stats, int displayMode,
+               std::size_t extraTasks, Extra&& extra, Output&& output) {
         if (!hasGeometry) throw std::logic_error("FastRenderer: no geometry (call setGeometry first)");
         if (scene.objects.empty() && geometry.coveredPixels > 0)
             throw std::invalid_argument("fast path: the hit buffer covers objects the scene does not have");
@@ -126,8 +129,9 @@ struct FastRenderer::Impl {
         stats.planSeconds = secondsSince(t0);
         const auto t1 = std::chrono::steady_clock::now();
         for (Scratch& s : scratch) s.shaded = s.culled = s.scalarPixelLights = 0;
-        pool->run(geometry.spans.size(), [&](std::size_t i, unsigned worker) {
-            const Span& span = geometry.spans[i];
+        pool->run(extraTasks + geometry.spans.size(), [&](std::size_t i, unsigned worker) {
+            if (i < extraTasks) return extra(i);
+            const Span& span = geometry.spans[i - extraTasks];
             Scratch& s = scratch[worker];
             shadeSpan(scene, span, s, displayMode);
             output(span, s);
@@ -173,7 +177,7 @@ void FastRenderer::shadeLinear(const Scene& scene, Term term, std::vector<Color>
     out.resize(std::size_t(g.width) * std::size_t(g.height));
     for (const PixelRun& run : g.backgroundRuns)
         std::fill_n(out.begin() + run.imageIndex, run.length, scene.background);
-    impl_->frame(scene, term, options_, stats_, -1, [&](const Span& span, const Scratch& s) {
+    impl_->frame(scene, term, options_, stats_, -1, 0, [](std::size_t) {}, [&](const Span& span, const Scratch& s) {
         std::uint32_t k = 0;
         for (std::uint32_t r = 0; r < span.runCount; ++r) {
             const PixelRun& run = g.runs[span.firstRun + r];
@@ -191,13 +195,21 @@ void FastRenderer::shadeRgba8(const Scene& scene, Term term, std::vector<std::ui
     std::uint32_t bgPacked = 0;
     std::memcpy(&bgPacked, bgPixel, 4);
     std::uint8_t* image = rgba.data();
-    // Background runs are written from a row of background pixels (one memcpy per run).
+    // Background runs are written from a row of background pixels (one memcpy per run), on the
+    // workers with the spans, in chunks of runs.
     std::vector<std::uint32_t>& row = impl_->backgroundRow;
     if (row.size() != std::size_t(g.width) || (!row.empty() && row[0] != bgPacked)) row.assign(std::size_t(g.width), bgPacked);
-    for (const PixelRun& run : g.backgroundRuns)
-        std::memcpy(image + 4 * std::size_t(run.imageIndex), row.data(), std::size_t(run.length) * 4);
+    constexpr std::size_t kRunsPerTask = 256;
+    const std::size_t backgroundTasks = (g.backgroundRuns.size() + kRunsPerTask - 1) / kRunsPerTask;
+    auto background = [&](std::size_t task) {
+        const std::size_t end = std::min(g.backgroundRuns.size(), (task + 1) * kRunsPerTask);
+        for (std::size_t r = task * kRunsPerTask; r < end; ++r) {
+            const PixelRun& run = g.backgroundRuns[r];
+            std::memcpy(image + 4 * std::size_t(run.imageIndex), row.data(), std::size_t(run.length) * 4);
+        }
+    };
     const int displayMode = scene.display == DisplayMode::PreserveHue ? 1 : 0;
-    impl_->frame(scene, term, options_, stats_, displayMode, [&](const Span& span, Scratch& s) {
+    impl_->frame(scene, term, options_, stats_, displayMode, backgroundTasks, background, [&](const Span& span, Scratch& s) {
         if (!s.packedReady)
             kernel::finishRgba8(impl_->target, s.r.data(), s.g.data(), s.b.data(), span.paddedCount, displayMode,
                                 s.packed.data());
