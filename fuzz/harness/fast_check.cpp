@@ -3,14 +3,9 @@
 // cutoffs in (0°, 180°], attenuation ≥ 0 and not all zero, unit normals. Every pixel of every term
 // image must be finite and ≥ 0, and the displayed colour in [0, 1].
 //
-// Known issues (docs/numerics.md, "Fast path"), reported to the fast path's owner; such pixels are
-// skipped, not failed, while the flags below are false (set them to true once core/src/fast is fixed):
-//  1. Float overflow is not saturated as in the explained path (saturateOverflow): where I ∘ r_d, or
-//     what a light delivers times r_d, exceeds what float can hold (e.g. 1e30 on a colour of 1e30)
-//     a channel can be NaN. tests/stress/test_fast_path.cpp keeps the regression test ([!mayfail]).
-//  2. A point or spot light within 1e-12 of the shaded point (found by this fuzzer: d = 4e-23 with
-//     subnormal coordinates) can give ∞; the explained path gives a finite value. Input kept in
-//     fuzz/known-issues/fast/.
+// Two problems this fuzzer found are fixed and replayed from fuzz/regressions/fast/: float overflow
+// (a 1e30 light on a colour of 1e30: ∞ · 0 = NaN) and a light 4e-23 from a point with subnormal
+// coordinates (d² flushed to 0: ∞). Every pixel must now be finite, without exceptions.
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -42,39 +37,6 @@ std::string g(const Vec3& v) {
     char buf[96];
     std::snprintf(buf, sizeof buf, "(%g, %g, %g)", v.x, v.y, v.z);
     return buf;
-}
-
-constexpr bool kFastPathSaturates = false;
-constexpr bool kFastPathHandlesLightOnPoint = false;
-bool toleratingKnownIssues = true;  // setFastKnownIssuesTolerated
-
-/// Known issue 2: some point or spot light practically on the shaded point.
-bool lightOnPoint(const Scene& scene, const PixelHit& px) {
-    for (const Light& light : scene.lights) {
-        if (isAtInfinity(light)) continue;
-        if (scaledLength(lightPositionOrDirection(light) - px.position) < 1e-12) return true;
-    }
-    return false;
-}
-
-/// Whether some light at this pixel delivers, times a reflectance, more than float can hold: there the
-/// fast path's float products overflow (see the known issue above).
-bool floatOverflowRegime(const Scene& scene, const PixelHit& px) {
-    const Material& m = scene.objects[std::size_t(px.object)].material;
-    const double reflectance = std::max({1.0, maxChannel(m.diffuse), maxChannel(m.specular)});
-    const ShadeResult r = shadeExplained(scene, SurfacePointT<double>{px.position, px.normal, m});
-    if (maxChannel(r.ambient) > 1e37) return true;
-    for (const auto& t : r.lights)
-        if (maxChannel(t.delivered) * reflectance > 1e37) return true;
-    // The fast path multiplies I ∘ r_d (and I ∘ r_s) before the attenuation: that product counts too.
-    for (const Light& light : scene.lights) {
-        const Color intensity = std::visit([](const auto& l) -> Color {
-            if constexpr (requires { l.intensity; }) return l.intensity;
-            else return Color(0, 0, 0);
-        }, light.kind);
-        if (maxChannel(intensity) * reflectance > 1e37) return true;
-    }
-    return false;
 }
 
 /// A finite float squeezed into [−limit, limit] (values beyond become ±limit: the extremes are kept).
@@ -122,8 +84,6 @@ Light readLight(ByteReader& in) {
 }
 
 }  // namespace
-
-void setFastKnownIssuesTolerated(bool tolerated) { toleratingKnownIssues = tolerated; }
 
 bool fastShadingAvailable() {
 #ifdef LIGHTLAB_HAVE_FAST
@@ -184,12 +144,7 @@ void checkFastShading(const std::uint8_t* data, std::size_t size) {
                       ".., r_s " + g(m.specular.r) + ".., shininess " + g(m.shininess);
                 for (const Light& light : scene.lights) at += "; " + describe(light);
             }
-            if (!isFinite(c)) {
-                const bool tolerate = toleratingKnownIssues && hits.pixels[i].hit();
-                if (tolerate && !kFastPathSaturates && floatOverflowRegime(scene, hits.pixels[i])) continue;
-                if (tolerate && !kFastPathHandlesLightOnPoint && lightOnPoint(scene, hits.pixels[i])) continue;
-                fail(at + " is not finite");
-            }
+            if (!isFinite(c)) fail(at + " is not finite");
             if (minChannel(c) < 0) fail(at + " is negative");
             const Color shown = applyDisplay(scene.display, c);
             if (minChannel(shown) < 0 || maxChannel(shown) > 1) fail(at + " displays outside [0, 1]");

@@ -35,9 +35,6 @@ void checkExplainedShading(const std::uint8_t* data, std::size_t size);
 /// fast path is not built (fastShadingAvailable() tells).
 void checkFastShading(const std::uint8_t* data, std::size_t size);
 bool fastShadingAvailable();
-/// Whether checkFastShading skips the pixels of the fast path's known issues (fast_check.cpp lists
-/// them; true by default). The replay of fuzz/known-issues/fast/ turns it off.
-void setFastKnownIssuesTolerated(bool);
 
 /// Shared by the checks: an InputError must name its file, and a field or a line unless the text is not
 /// even JSON; anything else thrown is a Violation.

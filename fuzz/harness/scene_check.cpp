@@ -121,18 +121,18 @@ void requireClearInputError(const std::exception& e, const std::string& fileName
     if (!input) fail(std::string("threw ") + typeid(e).name() + " instead of InputError: " + e.what());
     const std::string what = input->what();
     if (input->file().empty()) fail("InputError without a file: " + what);
-    // (A file name taken from the input -- an IES file's TILT=<file> -- can hold a NUL, where what() ends.)
-    const std::string file = input->file().substr(0, input->file().find('\0'));
+    // A NUL anywhere (an IES file's TILT=<file> name once carried one from the input) would end what()
+    // early; the readers write control characters as \xNN (fuzz/regressions/ies/nul-*).
+    if (input->file().find('\0') != std::string::npos) fail("InputError's file name holds a NUL: " + what);
+    const std::string& file = input->file();
     if (what.rfind(file, 0) != 0) fail("InputError message does not start with the file: " + what);
-    if (file.size() < input->file().size()) return;  // cut short by that NUL: nothing more to check
     // A field (or line) must be named, unless the problem is the file as a whole.
     const bool wholeFile = what.find("not valid JSON") != std::string::npos || what.find("is empty") != std::string::npos ||
                            what.find("no such file") != std::string::npos || what.find("cannot be opened") != std::string::npos ||
                            what.find("is a folder") != std::string::npos;
     if (input->file() == fileName && input->field().empty() && !wholeFile)
         fail("InputError names no field or line, though the problem is not the whole file: " + what);
-    // Something must follow "file: field: ". (Messages that quote raw bytes can be cut short by a NUL
-    // in them, so no more than that is required here; docs/numerics.md, "Fuzzing".)
+    // Something must follow "file: field: ".
     if (what.size() < input->file().size() + input->field().size() + 5) fail("InputError says too little: " + what);
 }
 

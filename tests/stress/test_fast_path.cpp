@@ -83,11 +83,11 @@ TEST_CASE("fast path: the edge scenes render finite and agree with the explained
     CHECK(renderFastAndCompare(inside, traceHitBuffer(inside, 12, 12)) <= 1);
 }
 
-TEST_CASE("fast path: overflow saturates instead of becoming NaN (scene-file inputs)", "[stress][fast][overflow][!mayfail]") {
+TEST_CASE("fast path: overflow saturates instead of becoming NaN (scene-file inputs)", "[stress][fast][overflow]") {
     // Reachable from a file: intensity 1e30 on a diffuse colour 1e30 is 1e60, beyond float; a channel with
     // r_d = 0 then gives ∞ · 0 = NaN unless the product saturates as core's explained path does
-    // (saturateOverflow, docs/numerics.md "Overflow"). Tagged [!mayfail] while core/src/fast does not
-    // saturate yet (reported to the fast path's owner): the failure shows in the test output, not in ctest.
+    // (saturateOverflow, docs/numerics.md "Overflow"). The fast path sends a span whose float sums could
+    // overflow to core's code and saturates what it converts back (core/src/fast/span_setup.cpp).
     if (!fastAvailable()) return;
     const Scene scene = parseScene(R"({"camera": {"position": [0, 0, 6]},
         "lights": [{"type": "point", "position": [0, 0, 2], "intensity": [1e30, 1e30, 1e30], "attenuation": [0, 0, 1]}],
@@ -134,10 +134,10 @@ TEST_CASE("fast path: a light exactly on a hit point delivers nothing there, lik
     requireCentrePixelAgrees(lightOnSurfaceScene("[0, 0, 0]"));
 }
 
-TEST_CASE("fast path: a light 1e-25 from a hit point is finite (float's d² underflows)", "[stress][fast][d0][!mayfail]") {
+TEST_CASE("fast path: a light 1e-25 from a hit point is finite (float's d² underflows)", "[stress][fast][d0]") {
     // Found by fuzz_fast. d = 1e-25 is a valid distance (the explained path: l exact, attenuation
-    // 1/(1 + d²) = 1), but d² = 1e-50 underflows to 0 in float and 1/sqrt(d²) is ∞. [!mayfail] while
-    // core/src/fast does not guard it (reported); the fuzz property counts it as a known issue.
+    // 1/(1 + d²) = 1), but d² = 1e-50 underflows to 0 in float and 1/sqrt(d²) was ∞. The fast path now
+    // gives a light nearer than 1e-15 to a tile to core's code (floatSafe in span_setup.cpp).
     if (!fastAvailable()) return;
     requireCentrePixelAgrees(lightOnSurfaceScene("[0, 0, 1e-30]"));  // above the surface: n·l = 1
 }

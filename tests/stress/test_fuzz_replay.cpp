@@ -78,17 +78,6 @@ TEST_CASE("fuzz_fast: every fast-shading corpus and regression input", "[stress]
     CHECK(n >= 4);
 }
 
-TEST_CASE("fuzz_fast: the fast path's known issues, strictly", "[stress][fuzz][fast][!mayfail]") {
-    // Inputs of the known issues listed in fuzz/harness/fast_check.cpp, checked without tolerating them:
-    // fails until core/src/fast is fixed ([!mayfail]: shown in the output, not failing ctest).
-    if (!fuzzcheck::fastShadingAvailable()) return;
-    fuzzcheck::setFastKnownIssuesTolerated(false);
-    const int n = replay(filesIn({kSource / "fuzz/known-issues/fast"}), fuzzcheck::checkFastShading);
-    fuzzcheck::setFastKnownIssuesTolerated(true);
-    CHECK(n >= 1);
-}
-
-
 TEST_CASE("the fuzz checks can fail: a broken property is reported, not swallowed", "[stress][fuzz][meta]") {
     // An InputError without a field for JSON text is what the scene property forbids...
     CHECK_THROWS_AS(fuzzcheck::requireClearInputError(lightlab::InputError("fuzz.json", "", "something is wrong"), "fuzz.json"),

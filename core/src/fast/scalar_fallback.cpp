@@ -1,6 +1,9 @@
 // The scalar fallback of the fast path (scalar_fallback.hpp).
 #include "scalar_fallback.hpp"
 
+#include <algorithm>
+#include <limits>
+
 #include "lightlab/shade_explained.hpp"
 
 namespace lightlab::fast {
@@ -15,6 +18,13 @@ void forEachPixel(const HitBuffer& hits, const FastGeometry& geometry, const Spa
         const PixelRun& run = geometry.runs[span.firstRun + r];
         for (std::uint32_t t = 0; t < run.length; ++t, ++k) body(k, hits.pixels[run.imageIndex + t]);
     }
+}
+
+/// double to float, saturated: core's values beyond float's range (a 1e30 light on a colour of 1e30)
+/// become the largest float, as core's float path saturates them, never ∞ (docs/numerics.md, "Overflow").
+float saturatedFloat(double v) {
+    constexpr double top = std::numeric_limits<float>::max();
+    return float(std::clamp(v, -top, top));
 }
 
 Vec3 eyeFor(const Scene& scene, const ShadingPlan& plan, const Point3& x) {
@@ -38,9 +48,9 @@ std::size_t addScalarLights(const Scene& scene, const ShadingPlan& plan, const H
             if (plan.diffuse) sum += terms.diffuse;
             if (specular) sum += terms.specular;
         }
-        r[k] += float(sum.r);
-        g[k] += float(sum.g);
-        b[k] += float(sum.b);
+        r[k] = saturatedFloat(double(r[k]) + sum.r);
+        g[k] = saturatedFloat(double(g[k]) + sum.g);
+        b[k] = saturatedFloat(double(b[k]) + sum.b);
     });
     return std::size_t(span.count) * lights.size();
 }
@@ -51,9 +61,9 @@ std::size_t shadeSpanScalar(const Scene& scene, const ShadingPlan& plan, const H
     forEachPixel(hits, geometry, span, [&](std::uint32_t k, const PixelHit& px) {
         const SurfacePointT<double> point{px.position, px.normal, material};
         const Color c = termOf(shadeExplainedWithEye(scene, point, eyeFor(scene, plan, px.position)), plan.term);
-        r[k] = float(c.r);
-        g[k] = float(c.g);
-        b[k] = float(c.b);
+        r[k] = saturatedFloat(c.r);
+        g[k] = saturatedFloat(c.g);
+        b[k] = saturatedFloat(c.b);
     });
     return std::size_t(span.count) * scene.lights.size();
 }

@@ -88,8 +88,23 @@ bool floatSafe(const Point3& p, const Attenuation& att, const Span& span) {
     if (halfExtent(span) > kMaxExtentOverDistance * nearest) return false;
     auto den = [&](double d) { return std::max(att.constant + att.linear * d + att.quadratic * d * d, 1e-30); };
     const double smallestA = nearest * den(nearest), largestA = farthest * den(farthest);
-    return smallestA >= 1e-16 && largestA * 4 * farthest * farthest <= 1e36;
+    // d² itself must be a normal float too: below 1.2e-38 the kernels flush it to 0 (denormals off)
+    // and d = 0 gave ∞ (found by fuzz_fast: a light 4e-23 from a point with subnormal coordinates).
+    // d ≥ 1e-15 keeps d² ≥ 1e-30, and with it every product of the kernel's one division.
+    return nearest >= 1e-15 && smallestA >= 1e-16 && largestA * 4 * farthest * farthest <= 1e36;
 }
+
+/// The most a light can deliver to a pixel, per unit of intensity: the attenuation's bound (1/kc with
+/// kc > 0 and kl, kq ≥ 0, else core's cap of 1e30; 1 without attenuation). Spot and cosine factors are ≤ 1.
+double attenuationBound(const Attenuation& att) {
+    if (att.isNone()) return 1;
+    return att.constant > 0 && att.linear >= 0 && att.quadratic >= 0 ? std::min(1 / att.constant, 1e30) : 1e30;
+}
+
+/// Sums beyond this would leave float's range (3.4e38) in the kernels, where ∞ · 0 = NaN. Such a
+/// span goes to core's code, which saturates (docs/numerics.md, "Overflow"); scene files allow it
+/// (a 1e30 light on a colour of 1e30).
+constexpr double kMaxKernelSum = 1e37;
 
 }  // namespace
 
@@ -247,6 +262,13 @@ void setupSpan(const Scene& scene, const ShadingPlan& plan, const FrameLights& f
     k.specularPowerOfSquare = kernelPower(mp.specularPower, true);
     k.rsqrtNewton = plan.approx.rsqrtNewton ? 1 : 0;
 
+    // The largest value any pixel's sum could reach in float: ambient plus, per light, I · (r_d + r_s)
+    // times its attenuation bound.
+    double largestSum = 0;
+    for (int c = 0; c < 3; ++c) largestSum = std::max(largestSum, plan.ambient ? material.diffuse[c] * scene.ambient[c] : 0.0);
+    const double reflectance = std::max({material.diffuse.r + material.specular.r, material.diffuse.g + material.specular.g,
+                                         material.diffuse.b + material.specular.b});
+
     std::int32_t* counts[] = {&k.directionalConstH, &k.directional, &k.point, &k.spot};
     for (const FrameLights::Entry& e : frame.lights) {
         if (e.kind == FrameLights::Kind::Scalar) {
@@ -269,6 +291,7 @@ void setupSpan(const Scene& scene, const ShadingPlan& plan, const FrameLights& f
                 continue;
             }
         }
+        largestSum += maxChannel(e.intensity) * reflectance * (e.kind == FrameLights::Kind::Directional ? 1.0 : attenuationBound(e.attenuation));
         kernel::Light& kl = work.lights.emplace_back(e.kernel);
         setColors(kl, e.intensity, plan, mp, material);
         if (e.kind != FrameLights::Kind::Directional) {
@@ -280,6 +303,12 @@ void setupSpan(const Scene& scene, const ShadingPlan& plan, const FrameLights& f
             }
         }
         ++*counts[e.group];
+    }
+    if (!(largestSum <= kMaxKernelSum)) {  // float could overflow: core's code, which saturates
+        work.lights.clear();
+        work.scalarLights.clear();
+        work.scalarOnly = true;
+        return;
     }
     work.scalarLights.insert(work.scalarLights.end(), frame.scalarLights.begin(), frame.scalarLights.end());
     k.lights = work.lights.data();

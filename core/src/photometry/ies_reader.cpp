@@ -147,8 +147,24 @@ std::string upper(std::string s) {
 
 std::string lineField(int line) { return "line " + std::to_string(line); }
 
+/// Control characters (a NUL among them) written as \xNN: a message must show them, and a NUL would
+/// end the message's C string (what()) early (found by fuzz_ies).
+std::string printable(std::string_view s) {
+    std::string out;
+    for (unsigned char c : s) {
+        if (c < 0x20 || c == 0x7F) {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\x%02X", unsigned(c));
+            out += buf;
+        } else {
+            out += char(c);
+        }
+    }
+    return out;
+}
+
 std::string shortText(std::string_view token) {
-    std::string t = toUtf8(token.substr(0, 40));
+    std::string t = printable(toUtf8(token.substr(0, 40)));
     return "'" + t + (token.size() > 40 ? "...'" : "'");
 }
 
@@ -443,6 +459,9 @@ IesFile parseIes(std::string_view bytes, const std::string& fileName) {
         readTiltData(in, f.tilt, fileName);
     } else if (tiltValue.empty()) {
         throw InputError(fileName, lineField(tiltLine), "TILT= has no value, expected TILT=NONE, TILT=INCLUDE or TILT=<file>");
+    } else if (printable(tiltValue) != tiltValue) {
+        throw InputError(fileName, lineField(tiltLine), "TILT=" + printable(toUtf8(tiltValue)) +
+                                                            " names a file with a control character in its name, expected TILT=NONE, TILT=INCLUDE or TILT=<file>");
     } else {
         f.tilt.kind = IesTilt::Kind::File;
         const std::filesystem::path tiltPath = std::filesystem::path(fileName).parent_path() / tiltValue;
