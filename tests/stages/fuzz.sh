@@ -5,18 +5,25 @@
 #   fuzz_ies      IES LM-63 files      seeds: data/ies/*.ies, fuzz/corpus/ies/
 #   fuzz_shading  the explained path   seeds: fuzz/corpus/shading/
 #   fuzz_fast     the fast path        seeds: fuzz/corpus/fast/
-# two at a time (2 cores), LIGHTLAB_FUZZ_SECONDS each (default 45). The seeds are copied to a scratch
+# two at a time (2 cores). In CI each run is reproducible: a fixed random seed (LIGHTLAB_FUZZ_SEED,
+# default 1) and a fixed number of inputs per target (about 40 s each on the 2-core development machine),
+# capped at LIGHTLAB_FUZZ_SECONDS (default 60) on a slower one. So a CI failure is a real finding that the
+# same command reproduces, never the luck of the day; random seeds and long runs are for the hunts by hand
+# below (LIGHTLAB_FUZZ_SEED=0 lets libFuzzer pick a seed, LIGHTLAB_FUZZ_RUNS=-1 runs until the time is up).
+# The seeds are copied to a scratch
 # folder first: libFuzzer adds what it finds to its corpus folder, and CI must not change the tree.
 # A crash fails the stage; its input is kept in build-fuzz/artifacts/ -- add it to
 # fuzz/regressions/<target>/ so that ctest replays it from then on (tests/stress/test_fuzz_replay.cpp).
 #
 # Longer runs by hand, e.g. an hour for the scene parser on all cores, keeping what it finds:
-#   LIGHTLAB_FUZZ_SECONDS=3600 LIGHTLAB_FUZZ_TARGETS=scene bash tests/stages/fuzz.sh
+#   LIGHTLAB_FUZZ_SECONDS=3600 LIGHTLAB_FUZZ_RUNS=-1 LIGHTLAB_FUZZ_SEED=0 LIGHTLAB_FUZZ_TARGETS=scene bash tests/stages/fuzz.sh
 #   build-fuzz/fuzz_scene -jobs=8 -max_total_time=3600 -dict=fuzz/dictionaries/scene.dict fuzz/corpus/scene scenes
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 
-seconds=${LIGHTLAB_FUZZ_SECONDS:-45}
+seconds=${LIGHTLAB_FUZZ_SECONDS:-60}
+fuzz_seed=${LIGHTLAB_FUZZ_SEED:-1}
+declare -A inputs=([scene]=120000 [ies]=70000 [shading]=1000000 [fast]=60000)
 targets=(${LIGHTLAB_FUZZ_TARGETS:-scene ies shading fast})
 build=build-fuzz
 start=$SECONDS
@@ -50,6 +57,7 @@ run() {  # run TARGET: one libFuzzer run; its log in the scratch folder
     local target=$1 dict=()
     [ -f "fuzz/dictionaries/$target.dict" ] && dict=("-dict=fuzz/dictionaries/$target.dict")
     "$build/fuzz_$target" "$scratch/$target" "${dict[@]}" -max_total_time="$seconds" -timeout=20 \
+        -seed="$fuzz_seed" -runs="${LIGHTLAB_FUZZ_RUNS:-${inputs[$target]:--1}}" \
         -rss_limit_mb=2048 -max_len=16384 -print_final_stats=1 -artifact_prefix="$build/artifacts/$target-" \
         >"$scratch/$target.log" 2>&1
 }
@@ -60,7 +68,7 @@ report() {  # report TARGET STATUS
     local runs
     runs=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$scratch/$target.log" | awk '{print $2}')
     if [ "$status" -eq 0 ]; then
-        echo "fuzz_$target: ${runs:-?} inputs in ${seconds} s, no property broken"
+        echo "fuzz_$target: ${runs:-?} inputs (seed $fuzz_seed), no property broken"
     else
         failed+=("$target")
         echo "fuzz_$target: FAILED (exit $status) -- the log's end:"

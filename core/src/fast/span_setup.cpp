@@ -263,8 +263,8 @@ void setupSpan(const Scene& scene, const ShadingPlan& plan, const FrameLights& f
     k.rsqrtNewton = plan.approx.rsqrtNewton ? 1 : 0;
 
     // The largest value any pixel's sum could reach in float: ambient plus, per light, I · (r_d + r_s)
-    // times its attenuation bound.
-    double largestSum = 0;
+    // times its attenuation bound; and the largest light colour I ∘ r the kernels hold.
+    double largestSum = 0, largestColours = 0;
     for (int c = 0; c < 3; ++c) largestSum = std::max(largestSum, plan.ambient ? material.diffuse[c] * scene.ambient[c] : 0.0);
     const double reflectance = std::max({material.diffuse.r + material.specular.r, material.diffuse.g + material.specular.g,
                                          material.diffuse.b + material.specular.b});
@@ -291,7 +291,10 @@ void setupSpan(const Scene& scene, const ShadingPlan& plan, const FrameLights& f
                 continue;
             }
         }
-        largestSum += maxChannel(e.intensity) * reflectance * (e.kind == FrameLights::Kind::Directional ? 1.0 : attenuationBound(e.attenuation));
+        // The kernels hold I ∘ r_d and I ∘ r_s as floats before attenuating them: those must fit too.
+        const double colours = maxChannel(e.intensity) * reflectance;
+        largestColours = std::max(largestColours, colours);
+        largestSum += colours * (e.kind == FrameLights::Kind::Directional ? 1.0 : attenuationBound(e.attenuation));
         kernel::Light& kl = work.lights.emplace_back(e.kernel);
         setColors(kl, e.intensity, plan, mp, material);
         if (e.kind != FrameLights::Kind::Directional) {
@@ -304,7 +307,7 @@ void setupSpan(const Scene& scene, const ShadingPlan& plan, const FrameLights& f
         }
         ++*counts[e.group];
     }
-    if (!(largestSum <= kMaxKernelSum)) {  // float could overflow: core's code, which saturates
+    if (!(largestSum <= kMaxKernelSum && largestColours <= kMaxKernelSum)) {  // float could overflow: core's code, which saturates
         work.lights.clear();
         work.scalarLights.clear();
         work.scalarOnly = true;

@@ -22,7 +22,9 @@ IncidentT<Real> incidentAt(const GoniometricLight& light, const Vec3T<Real>& x) 
     double phiDeg = std::atan2(v, u) * 180.0 / std::numbers::pi;
     if (phiDeg < 0) phiDeg += 360.0;
     in.cosAlpha = Real(along);
-    in.emission = Real(light.table.sample(thetaDeg, phiDeg));
+    // Saturated to Real's range: a table value near float's limit, or Catmull-Rom's overshoot above it,
+    // would be ∞ as a float (found by fuzz_shading).
+    in.emission = Real(std::min(light.table.sample(thetaDeg, phiDeg), double(std::numeric_limits<Real>::max())));
     // Saturated like the point light: the attenuation cap (1e30) × a table value (up to 1e30 in a file)
     // exceeds float's range, and ∞ × a channel of 0 would be NaN. So the scalar factor saturates
     // first, then the colour (docs/numerics.md, "Overflow").
