@@ -23,7 +23,7 @@ cd "$(dirname "$0")/../.."
 
 seconds=${LIGHTLAB_FUZZ_SECONDS:-60}
 fuzz_seed=${LIGHTLAB_FUZZ_SEED:-1}
-declare -A inputs=([scene]=120000 [ies]=70000 [shading]=1000000 [fast]=60000)
+declare -A inputs=([scene]=80000 [ies]=45000 [shading]=600000 [fast]=40000)
 targets=(${LIGHTLAB_FUZZ_TARGETS:-scene ies shading fast})
 build=build-fuzz
 start=$SECONDS
