@@ -3,7 +3,7 @@
 # AddressSanitizer and UndefinedBehaviorSanitizer (docs/numerics.md, "Sanitizers").
 #
 # Builds everything in build-sanitize/ with -DLIGHTLAB_SANITIZE=ON (GCC, ASan + UBSan, every UB report
-# fatal, LeakSanitizer on) and runs every ctest test there: unit, CLI, the lab under xvfb-run, the
+# fatal, LeakSanitizer on except in the lab's windows: see below) and runs every ctest test there: unit, CLI, the lab under xvfb-run, the
 # graders, the fast path, student mode, stress and photometry. The Debian libraries (SFML, ImGui,
 # Mesa) are not instrumented; ASan still sees every access our code makes to their memory.
 #
@@ -25,13 +25,19 @@ echo "sanitize: building everything (-j$jobs)"
 cmake --build "$build" -j"$jobs"
 built=$SECONDS
 
-# abort_on_error: the first report fails the test; detect_leaks: LeakSanitizer too. The one
-# suppression is memory UBSan's own runtime keeps (the report's stack ends in libubsan.so, with no
-# frame of our code): tests/stages/lsan.supp.
+# abort_on_error: the first report fails the test; detect_leaks: LeakSanitizer too.
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/stages/lsan.supp:print_suppressions=0}
 # The error measurement in the stress tests on fewer samples: instrumented code is ~10× slower.
 export LIGHTLAB_STRESS_SAMPLES=${LIGHTLAB_STRESS_SAMPLES:-16384}
-ctest --test-dir "$build" -j2 --output-on-failure
+status=0
+# Everything but the lab's windows, with LeakSanitizer.
+ctest --test-dir "$build" -j2 --output-on-failure -E '^lab xvfb:' || status=1
+# The lab's windows (xvfb-run) under ASan + UBSan without LeakSanitizer: Mesa's OpenGL driver, loaded
+# with dlopen and unloaded at exit, leaves two blocks of 56 bytes that LeakSanitizer reports with
+# stacks it cannot attribute (the driver is gone by then, so its frames show as addresses in whatever
+# module now occupies them), and no suppression can name them. Every memory error and every undefined
+# behaviour in the lab still fails its test.
+ASAN_OPTIONS=${ASAN_OPTIONS/detect_leaks=1/detect_leaks=0} ctest --test-dir "$build" -j2 --output-on-failure -R '^lab xvfb:' || status=1
 echo "sanitize: build $((built - start)) s, tests $((SECONDS - built)) s"
+exit $status
