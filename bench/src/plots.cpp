@@ -208,7 +208,8 @@ void writeGrowthPlot(const std::string& file, const std::string& title, const st
         int row = 0;
         for (const auto& s : series) {
             Rgb color = colorFor(s.path);
-            if (s.label.find("1 thread") != std::string::npos) color = {120, 180, 140};
+            // The fast path's 1-thread series in a lighter green; the naive loop (also 1 thread) keeps its red.
+            if (s.path == "fast" && s.label.find("1 thread") != std::string::npos) color = {120, 180, 140};
             for (std::size_t k = 0; k < s.x.size(); ++k) {
                 const double x = panel.px(s.x[k]), y = panel.py(s.seconds[k] * 1e3);
                 c.disk(x, y, 4.5, color);
