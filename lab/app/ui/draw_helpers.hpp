@@ -51,6 +51,11 @@ std::optional<Gizmo> gizmoOnScreen(const AppContext&, int lightIndex);
 /// The colour a light is drawn with (its intensity scaled so the largest channel is 1).
 ImU32 lightGizmoColor(const Light&);
 
+/// A banner over the big area: its own undecorated window at `at`, `width` wide, in the given
+/// background and border colours, so it lies above every panel. Close it with endBannerWindow().
+void beginBannerWindow(const char* id, ImVec2 at, float width, ImVec4 background, ImVec4 border);
+void endBannerWindow();
+
 /// A (?) marker with a tooltip, e.g. the equation a widget edits.
 void helpMarker(const char* text);
 

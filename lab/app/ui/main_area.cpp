@@ -89,22 +89,15 @@ void drawErrorBanner(AppContext& ctx, const Rect& area) {
     if (message.empty()) return;
     // Its own window, submitted after the panels, so it lies above everything in the big area
     // (child windows like the term table's would otherwise cover a banner drawn in the parent).
-    ImGui::SetNextWindowPos(ImVec2(area.min.x + 8, area.min.y + 8));
-    ImGui::SetNextWindowSize(ImVec2(area.size.x - 16, 0));
-    ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0.47f, 0.08f, 0.08f, 0.95f));
-    ImGui::PushStyleColor(ImGuiCol_Border, ImVec4(1.0f, 0.47f, 0.47f, 1));
-    ImGui::PushStyleVar(ImGuiStyleVar_WindowRounding, 4);
-    ImGui::Begin("##errorbanner", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoSavedSettings |
-                                               ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav);
+    beginBannerWindow("##errorbanner", ImVec2(area.min.x + 8, area.min.y + 8), area.size.x - 16,
+                      ImVec4(0.47f, 0.08f, 0.08f, 0.95f), ImVec4(1.0f, 0.47f, 0.47f, 1));
     ImGui::TextColored(ImVec4(1, 0.86f, 0.86f, 1), "%s", ctx.tr("banner.error"));
     ImGui::SameLine(ImGui::GetWindowContentRegionMax().x - 24);
     if (ImGui::SmallButton("x##dismiss")) message.clear();
     ImGui::PushTextWrapPos(0);
     ImGui::TextUnformatted(message.c_str());
     ImGui::PopTextWrapPos();
-    ImGui::End();
-    ImGui::PopStyleVar();
-    ImGui::PopStyleColor(2);
+    endBannerWindow();
 }
 
 }  // namespace lightlab::lab::ui

@@ -211,13 +211,8 @@ float drawStudentBanner(AppContext& ctx, const Rect& area) {
     bool& collapsed = ctx.student.bannerCollapsed;
     const bool oneLine = collapsed || presentation;
     const StudentCheck& check = ctx.student.check();
-    ImGui::SetNextWindowPos(ImVec2(area.min.x + 8, area.min.y + (presentation ? 110 : 8)));
-    ImGui::SetNextWindowSize(ImVec2(area.size.x - 16, 0));
-    ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0.08f, 0.17f, 0.32f, 0.92f));
-    ImGui::PushStyleColor(ImGuiCol_Border, ImVec4(0.45f, 0.65f, 1.0f, 1));
-    ImGui::PushStyleVar(ImGuiStyleVar_WindowRounding, 4);
-    ImGui::Begin("##studentbanner", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoSavedSettings |
-                                                 ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav);
+    beginBannerWindow("##studentbanner", ImVec2(area.min.x + 8, area.min.y + (presentation ? 110 : 8)), area.size.x - 16,
+                      ImVec4(0.08f, 0.17f, 0.32f, 0.92f), ImVec4(0.45f, 0.65f, 1.0f, 1));
     ImGui::PushTextWrapPos(ImGui::GetWindowContentRegionMax().x - 70);
     const ImVec4 title(0.75f, 0.85f, 1, 1);
     if (oneLine) {
@@ -249,9 +244,7 @@ float drawStudentBanner(AppContext& ctx, const Rect& area) {
     }
     const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
     ctx.student.bannerRect = {pos.x, pos.y, size.x, size.y};
-    ImGui::End();
-    ImGui::PopStyleVar();
-    ImGui::PopStyleColor(2);
+    endBannerWindow();
     return size.y + 6;
 }
 
