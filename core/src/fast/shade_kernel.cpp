@@ -119,32 +119,36 @@ HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> PackRgba8(VF cr, VF cg, VF cb, int 
 }
 
 
+/// e at the pixels j … j + N − 1: the fixed direction of an infinite viewer, else
+/// e = (eye − x) / |eye − x|; a pixel at the eye itself takes the camera's backward axis, as core does.
+template <bool kApproximate>
+HWY_INLINE void EyeAt(const Span& span, const Pixels& px, std::size_t j, VF& ex, VF& ey, VF& ez) {
+    const DF d;
+    if (span.eyeAtInfinity != 0) {
+        ex = hn::Set(d, span.eye[0]);
+        ey = hn::Set(d, span.eye[1]);
+        ez = hn::Set(d, span.eye[2]);
+        return;
+    }
+    const VF Ex = hn::Sub(hn::Set(d, span.eye[0]), hn::Load(d, px.x + j));
+    const VF Ey = hn::Sub(hn::Set(d, span.eye[1]), hn::Load(d, px.y + j));
+    const VF Ez = hn::Sub(hn::Set(d, span.eye[2]), hn::Load(d, px.z + j));
+    const VF len = SquareRoot<kApproximate>(Dot3(Ex, Ey, Ez, Ex, Ey, Ez));
+    const MF valid = hn::Gt(len, hn::Zero(d));
+    const VF inv = Reciprocal<kApproximate>(len);
+    ex = hn::IfThenElse(valid, hn::Mul(Ex, inv), hn::Set(d, span.fallbackEye[0]));
+    ey = hn::IfThenElse(valid, hn::Mul(Ey, inv), hn::Set(d, span.fallbackEye[1]));
+    ez = hn::IfThenElse(valid, hn::Mul(Ez, inv), hn::Set(d, span.fallbackEye[2]));
+}
+
 /// e and n·e for the group (they do not depend on the light).
 template <bool kApproximate>
 HWY_INLINE void EyeVectors(const Span& span, const Pixels& px, Group& grp) {
     const DF d;
     const std::size_t N = hn::Lanes(d);
-    const VF zero = hn::Zero(d);
-    const bool atInfinity = span.eyeAtInfinity != 0;
     for (std::size_t j = 0; j < px.count; j += N) {
         VF ex, ey, ez;
-        if (atInfinity) {
-            ex = hn::Set(d, span.eye[0]);
-            ey = hn::Set(d, span.eye[1]);
-            ez = hn::Set(d, span.eye[2]);
-        } else {
-            // e = (eye − x) / |eye − x|; a pixel at the eye itself takes the camera's backward
-            // axis, as core does.
-            const VF Ex = hn::Sub(hn::Set(d, span.eye[0]), hn::Load(d, px.x + j));
-            const VF Ey = hn::Sub(hn::Set(d, span.eye[1]), hn::Load(d, px.y + j));
-            const VF Ez = hn::Sub(hn::Set(d, span.eye[2]), hn::Load(d, px.z + j));
-            const VF len = SquareRoot<kApproximate>(Dot3(Ex, Ey, Ez, Ex, Ey, Ez));
-            const MF valid = hn::Gt(len, zero);
-            const VF inv = Reciprocal<kApproximate>(len);
-            ex = hn::IfThenElse(valid, hn::Mul(Ex, inv), hn::Set(d, span.fallbackEye[0]));
-            ey = hn::IfThenElse(valid, hn::Mul(Ey, inv), hn::Set(d, span.fallbackEye[1]));
-            ez = hn::IfThenElse(valid, hn::Mul(Ez, inv), hn::Set(d, span.fallbackEye[2]));
-        }
+        EyeAt<kApproximate>(span, px, j, ex, ey, ez);
         hn::Store(ex, d, grp.ex + j);
         hn::Store(ey, d, grp.ey + j);
         hn::Store(ez, d, grp.ez + j);
@@ -215,30 +219,13 @@ HWY_INLINE void StartGroup(const Span& span, const Pixels& px, Group& grp) {
     const DF d;
     const std::size_t N = hn::Lanes(d);
     const VF zero = hn::Zero(d);
-    const bool atInfinity = span.eyeAtInfinity != 0;
     const Power& power = span.specularPowerOfCos;
     for (std::size_t j = 0; j < px.count; j += N) {
         const VF nx = hn::Load(d, px.nx + j), ny = hn::Load(d, px.ny + j), nz = hn::Load(d, px.nz + j);
         VF ne = zero;
         if constexpr (kSpecular != SpecularModel::None) {
             VF ex, ey, ez;
-            if (atInfinity) {
-                ex = hn::Set(d, span.eye[0]);
-                ey = hn::Set(d, span.eye[1]);
-                ez = hn::Set(d, span.eye[2]);
-            } else {
-                // e = (eye − x) / |eye − x|; a pixel at the eye itself takes the camera's backward
-                // axis, as core does.
-                const VF Ex = hn::Sub(hn::Set(d, span.eye[0]), hn::Load(d, px.x + j));
-                const VF Ey = hn::Sub(hn::Set(d, span.eye[1]), hn::Load(d, px.y + j));
-                const VF Ez = hn::Sub(hn::Set(d, span.eye[2]), hn::Load(d, px.z + j));
-                const VF len = SquareRoot<kApproximate>(Dot3(Ex, Ey, Ez, Ex, Ey, Ez));
-                const MF valid = hn::Gt(len, zero);
-                const VF inv = Reciprocal<kApproximate>(len);
-                ex = hn::IfThenElse(valid, hn::Mul(Ex, inv), hn::Set(d, span.fallbackEye[0]));
-                ey = hn::IfThenElse(valid, hn::Mul(Ey, inv), hn::Set(d, span.fallbackEye[1]));
-                ez = hn::IfThenElse(valid, hn::Mul(Ez, inv), hn::Set(d, span.fallbackEye[2]));
-            }
+            EyeAt<kApproximate>(span, px, j, ex, ey, ez);
             ne = Dot3(nx, ny, nz, ex, ey, ez);
             hn::Store(ex, d, grp.ex + j);
             hn::Store(ey, d, grp.ey + j);
