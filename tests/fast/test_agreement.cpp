@@ -103,6 +103,38 @@ TEST_CASE("randomised scenes: fast exact agrees with the explained double path o
     }
 }
 
+TEST_CASE("without a specular term two lights share one division, also where its product leaves float's range",
+          "[fast][agreement][paired]") {
+    // Lambert pairs the point and spot lights: 1/Xa = Xb / (Xa Xb) with X = d (kc + kl d + kq d²).
+    // Two lights 3e6 away with kc = kq = 1 have X ≈ 3e19 each, so Xa Xb ≈ 1e39 is beyond float: such a block
+    // must divide twice, or both lights would vanish (1 / ∞ = 0). Each lamp is bright enough to
+    // light the sphere about as much as the near ones do. Odd and even counts, a point paired with a spot.
+    const std::string lights[] = {
+        R"({"type": "point", "position": [2, 1.5, 2], "intensity": [0.6, 0.3, 0.2], "attenuation": [1, 0.2, 0.1]})",
+        R"({"type": "point", "position": [-2, 1, 1.5], "intensity": [0.2, 0.6, 0.3], "attenuation": [1, 0.2, 0.1]})",
+        R"({"type": "point", "position": [1.8e6, 1.2e6, 2.1e6], "intensity": [5e12, 4e12, 3e12], "attenuation": [1, 0, 1]})",
+        R"({"type": "point", "position": [-2.2e6, 0.8e6, 1.9e6], "intensity": [3e12, 5e12, 4e12], "attenuation": [1, 0, 1]})",
+        R"({"type": "spot", "position": [0, 3, 2], "axis": [0, -3, -2], "cutoff_deg": 25, "exponent": 8, "intensity": [0.7, 0.7, 0.6]})",
+        R"({"type": "spot", "position": [1.7e6, -1.0e6, 2.4e6], "axis": [-1.7, 1.0, -2.4], "cutoff_deg": 60, "exponent": 2,
+            "intensity": [4e12, 4e12, 4e12], "attenuation": [1, 0, 1]})"};
+    for (int count = 2; count <= 6; ++count) {
+        std::string list;
+        for (int k = 0; k < count; ++k) list += (k ? ", " : "") + lights[k];
+        for (const char* model : {"lambert", "blinn-phong"}) {
+            const Scene scene = parseScene(std::string(R"({"camera": {"position": [0, 0, 6], "target": [0, 0, 0]}, "model": ")") + model +
+                                               R"(", "lights": [)" + list + R"(], "objects": [{"shape": "sphere", "material":
+                                               {"diffuse": [0.7, 0.55, 0.45], "specular": [0, 0, 0]}}]})",
+                                           "paired.json");
+            for (const std::string& target : targetsToTest()) {
+                FastOptions options;
+                options.simdTarget = target;
+                const Renders r = render(scene, 48, 48, options);
+                requireExactAgreement(scene, r, std::to_string(count) + " lights, " + model + ", " + target);
+            }
+        }
+    }
+}
+
 TEST_CASE("S1 at full size: ≤ 1 level everywhere but at the spot cone edges", "[fast][agreement][S1]") {
     const Scene s1 = loadScene(LIGHTLAB_SOURCE_DIR "/bench/S1.json");
     const Renders r = render(s1, s1.width, s1.height);

@@ -12,6 +12,7 @@
 //   Phong: r·e = 2 (n·l)(n·e) − l·e                        (no r vector)
 //   spot: cos α = −axis·L / d, inside when −axis·L ≥ cos Θ · d (no division for the test)
 // Powers with integer exponents go by repeated squaring; (n·h)^q = ((n·h)²)^(q/2).
+// Without a specular term two lights share their division: 1/Xa = Xb / (Xa Xb), 1/Xb = Xa / (Xa Xb).
 //
 // Structure (docs/performance.md, "How a frame is shaded"): the span is cut into groups of
 // kGroupPixels pixels (a few SIMD blocks). A group's colour sums and its eye vectors live in a small
@@ -297,21 +298,18 @@ HWY_INLINE void DirectionalLight(const Light& light, const Power& power, const P
     }
 }
 
-/// A point or spot light over the group, in three phases: one square root and one division per pixel.
+/// Phase 1 of a point or spot light: L = p − x, |L|², n·L, the lit mask (n·L > 0, inside the cone),
+/// d = √|L|². A block in which no pixel is lit skips the other phases (the model gives it 0): the
+/// tile culling's test, per SIMD block, where the tile as a whole could not be skipped. Returns
+/// whether any block is lit.
 template <SpecularModel kSpecular, bool kApproximate, bool kSpot>
-HWY_INLINE void PositionalLight(const Light& light, const Power& specularPower, const Pixels& px, Group& grp,
-                                LightStage& st) {
+HWY_INLINE bool LightGeometry(const Light& light, const Pixels& px, LightStage& st) {
     const DF d;
     const std::size_t N = hn::Lanes(d);
-    const VF zero = hn::Zero(d), one = hn::Set(d, 1.0f);
+    const VF zero = hn::Zero(d);
     const VF Px = hn::Set(d, light.position[0]), Py = hn::Set(d, light.position[1]), Pz = hn::Set(d, light.position[2]);
-    const bool attenuated = light.attenuated != 0, floorDenominator = light.floorDenominator != 0;
     const bool cone = kSpot && light.cosCutoff > -1.5f;
     bool any = false;
-
-    // Phase 1: L = p − x, |L|², n·L, the lit mask (n·L > 0, inside the cone), d = √|L|². A block in
-    // which no pixel is lit skips the other phases (the model gives it 0): the tile culling's test,
-    // per SIMD block, where the tile as a whole could not be skipped.
     for (std::size_t j = 0, blk = 0; j < px.count; j += N, ++blk) {
         const VF Lx = hn::Sub(Px, hn::Load(d, px.x + j));
         const VF Ly = hn::Sub(Py, hn::Load(d, px.y + j));
@@ -342,53 +340,134 @@ HWY_INLINE void PositionalLight(const Light& light, const Power& specularPower, 
         }
         hn::Store(SquareRoot<kApproximate>(d2), d, st.dist + j);
     }
-    if (!any) return;
+    return any;
+}
 
-    // Phase 2: the attenuation, the one division, and what needs it: (n·h)² or r·e, cos α.
+/// Phase 2 of a point or spot light at the block j, in two halves around its one division.
+/// The first half gives the denominators: A = d · den (den = kc + kl d + kq d², att = 1/den) and,
+/// for Blinn-Phong, B = |L + d e|² = d² |l + e|²; X is what is divided by: A·B, or A.
+struct Denominators {
+    VF dist, den, A, B, X;
+};
+
+template <SpecularModel kSpecular>
+HWY_INLINE Denominators LightDenominators(const Light& light, const Group& grp, const LightStage& st, std::size_t j) {
+    const DF d;
+    Denominators q;
+    q.dist = hn::Load(d, st.dist + j);
+    q.den = hn::Set(d, 1.0f);
+    if (light.attenuated != 0) {
+        // 1 / (kc + kl d + kq d²); with kc = 0 the denominator is floored at 1e-30, as core caps
+        // the factor at 1e30 (kc > 0 bounds it from below already).
+        q.den = hn::MulAdd(hn::Set(d, light.kq), hn::Load(d, st.d2 + j), hn::MulAdd(hn::Set(d, light.kl), q.dist, hn::Set(d, light.kc)));
+        if (light.floorDenominator != 0) q.den = hn::Max(q.den, hn::Set(d, 1e-30f));
+        q.A = hn::Mul(q.dist, q.den);
+    } else {
+        q.A = q.dist;
+    }
+    if constexpr (kSpecular == SpecularModel::BlinnPhong) {
+        // d² |l + e|² = |L + d e|² (= 2 d (d + L·e), which cancels where l ≈ −e; the sum keeps
+        // its digits), floored: l = −e has no half vector (core's halfVector then takes n·h → 1,
+        // which the clamp to 1 gives).
+        const VF sx = hn::MulAdd(q.dist, hn::Load(d, grp.ex + j), hn::Load(d, st.Lx + j));
+        const VF sy = hn::MulAdd(q.dist, hn::Load(d, grp.ey + j), hn::Load(d, st.Ly + j));
+        const VF sz = hn::MulAdd(q.dist, hn::Load(d, grp.ez + j), hn::Load(d, st.Lz + j));
+        q.B = hn::Max(Dot3(sx, sy, sz, sx, sy, sz), hn::Set(d, 1e-20f));
+        q.X = hn::Mul(q.A, q.B);  // one division for both denominators
+    } else {
+        q.B = q.A;
+        q.X = q.A;
+    }
+    return q;
+}
+
+/// The second half, given inv = 1/X: att / d, and what needs it: (n·h)² or r·e, cos α.
+template <SpecularModel kSpecular, bool kSpot>
+HWY_INLINE void FinishLightTerms(const Light& light, const Group& grp, LightStage& st, std::size_t j,
+                                 const Denominators& q, VF inv) {
+    const DF d;
+    const VF zero = hn::Zero(d), one = hn::Set(d, 1.0f);
+    const VF nL = hn::Load(d, st.nL + j);  // = n·L where lit; where not, phase 3 masks the sums
+    const bool attenuated = light.attenuated != 0;
+    VF attOverDist;
+    if constexpr (kSpecular == SpecularModel::BlinnPhong) {
+        attOverDist = hn::Mul(inv, q.B);
+        // d (n·l + n·e): n·h from n·l + n·e before normalising; t ≤ 0 makes the base 0.
+        const VF t = hn::Max(hn::MulAdd(hn::Load(d, grp.ne + j), q.dist, nL), zero);
+        hn::Store(hn::Min(hn::Mul(hn::Mul(t, t), hn::Mul(inv, q.A)), one), d, st.base + j);
+    } else if constexpr (kSpecular == SpecularModel::Phong) {
+        attOverDist = inv;
+        const VF invDist = attenuated ? hn::Mul(attOverDist, q.den) : attOverDist;  // 1/d
+        const VF Le = Dot3(hn::Load(d, st.Lx + j), hn::Load(d, st.Ly + j), hn::Load(d, st.Lz + j), hn::Load(d, grp.ex + j),
+                           hn::Load(d, grp.ey + j), hn::Load(d, grp.ez + j));
+        const VF re = hn::Mul(hn::Sub(hn::Mul(hn::Add(nL, nL), hn::Load(d, grp.ne + j)), Le), invDist);  // (2 n·L n·e − L·e) / d
+        hn::Store(ClampCosine(re), d, st.base + j);
+    } else {
+        attOverDist = inv;
+    }
+    if constexpr (kSpot) {
+        const VF invDist = attenuated ? hn::Mul(attOverDist, q.den) : attOverDist;  // 1/d
+        hn::Store(ClampCosine(hn::Mul(hn::Load(d, st.minusAxisL + j), invDist)), d, st.cosAlpha + j);
+    }
+    hn::Store(attOverDist, d, st.attOverDist + j);
+}
+
+/// Phase 2 of one light: one division per pixel.
+template <SpecularModel kSpecular, bool kApproximate, bool kSpot>
+HWY_INLINE void LightTerms(const Light& light, const Pixels& px, const Group& grp, LightStage& st) {
+    const DF d;
+    const std::size_t N = hn::Lanes(d);
     for (std::size_t j = 0, blk = 0; j < px.count; j += N, ++blk) {
         if (!st.active[blk]) continue;
-        const VF dist = hn::Load(d, st.dist + j), d2 = hn::Load(d, st.d2 + j);
-        const VF nL = hn::Load(d, st.nL + j);  // = n·L where lit; where not, phase 3 masks the sums
-        VF den = one;
-        if (attenuated) {
-            // 1 / (kc + kl d + kq d²); with kc = 0 the denominator is floored at 1e-30, as core caps
-            // the factor at 1e30 (kc > 0 bounds it from below already).
-            den = hn::MulAdd(hn::Set(d, light.kq), d2, hn::MulAdd(hn::Set(d, light.kl), dist, hn::Set(d, light.kc)));
-            if (floorDenominator) den = hn::Max(den, hn::Set(d, 1e-30f));
-        }
-        const VF A = attenuated ? hn::Mul(dist, den) : dist;  // d · den
-        VF attOverDist;
-        if constexpr (kSpecular == SpecularModel::BlinnPhong) {
-            // d² |l + e|² = |L + d e|² (= 2 d (d + L·e), which cancels where l ≈ −e; the sum keeps
-            // its digits), floored: l = −e has no half vector (core's halfVector then takes n·h → 1,
-            // which the clamp to 1 gives).
-            const VF sx = hn::MulAdd(dist, hn::Load(d, grp.ex + j), hn::Load(d, st.Lx + j));
-            const VF sy = hn::MulAdd(dist, hn::Load(d, grp.ey + j), hn::Load(d, st.Ly + j));
-            const VF sz = hn::MulAdd(dist, hn::Load(d, grp.ez + j), hn::Load(d, st.Lz + j));
-            const VF B = hn::Max(Dot3(sx, sy, sz, sx, sy, sz), hn::Set(d, 1e-20f));
-            const VF r = Reciprocal<kApproximate>(hn::Mul(A, B));  // one division for both denominators
-            attOverDist = hn::Mul(r, B);
-            // d (n·l + n·e): n·h from n·l + n·e before normalising; t ≤ 0 makes the base 0.
-            const VF t = hn::Max(hn::MulAdd(hn::Load(d, grp.ne + j), dist, nL), zero);
-            hn::Store(hn::Min(hn::Mul(hn::Mul(t, t), hn::Mul(r, A)), one), d, st.base + j);
-        } else if constexpr (kSpecular == SpecularModel::Phong) {
-            attOverDist = Reciprocal<kApproximate>(A);
-            const VF invDist = attenuated ? hn::Mul(attOverDist, den) : attOverDist;  // 1/d
-            const VF Le = Dot3(hn::Load(d, st.Lx + j), hn::Load(d, st.Ly + j), hn::Load(d, st.Lz + j), hn::Load(d, grp.ex + j),
-                               hn::Load(d, grp.ey + j), hn::Load(d, grp.ez + j));
-            const VF re = hn::Mul(hn::Sub(hn::Mul(hn::Add(nL, nL), hn::Load(d, grp.ne + j)), Le), invDist);  // (2 n·L n·e − L·e) / d
-            hn::Store(ClampCosine(re), d, st.base + j);
-        } else {
-            attOverDist = Reciprocal<kApproximate>(A);
-        }
-        if constexpr (kSpot) {
-            const VF invDist = attenuated ? hn::Mul(attOverDist, den) : attOverDist;  // 1/d
-            hn::Store(ClampCosine(hn::Mul(hn::Load(d, st.minusAxisL + j), invDist)), d, st.cosAlpha + j);
-        }
-        hn::Store(attOverDist, d, st.attOverDist + j);
+        const Denominators q = LightDenominators<kSpecular>(light, grp, st, j);
+        FinishLightTerms<kSpecular, kSpot>(light, grp, st, j, q, Reciprocal<kApproximate>(q.X));
     }
+}
 
-    // Phase 3: the spot factor cos^n α, the specular power, the lit mask and the sums.
+/// Phase 2 of two lights at once, with one division for both where both light the block:
+/// 1/Xa = Xb / (Xa Xb) and 1/Xb = Xa / (Xa Xb) (two more roundings, ~1 ULP). Where the product
+/// leaves float's normal range (a light very near or very far), the block takes two divisions.
+template <SpecularModel kSpecular, bool kApproximate, bool kSpotA, bool kSpotB>
+HWY_INLINE void PairedLightTerms(const Light& a, const Light& b, const Pixels& px, const Group& grp, LightStage& sa,
+                                 LightStage& sb) {
+    const DF d;
+    const std::size_t N = hn::Lanes(d);
+    const VF lowest = hn::Set(d, 1e-36f), highest = hn::Set(d, 1e36f);
+    for (std::size_t j = 0, blk = 0; j < px.count; j += N, ++blk) {
+        if (!sa.active[blk]) {
+            if (!sb.active[blk]) continue;
+            const Denominators qb = LightDenominators<kSpecular>(b, grp, sb, j);
+            FinishLightTerms<kSpecular, kSpotB>(b, grp, sb, j, qb, Reciprocal<kApproximate>(qb.X));
+            continue;
+        }
+        const Denominators qa = LightDenominators<kSpecular>(a, grp, sa, j);
+        if (!sb.active[blk]) {
+            FinishLightTerms<kSpecular, kSpotA>(a, grp, sa, j, qa, Reciprocal<kApproximate>(qa.X));
+            continue;
+        }
+        const Denominators qb = LightDenominators<kSpecular>(b, grp, sb, j);
+        const VF product = hn::Mul(qa.X, qb.X);
+        VF invA, invB;
+        if (HWY_LIKELY(hn::AllTrue(d, hn::And(hn::Gt(product, lowest), hn::Lt(product, highest))))) {
+            const VF inv = Reciprocal<kApproximate>(product);
+            invA = hn::Mul(inv, qb.X);
+            invB = hn::Mul(inv, qa.X);
+        } else {
+            invA = Reciprocal<kApproximate>(qa.X);
+            invB = Reciprocal<kApproximate>(qb.X);
+        }
+        FinishLightTerms<kSpecular, kSpotA>(a, grp, sa, j, qa, invA);
+        FinishLightTerms<kSpecular, kSpotB>(b, grp, sb, j, qb, invB);
+    }
+}
+
+/// Phase 3 of a point or spot light: the spot factor cos^n α, the specular power, the lit mask and
+/// the sums.
+template <SpecularModel kSpecular, bool kApproximate, bool kSpot>
+HWY_INLINE void LightSums(const Light& light, const Power& specularPower, const Pixels& px, Group& grp, LightStage& st) {
+    const DF d;
+    const std::size_t N = hn::Lanes(d);
+    const VF zero = hn::Zero(d);
     if constexpr (kSpot) RaiseAll<kApproximate>(light.spotPower, st.cosAlpha, st.active, px.count);
     if constexpr (kSpecular != SpecularModel::None) RaiseAll<kApproximate>(specularPower, st.base, st.active, px.count);
     for (std::size_t j = 0, blk = 0; j < px.count; j += N, ++blk) {
@@ -402,6 +481,58 @@ HWY_INLINE void PositionalLight(const Light& light, const Power& specularPower, 
             ws = hn::IfThenElseZero(lit, hn::Mul(hn::Load(d, st.base + j), hn::Mul(delivered, hn::Load(d, st.dist + j))));
         // Masked: where not lit, d may be 0 and the factors infinite.
         AddLight<kSpecular != SpecularModel::None>(grp, j, light, hn::IfThenElseZero(lit, hn::Mul(nL, delivered)), ws);
+    }
+}
+
+/// A point or spot light over the group, in three phases: one square root and one division per pixel.
+template <SpecularModel kSpecular, bool kApproximate, bool kSpot>
+HWY_INLINE void PositionalLight(const Light& light, const Power& specularPower, const Pixels& px, Group& grp,
+                                LightStage& st) {
+    if (!LightGeometry<kSpecular, kApproximate, kSpot>(light, px, st)) return;
+    LightTerms<kSpecular, kApproximate, kSpot>(light, px, grp, st);
+    LightSums<kSpecular, kApproximate, kSpot>(light, specularPower, px, grp, st);
+}
+
+/// Two point or spot lights over the group: phase 1 of both, their divisions shared, phase 3 of
+/// both. The square roots cannot be shared; the division for two costs one and three products.
+template <SpecularModel kSpecular, bool kApproximate, bool kSpotA, bool kSpotB>
+HWY_INLINE void PositionalPair(const Light& a, const Light& b, const Power& specularPower, const Pixels& px, Group& grp,
+                               LightStage& sa, LightStage& sb) {
+    const bool anyA = LightGeometry<kSpecular, kApproximate, kSpotA>(a, px, sa);
+    const bool anyB = LightGeometry<kSpecular, kApproximate, kSpotB>(b, px, sb);
+    if (!anyA && !anyB) return;
+    PairedLightTerms<kSpecular, kApproximate, kSpotA, kSpotB>(a, b, px, grp, sa, sb);
+    if (anyA) LightSums<kSpecular, kApproximate, kSpotA>(a, specularPower, px, grp, sa);
+    if (anyB) LightSums<kSpecular, kApproximate, kSpotB>(b, specularPower, px, grp, sb);
+}
+
+/// Every point and spot light of the span (points first, then spots). Without a specular term a
+/// light's stages 1 and 2 have few multiply-adds beside their square root and division, so the
+/// divider bounds them: there the lights go two at a time, one division for both (measured on
+/// S1-matte, AVX-512: 7–10 % faster). With a specular term the multiply-adds bound every phase and
+/// the pairing's three products made S1 5 % slower, so each light divides on its own.
+template <SpecularModel kSpecular, bool kApproximate>
+HWY_INLINE void PositionalLights(const Light* point, int points, const Light* spot, int spots, const Power& power,
+                                 const Pixels& px, Group& grp, LightStage& sa, LightStage& sb) {
+    if constexpr (kSpecular != SpecularModel::None) {
+        for (int k = 0; k < points; ++k) PositionalLight<kSpecular, kApproximate, false>(point[k], power, px, grp, sa);
+        for (int k = 0; k < spots; ++k) PositionalLight<kSpecular, kApproximate, true>(spot[k], power, px, grp, sa);
+    } else {
+        int k = 0;
+        for (; k + 1 < points; k += 2)
+            PositionalPair<kSpecular, kApproximate, false, false>(point[k], point[k + 1], power, px, grp, sa, sb);
+        int s = 0;
+        if (k < points) {
+            if (spots > 0) {
+                PositionalPair<kSpecular, kApproximate, false, true>(point[k], spot[0], power, px, grp, sa, sb);
+                s = 1;
+            } else {
+                PositionalLight<kSpecular, kApproximate, false>(point[k], power, px, grp, sa);
+            }
+        }
+        for (; s + 1 < spots; s += 2)
+            PositionalPair<kSpecular, kApproximate, true, true>(spot[s], spot[s + 1], power, px, grp, sa, sb);
+        if (s < spots) PositionalLight<kSpecular, kApproximate, true>(spot[s], power, px, grp, sa);
     }
 }
 
@@ -424,7 +555,7 @@ LIGHTLAB_NO_IVOPTS HWY_NOINLINE void ShadeSpanFor(const Span& span) {
     // Blinn-Phong with a per-pixel h raises (n·h)²; the others raise the cosine itself.
     const Power power = kSpecular == SpecularModel::BlinnPhong ? span.specularPowerOfSquare : span.specularPowerOfCos;
     Group grp;
-    LightStage st;
+    LightStage sa, sb;
     for (std::size_t g0 = 0; g0 < span.count; g0 += kGroupPixels) {
         const Pixels px{span.x + g0,  span.y + g0,  span.z + g0,
                         span.nx + g0, span.ny + g0, span.nz + g0, std::min<std::size_t>(kGroupPixels, span.count - g0)};
@@ -438,8 +569,7 @@ LIGHTLAB_NO_IVOPTS HWY_NOINLINE void ShadeSpanFor(const Span& span) {
         }
         StartGroup<kSpecular, kApproximate>(span, px, grp);
         for (int k = 0; k < span.directional; ++k) DirectionalLight<kSpecular, kApproximate>(directional[k], power, px, grp);
-        for (int k = 0; k < span.point; ++k) PositionalLight<kSpecular, kApproximate, false>(point[k], power, px, grp, st);
-        for (int k = 0; k < span.spot; ++k) PositionalLight<kSpecular, kApproximate, true>(spot[k], power, px, grp, st);
+        PositionalLights<kSpecular, kApproximate>(point, span.point, spot, span.spot, power, px, grp, sa, sb);
         for (std::size_t j = 0; j < px.count; j += N)
             StoreBlock(span, g0 + j, hn::Load(d, grp.r + j), hn::Load(d, grp.g + j), hn::Load(d, grp.b + j));
     }
