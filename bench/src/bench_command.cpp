@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <thread>
@@ -331,8 +332,19 @@ std::string conditions() {
         if (std::fscanf(f, "%lf %lf %lf", &load[0], &load[1], &load[2]) != 3) load[0] = load[1] = load[2] = -1;
         std::fclose(f);
     }
-    char text[256];
-    std::snprintf(text, sizeof text, "%s, %u hardware threads, load average %.2f %.2f %.2f", date,
+    // The processor: figures from different CPUs are not comparable (bench/README.md's reference
+    // points were measured on another kind of machine).
+    std::string cpu = "unknown CPU";
+    if (std::ifstream info("/proc/cpuinfo"); info) {
+        for (std::string line; std::getline(info, line);) {
+            if (line.rfind("model name", 0) != 0) continue;
+            const std::size_t colon = line.find(':');
+            if (colon != std::string::npos) cpu = line.substr(line.find_first_not_of(' ', colon + 1));
+            break;
+        }
+    }
+    char text[512];
+    std::snprintf(text, sizeof text, "%s, %s, %u hardware threads, load average %.2f %.2f %.2f", date, cpu.c_str(),
                   std::thread::hardware_concurrency(), load[0], load[1], load[2]);
     return text;
 }
@@ -400,6 +412,11 @@ int benchCommand(const std::vector<std::string>& args) {
     // One thread alone too: whether the threads really have FMA units of their own (two vCPUs of a
     // virtual machine may be two hyperthreads of one core).
     report.peakFlopsOneThread = peak.threads > 1 ? measureFmaPeak(1, o.smoke ? 0.02 : 0.3).flopsPerSecond : peak.flopsPerSecond;
+    progress.addSteps(1);
+    progress.step("divider bound: square roots and divisions per second");
+    const DividerPeak divider = measureDividerPeak(peak.threads, o.smoke ? 0.02 : 0.3);
+    report.sqrtLanesPerSecond = divider.sqrtLanesPerSecond;
+    report.divLanesPerSecond = divider.divLanesPerSecond;
     progress.addSteps(1);
     progress.step("photometry: area-light estimators and table interpolation");
     const auto photometry = measurePhotometrySection({o.quick, o.smoke, o.csv, o.plot});

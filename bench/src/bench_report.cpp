@@ -117,6 +117,17 @@ void Report::printTable(std::ostream& out) const {
                     << "\n";
         }
     }
+    if (sqrtLanesPerSecond > 0 && divLanesPerSecond > 0) {
+        // Seconds of divider work per pixel of S1, over its 7 lights.
+        const double perPixel = kS1SqrtPerPixel / sqrtLanesPerSecond + kS1DivisionsPerPixel / divLanesPerSecond;
+        const double bound = 7 / perPixel;
+        out << "  divider bound: " << giga(sqrtLanesPerSecond) << " G square roots/s and " << giga(divLanesPerSecond)
+            << " G divisions/s measured (lanes, " << peakTarget << ", " << peakThreads << " threads); the exact kernel's "
+            << kS1SqrtPerPixel << " square roots and " << kS1DivisionsPerPixel << " divisions per pixel of S1 allow "
+            << giga(bound) << " G pixel-light/s\n";
+        if (const Row* r = find("S1", "fast", "exact"))
+            out << "    S1 fast exact reaches " << format("%.0f", 100 * r->pixelLightsPerSecond() / bound) << "% of it\n";
+    }
     if (!planLines.empty()) {
         out << "\nThe shading plan for S1 (made once per frame):\n";
         for (const std::string& line : planLines) out << "  " << line << "\n";

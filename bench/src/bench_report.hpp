@@ -53,6 +53,7 @@ struct Report {
     double peakFlopsPerSecond = 0, peakFlopsOneThread = 0;
     unsigned peakThreads = 1;
     std::string peakTarget;
+    double sqrtLanesPerSecond = 0, divLanesPerSecond = 0;  ///< the divider's measured rates, all threads
 
     /// speedup_vs_naive of every row of a scene that has a naive row: naive time / row time.
     void computeSpeedups();
@@ -67,5 +68,8 @@ struct Report {
 
 /// FLOP per pixel-light of S1's shading, counted for the arithmetic bound (bench/README.md).
 inline constexpr double kS1FlopPerPixelLight = 68.6;
+/// Exact square roots and divisions per covered pixel of S1 in the fast exact kernel: e (1 + 1), the
+/// directional light with a local viewer (0 + 1), each of the 4 point and 2 spot lights (1 + 1).
+inline constexpr double kS1SqrtPerPixel = 7, kS1DivisionsPerPixel = 8;
 
 }  // namespace lightlab::bench

@@ -90,6 +90,14 @@ TEST_CASE("lightlab bench --smoke writes the contract CSV, the growth CSV and bo
     const std::string text((std::istreambuf_iterator<char>(out)), std::istreambuf_iterator<char>());
     CHECK(text.find("S1, exact:") != std::string::npos);
     CHECK(text.find("arithmetic bound") != std::string::npos);
+    // The divider's measured rates and the bound they set for S1's exact kernel.
+    const std::size_t divider = text.find("divider bound: ");
+    REQUIRE(divider != std::string::npos);
+    const std::string dividerLine = text.substr(divider, text.find('\n', divider) - divider);
+    CHECK(dividerLine.find("square roots/s") != std::string::npos);
+    CHECK(dividerLine.find("G pixel-light/s") != std::string::npos);
+    CHECK(dividerLine.find(" 0.000 G") == std::string::npos);  // every rate was measured
+    CHECK(text.find("conditions: ") != std::string::npos);
 }
 
 TEST_CASE("lightlab bench rejects what it does not know", "[fast][bench]") {
