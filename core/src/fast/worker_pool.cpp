@@ -1,6 +1,7 @@
 // Persistent worker threads (worker_pool.hpp).
 #include "worker_pool.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 #include "kernel_interface.hpp"
@@ -49,10 +50,11 @@ WorkerPool::~WorkerPool() {
 void WorkerPool::participate(unsigned worker) {
     kernel::DenormalsAreZero flush;
     for (;;) {
-        const std::size_t i = next_.fetch_add(1, std::memory_order_relaxed);
-        if (i >= count_) return;
+        const std::size_t first = next_.fetch_add(kChunk, std::memory_order_relaxed);
+        if (first >= count_) return;
         try {
-            (*task_)(i, worker);
+            const std::size_t end = std::min(count_, first + kChunk);
+            for (std::size_t i = first; i < end; ++i) (*task_)(i, worker);
         } catch (...) {
             std::lock_guard lock(mutex_);
             if (!error_) error_ = std::current_exception();
