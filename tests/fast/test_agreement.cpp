@@ -167,3 +167,40 @@ TEST_CASE("the 8-bit image is the display step of the linear image", "[fast][rgb
         CHECK(worst <= 1);
     }
 }
+
+TEST_CASE("tiles inside an object are written into the image by the kernel, the same as the others", "[fast][rgba]") {
+    // A sphere filling most of a 200×160 image: most 32×32 tiles are whole rows of one object, which the
+    // kernel stores into the image itself; the rim's tiles and the partial tiles at the image's right
+    // and lower edges (200 and 160 are not multiples of 32) are copied from the worker's buffer.
+    // Both ways must give toRgba8 of the linear image, every pixel, background included.
+    for (const char* display : {"clamp", "preserve-hue"}) {
+        const Scene scene = parseScene(std::string(R"({"camera": {"position": [0, 0, 3.2], "target": [0, 0, 0]}, "display": ")") + display +
+                                           R"(", "ambient": [0.1, 0.1, 0.1], "background": [0.2, 0.3, 0.4], "lights": [
+            {"type": "point", "position": [1, 1.5, 2], "intensity": [1.6, 1.2, 0.9]},
+            {"type": "spot", "position": [-1, 2, 2], "axis": [1, -2, -2], "cutoff_deg": 20, "exponent": 10, "intensity": [2, 2, 2]}],
+            "objects": [{"shape": "sphere", "material": {"diffuse": [0.8, 0.6, 0.4], "specular": [0.6, 0.6, 0.6], "shininess": 20}}]})",
+                                       "whole-tiles.json");
+        const HitBuffer hits = traceHitBuffer(scene, 200, 160);
+        FastRenderer renderer;
+        renderer.setGeometry(hits);
+        std::vector<Color> linear;
+        std::vector<std::uint8_t> rgba;
+        renderer.shadeRgba8(scene, Term::Total, rgba);  // first, into an image no earlier frame wrote
+        renderer.shadeLinear(scene, Term::Total, linear);
+        const std::vector<std::uint8_t> expected = toRgba8(scene, hits, linear, Term::Total);
+        REQUIRE(rgba.size() == expected.size());
+        int worst = 0;
+        for (std::size_t i = 0; i < rgba.size(); ++i) worst = std::max(worst, std::abs(int(rgba[i]) - int(expected[i])));
+        INFO("display " << display);
+        CHECK(worst <= 1);
+        // And the image changes with the scene: a second frame with the light moved writes every tile again.
+        Scene moved = scene;
+        std::get<PointLight>(moved.lights[0].kind).position = Point3(-1.5, -1, 2);
+        renderer.shadeRgba8(moved, Term::Total, rgba);
+        renderer.shadeLinear(moved, Term::Total, linear);
+        const std::vector<std::uint8_t> expectedMoved = toRgba8(moved, hits, linear, Term::Total);
+        worst = 0;
+        for (std::size_t i = 0; i < rgba.size(); ++i) worst = std::max(worst, std::abs(int(rgba[i]) - int(expectedMoved[i])));
+        CHECK(worst <= 1);
+    }
+}

@@ -1,9 +1,11 @@
 // The fast path's frame (fast_renderer.hpp): plan once, then every span on whichever worker is free:
 // set up its lights (tile culling), shade it with the SIMD kernel, add what goes to core's scalar
-// code, apply the display step, copy it into the image run by run.
+// code, apply the display step, copy it into the image run by run (a tile inside an object the
+// kernel writes into the image itself).
 #include "lightlab/fast/fast_renderer.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
@@ -29,7 +31,8 @@ struct Scratch {
     SpanWork work;
     AlignedFloats r, g, b;
     std::vector<std::uint32_t, CacheLineAllocator<std::uint32_t>> packed;
-    bool packedReady = false;  // the kernel wrote `packed` itself (else r, g, b hold the span)
+    bool packedReady = false;   // the kernel wrote `packed` itself (else r, g, b hold the span)
+    bool packedInImage = false; // ... and straight into the image (nothing to copy)
     std::size_t shaded = 0, culled = 0, scalarPixelLights = 0;
 };
 
@@ -63,6 +66,27 @@ struct FastRenderer::Impl {
     std::unique_ptr<WorkerPool> pool;
     std::vector<Scratch> scratch;
     std::vector<std::uint32_t> backgroundRow;  // one image row of the packed background colour
+    /// Per span: whole rows of the tile, one below the other (a tile inside an object). The kernel
+    /// writes such a span's RGBA into the image itself, which spares the copy (4 MB a frame for S1).
+    std::vector<std::uint8_t> wholeRows;
+    std::uint8_t* image = nullptr;  // shadeRgba8's image while its frame runs
+
+    void findWholeRowSpans() {
+        const FastGeometry& g = geometry;
+        wholeRows.assign(g.spans.size(), 0);
+        const int row = g.tileSize;
+        if (row < kMaxLanes || (row & (row - 1)) != 0) return;  // a block must not straddle rows
+        for (std::size_t i = 0; i < g.spans.size(); ++i) {
+            const Span& span = g.spans[i];
+            bool whole = span.count == span.paddedCount && span.runCount * std::uint32_t(row) == span.count;
+            for (std::uint32_t r = 0; whole && r < span.runCount; ++r) {
+                const PixelRun& run = g.runs[span.firstRun + r];
+                whole = run.length == std::uint32_t(row) &&
+                        (r == 0 || run.imageIndex == g.runs[span.firstRun + r - 1].imageIndex + std::uint32_t(g.width));
+            }
+            wholeRows[i] = whole ? 1 : 0;
+        }
+    }
 
     void configure(const FastOptions& options) {
         const char* env = std::getenv("LIGHTLAB_SIMD");
@@ -84,7 +108,7 @@ struct FastRenderer::Impl {
             s.b.resize(n);
             s.packed.resize(n);
         }
-        s.packedReady = false;
+        s.packedReady = s.packedInImage = false;
         setupSpan(scene, plan, frameLights, span, s.work);
         if (s.work.scalarOnly) {
             s.scalarPixelLights += shadeSpanScalar(scene, plan, *hitsInUse, geometry, span, s.r.data(), s.g.data(), s.b.data());
@@ -103,6 +127,12 @@ struct FastRenderer::Impl {
         k.outB = s.b.data();
         s.packedReady = displayMode >= 0 && s.work.scalarLights.empty();
         k.packed = s.packedReady ? s.packed.data() : nullptr;
+        s.packedInImage = s.packedReady && image != nullptr && wholeRows[std::size_t(&span - geometry.spans.data())] != 0;
+        if (s.packedInImage) {
+            k.packed = reinterpret_cast<std::uint32_t*>(image) + geometry.runs[span.firstRun].imageIndex;
+            k.packedStride = std::uint32_t(geometry.width);
+            k.packedRowShift = std::uint32_t(std::countr_zero(unsigned(geometry.tileSize)));
+        }
         k.displayMode = displayMode;
         kernel::shadeSpan(target, k);
         s.shaded += s.work.lights.size();
@@ -165,6 +195,7 @@ void FastRenderer::setGeometry(HitBuffer hits) {
     impl_->ownHits = std::move(hits);
     impl_->hitsInUse = &impl_->ownHits;
     prepareGeometry(impl_->ownHits, impl_->geometry);
+    impl_->findWholeRowSpans();
     impl_->hasGeometry = true;
 }
 
@@ -209,7 +240,13 @@ void FastRenderer::shadeRgba8(const Scene& scene, Term term, std::vector<std::ui
         }
     };
     const int displayMode = scene.display == DisplayMode::PreserveHue ? 1 : 0;
+    impl_->image = image;
+    struct Forget {  // the image is the caller's
+        Impl& impl;
+        ~Forget() { impl.image = nullptr; }
+    } forget{*impl_};
     impl_->frame(scene, term, options_, stats_, displayMode, backgroundTasks, background, [&](const Span& span, Scratch& s) {
+        if (s.packedInImage) return;
         if (!s.packedReady)
             kernel::finishRgba8(impl_->target, s.r.data(), s.g.data(), s.b.data(), span.paddedCount, displayMode,
                                 s.packed.data());
@@ -227,6 +264,7 @@ void FastRenderer::shadeLinearOnce(const Scene& scene, const HitBuffer& hits, Te
     impl_->ownHits = HitBuffer{};
     impl_->hitsInUse = &hits;
     prepareGeometry(hits, impl_->geometry);
+    impl_->findWholeRowSpans();
     impl_->hasGeometry = true;
     struct Forget {  // the caller's buffer is not ours to keep
         Impl& impl;

@@ -62,6 +62,10 @@ struct Span {
     /// (nothing else is to be added to the span), else linear RGB in outR, outG, outB.
     float *outR = nullptr, *outG = nullptr, *outB = nullptr;
     std::uint32_t* packed = nullptr;
+    /// With packedStride > 0 the span is whole rows of 2^packedRowShift pixels, one image row apart,
+    /// and `packed` is its first pixel in the image: entry i goes to
+    /// packed + (i >> packedRowShift) · packedStride + (i mod 2^packedRowShift). Else entry i to packed + i.
+    std::uint32_t packedStride = 0, packedRowShift = 0;
     std::int32_t displayMode = 0;     ///< for `packed`: 0 = clamp, 1 = preserve hue
 };
 

@@ -161,7 +161,11 @@ HWY_INLINE void EyeVectors(const Span& span, const Pixels& px, Group& grp) {
 HWY_INLINE void StoreBlock(const Span& span, std::size_t i, VF r, VF g, VF b) {
     const DF d;
     if (span.packed != nullptr) {
-        hn::StoreU(PackRgba8(r, g, b, span.displayMode), hn::RebindToUnsigned<DF>(), span.packed + i);
+        // A block never straddles two rows: a row is at least kMaxLanes pixels, a power of two.
+        const std::size_t at = span.packedStride == 0 ? i
+                                                       : (i >> span.packedRowShift) * span.packedStride +
+                                                             (i & ((std::size_t(1) << span.packedRowShift) - 1));
+        hn::StoreU(PackRgba8(r, g, b, span.displayMode), hn::RebindToUnsigned<DF>(), span.packed + at);
     } else {
         hn::StoreU(r, d, span.outR + i);
         hn::StoreU(g, d, span.outG + i);
