@@ -78,7 +78,8 @@ struct FastRenderer::Impl {
         if (row < kMaxLanes || (row & (row - 1)) != 0) return;  // a block must not straddle rows
         for (std::size_t i = 0; i < g.spans.size(); ++i) {
             const Span& span = g.spans[i];
-            bool whole = span.count == span.paddedCount && span.runCount * std::uint32_t(row) == span.count;
+            bool whole = span.count > 0 && span.count == span.paddedCount &&
+                         span.runCount * std::uint32_t(row) == span.count;
             for (std::uint32_t r = 0; whole && r < span.runCount; ++r) {
                 const PixelRun& run = g.runs[span.firstRun + r];
                 whole = run.length == std::uint32_t(row) &&
