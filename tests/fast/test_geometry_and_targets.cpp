@@ -52,6 +52,31 @@ TEST_CASE("the tiles hold every covered pixel exactly once and no background pix
     }
 }
 
+TEST_CASE("whole tiles inside an object are marked, and only they", "[fast][geometry]") {
+    // Span::wholeRows lets the kernel write a span into the image row by row: it must hold exactly
+    // for the spans that are tileSize rows of tileSize pixels, one image row apart.
+    const Scene scene = parseScene(R"({"camera": {"position": [0, 0, 3.2], "target": [0, 0, 0]}, "objects": [{"shape": "sphere"}]})",
+                                   "whole.json");
+    const HitBuffer hits = traceHitBuffer(scene, 200, 160);
+    for (int tile : {32, 16, 24}) {
+        const FastGeometry g = prepareGeometry(hits, tile);
+        int whole = 0;
+        for (const Span& span : g.spans) {
+            bool rows = tile >= kMaxLanes && (tile & (tile - 1)) == 0 && span.runCount == std::uint32_t(tile);
+            for (std::uint32_t r = 0; rows && r < span.runCount; ++r) {
+                const PixelRun& run = g.runs[span.firstRun + r];
+                rows = run.length == std::uint32_t(tile) && run.imageIndex == g.runs[span.firstRun].imageIndex + r * std::uint32_t(g.width);
+            }
+            INFO("tile " << tile << ", span at entry " << span.begin);
+            CHECK(span.wholeRows == rows);
+            whole += span.wholeRows;
+        }
+        INFO("tile " << tile);
+        if (tile == 24) CHECK(whole == 0);  // not a power of two: a block could straddle two rows
+        else CHECK(whole > 5);              // the sphere's inside
+    }
+}
+
 TEST_CASE("background pixels show the background, and only covered pixels are shaded", "[fast][geometry]") {
     Scene scene = loadScene(LIGHTLAB_SOURCE_DIR "/bench/S1.json");
     scene.background = Color(0.2, 0.4, 0.6);

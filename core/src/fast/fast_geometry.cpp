@@ -175,6 +175,21 @@ void fillRow(const HitBuffer& hits, int tileSize, int ty, Span* spans, std::vect
     }
 }
 
+/// Span::wholeRows for every span (a block of kMaxLanes pixels must never straddle two rows).
+void markWholeRowSpans(FastGeometry& g) {
+    const int row = g.tileSize;
+    if (row < kMaxLanes || (row & (row - 1)) != 0) return;
+    for (Span& span : g.spans) {
+        bool whole = span.count > 0 && span.count == span.paddedCount && span.runCount * std::uint32_t(row) == span.count;
+        for (std::uint32_t r = 0; whole && r < span.runCount; ++r) {
+            const PixelRun& run = g.runs[span.firstRun + r];
+            whole = run.length == std::uint32_t(row) &&
+                    (r == 0 || run.imageIndex == g.runs[span.firstRun + r - 1].imageIndex + std::uint32_t(g.width));
+        }
+        span.wholeRows = whole;
+    }
+}
+
 }  // namespace
 
 std::size_t FastGeometry::maxSpanPixels() const {
@@ -233,6 +248,7 @@ void prepareGeometry(const HitBuffer& hits, FastGeometry& g, int tileSize) {
         for (std::size_t ty = begin; ty < end; ++ty)
             fillRow(hits, tileSize, int(ty), g.spans.data() + firstSpanOfRow[ty], g.runs, g, rows[ty].spansPerTile);
     });
+    markWholeRowSpans(g);
 }
 
 FastGeometry prepareGeometry(const HitBuffer& hits, int tileSize) {

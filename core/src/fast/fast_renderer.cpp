@@ -66,28 +66,6 @@ struct FastRenderer::Impl {
     std::unique_ptr<WorkerPool> pool;
     std::vector<Scratch> scratch;
     std::vector<std::uint32_t> backgroundRow;  // one image row of the packed background colour
-    /// Per span: whole rows of the tile, one below the other (a tile inside an object). The kernel
-    /// writes such a span's RGBA into the image itself, which spares the copy (4 MB a frame for S1).
-    std::vector<std::uint8_t> wholeRows;
-    std::uint8_t* image = nullptr;  // shadeRgba8's image while its frame runs
-
-    void findWholeRowSpans() {
-        const FastGeometry& g = geometry;
-        wholeRows.assign(g.spans.size(), 0);
-        const int row = g.tileSize;
-        if (row < kMaxLanes || (row & (row - 1)) != 0) return;  // a block must not straddle rows
-        for (std::size_t i = 0; i < g.spans.size(); ++i) {
-            const Span& span = g.spans[i];
-            bool whole = span.count > 0 && span.count == span.paddedCount &&
-                         span.runCount * std::uint32_t(row) == span.count;
-            for (std::uint32_t r = 0; whole && r < span.runCount; ++r) {
-                const PixelRun& run = g.runs[span.firstRun + r];
-                whole = run.length == std::uint32_t(row) &&
-                        (r == 0 || run.imageIndex == g.runs[span.firstRun + r - 1].imageIndex + std::uint32_t(g.width));
-            }
-            wholeRows[i] = whole ? 1 : 0;
-        }
-    }
 
     void configure(const FastOptions& options) {
         const char* env = std::getenv("LIGHTLAB_SIMD");
@@ -100,8 +78,9 @@ struct FastRenderer::Impl {
 
     /// Shade one span into the worker's r, g, b (linear, before the display step), or, when
     /// displayMode ≥ 0 and nothing is to be added after the SIMD kernel, straight into its packed
-    /// RGBA (s.packedReady).
-    void shadeSpan(const Scene& scene, const Span& span, Scratch& s, int displayMode) {
+    /// RGBA (s.packedReady); a whole tile inside an object then goes into `image` itself, when the
+    /// frame has one (s.packedInImage: the copy, 4 MB a frame for S1, is spared).
+    void shadeSpan(const Scene& scene, const Span& span, Scratch& s, int displayMode, std::uint8_t* image) {
         const std::size_t n = std::max<std::size_t>(span.paddedCount, 1);
         if (s.r.size() < n) {
             s.r.resize(n);
@@ -128,7 +107,7 @@ struct FastRenderer::Impl {
         k.outB = s.b.data();
         s.packedReady = displayMode >= 0 && s.work.scalarLights.empty();
         k.packed = s.packedReady ? s.packed.data() : nullptr;
-        s.packedInImage = s.packedReady && image != nullptr && wholeRows[std::size_t(&span - geometry.spans.data())] != 0;
+        s.packedInImage = s.packedReady && image != nullptr && span.wholeRows;
         if (s.packedInImage) {
             k.packed = reinterpret_cast<std::uint32_t*>(image) + geometry.runs[span.firstRun].imageIndex;
             k.packedStride = std::uint32_t(geometry.width);
@@ -144,9 +123,10 @@ struct FastRenderer::Impl {
 
     /// One frame: the plan, then on the workers `extraTasks` calls extra(t) (work that is not a span,
     /// such as writing the background) and every span, each followed by output(span, scratch).
+    /// `image`: shadeRgba8's RGBA image, which whole tiles are written into directly (else nullptr).
     template <class Extra, class Output>
     void frame(const Scene& scene, Term term, const FastOptions& options, FrameStats& stats, int displayMode,
-               std::size_t extraTasks, Extra&& extra, Output&& output) {
+               std::uint8_t* image, std::size_t extraTasks, Extra&& extra, Output&& output) {
         if (!hasGeometry) throw std::logic_error("FastRenderer: no geometry (call setGeometry first)");
         if (scene.objects.empty() && geometry.coveredPixels > 0)
             throw std::invalid_argument("fast path: the hit buffer covers objects the scene does not have");
@@ -164,7 +144,7 @@ struct FastRenderer::Impl {
             if (i < extraTasks) return extra(i);
             const Span& span = geometry.spans[i - extraTasks];
             Scratch& s = scratch[worker];
-            shadeSpan(scene, span, s, displayMode);
+            shadeSpan(scene, span, s, displayMode, image);
             output(span, s);
         });
         stats.shadeSeconds = secondsSince(t1);
@@ -196,7 +176,6 @@ void FastRenderer::setGeometry(HitBuffer hits) {
     impl_->ownHits = std::move(hits);
     impl_->hitsInUse = &impl_->ownHits;
     prepareGeometry(impl_->ownHits, impl_->geometry);
-    impl_->findWholeRowSpans();
     impl_->hasGeometry = true;
 }
 
@@ -209,7 +188,7 @@ void FastRenderer::shadeLinear(const Scene& scene, Term term, std::vector<Color>
     out.resize(std::size_t(g.width) * std::size_t(g.height));
     for (const PixelRun& run : g.backgroundRuns)
         std::fill_n(out.begin() + run.imageIndex, run.length, scene.background);
-    impl_->frame(scene, term, options_, stats_, -1, 0, [](std::size_t) {}, [&](const Span& span, const Scratch& s) {
+    impl_->frame(scene, term, options_, stats_, -1, nullptr, 0, [](std::size_t) {}, [&](const Span& span, const Scratch& s) {
         std::uint32_t k = 0;
         for (std::uint32_t r = 0; r < span.runCount; ++r) {
             const PixelRun& run = g.runs[span.firstRun + r];
@@ -241,12 +220,7 @@ void FastRenderer::shadeRgba8(const Scene& scene, Term term, std::vector<std::ui
         }
     };
     const int displayMode = scene.display == DisplayMode::PreserveHue ? 1 : 0;
-    impl_->image = image;
-    struct Forget {  // the image is the caller's
-        Impl& impl;
-        ~Forget() { impl.image = nullptr; }
-    } forget{*impl_};
-    impl_->frame(scene, term, options_, stats_, displayMode, backgroundTasks, background, [&](const Span& span, Scratch& s) {
+    impl_->frame(scene, term, options_, stats_, displayMode, image, backgroundTasks, background, [&](const Span& span, Scratch& s) {
         if (s.packedInImage) return;
         if (!s.packedReady)
             kernel::finishRgba8(impl_->target, s.r.data(), s.g.data(), s.b.data(), span.paddedCount, displayMode,
@@ -265,7 +239,6 @@ void FastRenderer::shadeLinearOnce(const Scene& scene, const HitBuffer& hits, Te
     impl_->ownHits = HitBuffer{};
     impl_->hitsInUse = &hits;
     prepareGeometry(hits, impl_->geometry);
-    impl_->findWholeRowSpans();
     impl_->hasGeometry = true;
     struct Forget {  // the caller's buffer is not ours to keep
         Impl& impl;

@@ -43,6 +43,9 @@ struct Span {
     Point3 origin{0, 0, 0};        ///< positions are stored relative to it (float keeps the digits that matter)
     Point3 boundsMin{0, 0, 0}, boundsMax{0, 0, 0};  ///< of the hit positions (double, absolute)
     Vec3 normalMin{0, 0, 0}, normalMax{0, 0, 0};    ///< component-wise bounds of the unit normals
+    /// Its runs are whole rows of the tile, one image row below the other (a tile inside an object),
+    /// and the tile size is a power of two ≥ kMaxLanes: the kernel can write its RGBA into the image.
+    bool wholeRows = false;
 };
 
 struct FastGeometry {
