@@ -1,7 +1,10 @@
-# lightlab_bench: `lightlab bench`, run time against error for every path and variant (issue 5).
-# Added by the top-level CMakeLists.txt before lab/, which links it and defines LIGHTLAB_HAVE_BENCH.
+# bench/: `lightlab bench` (run time against error for every path and variant, bench/README.md) and
+# the photometry studies it ends with (photometry/). Added by the top-level CMakeLists.txt before
+# lab/, which links lightlab_bench and defines LIGHTLAB_HAVE_BENCH.
+add_subdirectory(photometry)
+
 if(NOT TARGET lightlab_fast)
-  message(STATUS "bench/: the fast path is not built, so neither is the benchmark")
+  message(STATUS "bench/: the fast path is not built (LIGHTLAB_BUILD_FAST=OFF), so neither is `lightlab bench`")
   return()
 endif()
 file(GLOB LIGHTLAB_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
@@ -9,8 +12,8 @@ add_library(lightlab_bench STATIC ${LIGHTLAB_BENCH_SOURCES})
 target_include_directories(lightlab_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # fma_peak.cpp re-includes itself through Highway's foreach_target.h.
-target_link_libraries(lightlab_bench PUBLIC lightlab::core PRIVATE lightlab::fast hwy::hwy PkgConfig::STB)
+target_link_libraries(lightlab_bench PUBLIC lightlab::core
+                                     PRIVATE lightlab::fast hwy::hwy PkgConfig::STB lightlab_photometry_studies)
 target_compile_definitions(lightlab_bench PRIVATE "HWY_DISABLED_TARGETS=HWY_SSSE3")  # as in core/src/fast
 # The benchmark scenes (S1.json and the skip scenes) are found here unless $LIGHTLAB_BENCH_DIR says otherwise.
 target_compile_definitions(lightlab_bench PRIVATE LIGHTLAB_BENCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-include(${CMAKE_CURRENT_SOURCE_DIR}/photometry.cmake)   # the photometry section (issue 7)

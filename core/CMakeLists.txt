@@ -11,9 +11,16 @@ target_include_directories(lightlab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/incl
                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(lightlab_core PUBLIC glm::glm Threads::Threads
                                     PRIVATE nlohmann_json::nlohmann_json PkgConfig::STB)
-target_compile_definitions(lightlab_core PRIVATE LIGHTLAB_SCENES_DIR="${LIGHTLAB_SCENES_DIR}")
+# The presets: $LIGHTLAB_SCENES, else the installed ones next to the program (bin/ -> share/lightlab/
+# scenes, as cmake/install.cmake lays them out), else the source tree's (a build-tree run).
+if(NOT DEFINED LIGHTLAB_INSTALL_DATADIR)
+  set(LIGHTLAB_INSTALL_DATADIR share/lightlab)
+endif()
+file(RELATIVE_PATH _scenes_from_bin /lightlab-prefix/bin /lightlab-prefix/${LIGHTLAB_INSTALL_DATADIR}/scenes)
+target_compile_definitions(lightlab_core PRIVATE LIGHTLAB_SCENES_DIR="${LIGHTLAB_SCENES_DIR}"
+                                                 LIGHTLAB_SCENES_FROM_BIN="${_scenes_from_bin}")
 set_target_properties(lightlab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/fast/CMakeLists.txt)
+if((NOT DEFINED LIGHTLAB_BUILD_FAST OR LIGHTLAB_BUILD_FAST) AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/fast/CMakeLists.txt)
   add_subdirectory(src/fast)
 endif()

@@ -4,8 +4,8 @@
 #   cmake -DLIGHTLAB_STUDENT_DIR=/path/to/my/exercises ...   builds the lab with another folder's files
 #
 # The exercise files are compiled like the grader compiles them: with the exercise headers and GLM
-# only (no core on their include path). The bridge (student_mode/) links them with core.
-set(LIGHTLAB_STUDENT_DIR ${CMAKE_SOURCE_DIR}/exercises CACHE PATH "The folder holding the student's exNN_*.cpp files")
+# only (no core on their include path). The bridge (lab/student/) links them with core.
+set(LIGHTLAB_STUDENT_DIR ${CMAKE_CURRENT_SOURCE_DIR} CACHE PATH "The folder holding the student's exNN_*.cpp files")
 
 set(_manifest ${CMAKE_CURRENT_SOURCE_DIR}/manifest.json)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_manifest})
@@ -39,14 +39,9 @@ target_link_libraries(lightlab_student_exercises PRIVATE glm::glm)
 target_compile_options(lightlab_student_exercises PRIVATE -Wno-unused-parameter)
 set_target_properties(lightlab_student_exercises PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-# The bridge to core (student_mode/): an object library, so that tests can link it with other
-# exercise files too (tests/grading/student_mode/).
-file(GLOB _bridge_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/student_mode/*.cpp)
-add_library(lightlab_student_bridge OBJECT ${_bridge_sources})
-target_include_directories(lightlab_student_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/student_mode/include
-                                                   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(lightlab_student_bridge PUBLIC lightlab::core PRIVATE nlohmann_json::nlohmann_json)
-
-add_library(lightlab_student STATIC $<TARGET_OBJECTS:lightlab_student_bridge> $<TARGET_OBJECTS:lightlab_student_exercises>)
-target_include_directories(lightlab_student PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/student_mode/include)
-target_link_libraries(lightlab_student PUBLIC lightlab::core PRIVATE nlohmann_json::nlohmann_json)
+# What the bridge (lab/student/) compiles against: the exercises' header and the manifest's table.
+add_library(lightlab_exercise_headers INTERFACE)
+target_include_directories(lightlab_exercise_headers INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(lightlab_exercise_headers INTERFACE glm::glm)
+add_library(lightlab_student_manifest INTERFACE)
+target_include_directories(lightlab_student_manifest INTERFACE ${CMAKE_CURRENT_BINARY_DIR}/generated)

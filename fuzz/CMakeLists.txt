@@ -44,7 +44,7 @@ set(LIGHTLAB_SCENES_DIR ${LIGHTLAB_ROOT}/scenes)
 # longer than all the rest. Here: AVX2 and the portable EMU128 fallback only.
 add_compile_definitions("HWY_DISABLED_TARGETS=(HWY_AVX3|HWY_AVX3_DL|HWY_SSE4|HWY_SSSE3)")
 
-add_subdirectory(${LIGHTLAB_ROOT}/core ${CMAKE_BINARY_DIR}/core)
+add_subdirectory(${LIGHTLAB_ROOT}/core ${PROJECT_BINARY_DIR}/core)
 
 # The kernel keeps coverage instrumentation (the fuzzer still sees its branches) but not ASan/UBSan:
 # with them clang needs a quarter of an hour for that file. Its memory safety is checked by the
@@ -62,7 +62,7 @@ if(TARGET lightlab_fast)
   target_link_libraries(lightlab_fuzz_harness PUBLIC lightlab_fast)  # brings LIGHTLAB_HAVE_FAST
 endif()
 
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 foreach(target scene ies shading fast)
   add_executable(fuzz_${target} targets/fuzz_${target}.cpp)
   target_link_libraries(fuzz_${target} PRIVATE lightlab_fuzz_harness)

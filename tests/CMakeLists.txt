@@ -1,10 +1,13 @@
-# Tests: one folder per kind, each with its own CMakeLists.txt.
-#   unit/       core's formulas, lights, scene files, CLI (Catch2)
-#   lab/        the lab under xvfb-run
-#   grading/    the graders and the checks of the checks
-#   fast/       fast path against the explained double path
-#   stress/     numerical edge cases, error tables, fuzz regressions
-#   photometry/ IES files, goniometric and area lights
+# Tests: one folder per kind, each with its own CMakeLists.txt, and one ctest label per kind
+# (`ctest -L unit`, `ctest -L "fast|stress"`, `ctest -LE lab`):
+#   unit/       core's formulas, lights, scene files, the CLI (Catch2)           label unit
+#   repo/       the repository's own rules: layering, format, install           label unit
+#   lab/        the lab: its logic, and the program under xvfb-run             label lab
+#   grading/    the graders, student mode and the checks of the checks          label grading
+#   fast/       fast path against the explained double path                    label fast
+#   stress/     numerical edge cases, error tables, fuzz regressions           label stress
+#   photometry/ IES files, goniometric and area lights                          label photometry
+# Test names: "<kind>: <what it checks>" (the lab's end-to-end tests: "lab xvfb: ...").
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
@@ -12,7 +15,14 @@ include(Catch)
 add_library(lightlab_catch_main STATIC ${CMAKE_CURRENT_SOURCE_DIR}/catch_main.cpp)
 target_link_libraries(lightlab_catch_main PUBLIC Catch2::Catch2)
 
-foreach(part unit lab grading fast stress photometry)
+# The presets of this source tree, for every test that loads one by name.
+set(LIGHTLAB_TEST_ENVIRONMENT "LIGHTLAB_SCENES=${PROJECT_SOURCE_DIR}/scenes")
+
+set(_parts unit repo grading fast stress photometry)
+if(LIGHTLAB_BUILD_LAB)
+  list(APPEND _parts lab)
+endif()
+foreach(part ${_parts})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

@@ -2,7 +2,7 @@
 // The benchmark's photometry section (issue 7): the area-light estimators against the closed form
 // (error per sample count and per time, log-log, with the expected slopes marked) and the goniometric
 // table's three interpolations against table resolution. The measurements are the photometry
-// report's studies (tests/photometry/report/studies.hpp); this section puts their CSV and PNG next to
+// report's studies (bench/photometry/studies.hpp); this section puts their CSV and PNG next to
 // the benchmark's own outputs and prints a short table with the measured slopes.
 #include <memory>
 #include <ostream>

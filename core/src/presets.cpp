@@ -11,6 +11,9 @@
 #ifndef LIGHTLAB_SCENES_DIR
 #define LIGHTLAB_SCENES_DIR "scenes"
 #endif
+#ifndef LIGHTLAB_SCENES_FROM_BIN
+#define LIGHTLAB_SCENES_FROM_BIN "../share/lightlab/scenes"
+#endif
 
 namespace fs = std::filesystem;
 
@@ -33,11 +36,15 @@ std::string stripOrderPrefix(const std::string& stem) {
 
 std::string presetsDirectory() {
     if (const char* env = std::getenv("LIGHTLAB_SCENES")) return env;
+    // Installed (cmake --install: bin/lightlab and share/lightlab/scenes), then the source tree this
+    // program was built from (a build-tree run), then the source tree beside build/bin.
     const fs::path exeDir = executableDirectory();
-    for (const fs::path& candidate : {exeDir / "../../scenes", exeDir / "../share/lightlab/scenes"}) {
-        std::error_code ec;
-        if (!exeDir.empty() && fs::is_directory(candidate, ec)) return fs::weakly_canonical(candidate).string();
-    }
+    std::error_code ec;
+    if (!exeDir.empty() && fs::is_directory(exeDir / LIGHTLAB_SCENES_FROM_BIN, ec))
+        return fs::weakly_canonical(exeDir / LIGHTLAB_SCENES_FROM_BIN).string();
+    if (fs::is_directory(LIGHTLAB_SCENES_DIR, ec)) return LIGHTLAB_SCENES_DIR;
+    if (!exeDir.empty() && fs::is_directory(exeDir / "../../scenes", ec))
+        return fs::weakly_canonical(exeDir / "../../scenes").string();
     return LIGHTLAB_SCENES_DIR;
 }
 

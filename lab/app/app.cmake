@@ -1,5 +1,5 @@
 # The lab's UI stack (see docs/lab.md): SFML 2.5 window, Dear ImGui 1.86 with its OpenGL3 renderer,
-# our own SFML-to-ImGui input adapter (imgui_sfml_adapter.cpp). Included by lab/CMakeLists.txt.
+# our own SFML-to-ImGui input adapter (ui/imgui_sfml_adapter.cpp). Included by lab/CMakeLists.txt.
 find_package(SFML 2.5 REQUIRED COMPONENTS graphics window system)
 find_package(OpenGL REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)   # -limgui -lstb (ImGui's font code needs stb)

@@ -1,15 +1,15 @@
-# The graders (issue 4, docs/grading.md) and the checks of the checks, all in ctest:
-#   grading.solutions_full_score      tests/grade's engine on solutions/: 100 / 100
-#   grading.stubs_score_zero          on the stubs: 0, each "not implemented yet", the grader does not fail
-#   grading.wrong.*                   each deliberately wrong file loses points in its own exercise only,
+# The graders (docs/grading.md) and the checks of the checks, all in ctest:
+#   grading: solutions_full_score      tests/grade's engine on solutions/: 100 / 100
+#   grading: stubs_score_zero          on the stubs: 0, each "not implemented yet", the grader does not fail
+#   grading: wrong.*                   each deliberately wrong file loses points in its own exercise only,
 #                                     with the hint that names its mistake
-#   grading.correct.*                 alternative correct implementations keep every point
-#   grading.adversarial.*             crash, hang, exit(0), abort, output flood, NaN, calls core, ...
-#   grading.tests_grade_script        the tests/grade command end to end: results.json and JUnit XML
-#   grading.forge_results_*           a submission cannot change the grade file
-#   grading.stubs_match_solutions     stubs and solutions carry the same doc comments
-#   grading.classroom_workflow_points the GitHub Classroom workflow gives the manifest's visible points
-#   grading.export_handout            the handout has no solutions, no hidden checks, a workflow
+#   grading: correct.*                 alternative correct implementations keep every point
+#   grading: adversarial.*             crash, hang, exit(0), abort, output flood, NaN, calls core, ...
+#   grading: tests_grade_script        the tests/grade command end to end: results.json and JUnit XML
+#   grading: forge_results_*           a submission cannot change the grade file
+#   grading: stubs_match_solutions     stubs and solutions carry the same doc comments
+#   grading: classroom_workflow_points the GitHub Classroom workflow gives the manifest's visible points
+#   grading: export_handout            the handout has no solutions, no hidden checks, a workflow
 # The submissions and what each must score are in submissions/expectations.json.
 include(${CMAKE_CURRENT_SOURCE_DIR}/grader.cmake)
 
@@ -18,21 +18,21 @@ target_link_libraries(lightlab_grading_check PRIVATE lightlab_grader)
 add_dependencies(lightlab_grading_check lightlab_grade)
 
 set(_config $<TARGET_FILE_DIR:lightlab_grade>/grader_config.json)
-set(_cache ${CMAKE_BINARY_DIR}/grading-cache)
+set(_cache ${PROJECT_BINARY_DIR}/grading-cache)
 set(_check $<TARGET_FILE:lightlab_grading_check> --config ${_config} --cache ${_cache})
-set(_solutions ${CMAKE_SOURCE_DIR}/solutions)
+set(_solutions ${PROJECT_SOURCE_DIR}/solutions)
 
 if(NOT EXISTS ${_solutions})
   # A student handout has no solutions/: nothing to check the checks with.
   return()
 endif()
 
-add_test(NAME grading.solutions_full_score COMMAND ${_check} ${_solutions} --expect-total 100 --expect-full)
-set_tests_properties(grading.solutions_full_score PROPERTIES FIXTURES_SETUP grading_cache TIMEOUT 300 LABELS grading)
+add_test(NAME "grading: solutions_full_score" COMMAND ${_check} ${_solutions} --expect-total 100 --expect-full)
+set_tests_properties("grading: solutions_full_score" PROPERTIES FIXTURES_SETUP grading_cache TIMEOUT 300 LABELS grading)
 
-add_test(NAME grading.stubs_score_zero COMMAND ${_check} ${CMAKE_SOURCE_DIR}/exercises --expect-all-zero
+add_test(NAME "grading: stubs_score_zero" COMMAND ${_check} ${PROJECT_SOURCE_DIR}/exercises --expect-all-zero
                                                --expect-message "not implemented yet")
-set_tests_properties(grading.stubs_score_zero PROPERTIES TIMEOUT 300 LABELS grading)
+set_tests_properties("grading: stubs_score_zero" PROPERTIES TIMEOUT 300 LABELS grading)
 
 set(_expectations ${CMAKE_CURRENT_SOURCE_DIR}/submissions/expectations.json)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_expectations})
@@ -51,20 +51,20 @@ foreach(i RANGE ${_last})
     string(JSON _message GET "${_json}" ${i} message)
     list(APPEND _args --expect-${_expect} ${_exercise} --expect-message ${_message})
   endif()
-  add_test(NAME grading.${_name} COMMAND ${_check} ${_args})
-  set_tests_properties(grading.${_name} PROPERTIES FIXTURES_REQUIRED grading_cache TIMEOUT 120 LABELS grading)
+  add_test(NAME "grading: ${_name}" COMMAND ${_check} ${_args})
+  set_tests_properties("grading: ${_name}" PROPERTIES FIXTURES_REQUIRED grading_cache TIMEOUT 120 LABELS grading)
 endforeach()
 
 # (The export test greps for a hidden seed and a line of the ex12 solution, split in two quoted halves
 # so that this file itself does not match.)
-# The command of DESIGN section 4, end to end, with this build's grader (no second build of core).
-set(_out ${CMAKE_BINARY_DIR}/grading-out)
-add_test(NAME grading.tests_grade_script
+# The tests/grade command (docs/grading.md), end to end, with this build's grader (no second build of core).
+set(_out ${PROJECT_BINARY_DIR}/grading-out)
+add_test(NAME "grading: tests_grade_script"
          COMMAND bash -c "rm -f '${_out}/results.json' '${_out}/junit.xml' && \
-'${CMAKE_SOURCE_DIR}/tests/grade' '${_solutions}' --tools '$<TARGET_FILE_DIR:lightlab_grade>' --cache '${_cache}' \
+'${PROJECT_SOURCE_DIR}/tests/grade' '${_solutions}' --tools '$<TARGET_FILE_DIR:lightlab_grade>' --cache '${_cache}' \
 --json '${_out}/results.json' --junit '${_out}/junit.xml' && \
 '$<TARGET_FILE:lightlab_grading_check>' --check-json '${_out}/results.json' --check-junit '${_out}/junit.xml' --expect-total 100")
-set_tests_properties(grading.tests_grade_script PROPERTIES FIXTURES_REQUIRED grading_cache TIMEOUT 300 LABELS grading)
+set_tests_properties("grading: tests_grade_script" PROPERTIES FIXTURES_REQUIRED grading_cache TIMEOUT 300 LABELS grading)
 
 # Twice: as it runs (under root the program runs as nobody and cannot write the file at all), and with
 # --no-privilege-drop, where only the order (results written last) and the process-group kill protect it.
@@ -73,34 +73,34 @@ foreach(variant default no_privilege_drop)
   if(variant STREQUAL "no_privilege_drop")
     set(_extra "--no-privilege-drop")
   endif()
-  add_test(NAME grading.forge_results_${variant}
+  add_test(NAME "grading: forge_results_${variant}"
            COMMAND bash -c "rm -f '${_out}/forged-${variant}.json' && \
-'${CMAKE_SOURCE_DIR}/tests/grade' '${_solutions}' --replace '${CMAKE_CURRENT_SOURCE_DIR}/submissions/forge/ex12_match_exponent.cpp' \
+'${PROJECT_SOURCE_DIR}/tests/grade' '${_solutions}' --replace '${CMAKE_CURRENT_SOURCE_DIR}/submissions/forge/ex12_match_exponent.cpp' \
 --tools '$<TARGET_FILE_DIR:lightlab_grade>' --cache '${_cache}' --quiet ${_extra} \
 --json '${_out}/forged-${variant}.json' --junit '${_out}/forged-${variant}.xml' && \
 sleep 2 && '$<TARGET_FILE:lightlab_grading_check>' --check-json '${_out}/forged-${variant}.json' \
 --check-junit '${_out}/forged-${variant}.xml' --expect-total 100")
-  set_tests_properties(grading.forge_results_${variant} PROPERTIES FIXTURES_REQUIRED grading_cache TIMEOUT 300 LABELS grading)
+  set_tests_properties("grading: forge_results_${variant}" PROPERTIES FIXTURES_REQUIRED grading_cache TIMEOUT 300 LABELS grading)
 endforeach()
 
-add_test(NAME grading.stubs_match_solutions
-         COMMAND $<TARGET_FILE:lightlab_grading_check> --config ${_config} --compare-docs ${CMAKE_SOURCE_DIR}/exercises ${_solutions})
-set_tests_properties(grading.stubs_match_solutions PROPERTIES TIMEOUT 60 LABELS grading)
+add_test(NAME "grading: stubs_match_solutions"
+         COMMAND $<TARGET_FILE:lightlab_grading_check> --config ${_config} --compare-docs ${PROJECT_SOURCE_DIR}/exercises ${_solutions})
+set_tests_properties("grading: stubs_match_solutions" PROPERTIES TIMEOUT 60 LABELS grading)
 
-add_test(NAME grading.classroom_workflow_points
+add_test(NAME "grading: classroom_workflow_points"
          COMMAND $<TARGET_FILE:lightlab_grading_check> --config ${_config}
                  --check-classroom ${CMAKE_CURRENT_SOURCE_DIR}/platforms/github-classroom/classroom.yml)
-set_tests_properties(grading.classroom_workflow_points PROPERTIES TIMEOUT 60 LABELS grading)
+set_tests_properties("grading: classroom_workflow_points" PROPERTIES TIMEOUT 60 LABELS grading)
 
 set(_handout ${_out}/handout)
-add_test(NAME grading.export_handout
+add_test(NAME "grading: export_handout"
          COMMAND bash -c "rm -rf '${_handout}' && '${CMAKE_CURRENT_SOURCE_DIR}/export-handout' '${_handout}' && \
 test -f '${_handout}/exercises/ex01_lambert.cpp' && test -f '${_handout}/tests/grade' && \
 test -f '${_handout}/.github/workflows/classroom.yml' && test ! -e '${_handout}/solutions' && \
 test ! -e '${_handout}/tests/grading/hidden' && test ! -e '${_handout}/tests/grading/submissions' && \
 ! grep -rlq -e '51ED''5EED' -e 'std::log(std::cos(half''Width' '${_handout}' && \
 echo 'the handout is complete and holds neither the hidden seeds nor the solutions'")
-set_tests_properties(grading.export_handout PROPERTIES TIMEOUT 120 LABELS grading)
+set_tests_properties("grading: export_handout" PROPERTIES TIMEOUT 120 LABELS grading)
 
 # Student mode's bridge with three sets of exercise files (student_mode/student_mode_tests.cpp, compiled
 # once; each program links a one-line file naming its set).
@@ -115,7 +115,7 @@ if(TARGET lightlab_student_bridge)
     foreach(i RANGE ${_last})
       string(JSON _file GET "${_manifest_json}" exercises ${i} file)
       if(set STREQUAL "stubs")
-        list(APPEND _files ${CMAKE_SOURCE_DIR}/exercises/${_file})
+        list(APPEND _files ${PROJECT_SOURCE_DIR}/exercises/${_file})
       elseif(set STREQUAL "wrong-ex04" AND _file STREQUAL "ex04_phong_specular.cpp")
         list(APPEND _files ${CMAKE_CURRENT_SOURCE_DIR}/submissions/wrong/ex04_specular_from_behind/${_file})
       else()
@@ -124,14 +124,13 @@ if(TARGET lightlab_student_bridge)
     endforeach()
     string(REPLACE "-" "_" _target lightlab_student_mode_tests_${set})
     add_library(${_target}_exercises OBJECT ${_files})
-    target_include_directories(${_target}_exercises PRIVATE ${LIGHTLAB_EXERCISE_INCLUDE_DIR})
-    target_link_libraries(${_target}_exercises PRIVATE glm::glm)
+    target_link_libraries(${_target}_exercises PRIVATE lightlab_exercise_headers)
     target_compile_options(${_target}_exercises PRIVATE -Wno-unused-parameter)
     set(_set_file ${CMAKE_CURRENT_BINARY_DIR}/student_set_${_target}.cpp)
     file(WRITE ${_set_file}.tmp "extern const char* const kLightlabStudentSet;\nconst char* const kLightlabStudentSet = \"${set}\";\n")
     file(COPY_FILE ${_set_file}.tmp ${_set_file} ONLY_IF_DIFFERENT)
     add_executable(${_target} ${_set_file} $<TARGET_OBJECTS:lightlab_student_mode_tests_common> $<TARGET_OBJECTS:${_target}_exercises>)
     target_link_libraries(${_target} PRIVATE lightlab_student_bridge lightlab_catch_main)
-    catch_discover_tests(${_target} TEST_PREFIX "student_mode.${set}." PROPERTIES LABELS grading)
+    catch_discover_tests(${_target} TEST_PREFIX "student mode ${set}: " PROPERTIES LABELS grading)
   endforeach()
 endif()

@@ -8,7 +8,7 @@
 #
 # Needs: glm::glm, nlohmann_json::nlohmann_json, lightlab::core, Threads::Threads, LIGHTLAB_REPO_ROOT.
 if(NOT DEFINED LIGHTLAB_REPO_ROOT)
-  set(LIGHTLAB_REPO_ROOT ${CMAKE_SOURCE_DIR})
+  set(LIGHTLAB_REPO_ROOT ${PROJECT_SOURCE_DIR})
 endif()
 set(LIGHTLAB_GRADING_DIR ${CMAKE_CURRENT_LIST_DIR})
 set(LIGHTLAB_EXERCISE_INCLUDE_DIR ${LIGHTLAB_REPO_ROOT}/exercises/include)

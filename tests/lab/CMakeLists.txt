@@ -11,11 +11,11 @@ endif()
 if(TARGET lightlab_fast)
   target_link_libraries(lightlab_lab_tests PRIVATE lightlab_fast)
 endif()
-target_include_directories(lightlab_lab_tests PRIVATE ${CMAKE_SOURCE_DIR}/lab)
-target_compile_definitions(lightlab_lab_tests PRIVATE LIGHTLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+target_include_directories(lightlab_lab_tests PRIVATE ${PROJECT_SOURCE_DIR}/lab)
+target_compile_definitions(lightlab_lab_tests PRIVATE LIGHTLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                       LIGHTLAB_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
 catch_discover_tests(lightlab_lab_tests TEST_PREFIX "lab: "
-                     PROPERTIES ENVIRONMENT "LIGHTLAB_SCENES=${CMAKE_SOURCE_DIR}/scenes")
+                     PROPERTIES LABELS lab ENVIRONMENT "${LIGHTLAB_TEST_ENVIRONMENT}")
 
 find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN)
@@ -23,25 +23,25 @@ if(XVFB_RUN)
   add_executable(lightlab_lab_xvfb_tests test_lab_xvfb.cpp test_photometry_xvfb.cpp lab_process.cpp)
   target_link_libraries(lightlab_lab_xvfb_tests PRIVATE lightlab::core lightlab_catch_main nlohmann_json::nlohmann_json
                                                         PkgConfig::LAB_TEST_STB)
-  target_compile_definitions(lightlab_lab_xvfb_tests PRIVATE LIGHTLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  target_compile_definitions(lightlab_lab_xvfb_tests PRIVATE LIGHTLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                              LIGHTLAB_BIN="$<TARGET_FILE:lightlab>"
                                                              LIGHTLAB_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
   add_dependencies(lightlab_lab_xvfb_tests lightlab)
   catch_discover_tests(lightlab_lab_xvfb_tests TEST_PREFIX "lab xvfb: "
-                       PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 400
-                                  ENVIRONMENT "LIGHTLAB_SCENES=${CMAKE_SOURCE_DIR}/scenes")
+                       PROPERTIES LABELS lab RESOURCE_LOCK xvfb TIMEOUT 400
+                                  ENVIRONMENT "${LIGHTLAB_TEST_ENVIRONMENT}")
 else()
   message(WARNING "xvfb-run not found: the lab's end-to-end tests are not built (apt-get install xvfb xauth)")
 endif()
 
-# Student mode (issue 4) with a deliberately wrong student: the lab's own objects (lightlab_commands,
+# Student mode with a deliberately wrong student: the lab's own objects (lightlab_commands,
 # lightlab_app, main.cpp) linked a second time, with a student library built from solutions/ and one
 # wrong file of the grader's submissions (the cutoff angle passed to std::cos in degrees: the spot's
 # cone shrinks from 25° to about 7.6°). Only main.cpp and the thirteen small exercise files are
 # compiled again; the student bridge's objects are shared with lightlab.
-set(_wrong ${CMAKE_SOURCE_DIR}/tests/grading/submissions/wrong/ex08_degrees_as_radians/ex08_spot_factor.cpp)
-if(TARGET lightlab_student_bridge AND EXISTS ${CMAKE_SOURCE_DIR}/solutions AND EXISTS ${_wrong} AND XVFB_RUN)
-  file(READ ${CMAKE_SOURCE_DIR}/exercises/manifest.json _manifest_json)
+set(_wrong ${PROJECT_SOURCE_DIR}/tests/grading/submissions/wrong/ex08_degrees_as_radians/ex08_spot_factor.cpp)
+if(TARGET lightlab_student_bridge AND EXISTS ${PROJECT_SOURCE_DIR}/solutions AND EXISTS ${_wrong} AND XVFB_RUN)
+  file(READ ${PROJECT_SOURCE_DIR}/exercises/manifest.json _manifest_json)
   string(JSON _count LENGTH "${_manifest_json}" exercises)
   math(EXPR _last "${_count} - 1")
   set(_files "")
@@ -50,16 +50,15 @@ if(TARGET lightlab_student_bridge AND EXISTS ${CMAKE_SOURCE_DIR}/solutions AND E
     if(_file STREQUAL "ex08_spot_factor.cpp")
       list(APPEND _files ${_wrong})
     else()
-      list(APPEND _files ${CMAKE_SOURCE_DIR}/solutions/${_file})
+      list(APPEND _files ${PROJECT_SOURCE_DIR}/solutions/${_file})
     endif()
   endforeach()
   add_library(lightlab_lab_wrong_student_exercises OBJECT ${_files})
-  target_include_directories(lightlab_lab_wrong_student_exercises PRIVATE ${CMAKE_SOURCE_DIR}/exercises/include)
-  target_link_libraries(lightlab_lab_wrong_student_exercises PRIVATE glm::glm)
+  target_link_libraries(lightlab_lab_wrong_student_exercises PRIVATE lightlab_exercise_headers)
   add_library(lightlab_lab_wrong_student STATIC $<TARGET_OBJECTS:lightlab_student_bridge>
                                                 $<TARGET_OBJECTS:lightlab_lab_wrong_student_exercises>)
   target_link_libraries(lightlab_lab_wrong_student PUBLIC lightlab::core PRIVATE nlohmann_json::nlohmann_json)
-  add_executable(lightlab_wrong_student ${CMAKE_SOURCE_DIR}/lab/main.cpp)
+  add_executable(lightlab_wrong_student ${PROJECT_SOURCE_DIR}/lab/main.cpp)
   target_link_libraries(lightlab_wrong_student PRIVATE lightlab_commands lightlab_app lightlab_lab_wrong_student lightlab::core)
   if(TARGET lightlab_fast)
     target_link_libraries(lightlab_wrong_student PRIVATE lightlab_fast)
@@ -73,7 +72,7 @@ if(XVFB_RUN)
   add_executable(lightlab_student_xvfb_tests test_student_xvfb.cpp lab_process.cpp)
   target_link_libraries(lightlab_student_xvfb_tests PRIVATE lightlab::core lightlab_catch_main nlohmann_json::nlohmann_json
                                                             PkgConfig::LAB_TEST_STB)
-  target_compile_definitions(lightlab_student_xvfb_tests PRIVATE LIGHTLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  target_compile_definitions(lightlab_student_xvfb_tests PRIVATE LIGHTLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                                  LIGHTLAB_BIN="$<TARGET_FILE:lightlab>"
                                                                  LIGHTLAB_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
   add_dependencies(lightlab_student_xvfb_tests lightlab)
@@ -82,6 +81,6 @@ if(XVFB_RUN)
     add_dependencies(lightlab_student_xvfb_tests lightlab_wrong_student)
   endif()
   catch_discover_tests(lightlab_student_xvfb_tests TEST_PREFIX "lab xvfb: "
-                       PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 400
-                                  ENVIRONMENT "LIGHTLAB_SCENES=${CMAKE_SOURCE_DIR}/scenes")
+                       PROPERTIES LABELS lab RESOURCE_LOCK xvfb TIMEOUT 400
+                                  ENVIRONMENT "${LIGHTLAB_TEST_ENVIRONMENT}")
 endif()

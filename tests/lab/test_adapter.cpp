@@ -2,7 +2,7 @@
 #include <catch2/catch.hpp>
 #include <imgui.h>
 
-#include "app/imgui_sfml_adapter.hpp"
+#include "app/ui/imgui_sfml_adapter.hpp"
 
 using lightlab::lab::ImGuiSfmlAdapter;
 

@@ -5,10 +5,10 @@
 
 #include <algorithm>
 
-#include "app/formula.hpp"
-#include "app/inspection.hpp"
-#include "app/steps.hpp"
-#include "app/value_rows.hpp"
+#include "app/views/formula.hpp"
+#include "app/views/inspection.hpp"
+#include "app/views/steps.hpp"
+#include "app/views/value_rows.hpp"
 #include "lab_test_scenes.hpp"
 
 using namespace lightlab;

@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <numbers>
 
-#include "app/cross_section.hpp"
-#include "app/view_camera.hpp"
+#include "app/views/cross_section.hpp"
+#include "app/views/view_camera.hpp"
 #include "lab_test_scenes.hpp"
 
 using namespace lightlab;

@@ -3,9 +3,9 @@
 
 #include <set>
 
-#include "app/i18n.hpp"
-#include "app/lab_options.hpp"
-#include "app/script.hpp"
+#include "app/i18n/i18n.hpp"
+#include "app/state/lab_options.hpp"
+#include "app/script/script.hpp"
 #include "lightlab/errors.hpp"
 
 using namespace lightlab::lab;

@@ -5,9 +5,9 @@
 #include <cstdio>
 #include <fstream>
 
-#include "app/image_ops.hpp"
-#include "app/progressive_image.hpp"
-#include "app/scene_session.hpp"
+#include "app/views/image_ops.hpp"
+#include "app/views/progressive_image.hpp"
+#include "app/state/scene_session.hpp"
 #include "lab_test_scenes.hpp"
 #include "lightlab/render.hpp"
 

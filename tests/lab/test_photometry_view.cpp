@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "app/photometry_view.hpp"
+#include "app/ui/photometry_view.hpp"
 #include "lightlab/photometry/area_irradiance.hpp"
 
 using namespace lightlab;

@@ -6,11 +6,11 @@
 
 #include <set>
 
-#include "app/i18n.hpp"
-#include "app/lab_options.hpp"
-#include "app/progressive_image.hpp"
-#include "app/script.hpp"
-#include "app/student_session.hpp"
+#include "app/i18n/i18n.hpp"
+#include "app/state/lab_options.hpp"
+#include "app/views/progressive_image.hpp"
+#include "app/script/script.hpp"
+#include "app/ui/student_session.hpp"
 #include "lab_test_scenes.hpp"
 #include "lightlab/presets.hpp"
 #include "lightlab/scene_io.hpp"

@@ -19,7 +19,7 @@ target_link_libraries(lightlab_error_table PRIVATE lightlab_error_measurement)
 
 # The fuzzers' property checks (fuzz/harness), compiled here with the project's compiler so that every
 # corpus file and every regression input is replayed in ctest, with or without clang.
-set(LIGHTLAB_FUZZ_HARNESS_DIR ${CMAKE_SOURCE_DIR}/fuzz/harness)
+set(LIGHTLAB_FUZZ_HARNESS_DIR ${PROJECT_SOURCE_DIR}/fuzz/harness)
 file(GLOB LIGHTLAB_FUZZ_HARNESS_SOURCES CONFIGURE_DEPENDS ${LIGHTLAB_FUZZ_HARNESS_DIR}/*.cpp)
 
 file(GLOB LIGHTLAB_STRESS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
@@ -27,6 +27,6 @@ add_executable(lightlab_stress_tests ${LIGHTLAB_STRESS_TEST_SOURCES} ${LIGHTLAB_
 target_include_directories(lightlab_stress_tests PRIVATE ${LIGHTLAB_FUZZ_HARNESS_DIR})
 target_link_libraries(lightlab_stress_tests PRIVATE lightlab_error_measurement lightlab_catch_main
                                                     nlohmann_json::nlohmann_json)
-target_compile_definitions(lightlab_stress_tests PRIVATE LIGHTLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_compile_definitions(lightlab_stress_tests PRIVATE LIGHTLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(lightlab_stress_tests TEST_PREFIX "stress: "
-                     PROPERTIES ENVIRONMENT "LIGHTLAB_SCENES=${CMAKE_SOURCE_DIR}/scenes")
+                     PROPERTIES LABELS stress ENVIRONMENT "${LIGHTLAB_TEST_ENVIRONMENT}")

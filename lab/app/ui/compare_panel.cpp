@@ -2,11 +2,11 @@
 // variants: point vs directional, Phong vs Blinn-Phong, ...) with the difference image |A − B|.
 #include <cmath>
 
-#include "../image_ops.hpp"
-#include "../inspection.hpp"
-#include "../scene_session.hpp"
-#include "draw_helpers.hpp"
-#include "panels.hpp"
+#include "app/views/image_ops.hpp"
+#include "app/views/inspection.hpp"
+#include "app/state/scene_session.hpp"
+#include "app/ui/draw_helpers.hpp"
+#include "app/ui/panels.hpp"
 
 namespace lightlab::lab::ui {
 

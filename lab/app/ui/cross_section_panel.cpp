@@ -6,9 +6,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "../inspection.hpp"
-#include "draw_helpers.hpp"
-#include "panels.hpp"
+#include "app/views/inspection.hpp"
+#include "app/ui/draw_helpers.hpp"
+#include "app/ui/panels.hpp"
 
 namespace lightlab::lab::ui {
 

@@ -1,9 +1,9 @@
-#include "draw_helpers.hpp"
+#include "app/ui/draw_helpers.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "../view_camera.hpp"
+#include "app/views/view_camera.hpp"
 
 namespace lightlab::lab::ui {
 

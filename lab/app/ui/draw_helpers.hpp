@@ -6,7 +6,7 @@
 
 #include <imgui.h>
 
-#include "../app_context.hpp"
+#include "app/ui/app_context.hpp"
 #include "lightlab/camera.hpp"
 
 namespace lightlab::lab::ui {

@@ -5,9 +5,9 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
-#include "../preset_actions.hpp"
-#include "../scene_session.hpp"
-#include "panels.hpp"
+#include "app/ui/preset_actions.hpp"
+#include "app/state/scene_session.hpp"
+#include "app/ui/panels.hpp"
 
 namespace lightlab::lab::ui {
 

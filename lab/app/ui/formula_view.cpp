@@ -1,6 +1,6 @@
 // The formula of the current model with the pixel's numbers, segment by segment, so the
 // step-through can highlight its term (formula.hpp builds the segments from core's ShadeResult).
-#include "panels.hpp"
+#include "app/ui/panels.hpp"
 
 namespace lightlab::lab::ui {
 

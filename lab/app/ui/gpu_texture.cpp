@@ -1,4 +1,4 @@
-#include "gpu_texture.hpp"
+#include "app/ui/gpu_texture.hpp"
 
 #include <cstdint>
 

@@ -2,11 +2,11 @@
 // the step-through, every value of ShadeResult, the pins side by side, the scene editor.
 #include <cstdio>
 
-#include "../inspection.hpp"
-#include "../value_rows.hpp"
-#include "draw_helpers.hpp"
-#include "panels.hpp"
-#include "student_panel.hpp"
+#include "app/views/inspection.hpp"
+#include "app/views/value_rows.hpp"
+#include "app/ui/draw_helpers.hpp"
+#include "app/ui/panels.hpp"
+#include "app/ui/student_panel.hpp"
 
 namespace lightlab::lab::ui {
 

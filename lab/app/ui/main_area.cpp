@@ -1,9 +1,9 @@
 // The big area at the top left (all of the window in presentation mode): the 3D view, the table of
 // term images per variant (the Phong table), or the side-by-side comparison.
-#include "draw_helpers.hpp"
-#include "panels.hpp"
-#include "photometry_panels.hpp"
-#include "student_panel.hpp"
+#include "app/ui/draw_helpers.hpp"
+#include "app/ui/panels.hpp"
+#include "app/ui/photometry_panels.hpp"
+#include "app/ui/student_panel.hpp"
 
 namespace lightlab::lab::ui {
 

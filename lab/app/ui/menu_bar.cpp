@@ -2,12 +2,12 @@
 // right the frame time, the render resolution and which core path shades the images.
 #include <cstdio>
 
-#include "../preset_actions.hpp"
-#include "../progressive_image.hpp"
-#include "../scene_session.hpp"
-#include "draw_helpers.hpp"
-#include "panels.hpp"
-#include "student_panel.hpp"
+#include "app/ui/preset_actions.hpp"
+#include "app/views/progressive_image.hpp"
+#include "app/state/scene_session.hpp"
+#include "app/ui/draw_helpers.hpp"
+#include "app/ui/panels.hpp"
+#include "app/ui/student_panel.hpp"
 
 namespace lightlab::lab::ui {
 

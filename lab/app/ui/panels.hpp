@@ -1,10 +1,10 @@
 #pragma once
 /// \file panels.hpp
 /// One function per panel or view (STYLE: the ImGui way, the UI is a reflection of LabState).
-#include "../app_context.hpp"
-#include "../formula.hpp"
-#include "../steps.hpp"
-#include "../value_rows.hpp"
+#include "app/ui/app_context.hpp"
+#include "app/views/formula.hpp"
+#include "app/views/steps.hpp"
+#include "app/views/value_rows.hpp"
 
 namespace lightlab::lab::ui {
 

@@ -11,11 +11,11 @@
 
 #include <imgui.h>
 
-#include "../inspection.hpp"
-#include "../photometry_view.hpp"
-#include "draw_helpers.hpp"
+#include "app/views/inspection.hpp"
+#include "app/ui/photometry_view.hpp"
+#include "app/ui/draw_helpers.hpp"
 #include "lightlab/photometry/polar_plot.hpp"
-#include "photometry_panels.hpp"
+#include "app/ui/photometry_panels.hpp"
 
 namespace lightlab::lab::ui {
 

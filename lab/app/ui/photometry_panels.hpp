@@ -1,7 +1,7 @@
 #pragma once
 /// \file photometry_panels.hpp
 /// The lab's views of goniometric and area lights (issue 7; data in ../photometry_view.hpp).
-#include "../app_context.hpp"
+#include "app/ui/app_context.hpp"
 
 namespace lightlab::lab::ui {
 

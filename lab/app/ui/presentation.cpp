@@ -1,9 +1,9 @@
 // Presentation mode: the main view fills the window; large title and description of the preset; the
 // formula of the hovered or pinned pixel in large type at the bottom; key hints.
-#include "../inspection.hpp"
-#include "../preset_actions.hpp"
-#include "draw_helpers.hpp"
-#include "panels.hpp"
+#include "app/views/inspection.hpp"
+#include "app/ui/preset_actions.hpp"
+#include "app/ui/draw_helpers.hpp"
+#include "app/ui/panels.hpp"
 
 namespace lightlab::lab::ui {
 

@@ -7,12 +7,12 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
-#include "../photometry_view.hpp"
-#include "../preset_actions.hpp"
-#include "../scene_edits.hpp"
-#include "../scene_session.hpp"
-#include "draw_helpers.hpp"
-#include "panels.hpp"
+#include "app/ui/photometry_view.hpp"
+#include "app/ui/preset_actions.hpp"
+#include "app/state/scene_edits.hpp"
+#include "app/state/scene_session.hpp"
+#include "app/ui/draw_helpers.hpp"
+#include "app/ui/panels.hpp"
 
 namespace lightlab::lab::ui {
 

@@ -2,9 +2,9 @@
 // mode and steps otherwise). Ignored while a text field has the keyboard.
 #include <SFML/Window/Keyboard.hpp>
 
-#include "../preset_actions.hpp"
-#include "panels.hpp"
-#include "student_panel.hpp"
+#include "app/ui/preset_actions.hpp"
+#include "app/ui/panels.hpp"
+#include "app/ui/student_panel.hpp"
 
 namespace lightlab::lab::ui {
 

@@ -1,9 +1,9 @@
 // The step-through of the selected pin: Next / Previous, the current step's sentence, and the whole
 // list (click a step to jump there). The step's vector and terms are highlighted in the 3D view,
 // the cross-section and the formula.
-#include "../inspection.hpp"
-#include "draw_helpers.hpp"
-#include "panels.hpp"
+#include "app/views/inspection.hpp"
+#include "app/ui/draw_helpers.hpp"
+#include "app/ui/panels.hpp"
 
 namespace lightlab::lab::ui {
 

@@ -1,14 +1,14 @@
 // Student mode's UI (issue 4). What it shows comes from the student library through
 // student_session.cpp: the lab computes no lighting of its own here.
-#include "student_panel.hpp"
+#include "app/ui/student_panel.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "../inspection.hpp"
-#include "../scene_session.hpp"
-#include "draw_helpers.hpp"
-#include "panels.hpp"
+#include "app/views/inspection.hpp"
+#include "app/state/scene_session.hpp"
+#include "app/ui/draw_helpers.hpp"
+#include "app/ui/panels.hpp"
 
 namespace lightlab::lab::ui {
 

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "../app_context.hpp"
-#include "../value_rows.hpp"
+#include "app/ui/app_context.hpp"
+#include "app/views/value_rows.hpp"
 
 namespace lightlab::lab::ui {
 

@@ -1,4 +1,4 @@
-#include "style.hpp"
+#include "app/ui/style.hpp"
 
 #include <filesystem>
 #include <sstream>

@@ -4,7 +4,7 @@
 /// legend and the inspector; the fonts (normal and large for presentation mode).
 #include <imgui.h>
 
-#include "../explain_tags.hpp"
+#include "app/views/explain_tags.hpp"
 
 namespace lightlab::lab::ui {
 

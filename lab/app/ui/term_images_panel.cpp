@@ -3,8 +3,8 @@
 // (rows φ = 60°, 25°, 0°; columns ambient, diffuse, specular, total).
 #include <cmath>
 
-#include "draw_helpers.hpp"
-#include "panels.hpp"
+#include "app/ui/draw_helpers.hpp"
+#include "app/ui/panels.hpp"
 
 namespace lightlab::lab::ui {
 

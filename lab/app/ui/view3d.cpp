@@ -4,12 +4,12 @@
 #include <cmath>
 #include <numbers>
 
-#include "../inspection.hpp"
-#include "../scene_session.hpp"
-#include "../view_camera.hpp"
-#include "draw_helpers.hpp"
-#include "panels.hpp"
-#include "photometry_panels.hpp"
+#include "app/views/inspection.hpp"
+#include "app/state/scene_session.hpp"
+#include "app/views/view_camera.hpp"
+#include "app/ui/draw_helpers.hpp"
+#include "app/ui/panels.hpp"
+#include "app/ui/photometry_panels.hpp"
 
 namespace lightlab::lab::ui {
 

@@ -1,4 +1,4 @@
-// Student mode (exercises/student_mode/) with three sets of exercise files, one test program each:
+// Student mode (lab/student/) with three sets of exercise files, one test program each:
 //   solutions  every value equals core's at every pixel of every preset; the difference image is dark
 //   stubs      every exercise missing, every value core's own, nothing differs
 //   wrong ex04 (solutions, with Phong specular from a light behind the surface) the first value that

@@ -1,0 +1,53 @@
+#include "app/ui/app_context.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+namespace lightlab::lab {
+
+Layout computeLayout(ImVec2 display, float menuHeight, bool presentation) {
+    Layout l;
+    l.menuHeight = presentation ? 0 : menuHeight;
+    const float top = l.menuHeight;
+    const float h = std::max(100.0f, display.y - top);
+    if (presentation) {
+        l.mainArea = {{0, 0}, {display.x, display.y}};
+        return l;
+    }
+    const float leftWidth = std::floor(display.x * 0.58f);
+    const float mainHeight = std::floor(h * 0.66f);
+    l.mainArea = {{0, top}, {leftWidth, mainHeight}};
+    l.bottomLeft = {{0, top + mainHeight}, {leftWidth, h - mainHeight}};
+    const float rightWidth = display.x - leftWidth;
+    const float inspectorHeight = std::floor(h * 0.62f);
+    l.inspector = {{leftWidth, top}, {rightWidth, inspectorHeight}};
+    l.crossSection = {{leftWidth, top + inspectorHeight}, {rightWidth, h - inspectorHeight}};
+    return l;
+}
+
+void FrameStats::add(double ms) {
+    recentMs.push_back(ms);
+    if (recentMs.size() > 120) recentMs.pop_front();
+    sessionMs.push_back(ms);
+}
+
+double FrameStats::averageMs() const {
+    if (recentMs.empty()) return 0;
+    return std::accumulate(recentMs.begin(), recentMs.end(), 0.0) / double(recentMs.size());
+}
+
+double FrameStats::medianMs() const {
+    if (recentMs.empty()) return 0;
+    std::vector<double> v(recentMs.begin(), recentMs.end());
+    std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
+    return v[v.size() / 2];
+}
+
+bool AppContext::inspectingHover() const { return followMouse && state.hover.has_value(); }
+
+const Pin* AppContext::inspected() const {
+    if (inspectingHover()) return &*state.hover;
+    return state.selected();
+}
+
+}  // namespace lightlab::lab

@@ -1,0 +1,15 @@
+#pragma once
+/// \file lab_window.hpp
+/// The lab's window and frame loop: SFML events -> adapter -> ImGui frame (panels edit LabState) ->
+/// core renders what the panels asked for within the frame budget -> draw -> screenshot / dump.
+#include <memory>
+
+#include "app/state/lab_options.hpp"
+#include "app/script/script.hpp"
+
+namespace lightlab::lab {
+
+/// Run the lab until the window closes, the script quits or --frames are done. Returns the exit code.
+int runLabWindow(const LabOptions&, std::vector<ScriptAction> script);
+
+}  // namespace lightlab::lab

@@ -1,0 +1,42 @@
+#pragma once
+/// \file formula.hpp
+/// The current model's formula, first with symbols and then with the pixel's numbers put in, as
+/// segments tagged by term so that the step-through can highlight them (seed: I = r_d·I_a +
+/// Σ_j (r_d cos φ_j + r_s cos^p Θ_j)·I_j, with f_j = I_j·att_j·spot_j as in DESIGN section 1).
+/// The numbers are core's (ShadeResult); the lab only writes them down.
+#include <string>
+#include <vector>
+
+#include "app/views/explain_tags.hpp"
+#include "app/i18n/i18n.hpp"
+#include "lightlab/scene.hpp"
+#include "lightlab/shade_result.hpp"
+#include "app/views/steps.hpp"
+
+namespace lightlab::lab {
+
+struct FormulaSegment {
+    std::string text;
+    TermTag term = TermTag::None;
+    int light = -1;  ///< the light a numeric segment belongs to; -1 for the symbolic line and the totals
+};
+
+struct FormulaLine {
+    std::vector<FormulaSegment> segments;
+    std::string text() const;
+};
+
+struct Formula {
+    std::vector<FormulaLine> lines;  ///< [0] symbolic, then ambient, one per light, the total
+    std::string text() const;        ///< all lines, joined by newlines (for the state dump)
+};
+
+/// The symbolic formula of a model alone (the presentation mode shows it when nothing is pinned).
+FormulaLine symbolicFormula(LightingModel);
+/// The formula with the numbers of one shaded point.
+Formula buildFormula(const Scene&, const Material&, const ShadeResult&, const Translator&);
+
+/// Whether a segment belongs to what the step is about.
+bool isHighlighted(const FormulaSegment&, const Step&);
+
+}  // namespace lightlab::lab

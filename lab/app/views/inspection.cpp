@@ -1,0 +1,30 @@
+#include "app/views/inspection.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace lightlab::lab {
+
+std::optional<SurfacePointT<double>> surfacePointOf(const Scene& scene, const Pin& pin) {
+    if (!pin.hit.hit() || std::size_t(pin.hit.object) >= scene.objects.size()) return std::nullopt;
+    return SurfacePointT<double>{pin.hit.position, pin.hit.normal, scene.objects[std::size_t(pin.hit.object)].material};
+}
+
+std::optional<ShadeResult> inspectPin(const Scene& scene, const Pin& pin) {
+    const auto point = surfacePointOf(scene, pin);
+    if (!point) return std::nullopt;
+    return shadeExplained(scene, *point);
+}
+
+double degreesFromCosine(double c) { return std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / std::numbers::pi; }
+
+double phiDegrees(const LightTerms& terms) { return degreesFromCosine(terms.nDotL); }
+
+double thetaDegrees(const ShadeResult& result, const LightTerms& terms) {
+    return result.model == LightingModel::BlinnPhong ? degreesFromCosine(terms.nDotH) : degreesFromCosine(terms.rDotE);
+}
+
+double luminance(const Color& c) { return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b; }
+
+}  // namespace lightlab::lab
