@@ -15,7 +15,7 @@ add_subdirectory(student)
 if(LIGHTLAB_BUILD_LAB)
   # The interactive application: everything under app/. Its folders show the layers: state/, views/,
   # script/ and i18n/ compute from core without a UI library; ui/ is what needs ImGui or SFML
-  # (tests/repo/check_layering.sh holds them to it).
+  # (tests/architecture/check_layering.sh holds them to it).
   file(GLOB_RECURSE LIGHTLAB_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
   add_library(lightlab_app STATIC ${LIGHTLAB_APP_SOURCES})
   target_include_directories(lightlab_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,7 +1,8 @@
 # Tests: one folder per kind, each with its own CMakeLists.txt, and one ctest label per kind
 # (`ctest -L unit`, `ctest -L "fast|stress"`, `ctest -LE lab`):
 #   unit/       core's formulas, lights, scene files, the CLI (Catch2)           label unit
-#   repo/       the repository's own rules: layering, format, install           label unit
+#   repo/       the repository's references                                     label unit
+#   architecture/ the build's rules: layering, install                       label unit
 #   lab/        the lab: its logic, and the program under xvfb-run             label lab
 #   grading/    the graders, student mode and the checks of the checks          label grading
 #   fast/       fast path against the explained double path                    label fast
@@ -18,7 +19,7 @@ target_link_libraries(lightlab_catch_main PUBLIC Catch2::Catch2)
 # The presets of this source tree, for every test that loads one by name.
 set(LIGHTLAB_TEST_ENVIRONMENT "LIGHTLAB_SCENES=${PROJECT_SOURCE_DIR}/scenes")
 
-set(_parts unit repo grading fast stress photometry)
+set(_parts unit repo architecture grading fast stress photometry)
 if(LIGHTLAB_BUILD_LAB)
   list(APPEND _parts lab)
 endif()

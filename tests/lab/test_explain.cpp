@@ -8,7 +8,7 @@
 #include "app/views/formula.hpp"
 #include "app/views/inspection.hpp"
 #include "app/views/steps.hpp"
-#include "app/views/value_rows.hpp"
+#include "app/ui/value_rows.hpp"
 #include "lab_test_scenes.hpp"
 
 using namespace lightlab;

@@ -3,7 +3,7 @@
 #include <cstdio>
 
 #include "app/views/inspection.hpp"
-#include "app/views/value_rows.hpp"
+#include "app/ui/value_rows.hpp"
 #include "app/ui/draw_helpers.hpp"
 #include "app/ui/panels.hpp"
 #include "app/ui/student_panel.hpp"

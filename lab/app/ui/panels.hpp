@@ -4,7 +4,7 @@
 #include "app/ui/app_context.hpp"
 #include "app/views/formula.hpp"
 #include "app/views/steps.hpp"
-#include "app/views/value_rows.hpp"
+#include "app/ui/value_rows.hpp"
 
 namespace lightlab::lab::ui {
 

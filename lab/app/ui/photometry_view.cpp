@@ -12,7 +12,7 @@
 #include "lightlab/photometry/ies_summary.hpp"
 #include "lightlab/photometry/polar_plot.hpp"
 #include "app/ui/draw_helpers.hpp"
-#include "app/views/value_rows.hpp"
+#include "app/ui/value_rows.hpp"
 
 namespace lightlab::lab {
 

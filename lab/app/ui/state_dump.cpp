@@ -12,7 +12,7 @@
 #include "app/state/scene_session.hpp"
 #include "app/ui/student_dump.hpp"
 #include "app/ui/panels.hpp"
-#include "app/views/value_rows.hpp"
+#include "app/ui/value_rows.hpp"
 
 namespace lightlab::lab {
 

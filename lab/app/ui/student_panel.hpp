@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "app/ui/app_context.hpp"
-#include "app/views/value_rows.hpp"
+#include "app/ui/value_rows.hpp"
 
 namespace lightlab::lab::ui {
 

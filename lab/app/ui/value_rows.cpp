@@ -1,4 +1,4 @@
-#include "app/views/value_rows.hpp"
+#include "app/ui/value_rows.hpp"
 
 #include "app/views/inspection.hpp"
 #include "lightlab/display.hpp"
