@@ -1,4 +1,4 @@
-// Exercise 01: Lambert diffuse (lecture: "Diffuse Reflexion").
+// Exercise 01: Lambert diffuse (docs/equations.md#e11).
 // Replace the `throw` with your implementation; `tests/grade` checks it, the lab shows it.
 #include <algorithm>
 
@@ -10,8 +10,7 @@ namespace {
 // Helpers of your own go here: inside this unnamed namespace they cannot clash with other files.
 }  // namespace
 
-/// Lambert's cosine law (seed: "I = I0 cos θ = I0 · n·l", with the convention for negative dot
-/// products "n·l := max(0, n·l)"):
+/// Lambert's cosine law (E11, with the max(0, ·) of E2):
 ///
 ///     diffuse = r_d ∘ I · max(0, n·l)
 ///

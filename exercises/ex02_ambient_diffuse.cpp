@@ -1,4 +1,4 @@
-// Exercise 02: Ambient + diffuse (lecture: "Diffuse Reflexion (ambienter Term)").
+// Exercise 02: Ambient + diffuse (docs/equations.md#e10).
 // Replace the `throw` with your implementation; `tests/grade` checks it, the lab shows it.
 #include <algorithm>
 
@@ -10,8 +10,7 @@ namespace {
 // Helpers of your own go here: inside this unnamed namespace they cannot clash with other files.
 }  // namespace
 
-/// Ambient plus diffuse (seed: "Füge für alle Objekte einen ambienten Beleuchtungsterm ein:
-/// I = I_a + I0 · n·l"; with the material colour of the full model, I = r_d I_a + r_d cos φ I_j):
+/// Ambient plus diffuse (E10 plus E11):
 ///
 ///     result = r_d ∘ I_a + r_d ∘ I · max(0, n·l)
 ///

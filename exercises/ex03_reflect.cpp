@@ -1,4 +1,4 @@
-// Exercise 03: Reflection vector r (lecture: "Spiegelnde Reflexion").
+// Exercise 03: Reflection vector r (docs/equations.md#e12).
 // Replace the `throw` with your implementation; `tests/grade` checks it, the lab shows it.
 #include "lightlab_exercise/types.hpp"
 
@@ -8,8 +8,7 @@ namespace {
 // Helpers of your own go here: inside this unnamed namespace they cannot clash with other files.
 }  // namespace
 
-/// The reflection vector (seed: the ideal mirror direction r, "bei idealer spiegelnder Reflexion sieht
-/// man nur dann Licht von der Lichtquelle, wenn r = v"):
+/// The reflection vector (E12):
 ///
 ///     r = 2 (n·l) n − l
 ///

@@ -1,4 +1,4 @@
-// Exercise 04: Phong specular (lecture: "Spiegelnde Reflexion (Phong)").
+// Exercise 04: Phong specular (docs/equations.md#e13).
 // Replace the `throw` with your implementation; `tests/grade` checks it, the lab shows it.
 #include <algorithm>
 #include <cmath>
@@ -11,7 +11,7 @@ namespace {
 // Helpers of your own go here: inside this unnamed namespace they cannot clash with other files.
 }  // namespace
 
-/// Phong's specular term (seed: "I_spec = r_s I0 cos^p Θ = r_s I0 (r·e)^p"), with the model's
+/// Phong's specular term (E13), with the model's
 /// conventions: max(0, ·) on the dot product and no specular from a light behind the surface:
 ///
 ///     specular = r_s ∘ I · max(0, r·e)^p     if n·l > 0

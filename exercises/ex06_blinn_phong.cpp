@@ -1,4 +1,4 @@
-// Exercise 06: Blinn-Phong specular (lecture: "Blinn-Phong").
+// Exercise 06: Blinn-Phong specular (docs/equations.md#e15).
 // Replace the `throw` with your implementation; `tests/grade` checks it, the lab shows it.
 #include <algorithm>
 #include <cmath>
@@ -11,7 +11,7 @@ namespace {
 // Helpers of your own go here: inside this unnamed namespace they cannot clash with other files.
 }  // namespace
 
-/// Blinn-Phong's specular term (seed: "I'_spec = r_s I0 cos^q (θ/2) = r_s I0 (h·n)^q"), with the
+/// Blinn-Phong's specular term (E15), with the
 /// model's conventions: max(0, ·) on the dot product, no specular from a light behind the surface:
 ///
 ///     specular = r_s ∘ I · max(0, n·h)^q     if n·l > 0

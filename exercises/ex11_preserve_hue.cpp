@@ -1,4 +1,4 @@
-// Exercise 11: Hue-preserving display (lecture: "Problem: Werte > 1").
+// Exercise 11: Hue-preserving display (docs/equations.md#e19).
 // Replace the `throw` with your implementation; `tests/grade` checks it, the lab shows it.
 #include <algorithm>
 
@@ -12,8 +12,7 @@ namespace {
 // Helpers of your own go here: inside this unnamed namespace they cannot clash with other files.
 }  // namespace
 
-/// The hue-preserving display step (seed: "Problem: Werte > 1 können entstehen! Abhilfe: Clamping.
-/// Besser wäre: Erhalten von Farbton und Sättigung"):
+/// The hue-preserving display step (E19):
 ///
 ///     c' = max(c, 0)                       per channel: negative channels become 0
 ///     m  = max(c'.r, c'.g, c'.b)

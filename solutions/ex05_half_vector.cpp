@@ -1,4 +1,4 @@
-// Exercise 05: Half vector h (lecture: "Blinn-Phong ("half-vector")").
+// Exercise 05: Half vector h (docs/equations.md#e14).
 // Reference solution: the same file as exercises/ with the function answered.
 #include <cmath>
 
@@ -10,7 +10,7 @@ namespace {
 // Helpers of your own go here: inside this unnamed namespace they cannot clash with other files.
 }  // namespace
 
-/// The half vector (seed: "verwende Winkelhalbierende h und n statt r und e: h = (l + e) / |l + e|"):
+/// The half vector (E14):
 ///
 ///     h = (l + e) / |l + e|
 ///

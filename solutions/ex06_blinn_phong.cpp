@@ -1,4 +1,4 @@
-// Exercise 06: Blinn-Phong specular (lecture: "Blinn-Phong").
+// Exercise 06: Blinn-Phong specular (docs/equations.md#e15).
 // Reference solution: the same file as exercises/ with the function answered.
 #include <algorithm>
 #include <cmath>
@@ -23,7 +23,7 @@ Vec3 halfVector(Vec3 l, Vec3 e, Vec3 n) {
 
 }  // namespace
 
-/// Blinn-Phong's specular term (seed: "I'_spec = r_s I0 cos^q (θ/2) = r_s I0 (h·n)^q"), with the
+/// Blinn-Phong's specular term (E15), with the
 /// model's conventions: max(0, ·) on the dot product, no specular from a light behind the surface:
 ///
 ///     specular = r_s ∘ I · max(0, n·h)^q     if n·l > 0

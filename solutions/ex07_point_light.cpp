@@ -1,4 +1,4 @@
-// Exercise 07: Point light: l and attenuation (lecture: "Punktlichtquelle").
+// Exercise 07: Point light: l and attenuation (docs/equations.md#e3).
 // Reference solution: the same file as exercises/ with the function answered.
 #include "lightlab_exercise/types.hpp"
 
@@ -8,8 +8,7 @@ namespace {
 // Helpers of your own go here: inside this unnamed namespace they cannot clash with other files.
 }  // namespace
 
-/// A point light at a surface point x (seed: "Punktlichtquelle: strahlt in alle Richtungen
-/// gleichmäßig ab; charakterisiert durch Position und I(λ)"), with distance attenuation:
+/// A point light at a surface point x (E3 and E6), with distance attenuation:
 ///
 ///     d           = |lightPosition − x|
 ///     l           = (lightPosition − x) / d          unit, from x TOWARD the light

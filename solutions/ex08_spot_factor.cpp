@@ -1,4 +1,4 @@
-// Exercise 08: Spot factor (lecture: "Strahler (spot light)").
+// Exercise 08: Spot factor (docs/equations.md#e7).
 // Reference solution: the same file as exercises/ with the function answered.
 #include <algorithm>
 #include <cmath>
@@ -13,7 +13,7 @@ namespace {
 // Helpers of your own go here: inside this unnamed namespace they cannot clash with other files.
 }  // namespace
 
-/// The spot light's falloff (seed: "Strahler: I(λ) = 0 falls cos α < cos Θ, sonst I0(λ) cos^n α"):
+/// The spot light's falloff (E7):
 ///
 ///     spot = 0                  if cos α < cos Θ      (outside the cone)
 ///          = max(0, cos α)^n    otherwise             (pow(0, 0) = 1)

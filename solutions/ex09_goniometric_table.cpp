@@ -1,4 +1,4 @@
-// Exercise 09: Goniometric table lookup (lecture: "Goniometrische Lichtquelle").
+// Exercise 09: Goniometric table lookup (docs/equations.md#e8).
 // Reference solution: the same file as exercises/ with the function answered.
 #include <algorithm>
 
@@ -18,8 +18,7 @@ float locate(const std::vector<float>& axis, float v, std::size_t& i) {
 
 }  // namespace
 
-/// Bilinear lookup in a goniometric table (seed: "Abstrahlcharakteristik wird per Tabelle beschrieben.
-/// Zur Ermittlung von I(λ) muß evtl. zwischen Tabelleneinträgen interpoliert werden"):
+/// Bilinear lookup in a goniometric table (E8):
 ///
 ///     find i with θ_i ≤ θ ≤ θ_{i+1} and j with φ_j ≤ φ ≤ φ_{j+1}
 ///     s = (θ − θ_i) / (θ_{i+1} − θ_i),   t = (φ − φ_j) / (φ_{j+1} − φ_j)

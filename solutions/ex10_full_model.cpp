@@ -1,4 +1,4 @@
-// Exercise 10: Full model over several lights (lecture: "Gerichtet diffuse Reflexion (Superposition)").
+// Exercise 10: Full model over several lights (docs/equations.md#e16).
 // Reference solution: the same file as exercises/ with the function answered.
 #include <algorithm>
 #include <cmath>
@@ -33,8 +33,7 @@ float specularFactor(Model model, Vec3 n, Vec3 l, Vec3 e, float p) {
 
 }  // namespace
 
-/// The full local lighting model summed over several lights (seed: superposition, "I(λ) = Σ_j I_j(λ)",
-/// and "I = r_d · I_a + Σ_j (r_d cos φ_j + r_s cos^p Θ_j) · I_j"):
+/// The full local lighting model summed over several lights (E16, summed as in E1):
 ///
 ///     I   = r_d ∘ I_a + Σ_j  f_j ∘ ( r_d max(0, n·l_j) + r_s S_j )
 ///     S_j = 0                        if n·l_j ≤ 0  (no specular from a light behind the surface)

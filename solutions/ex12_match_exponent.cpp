@@ -1,4 +1,4 @@
-// Exercise 12: Match Blinn-Phong q to Phong p (lecture: "Blinn-Phong ("ist es dasselbe Modell? fast")").
+// Exercise 12: Match Blinn-Phong q to Phong p (docs/equations.md#e24).
 // Reference solution: the same file as exercises/ with the function answered.
 #include <cmath>
 
@@ -10,8 +10,7 @@ namespace {
 // Helpers of your own go here: inside this unnamed namespace they cannot clash with other files.
 }  // namespace
 
-/// Which Blinn-Phong exponent q gives "the same" highlight as Phong with exponent p? (seed: "Frage:
-/// ist es dasselbe Modell? -> fast").
+/// Which Blinn-Phong exponent q gives "the same" highlight as Phong with exponent p? (E24).
 /// Put l, n and e in one plane and turn e away from the mirror direction r by an angle δ. Then the
 /// angle between n and h is δ/2 (h bisects l and e), so
 ///

@@ -1,4 +1,4 @@
-// Exercise 13: Area light: stratified diffuse (lecture: "Area light source").
+// Exercise 13: Area light: stratified diffuse (docs/equations.md#e21).
 // Reference solution: the same file as exercises/ with the function answered.
 #include <algorithm>
 #include <cmath>
@@ -14,8 +14,7 @@ namespace {
 // Helpers of your own go here: inside this unnamed namespace they cannot clash with other files.
 }  // namespace
 
-/// A stratified estimate of an area light's diffuse term (seed: "Area light source"; superposition,
-/// "I(λ) = Σ_j I_j(λ)": the rectangle acts as k × k small point emitters, one per stratum):
+/// A stratified estimate of an area light's diffuse term (E21):
 ///
 ///     A = |edgeU × edgeV|,  N_L = (edgeU × edgeV) / A        the light's area and front normal
 ///     for i in 0 .. k−1, and inside it for j in 0 .. k−1 (stratum (i, j) of a k × k grid):

@@ -1,6 +1,6 @@
 // lightlab bench [--quick] [--csv FILE] [--plot FILE.png] [--threads N] [--samples N] [--smoke] [SCENE.json ...]
 // Run time against error for every path and variant, the naive baseline in the same run, and how
-// the cost grows with lights and resolution (bench/README.md; CSV columns: DESIGN section 4).
+// the cost grows with lights and resolution (bench/README.md; CSV columns: docs/design.md#bench-csv).
 #include "lightlab/bench/bench_command.hpp"
 
 #include <unistd.h>

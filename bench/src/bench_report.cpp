@@ -82,7 +82,7 @@ void Report::printTable(std::ostream& out) const {
         out << "\n";
     }
 
-    out << "Summary (targets from issue 5; pixel-light evaluations per second = covered pixels x lights / time):\n";
+    out << "Summary (targets from bench/README.md; pixel-light evaluations per second = covered pixels x lights / time):\n";
     auto figure = [&](const std::string& scene, const std::string& variant, const char* what, double target) {
         const Row* r = find(scene, "fast", variant);
         if (!r) return;
@@ -138,7 +138,7 @@ void Report::printTable(std::ostream& out) const {
 
 void Report::writeCsv(const std::string& file) const {
     std::ofstream out = openForWriting(file);
-    // The first ten columns are DESIGN section 4's contract; the rest say how each figure came about.
+    // The first ten columns are the contract (docs/design.md#bench-csv); the rest say how each figure came about.
     out << "scene,path,variant,threads,pixel_lights_per_s,ns_per_pixel_light,max_abs_err,rms_err,max_level_diff,"
            "speedup_vs_naive,simd,width,height,covered_pixels,lights,seconds_per_frame,seconds_per_frame_min,samples,"
            "edge_pixels,edge_max_level_diff,culled_fraction,prepare_seconds,hit_buffer_seconds\n";

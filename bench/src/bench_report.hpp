@@ -9,7 +9,7 @@
 
 namespace lightlab::bench {
 
-/// One row of the main table (CSV: DESIGN section 4, then extra columns).
+/// One row of the main table (CSV: docs/design.md#bench-csv, the contract columns, then extra columns).
 struct Row {
     std::string scene, path, variant, simd;
     unsigned threads = 1;

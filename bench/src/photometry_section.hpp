@@ -1,5 +1,5 @@
 #pragma once
-// The benchmark's photometry section (issue 7): the area-light estimators against the closed form
+// The benchmark's photometry section (docs/photometry.md#in-the-benchmark): the area-light estimators against the closed form
 // (error per sample count and per time, log-log, with the expected slopes marked) and the goniometric
 // table's three interpolations against table resolution. The measurements are the photometry
 // report's studies (tests/photometry/report/studies.hpp); this section puts their CSV and PNG next to

@@ -52,7 +52,7 @@ std::string shadeResultToJson(const Scene& scene, const ShadeResult& result, con
         l["n_dot_l_clamped"] = t.lambert;
         l["specular_base"] = t.specularBase;
         l["specular_factor"] = t.specularFactor;
-        l["phi_deg"] = degreesBetween(result.n, t.l);           // angle of incidence φ (seed: cos φ_j)
+        l["phi_deg"] = degreesBetween(result.n, t.l);           // angle of incidence φ, cos φ = n·l (E11)
         l["theta_deg"] = result.model == LightingModel::BlinnPhong ? degreesBetween(result.n, t.h)
                                                                    : degreesBetween(t.r, result.e);  // Θ of cos^p Θ
         l["attenuation"] = t.attenuation;

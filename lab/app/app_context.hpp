@@ -111,8 +111,8 @@ struct AppContext {
     ui::GpuTexture diffTexture;
     std::uint64_t diffVersionA = 0, diffVersionB = 0;
     float diffGain = 0;
-    PhotometryUi photometry;        ///< the Light tab and the 3D view's photometry overlays (issue 7)
-    StudentSession student;         ///< student mode (issue 4): the student's functions against core
+    PhotometryUi photometry;        ///< the Light tab and the 3D view's photometry overlays (docs/lab.md#goniometric-and-area-lights)
+    StudentSession student;         ///< student mode (docs/exercises.md): the student's functions against core
 
     bool interacting() const { return lastChangeSeconds >= 0 && timeSeconds - lastChangeSeconds < 0.25; }
     /// The pixel the inspector shows: the hovered one (when following the mouse), else the selected pin.

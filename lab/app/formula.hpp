@@ -1,8 +1,8 @@
 #pragma once
 /// \file formula.hpp
 /// The current model's formula, first with symbols and then with the pixel's numbers put in, as
-/// segments tagged by term so that the step-through can highlight them (seed: I = r_d·I_a +
-/// Σ_j (r_d cos φ_j + r_s cos^p Θ_j)·I_j, with f_j = I_j·att_j·spot_j as in DESIGN section 1).
+/// segments tagged by term so that the step-through can highlight them (E16: I = r_d ∘ I_a +
+/// Σ_j f_j ∘ (r_d max(0, n·l_j) + r_s S_j), with f_j = I_j · att_j · spot_j of E9).
 /// The numbers are core's (ShadeResult); the lab only writes them down.
 #include <string>
 #include <vector>

@@ -388,7 +388,7 @@ const std::vector<TranslationEntry>& translationTable() {
         {"dialog.load", "Open", "Öffnen"},
         {"dialog.save_button", "Save", "Speichern"},
         {"dialog.cancel", "Cancel", "Abbrechen"},
-        // Student mode (issue 4): student_panel.cpp, student_session.cpp.
+        // Student mode (docs/exercises.md): student_panel.cpp, student_session.cpp.
         {"menu.student", "Student mode: your exercise functions", "Studierendenmodus: deine Übungsfunktionen"},
         {"menu.student_unavailable", "This lightlab was built without the student library (exercises/)",
          "Dieses lightlab wurde ohne die Bibliothek der Übungen (exercises/) gebaut"},
@@ -511,7 +511,7 @@ const std::vector<TranslationEntry>& translationTable() {
         {"presentation.keys", "→ / ←: next / previous preset   ↓ / ↑: variant   N / B: next / previous step   T: table   Esc: leave",
          "→ / ←: nächstes / voriges Preset   ↓ / ↑: Variante   N / B: nächster / voriger Schritt   T: Tabelle   Esc: beenden"},
 
-        // Goniometric and area lights (issue 7): the Light tab, the 3D view's samples, the area rows.
+        // Goniometric and area lights (docs/lab.md#goniometric-and-area-lights): the Light tab, the 3D view's samples, the area rows.
         {"tab.light", "Light distribution", "Lichtverteilung"},
         {"editor.polygon_scale", "size (drag)", "Größe (ziehen)"},
         {"editor.polygon_scale_tip", "Drag to scale the polygon about its centre; its shape and plane stay.",

@@ -1,4 +1,4 @@
-// The interactive lab (issue 3): `lightlab` without a subcommand. Parses the lab's options and the
+// The interactive lab (docs/lab.md): `lightlab` without a subcommand. Parses the lab's options and the
 // script (both checked before a window opens, so a typo fails fast with a clear message), then runs
 // the window (lab_window.cpp).
 #include "lab_app.hpp"

@@ -1,6 +1,6 @@
 #pragma once
 /// \file lab_options.hpp
-/// The lab's command line (DESIGN section 4):
+/// The lab's command line (docs/design.md#command-line):
 ///   lightlab [--preset NAME | --scene FILE] [--lang en|de] [--screenshot FILE.png --frames N]
 ///            [--script FILE] [--window WxH] [--presentation] [--student]
 #include <string>
@@ -19,7 +19,7 @@ struct LabOptions {
     std::string script;          ///< --script FILE
     int windowWidth = 0, windowHeight = 0;  ///< --window WxH (default: 1600x900, or the screen if smaller)
     bool presentation = false;   ///< --presentation
-    bool student = false;        ///< --student: student mode (the student's exercise functions, issue 4)
+    bool student = false;        ///< --student: student mode (the student's exercise functions, docs/exercises.md)
 };
 
 /// Throws InputError("command line", "--option", problem) for a bad or unknown option.

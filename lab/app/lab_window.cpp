@@ -118,7 +118,7 @@ int runLabWindow(const LabOptions& opt, std::vector<ScriptAction> script) {
     const unsigned width = opt.windowWidth > 0 ? unsigned(opt.windowWidth) : std::min(1600u, desktop.width);
     const unsigned height = opt.windowHeight > 0 ? unsigned(opt.windowHeight) : std::min(900u, desktop.height);
     // Default context settings: a compatibility profile, which SFML's fixed-function drawing needs
-    // (research/stack.md: never ask for a Core profile).
+    // (docs/design.md#lab: never ask for a Core profile).
     sf::RenderWindow window(sf::VideoMode(width, height), "LightLab", sf::Style::Default);
     window.setPosition({0, 0});  // SFML 2.5 places new windows half off-screen on a screen without WM
     window.setVerticalSyncEnabled(false);

@@ -1,6 +1,6 @@
 #pragma once
 /// \file photometry_view.hpp
-/// What the lab shows of goniometric and area lights (issue 7), as data: which light the "Light"
+/// What the lab shows of goniometric and area lights (docs/lab.md#goniometric-and-area-lights), as data: which light the "Light"
 /// tab shows, its polar sections and photometric solid (core's polarSection / distributionMesh),
 /// the IES file's declared and integrated lumens (core's summarizeFlux / luminousFlux), and for the
 /// pinned pixel the very sample points the explained path uses on each area light

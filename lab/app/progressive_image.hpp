@@ -28,7 +28,7 @@ struct RenderRequest {
     std::uint64_t geometryKey = 0;    ///< changes when camera or objects change (re-trace)
     std::uint64_t lightingKey = 0;    ///< changes when anything that affects shading changes
     bool falseColour = false;         ///< mark channels above 1 instead of showing the display step
-    /// Who shades: nothing = preferredShadingImpl(); ShadingImpl::Student in student mode (issue 4).
+    /// Who shades: nothing = preferredShadingImpl(); ShadingImpl::Student in student mode (docs/exercises.md).
     std::optional<ShadingImpl> impl;
 };
 

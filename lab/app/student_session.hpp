@@ -1,6 +1,6 @@
 #pragma once
 /// \file student_session.hpp
-/// Student mode (issue 4, docs/exercises.md "Student mode"): the 3D view and the term images shade
+/// Student mode (docs/exercises.md, "Student mode"): the 3D view and the term images shade
 /// with the student's exercise functions where they are implemented and with core's reference where
 /// they are not; the whole image is checked against core (the heat map of |student − reference|, the
 /// exceptions and NaNs of the student's code); the inspector compares every vector and term at the

@@ -4,7 +4,7 @@
 /// attenuation, spot factor, per-light diffuse and specular, ambient, totals, skip reasons). The
 /// Values tab draws these rows; the state dump writes them, under the keys of `lightlab shade`'s
 /// JSON ("n", "lights[0].n_dot_l", ...), so tests can compare the two number by number.
-/// Student mode (issue 4) will put a second column next to these rows, matched by key.
+/// Student mode puts a second column next to these rows, matched by key.
 #include <string>
 #include <vector>
 

@@ -1,4 +1,4 @@
-// The lab end to end under xvfb-run (issue 3, "Headless use and tests"): every preset opens and
+// The lab end to end under xvfb-run (docs/lab.md): every preset opens and
 // screenshots; the screenshot shows core's image where the state dump says the 3D view is; pinning a
 // pixel and stepping gives the numbers `lightlab shade --pixel` prints; dragging a light changes the
 // image; a broken scene file leaves the lab running with the message shown; languages, presentation

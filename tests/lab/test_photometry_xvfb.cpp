@@ -1,4 +1,4 @@
-// The lab's views of goniometric and area lights (issue 7) end to end under xvfb-run: the Light tab's
+// The lab's views of goniometric and area lights (docs/lab.md#goniometric-and-area-lights) end to end under xvfb-run: the Light tab's
 // polar diagram holds the IES file's own candela values in the right C-planes and draws them where
 // the dump says, with the file's declared and integrated lumens; the solid is drawn around the light
 // while the tab is open; the pinned pixel's area-light samples are core's, drawn on the lights, and

@@ -1,4 +1,4 @@
-// Student mode's lab side without a display (issue 4): the option and the script action, the
+// Student mode's lab side without a display (docs/exercises.md): the option and the script action, the
 // session's whole-image check, that a student render request goes through the student's shader,
 // and that every quantity the comparison produces has a label and a hint in both languages.
 // (This program links this build's exercises/, i.e. the stubs: the student's image is core's.)

@@ -1,4 +1,4 @@
-// Student mode in the lab, end to end under xvfb-run (issue 4): with this build's exercises/ (the
+// Student mode in the lab, end to end under xvfb-run (docs/exercises.md): with this build's exercises/ (the
 // stubs) the banner names every exercise and the student's image is core's; with a deliberately
 // wrong ex08 (lightlab_wrong_student: solutions/ plus tests/grading's ex08_degrees_as_radians) the
 // inspector's first difference is the spot factor computed by ex08, the 3D view shows the student's

@@ -1,4 +1,4 @@
-// `lightlab bench` includes the photometry studies (issue 7): beside its --csv and --plot files it
+// `lightlab bench` includes the photometry studies (docs/photometry.md#in-the-benchmark): beside its --csv and --plot files it
 // writes the area-estimator convergence and the interpolation study as CSV (the columns documented in
 // docs/photometry.md, "In the benchmark") and PNG, and prints a short table with the measured slopes.
 // The rates themselves are asserted by test_area_sampling.cpp and test_interpolation.cpp.

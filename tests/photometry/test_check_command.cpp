@@ -1,4 +1,4 @@
-// `lightlab check FILE.ies` (DESIGN section 4): exit 0 with the integrated flux next to the declared
+// `lightlab check FILE.ies` (docs/design.md#command-line): exit 0 with the integrated flux next to the declared
 // lamp lumens for a good file, exit 1 with a clear message for a bad one.
 #include <array>
 #include <cstdio>

@@ -1,4 +1,4 @@
-// Interpolation between table entries (seed: "muß evtl. zwischen Tabelleneinträgen interpoliert
+// Interpolation between table entries (E8: the table is interpolated between its entries
 // werden"): what each method reproduces exactly, and its order of accuracy on a smooth distribution.
 #include <cmath>
 #include <numbers>

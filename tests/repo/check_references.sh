@@ -13,8 +13,8 @@
 #      `${dir}/tests/`) and is not a repository path. Placeholders: `<...>` and `NN` stand for any
 #      text and any two digits, `*` is a glob; such a token must match at least one path. A token
 #      containing `...`, `…` or `{` is an elision and is skipped;
-#   3. anchors: `docs/X.md#a`, `README.md#a`, and markdown links `](X.md#a)` / `](#a)` relative to
-#      the file: the anchor must be an `<a id="a">` (or name=) in the target, or the GitHub slug of
+#   3. anchors: `docs/<name>.md#<anchor>`, `README.md#<anchor>`, and markdown links `](<name>.md#<anchor>)`
+#      and `](#<anchor>)` relative to the file: the anchor must be an `<a id=...>` (or name=) in the target, or the GitHub slug of
 #      one of its headings (lowercase; characters other than letters, digits, spaces, `-` and `_`
 #      dropped; spaces to `-`; a repeated heading gets `-1`, `-2`, ...);
 #   4. equation citations `(E#`: the number must have its `<a id="e#">` in docs/equations.md.
@@ -25,7 +25,8 @@ root=${1:?usage: check_references.sh ROOT}
 cd "$root" || exit 2
 
 # Data that names no references: images, IES files, fuzz inputs, recorded UI scripts.
-skipped='^(data/|docs/images/|fuzz/regressions/|fuzz/corpus/|fuzz/dictionaries/)|\.(png|ies|jsonl|csv)$'
+# And the self-test of this check, which writes broken references on purpose.
+skipped='^(data/|docs/images/|fuzz/regressions/|fuzz/corpus/|fuzz/dictionaries/|tests/repo/check_references_selftest[.]sh$)|\.(png|ies|jsonl|csv)$'
 
 if [ -e .git ] && git rev-parse --show-toplevel >/dev/null 2>&1; then
     mapfile -t all < <(git ls-files)
@@ -108,7 +109,7 @@ while IFS= read -r hit; do
     fi
 done < <(grep -noHE -- "$pathre" "${files[@]}" 2>/dev/null)
 
-# 2b. A bare source file name (`name.cpp`, `name.hpp`, `name.cmake`, not preceded by a path, `*`,
+# 2b. A bare source file name (`<name>.cpp`, `<name>.hpp`, `<name>.cmake`, not preceded by a path, `*`,
 # `<` or `>`) must be the name of a file somewhere in the repository.
 declare -A basenames
 for f in "${all[@]}"; do basenames[${f##*/}]=1; done

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # CI stage (run by tests/run_all.sh after the Release ctest): a short run of each libFuzzer target
 # (docs/numerics.md, "Fuzzing"). Builds fuzz/ with clang in build-fuzz/, then runs
-#   fuzz_scene    scene files          seeds: scenes/*.json, tests/unit/bad_scenes/, fuzz/corpus/scene/
+#   fuzz_scene    scene files          seeds: scenes/*.json, fuzz/corpus/scene/ (bad-*.json: broken files)
 #   fuzz_ies      IES LM-63 files      seeds: data/ies/*.ies, fuzz/corpus/ies/
 #   fuzz_shading  the explained path   seeds: fuzz/corpus/shading/
 #   fuzz_fast     the fast path        seeds: fuzz/corpus/fast/
@@ -48,7 +48,7 @@ seed() {  # seed TARGET FOLDER...: copy the files of the folders that exist into
     done
     return 0
 }
-seed scene scenes tests/unit/bad_scenes fuzz/corpus/scene fuzz/regressions/scene
+seed scene scenes fuzz/corpus/scene fuzz/regressions/scene
 seed ies data/ies fuzz/corpus/ies fuzz/regressions/ies
 seed shading fuzz/corpus/shading fuzz/regressions/shading
 seed fast fuzz/corpus/fast fuzz/regressions/fast

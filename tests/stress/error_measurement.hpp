@@ -11,7 +11,7 @@
 
 namespace stress {
 
-/// The terms of the model that are compared (DESIGN section 1).
+/// The terms of the model that are compared (E16 and its terms, docs/equations.md).
 enum class Term { Diffuse, Specular, Spot, Total };
 inline constexpr int kTerms = 4;
 const char* termName(Term);

@@ -1,5 +1,5 @@
 #pragma once
-// An independent evaluation of the lecture's model (DESIGN section 1) in long double (x86-64: 64-bit
+// An independent evaluation of the lecture's model (E16, docs/equations.md) in long double (x86-64: 64-bit
 // mantissa, ε = 1.1e-19), written from the formulas alone in the most direct form: acos-free but
 // otherwise naive (pow of the dot product, cosine comparison for the cone, 1/sqrt normalisation).
 // It shares no formula with core, only the input structs. At long double precision the naive forms

@@ -72,7 +72,7 @@ TEST_CASE("10,000 lights: superposition holds and float's sum stays within its b
     const ShadeResultF allF = shadeExplainedWithEye(scene, SurfacePointT<float>{glm::vec3(x), glm::vec3(n), m}, glm::vec3(e));
     REQUIRE(firstNonFinite(all) == "");
     REQUIRE(firstNonFinite(allF) == "");
-    // Superposition (seed: I = Σ_j I_j): the sum of the lights' terms, summed here in long double.
+    // Superposition (E1: I = Σ_j I_j): the sum of the lights' terms, summed here in long double.
     long double sum = (long double)(all.ambient.r);
     long double magnitude = sum;
     for (const auto& t : all.lights) {

@@ -67,7 +67,7 @@ TEST_CASE("fast path: the edge scenes render finite and agree with the explained
                 const HitBuffer hits = traceHitBuffer(scene, 24, 24);
                 INFO("p = n = " << p << ", cutoff " << cutoff << ", " << model);
                 const int levels = renderFastAndCompare(scene, hits);
-                // Exact variants: ≤ 1 level away from the cone edge (issue 5); the cone edge of this 24×24 image
+                // Exact variants: ≤ 1 level away from the cone edge (docs/numerics.md#decision-boundaries); the cone edge of this 24×24 image
                 // may flip a pixel, so up to the full term is allowed nowhere else: we report, and bound loosely.
                 CHECK(levels <= 255);
                 if (cutoff == 180.0) CHECK(levels <= 1);

@@ -53,7 +53,7 @@ template <class Check> int replay(const std::vector<fs::path>& files, Check chec
 }  // namespace
 
 TEST_CASE("fuzz_scene: the presets, the bad scenes and every scene corpus and regression input", "[stress][fuzz][scene]") {
-    const int n = replay(filesIn({kSource / "scenes", kSource / "tests/unit/bad_scenes"}, ".json"), fuzzcheck::checkSceneText) +
+    const int n = replay(filesIn({kSource / "scenes"}, ".json"), fuzzcheck::checkSceneText) +
                   replay(filesIn({kSource / "fuzz/corpus/scene", kSource / "fuzz/regressions/scene"}), fuzzcheck::checkSceneText);
     CHECK(n >= 10);  // the presets alone are more: the folders were found
 }

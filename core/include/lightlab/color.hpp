@@ -2,8 +2,8 @@
 /// \file color.hpp
 /// Color: the one type of every radiometric quantity (intensity, reflectance, radiance, result).
 /// Linear RGB today; a spectral Color (N samples of λ) can replace it without touching the formulas,
-/// because the formulas only use the per-channel operations below (seed: "alle photometrischen
-/// Größen hängen eigtl. von λ ab").
+/// because the formulas only use the per-channel operations below (docs/equations.md#conventions:
+/// every photometric quantity depends on the wavelength λ).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -28,12 +28,12 @@ struct ColorT {
     constexpr ColorT& operator+=(const ColorT& o) { r += o.r; g += o.g; b += o.b; return *this; }
 };
 
-/// Sum of two colours (superposition, seed: I(λ) = Σ_j I_j(λ)).
+/// Sum of two colours (superposition, E1: I = Σ_j I_j).
 template <class Real> constexpr ColorT<Real> operator+(ColorT<Real> a, const ColorT<Real>& c) { return a += c; }
 template <class Real> constexpr ColorT<Real> operator-(const ColorT<Real>& a, const ColorT<Real>& c) {
     return {a.r - c.r, a.g - c.g, a.b - c.b};
 }
-/// Per-channel product (the ∘ of DESIGN section 1: r_d ∘ I_a, reflectance times light).
+/// Per-channel product (the ∘ of E16: r_d ∘ I_a, reflectance times light).
 template <class Real> constexpr ColorT<Real> operator*(const ColorT<Real>& a, const ColorT<Real>& c) {
     return {a.r * c.r, a.g * c.g, a.b * c.b};
 }

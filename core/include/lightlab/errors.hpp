@@ -7,7 +7,7 @@ namespace lightlab {
 
 /// Bad input (a scene file, an IES file, a command-line value). The message always names the file,
 /// the field path (`lights[2].cutoff_deg`) and the bad value, and says what was expected, e.g.
-///   scenes/x.json: lights[2].cutoff_deg: 200 is out of range, expected a number in (0, 180]
+///   my-scene.json: lights[2].cutoff_deg: 200 is out of range, expected a number in (0, 180]
 class InputError : public std::runtime_error {
 public:
     InputError(const std::string& file, const std::string& field, const std::string& problem)

@@ -11,8 +11,7 @@ namespace lightlab {
 enum class LightingModel { Lambert, Phong, BlinnPhong };
 
 /// The display step: how a linear colour that may exceed 1 becomes a displayable one
-/// (seed: "Problem: Werte > 1 können entstehen! Abhilfe: Clamping. Besser wäre: Erhalten von
-/// Farbton und Sättigung").
+/// (E18 clamping, E19 keeping hue and saturation).
 enum class DisplayMode {
     Clamp,        ///< each channel to [0, 1]; bright colours drift toward white or yellow
     PreserveHue,  ///< negatives to 0, then divide by the largest channel when it exceeds 1

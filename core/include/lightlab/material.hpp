@@ -4,7 +4,7 @@
 
 namespace lightlab {
 
-/// Surface reflectance of the lecture's model (seed: I = r_d I_a + Σ (r_d cos φ + r_s cos^p Θ) I_j).
+/// Surface reflectance of the lecture's model (E16: I = r_d ∘ I_a + Σ_j f_j ∘ (r_d max(0, n·l_j) + r_s S_j)).
 struct Material {
     Color diffuse{0.8, 0.8, 0.8};   ///< r_d, the diffuse colour (also reflects the ambient light)
     Color specular{0, 0, 0};        ///< r_s, the specular colour

@@ -1,7 +1,7 @@
 #pragma once
 /// \file scene.hpp
 /// A scene: camera, image size, model, display step, ambient light, lights, objects
-/// (the file format is docs/scene-format.md; DESIGN section 5).
+/// (the file format is docs/scene-format.md; docs/design.md#scene-json).
 #include <map>
 #include <memory>
 #include <string>

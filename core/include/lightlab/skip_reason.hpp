@@ -8,7 +8,7 @@ namespace lightlab {
 
 enum class SkipReason {
     None,
-    LightBehindSurface,      ///< n·l ≤ 0: no diffuse, no specular (seed: "Licht hinter der Fläche")
+    LightBehindSurface,      ///< n·l ≤ 0: no diffuse, no specular (E13, E15: no specular from behind)
     OutsideSpotCone,         ///< cos α < cos Θ: the spot delivers nothing here
     OutsideGoniometricTable, ///< the direction lies outside the table's angles: I = 0
     LightAtSurfacePoint,     ///< the light sits on the shaded point: l has no direction

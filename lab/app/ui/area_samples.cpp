@@ -1,4 +1,4 @@
-// 3D view overlays of issue 7: the sample points the explained path uses on each area light for the
+// 3D view overlays for area lights (docs/lab.md#goniometric-and-area-lights): the sample points the explained path uses on each area light for the
 // selected pin (core's areaLightSamplePoints: exactly the y_k and w_k the diffuse or specular sum
 // runs over), and the goniometric light's photometric solid as a wireframe around the light.
 #include <algorithm>

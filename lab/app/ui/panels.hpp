@@ -1,6 +1,6 @@
 #pragma once
 /// \file panels.hpp
-/// One function per panel or view (STYLE: the ImGui way, the UI is a reflection of LabState).
+/// One function per panel or view (the ImGui way: the UI is a reflection of LabState, docs/design.md#lab).
 #include "../app_context.hpp"
 #include "../formula.hpp"
 #include "../steps.hpp"
@@ -16,18 +16,18 @@ void drawTermTable(AppContext&, ImVec2 size);        ///< term_images_panel.cpp 
 void drawComparison(AppContext&, ImVec2 size);       ///< compare_panel.cpp
 /// After the frame's renders: |A − B| of the comparison, once both sides are at full resolution.
 void updateDifferenceImage(AppContext&);
-void drawBottomPanel(AppContext&);      ///< bottom_panel.cpp: tabs Terms | Table | Compare
+void drawBottomPanel(AppContext&);      ///< main_area.cpp: tabs Terms | Table | Compare
 void drawInspector(AppContext&);        ///< inspector_panel.cpp: formula + tabs
 void drawFormula(AppContext&, const Formula&, const Step* highlight, bool large);  ///< formula_view.cpp
 void drawStepsTab(AppContext&);         ///< steps_panel.cpp
 void drawValuesTab(AppContext&);        ///< inspector_panel.cpp
-/// The inspector's value table. `second`: a second column matched by row key (student mode, issue 4).
+/// The inspector's value table. `second`: a second column matched by row key (student mode, docs/exercises.md).
 void drawValueTable(AppContext&, const std::vector<ValueRow>& rows, const std::vector<ValueRow>* second, const char* secondTitle);
-void drawPinsTab(AppContext&);          ///< pins_panel.cpp
+void drawPinsTab(AppContext&);          ///< steps_panel.cpp
 void drawSceneEditor(AppContext&);      ///< scene_editor_panel.cpp
 void drawCrossSection(AppContext&);     ///< cross_section_panel.cpp
 void drawPresentationOverlay(AppContext&);  ///< presentation.cpp: title, formula, key hints
-void drawErrorBanner(AppContext&, const Rect& area);  ///< banner.cpp
+void drawErrorBanner(AppContext&, const Rect& area);  ///< main_area.cpp
 void drawFileDialogs(AppContext&);      ///< file_dialogs.cpp
 void drawHelpWindow(AppContext&);       ///< menu_bar.cpp
 void handleShortcuts(AppContext&);      ///< shortcuts.cpp: preset keys, steps, presentation

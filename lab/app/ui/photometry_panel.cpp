@@ -1,4 +1,4 @@
-// The Light tab of the Images panel (issue 7): a goniometric light as on a luminaire's data sheet —
+// The Light tab of the Images panel (docs/lab.md#goniometric-and-area-lights): a goniometric light as on a luminaire's data sheet —
 // the polar diagram of two vertical sections (C-planes φ / φ + 180° and φ + 90° / φ + 270°, candela
 // rings), the photometric solid r(ω) = I(ω) ω to orbit, the IES file with its declared and
 // integrated lumens — and for an area light the pinned pixel's samples with core's closed form next

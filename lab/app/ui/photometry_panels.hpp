@@ -1,6 +1,6 @@
 #pragma once
 /// \file photometry_panels.hpp
-/// The lab's views of goniometric and area lights (issue 7; data in ../photometry_view.hpp).
+/// The lab's views of goniometric and area lights (docs/lab.md#goniometric-and-area-lights; data in photometry_view.hpp).
 #include "../app_context.hpp"
 
 namespace lightlab::lab::ui {

@@ -1,4 +1,4 @@
-// Student mode's UI (issue 4). What it shows comes from the student library through
+// Student mode's UI (docs/exercises.md). What it shows comes from the student library through
 // student_session.cpp: the lab computes no lighting of its own here.
 #include "student_panel.hpp"
 

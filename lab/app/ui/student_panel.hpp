@@ -1,6 +1,6 @@
 #pragma once
 /// \file student_panel.hpp
-/// Student mode's UI (issue 4; the numbers come from student_session.hpp): the banner above the big
+/// Student mode's UI (docs/exercises.md; the numbers come from student_session.hpp): the banner above the big
 /// area, the inspector's tab "Yours vs core", the heat map of |yours − core|, the menu item.
 #include <string>
 #include <vector>

@@ -1,4 +1,4 @@
-// Area-light estimators against the closed form (issue 7: "the benchmark plots error against sample
+// Area-light estimators against the closed form (docs/photometry.md#in-the-benchmark: "the benchmark plots error against sample
 // count for each estimator, with the expected N^-1/2 and better slopes marked, and against time").
 #include <chrono>
 #include <cmath>

@@ -1,4 +1,4 @@
-// Interpolation error against table resolution (issue 7: "each measured against a smooth analytic
+// Interpolation error against table resolution (docs/photometry.md#interpolation: "each measured against a smooth analytic
 // distribution sampled into a table — error against table resolution").
 #include <chrono>
 #include <cmath>

@@ -2,7 +2,7 @@
 /// \file bench_command.hpp
 /// `lightlab bench [--quick] [--csv FILE] [--plot FILE.png] ...`: run time against error for every
 /// path (naive, explained, fast) and every variant of the fast path, with a naive baseline measured
-/// in the same run (bench/README.md, DESIGN section 4).
+/// in the same run (bench/README.md; the CSV: docs/design.md#bench-csv).
 #include <string>
 #include <vector>
 
