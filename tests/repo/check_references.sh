@@ -26,7 +26,7 @@ cd "$root" || exit 2
 
 # Data that names no references: images, IES files, fuzz inputs, recorded UI scripts.
 # And the self-test of this check, which writes broken references on purpose.
-skipped='^(data/|docs/images/|fuzz/regressions/|fuzz/corpus/|fuzz/dictionaries/|tests/repo/check_references_selftest[.]sh$)|\.(png|ies|jsonl|csv)$'
+skipped='^(data/|docs/images/|fuzz/regressions/|fuzz/corpus/|fuzz/dictionaries/|tests/repo/check_references_selftest.sh$)|\.(png|ies|jsonl|csv)$'
 
 if [ -e .git ] && git rev-parse --show-toplevel >/dev/null 2>&1; then
     mapfile -t all < <(git ls-files)
