@@ -82,7 +82,7 @@ void Report::printTable(std::ostream& out) const {
         out << "\n";
     }
 
-    out << "Summary (targets from bench/README.md; pixel-light evaluations per second = covered pixels x lights / time):\n";
+    out << "Summary (against the project's targets; pixel-light evaluations per second = covered pixels x lights / time):\n";
     auto figure = [&](const std::string& scene, const std::string& variant, const char* what, double target) {
         const Row* r = find(scene, "fast", variant);
         if (!r) return;

@@ -56,7 +56,7 @@ forbidden=(
 )
 for pattern in "${forbidden[@]}"; do
     while IFS= read -r hit; do
-        report "${hit%%:*}:$(cut -d: -f2 <<<"$hit")" "cites what a clone does not contain: /$pattern/ (cite docs/equations.md (E#) or docs/design.md#anchor instead)"
+        report "${hit%%:*}:$(cut -d: -f2 <<<"$hit")" "cites what a clone does not contain: /$pattern/ (cite an equation of docs/equations.md or an anchor of docs/design.md instead)"
     done < <(grep -nHE -- "$pattern" "${files[@]}" 2>/dev/null | cut -d: -f1,2)
 done
 
