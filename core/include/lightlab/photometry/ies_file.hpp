@@ -1,7 +1,7 @@
 #pragma once
 /// \file ies_file.hpp
 /// IES LM-63 photometric data files ("IES files"), the tables lighting manufacturers publish for the
-/// seed's goniometric light source. Every edition in use is read: 1986 (no version line), 1991
+/// goniometric light source (E8). Every edition in use is read: 1986 (no version line), 1991
 /// (`IESNA91`), 1995 (`IESNA:LM-63-1995`), 2002 (`IESNA:LM-63-2002`) and 2019 (`IES:LM-63-2019`).
 /// The reader is tolerant where real files are (commas, spaces or line breaks between numbers, CRLF or
 /// LF, Latin-1 bytes, a trailing `END` or Ctrl-Z, no final newline, unknown keywords) and strict about
