@@ -10,7 +10,7 @@ add_library(lightlab_app STATIC ${LIGHTLAB_APP_SOURCES})
 target_include_directories(lightlab_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lightlab_app PUBLIC lightlab::core)
 if(TARGET lightlab_student)
-  # Student mode (issue 4): the lab's code sees the student library's header; which student library
+  # Student mode (docs/exercises.md): the lab's code sees the student library's header; which student library
   # it is linked with is the program's choice (lightlab: exercises/; the tests: wrong answers too).
   target_include_directories(lightlab_app PUBLIC ${CMAKE_SOURCE_DIR}/exercises/student_mode/include)
   target_compile_definitions(lightlab_app PUBLIC LIGHTLAB_HAVE_STUDENT)

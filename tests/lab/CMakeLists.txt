@@ -34,7 +34,7 @@ else()
   message(WARNING "xvfb-run not found: the lab's end-to-end tests are not built (apt-get install xvfb xauth)")
 endif()
 
-# Student mode (issue 4) with a deliberately wrong student: the lab's own objects (lightlab_commands,
+# Student mode (docs/exercises.md) with a deliberately wrong student: the lab's own objects (lightlab_commands,
 # lightlab_app, main.cpp) linked a second time, with a student library built from solutions/ and one
 # wrong file of the grader's submissions (the cutoff angle passed to std::cos in degrees: the spot's
 # cone shrinks from 25° to about 7.6°). Only main.cpp and the thirteen small exercise files are

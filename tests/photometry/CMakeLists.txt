@@ -1,4 +1,4 @@
-# Photometry (issue 7): IES LM-63 files, goniometric tables, area lights with closed-form references.
+# Photometry (docs/photometry.md): IES LM-63 files, goniometric tables, area lights with closed-form references.
 # One test executable; every TEST_CASE is its own ctest test (catch_discover_tests).
 add_executable(lightlab_photometry_tests
   test_ies_real_files.cpp
