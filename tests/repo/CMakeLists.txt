@@ -5,4 +5,4 @@ add_test(NAME references.resolve
 add_test(NAME references.checker_catches_each_kind
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_references_selftest.sh
                  ${CMAKE_CURRENT_SOURCE_DIR}/check_references.sh)
-set_tests_properties(references.resolve references.checker_catches_each_kind PROPERTIES LABELS unit TIMEOUT 120)
+set_tests_properties(references.resolve references.checker_catches_each_kind PROPERTIES LABELS unit TIMEOUT 300)

@@ -33,13 +33,14 @@ if [ -e .git ] && git rev-parse --show-toplevel >/dev/null 2>&1; then
 else
     mapfile -t all < <(find . -type f -not -path './.git/*' -printf '%P\n' | sort)
 fi
-files=()
+candidates=()
 for f in "${all[@]}"; do
     [ -f "$f" ] || continue
     [[ $f =~ $skipped ]] && continue
-    grep -Iq . "$f" 2>/dev/null || continue   # binary or empty
-    files+=("$f")
+    candidates+=("$f")
 done
+files=()
+[ ${#candidates[@]} -gt 0 ] && mapfile -t files < <(grep -Il . "${candidates[@]}" 2>/dev/null)  # not binary, not empty
 [ ${#files[@]} -gt 0 ] || { echo "check_references.sh: no files to scan under $root" >&2; exit 2; }
 
 problems=0
@@ -134,6 +135,17 @@ for file in "${files[@]}"; do
         fi
         check_anchor "$file:$line" "$target" "$anchor"
     done < <(grep -noE '\]\([^ )#]*#[A-Za-z0-9_-]+\)' "$file")
+done
+
+# 3b. Relative markdown links and images without an anchor, in markdown files: the target must exist.
+for file in "${files[@]}"; do
+    [[ $file == *.md ]] || continue
+    dir=$(dirname "$file")
+    while IFS= read -r hit; do
+        line=${hit%%:*}; link=${hit#*:}; link=${link#](}; link=${link%)}
+        [[ $link =~ ^[a-z]+: || $link == /* ]] && continue   # http:, mailto:, absolute
+        [ -e "$dir/$link" ] || report "$file:$line" "links to $link, which does not exist (relative to $dir/)"
+    done < <(grep -noE '\]\([^ )#<>]+\)' "$file")
 done
 
 # 4. Equation numbers.
