@@ -1,7 +1,7 @@
 # Tests: one folder per kind, each with its own CMakeLists.txt, and one ctest label per kind
 # (`ctest -L unit`, `ctest -L "fast|stress"`, `ctest -LE lab`):
 #   unit/       core's formulas, lights, scene files, the CLI (Catch2)           label unit
-#   repo/       the repository's references                                     label unit
+#   repo/       the repository itself: every path, docs anchor and (E#) it cites exists   label unit
 #   architecture/ the build's rules: layering, install                       label unit
 #   lab/        the lab: its logic, and the program under xvfb-run             label lab
 #   grading/    the graders, student mode and the checks of the checks          label grading
