@@ -1,7 +1,7 @@
 #pragma once
 /// \file photometry_panels.hpp
 /// The lab's views of goniometric and area lights (docs/lab.md#goniometric-and-area-lights; data in
-/// app/views/photometry_view.hpp).
+/// app/ui/photometry_view.hpp).
 #include "app/ui/app_context.hpp"
 
 namespace lightlab::lab::ui {
