@@ -12,7 +12,7 @@ include(Catch)
 add_library(lightlab_catch_main STATIC ${CMAKE_CURRENT_SOURCE_DIR}/catch_main.cpp)
 target_link_libraries(lightlab_catch_main PUBLIC Catch2::Catch2)
 
-foreach(part unit lab grading fast stress photometry)
+foreach(part unit lab grading fast stress photometry spectral)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

@@ -2,6 +2,7 @@
 #include <cctype>
 #include <iostream>
 
+#include "check_spectrum.hpp"
 #include "command_line.hpp"
 #include "commands.hpp"
 #include "lightlab/photometry/ies_summary.hpp"
@@ -43,7 +44,8 @@ int checkCommand(const std::vector<std::string>& argv) {
     int status = 0;
     for (const auto& file : files) {
         try {
-            status = std::max(status, hasIesExtension(file) ? checkIes(file) : checkScene(file));
+            status = std::max(status, isSpectrumArgument(file) ? checkSpectrum(file)
+                                       : hasIesExtension(file) ? checkIes(file) : checkScene(file));
         } catch (const InputError& e) {
             std::cerr << "error: " << e.what() << "\n";
             status = 1;

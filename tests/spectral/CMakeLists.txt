@@ -1,0 +1,22 @@
+# Spectral light and colour: the CGATS reader, spectra, colorimetry against CIE's published values
+# (docs/spectral.md). One test executable; every TEST_CASE is its own ctest test (catch_discover_tests).
+# The tests read the CIE tables of the Debian package colord-data (run.sh installs it).
+add_executable(lightlab_spectral_tests
+  test_cgats_reader.cpp
+  test_cgats_malformed.cpp
+  test_spectrum.cpp
+  test_colord_data.cpp
+  test_chromaticity.cpp
+  test_cct.cpp
+  test_colour_rendering.cpp
+  test_white_balance.cpp
+  test_ciede2000.cpp
+  test_check_spectrum.cpp)
+target_include_directories(lightlab_spectral_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lightlab_spectral_tests PRIVATE lightlab::core lightlab_catch_main)
+target_compile_definitions(lightlab_spectral_tests PRIVATE LIGHTLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+if(TARGET lightlab)
+  # The CLI test runs the real program (`lightlab check D65`), built by the same build.
+  target_compile_definitions(lightlab_spectral_tests PRIVATE LIGHTLAB_EXECUTABLE="$<TARGET_FILE:lightlab>")
+endif()
+catch_discover_tests(lightlab_spectral_tests TEST_PREFIX "spectral." PROPERTIES LABELS photometry)
