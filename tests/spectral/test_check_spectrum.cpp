@@ -39,7 +39,12 @@ TEST_CASE("lightlab check F2 prints x y CCT Ra and R1-R14", "[cli][spectral]") {
     CHECK(r.output.find("x 0.372") != std::string::npos);
     CHECK(r.output.find("y 0.375") != std::string::npos);
     CHECK(r.output.find("Ra 64.") != std::string::npos);
-    for (int i = 1; i <= 14; ++i) CHECK(r.output.find("R" + std::to_string(i) + " ") != std::string::npos);
+    for (int i = 1; i <= 14; ++i) {
+        std::string name = "R";
+        name += std::to_string(i);
+        name += ' ';
+        CHECK(r.output.find(name) != std::string::npos);
+    }
 }
 
 TEST_CASE("lightlab check reads a .sp file and blackbody:T", "[cli][spectral]") {
