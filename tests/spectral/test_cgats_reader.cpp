@@ -15,7 +15,7 @@ TEST_CASE("colord's CIE 1931 file: identifier CMF and 95 fields SPEC_360 ... SPE
     REQUIRE(f.keyword("DISPLAY") != nullptr);
     CHECK(f.keyword("DISPLAY")->value == "CIE1931-2deg-XYZ");  // the quotes are not part of the value
     const auto sets = spectraFromCgats(f, SpectrumUse::ColourMatching);
-    // CIE 15:2004 Table T.4 (the 1931 observer): ȳ(555) = 1.0000, x̄(600) = 1.0622, z̄(450) = 1.7721 ...
+    // CIE 15:2004, the table of the 1931 observer: ȳ(555) = 1.0000, x̄(600) = 1.0622, z̄(450) = 1.7721 ...
     CHECK(sets[1].spectrum.at(555) == Approx(1.0).margin(1e-12));
     CHECK(sets[0].spectrum.at(600) == Approx(1.0622).margin(1e-12));
     CHECK(sets[2].spectrum.at(450) == Approx(1.77211).margin(1e-12));
@@ -51,7 +51,7 @@ TEST_CASE("the daylight basis file keeps the negative values of S1 and S2", "[cg
     const CgatsFile f = loadCgats(test::colord().dir().string() + "/ref/CIE-1986-daylight-SPD.cmf");
     const auto sets = spectraFromCgats(f, SpectrumUse::Basis);
     REQUIRE(sets.size() == 3);
-    // CIE 15:2004 Table T.2: S0(560) = 100.0; at 590 nm S1 = -3.5, S2 = 2.1; at 600 nm S0 = 90.5, S1 = -5.8, S2 = 3.2.
+    // CIE 15:2004, the daylight components: S0(560) = 100.0; at 590 nm S1 = -3.5, S2 = 2.1; at 600 nm S0 = 90.5, S1 = -5.8, S2 = 3.2.
     CHECK(sets[0].spectrum.at(560) == Approx(100.0));
     CHECK(sets[1].spectrum.at(590) == Approx(-3.5));
     CHECK(sets[2].spectrum.at(590) == Approx(2.1));

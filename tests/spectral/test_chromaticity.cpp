@@ -11,7 +11,7 @@ Chromaticity xyOf(const std::string& name, BandWidth band) {
 }  // namespace
 
 TEST_CASE("A and D65 and E at 5 nm: CIE 15:2004's x y within 2e-5 - D50 (3-digit data in colord) within 1e-4", "[colorimetry][published]") {
-    // CIE 15:2004, Table T.3 (and ISO 11664-2): A (0.44757, 0.40745), D65 (0.31271, 0.32902),
+    // CIE 15:2004 (and ISO 11664-2): A (0.44757, 0.40745), D65 (0.31271, 0.32902),
     // D50 (0.34567, 0.35850); E is (1/3, 1/3) by definition. CIE tabulates at 5 nm. colord's D50
     // file holds three significant digits only (0.245 for CIE's 24.488 at 380 nm): a wider margin.
     struct Published {
@@ -37,7 +37,7 @@ TEST_CASE("A and D65 at the 1 nm reference (CMF interpolated linearly): within 6
 }
 
 TEST_CASE("F2 F7 F11 at 5 nm: CIE 15:2004's x y within 3e-4 (their mercury lines)", "[colorimetry][published]") {
-    // CIE 15:2004, Table T.8.2: F2 (0.37208, 0.37529), F7 (0.31292, 0.32933), F11 (0.38052, 0.37713).
+    // CIE 15:2004, the colorimetric data of the F illuminants: F2 (0.37208, 0.37529), F7 (0.31292, 0.32933), F11 (0.38052, 0.37713).
     struct Published {
         const char* name;
         double x, y;

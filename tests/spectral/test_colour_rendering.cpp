@@ -6,7 +6,7 @@
 using namespace lightlab;
 
 TEST_CASE("Ra of F1-F12: CIE's published values within 0.5 (they are given as whole numbers)", "[cri][published]") {
-    // CIE 15:2004, Table T.8.2 (computed by CIE 13.3's method): the general colour rendering index.
+    // CIE 15:2004, with the F illuminants (computed by the method of CIE 13.3): the general colour rendering index.
     struct Published {
         const char* name;
         double ra;

@@ -23,7 +23,7 @@ Lab labFromXyz(const Xyz& c, const Xyz& white) {
 }
 
 double deltaE2000(const Lab& p, const Lab& q) {
-    // The steps and names of Sharma, Wu and Dalal (2005), equations (2)-(22) of their paper.
+    // The steps and names of docs/spectral.md#ciede2000, in its order.
     const double c1 = std::hypot(p.a, p.b), c2 = std::hypot(q.a, q.b);
     const double cBar7 = std::pow((c1 + c2) / 2, 7);
     const double g = 0.5 * (1 - std::sqrt(cBar7 / (cBar7 + std::pow(25.0, 7))));
