@@ -63,7 +63,7 @@ if(TARGET lightlab_fast)
 endif()
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-foreach(target scene ies shading fast)
+foreach(target scene ies shading fast spectrum)
   add_executable(fuzz_${target} targets/fuzz_${target}.cpp)
   target_link_libraries(fuzz_${target} PRIVATE lightlab_fuzz_harness)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)

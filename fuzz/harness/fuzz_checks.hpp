@@ -25,6 +25,12 @@ void checkSceneText(const std::uint8_t* data, std::size_t size);
 /// (bilinear).
 void checkIesText(const std::uint8_t* data, std::size_t size);
 
+/// CGATS spectral text (docs/spectral.md#data): parseCgats and spectraFromCgats end in spectra or an
+/// InputError(file, "line N, FIELD", ...); an accepted spectrum covers 380-780 nm with finite, increasing
+/// samples (values >= 0 unless it is a basis function), reads finite anywhere, and a light's XYZ, x, y
+/// and sRGB are finite.
+void checkSpectrumText(const std::uint8_t* data, std::size_t size);
+
 /// Arbitrary floats as one surface point, one light, a material and a model: the explained path in
 /// float and double gives finite numbers in range for every finite input (or std::invalid_argument for a
 /// normal without direction).

@@ -11,8 +11,12 @@ add_executable(lightlab_spectral_tests
   test_colour_rendering.cpp
   test_white_balance.cpp
   test_ciede2000.cpp
-  test_check_spectrum.cpp)
-target_include_directories(lightlab_spectral_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  test_check_spectrum.cpp
+  test_fuzz_spectrum_replay.cpp
+  # fuzz_spectrum's property check (and the shared InputError check), replayed on the corpus here.
+  ${CMAKE_SOURCE_DIR}/fuzz/harness/spectrum_check.cpp
+  ${CMAKE_SOURCE_DIR}/fuzz/harness/scene_check.cpp)
+target_include_directories(lightlab_spectral_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/fuzz/harness)
 target_link_libraries(lightlab_spectral_tests PRIVATE lightlab::core lightlab_catch_main)
 target_compile_definitions(lightlab_spectral_tests PRIVATE LIGHTLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 if(TARGET lightlab)

@@ -56,6 +56,8 @@ TEST_CASE("malformed spectral files are rejected with the line and the field and
         {"start not a number", "SPECT\nSPECTRAL_START_NM abc\nSPECTRAL_END_NM 780\nSPECTRAL_BANDS 3\nBEGIN_DATA_FORMAT\n" + f3 + "\nEND_DATA_FORMAT\nBEGIN_DATA\n1 1 1\nEND_DATA\n", SpectrumUse::Emission, {"line 2, SPECTRAL_START_NM", "'abc' is not a number"}},
         {"end missing", "SPECT\nSPECTRAL_START_NM 380\nSPECTRAL_BANDS 3\nBEGIN_DATA_FORMAT\n" + f3 + "\nEND_DATA_FORMAT\nBEGIN_DATA\n1 1 1\nEND_DATA\n", SpectrumUse::Emission, {"SPECTRAL_END_NM is missing"}},
         {"end below start", "SPECT\nSPECTRAL_START_NM 780\nSPECTRAL_END_NM 380\nSPECTRAL_BANDS 3\nBEGIN_DATA_FORMAT\n" + f3 + "\nEND_DATA_FORMAT\nBEGIN_DATA\n1 1 1\nEND_DATA\n", SpectrumUse::Emission, {"line 3, SPECTRAL_END_NM", "380 nm is not above SPECTRAL_START_NM 780 nm"}},
+        {"NUL byte in a field name", sp(std::string("SPEC_380 SPEC_\0\x36 SPEC_780", 25), "1 1 1", 3), SpectrumUse::Emission, {"line 3, field SPEC_\\x006", "is not SPEC_<wavelength in nm>"}},
+        {"control character in a sample name", sp("SAMPLE_ID SPEC_400 SPEC_700", "\"a\x01" "b\" 1 1", 3), SpectrumUse::Emission, {"line 7, a\\x01b", "covers 400 to 700 nm"}},
         {"NUL byte in a value", sp(f3, std::string("1 \0 1", 5), 3), SpectrumUse::Emission, {"line 7, SPEC_580", "'\\x00' is not a number"}},
     };
     for (const Case& c : cases) {

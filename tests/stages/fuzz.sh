@@ -5,6 +5,7 @@
 #   fuzz_ies      IES LM-63 files      seeds: data/ies/*.ies, fuzz/corpus/ies/
 #   fuzz_shading  the explained path   seeds: fuzz/corpus/shading/
 #   fuzz_fast     the fast path        seeds: fuzz/corpus/fast/
+#   fuzz_spectrum CGATS spectral files seeds: colord-data's CIE tables, fuzz/corpus/spectrum/
 # two at a time (2 cores). In CI each run is reproducible: a fixed random seed (LIGHTLAB_FUZZ_SEED,
 # default 1) and a fixed number of inputs per target (about 40 s each on the 2-core development machine),
 # capped at LIGHTLAB_FUZZ_SECONDS (default 60) on a slower one. So a CI failure is a real finding that the
@@ -23,8 +24,8 @@ cd "$(dirname "$0")/../.."
 
 seconds=${LIGHTLAB_FUZZ_SECONDS:-60}
 fuzz_seed=${LIGHTLAB_FUZZ_SEED:-1}
-declare -A inputs=([scene]=80000 [ies]=45000 [shading]=600000 [fast]=40000)
-targets=(${LIGHTLAB_FUZZ_TARGETS:-scene ies shading fast})
+declare -A inputs=([scene]=80000 [ies]=45000 [shading]=600000 [fast]=40000 [spectrum]=40000)
+targets=(${LIGHTLAB_FUZZ_TARGETS:-scene ies shading fast spectrum})
 build=build-fuzz
 start=$SECONDS
 
@@ -52,6 +53,7 @@ seed scene scenes tests/unit/bad_scenes fuzz/corpus/scene fuzz/regressions/scene
 seed ies data/ies fuzz/corpus/ies fuzz/regressions/ies
 seed shading fuzz/corpus/shading fuzz/regressions/shading
 seed fast fuzz/corpus/fast fuzz/regressions/fast
+seed spectrum /usr/share/colord/cmf /usr/share/colord/illuminant /usr/share/colord/ref fuzz/corpus/spectrum fuzz/regressions/spectrum
 
 run() {  # run TARGET: one libFuzzer run; its log in the scratch folder
     local target=$1 dict=()

@@ -99,6 +99,7 @@ Xyz SampledObserver::sumsOfValues(const std::vector<double>& values) const {
 Xyz lightXyz(const Spectrum& light, const SampledObserver& observer) {
     const Xyz s = observer.sums(light);
     if (!(s.Y > 0) || !std::isfinite(s.Y)) throw std::invalid_argument("lightXyz: the light has no luminous power (Y = 0)");
+    if (!std::isfinite(s.X) || !std::isfinite(s.Z)) throw std::invalid_argument("lightXyz: the light's values overflow the sums");
     const double k = 100.0 / s.Y;  // docs/spectral.md#normalisation
     return {k * s.X, 100.0, k * s.Z};
 }
@@ -108,6 +109,8 @@ Xyz surfaceXyz(const Spectrum& reflectance, const Spectrum& light, const Sampled
     if (!(white > 0) || !std::isfinite(white)) throw std::invalid_argument("surfaceXyz: the light has no luminous power (Y = 0)");
     const double k = 100.0 / white;  // the perfect white under the light: Y = 100 (docs/spectral.md#normalisation)
     const Xyz s = observer.sums(reflectance, light);
+    if (!std::isfinite(s.X) || !std::isfinite(s.Y) || !std::isfinite(s.Z))
+        throw std::invalid_argument("surfaceXyz: the values overflow the sums");
     return {k * s.X, k * s.Y, k * s.Z};
 }
 

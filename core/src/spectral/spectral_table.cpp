@@ -18,6 +18,21 @@ std::string number(double v) {
     return buf;
 }
 
+/// Control characters as \xNN (a NUL would end what() early), long text cut at 40 characters.
+std::string printable(std::string_view s) {
+    std::string out;
+    for (unsigned char c : s.substr(0, 40)) {
+        if (c < 0x20 || c == 0x7F) {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\x%02X", unsigned(c));
+            out += buf;
+        } else {
+            out += char(c);
+        }
+    }
+    return out + (s.size() > 40 ? "..." : "");
+}
+
 std::string shown(std::string_view s) {
     std::string out = "'";
     for (unsigned char c : s.substr(0, 40)) {
@@ -97,7 +112,7 @@ Band bandOf(const CgatsFile& f) {
         long long n = 0;
         auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), n);
         if (digits.empty() || ec != std::errc() || end != digits.data() + digits.size() || n < 0)
-            throw InputError(f.path, "line " + std::to_string(f.formatLine) + ", field " + name,
+            throw InputError(f.path, "line " + std::to_string(f.formatLine) + ", field " + printable(name),
                              "is not SPEC_<wavelength in nm>");
         b.columns.push_back(c);
         named.push_back(n);
@@ -170,7 +185,7 @@ std::vector<NamedSpectrum> spectraFromCgats(const CgatsFile& f, SpectrumUse use)
         auto fieldOf = [&](std::size_t i) {
             return "line " + std::to_string(set[band.columns[i]].line) + ", " + f.fields[band.columns[i]];
         };
-        const std::string whole = "line " + std::to_string(named.line) + ", " + named.name;
+        const std::string whole = "line " + std::to_string(named.line) + ", " + printable(named.name);
         checkSamples(band.nm, values, use, f.path, fieldOf, whole);
         named.spectrum = Spectrum(band.nm, std::move(values));
         out.push_back(std::move(named));
