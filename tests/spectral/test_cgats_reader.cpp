@@ -79,4 +79,11 @@ TEST_CASE("CGATS details the reader accepts: comments and CRLF and quoted string
     REQUIRE(sets.size() == 1);
     CHECK(sets[0].name == "lamp one");
     CHECK(sets[0].spectrum.at(580) == Approx(1.0));
+    // ArgyllCMS writes other identifiers and quotes its keyword values.
+    const CgatsFile argyll = parseCgats("CTI3\nSPECTRAL_START_NM \"380.000000\"\nSPECTRAL_END_NM \"780.000000\"\n"
+                                        "SPECTRAL_BANDS \"2\"\nBEGIN_DATA_FORMAT\nSAMPLE_ID SPEC_380 SPEC_780\nEND_DATA_FORMAT\n"
+                                        "BEGIN_DATA\n1 0.25 0.75\nEND_DATA\n",
+                                        "argyll.ti3");
+    CHECK(argyll.identifier == "CTI3");
+    CHECK(spectraFromCgats(argyll, SpectrumUse::Reflectance)[0].spectrum.at(480) == Approx(0.375));
 }

@@ -98,6 +98,12 @@ bool isKeywordName(const std::string& s) {
     return std::all_of(s.begin(), s.end(), [](char c) { return std::isupper((unsigned char)c) || std::isdigit((unsigned char)c) || c == '_'; });
 }
 
+/// A file identifier: printable, no quotes, not one of the block words (SPECT, CMF, CTI3, IT8.7/2 ...).
+bool isIdentifier(const std::string& s) {
+    if (s.empty() || s.rfind("BEGIN_", 0) == 0 || s.rfind("END_", 0) == 0) return false;
+    return std::all_of(s.begin(), s.end(), [](char c) { return std::isgraph((unsigned char)c) != 0; });
+}
+
 /// A count keyword's value: a whole number in [1, limit].
 long countOf(const CgatsKeyword& k, long limit, const std::string& file) {
     long v = 0;
@@ -122,7 +128,7 @@ CgatsFile parseCgats(std::string_view bytes, const std::string& fileName) {
     {
         const Token& t = tokens[0];
         const bool alone = tokens.size() == 1 || tokens[1].line != t.line;
-        if (t.quoted || !alone || !isKeywordName(t.text) || t.text.rfind("BEGIN_", 0) == 0)
+        if (t.quoted || !alone || !isIdentifier(t.text))
             throw InputError(fileName, lineField(t.line),
                              shown(t.text) + " is not a CGATS file identifier; expected a first line with one word "
                                              "such as SPECT or CMF (is this a CGATS file?)");
