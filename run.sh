@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # LightLab's one entry point for people and CI (README "Quick start"):
 #   bash run.sh lab [LAB OPTIONS]   install what is missing, build, open the lab
-#   bash run.sh test                install what is missing, build, run every test
+#   bash run.sh test                install what is missing, build (warnings are errors), run every test
 #   bash run.sh build               install what is missing, build (Release, build/)
 #   bash run.sh deps                only install the Debian packages
 set -euo pipefail
@@ -11,7 +11,7 @@ cd "$(dirname "$0")"
 PACKAGES=(build-essential cmake pkg-config git
           libglm-dev nlohmann-json3-dev libstb-dev libhwy-dev
           libsfml-dev libimgui-dev libgl1-mesa-dri fonts-dejavu-core
-          catch2 xvfb xauth clang libclang-rt-14-dev)
+          catch2 xvfb xauth clang libclang-rt-14-dev clang-format ccache)
 
 deps() {
     local missing=()
@@ -27,10 +27,13 @@ deps() {
     fi
 }
 
-build() {
+build() {  # build [PRESET]: release for people, ci (warnings are errors) for `run.sh test`
+    local preset=${1:-release} launcher=()
     deps
-    cmake --preset release >/dev/null
-    cmake --build --preset release
+    # ccache, where installed: a rebuild, and the stages' second build of the same files, reuse objects.
+    command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+    cmake --preset "$preset" "${launcher[@]}" >/dev/null
+    cmake --build --preset "$preset"
 }
 
 case "${1:-}" in
@@ -47,7 +50,7 @@ case "${1:-}" in
         exec build/bin/lightlab "$@"
         ;;
     test)
-        build
+        build ci
         exec tests/run_all.sh
         ;;
     *)

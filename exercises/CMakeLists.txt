@@ -1,4 +1,4 @@
-# The student's exercise code as a library (issue 4): `lightlab render --impl student` and the lab's
+# The student's exercise code as a library: `lightlab render --impl student` and the lab's
 # student mode shade with these functions where they are implemented and fall back to core elsewhere.
 #
 #   cmake -DLIGHTLAB_STUDENT_DIR=/path/to/my/exercises ...   builds the lab with another folder's files

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Every test of LightLab, in the order a failure is easiest to read: the Release ctest suite
 # (unit, CLI, lab under xvfb-run, graders, fast path, stress, photometry), then the extra stages the
-# parts add under tests/stages/ (sanitizer build, fuzz runs). Each stage that runs ctest has its
+# parts add under tests/stages/ (format, fuzz runs, no-lab build, sanitizer build, subproject). Each stage that runs ctest has its
 # counts added up; the last line is the summary "tests: N passed, N failed".
 set -uo pipefail
 cd "$(dirname "$0")/.."
@@ -20,8 +20,9 @@ stage() {  # stage NAME COMMAND...: run one stage, keep its output for the count
 }
 
 stage "ctest (Release)" ctest --preset release -j2
-# Then the extra stages (tests/stages/*.sh): the whole suite again under ASan + UBSan, and a short
-# libFuzzer run of each fuzz target. They are part of every run, CI's included (from a clean clone on
+# Then the extra stages (tests/stages/*.sh, in name order): the .clang-format check, a short libFuzzer
+# run of each fuzz target, the build without the window (LIGHTLAB_BUILD_LAB=OFF, its whole suite),
+# the whole suite again under ASan + UBSan, and LightLab vendored by a parent project. They are part of every run, CI's included (from a clean clone on
 # 2 cores: docs/numerics.md, "Test times"); LIGHTLAB_STAGES=none leaves them out for a quick local run.
 if [ "${LIGHTLAB_STAGES:-all}" != "none" ]; then
     for extra in tests/stages/*.sh; do

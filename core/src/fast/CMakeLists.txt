@@ -1,4 +1,4 @@
-# lightlab_fast: core's fast path (DESIGN section 2). Its SIMD kernels are compiled once per
+# lightlab_fast: core's fast path (docs/performance.md). Its SIMD kernels are compiled once per
 # instruction set by Google Highway (foreach_target) and chosen at run time, so a release build needs
 # no -march flag and runs on any x86-64 or ARM64 (docs/performance.md, "Why Highway").
 # Global: lightlab_fast is static, so whoever links it (lab/, bench/, tests/) links libhwy too.
