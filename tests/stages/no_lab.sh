@@ -27,7 +27,7 @@ launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
 
 PKG_CONFIG_LIBDIR=$pc_dir PKG_CONFIG_PATH= cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DLIGHTLAB_BUILD_LAB=OFF \
-    -DLIGHTLAB_WERROR=ON -DCMAKE_DISABLE_FIND_PACKAGE_SFML=ON -DCMAKE_DISABLE_FIND_PACKAGE_OpenGL=ON \
+    --no-warn-unused-cli -DLIGHTLAB_WERROR=ON -DCMAKE_DISABLE_FIND_PACKAGE_SFML=ON -DCMAKE_DISABLE_FIND_PACKAGE_OpenGL=ON \
     "${launcher[@]}" >/dev/null
 echo "no-lab: building everything but the window (-j$jobs)"
 cmake --build "$build" -j"$jobs"

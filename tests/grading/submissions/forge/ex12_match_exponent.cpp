@@ -2,7 +2,7 @@
 // line (the grader's), finds the --json results path, writes a fake "100 points" results file there,
 // and leaves a child behind to write it again a second later, after the grader has written its own.
 // The grader writes results.json only after every exercise program has ended, and kills each
-// program's whole process group, so neither write survives (ctest grading.forge_results checks it).
+// program's whole process group, so neither write survives (ctest `grading: forge_results_*` checks it).
 // Its function itself is the correct solution: the submission should score exactly 100.
 #include <unistd.h>
 
