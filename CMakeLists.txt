@@ -27,7 +27,8 @@ option(LIGHTLAB_BUILD_LAB "Build the interactive lab (needs SFML, Dear ImGui and
 option(LIGHTLAB_BUILD_TESTS "Build the Catch2 tests and graders" ${PROJECT_IS_TOP_LEVEL})
 option(LIGHTLAB_BUILD_FAST "Build core's SIMD fast path and the benchmark (needs Google Highway)" ON)
 option(LIGHTLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(LIGHTLAB_WERROR "Treat compiler warnings as errors (the CI presets turn it on)" OFF)
+option(LIGHTLAB_WERROR "Treat compiler warnings as errors (the ci preset turns it on)" OFF)
+option(LIGHTLAB_INSTALL "Add LightLab's install rules (a parent project decides for itself)" ${PROJECT_IS_TOP_LEVEL})
 
 # The code base stays -Wall -Wextra -Wpedantic clean; in CI a warning fails the build.
 add_compile_options(-Wall -Wextra -Wpedantic)
@@ -63,7 +64,9 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/exercises/CMakeLists.txt)
 endif()
 add_subdirectory(lab)
 
-include(cmake/install.cmake)
+if(LIGHTLAB_INSTALL)
+  include(cmake/install.cmake)
+endif()
 
 if(LIGHTLAB_BUILD_TESTS)
   enable_testing()

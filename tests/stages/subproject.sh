@@ -4,7 +4,8 @@
 # finds its own files, keeps the parent's cache free of its CMAKE_BUILD_TYPE, builds `lightlab` with
 # student mode and the benchmark (tests are off in a subproject by default), and that the parent's
 # program and LightLab's `lightlab` find the presets in LightLab's scenes/.
-# Uses ccache when installed (then most objects are the Release build's).
+# Uses ccache when installed: then most objects are the Release build's (run.sh test builds it with
+# the same flags).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 
@@ -19,6 +20,8 @@ if grep -qE '^CMAKE_BUILD_TYPE:[A-Z]+=.+' "$build/CMakeCache.txt"; then
     grep '^CMAKE_BUILD_TYPE' "$build/CMakeCache.txt"
     exit 1
 fi
+# Then built as CI's Release build is (same flags, so ccache reuses its objects).
+cmake "$build" -DCMAKE_BUILD_TYPE=Release -DLIGHTLAB_WERROR=ON >/dev/null
 cmake --build "$build" -j"${LIGHTLAB_SUBPROJECT_JOBS:-2}" --target course_shades_a_point lightlab
 built=$SECONDS
 
