@@ -3,6 +3,7 @@ file(GLOB LIGHTLAB_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 add_library(lightlab_commands STATIC ${LIGHTLAB_COMMAND_SOURCES})
 target_include_directories(lightlab_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lightlab_commands PUBLIC lightlab::core)
+target_compile_definitions(lightlab_commands PRIVATE LIGHTLAB_VERSION="${LightLab_VERSION}")  # `lightlab --version`
 
 # The interactive application: everything under app/ (added to by the lab's panels).
 file(GLOB_RECURSE LIGHTLAB_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)

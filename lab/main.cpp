@@ -1,45 +1,51 @@
 // lightlab: one program. With a subcommand it works headless (render, shade, check, presets, bench);
-// without one it opens the lab (DESIGN section 4).
+// without one it opens the lab (docs/design.md#the-lightlab-program). Every command keeps one exit-code
+// contract (commands/usage.hpp): 0 success, 1 bad input, 2 wrong usage; `--help` on stdout, exit 0.
 #include <exception>
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include "app/lab_app.hpp"
+#include "commands/command_line.hpp"
 #include "commands/commands.hpp"
+#include "commands/usage.hpp"
 #include "lightlab/errors.hpp"
 
 #ifdef LIGHTLAB_HAVE_BENCH
 #include "lightlab/bench/bench_command.hpp"
 #endif
 #ifdef LIGHTLAB_HAVE_FAST
-#include "lightlab/fast/register_fast_shader.hpp"  // `--impl fast` and the lab's 3D view (issue 5)
+#include "lightlab/fast/register_fast_shader.hpp"  // `--impl fast` and the lab's 3D view
 #endif
 #ifdef LIGHTLAB_HAVE_STUDENT
-#include "lightlab_student/student_mode.hpp"  // `--impl student` and the lab's student mode (issue 4)
+#include "lightlab_student/student_mode.hpp"  // `--impl student` and the lab's student mode
 #endif
 
-namespace lightlab::cli {
+namespace {
 
-void printUsage() {
-    std::cout <<
-        "LightLab: the local lighting models of the lecture (Phong, Blinn-Phong), explorable.\n"
-        "\n"
-        "usage:\n"
-        "  lightlab [--preset NAME] [--lang en|de] [--screenshot FILE.png --frames N] [--script FILE] [--student]\n"
-        "                                       open the lab (a window)\n"
-        "  lightlab render SCENE.json -o OUT.png [--size WxH] [--term ambient|diffuse|specular|total]\n"
-        "                  [--impl explained|fast|student] [--variant NAME]\n"
-        "  lightlab shade SCENE.json --pixel X,Y [--size WxH]\n"
-        "  lightlab shade SCENE.json --at X,Y,Z --normal X,Y,Z [--object NAME]\n"
-        "  lightlab check SCENE.json|FILE.ies ...\n"
-        "  lightlab presets [--lang en|de]\n"
-        "  lightlab bench [--quick] [--csv FILE] [--plot FILE.png]\n"
-        "\n"
-        "SCENE may be a file or the name of a preset (see `lightlab presets`).\n";
+using Command = int (*)(const std::vector<std::string>&);
+
+Command findCommand(const std::string& name) {
+    using namespace lightlab::cli;
+    if (name == "render") return renderCommand;
+    if (name == "shade") return shadeCommand;
+    if (name == "check") return checkCommand;
+    if (name == "presets") return presetsCommand;
+    return nullptr;
 }
 
-}  // namespace lightlab::cli
+int runBench(const std::vector<std::string>& args) {
+#ifdef LIGHTLAB_HAVE_BENCH
+    return lightlab::bench::benchCommand(args);  // its own --help and usage errors
+#else
+    (void)args;
+    std::cerr << "error: this lightlab was built without the benchmark (bench/)\n";
+    return lightlab::cli::kExitUsage;
+#endif
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
     using namespace lightlab;
@@ -49,37 +55,39 @@ int main(int argc, char** argv) {
 #ifdef LIGHTLAB_HAVE_STUDENT
     student::registerStudentShader();
 #endif
-    std::vector<std::string> args(argv + 1, argv + argc);
+    const std::vector<std::string> args(argv + 1, argv + argc);
     const std::string command = args.empty() ? "" : args[0];
-    std::vector<std::string> rest = args.empty() ? args : std::vector<std::string>(args.begin() + 1, args.end());
+    const bool isSubcommand = !command.empty() && command[0] != '-';
+    const std::vector<std::string> rest = isSubcommand ? std::vector<std::string>(args.begin() + 1, args.end()) : args;
+    const Command run = findCommand(command);
     try {
-        if (command == "render") return cli::renderCommand(rest);
-        if (command == "shade") return cli::shadeCommand(rest);
-        if (command == "check") return cli::checkCommand(rest);
-        if (command == "presets") return cli::presetsCommand(rest);
-        if (command == "bench") {
-#ifdef LIGHTLAB_HAVE_BENCH
-            return bench::benchCommand(rest);
-#else
-            std::cerr << "error: this lightlab was built without the benchmark (bench/)\n";
-            return 2;
-#endif
+        if (command == "bench") return runBench(rest);
+        if (command == "help" || (!run && !isSubcommand && cli::asksForHelp(args))) {
+            cli::printUsage(std::cout);
+            return cli::kExitOk;
         }
-        if (command == "help" || command == "--help" || command == "-h") {
-            cli::printUsage();
-            return 0;
+        if (command == "--version" || command == "version") {
+            cli::printVersion(std::cout);
+            return cli::kExitOk;
         }
-        if (!command.empty() && command[0] != '-') {
+        if (isSubcommand && !run) {
             std::cerr << "error: unknown command '" << command << "'\n\n";
-            cli::printUsage();
-            return 2;
+            cli::printUsage(std::cerr);
+            return cli::kExitUsage;
         }
-        return lab::runLab(args);
+        if (run && cli::asksForHelp(rest)) {
+            cli::printCommandUsage(std::cout, command);
+            return cli::kExitOk;
+        }
+        return run ? run(rest) : lab::runLab(args);
     } catch (const InputError& e) {
         std::cerr << "error: " << e.what() << "\n";
-        return 1;
+        if (!cli::isUsageError(e)) return cli::kExitBadInput;
+        std::cerr << "\n";
+        cli::printCommandUsage(std::cerr, run ? command : "");
+        return cli::kExitUsage;
     } catch (const std::exception& e) {
         std::cerr << "error: " << e.what() << "\n";
-        return 1;
+        return cli::kExitBadInput;
     }
 }

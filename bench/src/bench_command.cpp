@@ -43,8 +43,8 @@ struct Options {
     std::vector<std::string> extraScenes;
 };
 
-void usage() {
-    std::cerr << "usage: lightlab bench [--quick] [--csv FILE] [--plot FILE.png] [--threads N] [--samples N]\n"
+void usage(std::ostream& out) {
+    out << "usage: lightlab bench [--quick] [--csv FILE] [--plot FILE.png] [--threads N] [--samples N]\n"
                  "                      [--no-growth] [--smoke] [SCENE.json ...]\n"
                  "  --quick      S1 and its skip scenes, fewer samples (under a minute)\n"
                  "  --csv FILE   the table (default lightlab-bench.csv; growth curves in FILE-growth.csv)\n"
@@ -375,11 +375,11 @@ int benchCommand(const std::vector<std::string>& args) {
         else if (a == "--threads") o.threads = unsigned(positiveInt(a));
         else if (a == "--samples") o.samples = positiveInt(a);
         else if (a == "--help" || a == "-h") {
-            usage();
+            usage(std::cout);
             return 0;
         } else if (!a.empty() && a[0] == '-') {
             std::cerr << "error: unknown option '" << a << "'\n";
-            usage();
+            usage(std::cerr);
             return 2;
         } else {
             o.extraScenes.push_back(a);

@@ -4,13 +4,19 @@
 #include "lab_app.hpp"
 
 #include "lab_options.hpp"
+#include "lightlab/presets.hpp"
+#include "lightlab/scene_io.hpp"
 #include "lab_window.hpp"
 #include "script.hpp"
 
 namespace lightlab::lab {
 
 int runLab(const std::vector<std::string>& args) {
-    const LabOptions options = parseLabOptions(args);  // InputError -> `error: ...`, exit 1 (main.cpp)
+    const LabOptions options = parseLabOptions(args);  // a usage error: exit 2 (main.cpp)
+    // The scene asked for is read before a window opens: a bad one is bad input, exit 1, and no
+    // screenshot is written of a scene nobody asked for.
+    if (!options.sceneFile.empty()) loadScene(options.sceneFile);
+    else if (!options.preset.empty()) loadScene(presetPath(options.preset));
     std::vector<ScriptAction> script;
     if (!options.script.empty()) script = loadScript(options.script);
     return runLabWindow(options, std::move(script));

@@ -36,10 +36,7 @@ bool hasIesExtension(const std::string& path) {
 int checkCommand(const std::vector<std::string>& argv) {
     Arguments args(argv);
     const auto files = args.positionals("check");
-    if (files.empty()) {
-        std::cerr << "usage: lightlab check SCENE.json|FILE.ies ...\n";
-        return 2;
-    }
+    if (files.empty()) usageError("SCENE", "check needs at least one file");
     int status = 0;
     for (const auto& file : files) {
         try {

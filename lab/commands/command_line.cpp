@@ -8,10 +8,12 @@
 
 namespace lightlab::cli {
 
+void usageError(const std::string& field, const std::string& problem) { throw InputError(kCommandLine, field, problem); }
+
 std::optional<std::string> Arguments::take(const std::string& option) {
     for (std::size_t i = 0; i < args_.size(); ++i) {
         if (args_[i] == option) {
-            if (i + 1 >= args_.size()) throw InputError("command line", option, "needs a value");
+            if (i + 1 >= args_.size() || args_[i + 1].rfind("--", 0) == 0) usageError(option, "needs a value");
             std::string value = args_[i + 1];
             args_.erase(args_.begin() + long(i), args_.begin() + long(i) + 2);
             return value;
@@ -37,7 +39,7 @@ bool Arguments::flag(const std::string& option) {
 std::vector<std::string> Arguments::positionals(const std::string& command) const {
     for (const auto& a : args_)
         if (a.size() > 1 && a[0] == '-' && !std::isdigit((unsigned char)a[1]))
-            throw InputError("command line", a, "is not an option of `lightlab " + command + "` (see `lightlab help`)");
+            usageError(a, "is not an option of `lightlab " + command + "` (see `lightlab " + command + " --help`)");
     return args_;
 }
 
@@ -51,10 +53,10 @@ std::vector<double> numbers(const std::string& option, const std::string& text, 
         char* end = nullptr;
         const double v = std::strtod(part.c_str(), &end);
         if (part.empty() || *end != '\0' || !std::isfinite(v))
-            throw InputError("command line", option, "'" + text + "' is not " + form);
+            usageError(option, "'" + text + "' is not " + form);
         out.push_back(v);
     }
-    if (out.size() != count) throw InputError("command line", option, "'" + text + "' is not " + form);
+    if (out.size() != count) usageError(option, "'" + text + "' is not " + form);
     return out;
 }
 }  // namespace
@@ -67,7 +69,7 @@ Vec3 parseTriple(const std::string& option, const std::string& text) {
 void parsePixel(const std::string& option, const std::string& text, int& x, int& y) {
     auto v = numbers(option, text, ',', 2, "a pixel X,Y");
     if (v[0] != std::floor(v[0]) || v[1] != std::floor(v[1]))
-        throw InputError("command line", option, "'" + text + "' is not a pixel X,Y of whole numbers");
+        usageError(option, "'" + text + "' is not a pixel X,Y of whole numbers");
     x = int(v[0]);
     y = int(v[1]);
 }
@@ -75,7 +77,7 @@ void parsePixel(const std::string& option, const std::string& text, int& x, int&
 void parseSize(const std::string& option, const std::string& text, int& w, int& h) {
     auto v = numbers(option, text, 'x', 2, "a size WxH such as 1024x768");
     if (v[0] < 1 || v[1] < 1 || v[0] > 16384 || v[1] > 16384 || v[0] != std::floor(v[0]) || v[1] != std::floor(v[1]))
-        throw InputError("command line", option, "'" + text + "' is not a size WxH of whole numbers from 1 to 16384");
+        usageError(option, "'" + text + "' is not a size WxH of whole numbers from 1 to 16384");
     w = int(v[0]);
     h = int(v[1]);
 }

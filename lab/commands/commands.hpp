@@ -1,5 +1,5 @@
 #pragma once
-// The headless subcommands of `lightlab` (DESIGN section 4). Each returns the process exit code:
+// The headless subcommands of `lightlab` (usage.hpp). Each returns the process exit code:
 // 0 success, 1 bad input (with a message on stderr), 2 wrong usage.
 #include <string>
 #include <vector>
@@ -10,6 +10,5 @@ int renderCommand(const std::vector<std::string>& args);
 int shadeCommand(const std::vector<std::string>& args);
 int checkCommand(const std::vector<std::string>& args);
 int presetsCommand(const std::vector<std::string>& args);
-void printUsage();
 
 }  // namespace lightlab::cli

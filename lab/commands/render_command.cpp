@@ -19,19 +19,16 @@ int renderCommand(const std::vector<std::string>& argv) {
     const std::string implName = args.take("--impl").value_or("explained");
     const std::string variant = args.take("--variant").value_or("");
     const auto files = args.positionals("render");
-    if (files.size() != 1 || !out) {
-        std::cerr << "usage: lightlab render SCENE.json -o OUT.png [--size WxH] [--term ambient|diffuse|specular|total]"
-                     " [--impl explained|fast|student] [--variant NAME]\n";
-        return 2;
-    }
+    if (files.size() != 1) usageError("SCENE", "render takes exactly one scene (a file or a preset name)");
+    if (!out) usageError("-o", "is missing: render needs -o OUT.png");
     const auto term = parseTerm(termName);
-    if (!term) throw InputError("command line", "--term", "'" + termName + "' is not a term, expected ambient, diffuse, specular or total");
+    if (!term) usageError("--term", "'" + termName + "' is not a term, expected ambient, diffuse, specular or total");
     const auto impl = parseShadingImpl(implName);
-    if (!impl) throw InputError("command line", "--impl", "'" + implName + "' is not an implementation, expected explained, fast or student");
-
+    if (!impl) usageError("--impl", "'" + implName + "' is not an implementation, expected explained, fast or student");
+    int width = 0, height = 0;
+    if (size) parseSize("--size", *size, width, height);  // a malformed size fails before the scene is read
     Scene scene = loadSceneArgument(files[0], variant);
-    int width = scene.width, height = scene.height;
-    if (size) parseSize("--size", *size, width, height);
+    if (!size) width = scene.width, height = scene.height;
     const HitBuffer hits = traceHitBuffer(scene, width, height);
     const RenderedImage image = renderImage(scene, hits, *term, *impl);
     writePng(*out, width, height, image.rgba8);

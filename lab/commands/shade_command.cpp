@@ -23,11 +23,9 @@ int shadeCommand(const std::vector<std::string>& argv) {
     const auto size = args.take("--size");
     const std::string variant = args.take("--variant").value_or("");
     const auto files = args.positionals("shade");
-    if (files.size() != 1 || (!pixel && !at) || (pixel && at) || (at.has_value() != normal.has_value())) {
-        std::cerr << "usage: lightlab shade SCENE.json --pixel X,Y [--size WxH]\n"
-                     "       lightlab shade SCENE.json --at X,Y,Z --normal X,Y,Z [--object NAME]\n";
-        return 2;
-    }
+    if (files.size() != 1) usageError("SCENE", "shade takes exactly one scene (a file or a preset name)");
+    if (pixel.has_value() == at.has_value()) usageError("--pixel", "give either --pixel X,Y or --at X,Y,Z --normal X,Y,Z");
+    if (at.has_value() != normal.has_value()) usageError(at ? "--normal" : "--at", "--at and --normal go together");
     const Scene scene = loadSceneArgument(files[0], variant);
     ShadeOrigin origin;
     SurfacePointT<double> point;
@@ -36,7 +34,7 @@ int shadeCommand(const std::vector<std::string>& argv) {
         if (size) parseSize("--size", *size, width, height);
         parsePixel("--pixel", *pixel, origin.pixelX, origin.pixelY);
         if (origin.pixelX < 0 || origin.pixelY < 0 || origin.pixelX >= width || origin.pixelY >= height)
-            throw InputError("command line", "--pixel", "'" + *pixel + "' lies outside the " + std::to_string(width) + "x" +
+            throw InputError(scene.sourceFile, "--pixel", "'" + *pixel + "' lies outside the " + std::to_string(width) + "x" +
                                                             std::to_string(height) + " image");
         const PixelHit hit = tracePixel(scene, origin.pixelX, origin.pixelY, width, height);
         if (!hit.hit()) {
@@ -50,7 +48,7 @@ int shadeCommand(const std::vector<std::string>& argv) {
     } else {
         point.x = parseTriple("--at", *at);
         point.n = parseTriple("--normal", *normal);
-        if (!tryNormalize(point.n)) throw InputError("command line", "--normal", "'" + *normal + "' has no direction (length 0)");
+        if (!tryNormalize(point.n)) usageError("--normal", "'" + *normal + "' has no direction (length 0)");
         if (objectName) {
             origin.object = scene.findObject(*objectName);
             if (origin.object < 0) throw InputError(scene.sourceFile, "--object", "no object named '" + *objectName + "'");

@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <filesystem>
 
 #include "lab_process.hpp"
 #include "lightlab/presets.hpp"
@@ -116,8 +117,11 @@ TEST_CASE("the command line with --preset --lang --screenshot --frames renders a
     const Image img = readPng(shot);
     CHECK(img.width == 1600);
     CHECK(img.height == 900);
-    CHECK(runLab("--preset no-such-preset --frames 2 --screenshot " + quote(tempPath("cli_bad.png"))) == 0);  // opens, shows the error
-    CHECK(runLab("--lang fr") == 1);  // a bad option fails before any window
+    const std::string bad = tempPath("cli_bad.png");
+    std::remove(bad.c_str());
+    CHECK(runLab("--preset no-such-preset --frames 2 --screenshot " + quote(bad)) == 1);  // bad input, no window
+    CHECK_FALSE(std::filesystem::exists(bad));
+    CHECK(runLab("--lang fr") == 2);  // a usage error, before any window
 }
 
 TEST_CASE("pinning a pixel and stepping shows exactly the numbers of `lightlab shade --pixel`", "[lab][xvfb]") {

@@ -52,7 +52,7 @@ TEST_CASE("render --term and bad --term", "[cli][render]") {
     for (const char* term : {"ambient", "diffuse", "specular", "total"})
         CHECK(runLightlab("render " + kS1 + " -o " + out + " --size 32x32 --term " + term).exitCode == 0);
     const Run bad = runLightlab("render " + kS1 + " -o " + out + " --term glossy");
-    CHECK(bad.exitCode == 1);
+    CHECK(bad.exitCode == 2);  // a value the command line gets wrong is wrong usage
     CHECK_THAT(bad.output, Contains("--term") && Contains("glossy"));
 }
 
@@ -145,5 +145,5 @@ TEST_CASE("every preset renders through the command", "[cli][presets]") {
 
 TEST_CASE("unknown commands and options are usage errors", "[cli]") {
     CHECK(runLightlab("frobnicate").exitCode == 2);
-    CHECK(runLightlab("render " + kS1 + " -o /tmp/x.png --colour red").exitCode == 1);
+    CHECK(runLightlab("render " + kS1 + " -o /tmp/x.png --colour red").exitCode == 2);
 }

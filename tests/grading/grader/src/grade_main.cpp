@@ -1,10 +1,15 @@
 // lightlab_grade: the grader program behind tests/grade (DESIGN section 4). See docs/grading.md.
-// Exit status: 0 whenever grading ran, whatever the score; 2 for a wrong command line; 3 when the
-// grader itself failed (no configuration, no compiler). With --require-full ID it is 1 unless ID got
-// all its points (for GitHub Classroom's pass/fail test steps).
+// Exit status: 0 whenever grading ran, whatever the score; 1 for bad input (STUDENT_DIR or a --replace
+// file that does not exist); 2 for a wrong command line (usage on stderr); 3 when the grader itself
+// failed (no configuration, no compiler). With --require-full ID it is 1 unless ID got all its points
+// (for GitHub Classroom's pass/fail test steps). `--help` prints the usage on stdout, exit 0.
+#include <charconv>
+#include <cmath>
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -21,8 +26,31 @@ void usage(std::ostream& out) {
     out << "usage: lightlab_grade [STUDENT_DIR] --config FILE --cache DIR [--json FILE] [--junit FILE]\n"
            "                      [--replace FILE]... [--only exNN]... [--visible-only] [--time-limit SECONDS]\n"
            "                      [--jobs N] [--work DIR] [--keep-work] [--no-details] [--warnings] [--quiet]\n"
-           "                      [--require-full exNN] [--no-privilege-drop]\n"
+           "                      [--require-full exNN] [--no-privilege-drop] [--note FILE]\n"
+           "  --note FILE   text shown to the student before the scores (which file was taken from where)\n"
            "Normally run through tests/grade, which builds it and passes --config and --cache.\n";
+}
+
+[[noreturn]] void usageError(const std::string& message) {
+    std::cerr << "lightlab_grade: " << message << "\n";
+    usage(std::cerr);
+    std::exit(2);
+}
+
+int wholeNumber(const std::string& option, const std::string& text, int lo, int hi) {
+    int v = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+    if (ec != std::errc() || end != text.data() + text.size() || v < lo || v > hi)
+        usageError(option + " '" + text + "': expected a whole number from " + std::to_string(lo) + " to " + std::to_string(hi));
+    return v;
+}
+
+double seconds(const std::string& option, const std::string& text) {
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || !std::isfinite(v) || v <= 0 || v > 3600)
+        usageError(option + " '" + text + "': expected a number of seconds above 0, at most 3600");
+    return v;
 }
 
 }  // namespace
@@ -31,17 +59,13 @@ int main(int argc, char** argv) {
     using namespace lightlab::grading;
     std::vector<std::string> args(argv + 1, argv + argc);
     GradeOptions options;
-    std::string configPath, jsonPath, junitPath, requireFull;
+    std::string configPath, jsonPath, junitPath, requireFull, notePath;
     bool quiet = false;
     TableOptions table;
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
         auto value = [&]() -> std::string {
-            if (i + 1 >= args.size()) {
-                std::cerr << "lightlab_grade: " << a << " needs a value\n";
-                usage(std::cerr);
-                std::exit(2);
-            }
+            if (i + 1 >= args.size() || args[i + 1].rfind("--", 0) == 0) usageError(a + " needs a value");
             return args[++i];
         };
         if (a == "--config") configPath = value();
@@ -51,8 +75,8 @@ int main(int argc, char** argv) {
         else if (a == "--replace") options.replacements.push_back(value());
         else if (a == "--only") options.only.push_back(value());
         else if (a == "--visible-only") options.visibleOnly = true;
-        else if (a == "--time-limit") options.timeLimitSeconds = std::atof(value().c_str());
-        else if (a == "--jobs") options.jobs = std::max(1, std::atoi(value().c_str()));
+        else if (a == "--time-limit") options.timeLimitSeconds = seconds(a, value());
+        else if (a == "--jobs") options.jobs = wholeNumber(a, value(), 1, 256);
         else if (a == "--work") options.workDir = value();
         else if (a == "--keep-work") options.keepWorkDir = true;
         else if (a == "--no-details") table.details = false;
@@ -60,36 +84,37 @@ int main(int argc, char** argv) {
         else if (a == "--quiet") quiet = true;
         else if (a == "--require-full") requireFull = value();
         else if (a == "--no-privilege-drop") options.dropPrivileges = false;
+        else if (a == "--note") notePath = value();
         else if (a == "-h" || a == "--help") {
             usage(std::cout);
             return 0;
         } else if (!a.empty() && a[0] == '-') {
-            std::cerr << "lightlab_grade: unknown option " << a << "\n";
-            usage(std::cerr);
-            return 2;
+            usageError("unknown option " + a);
         } else if (options.studentDir.empty()) {
             options.studentDir = a;
         } else {
-            std::cerr << "lightlab_grade: more than one STUDENT_DIR (" << options.studentDir << ", " << a << ")\n";
-            return 2;
+            usageError("more than one STUDENT_DIR (" + options.studentDir + ", " + a + ")");
         }
     }
-    if (configPath.empty() || options.cacheDir.empty()) {
-        usage(std::cerr);
-        return 2;
-    }
+    if (configPath.empty()) usageError("--config FILE is missing");
+    if (options.cacheDir.empty()) usageError("--cache DIR is missing");
     try {
         const GraderConfig config = loadConfig(configPath);
         const Manifest manifest = loadManifest(config.manifest);
         if (options.studentDir.empty()) options.studentDir = (std::filesystem::path(config.repoRoot) / "exercises").string();
         if (!std::filesystem::is_directory(options.studentDir)) {
             std::cerr << "lightlab_grade: " << options.studentDir << " is not a folder (expected the one holding ex01_*.cpp ...)\n";
-            return 2;
+            return 1;
         }
         for (const std::string& id : options.only)
             if (!manifest.find(id)) {
                 std::cerr << "lightlab_grade: --only " << id << ": no such exercise in " << config.manifest << "\n";
                 return 2;
+            }
+        for (const std::string& file : options.replacements)
+            if (!std::filesystem::is_regular_file(file)) {
+                std::cerr << "lightlab_grade: --replace " << file << ": no such file\n";
+                return 1;
             }
         for (const std::string& file : options.replacements)
             if (!manifest.findByFile(std::filesystem::path(file).filename().string())) {
@@ -99,7 +124,12 @@ int main(int argc, char** argv) {
         for (const ExerciseInfo& e : manifest.exercises)
             if (!checksFor(e.id)) throw std::runtime_error(config.manifest + ": " + e.id + " has no checks in this grader");
 
-        const GradeReport report = gradeSubmission(config, manifest, options);
+        GradeReport report = gradeSubmission(config, manifest, options);
+        if (!notePath.empty()) {
+            std::ifstream note(notePath, std::ios::binary);
+            if (!note) throw std::runtime_error("--note " + notePath + ": cannot read it");
+            report.submissionNote.assign(std::istreambuf_iterator<char>(note), std::istreambuf_iterator<char>());
+        }
         if (!quiet) printScoreTable(std::cout, report, table);
         if (!jsonPath.empty()) writeTextFile(jsonPath, gradescopeJson(report));
         if (!junitPath.empty()) writeTextFile(junitPath, junitXml(report));
