@@ -11,7 +11,8 @@ cd "$(dirname "$0")"
 PACKAGES=(build-essential cmake pkg-config git
           libglm-dev nlohmann-json3-dev libstb-dev libhwy-dev
           libsfml-dev libimgui-dev libgl1-mesa-dri fonts-dejavu-core
-          catch2 xvfb xauth clang libclang-rt-14-dev)
+          catch2 xvfb xauth clang libclang-rt-14-dev
+          libxml2-utils)  # xmllint: the JUnit report against tests/grading/junit/ant-junit.xsd
 
 deps() {
     local missing=()

@@ -6,6 +6,10 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <unistd.h>
+#include <ctime>
+
+#include "lightlab_grading/xml_text.hpp"
 
 namespace lightlab::grading {
 
@@ -47,41 +51,28 @@ std::string checkText(const ExerciseResult& e, const CheckResult& c) {
     return s;
 }
 
-/// Invalid UTF-8 (a student's program may print anything) becomes '?'.
-std::string validUtf8(const std::string& text) {
-    std::string out;
-    for (std::size_t i = 0; i < text.size();) {
-        const unsigned char c = static_cast<unsigned char>(text[i]);
-        const std::size_t length = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
-        bool ok = length > 0 && i + length <= text.size();
-        for (std::size_t k = 1; ok && k < length; ++k) ok = (static_cast<unsigned char>(text[i + k]) & 0xC0) == 0x80;
-        if (ok) {
-            out.append(text, i, length);
-            i += length;
-        } else {
-            out += '?';
-            ++i;
-        }
-    }
-    return out;
+std::string xmlEscape(const std::string& raw) { return xmlText(raw); }
+
+/// What a failed check's <failure type="..."> says: why no check could run, or how the check failed.
+std::string failureType(const ExerciseResult& e, const CheckResult& c) {
+    if (!e.problem.empty()) return e.problem;
+    return c.wrong > 0 ? "wrong values" : "did not finish";
 }
 
-std::string xmlEscape(const std::string& raw) {
-    const std::string text = validUtf8(raw);
-    std::string out;
-    for (unsigned char c : text) {
-        switch (c) {
-            case '&': out += "&amp;"; break;
-            case '<': out += "&lt;"; break;
-            case '>': out += "&gt;"; break;
-            case '"': out += "&quot;"; break;
-            case '\'': out += "&apos;"; break;
-            default:
-                if (c < 0x20 && c != '\n' && c != '\t' && c != '\r') out += ' ';  // not allowed in XML 1.0
-                else out += char(c);
-        }
-    }
-    return out;
+/// Ant's timestamp: local time without a zone, "2026-01-31T12:00:00".
+std::string timestampNow() {
+    const std::time_t now = std::time(nullptr);
+    std::tm local{};
+    localtime_r(&now, &local);
+    char buffer[32];
+    std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%S", &local);
+    return buffer;
+}
+
+std::string hostName() {
+    char buffer[256] = {};
+    if (gethostname(buffer, sizeof buffer - 1) != 0 || buffer[0] == '\0') return "localhost";
+    return buffer;
 }
 
 }  // namespace
@@ -91,6 +82,7 @@ void printScoreTable(std::ostream& out, const GradeReport& report, const TableOp
         << (report.hiddenIncluded ? "visible and hidden checks"
                                   : report.hiddenAvailable ? "visible checks only" : "visible checks; the hidden ones are not in this copy")
         << ")\n\n";
+    if (!report.submissionNote.empty()) out << report.submissionNote << (report.submissionNote.back() == '\n' ? "\n" : "\n\n");
     out << "  " << pad("exercise", 40) << pad("edge", 8) << pad("random", 8) << pad("hidden", 8) << pad("points", 10) << "\n";
     for (const ExerciseResult& e : report.exercises) {
         std::string note = e.problem;
@@ -161,16 +153,17 @@ std::string gradescopeJson(const GradeReport& report) {
                 {"score", c.score},
                 {"max_score", c.maxScore},
                 {"status", c.passed ? "passed" : "failed"},
-                {"output", checkText(e, c)},
+                {"output", validUtf8(checkText(e, c))},
                 {"visibility", c.visibleBeforeDueDate() ? "visible" : "after_due_date"},
                 {"tags", nlohmann::json::array({e.info.id})},
             });
         }
     }
     nlohmann::json root = {
-        {"output", "LightLab grading: visible checks " + points(visibleScore) + " / " + points(visibleMax) +
-                       " points. The hidden checks (more edge cases and seeds) are shown after the due date. "
-                       "Run tests/grade on your copy to see every failing input with a hint."},
+        {"output", validUtf8((report.submissionNote.empty() ? "" : report.submissionNote + "\n") +
+                             "LightLab grading: visible checks " + points(visibleScore) + " / " + points(visibleMax) +
+                             " points. The hidden checks (more edge cases and seeds) are shown after the due date. "
+                             "Run tests/grade on your copy to see every failing input with a hint.")},
         {"visibility", "visible"},
         {"stdout_visibility", "hidden"},
         {"execution_time", report.seconds},
@@ -191,7 +184,10 @@ std::string gradescopeErrorJson(const std::string& message) {
 }
 
 std::string junitXml(const GradeReport& report) {
-    int tests = 0, failures = 0, skipped = 0;
+    // The layout of Apache Ant's JUnit reports, valid against tests/grading/junit/ant-junit.xsd
+    // (every attribute Ant writes; time as a plain decimal; a failure's type).
+    int tests = 0, failures = 0, skipped = 0, id = 0;
+    const std::string timestamp = timestampNow(), host = xmlEscape(hostName());
     std::ostringstream suites;
     for (const ExerciseResult& e : report.exercises) {
         int suiteFailures = 0, suiteSkipped = 0;
@@ -200,28 +196,30 @@ std::string junitXml(const GradeReport& report) {
         for (const CheckResult& c : e.checks) {
             seconds += c.seconds;
             cases << "    <testcase classname=\"" << xmlEscape(e.info.id + "_" + e.info.function) << "\" name=\""
-                  << xmlEscape(c.name + " (" + points(c.maxScore) + " points)") << "\" time=\"" << c.seconds << "\">\n";
+                  << xmlEscape(c.name + " (" + points(c.maxScore) + " points)") << "\" time=\"" << decimalSeconds(c.seconds) << "\">\n";
             if (!c.ran) {
                 ++suiteSkipped;
                 cases << "      <skipped message=\"" << xmlEscape(c.summary) << "\"/>\n";
             } else if (!c.passed) {
                 ++suiteFailures;
-                cases << "      <failure message=\"" << xmlEscape(c.summary) << "\">" << xmlEscape(checkText(e, c)) << "</failure>\n";
+                cases << "      <failure message=\"" << xmlEscape(c.summary) << "\" type=\"" << xmlEscape(failureType(e, c)) << "\">"
+                      << xmlEscape(checkText(e, c)) << "</failure>\n";
             }
             cases << "    </testcase>\n";
         }
         tests += int(e.checks.size());
         failures += suiteFailures;
         skipped += suiteSkipped;
-        suites << "  <testsuite name=\"" << xmlEscape(e.info.id + " " + e.info.title) << "\" tests=\"" << e.checks.size()
-               << "\" failures=\"" << suiteFailures << "\" errors=\"0\" skipped=\"" << suiteSkipped << "\" time=\"" << seconds
-               << "\">\n    <properties>\n      <property name=\"score\" value=\"" << points(e.score())
+        suites << "  <testsuite name=\"" << xmlEscape(e.info.id + " " + e.info.title) << "\" package=\"lightlab\" id=\"" << id++
+               << "\" timestamp=\"" << timestamp << "\" hostname=\"" << host << "\" tests=\"" << e.checks.size()
+               << "\" failures=\"" << suiteFailures << "\" errors=\"0\" skipped=\"" << suiteSkipped << "\" time=\""
+               << decimalSeconds(seconds) << "\">\n    <properties>\n      <property name=\"score\" value=\"" << points(e.score())
                << "\"/>\n      <property name=\"max_score\" value=\"" << points(e.maxScore()) << "\"/>\n    </properties>\n"
-               << cases.str() << "  </testsuite>\n";
+               << cases.str() << "    <system-out/>\n    <system-err/>\n  </testsuite>\n";
     }
     std::ostringstream out;
     out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"LightLab grading\" tests=\"" << tests << "\" failures=\""
-        << failures << "\" errors=\"0\" skipped=\"" << skipped << "\" time=\"" << report.seconds << "\">\n"
+        << failures << "\" errors=\"0\" skipped=\"" << skipped << "\" time=\"" << decimalSeconds(report.seconds) << "\">\n"
         << suites.str() << "</testsuites>\n";
     return out.str();
 }

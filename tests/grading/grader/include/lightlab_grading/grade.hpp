@@ -44,6 +44,7 @@ struct GradeReport {
     bool hiddenAvailable = false;   ///< the hidden checks are built into this grader
     bool hiddenIncluded = false;    ///< and were run
     std::vector<ExerciseResult> exercises;
+    std::string submissionNote;     ///< which file was taken from where (--note), shown to the student first
     double seconds = 0;
     double score() const;
     double maxScore() const;        ///< of the checks that ran
