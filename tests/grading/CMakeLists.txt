@@ -10,6 +10,10 @@
 #   grading.stubs_match_solutions     stubs and solutions carry the same doc comments
 #   grading.classroom_workflow_points the GitHub Classroom workflow gives the manifest's visible points
 #   grading.export_handout            the handout has no solutions, no hidden checks, a workflow
+#   grading.junit_schema              hostile output: JUnit valid against junit/ant-junit.xsd (xmllint)
+#   grading.sandbox_closes_descriptors  no grader descriptor reaches a program, also without close_range
+#   grading.gradescope_flow           run_autograder at emulated paths: a repository-shaped submission
+#                                     scores 100; a curious one reads nothing of the hidden checks
 # The submissions and what each must score are in submissions/expectations.json.
 include(${CMAKE_CURRENT_SOURCE_DIR}/grader.cmake)
 
@@ -63,8 +67,31 @@ add_test(NAME grading.tests_grade_script
          COMMAND bash -c "rm -f '${_out}/results.json' '${_out}/junit.xml' && \
 '${CMAKE_SOURCE_DIR}/tests/grade' '${_solutions}' --tools '$<TARGET_FILE_DIR:lightlab_grade>' --cache '${_cache}' \
 --json '${_out}/results.json' --junit '${_out}/junit.xml' && \
-'$<TARGET_FILE:lightlab_grading_check>' --check-json '${_out}/results.json' --check-junit '${_out}/junit.xml' --expect-total 100")
+'$<TARGET_FILE:lightlab_grading_check>' --check-json '${_out}/results.json' --check-junit '${_out}/junit.xml' --expect-total 100 && \
+xmllint --noout --schema '${CMAKE_CURRENT_SOURCE_DIR}/junit/ant-junit.xsd' '${_out}/junit.xml'")
 set_tests_properties(grading.tests_grade_script PROPERTIES FIXTURES_REQUIRED grading_cache TIMEOUT 300 LABELS grading)
+
+# Bytes no report may pass on (surrogates, U+FFFF, overlong forms, control characters): the JUnit
+# file stays valid against the Ant schema, results.json valid JSON.
+add_executable(lightlab_junit_hostile ${CMAKE_CURRENT_SOURCE_DIR}/junit/junit_hostile.cpp)
+target_link_libraries(lightlab_junit_hostile PRIVATE lightlab_grader)
+add_test(NAME grading.junit_schema
+         COMMAND bash -c "'$<TARGET_FILE:lightlab_junit_hostile>' '${_out}/hostile.xml' '${_out}/hostile.json' && \
+xmllint --noout --schema '${CMAKE_CURRENT_SOURCE_DIR}/junit/ant-junit.xsd' '${_out}/hostile.xml'")
+set_tests_properties(grading.junit_schema PROPERTIES TIMEOUT 60 LABELS grading)
+
+# The sandbox's descriptor closing, also where close_range is missing (Linux < 5.9, emulated).
+add_executable(lightlab_sandbox_fds_test ${CMAKE_CURRENT_SOURCE_DIR}/selfcheck/sandbox_fds_test.cpp)
+target_link_libraries(lightlab_sandbox_fds_test PRIVATE lightlab_grader)
+add_test(NAME grading.sandbox_closes_descriptors COMMAND lightlab_sandbox_fds_test)
+set_tests_properties(grading.sandbox_closes_descriptors PROPERTIES TIMEOUT 60 LABELS grading)
+
+# The Gradescope flow at emulated /autograder paths: a repository-shaped submission scores 100, a
+# curious one reads nothing of the hidden checks (selfcheck/gradescope_flow.sh; skipped unless root).
+add_test(NAME grading.gradescope_flow
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/selfcheck/gradescope_flow.sh ${LIGHTLAB_REPO_ROOT} $<TARGET_FILE_DIR:lightlab_grade>
+                 $<TARGET_FILE:lightlab_grading_check> ${_out}/gradescope-flow)
+set_tests_properties(grading.gradescope_flow PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77 LABELS grading)
 
 # Twice: as it runs (under root the program runs as nobody and cannot write the file at all), and with
 # --no-privilege-drop, where only the order (results written last) and the process-group kill protect it.

@@ -6,6 +6,7 @@
 //   EXPECTATION: --expect-total N | --expect-full | --expect-all-zero | --expect-loses ID | --expect-zero ID
 //                [--expect-message TEXT]   (the exercise's messages contain TEXT, case-insensitive)
 //   or, for files tests/grade wrote:   --check-json FILE --check-junit FILE --expect-total N
+//       [--secret FILE]... [--expect-visible TEXT]... (no line of FILE, and TEXT, in what a student sees)
 //   or --compare-docs STUBS SOLUTIONS (same doc comments), --check-classroom WORKFLOW (points as the manifest)
 // Exit 0 when every expectation holds; else 1 with the reason and the score table.
 #include <algorithm>
@@ -86,6 +87,39 @@ int checkFiles(const std::string& jsonPath, const std::string& junitPath, double
     return 0;
 }
 
+/// What a Gradescope student reads of results.json: the top-level output and every visible test's.
+std::string visibleText(const nlohmann::json& results) {
+    std::string text = results.value("output", "") + "\n";
+    for (const auto& t : results["tests"])
+        if (t.value("visibility", "") == "visible") text += t.value("name", "") + "\n" + t.value("output", "") + "\n";
+    return text;
+}
+
+/// --secret FILE: no line of FILE (trimmed, 20 characters or more) may appear in the visible text;
+/// --expect-visible TEXT: each must appear there (so that the check above reads the right text).
+int checkVisible(const std::string& jsonPath, const std::vector<std::string>& secrets, const std::vector<std::string>& expected) {
+    std::ifstream in(jsonPath);
+    if (!in) return failWith("no results file " + jsonPath, nullptr);
+    const std::string visible = visibleText(nlohmann::json::parse(in));
+    for (const std::string& text : expected)
+        if (visible.find(text) == std::string::npos) return failWith(jsonPath + ": the visible output does not say \"" + text + "\"", nullptr);
+    for (const std::string& secret : secrets) {
+        std::ifstream file(secret);
+        if (!file) return failWith("cannot read " + secret, nullptr);
+        int lines = 0;
+        for (std::string line; std::getline(file, line);) {
+            const auto first = line.find_first_not_of(" \t"), last = line.find_last_not_of(" \t\r");
+            if (first == std::string::npos || last - first + 1 < 20) continue;
+            ++lines;
+            const std::string trimmed = line.substr(first, last - first + 1);
+            if (visible.find(trimmed) != std::string::npos)
+                return failWith(jsonPath + ": the visible output holds a line of " + secret + ": " + trimmed, nullptr);
+        }
+        std::cout << "none of the " << lines << " lines of " << secret << " is in the visible output\n";
+    }
+    return 0;
+}
+
 /// The doc comment of an exercise file: its last block of `///` lines (the one on the function;
 /// a solution's helpers may carry their own).
 std::string docComment(const std::string& path) {
@@ -152,6 +186,7 @@ int main(int argc, char** argv) {
     GradeOptions options;
     std::string config, expect, expectId, message, jsonPath, junitPath, docsStubs, docsSolutions, classroom;
     double expectTotal = -1;
+    std::vector<std::string> secrets, expectVisible;
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
         auto value = [&] {
@@ -174,6 +209,8 @@ int main(int argc, char** argv) {
         else if (a == "--check-json") jsonPath = value();
         else if (a == "--check-junit") junitPath = value();
         else if (a == "--check-classroom") classroom = value();
+        else if (a == "--secret") secrets.push_back(value());
+        else if (a == "--expect-visible") expectVisible.push_back(value());
         else if (a == "--compare-docs") {
             docsStubs = value();
             docsSolutions = value();
@@ -184,7 +221,10 @@ int main(int argc, char** argv) {
             return 2;
         }
     }
-    if (!jsonPath.empty()) return checkFiles(jsonPath, junitPath, expectTotal);
+    if (!jsonPath.empty()) {
+        const int files = junitPath.empty() ? 0 : checkFiles(jsonPath, junitPath, expectTotal);
+        return files != 0 ? files : checkVisible(jsonPath, secrets, expectVisible);
+    }
 
     const GraderConfig cfg = loadConfig(config);
     const Manifest manifest = loadManifest(cfg.manifest);

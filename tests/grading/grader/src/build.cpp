@@ -2,6 +2,7 @@
 // Each step that fails says why in the student's words; none of them stops the other exercises.
 #include "lightlab_grading/build.hpp"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -198,8 +199,48 @@ std::string compilerIdentity(const GraderConfig& config) {
 
 }  // namespace
 
+namespace {
+
+constexpr uid_t kNobody = 65534;
+
+/// Makes `dir` nobody's (the compiler writes its object there), readable by all.
+void giveToNobody(const fs::path& dir) {
+    chmod(dir.c_str(), 0755);
+    if (chown(dir.c_str(), kNobody, kNobody) != 0) throw std::runtime_error("cannot hand " + dir.string() + " to nobody");
+}
+
+/// Copies the regular files directly in `from` (a submission's folder: its exercise files and the
+/// headers they include), root-owned and read-only, into `to`.
+void copySubmissionFiles(const fs::path& from, const fs::path& to) {
+    constexpr std::uintmax_t kMaxFileBytes = 4u << 20;
+    constexpr int kMaxFiles = 256;
+    int count = 0;
+    for (const auto& entry : fs::directory_iterator(from)) {
+        if (!entry.is_regular_file() || entry.file_size() > kMaxFileBytes || ++count > kMaxFiles) continue;
+        const fs::path target = to / entry.path().filename();
+        fs::copy_file(entry.path(), target, fs::copy_options::overwrite_existing);
+        chmod(target.c_str(), 0644);
+    }
+}
+
+}  // namespace
+
+std::optional<CompileSandbox> prepareCompileSandbox(const GraderConfig& config, const std::string& workDir, bool dropPrivileges) {
+    if (geteuid() != 0 || !dropPrivileges) return std::nullopt;
+    CompileSandbox sandbox;
+    sandbox.root = (fs::path(workDir) / "compile").string();
+    sandbox.includeDir = (fs::path(workDir) / "compile-include").string();
+    fs::create_directories(sandbox.root);
+    chmod(sandbox.root.c_str(), 0755);
+    fs::copy(config.exerciseIncludeDir, sandbox.includeDir, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+    for (const auto& entry : fs::recursive_directory_iterator(sandbox.includeDir))
+        chmod(entry.path().c_str(), entry.is_directory() ? 0755 : 0644);
+    chmod(sandbox.includeDir.c_str(), 0755);
+    return sandbox;
+}
+
 BuildOutcome buildExercise(const GraderConfig& config, const Manifest& manifest, const ExerciseInfo& info,
-                           const std::string& source, const std::string& cacheDir) {
+                           const std::string& source, const std::string& cacheDir, const CompileSandbox* sandbox) {
     const auto start = std::chrono::steady_clock::now();
     BuildOutcome outcome;
     auto finish = [&](BuildOutcome o) {
@@ -257,13 +298,37 @@ BuildOutcome buildExercise(const GraderConfig& config, const Manifest& manifest,
     }
     if (!cached) {
         const std::string tmpObject = uniqueTemp(object), depFile = tmpObject + ".d";
+        // Where the compiler works: the files in place, or (as root) a copy of them compiled as nobody.
+        fs::path compileDir = sourceDir, compileSource = source, compileObject = tmpObject, compileDeps = depFile;
+        fs::path includeDir = config.exerciseIncludeDir;
+        if (sandbox) {
+            compileDir = fs::path(sandbox->root) / info.id;
+            fs::remove_all(compileDir);
+            fs::create_directories(compileDir);
+            copySubmissionFiles(sourceDir, compileDir);
+            giveToNobody(compileDir);
+            compileSource = compileDir / fs::path(source).filename();
+            compileObject = compileDir / "object.o";
+            compileDeps = compileDir / "object.d";
+            includeDir = sandbox->includeDir;
+        }
+        // A path the compiler names, as the file it stands for (the original of a sandbox copy).
+        auto original = [&](const fs::path& path) {
+            if (!sandbox) return path;
+            const fs::path p = fs::weakly_canonical(path);
+            if (isUnder(p, compileDir)) return sourceDir / fs::relative(p, fs::weakly_canonical(compileDir));
+            if (isUnder(p, includeDir)) return fs::path(config.exerciseIncludeDir) / fs::relative(p, fs::weakly_canonical(includeDir));
+            return path;
+        };
         std::vector<std::string> command{config.compiler};
         command.insert(command.end(), config.compileFlags.begin(), config.compileFlags.end());
-        command.insert(command.end(), {"-I" + config.exerciseIncludeDir, "-MD", "-MF", depFile, "-c", source, "-o", tmpObject});
+        command.insert(command.end(), {"-I" + includeDir.string(), "-MD", "-MF", compileDeps.string(), "-c", compileSource.string(),
+                                       "-o", compileObject.string()});
         ProcessLimits limits;
         limits.wallSeconds = kCompileSeconds;
         limits.outputKeepBytes = 256 * 1024;
-        const ProcessResult r = runProcess(command, sourceDir.string(), limits);
+        limits.dropPrivileges = sandbox != nullptr;
+        const ProcessResult r = runProcess(command, compileDir.string(), limits);
         outcome.compilerOutput = r.output;
         if (!r.started || (r.exited && r.exitCode == 127 && !r.startError.empty())) {
             outcome.stage = BuildStage::InternalError;
@@ -279,13 +344,14 @@ BuildOutcome buildExercise(const GraderConfig& config, const Manifest& manifest,
                                          : info.file + " does not compile:\n" + firstLines(r.output, 40);
             return finish(outcome);
         }
+        if (sandbox) fs::copy_file(compileObject, tmpObject, fs::copy_options::overwrite_existing);
         std::string depText;
-        readWholeFile(depFile, depText);
+        readWholeFile(compileDeps.string(), depText);
         std::error_code ignored;
-        fs::remove(depFile, ignored);
+        fs::remove(compileDeps, ignored);
         std::string record;
         for (const std::string& dep : parseDepFile(depText)) {
-            const fs::path depPath = fs::path(sourceDir) / dep;  // relative paths are relative to the compile folder
+            const fs::path depPath = original(compileDir / dep);  // relative paths are relative to the compile folder
             const bool exerciseHeader = isUnder(depPath, config.exerciseIncludeDir);
             if (!exerciseHeader && (looksLikeCoreHeader(dep) || isUnder(depPath, fs::path(config.repoRoot) / "core"))) {
                 fs::remove(tmpObject, ignored);

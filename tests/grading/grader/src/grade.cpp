@@ -139,6 +139,7 @@ struct RunSetup {
     const GradeOptions* options;
     fs::path workDir;
     double timeLimit;
+    const CompileSandbox* sandbox = nullptr;  ///< as root: compile as nobody in a copy (build.hpp)
 };
 
 /// Run one check (a set of cases) in a fresh process and judge it.
@@ -180,8 +181,8 @@ CheckResult runCheck(const RunSetup& setup, const ExerciseInfo& info, const Exer
     ProcessLimits limits;
     limits.wallSeconds = setup.timeLimit;
     limits.cpuSeconds = setup.timeLimit;
-    limits.addressSpaceBytes = std::size_t(2) << 30;
-    limits.fileSizeBytes = std::size_t(64) << 20;
+    limits.addressSpaceBytes = setup.options->checkAddressSpaceBytes;
+    limits.fileSizeBytes = setup.options->checkFileSizeBytes;
     limits.outputLimitBytes = kOutputLimit;
     limits.outputKeepBytes = 8 * 1024;
     limits.dropPrivileges = asNobody;
@@ -339,7 +340,7 @@ ExerciseResult gradeExercise(const RunSetup& setup, const ExerciseInfo& info) {
         failAll("the grader has no checks for " + info.id + " (a grader error: please report it)", "");
         return result;
     }
-    const BuildOutcome build = buildExercise(*setup.config, *setup.manifest, info, result.source, options.cacheDir);
+    const BuildOutcome build = buildExercise(*setup.config, *setup.manifest, info, result.source, options.cacheDir, setup.sandbox);
     result.buildSeconds = build.seconds;
     result.objectFromCache = build.objectFromCache;
     if (build.stage != BuildStage::Ok) {
@@ -404,7 +405,9 @@ GradeReport gradeSubmission(const GraderConfig& config, const Manifest& manifest
     }
     if (geteuid() == 0) chmod(workDir.c_str(), 0755);  // nobody must reach its run folders
 
-    RunSetup setup{&config, &manifest, &options, workDir, options.timeLimitSeconds > 0 ? options.timeLimitSeconds : manifest.timeLimitSeconds};
+    const std::optional<CompileSandbox> sandbox = prepareCompileSandbox(config, workDir.string(), options.dropPrivileges);
+    RunSetup setup{&config, &manifest, &options, workDir, options.timeLimitSeconds > 0 ? options.timeLimitSeconds : manifest.timeLimitSeconds,
+                   sandbox ? &*sandbox : nullptr};
     std::vector<const ExerciseInfo*> todo;
     for (const ExerciseInfo& info : manifest.exercises) {
         if (!options.only.empty() && std::find(options.only.begin(), options.only.end(), info.id) == options.only.end()) continue;

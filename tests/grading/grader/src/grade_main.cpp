@@ -18,6 +18,7 @@
 #include "lightlab_grading/config.hpp"
 #include "lightlab_grading/grade.hpp"
 #include "lightlab_grading/manifest.hpp"
+#include "lightlab_grading/platform_limits.hpp"
 #include "lightlab_grading/reports.hpp"
 
 namespace {
@@ -26,7 +27,9 @@ void usage(std::ostream& out) {
     out << "usage: lightlab_grade [STUDENT_DIR] --config FILE --cache DIR [--json FILE] [--junit FILE]\n"
            "                      [--replace FILE]... [--only exNN]... [--visible-only] [--time-limit SECONDS]\n"
            "                      [--jobs N] [--work DIR] [--keep-work] [--no-details] [--warnings] [--quiet]\n"
-           "                      [--require-full exNN] [--no-privilege-drop] [--note FILE]\n"
+           "                      [--require-full exNN] [--no-privilege-drop] [--note FILE] [--platform NAME]\n"
+           "  --platform NAME  the limits of local (default), github-classroom or gradescope\n"
+           "                   (tests/grading/platforms/limits.json); --jobs overrides its number of jobs\n"
            "  --note FILE   text shown to the student before the scores (which file was taken from where)\n"
            "Normally run through tests/grade, which builds it and passes --config and --cache.\n";
 }
@@ -59,7 +62,8 @@ int main(int argc, char** argv) {
     using namespace lightlab::grading;
     std::vector<std::string> args(argv + 1, argv + argc);
     GradeOptions options;
-    std::string configPath, jsonPath, junitPath, requireFull, notePath;
+    std::string configPath, jsonPath, junitPath, requireFull, notePath, platform = "local";
+    int jobs = 0;
     bool quiet = false;
     TableOptions table;
     for (std::size_t i = 0; i < args.size(); ++i) {
@@ -76,7 +80,7 @@ int main(int argc, char** argv) {
         else if (a == "--only") options.only.push_back(value());
         else if (a == "--visible-only") options.visibleOnly = true;
         else if (a == "--time-limit") options.timeLimitSeconds = seconds(a, value());
-        else if (a == "--jobs") options.jobs = wholeNumber(a, value(), 1, 256);
+        else if (a == "--jobs") jobs = wholeNumber(a, value(), 1, 256);
         else if (a == "--work") options.workDir = value();
         else if (a == "--keep-work") options.keepWorkDir = true;
         else if (a == "--no-details") table.details = false;
@@ -85,6 +89,7 @@ int main(int argc, char** argv) {
         else if (a == "--require-full") requireFull = value();
         else if (a == "--no-privilege-drop") options.dropPrivileges = false;
         else if (a == "--note") notePath = value();
+        else if (a == "--platform") platform = value();
         else if (a == "-h" || a == "--help") {
             usage(std::cout);
             return 0;
@@ -100,6 +105,16 @@ int main(int argc, char** argv) {
     if (options.cacheDir.empty()) usageError("--cache DIR is missing");
     try {
         const GraderConfig config = loadConfig(configPath);
+        const std::string limitsFile = (std::filesystem::path(config.repoRoot) / "tests/grading/platforms/limits.json").string();
+        PlatformLimits limits;
+        try {
+            limits = loadPlatformLimits(limitsFile, platform);
+        } catch (const std::invalid_argument& e) {
+            usageError(std::string("--platform: ") + e.what());
+        }
+        options.jobs = jobs > 0 ? jobs : limits.jobs;
+        options.checkAddressSpaceBytes = limits.checkAddressSpaceBytes;
+        options.checkFileSizeBytes = limits.checkFileSizeBytes;
         const Manifest manifest = loadManifest(config.manifest);
         if (options.studentDir.empty()) options.studentDir = (std::filesystem::path(config.repoRoot) / "exercises").string();
         if (!std::filesystem::is_directory(options.studentDir)) {

@@ -2,6 +2,8 @@
 // and a kill of the whole process group at the end, so that no child of the student's code lingers.
 #include "lightlab_grading/process.hpp"
 
+#include "lightlab_grading/close_descriptors.hpp"
+
 #include <fcntl.h>
 #include <grp.h>
 #include <poll.h>
@@ -21,12 +23,25 @@ namespace lightlab::grading {
 
 namespace {
 
-void setLimit(int resource, rlim_t value) {
+/// Lowers a limit to `value` (or keeps a hard limit that is already lower: an unprivileged process
+/// may not raise it).
+bool setLimit(int resource, rlim_t value) {
     struct rlimit limit;
+    if (getrlimit(resource, &limit) == 0 && limit.rlim_max != RLIM_INFINITY && limit.rlim_max < value) value = limit.rlim_max;
     limit.rlim_cur = value;
     limit.rlim_max = value;
-    setrlimit(resource, &limit);
+    return setrlimit(resource, &limit) == 0;
 }
+
+constexpr char kSandboxFailed[] = "lightlab sandbox: could not set up the program's process: ";
+
+/// In the child, after fork: says which step failed (on the captured output) and ends the child
+/// without running the program.
+[[noreturn]] void sandboxFailed(const char* step, std::size_t length) {
+    if (write(1, kSandboxFailed, sizeof kSandboxFailed - 1) >= 0 && write(1, step, length) >= 0) {}
+    _exit(125);
+}
+#define LIGHTLAB_SANDBOX_FAILED(step) sandboxFailed(step "\n", sizeof(step))
 
 }  // namespace
 
@@ -84,6 +99,7 @@ ProcessResult runProcess(const std::vector<std::string>& argv, const std::string
     args.push_back(nullptr);
     const char* env[] = {"PATH=/usr/local/bin:/usr/bin:/bin", "LC_ALL=C", "LANG=C", nullptr};
     const bool dropPrivileges = limits.dropPrivileges && geteuid() == 0;
+    const rlim_t descriptorLimit = noFileLimit();
 
     std::unique_lock startLock(processStartMutex());
     int pipeFds[2];
@@ -102,20 +118,21 @@ ProcessResult runProcess(const std::vector<std::string>& argv, const std::string
     if (pid == 0) {
         setpgid(0, 0);
         const int devNull = open("/dev/null", O_RDONLY);
-        if (devNull >= 0) dup2(devNull, 0);
-        dup2(pipeFds[1], 1);
-        dup2(pipeFds[1], 2);
-        close_range(3, ~0u, 0);  // nothing of the grader's reaches the program
-        if (!workDir.empty() && chdir(workDir.c_str()) != 0) _exit(126);
-        setLimit(RLIMIT_CORE, 0);
-        if (limits.cpuSeconds > 0) setLimit(RLIMIT_CPU, rlim_t(limits.cpuSeconds + 0.999));
-        if (limits.addressSpaceBytes > 0) setLimit(RLIMIT_AS, rlim_t(limits.addressSpaceBytes));
-        if (limits.fileSizeBytes > 0) setLimit(RLIMIT_FSIZE, rlim_t(limits.fileSizeBytes));
+        if (devNull < 0 || dup2(devNull, 0) != 0) _exit(125);
+        if (dup2(pipeFds[1], 1) != 1 || dup2(pipeFds[1], 2) != 2) _exit(125);
+        // Nothing of the grader's reaches the program; if no way of closing worked, it does not run.
+        if (!closeDescriptorsFrom(3, descriptorLimit)) LIGHTLAB_SANDBOX_FAILED("closing the grader's file descriptors");
+        if (!workDir.empty() && chdir(workDir.c_str()) != 0) LIGHTLAB_SANDBOX_FAILED("chdir to its folder");
+        bool limited = setLimit(RLIMIT_CORE, 0);
+        if (limits.cpuSeconds > 0) limited = setLimit(RLIMIT_CPU, rlim_t(limits.cpuSeconds + 0.999)) && limited;
+        if (limits.addressSpaceBytes > 0) limited = setLimit(RLIMIT_AS, rlim_t(limits.addressSpaceBytes)) && limited;
+        if (limits.fileSizeBytes > 0) limited = setLimit(RLIMIT_FSIZE, rlim_t(limits.fileSizeBytes)) && limited;
+        if (!limited) LIGHTLAB_SANDBOX_FAILED("setrlimit");
         if (dropPrivileges) {
             // Under a root autograder (Gradescope) the student's code runs as nobody: it cannot
             // write the results file, the grader, or anything else outside its own folder.
-            setLimit(RLIMIT_NPROC, 64);
-            if (setgroups(0, nullptr) != 0 || setgid(65534) != 0 || setuid(65534) != 0) _exit(125);
+            if (!setLimit(RLIMIT_NPROC, 64)) LIGHTLAB_SANDBOX_FAILED("setrlimit RLIMIT_NPROC");
+            if (setgroups(0, nullptr) != 0 || setgid(65534) != 0 || setuid(65534) != 0) LIGHTLAB_SANDBOX_FAILED("becoming nobody");
         }
         execve(args[0], args.data(), const_cast<char* const*>(env));
         _exit(127);
@@ -183,6 +200,8 @@ ProcessResult runProcess(const std::vector<std::string>& argv, const std::string
         result.signal = WTERMSIG(status);
     }
     if (result.exited && result.exitCode == 127 && result.outputBytes == 0) result.startError = "could not execute " + argv[0];
+    if (result.exited && result.exitCode == 125 && result.output.rfind(kSandboxFailed, 0) == 0)
+        result.startError = result.output.substr(0, result.output.find('\n'));
     return result;
 }
 

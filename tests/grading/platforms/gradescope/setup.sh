@@ -30,3 +30,6 @@ fi
 cd "$root/source"
 LIGHTLAB_GRADE_BUILD="$root/build-grade" tests/grade --help > /dev/null
 echo "setup.sh: the grader is built in $root/build-grade"
+# The hidden checks stay hidden: source/ and build-grade/ become root's alone; the grader compiles
+# and runs each submission as nobody in folders of its own.
+$sudo tests/grading/platforms/gradescope/lock-autograder "$root"

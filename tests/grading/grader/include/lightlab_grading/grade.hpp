@@ -2,6 +2,7 @@
 /// \file grade.hpp
 /// Grading a submission: for every exercise, build its program, run each of its checks in a
 /// process of its own, and judge the report. Nothing one exercise does affects another's points.
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -57,7 +58,9 @@ struct GradeOptions {
     std::vector<std::string> only;          ///< exercise ids to grade; empty = all
     bool visibleOnly = false;
     double timeLimitSeconds = 0;            ///< per check run; 0 = the manifest's
-    int jobs = 2;
+    int jobs = 2;                           ///< checks at once (tests/grade: the platform's, or --jobs)
+    std::size_t checkAddressSpaceBytes = std::size_t(2) << 30;  ///< RLIMIT_AS of each exercise program
+    std::size_t checkFileSizeBytes = std::size_t(64) << 20;     ///< RLIMIT_FSIZE of each exercise program
     std::string cacheDir;                   ///< compiled objects and programs, kept between runs
     std::string workDir;                    ///< inputs and reports; empty = a fresh folder under $TMPDIR
     bool keepWorkDir = false;
