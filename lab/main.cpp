@@ -1,5 +1,5 @@
 // lightlab: one program. With a subcommand it works headless (render, shade, check, presets, bench);
-// without one it opens the lab (docs/design.md#the-lightlab-program). Every command keeps one exit-code
+// without one it opens the lab (README.md, "The `lightlab` command"). Every command keeps one exit-code
 // contract (commands/usage.hpp): 0 success, 1 bad input, 2 wrong usage; `--help` on stdout, exit 0.
 #include <exception>
 #include <iostream>

@@ -1,6 +1,6 @@
 // lightlab shade SCENE.json --pixel X,Y
 // lightlab shade SCENE.json --at X,Y,Z --normal X,Y,Z [--object NAME]
-// Prints every vector and term of the explained double path as JSON (DESIGN section 5).
+// Prints every vector and term of the explained double path as JSON (README.md, "The `lightlab` command").
 #include <iostream>
 
 #include "command_line.hpp"

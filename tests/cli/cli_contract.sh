@@ -132,6 +132,7 @@ if [ -n "$tools" ]; then
     expect 2 usage "$grade" --tools "$tools" --time-limit -1
     expect 2 usage "$grade" --tools "$tools" --json
     expect 2 usage "$grade" --tools "$tools" --frobnicate
+    expect 2 usage "$grade" --tools "$tools" --platform nope
     expect 1 input "$grade" --tools "$tools" "$scratch/no-such-folder"
 fi
 expect 2 usage "$grade" --tools

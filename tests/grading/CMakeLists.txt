@@ -1,4 +1,4 @@
-# The graders (issue 4, docs/grading.md) and the checks of the checks, all in ctest:
+# The graders (docs/grading.md) and the checks of the checks, all in ctest:
 #   grading.solutions_full_score      tests/grade's engine on solutions/: 100 / 100
 #   grading.stubs_score_zero          on the stubs: 0, each "not implemented yet", the grader does not fail
 #   grading.wrong.*                   each deliberately wrong file loses points in its own exercise only,
@@ -61,7 +61,7 @@ endforeach()
 
 # (The export test greps for a hidden seed and a line of the ex12 solution, split in two quoted halves
 # so that this file itself does not match.)
-# The command of DESIGN section 4, end to end, with this build's grader (no second build of core).
+# The tests/grade command end to end, with this build's grader (no second build of core).
 set(_out ${CMAKE_BINARY_DIR}/grading-out)
 add_test(NAME grading.tests_grade_script
          COMMAND bash -c "rm -f '${_out}/results.json' '${_out}/junit.xml' && \
@@ -126,7 +126,9 @@ test -f '${_handout}/exercises/ex01_lambert.cpp' && test -f '${_handout}/tests/g
 test -f '${_handout}/.github/workflows/classroom.yml' && test ! -e '${_handout}/solutions' && \
 test ! -e '${_handout}/tests/grading/hidden' && test ! -e '${_handout}/tests/grading/submissions' && \
 ! grep -rlq -e '51ED''5EED' -e 'std::log(std::cos(half''Width' '${_handout}' && \
-echo 'the handout is complete and holds neither the hidden seeds nor the solutions'")
+grep -q 'tests/grade --only ex04' '${_handout}/README.md' && \
+! grep -q -e 'solutions/' -e 'make-autograder-zip' -e 'lightlab bench' -e 'export-handout' '${_handout}/README.md' && \
+echo 'the handout is complete, holds neither the hidden seeds nor the solutions, and has the students README'")
 set_tests_properties(grading.export_handout PROPERTIES TIMEOUT 120 LABELS grading)
 
 # Student mode's bridge with three sets of exercise files (student_mode/student_mode_tests.cpp, compiled

@@ -161,7 +161,12 @@ int checkClassroom(const Manifest& manifest, const std::string& path) {
     if (!in) return failWith("cannot read " + path, nullptr);
     std::string line, current;
     std::map<std::string, double> points;
+    int lineNumber = 0;
     while (std::getline(in, line)) {
+        ++lineNumber;
+        // A step's failure must show: `|| true` would hide a grader that did not build (exit 3).
+        if (line.find("run:") != std::string::npos && (line.find("|| true") != std::string::npos || line.find("|| :") != std::string::npos))
+            return failWith(path + ": line " + std::to_string(lineNumber) + " hides a failed step: " + line, nullptr);
         const std::size_t only = line.find("--only ");
         if (only != std::string::npos) current = line.substr(only + 7, 4);
         const std::size_t score = line.find("max-score:");

@@ -1,4 +1,4 @@
-// lightlab_grade: the grader program behind tests/grade (DESIGN section 4). See docs/grading.md.
+// lightlab_grade: the grader program behind tests/grade. See docs/grading.md.
 // Exit status: 0 whenever grading ran, whatever the score; 1 for bad input (STUDENT_DIR or a --replace
 // file that does not exist); 2 for a wrong command line (usage on stderr); 3 when the grader itself
 // failed (no configuration, no compiler). With --require-full ID it is 1 unless ID got all its points

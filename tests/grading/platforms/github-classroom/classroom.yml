@@ -26,8 +26,10 @@ jobs:
           sudo apt-get update -q
           sudo apt-get install -y -q --no-install-recommends build-essential cmake pkg-config \
             libglm-dev nlohmann-json3-dev libstb-dev libhwy-dev
+      # tests/grade exits 0 whatever the score, and 3 when the grader itself did not build: then this
+      # step fails visibly, instead of every exercise's step scoring 0 as if the code were wrong.
       - name: Build the grader and show the score table
-        run: tests/grade --no-details || true
+        run: tests/grade --no-details
       - name: "ex01 Lambert diffuse"
         id: ex01
         uses: classroom-resources/autograding-command-grader@v1
