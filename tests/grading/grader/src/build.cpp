@@ -216,7 +216,8 @@ void copySubmissionFiles(const fs::path& from, const fs::path& to) {
     constexpr int kMaxFiles = 256;
     int count = 0;
     for (const auto& entry : fs::directory_iterator(from)) {
-        if (!entry.is_regular_file() || entry.file_size() > kMaxFileBytes || ++count > kMaxFiles) continue;
+        // A link is not followed: root would read what it points to on the student's behalf.
+        if (entry.is_symlink() || !entry.is_regular_file() || entry.file_size() > kMaxFileBytes || ++count > kMaxFiles) continue;
         const fs::path target = to / entry.path().filename();
         fs::copy_file(entry.path(), target, fs::copy_options::overwrite_existing);
         chmod(target.c_str(), 0644);
