@@ -12,7 +12,8 @@ PACKAGES=(build-essential cmake pkg-config git
           libglm-dev nlohmann-json3-dev libstb-dev libhwy-dev
           libsfml-dev libimgui-dev libgl1-mesa-dri fonts-dejavu-core
           catch2 xvfb xauth clang libclang-rt-14-dev clang-format ccache
-          colord-data)  # the CIE tables (colour-matching functions, illuminants, test-colour samples)
+          colord-data    # the CIE tables (colour-matching functions, illuminants, test-colour samples)
+          libxml2-utils) # xmllint: the JUnit report against tests/grading/junit/ant-junit.xsd
 
 deps() {
     local missing=()

@@ -9,6 +9,7 @@ file(GLOB LIGHTLAB_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 add_library(lightlab_commands STATIC ${LIGHTLAB_COMMAND_SOURCES})
 target_include_directories(lightlab_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lightlab_commands PUBLIC lightlab::core)
+target_compile_definitions(lightlab_commands PRIVATE LIGHTLAB_VERSION="${LightLab_VERSION}")  # `lightlab --version`
 
 add_subdirectory(student)
 
