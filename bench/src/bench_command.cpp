@@ -252,7 +252,7 @@ void measureScene(const BenchScene& bs, const Options& o, Report& report, Progre
         renderer.setGeometry(hits);
         const double prepareSeconds = secondsSince(p0);
         t = timeFrames([&] { renderer.shadeRgba8(scene, Term::Total, rgba); }, budget.fastSamples, budget.fastSampleSeconds);
-        const fast::FrameStats stats = renderer.lastFrame();
+        const fast::FrameReport stats = renderer.lastFrame();
         renderer.shadeLinear(scene, Term::Total, linear);
         const std::size_t k = row("fast", v.name, stats.simdTarget, stats.threads, t, linear, rgba);
         Row& r = report.rows[k];

@@ -131,7 +131,7 @@ TEST_CASE("the kernels' integer powers are repeated squaring, accurate to float 
     for (const std::string& target : targetsToTest()) {
         for (std::uint32_t n : {1u, 2u, 3u, 7u, 16u, 20u, 32u, 187u, 1000u, 4096u}) {
             kernel::Power p;
-            p.kind = kernel::PowerKind::Integer;
+            p.method = PowerMethod::Integer;
             p.n = n;
             const auto out = evaluate(target, p, xs);
             for (std::size_t i = 0; i < xs.size(); ++i) {
@@ -150,7 +150,7 @@ TEST_CASE("exp/log powers (fractional exponents, exact variant) are accurate to 
     for (const std::string& target : targetsToTest()) {
         for (float p : {0.3f, 1.0f, 2.5f, 16.25f, 32.5f, 117.7f}) {
             kernel::Power power;
-            power.kind = kernel::PowerKind::General;
+            power.method = PowerMethod::General;
             power.p = p;
             const auto out = evaluate(target, power, xs);
             for (std::size_t i = 0; i < xs.size(); ++i) {
@@ -168,7 +168,7 @@ TEST_CASE("fast-pow: exp2/log2 polynomials within the stated relative error", "[
     for (const std::string& target : targetsToTest()) {
         for (float p : {0.3f, 1.0f, 2.5f, 16.0f, 32.0f, 32.5f, 117.7f, 1000.0f}) {
             kernel::Power power;
-            power.kind = kernel::PowerKind::Polynomial;
+            power.method = PowerMethod::Polynomial;
             power.p = p;
             const auto out = evaluate(target, power, xs);
             double worst = 0;
@@ -189,7 +189,7 @@ TEST_CASE("Schlick's substitute is x / (n - n x + x), and its lobe differs from 
     for (const std::string& target : targetsToTest()) {
         for (float n : {1.0f, 8.0f, 32.0f, 200.0f}) {
             kernel::Power power;
-            power.kind = kernel::PowerKind::Schlick;
+            power.method = PowerMethod::Schlick;
             power.schlickN = n;
             const auto out = evaluate(target, power, xs);
             for (std::size_t i = 0; i < xs.size(); ++i) {

@@ -1,5 +1,5 @@
-// `lightlab bench` as scripts use it (DESIGN section 4): the CSV's contract columns, one row per
-// scene, path and variant, the exact variant named "exact", and the pictures written. Run with
+// `lightlab bench` as scripts use it (the CSV contract is in docs/design.md): the contract columns,
+// one row per scene, path and variant, the exact variant named "exact", and the pictures written. Run with
 // --smoke (tiny images): this checks the pipeline, never a speed.
 #include <catch2/catch.hpp>
 

@@ -44,12 +44,12 @@ TEST_CASE("S1's plan: integer power by squaring, one directional, four point, tw
     CHECK(!plan.viewerAtInfinity);
     CHECK(plan.cullTiles);
     CHECK(plan.materials.at(0).specular);
-    CHECK(plan.materials.at(0).specularPower.kind == PowerPlan::Kind::Integer);
+    CHECK(plan.materials.at(0).specularPower.method == PowerMethod::Integer);
     CHECK(plan.count(LightPath::Directional) == 1);  // local viewer: e per pixel, so no constant h
     CHECK(plan.count(LightPath::Point) == 4);
     CHECK(plan.count(LightPath::Spot) == 2);
     for (const LightPlan& l : plan.lights)
-        if (l.path == LightPath::Spot) CHECK(l.spotPower.kind == PowerPlan::Kind::Integer);
+        if (l.path == LightPath::Spot) CHECK(l.spotPower.method == PowerMethod::Integer);
     CHECK(!plan.describe(scene).empty());
 }
 
@@ -110,7 +110,7 @@ TEST_CASE("fractional exponents use exp/log, integer ones repeated squaring, 0 i
     for (double q : {0.0, 1.0, 32.0, 32.5}) {
         scene.objects[0].material.shininess = q;
         const PowerPlan p = makeShadingPlan(scene, Term::Total, {}).materials[0].specularPower;
-        CHECK(p.kind == (q == 0 ? PowerPlan::Kind::One : q == 32.5 ? PowerPlan::Kind::General : PowerPlan::Kind::Integer));
+        CHECK(p.method == (q == 0 ? PowerMethod::One : q == 32.5 ? PowerMethod::General : PowerMethod::Integer));
         CHECK(planVsGeneral(scene, 64, 64) <= 1e-5);
     }
 }

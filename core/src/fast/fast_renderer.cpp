@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
 #include <stdexcept>
 
 #include "kernel_interface.hpp"
@@ -77,10 +78,10 @@ struct FastRenderer::Impl {
     }
 
     /// Shade one span into the worker's r, g, b (linear, before the display step), or, when
-    /// displayMode ≥ 0 and nothing is to be added after the SIMD kernel, straight into its packed
+    /// `display` is given and nothing is to be added after the SIMD kernel, straight into its packed
     /// RGBA (s.packedReady); a whole tile inside an object then goes into `image` itself, when the
     /// frame has one (s.packedInImage: the copy, 4 MB a frame for S1, is spared).
-    void shadeSpan(const Scene& scene, const Span& span, Scratch& s, int displayMode, std::uint8_t* image) {
+    void shadeSpan(const Scene& scene, const Span& span, Scratch& s, std::optional<DisplayMode> display, std::uint8_t* image) {
         const std::size_t n = std::max<std::size_t>(span.paddedCount, 1);
         if (s.r.size() < n) {
             s.r.resize(n);
@@ -94,7 +95,7 @@ struct FastRenderer::Impl {
             s.scalarPixelLights += shadeSpanScalar(scene, plan, *hitsInUse, geometry, span, s.r.data(), s.g.data(), s.b.data());
             return;
         }
-        kernel::Span& k = s.work.kernel;
+        kernel::SpanJob& k = s.work.kernel;
         k.count = span.paddedCount;
         k.x = geometry.x.data() + span.begin;
         k.y = geometry.y.data() + span.begin;
@@ -105,7 +106,7 @@ struct FastRenderer::Impl {
         k.outR = s.r.data();
         k.outG = s.g.data();
         k.outB = s.b.data();
-        s.packedReady = displayMode >= 0 && s.work.scalarLights.empty();
+        s.packedReady = display.has_value() && s.work.scalarLights.empty();
         k.packed = s.packedReady ? s.packed.data() : nullptr;
         s.packedInImage = s.packedReady && image != nullptr && span.wholeRows;
         if (s.packedInImage) {
@@ -113,7 +114,7 @@ struct FastRenderer::Impl {
             k.packedStride = std::uint32_t(geometry.width);
             k.packedRowShift = std::uint32_t(std::countr_zero(unsigned(geometry.tileSize)));
         }
-        k.displayMode = displayMode;
+        if (display) k.display = *display;
         kernel::shadeSpan(target, k);
         s.shaded += s.work.lights.size();
         s.culled += std::size_t(s.work.culled);
@@ -125,7 +126,7 @@ struct FastRenderer::Impl {
     /// such as writing the background) and every span, each followed by output(span, scratch).
     /// `image`: shadeRgba8's RGBA image, which whole tiles are written into directly (else nullptr).
     template <class Extra, class Output>
-    void frame(const Scene& scene, Term term, const FastOptions& options, FrameStats& stats, int displayMode,
+    void frame(const Scene& scene, Term term, const FastOptions& options, FrameReport& stats, std::optional<DisplayMode> display,
                std::uint8_t* image, std::size_t extraTasks, Extra&& extra, Output&& output) {
         if (!hasGeometry) throw std::logic_error("FastRenderer: no geometry (call setGeometry first)");
         if (scene.objects.empty() && geometry.coveredPixels > 0)
@@ -144,7 +145,7 @@ struct FastRenderer::Impl {
             if (i < extraTasks) return extra(i);
             const Span& span = geometry.spans[i - extraTasks];
             Scratch& s = scratch[worker];
-            shadeSpan(scene, span, s, displayMode, image);
+            shadeSpan(scene, span, s, display, image);
             output(span, s);
         });
         stats.shadeSeconds = secondsSince(t1);
@@ -188,7 +189,7 @@ void FastRenderer::shadeLinear(const Scene& scene, Term term, std::vector<Color>
     out.resize(std::size_t(g.width) * std::size_t(g.height));
     for (const PixelRun& run : g.backgroundRuns)
         std::fill_n(out.begin() + run.imageIndex, run.length, scene.background);
-    impl_->frame(scene, term, options_, stats_, -1, nullptr, 0, [](std::size_t) {}, [&](const Span& span, const Scratch& s) {
+    impl_->frame(scene, term, options_, stats_, std::nullopt, nullptr, 0, [](std::size_t) {}, [&](const Span& span, const Scratch& s) {
         std::uint32_t k = 0;
         for (std::uint32_t r = 0; r < span.runCount; ++r) {
             const PixelRun& run = g.runs[span.firstRun + r];
@@ -219,11 +220,10 @@ void FastRenderer::shadeRgba8(const Scene& scene, Term term, std::vector<std::ui
             std::memcpy(image + 4 * std::size_t(run.imageIndex), row.data(), std::size_t(run.length) * 4);
         }
     };
-    const int displayMode = scene.display == DisplayMode::PreserveHue ? 1 : 0;
-    impl_->frame(scene, term, options_, stats_, displayMode, image, backgroundTasks, background, [&](const Span& span, Scratch& s) {
+    impl_->frame(scene, term, options_, stats_, scene.display, image, backgroundTasks, background, [&](const Span& span, Scratch& s) {
         if (s.packedInImage) return;
         if (!s.packedReady)
-            kernel::finishRgba8(impl_->target, s.r.data(), s.g.data(), s.b.data(), span.paddedCount, displayMode,
+            kernel::finishRgba8(impl_->target, s.r.data(), s.g.data(), s.b.data(), span.paddedCount, scene.display,
                                 s.packed.data());
         std::uint32_t k = 0;
         for (std::uint32_t r = 0; r < span.runCount; ++r) {

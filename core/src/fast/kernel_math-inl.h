@@ -1,5 +1,5 @@
 // Per-target math of the fast path's kernels: powers, reciprocals, dot products (Google Highway).
-// Included by shade_kernel.cpp once per instruction set; the guard toggles with HWY_TARGET_TOGGLE
+// Included by shade_kernel.cpp (through the kernel_*-inl.h headers) once per instruction set; the guard toggles with HWY_TARGET_TOGGLE
 // as Highway's -inl.h convention requires.
 #if defined(LIGHTLAB_FAST_KERNEL_MATH_INL_H_) == defined(HWY_TARGET_TOGGLE)
 #ifdef LIGHTLAB_FAST_KERNEL_MATH_INL_H_
@@ -36,7 +36,7 @@ HWY_INLINE VF Dot3(VF ax, VF ay, VF az, const float* b) {
     return hn::MulAdd(az, hn::Set(d, b[2]), hn::MulAdd(ay, hn::Set(d, b[1]), hn::Mul(ax, hn::Set(d, b[0]))));
 }
 
-/// A cosine clamped to [0, 1]: the seed's max(0, ·), and the upper clamp undoes rounding (1 + 6e-8)
+/// A cosine clamped to [0, 1]: max(0, ·) (E2), and the upper clamp undoes rounding (1 + 6e-8)
 /// that a large exponent would amplify (core's clampedCosine).
 HWY_INLINE VF ClampCosine(VF c) {
     const DF d;
@@ -177,30 +177,29 @@ HWY_INLINE VF Exp2Polynomial(VF y) {
     return hn::IfThenZeroElse(hn::Lt(y, hn::Set(d, -126.0f)), hn::Mul(p, scale));
 }
 
-/// base^(power) for base in [0, 1] as the plan asks (kernel_interface.hpp, PowerKind).
+/// base^(power) for base in [0, 1] as the plan asks (PowerMethod; exponent 0 gives 1, E17).
 template <bool kApproximate>
 HWY_INLINE VF RaisePower(VF base, const Power& power) {
     const DF d;
-    switch (power.kind) {
-        case PowerKind::One:
+    switch (power.method) {
+        case PowerMethod::One:
             return hn::Set(d, 1.0f);
-        case PowerKind::Integer:
+        case PowerMethod::Integer:
+            if (power.sqrtOfBase) return PowUint(SquareRoot<kApproximate>(base), power.n);
             return PowUint(base, power.n);
-        case PowerKind::IntegerOfSqrt:
-            return PowUint(SquareRoot<kApproximate>(base), power.n);
-        case PowerKind::General: {
+        case PowerMethod::General: {
             // exp(p · log x); x = 0 gives 0 (p > 0 here); the argument is kept above −104, where exp
             // is already below float's smallest normal.
             const VF arg = hn::Max(hn::Mul(hn::Set(d, power.p), hn::Log(d, base)), hn::Set(d, -104.0f));
             return hn::IfThenElseZero(hn::Gt(base, hn::Zero(d)), hn::Exp(d, arg));
         }
-        case PowerKind::Polynomial: {
+        case PowerMethod::Polynomial: {
             const VF arg = hn::Mul(hn::Set(d, power.p), Log2Polynomial(base));
             return hn::IfThenElseZero(hn::Gt(base, hn::Zero(d)), Exp2Polynomial(arg));
         }
-        case PowerKind::Schlick: {
+        case PowerMethod::Schlick: {
             // Schlick (1994): x^n ≈ x / (n − n x + x), one division instead of a power.
-            const VF x = power.sqrtBase ? SquareRoot<kApproximate>(base) : base;
+            const VF x = power.sqrtOfBase ? SquareRoot<kApproximate>(base) : base;
             const VF n = hn::Set(d, power.schlickN);
             const VF denominator = hn::MulAdd(x, hn::Set(d, 1.0f - power.schlickN), n);
             return hn::Mul(x, Reciprocal<kApproximate>(denominator));
@@ -227,7 +226,7 @@ template <bool kApproximate, class F>
 HWY_INLINE void WithPower(const Power& power, const F& f) {
 #define LIGHTLAB_POW_CASE(K) \
     case K: return f(PowConstOp<K>());
-    if (power.kind == PowerKind::Integer) {
+    if (power.method == PowerMethod::Integer && !power.sqrtOfBase) {
         switch (power.n) {
             LIGHTLAB_POW_CASE(1) LIGHTLAB_POW_CASE(2) LIGHTLAB_POW_CASE(3) LIGHTLAB_POW_CASE(4) LIGHTLAB_POW_CASE(5)
             LIGHTLAB_POW_CASE(6) LIGHTLAB_POW_CASE(7) LIGHTLAB_POW_CASE(8) LIGHTLAB_POW_CASE(10) LIGHTLAB_POW_CASE(12)

@@ -20,10 +20,10 @@ PowerPlan powerFor(double p, const FastOptions& options, bool specular) {
     PowerPlan plan;
     plan.exponent = p;
     if (!(p > 0)) return plan;  // One
-    if (specular && options.approx.schlickSpecular) plan.kind = PowerPlan::Kind::Schlick;
-    else if (options.approx.polynomialPow) plan.kind = PowerPlan::Kind::Polynomial;
-    else if (options.planSkips && isInteger(p)) plan.kind = PowerPlan::Kind::Integer;  // repeated squaring
-    else plan.kind = PowerPlan::Kind::General;
+    if (specular && options.approx.schlickSpecular) plan.method = PowerMethod::Schlick;
+    else if (options.approx.polynomialPow) plan.method = PowerMethod::Polynomial;
+    else if (options.planSkips && isInteger(p)) plan.method = PowerMethod::Integer;  // repeated squaring
+    else plan.method = PowerMethod::General;
     return plan;
 }
 
@@ -84,7 +84,7 @@ ShadingPlan makeShadingPlan(const Scene& scene, Term term, const FastOptions& op
                            if (skips && isBlack(d.intensity)) return;
                            lp.path = LightPath::Directional;
                            // Light and eye both at infinity: h = (l + e)/|l + e| is the same everywhere
-                           // (the lecture's remark). |l + e| ≈ 0 (l = −e) has no such h: per pixel then.
+                           // (E25). |l + e| ≈ 0 (l = −e) has no such h: per pixel then.
                            const Vec3 sum = d.direction + plan.fixedEye;
                            if (skips && plan.viewerAtInfinity && glm::dot(sum, sum) > 1e-12) {
                                lp.path = LightPath::DirectionalConstH;
@@ -136,7 +136,7 @@ std::vector<std::string> ShadingPlan::describe(const Scene& scene) const {
                                                                    : std::string("r_s = 0")));
         } else if (m.scalarOnly) {
             say("object " + name + " shaded by core's scalar code: exponent above " + std::to_string(int(kMaxFloatExponent)));
-        } else if (m.specularPower.kind == PowerPlan::Kind::Integer) {
+        } else if (m.specularPower.method == PowerMethod::Integer) {
             std::ostringstream os;
             os << "specular power of " << name << ": integer exponent " << m.specularPower.exponent << ", repeated squaring";
             say(os.str());

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 namespace lightlab::fast {
 
@@ -52,20 +53,20 @@ bool outsideCone(const SpotLight& s, const Span& span) {
     return maxAxisW < bound - margin;
 }
 
-float f(double v) { return float(v); }
+/// The kernel's floats: a double rounded to the nearest float.
+float toFloat(double v) { return float(v); }
 
-/// kernel::Light::cosCutoff values: no cone test at all, and a test that every direction passes
-/// (cos α ≥ −1.01 holds even with float's rounding of cos α ≈ −1).
-constexpr float kNoCone = -2.0f;
+/// The cone the general plan tests where the scene has none (a point light, a spot with a cutoff of
+/// 180°): cos α ≥ −1.01 holds for every direction, even with float's rounding of cos α ≈ −1.
 constexpr float kConeContainingEverything = -1.01f;
 
-void setColors(kernel::Light& k, const Color& intensity, const ShadingPlan& plan, const MaterialPlan& mp,
+void setColors(kernel::SpanLight& k, const Color& intensity, const ShadingPlan& plan, const MaterialPlan& mp,
                const Material& material) {
     const Color diffuse = plan.diffuse ? intensity * material.diffuse : Color(0, 0, 0);
     const Color specular = mp.specular ? intensity * material.specular : Color(0, 0, 0);
     for (int c = 0; c < 3; ++c) {
-        k.diffuseColor[c] = f(diffuse[c]);
-        k.specularColor[c] = f(specular[c]);
+        k.diffuseColor[c] = toFloat(diffuse[c]);
+        k.specularColor[c] = toFloat(specular[c]);
     }
 }
 
@@ -108,54 +109,25 @@ constexpr double kMaxKernelSum = 1e37;
 
 }  // namespace
 
-bool lightCannotReach(const Light& light, const Span& span) {
-    return std::visit(Overloaded{
-                          [&](const DirectionalLight& d) {
-                              double most = 0;
-                              for (int i = 0; i < 3; ++i)
-                                  most += maxProduct(span.normalMin[i], span.normalMax[i], d.direction[i], d.direction[i]);
-                              return most <= 0;  // behind every pixel: n·l ≤ 0
-                          },
-                          [&](const PointLight& p) { return maxNDotToward(p.position, span) <= 0; },
-                          [&](const SpotLight& s) { return maxNDotToward(s.position, span) <= 0 || outsideCone(s, span); },
-                          [&](const auto&) { return false; },
-                      },
-                      light.kind);
-}
-
 kernel::Power kernelPower(const PowerPlan& plan, bool ofSquare) {
     kernel::Power k;
+    k.method = plan.method;
     const double p = plan.exponent;
-    switch (plan.kind) {
-        case PowerPlan::Kind::One:
-            k.kind = kernel::PowerKind::One;
+    switch (plan.method) {
+        case PowerMethod::One:
             break;
-        case PowerPlan::Kind::Integer: {
-            const auto n = std::uint32_t(p);
-            if (!ofSquare) {
-                k.kind = kernel::PowerKind::Integer;
-                k.n = n;
-            } else if (n % 2 == 0) {
-                k.kind = kernel::PowerKind::Integer;  // (n·h)^q = ((n·h)²)^(q/2)
-                k.n = n / 2;
-            } else {
-                k.kind = kernel::PowerKind::IntegerOfSqrt;
-                k.n = n;
-            }
+        case PowerMethod::Integer:
+            // (n·h)^q = ((n·h)²)^(q/2) for an even q, (√(n·h)²)^q for an odd one (E17).
+            k.n = ofSquare && std::uint32_t(p) % 2 == 0 ? std::uint32_t(p) / 2 : std::uint32_t(p);
+            k.sqrtOfBase = ofSquare && std::uint32_t(p) % 2 != 0;
             break;
-        }
-        case PowerPlan::Kind::General:
-            k.kind = kernel::PowerKind::General;
-            k.p = f(ofSquare ? p / 2 : p);
+        case PowerMethod::General:
+        case PowerMethod::Polynomial:
+            k.p = toFloat(ofSquare ? p / 2 : p);
             break;
-        case PowerPlan::Kind::Polynomial:
-            k.kind = kernel::PowerKind::Polynomial;
-            k.p = f(ofSquare ? p / 2 : p);
-            break;
-        case PowerPlan::Kind::Schlick:
-            k.kind = kernel::PowerKind::Schlick;
-            k.schlickN = f(p);
-            k.sqrtBase = ofSquare ? 1 : 0;
+        case PowerMethod::Schlick:
+            k.schlickN = toFloat(p);
+            k.sqrtOfBase = ofSquare;
             break;
     }
     return k;
@@ -164,58 +136,57 @@ kernel::Power kernelPower(const PowerPlan& plan, bool ofSquare) {
 void prepareFrameLights(const Scene& scene, const ShadingPlan& plan, FrameLights& frame) {
     frame.lights.clear();
     frame.scalarLights.clear();
-    // The kernel reads the lights grouped by path, in this order.
-    const LightPath order[] = {LightPath::DirectionalConstH, LightPath::Directional, LightPath::Point, LightPath::Spot};
-    for (int group = 0; group < 4; ++group) {
+    // The kernel reads the lights by path, in LightPath order.
+    for (int path = 0; path < kKernelLightPaths; ++path) {
         for (const LightPlan& lp : plan.lights) {
-            if (lp.path != order[group]) continue;
+            if (lp.path != LightPath(path)) continue;
             FrameLights::Entry e;
-            e.group = group;
+            e.path = lp.path;
             e.lightIndex = lp.lightIndex;
-            kernel::Light& kl = e.kernel;
+            kernel::SpanLight& kl = e.kernel;
+            auto positional = [&](const Point3& position, const Attenuation& attenuation) {
+                e.position = position;
+                e.attenuation = attenuation;
+                kl.attenuated = lp.attenuated;
+                kl.kc = toFloat(attenuation.constant);
+                kl.kl = toFloat(attenuation.linear);
+                kl.kq = toFloat(attenuation.quadratic);
+                kl.floorDenominator = attenuation.constant < 1e-30;
+            };
             std::visit(Overloaded{
                            [&](const DirectionalLight& d) {
-                               e.kind = FrameLights::Kind::Directional;
                                e.intensity = d.intensity;
                                e.direction = d.direction;
                                for (int c = 0; c < 3; ++c) {
-                                   kl.position[c] = f(d.direction[c]);
-                                   kl.h[c] = f(lp.constantH[c]);
+                                   kl.direction[c] = toFloat(d.direction[c]);
+                                   kl.h[c] = toFloat(lp.constantH[c]);
                                }
-                               kl.lDotE = f(glm::dot(d.direction, plan.fixedEye));
+                               kl.lDotE = toFloat(glm::dot(d.direction, plan.fixedEye));
                            },
                            [&](const PointLight& p) {
-                               e.kind = FrameLights::Kind::Point;
                                e.intensity = p.intensity;
-                               e.position = p.position;
-                               e.attenuation = p.attenuation;
-                               kl.attenuated = lp.attenuated ? 1 : 0;
-                               kl.kc = f(p.attenuation.constant);
-                               kl.kl = f(p.attenuation.linear);
-                               kl.kq = f(p.attenuation.quadratic);
-                               kl.floorDenominator = p.attenuation.constant < 1e-30 ? 1 : 0;
-                               // The general plan tests a cone even here: one that every direction is in.
-                               if (plan.general) kl.cosCutoff = kConeContainingEverything;
+                               positional(p.position, p.attenuation);
+                               // The general plan shades a point light as a spot (LightPath::Spot)
+                               // whose cone every direction is in.
+                               if (plan.general) {
+                                   kl.coneTest = true;
+                                   kl.cosCutoff = kConeContainingEverything;
+                               }
                            },
                            [&](const SpotLight& s) {
-                               e.kind = FrameLights::Kind::Spot;
                                e.intensity = s.intensity;
-                               e.position = s.position;
-                               e.attenuation = s.attenuation;
-                               e.spot = s;
+                               positional(s.position, s.attenuation);
+                               e.cone = s;
                                const Vec3 axis = normalizeOr(s.axis, Vec3(0, 0, -1));
-                               for (int c = 0; c < 3; ++c) kl.axis[c] = f(axis[c]);
-                               kl.attenuated = lp.attenuated ? 1 : 0;
-                               kl.kc = f(s.attenuation.constant);
-                               kl.kl = f(s.attenuation.linear);
-                               kl.kq = f(s.attenuation.quadratic);
-                               kl.floorDenominator = s.attenuation.constant < 1e-30 ? 1 : 0;
-                               kl.cosCutoff = s.cutoffDeg < 180 ? f(std::cos(s.cutoffDeg * std::numbers::pi / 180.0))
-                                              : plan.general ? kConeContainingEverything
-                                                             : kNoCone;
+                               for (int c = 0; c < 3; ++c) kl.axis[c] = toFloat(axis[c]);
+                               kl.coneTest = s.cutoffDeg < 180 || plan.general;
+                               kl.cosCutoff = s.cutoffDeg < 180 ? toFloat(std::cos(s.cutoffDeg * std::numbers::pi / 180.0))
+                                                                : kConeContainingEverything;
                                kl.spotPower = kernelPower(lp.spotPower, false);
                            },
-                           [&](const auto&) { e.kind = FrameLights::Kind::Scalar; },
+                           [&](const auto&) {
+                               throw std::logic_error("fast path: a goniometric or area light planned for the SIMD kernel");
+                           },
                        },
                        scene.lights[std::size_t(lp.lightIndex)].kind);
             frame.lights.push_back(e);
@@ -230,15 +201,15 @@ void setupSpan(const Scene& scene, const ShadingPlan& plan, const FrameLights& f
     work.scalarLights.clear();
     work.culled = 0;
     work.scalarOnly = false;
-    work.kernel = kernel::Span{};
+    work.kernel = kernel::SpanJob{};
     const Material& material = scene.objects[std::size_t(span.object)].material;
     const MaterialPlan& mp = plan.materials[std::size_t(span.object)];
     if (mp.scalarOnly) {
         work.scalarOnly = true;
         return;
     }
-    kernel::Span& k = work.kernel;
-    k.eyeAtInfinity = plan.viewerAtInfinity ? 1 : 0;
+    kernel::SpanJob& k = work.kernel;
+    k.eyeAtInfinity = plan.viewerAtInfinity;
     const Vec3 backward = scene.camera.backward();
     const Vec3 eye = plan.viewerAtInfinity ? plan.fixedEye : scene.camera.position - span.origin;
     if (!plan.viewerAtInfinity) {
@@ -251,16 +222,16 @@ void setupSpan(const Scene& scene, const ShadingPlan& plan, const FrameLights& f
         }
     }
     for (int c = 0; c < 3; ++c) {
-        k.eye[c] = f(eye[c]);
-        k.fallbackEye[c] = f(backward[c]);
-        k.ambient[c] = plan.ambient ? f(material.diffuse[c] * scene.ambient[c]) : 0.0f;
+        k.eye[c] = toFloat(eye[c]);
+        k.fallbackEye[c] = toFloat(backward[c]);
+        k.ambient[c] = plan.ambient ? toFloat(material.diffuse[c] * scene.ambient[c]) : 0.0f;
     }
     k.specular = !mp.specular                                  ? kernel::SpecularModel::None
                  : plan.model == LightingModel::Phong ? kernel::SpecularModel::Phong
                                                       : kernel::SpecularModel::BlinnPhong;
     k.specularPowerOfCos = kernelPower(mp.specularPower, false);
     k.specularPowerOfSquare = kernelPower(mp.specularPower, true);
-    k.rsqrtNewton = plan.approx.rsqrtNewton ? 1 : 0;
+    k.rsqrtNewton = plan.approx.rsqrtNewton;
 
     // The largest value any pixel's sum could reach in float: ambient plus, per light, I · (r_d + r_s)
     // times its attenuation bound; and the largest light colour I ∘ r the kernels hold.
@@ -269,22 +240,20 @@ void setupSpan(const Scene& scene, const ShadingPlan& plan, const FrameLights& f
     const double reflectance = std::max({material.diffuse.r + material.specular.r, material.diffuse.g + material.specular.g,
                                          material.diffuse.b + material.specular.b});
 
-    std::int32_t* counts[] = {&k.directionalConstH, &k.directional, &k.point, &k.spot};
     for (const FrameLights::Entry& e : frame.lights) {
-        if (e.kind == FrameLights::Kind::Scalar) {
-            work.scalarLights.push_back(e.lightIndex);
-            continue;
-        }
-        // Tile culling (lightCannotReach, with the frame's prepared light).
+        const bool directional = isDirectional(e.path);
+        // Tile culling: the light provably delivers nothing to any pixel of the span (conservative,
+        // in double): behind every surface point (max n·l ≤ 0 over the span's position and normal
+        // bounds, E2), or, for a spot, outside its cone everywhere in the span's bounding box (E7).
         if (plan.cullTiles) {
             bool cannot = false;
-            if (e.kind == FrameLights::Kind::Directional) {
+            if (directional) {
                 double most = 0;
                 for (int i = 0; i < 3; ++i)
                     most += maxProduct(span.normalMin[i], span.normalMax[i], e.direction[i], e.direction[i]);
-                cannot = most <= 0;  // behind every pixel: n·l ≤ 0
+                cannot = most <= 0;
             } else {
-                cannot = maxNDotToward(e.position, span) <= 0 || (e.kind == FrameLights::Kind::Spot && outsideCone(e.spot, span));
+                cannot = maxNDotToward(e.position, span) <= 0 || (e.cone && outsideCone(*e.cone, span));
             }
             if (cannot) {
                 ++work.culled;
@@ -294,18 +263,18 @@ void setupSpan(const Scene& scene, const ShadingPlan& plan, const FrameLights& f
         // The kernels hold I ∘ r_d and I ∘ r_s as floats before attenuating them: those must fit too.
         const double colours = maxChannel(e.intensity) * reflectance;
         largestColours = std::max(largestColours, colours);
-        largestSum += colours * (e.kind == FrameLights::Kind::Directional ? 1.0 : attenuationBound(e.attenuation));
-        kernel::Light& kl = work.lights.emplace_back(e.kernel);
+        largestSum += colours * (directional ? 1.0 : attenuationBound(e.attenuation));
+        kernel::SpanLight& kl = work.lights.emplace_back(e.kernel);
         setColors(kl, e.intensity, plan, mp, material);
-        if (e.kind != FrameLights::Kind::Directional) {
-            for (int c = 0; c < 3; ++c) kl.position[c] = f(e.position[c] - span.origin[c]);
+        if (!directional) {
+            for (int c = 0; c < 3; ++c) kl.position[c] = toFloat(e.position[c] - span.origin[c]);
             if (!floatSafe(e.position, e.attenuation, span)) {
                 work.lights.pop_back();
                 work.scalarLights.push_back(e.lightIndex);
                 continue;
             }
         }
-        ++*counts[e.group];
+        ++k.lightCount[int(e.path)];
     }
     if (!(largestSum <= kMaxKernelSum && largestColours <= kMaxKernelSum)) {  // float could overflow: core's code, which saturates
         work.lights.clear();

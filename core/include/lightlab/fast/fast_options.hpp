@@ -22,7 +22,7 @@ struct Approximations {
     /// A different lobe, not an approximation that converges: its error is shown, not bounded.
     bool schlickSpecular = false;
     /// A local viewer treated as if it were infinitely far: e = the camera's backward axis everywhere,
-    /// so h is constant for every directional light (the lecture's remark, applied where it is not true).
+    /// so h is constant for every directional light (E25, applied where it is not true).
     bool constantEye = false;
 
     bool any() const { return rsqrtNewton || polynomialPow || schlickSpecular || constantEye; }

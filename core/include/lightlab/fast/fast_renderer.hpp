@@ -1,6 +1,6 @@
 #pragma once
 /// \file fast_renderer.hpp
-/// The fast path (DESIGN section 2): shades the covered pixels of a hit buffer many at a time
+/// The fast path (docs/performance.md): shades the covered pixels of a hit buffer many at a time
 /// (float structure of arrays, SIMD over pixels, tiles over all cores), specialised per frame by
 /// the shading plan. It agrees with the explained double path to ≤ 1 level of 8-bit output
 /// (tests/fast); the approximations it can be asked for are measured by `lightlab bench`.
@@ -22,7 +22,7 @@
 namespace lightlab::fast {
 
 /// What the last frame did (for the benchmark and the lab's status line).
-struct FrameStats {
+struct FrameReport {
     double planSeconds = 0;      ///< making the shading plan
     double shadeSeconds = 0;     ///< everything after the plan: culling, SIMD shading, display step, output
     std::size_t spans = 0;
@@ -58,12 +58,12 @@ public:
     const FastOptions& options() const { return options_; }
     void setOptions(const FastOptions&);
     const ShadingPlan& lastPlan() const;
-    const FrameStats& lastFrame() const { return stats_; }
+    const FrameReport& lastFrame() const { return stats_; }
 
 private:
     struct Impl;
     FastOptions options_;
-    FrameStats stats_;
+    FrameReport stats_;
     std::unique_ptr<Impl> impl_;
 };
 

@@ -1,39 +1,23 @@
 #pragma once
 /// \file shading_plan.hpp
 /// The shading plan: made once per frame from the scene, it decides what each pixel needs and skips
-/// the rest (DESIGN section 2, "specialised per scene"). Every skip is exact -- it leaves out work
+/// the rest (docs/performance.md, "The plan's skips"). Every skip is exact -- it leaves out work
 /// whose result is known to be zero or constant -- except those the Approximations ask for.
 #include <string>
 #include <vector>
 
 #include "lightlab/fast/fast_options.hpp"
+#include "lightlab/fast/shading_choices.hpp"
 #include "lightlab/render.hpp"
 #include "lightlab/scene.hpp"
 
 namespace lightlab::fast {
 
-/// How the fast path evaluates one light.
-enum class LightPath {
-    Skipped,            ///< delivers nothing anywhere: switched off, or intensity 0
-    DirectionalConstH,  ///< l and e fixed: n·h with h computed once per frame (lecture: "h konstant")
-    Directional,        ///< l fixed, e per pixel
-    Point,              ///< l, distance and attenuation per pixel
-    Spot,               ///< a point light plus the cone test and cos^n α
-    Scalar,             ///< core's scalar explained code, per pixel (goniometric and area lights,
-                        ///< spots with a cone too narrow for float)
-};
 std::string_view toString(LightPath);
 
 /// How x^p is evaluated for one exponent.
 struct PowerPlan {
-    enum class Kind {
-        One,         ///< p = 0: the factor is 1 (0^0 = 1)
-        Integer,     ///< repeated squaring, exact in float
-        General,     ///< exp(p · log x), accurate to a few float ulps
-        Polynomial,  ///< exp2(p · log2 x) with short polynomials (Approximations::polynomialPow)
-        Schlick,     ///< x / (n − n x + x) (Approximations::schlickSpecular)
-    };
-    Kind kind = Kind::One;
+    PowerMethod method = PowerMethod::One;
     double exponent = 0;
 };
 
