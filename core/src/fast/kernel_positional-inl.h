@@ -77,54 +77,50 @@ HWY_INLINE bool LightGeometry(const SpanLight& light, const Pixels& px, LightSta
 /// The first half gives the denominators: A = d · den (den = kc + kl d + kq d², att = 1/den, E6) and,
 /// for Blinn-Phong, B = |L + d e|² = d² |l + e|² (E14); X is what is divided by: A·B, or A. Then
 /// att · n·l = n·L / A and att / d = B / X (att · n·l = n·L / (d den) since n·l = n·L / d).
-struct Denominators {
-    VF dist, den, A, B, X;
-};
-
+/// (Out-parameters, not a struct: SVE vectors cannot be members.)
 template <SpecularModel kSpecular>
-HWY_INLINE Denominators LightDenominators(const SpanLight& light, const Group& grp, const LightStage& st, std::size_t j) {
+HWY_INLINE void LightDenominators(const SpanLight& light, const Group& grp, const LightStage& st, std::size_t j,
+                                  VF& dist, VF& den, VF& A, VF& B, VF& X) {
     const DF d;
-    Denominators q;
-    q.dist = hn::Load(d, st.dist + j);
-    q.den = hn::Set(d, 1.0f);
+    dist = hn::Load(d, st.dist + j);
+    den = hn::Set(d, 1.0f);
     if (light.attenuated) {
-        q.den = AttenuationDenominator(light, q.dist, hn::Load(d, st.d2 + j));
-        q.A = hn::Mul(q.dist, q.den);
+        den = AttenuationDenominator(light, dist, hn::Load(d, st.d2 + j));
+        A = hn::Mul(dist, den);
     } else {
-        q.A = q.dist;
+        A = dist;
     }
     if constexpr (kSpecular == SpecularModel::BlinnPhong) {
         // d² |l + e|² = |L + d e|² (= 2 d (d + L·e), which cancels where l ≈ −e; the sum keeps
         // its digits), floored: l = −e has no half vector (core's halfVector then takes n·h → 1,
         // which the clamp to 1 gives).
-        const VF sx = hn::MulAdd(q.dist, hn::Load(d, grp.ex + j), hn::Load(d, st.Lx + j));
-        const VF sy = hn::MulAdd(q.dist, hn::Load(d, grp.ey + j), hn::Load(d, st.Ly + j));
-        const VF sz = hn::MulAdd(q.dist, hn::Load(d, grp.ez + j), hn::Load(d, st.Lz + j));
-        q.B = hn::Max(Dot3(sx, sy, sz, sx, sy, sz), hn::Set(d, 1e-20f));
-        q.X = hn::Mul(q.A, q.B);  // one division for both denominators
+        const VF sx = hn::MulAdd(dist, hn::Load(d, grp.ex + j), hn::Load(d, st.Lx + j));
+        const VF sy = hn::MulAdd(dist, hn::Load(d, grp.ey + j), hn::Load(d, st.Ly + j));
+        const VF sz = hn::MulAdd(dist, hn::Load(d, grp.ez + j), hn::Load(d, st.Lz + j));
+        B = hn::Max(Dot3(sx, sy, sz, sx, sy, sz), hn::Set(d, 1e-20f));
+        X = hn::Mul(A, B);  // one division for both denominators
     } else {
-        q.B = q.A;
-        q.X = q.A;
+        B = A;
+        X = A;
     }
-    return q;
 }
 
 /// The second half, given inv = 1/X: att / d, and what needs it: (n·h)² (E15) or r·e (E13), and
 /// cos α = −axis·L / d (E7), where 1/d = (att/d) · den.
 template <SpecularModel kSpecular, bool kSpot>
 HWY_INLINE void FinishLightTerms(const SpanLight& light, const Group& grp, LightStage& st, std::size_t j,
-                                 const Denominators& q, VF inv) {
+                                 VF dist, VF den, VF A, VF B, VF inv) {
     const DF d;
     const VF nL = hn::Load(d, st.nL + j);  // = n·L where lit; where not, phase 3 masks the sums
     const bool attenuated = light.attenuated;
     VF attOverDist;
     if constexpr (kSpecular == SpecularModel::BlinnPhong) {
-        attOverDist = hn::Mul(inv, q.B);
+        attOverDist = hn::Mul(inv, B);
         // n·(L + d e) = d (n·l + n·e), and 1/|L + d e|² = inv · A.
-        hn::Store(HalfwayCosineSquared(hn::MulAdd(hn::Load(d, grp.ne + j), q.dist, nL), hn::Mul(inv, q.A)), d, st.base + j);
+        hn::Store(HalfwayCosineSquared(hn::MulAdd(hn::Load(d, grp.ne + j), dist, nL), hn::Mul(inv, A)), d, st.base + j);
     } else if constexpr (kSpecular == SpecularModel::Phong) {
         attOverDist = inv;
-        const VF invDist = attenuated ? hn::Mul(attOverDist, q.den) : attOverDist;  // 1/d
+        const VF invDist = attenuated ? hn::Mul(attOverDist, den) : attOverDist;  // 1/d
         const VF Le = Dot3(hn::Load(d, st.Lx + j), hn::Load(d, st.Ly + j), hn::Load(d, st.Lz + j), hn::Load(d, grp.ex + j),
                            hn::Load(d, grp.ey + j), hn::Load(d, grp.ez + j));
         const VF re = hn::Mul(ReflectedDotEye<Rounding::Separate>(nL, hn::Load(d, grp.ne + j), Le), invDist);  // (2 n·L n·e − L·e) / d
@@ -133,7 +129,7 @@ HWY_INLINE void FinishLightTerms(const SpanLight& light, const Group& grp, Light
         attOverDist = inv;
     }
     if constexpr (kSpot) {
-        const VF invDist = attenuated ? hn::Mul(attOverDist, q.den) : attOverDist;  // 1/d
+        const VF invDist = attenuated ? hn::Mul(attOverDist, den) : attOverDist;  // 1/d
         hn::Store(ClampCosine(hn::Mul(hn::Load(d, st.minusAxisL + j), invDist)), d, st.cosAlpha + j);
     }
     hn::Store(attOverDist, d, st.attOverDist + j);
@@ -146,8 +142,9 @@ HWY_INLINE void LightTerms(const SpanLight& light, const Pixels& px, const Group
     const std::size_t N = hn::Lanes(d);
     for (std::size_t j = 0, blk = 0; j < px.count; j += N, ++blk) {
         if (!st.active[blk]) continue;
-        const Denominators q = LightDenominators<kSpecular>(light, grp, st, j);
-        FinishLightTerms<kSpecular, kSpot>(light, grp, st, j, q, Reciprocal<kApproximate>(q.X));
+        VF dist, den, A, B, X;
+        LightDenominators<kSpecular>(light, grp, st, j, dist, den, A, B, X);
+        FinishLightTerms<kSpecular, kSpot>(light, grp, st, j, dist, den, A, B, Reciprocal<kApproximate>(X));
     }
 }
 
@@ -163,28 +160,31 @@ HWY_INLINE void PairedLightTerms(const SpanLight& a, const SpanLight& b, const P
     for (std::size_t j = 0, blk = 0; j < px.count; j += N, ++blk) {
         if (!sa.active[blk]) {
             if (!sb.active[blk]) continue;
-            const Denominators qb = LightDenominators<kSpecular>(b, grp, sb, j);
-            FinishLightTerms<kSpecular, kSpotB>(b, grp, sb, j, qb, Reciprocal<kApproximate>(qb.X));
+            VF distB, denB, AB, BB, XB;
+            LightDenominators<kSpecular>(b, grp, sb, j, distB, denB, AB, BB, XB);
+            FinishLightTerms<kSpecular, kSpotB>(b, grp, sb, j, distB, denB, AB, BB, Reciprocal<kApproximate>(XB));
             continue;
         }
-        const Denominators qa = LightDenominators<kSpecular>(a, grp, sa, j);
+        VF distA, denA, AA, BA, XA;
+        LightDenominators<kSpecular>(a, grp, sa, j, distA, denA, AA, BA, XA);
         if (!sb.active[blk]) {
-            FinishLightTerms<kSpecular, kSpotA>(a, grp, sa, j, qa, Reciprocal<kApproximate>(qa.X));
+            FinishLightTerms<kSpecular, kSpotA>(a, grp, sa, j, distA, denA, AA, BA, Reciprocal<kApproximate>(XA));
             continue;
         }
-        const Denominators qb = LightDenominators<kSpecular>(b, grp, sb, j);
-        const VF product = hn::Mul(qa.X, qb.X);
+        VF distB, denB, AB, BB, XB;
+        LightDenominators<kSpecular>(b, grp, sb, j, distB, denB, AB, BB, XB);
+        const VF product = hn::Mul(XA, XB);
         VF invA, invB;
         if (HWY_LIKELY(hn::AllTrue(d, hn::And(hn::Gt(product, lowest), hn::Lt(product, highest))))) {
             const VF inv = Reciprocal<kApproximate>(product);
-            invA = hn::Mul(inv, qb.X);
-            invB = hn::Mul(inv, qa.X);
+            invA = hn::Mul(inv, XB);
+            invB = hn::Mul(inv, XA);
         } else {
-            invA = Reciprocal<kApproximate>(qa.X);
-            invB = Reciprocal<kApproximate>(qb.X);
+            invA = Reciprocal<kApproximate>(XA);
+            invB = Reciprocal<kApproximate>(XB);
         }
-        FinishLightTerms<kSpecular, kSpotA>(a, grp, sa, j, qa, invA);
-        FinishLightTerms<kSpecular, kSpotB>(b, grp, sb, j, qb, invB);
+        FinishLightTerms<kSpecular, kSpotA>(a, grp, sa, j, distA, denA, AA, BA, invA);
+        FinishLightTerms<kSpecular, kSpotB>(b, grp, sb, j, distB, denB, AB, BB, invB);
     }
 }
 
