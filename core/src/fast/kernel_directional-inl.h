@@ -84,8 +84,7 @@ template <SpecularModel kSpecular, bool kApproximate>
 HWY_INLINE void StartGroup(const SpanJob& span, const Pixels& px, Group& grp) {
     const DF d;
     const std::size_t N = hn::Lanes(d);
-    const Power& power = span.specularPowerOfCos;
-    const auto raise = [&power](VF base) { return RaisePower<kApproximate>(base, power); };
+    const RaisePowerOp<kApproximate> raise{span.specularPowerOfCos};  // chosen per block, inlined
     for (std::size_t j = 0; j < px.count; j += N) {
         const VF nx = hn::Load(d, px.nx + j), ny = hn::Load(d, px.ny + j), nz = hn::Load(d, px.nz + j);
         VF ne = hn::Zero(d);

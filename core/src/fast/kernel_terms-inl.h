@@ -30,12 +30,12 @@ HWY_INLINE MF FacesLight(VF nl) {
 
 /// How ReflectedDotEye rounds: Fused takes 2 (n·l)(n·e) − l·e in one multiply-add (one rounding;
 /// the constant-h loops, where l·e is the light's constant), Separate rounds the product first (the
-/// loops with a per-pixel e). Both give r·e to within an ulp; each loop keeps the rounding its images
-/// were made with.
+/// loops with a per-pixel e). Both give r·e to within an ulp, but not the same bits, so each loop's
+/// choice is part of its output.
 enum class Rounding { Fused, Separate };
 
-/// r·e = 2 (n·l)(n·e) − l·e (E12 in E13), before the clamp: with r = 2 (n·l) n − l (E12),
-/// r·e = 2 (n·l)(n·e) − l·e, so no reflection vector is formed. The form is linear in l, so the
+/// r·e = 2 (n·l)(n·e) − l·e (E12 in E13), before the clamp: with r = 2 (n·l) n − l (E12) for a unit
+/// n, r·e = 2 (n·l)(n·e) − l·e, so no reflection vector is formed. The form is linear in l, so the
 /// positional lights pass L = d l and divide the result by d afterwards.
 template <Rounding kRounding>
 HWY_INLINE VF ReflectedDotEye(VF nl, VF ne, VF le) {
