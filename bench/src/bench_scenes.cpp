@@ -54,9 +54,9 @@ Scene withLights(const Scene& s1, int count) {
         auto turn = [&](const Vec3& v) {
             return v * std::cos(angle) + glm::cross(axis, v) * std::sin(angle) + axis * glm::dot(axis, v) * (1 - std::cos(angle));
         };
-        if (auto* p = std::get_if<PointLight>(&light.kind)) p->position = turn(p->position);
-        if (auto* d = std::get_if<DirectionalLight>(&light.kind)) d->direction = turn(d->direction);
-        if (auto* sp = std::get_if<SpotLight>(&light.kind)) {
+        if (auto* p = std::get_if<PointLight>(&light.source)) p->position = turn(p->position);
+        if (auto* d = std::get_if<DirectionalLight>(&light.source)) d->direction = turn(d->direction);
+        if (auto* sp = std::get_if<SpotLight>(&light.source)) {
             sp->position = turn(sp->position);
             sp->axis = turn(sp->axis);
         }

@@ -41,7 +41,7 @@ std::vector<std::uint8_t> coneEdgePixels(const Scene& scene, const HitBuffer& hi
         const PixelHit& px = hits.pixels[i];
         if (!px.hit()) continue;
         for (const Light& light : scene.lights) {
-            const auto* spot = std::get_if<SpotLight>(&light.kind);
+            const auto* spot = std::get_if<SpotLight>(&light.source);
             if (!spot || !light.enabled || spot->cutoffDeg >= 180) continue;
             const Vec3 toLight = spot->position - px.position;
             const double len = glm::length(toLight);

@@ -11,9 +11,9 @@ namespace lightlab::bench {
 
 bool naiveSupports(const Scene& scene) {
     for (const Light& light : scene.lights) {
-        const bool known = std::holds_alternative<PointLight>(light.kind) ||
-                           std::holds_alternative<DirectionalLight>(light.kind) ||
-                           std::holds_alternative<SpotLight>(light.kind);
+        const bool known = std::holds_alternative<PointLight>(light.source) ||
+                           std::holds_alternative<DirectionalLight>(light.source) ||
+                           std::holds_alternative<SpotLight>(light.source);
         if (!known) return false;
     }
     return true;
@@ -40,17 +40,17 @@ void shadeNaive(const Scene& scene, const HitBuffer& hits, std::vector<Color>& o
             if (!light.enabled) continue;
             glm::vec3 l, intensity;
             float attenuation = 1, spot = 1;
-            if (const auto* d = std::get_if<DirectionalLight>(&light.kind)) {
+            if (const auto* d = std::get_if<DirectionalLight>(&light.source)) {
                 l = glm::normalize(glm::vec3(d->direction));
                 intensity = glm::vec3(d->intensity.r, d->intensity.g, d->intensity.b);
-            } else if (const auto* p = std::get_if<PointLight>(&light.kind)) {
+            } else if (const auto* p = std::get_if<PointLight>(&light.source)) {
                 const glm::vec3 toLight = glm::vec3(p->position) - x;
                 const float distance = glm::length(toLight);
                 l = toLight / distance;
                 attenuation = 1.0f / float(p->attenuation.constant + p->attenuation.linear * distance +
                                            p->attenuation.quadratic * distance * distance);
                 intensity = glm::vec3(p->intensity.r, p->intensity.g, p->intensity.b);
-            } else if (const auto* s = std::get_if<SpotLight>(&light.kind)) {
+            } else if (const auto* s = std::get_if<SpotLight>(&light.source)) {
                 const glm::vec3 toLight = glm::vec3(s->position) - x;
                 const float distance = glm::length(toLight);
                 l = toLight / distance;

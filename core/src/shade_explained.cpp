@@ -1,4 +1,4 @@
-// The explained path (DESIGN section 1), written to be read next to the lecture:
+// The explained path, the local model E16 written to be read next to the lecture:
 //   I = r_d ∘ I_a + Σ_j f_j ∘ ( r_d max(0, n·l_j) + r_s · S_j )
 //   S_j = [n·l_j > 0] max(0, r_j·e)^p   (Phong)   or   [n·l_j > 0] max(0, n·h_j)^q   (Blinn-Phong)
 #include "lightlab/shade_explained.hpp"
@@ -16,36 +16,12 @@ namespace {
 template <class... Ts> struct Overloaded : Ts... { using Ts::operator()...; };
 template <class... Ts> Overloaded(Ts...) -> Overloaded<Ts...>;
 
-/// The dot products, diffuse and specular of one (point-like) incident light, into `terms`.
-/// Adds to terms.diffuse / terms.specular so that an area light can sum its samples.
+/// The geometry and factors of one light's direction l into its record: r (E12), h (E14), the raw
+/// cosines, Lambert's factor (E11) and the model's specular factor (E13 or E15). Each is computed here
+/// once; the terms are summed from the record (addTerms).
 template <class Real>
-void accumulateIncident(const IncidentT<Real>& in, const Vec3T<Real>& n, const Vec3T<Real>& e,
-                        const Material& material, LightingModel model, LightTermsT<Real>& terms) {
-    if (in.skipped != SkipReason::None && in.skipped != SkipReason::ZeroIntensity) return;
-    const Real nDotL = glm::dot(n, in.l);
-    if (!(nDotL > Real(0))) return;  // seed: "n·l < 0: das Licht befindet sich hinter der Fläche"
-    // Every product saturates instead of overflowing (docs/numerics.md, "Overflow"): ∞ · r_d = NaN
-    // where a channel of r_d is 0.
-    const ColorT<Real> f = saturateOverflow(in.delivered);
-    const ColorT<Real> rd = saturatingConvert<Real>(material.diffuse), rs = saturatingConvert<Real>(material.specular);
-    terms.diffuse = saturateOverflow(terms.diffuse + saturateOverflow(f * rd) * lambertFactor(nDotL));  // Lambert: I0 · max(0, n·l)
-    if (model == LightingModel::Lambert || isBlack(rs)) return;
-    // The specular power from the vectors (cosinePower): accurate for large p and q.
-    Real factor = 0;
-    if (model == LightingModel::Phong) {
-        const Vec3T<Real> r = reflectAboutNormal(n, in.l);
-        factor = phongSpecularFactor(nDotL, r, e, Real(material.shininess));
-    } else {
-        const Vec3T<Real> h = halfVector(in.l, e, n);
-        factor = blinnPhongSpecularFactor(nDotL, n, h, Real(material.shininess));
-    }
-    terms.specular = saturateOverflow(terms.specular + saturateOverflow(f * rs) * factor);
-}
-
-/// Fill the geometric fields (l, r, h, dot products, factors) of `terms` for direction l.
-template <class Real>
-void describeGeometry(const Vec3T<Real>& l, const Vec3T<Real>& n, const Vec3T<Real>& e, const Material& material,
-                      LightingModel model, LightTermsT<Real>& terms) {
+void evaluateDirection(const Vec3T<Real>& l, const Vec3T<Real>& n, const Vec3T<Real>& e, const Material& material,
+                       LightingModel model, LightTermsT<Real>& terms) {
     terms.l = l;
     terms.r = reflectAboutNormal(n, l);
     terms.h = halfVector(l, e, n);
@@ -54,6 +30,7 @@ void describeGeometry(const Vec3T<Real>& l, const Vec3T<Real>& n, const Vec3T<Re
     terms.nDotH = glm::dot(n, terms.h);
     terms.lambert = lambertFactor(terms.nDotL);
     const Real p = Real(material.shininess);
+    // The specular power from the vectors (cosinePower): accurate for large p and q.
     if (model == LightingModel::Phong) {
         terms.specularBase = clampedCosine(terms.rDotE);
         terms.specularFactor = phongSpecularFactor(terms.nDotL, terms.r, e, p);
@@ -63,20 +40,30 @@ void describeGeometry(const Vec3T<Real>& l, const Vec3T<Real>& n, const Vec3T<Re
     }
 }
 
-/// Name the skips of a point-like light.
+/// The specular skips that do not depend on the light: the Lambert model, a black r_s.
 template <class Real>
-void classifySkips(const IncidentT<Real>& in, const Material& material, LightingModel model, LightTermsT<Real>& terms) {
-    if (in.skipped != SkipReason::None) {
-        terms.skippedDiffuse = terms.skippedSpecular = in.skipped;
-    } else if (!(terms.nDotL > Real(0))) {
-        terms.skippedDiffuse = terms.skippedSpecular = SkipReason::LightBehindSurface;
-    }
-    if (terms.skippedSpecular == SkipReason::None) {
-        if (model == LightingModel::Lambert) terms.skippedSpecular = SkipReason::LambertModel;
-        else if (isBlack(material.specular)) terms.skippedSpecular = SkipReason::ZeroSpecularColor;
-    }
+void classifySpecularSkip(const Material& material, LightingModel model, LightTermsT<Real>& terms) {
+    if (terms.skippedSpecular != SkipReason::None) return;
+    if (model == LightingModel::Lambert) terms.skippedSpecular = SkipReason::LambertModel;
+    else if (isBlack(material.specular)) terms.skippedSpecular = SkipReason::ZeroSpecularColor;
 }
 
+/// The j-th summand of E16 from the record: f_j ∘ r_d max(0, n·l) (E11) and f_j ∘ r_s S_j, each only
+/// where it was not skipped. A skipped term adds nothing: a light that delivers zero adds zero anyway.
+/// Every product saturates instead of overflowing (docs/numerics.md, "Overflow"): ∞ · r_d = NaN where
+/// a channel of r_d is 0.
+template <class Real>
+void addTerms(const Material& material, LightTermsT<Real>& terms) {
+    if (terms.skippedDiffuse != SkipReason::None) return;
+    const ColorT<Real> rd = saturatingConvert<Real>(material.diffuse), rs = saturatingConvert<Real>(material.specular);
+    terms.diffuse = saturateOverflow(terms.diffuse + saturateOverflow(terms.delivered * rd) * terms.lambert);
+    if (terms.skippedSpecular != SkipReason::None) return;
+    terms.specular = saturateOverflow(terms.specular + saturateOverflow(terms.delivered * rs) * terms.specularFactor);
+}
+
+/// The record of a point-like light (or of one area-light sample) from what it delivers at x (E9):
+/// its direction's factors, why a term is skipped (a light behind the surface: E11, E13, E15 gate on
+/// n·l > 0), and its terms.
 template <class Real>
 LightTermsT<Real> pointLikeTerms(const IncidentT<Real>& in, const Vec3T<Real>& n, const Vec3T<Real>& e,
                                  const Material& material, LightingModel model) {
@@ -86,36 +73,38 @@ LightTermsT<Real> pointLikeTerms(const IncidentT<Real>& in, const Vec3T<Real>& n
     terms.spot = in.emission;
     terms.cosAlpha = in.cosAlpha;
     terms.delivered = saturateOverflow(in.delivered);
-    if (in.skipped != SkipReason::LightAtSurfacePoint) describeGeometry(in.l, n, e, material, model, terms);
-    classifySkips(in, material, model, terms);
-    accumulateIncident(in, n, e, material, model, terms);
+    if (in.skipped != SkipReason::LightAtSurfacePoint) evaluateDirection(in.l, n, e, material, model, terms);
+    if (in.skipped != SkipReason::None) terms.skippedDiffuse = terms.skippedSpecular = in.skipped;
+    else if (!(terms.nDotL > Real(0))) terms.skippedDiffuse = terms.skippedSpecular = SkipReason::LightBehindSurface;
+    classifySpecularSkip(material, model, terms);
+    addTerms(material, terms);
     return terms;
 }
 
 template <class Real>
 LightTermsT<Real> areaTerms(const AreaLight& light, const Vec3T<Real>& x, const Vec3T<Real>& n,
                             const Vec3T<Real>& e, const Material& material, LightingModel model) {
-    // Superposition over the light's samples (seed: I = Σ_j I_j), each sample a small point emitter.
-    // With the closed-form estimator the diffuse term is exact, r_d ∘ L · ∫ max(0, n·l) dω
-    // (photometry/area_irradiance.hpp), and only the specular term comes from the samples.
+    // Superposition over the light's samples (E1, E21), each sample a small point emitter with its own
+    // record. With the closed-form estimator the diffuse term is exact, r_d ∘ L · ∫ max(0, n·l) dω
+    // (E22, photometry/area_irradiance.hpp), and only the specular term comes from the samples.
     LightTermsT<Real> terms;
     const bool closedForm = light.diffuseEstimator == AreaEstimator::ClosedForm;
     const auto samples = sampleIncidents(light, x, closedForm ? light.specularEstimator : light.diffuseEstimator);
     terms.samples = int(samples.size());
     bool anyFacing = false, anyInFront = false;
     for (const auto& in : samples) {
-        terms.delivered = saturateOverflow(terms.delivered + saturateOverflow(in.delivered));
-        if (in.skipped == SkipReason::None) {
-            anyFacing = true;
-            if (glm::dot(n, in.l) > Real(0)) anyInFront = true;
-        }
-        accumulateIncident(in, n, e, material, model, terms);
+        const LightTermsT<Real> sample = pointLikeTerms(in, n, e, material, model);
+        terms.delivered = saturateOverflow(terms.delivered + sample.delivered);
+        anyFacing = anyFacing || in.skipped == SkipReason::None;
+        anyInFront = anyInFront || sample.skippedDiffuse == SkipReason::None;
+        terms.diffuse = saturateOverflow(terms.diffuse + sample.diffuse);
+        terms.specular = saturateOverflow(terms.specular + sample.specular);
     }
     if (!closedForm && light.specularEstimator != light.diffuseEstimator) {  // a second sample set for specular
-        LightTermsT<Real> specular;
+        ColorT<Real> specular;
         for (const auto& in : sampleIncidents(light, x, light.specularEstimator))
-            accumulateIncident(in, n, e, material, model, specular);
-        terms.specular = specular.specular;
+            specular = saturateOverflow(specular + pointLikeTerms(in, n, e, material, model).specular);
+        terms.specular = specular;
     }
     if (closedForm) {
         const double omega = projectedSolidAngle(light, Vec3(x), Vec3(n));
@@ -126,15 +115,12 @@ LightTermsT<Real> areaTerms(const AreaLight& light, const Vec3T<Real>& x, const 
     // The vectors shown are those toward the light's centre.
     const Vec3T<Real> toCenter = Vec3T<Real>(light.center) - x;
     terms.distance = glm::length(toCenter);
-    if (auto l = tryNormalize(toCenter)) describeGeometry(*l, n, e, material, model, terms);
+    if (auto l = tryNormalize(toCenter)) evaluateDirection(*l, n, e, material, model, terms);
     terms.attenuation = Real(1);
     terms.spot = Real(1);
     if (!anyFacing) terms.skippedDiffuse = terms.skippedSpecular = SkipReason::AreaLightFacingAway;
     else if (!anyInFront) terms.skippedDiffuse = terms.skippedSpecular = SkipReason::LightBehindSurface;
-    if (terms.skippedSpecular == SkipReason::None) {
-        if (model == LightingModel::Lambert) terms.skippedSpecular = SkipReason::LambertModel;
-        else if (isBlack(material.specular)) terms.skippedSpecular = SkipReason::ZeroSpecularColor;
-    }
+    classifySpecularSkip(material, model, terms);
     return terms;
 }
 
@@ -169,7 +155,7 @@ LightTermsT<Real> shadeOneLight(const Scene& scene, int lightIndex, const Vec3T<
                                    return pointLikeTerms(incidentAt(pointLike, x), n, e, material, scene.model);
                                },
                            },
-                           light.kind);
+                           light.source);
     }
     terms.lightIndex = lightIndex;
     return terms;
@@ -184,7 +170,7 @@ ShadeResultT<Real> shadeExplainedWithEye(const Scene& scene, const SurfacePointT
     result.nDotE = glm::dot(result.n, result.e);
     result.model = scene.model;
     result.displayMode = scene.display;
-    // Ambient: r_d ∘ I_a (seed: "Füge für alle Objekte einen ambienten Beleuchtungsterm ein").
+    // Ambient: r_d ∘ I_a (E10).
     result.ambient = saturateOverflow(saturatingConvert<Real>(point.material.diffuse) * saturatingConvert<Real>(scene.ambient));
     result.lights.reserve(scene.lights.size());
     for (int j = 0; j < int(scene.lights.size()); ++j) {

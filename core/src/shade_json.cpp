@@ -1,11 +1,11 @@
 #include "lightlab/shade_json.hpp"
 
 #include <cmath>
-#include <numbers>
 
 #include <nlohmann/json.hpp>
 
 #include "lightlab/display.hpp"
+#include "lightlab/shade_angles.hpp"
 
 namespace lightlab {
 
@@ -16,9 +16,6 @@ Json vec(const Vec3& v) { return Json::array({v.x, v.y, v.z}); }
 Json rgb(const Color& c) { return Json::array({c.r, c.g, c.b}); }
 /// Infinite distance (directional light) is not JSON: write null.
 Json number(double d) { return std::isfinite(d) ? Json(d) : Json(nullptr); }
-/// The angle between two vectors in degrees (for people, not for shading). From the vectors with
-/// atan2, not acos of the cosine: acos cannot tell 0° from 1e-6° (docs/numerics.md, "Angles").
-double degreesBetween(const Vec3& a, const Vec3& b) { return angleBetween(a, b) * 180.0 / std::numbers::pi; }
 Json reason(SkipReason r) { return r == SkipReason::None ? Json(nullptr) : Json(std::string(skipReasonId(r))); }
 }  // namespace
 
@@ -52,9 +49,8 @@ std::string shadeResultToJson(const Scene& scene, const ShadeResult& result, con
         l["n_dot_l_clamped"] = t.lambert;
         l["specular_base"] = t.specularBase;
         l["specular_factor"] = t.specularFactor;
-        l["phi_deg"] = degreesBetween(result.n, t.l);           // angle of incidence φ (seed: cos φ_j)
-        l["theta_deg"] = result.model == LightingModel::BlinnPhong ? degreesBetween(result.n, t.h)
-                                                                   : degreesBetween(t.r, result.e);  // Θ of cos^p Θ
+        l["phi_deg"] = incidenceAngleDeg(result, t);
+        l["theta_deg"] = specularAngleDeg(result, t);
         l["attenuation"] = t.attenuation;
         l["spot"] = t.spot;
         l["cos_alpha"] = t.cosAlpha;

@@ -1,4 +1,4 @@
-// The lecture's model (DESIGN section 1) with each step taken from the student's exercise when it is
+// The lecture's model (E16) with each step taken from the student's exercise when it is
 // implemented, else from core:
 //   per light j: l_j, d_j, attenuation_j (ex07), spot_j (ex08) or table_j (ex09), f_j;
 //                r_j (ex03), h_j (ex05), diffuse_j (ex01, area lights ex13), specular_j (ex04 / ex06)
@@ -15,6 +15,7 @@
 
 #include "lightlab/display.hpp"
 #include "lightlab/lighting_terms.hpp"
+#include "lightlab/photometry/area_sampling.hpp"
 #include "lightlab/render.hpp"
 
 namespace lightlab::student {
@@ -62,17 +63,6 @@ void record(Trace* trace, std::string label, std::string quantity, Exercise exer
     trace->values->push_back(std::move(v));
 }
 
-/// θ and φ (degrees) of the emission direction −l in a goniometric light's frame, as core computes
-/// them (lights/goniometric_light.cpp): θ from the axis, φ from phiZero toward axis × phiZero.
-void tableAngles(const GoniometricLight& light, const Vec3& l, double& thetaDeg, double& phiDeg) {
-    const Vec3 w = -l;
-    const Vec3 phi90 = glm::cross(light.axis, light.phiZero);
-    const double along = glm::dot(w, light.axis), u = glm::dot(w, light.phiZero), v = glm::dot(w, phi90);
-    thetaDeg = std::atan2(std::hypot(u, v), along) * 180.0 / std::numbers::pi;
-    phiDeg = std::atan2(v, u) * 180.0 / std::numbers::pi;
-    if (phiDeg < 0) phiDeg += 360.0;
-}
-
 /// Whether the table keeps ex09's contract: bilinear, θ ascending with ≥ 2 entries, φ one entry or 0 .. 360.
 bool tableFitsExercise(const GoniometricTable& t) {
     if (t.interpolation != TableInterpolation::Bilinear || t.thetaDeg.size() < 2 || t.phiDeg.empty()) return false;
@@ -88,29 +78,6 @@ exercise::RectangleLight rectangleOf(const AreaLight& light) {
     r.radiance = toFloat(light.radiance);
     r.twoSided = light.twoSided;
     return r;
-}
-
-/// ex13's contract in double (as the grader's reference): Σ cos θ' (A/k²)/d² max(0, n·l), per unit L and r_d.
-double stratifiedProjectedSolidAngle(const AreaLight& light, int k, const std::vector<float>& jitter, const Vec3& x, const Vec3& n) {
-    const Vec3 frontTimesArea = glm::cross(light.edgeU, light.edgeV);
-    const double area = glm::length(frontTimesArea);
-    if (!(area > 0)) return 0;
-    const Vec3 normal = frontTimesArea / area;
-    double sum = 0;
-    for (int i = 0; i < k; ++i)
-        for (int j = 0; j < k; ++j) {
-            const std::size_t s = 2 * std::size_t(i * k + j);
-            const double u = (i + double(jitter[s])) / k, v = (j + double(jitter[s + 1])) / k;
-            const Vec3 toLight = light.center + (u - 0.5) * light.edgeU + (v - 0.5) * light.edgeV - x;
-            const double d = glm::length(toLight);
-            if (!(d > 0)) continue;
-            const Vec3 l = toLight / d;
-            double cosEmitter = glm::dot(normal, -l);
-            if (light.twoSided) cosEmitter = std::abs(cosEmitter);
-            if (cosEmitter <= 0) continue;
-            sum += cosEmitter * area / (k * k) / (d * d) * std::max(0.0, glm::dot(n, l));
-        }
-    return sum;
 }
 
 /// Core's sample pattern of a rectangle as ex13's jitter: each sample point y = x + l d is mapped back
@@ -212,10 +179,10 @@ Incoming incomingLight(const Scene& scene, const LightPlan& plan, int j, const V
                        result.l = core.l;
                        std::optional<float> value;
                        if (plan.tableExercise && result.reaches) {
-                           double theta = 0, phi = 0;
-                           tableAngles(g, core.l, theta, phi);
-                           value = attempt(Exercise::TableLookup, log,
-                                           [&] { return exercise::tableLookup(plan.table, float(theta), float(phi)); });
+                           const EmissionAngles angles = emissionAngles(g, core.l);
+                           value = attempt(Exercise::TableLookup, log, [&] {
+                               return exercise::tableLookup(plan.table, float(angles.thetaDeg), float(angles.phiDeg));
+                           });
                        }
                        const double factor = value ? double(*value) : core.emission;
                        result.delivered = g.intensity * (core.attenuation * factor);
@@ -228,7 +195,7 @@ Incoming incomingLight(const Scene& scene, const LightPlan& plan, int j, const V
                    },
                    [&](const AreaLight&) {},
                },
-               light.kind);
+               light.source);
     return result;
 }
 
@@ -238,22 +205,14 @@ std::vector<LightPlan> planLights(const Scene& scene) {
     std::vector<LightPlan> plans(scene.lights.size());
     for (std::size_t j = 0; j < scene.lights.size(); ++j) {
         LightPlan& plan = plans[j];
-        if (const auto* g = std::get_if<GoniometricLight>(&scene.lights[j].kind); g && tableFitsExercise(g->table)) {
-            // The exercise's angles must be core's: compare at a few directions of emission.
-            bool same = true;
-            for (const Vec3& w : {Vec3(0, 0, 1), Vec3(0.6, 0, -0.8), Vec3(0.3, 0.4, 0.866), Vec3(-0.5, -0.7, 0.5)}) {
-                const Vec3 dir = glm::normalize(w);
-                const IncidentT<double> core = incidentAt(*g, Vec3(g->position + dir));
-                double theta = 0, phi = 0;
-                tableAngles(*g, core.l, theta, phi);
-                same = same && std::abs(g->table.sample(theta, phi) - core.emission) <= 1e-9 * (1 + std::abs(core.emission));
-            }
-            plan.tableExercise = same;
+        if (const auto* g = std::get_if<GoniometricLight>(&scene.lights[j].source); g && tableFitsExercise(g->table)) {
+            // ex09 reads the table at core's own angles (emissionAngles), so only the table's form decides.
+            plan.tableExercise = true;
             for (double t : g->table.thetaDeg) plan.table.thetaDeg.push_back(float(t));
             for (double p : g->table.phiDeg) plan.table.phiDeg.push_back(float(p));
             for (double v : g->table.values) plan.table.values.push_back(float(v));
         }
-        if (const auto* a = std::get_if<AreaLight>(&scene.lights[j].kind)) {
+        if (const auto* a = std::get_if<AreaLight>(&scene.lights[j].source)) {
             // ex13 is a stratified rectangle: use it where core's estimate of this light is exactly that,
             // with core's own pattern as its jitter, checked at two points in front of the light.
             const int k = std::max(1, int(std::ceil(std::sqrt(double(std::max(1, a->samples))) - 1e-9)));
@@ -262,6 +221,7 @@ std::vector<LightPlan> planLights(const Scene& scene) {
             const Vec3 sideways = anyPerpendicular(front) * (0.3 * size);
             const Vec3 x1 = a->center + size * front, x2 = x1 + sideways, n = -front;
             std::vector<float> jitter = jitterOfCoreSamples(*a, k, x1);
+            const std::vector<double> jitterValues(jitter.begin(), jitter.end());
             Scene probe;
             probe.model = LightingModel::Lambert;
             probe.lights.push_back(scene.lights[j]);
@@ -275,7 +235,7 @@ std::vector<LightPlan> planLights(const Scene& scene) {
             for (const Vec3& x : {x1, x2}) {
                 if (!same) break;
                 const double core = shadeOneLight<double>(probe, 0, x, n, n, white).diffuse[c] / a->radiance[c];
-                const double contract = stratifiedProjectedSolidAngle(*a, k, jitter, x, n);
+                const double contract = estimateProjectedSolidAngle(stratifiedSamples(*a, x, k, jitterValues), n);
                 same = contract > 0 && std::abs(core - contract) <= 1e-6 * contract;
             }
             plan.areaExercise = same;
@@ -304,7 +264,7 @@ StudentShade evaluateWithStudent(const Scene& scene, const std::vector<LightPlan
         if (!light.enabled) continue;
         const LightTermsT<double>* refLight = ref ? &ref->lights[std::size_t(j)] : nullptr;
         const std::string prefix = refLight ? "lights[" + std::to_string(j) + "] '" + light.name + "': " : std::string();
-        if (const auto* area = std::get_if<AreaLight>(&light.kind)) {
+        if (const auto* area = std::get_if<AreaLight>(&light.source)) {
             // Area light: core's sampled specular; the diffuse from ex13 where it applies.
             const LightTermsT<double> core = shadeOneLight<double>(scene, j, x, n, e, m);
             std::optional<exercise::Color> diffuse;
@@ -353,8 +313,8 @@ StudentShade evaluateWithStudent(const Scene& scene, const std::vector<LightPlan
                 s = toColor(*specular);
             } else {
                 const double nDotL = glm::dot(n, in.l);
-                const double factor = phong ? phongSpecularFactor(nDotL, glm::dot(reflectAboutNormal(n, in.l), e), m.shininess)
-                                            : blinnPhongSpecularFactor(nDotL, glm::dot(n, lightlab::halfVector(in.l, e, n)), m.shininess);
+                const double factor = phong ? phongSpecularFactor(nDotL, reflectAboutNormal(n, in.l), e, m.shininess)
+                                            : blinnPhongSpecularFactor(nDotL, n, lightlab::halfVector(in.l, e, n), m.shininess);
                 s = in.delivered * m.specular * factor;
             }
             if (refLight) record(trace, prefix + "specular", "specular", which, j, bool(specular), s, refLight->specular);

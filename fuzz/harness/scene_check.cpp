@@ -48,7 +48,7 @@ void requireSceneRanges(const Scene& scene) {
     requireColor(scene.background, "background");
     for (std::size_t j = 0; j < scene.lights.size(); ++j) {
         const std::string at = "lights[" + std::to_string(j) + "]";
-        const LightKind& kind = scene.lights[j].kind;
+        const LightSource& kind = scene.lights[j].source;
         if (const auto* p = std::get_if<PointLight>(&kind)) {
             requireVec(p->position, at + ".position");
             requireColor(p->intensity, at + ".intensity");

@@ -111,7 +111,7 @@ void checkResult(const ShadeResultT<Real>& r, bool nonNegativeInputs, const Scen
         requireIn(t.specularBase, 0, 1, "specular base");
         requireIn(t.specularFactor, 0, 1, "specular factor");
         requireIn(t.attenuation, 0, 1e30 * (1 + 1e-6), "attenuation");
-        if (std::holds_alternative<SpotLight>(scene.lights[std::size_t(t.lightIndex)].kind)) requireIn(t.spot, 0, 1, "spot factor");
+        if (std::holds_alternative<SpotLight>(scene.lights[std::size_t(t.lightIndex)].source)) requireIn(t.spot, 0, 1, "spot factor");
         if (!std::isfinite(t.spot) || !std::isfinite(t.cosAlpha)) fail("spot or cos α not finite");
         if (nonNegativeInputs) {
             for (int c = 0; c < 3; ++c) {
@@ -165,7 +165,7 @@ void checkExplainedShading(const std::uint8_t* data, std::size_t size) {
             else allNonNegative = allNonNegative && nonNegative(l.intensity);
             if constexpr (std::is_same_v<L, PointLight> || std::is_same_v<L, SpotLight> || std::is_same_v<L, GoniometricLight>)
                 allNonNegative = allNonNegative && l.attenuation.constant >= 0 && l.attenuation.linear >= 0 && l.attenuation.quadratic >= 0;
-        }, light.kind);
+        }, light.source);
     }
     auto context = [&](const char* precision) {  // the inputs, for whoever reads the failure
         char buf[400];

@@ -72,7 +72,7 @@ Formula buildFormula(const Scene& scene, const Material& material, const ShadeRe
             f.lines.push_back(line);
             continue;
         }
-        if (auto* area = std::get_if<AreaLight>(&light.kind)) {
+        if (auto* area = std::get_if<AreaLight>(&light.source)) {
             // Sums over the light's samples (each with its own l): the factors do not multiply out,
             // so the line names the sums and gives their values.
             const bool closed = area->diffuseEstimator == AreaEstimator::ClosedForm;
@@ -93,7 +93,7 @@ Formula buildFormula(const Scene& scene, const Material& material, const ShadeRe
         }
         std::visit([&](const auto& l) {
             if constexpr (requires { l.intensity; }) add(rgbText(l.intensity), TermTag::Intensity);
-        }, light.kind);
+        }, light.source);
         add("·");
         add(num(t.attenuation), TermTag::Attenuation);
         add("·");

@@ -19,11 +19,9 @@ std::optional<ShadeResult> inspectPin(const Scene& scene, const Pin& pin) {
 
 double degreesFromCosine(double c) { return std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / std::numbers::pi; }
 
-double phiDegrees(const LightTerms& terms) { return degreesFromCosine(terms.nDotL); }
+double phiDegrees(const ShadeResult& result, const LightTerms& terms) { return incidenceAngleDeg(result, terms); }
 
-double thetaDegrees(const ShadeResult& result, const LightTerms& terms) {
-    return result.model == LightingModel::BlinnPhong ? degreesFromCosine(terms.nDotH) : degreesFromCosine(terms.rDotE);
-}
+double thetaDegrees(const ShadeResult& result, const LightTerms& terms) { return specularAngleDeg(result, terms); }
 
 double luminance(const Color& c) { return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b; }
 

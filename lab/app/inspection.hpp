@@ -1,11 +1,12 @@
 #pragma once
 /// \file inspection.hpp
 /// What the inspector shows for a pin: core's explained double path at the pinned surface point,
-/// plus the angles for people (degrees from core's cosines). No lighting is computed here.
+/// plus the angles for people (core's, from the vectors). No lighting is computed here.
 #include <optional>
 #include <string>
 
 #include "lab_state.hpp"
+#include "lightlab/shade_angles.hpp"
 #include "lightlab/shade_explained.hpp"
 
 namespace lightlab::lab {
@@ -19,9 +20,9 @@ std::optional<ShadeResult> inspectPin(const Scene&, const Pin&);
 
 /// The angle in degrees whose cosine is c (clamped to [-1, 1]).
 double degreesFromCosine(double c);
-/// φ of the seed's formula: the angle between n and l.
-double phiDegrees(const LightTerms& terms);
-/// Θ of cos^p Θ: between r and e (Phong) or, for Blinn-Phong, between n and h.
+/// φ, the angle of incidence between n and l (core's incidenceAngleDeg, E11).
+double phiDegrees(const ShadeResult&, const LightTerms& terms);
+/// Θ of cos^p Θ: between r and e (Phong) or, for Blinn-Phong, between n and h (core's specularAngleDeg).
 double thetaDegrees(const ShadeResult&, const LightTerms& terms);
 
 /// The Rec. 709 luminance of a linear colour (one number for plots; not part of the model).

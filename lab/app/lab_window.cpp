@@ -44,7 +44,7 @@ Scene fallbackScene() {
     s.ambient = {0.05, 0.05, 0.05};
     Light key;
     key.name = "key";
-    key.kind = PointLight{{2, 2, 3}, {1, 1, 1}, {}};
+    key.source = PointLight{{2, 2, 3}, {1, 1, 1}, {}};
     s.lights.push_back(key);
     SceneObject ball;
     ball.name = "ball";

@@ -26,10 +26,10 @@ Json point2(const std::optional<ImVec2>& p) { return p ? Json::array({p->x, p->y
 
 template <class T>
 int shownLightOf(const Scene& scene, int selected) {
-    if (selected >= 0 && selected < int(scene.lights.size()) && std::holds_alternative<T>(scene.lights[std::size_t(selected)].kind))
+    if (selected >= 0 && selected < int(scene.lights.size()) && std::holds_alternative<T>(scene.lights[std::size_t(selected)].source))
         return selected;
     for (int i = 0; i < int(scene.lights.size()); ++i)
-        if (std::holds_alternative<T>(scene.lights[std::size_t(i)].kind)) return i;
+        if (std::holds_alternative<T>(scene.lights[std::size_t(i)].source)) return i;
     return -1;
 }
 
@@ -53,7 +53,7 @@ int shownGoniometricLight(const Scene& scene, int selected) { return shownLightO
 int shownAreaLight(const Scene& scene, int selected) { return shownLightOf<AreaLight>(scene, selected); }
 
 const FluxFacts& fluxFacts(PhotometryUi& ui, const Scene& scene, int index) {
-    const auto& g = std::get<GoniometricLight>(scene.lights[std::size_t(index)].kind);
+    const auto& g = std::get<GoniometricLight>(scene.lights[std::size_t(index)].source);
     // The table can be edited (interpolation) or replaced (another file): key on what the flux depends on.
     const std::string key = g.sourceFile + "|" + std::string(toString(g.table.interpolation)) + "|" +
                             std::to_string(g.table.values.size()) + "|" + std::to_string(g.tiltDeg);
@@ -122,7 +122,7 @@ void scaleAreaLight(AreaLight& a, double factor) {
 
 std::optional<AreaSampleCheck> areaSampleCheck(const Scene& scene, int index, const SurfacePointT<double>& p, const Vec3& e) {
     const Light& light = scene.lights[std::size_t(index)];
-    const auto* area = std::get_if<AreaLight>(&light.kind);
+    const auto* area = std::get_if<AreaLight>(&light.source);
     if (!area || !light.enabled) return std::nullopt;
     AreaSampleCheck c;
     c.light = index;
@@ -140,7 +140,7 @@ std::optional<AreaSampleCheck> areaSampleCheck(const Scene& scene, int index, co
     // edits changes.
     c.diffuseShown = shadeOneLight(scene, index, p.x, n, e, p.material).diffuse;
     Scene variant = scene;
-    auto& a = std::get<AreaLight>(variant.lights[std::size_t(index)].kind);
+    auto& a = std::get<AreaLight>(variant.lights[std::size_t(index)].source);
     a.diffuseEstimator = AreaEstimator::ClosedForm;
     c.diffuseClosed = shadeOneLight(variant, index, p.x, n, e, p.material).diffuse;
     a.diffuseEstimator = c.estimator;
@@ -209,7 +209,7 @@ nlohmann::ordered_json photometryDump(const AppContext& ctx) {
 
     const int g = shownGoniometricLight(scene, ctx.state.selectedLight);
     if (g >= 0) {
-        const auto& light = std::get<GoniometricLight>(scene.lights[std::size_t(g)].kind);
+        const auto& light = std::get<GoniometricLight>(scene.lights[std::size_t(g)].source);
         Json gj;
         gj["light"] = g;
         gj["name"] = scene.lights[std::size_t(g)].name;
@@ -299,9 +299,9 @@ void photometryAction(AppContext& ctx, const nlohmann::json& args) {
     }
     if (args.contains("area_shape") || args.contains("area_scale")) {
         const int index = st.selectedLight;
-        if (index < 0 || index >= int(st.scene.lights.size()) || !std::holds_alternative<AreaLight>(st.scene.lights[std::size_t(index)].kind))
+        if (index < 0 || index >= int(st.scene.lights.size()) || !std::holds_alternative<AreaLight>(st.scene.lights[std::size_t(index)].source))
             throw std::invalid_argument("\"area_shape\" and \"area_scale\" edit the selected light, which is not an area light");
-        auto& a = std::get<AreaLight>(st.scene.lights[std::size_t(index)].kind);
+        auto& a = std::get<AreaLight>(st.scene.lights[std::size_t(index)].source);
         if (args.contains("area_shape")) {
             const std::string name = args["area_shape"].is_string() ? args["area_shape"].get<std::string>() : "";
             bool found = false;
@@ -327,7 +327,7 @@ void photometryAction(AppContext& ctx, const nlohmann::json& args) {
         bool found = false;
         for (auto m : modes)
             if (toString(m) == name) {
-                std::get<GoniometricLight>(st.scene.lights[std::size_t(g)].kind).table.interpolation = m;
+                std::get<GoniometricLight>(st.scene.lights[std::size_t(g)].source).table.interpolation = m;
                 found = true;
             }
         if (!found) throw std::invalid_argument("\"interpolation\" must be nearest, bilinear or catmull-rom");

@@ -20,9 +20,9 @@ Light newLight(LightType type, const Scene& scene) {
     const Point3 above = scene.camera.target + towardCamera * 2.0 + normalizeOr(scene.camera.up, Vec3(0, 1, 0)) * 2.0;
     const Vec3 aim = normalizeOr(scene.camera.target - above, Vec3(0, -1, 0));
     switch (type) {
-        case LightType::Point: light.kind = PointLight{above, {0.8, 0.8, 0.8}, {1, 0, 0}}; break;
-        case LightType::Directional: light.kind = DirectionalLight{-aim, {0.8, 0.8, 0.8}}; break;
-        case LightType::Spot: light.kind = SpotLight{above, aim, 25, 10, {1, 1, 1}, {1, 0, 0}}; break;
+        case LightType::Point: light.source = PointLight{above, {0.8, 0.8, 0.8}, {1, 0, 0}}; break;
+        case LightType::Directional: light.source = DirectionalLight{-aim, {0.8, 0.8, 0.8}}; break;
+        case LightType::Spot: light.source = SpotLight{above, aim, 25, 10, {1, 1, 1}, {1, 0, 0}}; break;
         case LightType::Goniometric: {
             GoniometricLight g;
             g.position = above;
@@ -33,7 +33,7 @@ Light newLight(LightType type, const Scene& scene) {
             g.table.thetaDeg = {0, 30, 60, 90};
             g.table.phiDeg = {0};
             g.table.values = {1.0, 0.8, 0.35, 0.0};
-            light.kind = g;
+            light.source = g;
             break;
         }
         case LightType::Area: {
@@ -44,7 +44,7 @@ Light newLight(LightType type, const Scene& scene) {
             a.edgeV = glm::cross(aim, a.edgeU);  // front = cross(u, v) = aim: faces the target
             a.radiance = {1, 1, 1};
             a.samples = 16;
-            light.kind = a;
+            light.source = a;
             break;
         }
     }

@@ -180,7 +180,7 @@ nlohmann::ordered_json stateDump(const AppContext& ctx) {
                                       {"eye_handle", point2(ctx.crossEyeHandle)},
                                       {"light", light},
                                       {"u", vec(frame.u)},
-                                      {"phi_deg", phiDegrees(t)},
+                                      {"phi_deg", phiDegrees(*r, t)},
                                       {"theta_deg", thetaDegrees(*r, t)},
                                       {"lobe", lj}};
             }

@@ -22,13 +22,6 @@ std::string level8Text(const Color& displayed) {
            std::to_string(toLevel8(displayed.b)) + ")";
 }
 
-const Attenuation* attenuationOf(const Light& light) {
-    if (auto* p = std::get_if<PointLight>(&light.kind)) return &p->attenuation;
-    if (auto* s = std::get_if<SpotLight>(&light.kind)) return &s->attenuation;
-    if (auto* g = std::get_if<GoniometricLight>(&light.kind)) return &g->attenuation;
-    return nullptr;
-}
-
 /// The steps of light j (l, attenuation, spot, n·l, diffuse, r/h, power, specular).
 void lightSteps(const Scene& scene, const ShadeResult& result, const LightTerms& t, const Material& material,
                 const Translator& tr, std::vector<Step>& steps) {
@@ -47,9 +40,9 @@ void lightSteps(const Scene& scene, const ShadeResult& result, const LightTerms&
     const std::string type(lightTypeName(light));
     const std::string where = vecText(lightPositionOrDirection(light));
     std::string lightSentence;
-    if (std::holds_alternative<DirectionalLight>(light.kind))
+    if (std::holds_alternative<DirectionalLight>(light.source))
         lightSentence = format(tr("step.light.directional"), {number, light.name, vecText(t.l)});
-    else if (std::holds_alternative<AreaLight>(light.kind))
+    else if (std::holds_alternative<AreaLight>(light.source))
         lightSentence = format(tr("step.light.area"), {number, light.name, std::to_string(t.samples), vecText(t.l), num(t.distance)});
     else
         lightSentence = format(tr("step.light." + type), {number, light.name, where, vecText(t.l), num(t.distance)});
@@ -60,11 +53,11 @@ void lightSteps(const Scene& scene, const ShadeResult& result, const LightTerms&
     add("light", VectorTag::L, {TermTag::Intensity}, lightSentence);
 
     // Attenuation.
-    if (auto* area = std::get_if<AreaLight>(&light.kind)) {
+    if (auto* area = std::get_if<AreaLight>(&light.source)) {
         add("attenuation", VectorTag::None, {TermTag::Attenuation}, format(tr("step.att.area"), {rgbText(t.delivered)}));
         // The terms are sums over the light's samples (or, for diffuse, the closed form), so the
         // centre's n·l, r and h only show the way; the sentences say what was summed.
-        add("n_dot_l", VectorTag::L, {TermTag::NDotL}, format(tr("step.ndotl.area"), {num(t.nDotL), num(phiDegrees(t))}));
+        add("n_dot_l", VectorTag::L, {TermTag::NDotL}, format(tr("step.ndotl.area"), {num(t.nDotL), num(phiDegrees(result, t))}));
         const bool closed = area->diffuseEstimator == AreaEstimator::ClosedForm;
         add("diffuse", VectorTag::None, {TermTag::Diffuse, TermTag::NDotL},
             t.skippedDiffuse != SkipReason::None ? format(tr("step.diffuse.skipped"), {skipText(t.skippedDiffuse, tr)})
@@ -82,7 +75,7 @@ void lightSteps(const Scene& scene, const ShadeResult& result, const LightTerms&
     }
 
     // Spot factor (or the goniometric table value).
-    if (auto* spot = std::get_if<SpotLight>(&light.kind)) {
+    if (auto* spot = std::get_if<SpotLight>(&light.source)) {
         const double cosCutoff = std::cos(spot->cutoffDeg * std::numbers::pi / 180.0);
         if (t.skipped() == SkipReason::OutsideSpotCone) {
             add("spot", VectorTag::L, {TermTag::Spot}, format(tr("step.spot.outside"), {num(t.cosAlpha), num(cosCutoff)}));
@@ -90,7 +83,7 @@ void lightSteps(const Scene& scene, const ShadeResult& result, const LightTerms&
         }
         add("spot", VectorTag::L, {TermTag::Spot, TermTag::Intensity},
             format(tr("step.spot.inside"), {num(t.cosAlpha), num(cosCutoff), numShort(spot->exponent), num(t.spot), rgbText(t.delivered)}));
-    } else if (std::holds_alternative<GoniometricLight>(light.kind)) {
+    } else if (std::holds_alternative<GoniometricLight>(light.source)) {
         if (t.skipped() == SkipReason::OutsideGoniometricTable) {
             add("spot", VectorTag::L, {TermTag::Spot}, format(tr("step.spot.gonio.outside"), {num(degreesFromCosine(t.cosAlpha))}));
             return;
@@ -101,12 +94,12 @@ void lightSteps(const Scene& scene, const ShadeResult& result, const LightTerms&
         add("spot", VectorTag::None, {TermTag::Spot, TermTag::Intensity}, format(tr("step.spot.none"), {rgbText(t.delivered)}));
     }
 
-    // n·l and its clamp (seed: "n·l := max(0, n·l)").
+    // n·l and its clamp (E2, E11).
     if (!(t.nDotL > 0)) {
-        add("n_dot_l", VectorTag::L, {TermTag::NDotL}, format(tr("step.ndotl.behind"), {num(t.nDotL), num(phiDegrees(t))}));
+        add("n_dot_l", VectorTag::L, {TermTag::NDotL}, format(tr("step.ndotl.behind"), {num(t.nDotL), num(phiDegrees(result, t))}));
         return;
     }
-    add("n_dot_l", VectorTag::L, {TermTag::NDotL}, format(tr("step.ndotl.front"), {num(t.nDotL), num(phiDegrees(t)), num(t.lambert)}));
+    add("n_dot_l", VectorTag::L, {TermTag::NDotL}, format(tr("step.ndotl.front"), {num(t.nDotL), num(phiDegrees(result, t)), num(t.lambert)}));
 
     // Diffuse (Lambert).
     if (t.skippedDiffuse != SkipReason::None) {

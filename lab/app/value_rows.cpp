@@ -63,7 +63,7 @@ std::vector<ValueRow> valueRows(const Scene& scene, const Pin& pin, const ShadeR
         row(p + "distance", "values.distance", K::Scalar, {t.distance}, VectorTag::None, j);
         row(p + "n_dot_l", "values.n_dot_l", K::Scalar, {t.nDotL}, VectorTag::None, j);
         row(p + "n_dot_l_clamped", "values.n_dot_l_clamped", K::Scalar, {t.lambert}, VectorTag::None, j, "tip.clamp");
-        row(p + "phi_deg", "values.phi", K::Angle, {phiDegrees(t)}, VectorTag::None, j, "tip.phi");
+        row(p + "phi_deg", "values.phi", K::Angle, {phiDegrees(r, t)}, VectorTag::None, j, "tip.phi");
         row(p + "r_dot_e", "values.r_dot_e", K::Scalar, {t.rDotE}, VectorTag::None, j);
         row(p + "n_dot_h", "values.n_dot_h", K::Scalar, {t.nDotH}, VectorTag::None, j);
         row(p + "theta_deg", r.model == LightingModel::BlinnPhong ? "values.theta_blinn" : "values.theta", K::Angle,

@@ -43,7 +43,7 @@ void zoomCamera(Camera& camera, double factor) {
 }
 
 Point3 gizmoAnchor(const Camera& camera, const Light& light) {
-    if (auto* d = std::get_if<DirectionalLight>(&light.kind)) {
+    if (auto* d = std::get_if<DirectionalLight>(&light.source)) {
         // A third of the way from the target to the camera's distance keeps the sun marker in view.
         const double distance = glm::length(camera.position - camera.target);
         const double visibleHalfHeight = camera.projection == Projection::Orthographic
@@ -68,7 +68,7 @@ void dragLightToPixel(Scene& scene, int lightIndex, double px, double py, int wi
     Light& light = scene.lights[std::size_t(lightIndex)];
     const Point3 anchor = gizmoAnchor(scene.camera, light);
     const Point3 moved = pointUnderPixelAtDepthOf(scene.camera, px, py, width, height, anchor);
-    if (std::holds_alternative<DirectionalLight>(light.kind)) {
+    if (std::holds_alternative<DirectionalLight>(light.source)) {
         setLightPositionOrDirection(light, moved - scene.camera.target);  // normalised there
     } else {
         setLightPositionOrDirection(light, moved);

@@ -22,7 +22,7 @@ namespace lightlab::fast::testing {
 /// Whether some spot's cone edge passes within 1e-6 (in cos α) of the pixel's point.
 inline bool nearSpotConeEdge(const Scene& scene, const PixelHit& px) {
     for (const Light& light : scene.lights) {
-        const auto* spot = std::get_if<SpotLight>(&light.kind);
+        const auto* spot = std::get_if<SpotLight>(&light.source);
         if (!spot || !light.enabled || spot->cutoffDeg >= 180) continue;
         const Vec3 toLight = spot->position - px.position;
         const double len = glm::length(toLight);

@@ -50,9 +50,9 @@ public:
         light.name = "light" + std::to_string(index);
         const int kind = integer(0, 2);
         if (kind == 0) {
-            light.kind = DirectionalLight{direction(), color(0.6)};
+            light.source = DirectionalLight{direction(), color(0.6)};
         } else if (kind == 1) {
-            light.kind = PointLight{vec(-4, 4), color(1.5), attenuation()};
+            light.source = PointLight{vec(-4, 4), color(1.5), attenuation()};
         } else {
             SpotLight s;
             s.position = vec(-4, 4);
@@ -62,7 +62,7 @@ public:
             s.exponent = exponent();
             s.intensity = color(1.5);
             s.attenuation = attenuation();
-            light.kind = s;
+            light.source = s;
         }
         if (chance(0.05)) light.enabled = false;
         return light;

@@ -195,7 +195,7 @@ TEST_CASE("tiles inside an object are written into the image by the kernel, the 
         CHECK(worst <= 1);
         // And the image changes with the scene: a second frame with the light moved writes every tile again.
         Scene moved = scene;
-        std::get<PointLight>(moved.lights[0].kind).position = Point3(-1.5, -1, 2);
+        std::get<PointLight>(moved.lights[0].source).position = Point3(-1.5, -1, 2);
         renderer.shadeRgba8(moved, Term::Total, rgba);
         renderer.shadeLinear(moved, Term::Total, linear);
         const std::vector<std::uint8_t> expectedMoved = toRgba8(moved, hits, linear, Term::Total);

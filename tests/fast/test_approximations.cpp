@@ -62,7 +62,7 @@ double allowedChange(const Scene& scene, const ShadeResult& ref, const Material&
         const Light& light = scene.lights[std::size_t(t.lightIndex)];
         const double maxSpecular = t.delivered[channel] * m.specular[channel];  // f_j r_s: the factor is ≤ 1
         double spotRelative = 0;
-        if (const auto* s = std::get_if<SpotLight>(&light.kind); s && approx.polynomialPow && s->exponent > 0)
+        if (const auto* s = std::get_if<SpotLight>(&light.source); s && approx.polynomialPow && s->exponent > 0)
             spotRelative = polynomialPowRelativeError(s->exponent);
         bound += std::abs(t.diffuse[channel]) * spotRelative;
         if (scene.model == LightingModel::Lambert || !(t.nDotL > 0)) continue;

@@ -174,7 +174,7 @@ TEST_CASE("one renderer, many frames: lights move, options change, the image fol
     FastRenderer renderer;
     renderer.setGeometry(hits);
     for (int frame = 0; frame < 5; ++frame) {
-        std::get<PointLight>(scene.lights[1].kind).position.x += 0.5;
+        std::get<PointLight>(scene.lights[1].source).position.x += 0.5;
         scene.objects[0].material.shininess = 8 + 10 * frame;
         if (frame == 3) {
             FastOptions o;

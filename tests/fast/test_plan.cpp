@@ -80,7 +80,7 @@ TEST_CASE("light and eye at infinity: h once per frame, while a local viewer kee
     CHECK(plan.viewerAtInfinity);
     CHECK(plan.count(LightPath::DirectionalConstH) == 7);
     for (const LightPlan& l : plan.lights) {
-        const auto& d = std::get<DirectionalLight>(directional.lights[std::size_t(l.lightIndex)].kind);
+        const auto& d = std::get<DirectionalLight>(directional.lights[std::size_t(l.lightIndex)].source);
         CHECK(glm::length(l.constantH - glm::normalize(d.direction + directional.camera.backward())) < 1e-12);
     }
     Scene local = directional;
@@ -92,13 +92,13 @@ TEST_CASE("light and eye at infinity: h once per frame, while a local viewer kee
 TEST_CASE("no cone test without spots, and point lights skip the attenuation they do not have", "[fast][plan]") {
     Scene points = s1();
     for (Light& l : points.lights)
-        if (auto* s = std::get_if<SpotLight>(&l.kind)) l.kind = PointLight{s->position, s->intensity, s->attenuation};
+        if (auto* s = std::get_if<SpotLight>(&l.source)) l.source = PointLight{s->position, s->intensity, s->attenuation};
     const ShadingPlan plan = makeShadingPlan(points, Term::Total, {});
     CHECK(plan.count(LightPath::Spot) == 0);
     CHECK(plan.count(LightPath::Point) == 6);
     Scene unattenuated = points;
     for (Light& l : unattenuated.lights)
-        if (auto* p = std::get_if<PointLight>(&l.kind)) p->attenuation = Attenuation{};
+        if (auto* p = std::get_if<PointLight>(&l.source)) p->attenuation = Attenuation{};
     for (const LightPlan& l : makeShadingPlan(unattenuated, Term::Total, {}).lights)
         if (l.path == LightPath::Point) CHECK(!l.attenuated);
     CHECK(planVsGeneral(points, 96, 96) <= 1e-5);
@@ -118,8 +118,8 @@ TEST_CASE("fractional exponents use exp/log, integer ones repeated squaring, 0 i
 TEST_CASE("switched-off and black lights are skipped, while goniometric, area and hair-thin spot lights go to core's scalar code", "[fast][plan]") {
     Scene scene = s1();
     scene.lights[1].enabled = false;
-    std::get<PointLight>(scene.lights[2].kind).intensity = Color(0, 0, 0);
-    std::get<SpotLight>(scene.lights[5].kind).cutoffDeg = 0.5;
+    std::get<PointLight>(scene.lights[2].source).intensity = Color(0, 0, 0);
+    std::get<SpotLight>(scene.lights[5].source).cutoffDeg = 0.5;
     const ShadingPlan plan = makeShadingPlan(scene, Term::Total, {});
     CHECK(plan.lights[1].path == LightPath::Skipped);
     CHECK(plan.lights[2].path == LightPath::Skipped);
@@ -129,7 +129,7 @@ TEST_CASE("switched-off and black lights are skipped, while goniometric, area an
         const ShadingPlan pp = makeShadingPlan(p, Term::Total, {});
         for (const LightPlan& l : pp.lights) {
             const Light& light = p.lights[std::size_t(l.lightIndex)];
-            if (std::holds_alternative<GoniometricLight>(light.kind) || std::holds_alternative<AreaLight>(light.kind))
+            if (std::holds_alternative<GoniometricLight>(light.source) || std::holds_alternative<AreaLight>(light.source))
                 CHECK((l.path == LightPath::Scalar || l.path == LightPath::Skipped));
         }
     }
@@ -140,7 +140,7 @@ TEST_CASE("switched-off and black lights are skipped, while goniometric, area an
 TEST_CASE("exponents beyond float's reach are shaded by core's scalar code, and agree", "[fast][plan]") {
     Scene scene = s1();
     scene.objects[0].material.shininess = 100000;
-    std::get<SpotLight>(scene.lights[6].kind).exponent = 50000;
+    std::get<SpotLight>(scene.lights[6].source).exponent = 50000;
     const ShadingPlan plan = makeShadingPlan(scene, Term::Total, {});
     CHECK(plan.materials[0].scalarOnly);
     CHECK(plan.lights[6].path == LightPath::Scalar);

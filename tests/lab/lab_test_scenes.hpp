@@ -22,7 +22,7 @@ inline lightlab::Scene sphereWithSun(lightlab::LightingModel model) {
     const double a = 60 * std::numbers::pi / 180;
     Light sun;
     sun.name = "sun";
-    sun.kind = DirectionalLight{{std::sin(a), 0, std::cos(a)}, {1, 1, 1}};
+    sun.source = DirectionalLight{{std::sin(a), 0, std::cos(a)}, {1, 1, 1}};
     s.lights.push_back(sun);
     SceneObject ball;
     ball.name = "ball";

@@ -74,7 +74,7 @@ TEST_CASE("Blinn-Phong uses h and Lambert has no specular steps", "[lab][steps]"
 
 TEST_CASE("a light behind the surface stops at n·l and says why in both languages", "[lab][steps]") {
     Scene scene = lab_tests::sphereWithSun(LightingModel::Phong);
-    std::get<DirectionalLight>(scene.lights[0].kind).direction = {0, 0, -1};
+    std::get<DirectionalLight>(scene.lights[0].source).direction = {0, 0, -1};
     const auto r = inspectPin(scene, frontPoint());
     const auto en = buildSteps(scene, frontPoint(), &*r, Translator(Lang::En));
     CHECK(ids(en) == std::vector<std::string>{"hit", "eye", "ambient", "light", "attenuation", "spot", "n_dot_l", "sum", "display"});
@@ -87,7 +87,7 @@ TEST_CASE("a spot that does not reach the point says so at the spot step", "[lab
     Scene scene = lab_tests::sphereWithSun(LightingModel::Phong);
     Light spot;
     spot.name = "spot";
-    spot.kind = SpotLight{{0, 0, 5}, {0, 1, 0}, 20, 4, {1, 1, 1}, {}};  // shines upward, away from the ball
+    spot.source = SpotLight{{0, 0, 5}, {0, 1, 0}, 20, 4, {1, 1, 1}, {}};  // shines upward, away from the ball
     scene.lights = {spot};
     const auto r = inspectPin(scene, frontPoint());
     const auto steps = buildSteps(scene, frontPoint(), &*r, Translator(Lang::En));

@@ -81,11 +81,11 @@ TEST_CASE("dragging a point light puts it under the mouse at the same depth", "[
     Scene scene = lab_tests::sphereWithSun(LightingModel::Phong);
     Light bulb;
     bulb.name = "bulb";
-    bulb.kind = PointLight{{1, 1, 1}, {1, 1, 1}, {}};
+    bulb.source = PointLight{{1, 1, 1}, {1, 1, 1}, {}};
     scene.lights.push_back(bulb);
     const double depthBefore = glm::dot(Vec3(1, 1, 1) - scene.camera.position, scene.camera.forward());
     dragLightToPixel(scene, 1, 10.5, 20.5, 64, 64);
-    const Vec3 p = std::get<PointLight>(scene.lights[1].kind).position;
+    const Vec3 p = std::get<PointLight>(scene.lights[1].source).position;
     double px = 0, py = 0;
     REQUIRE(scene.camera.projectToPixel(p, 64, 64, px, py));
     CHECK(px == Approx(10.5));
@@ -93,9 +93,9 @@ TEST_CASE("dragging a point light puts it under the mouse at the same depth", "[
     CHECK(glm::dot(p - scene.camera.position, scene.camera.forward()) == Approx(depthBefore));
 
     // A directional light turns; its direction stays unit.
-    const Vec3 before = std::get<DirectionalLight>(scene.lights[0].kind).direction;
+    const Vec3 before = std::get<DirectionalLight>(scene.lights[0].source).direction;
     dragLightToPixel(scene, 0, 5, 5, 64, 64);
-    const Vec3 after = std::get<DirectionalLight>(scene.lights[0].kind).direction;
+    const Vec3 after = std::get<DirectionalLight>(scene.lights[0].source).direction;
     CHECK(glm::length(after) == Approx(1));
     CHECK(glm::length(after - before) > 0.1);
 }

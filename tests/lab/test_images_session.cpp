@@ -58,7 +58,7 @@ TEST_CASE("a preview while interacting then refinement band by band ends in core
     CHECK(image.rgba() == coreImage(scene, 48, 40));
 
     // The light changes, the geometry does not: the image follows (hits are reused).
-    std::get<DirectionalLight>(scene.lights[0].kind).intensity = {0.2, 0.9, 0.3};
+    std::get<DirectionalLight>(scene.lights[0].source).intensity = {0.2, 0.9, 0.3};
     const auto lit = requestFor(scene, 48, 40, 1, 2);
     image.update(lit, false, 1e6);
     image.complete(lit);
@@ -120,10 +120,10 @@ TEST_CASE("variants switch the shown scene and pins are traced again and pins ou
     CHECK_FALSE(pinPixel(state, state.scene.width, 0, false));
     CHECK(state.pins.size() == 1);
     selectVariant(state, 2);  // phi-0: the light straight along the view
-    const Vec3 l = std::get<DirectionalLight>(state.scene.lights[0].kind).direction;
+    const Vec3 l = std::get<DirectionalLight>(state.scene.lights[0].source).direction;
     CHECK(l.z == Approx(1));
     CHECK(state.scene.variants.size() == 3);  // still comparable
     CHECK(state.pins[0].hit.hit());
     selectVariant(state, -1);
-    CHECK(std::get<DirectionalLight>(state.scene.lights[0].kind).direction.z == Approx(0.5).margin(1e-6));
+    CHECK(std::get<DirectionalLight>(state.scene.lights[0].source).direction.z == Approx(0.5).margin(1e-6));
 }

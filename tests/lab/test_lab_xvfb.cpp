@@ -187,8 +187,8 @@ TEST_CASE("dragging a light by its marker or by the script action moves it and c
     // What was saved is the scene as edited, and core reads it back.
     const lightlab::Scene saved = lightlab::loadScene(tempPath("drag_saved.json"));
     REQUIRE(saved.lights.size() == 2);
-    CHECK(std::get<lightlab::PointLight>(saved.lights[0].kind).position.x == Approx(-1.5));
-    CHECK(std::holds_alternative<lightlab::SpotLight>(saved.lights[1].kind));
+    CHECK(std::get<lightlab::PointLight>(saved.lights[0].source).position.x == Approx(-1.5));
+    CHECK(std::holds_alternative<lightlab::SpotLight>(saved.lights[1].source));
     // The bulb is now under the pixel it was dragged to (scene pixels).
     lightlab::Scene scene = lightlab::loadScene(std::string(LIGHTLAB_SOURCE_DIR) + "/scenes/01-point-vs-directional.json");
     const auto& p = after["lights"][0]["position"];

@@ -262,7 +262,7 @@ TEST_CASE("the pinned pixel's area-light samples are core's, drawn on the lights
             // The samples: exactly core's for this light at the pinned point.
             const Json& a = areas[std::size_t(j)];
             CHECK(a["estimator"] == estimator);
-            const auto& light = std::get<lightlab::AreaLight>(scene.lights[std::size_t(j)].kind);
+            const auto& light = std::get<lightlab::AreaLight>(scene.lights[std::size_t(j)].source);
             const auto expected = lightlab::areaLightSamplePoints(light, x);
             REQUIRE(a["points"].size() == expected.size());
             CHECK(a["count"] == 4);

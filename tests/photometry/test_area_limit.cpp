@@ -17,12 +17,12 @@ constexpr double kPi = std::numbers::pi;
 
 namespace {
 
-Scene sceneWith(const LightKind& kind) {
+Scene sceneWith(const LightSource& kind) {
     Scene scene;
     scene.model = LightingModel::Lambert;
     Light light;
     light.name = "l";
-    light.kind = kind;
+    light.source = kind;
     scene.lights.push_back(light);
     return scene;
 }

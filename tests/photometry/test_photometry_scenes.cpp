@@ -43,7 +43,7 @@ TEST_CASE("\"ies\" is read relative to the scene file, with frame, scale and int
         "axis": [0, -1, 0], "phi_zero": [0, 0, 1], "intensity": [0.001, 0.001, 0.001], "attenuation": [0, 0, 1],
         "ies": "ies/road.ies", "interpolation": "catmull-rom"})");
     REQUIRE(scene.lights.size() == 1);
-    const auto& g = std::get<GoniometricLight>(scene.lights[0].kind);
+    const auto& g = std::get<GoniometricLight>(scene.lights[0].source);
     CHECK(g.iesPath == "ies/road.ies");
     CHECK(g.sourceFile == (dir / "ies" / "road.ies").lexically_normal().string());
     CHECK(g.table.interpolation == TableInterpolation::CatmullRom);
@@ -64,7 +64,7 @@ TEST_CASE("tilt_deg scales an IES file with TILT data by its factor at that tilt
     const lightlab::test::ScratchDir dir("scenes");
     addIesFiles(dir);
     const Scene scene = sceneWithLight(dir, R"({"type": "goniometric", "position": [0, 1, 0], "ies": "ies/tilted.ies", "tilt_deg": 45})");
-    const auto& tilted = std::get<GoniometricLight>(scene.lights[0].kind);
+    const auto& tilted = std::get<GoniometricLight>(scene.lights[0].source);
     CHECK(tilted.tiltDeg == 45);
     CHECK(tilted.table.sample(0, 0) == Approx(100 * 0.75));  // factor 1 at 0°, 0.5 at 90°: 0.75 at 45°
 }
@@ -118,12 +118,12 @@ TEST_CASE("area lights: rectangle, disk and polygon with sides and estimators", 
         {"type": "area", "shape": "polygon", "vertices": [[0, 2, 0], [0, 2, 1], [1, 2, 1], [1.5, 2, 0.5], [1, 2, 0]]}
     ]})", (dir / "scene.json").string());
     REQUIRE(scene.lights.size() == 3);
-    const auto& rect = std::get<AreaLight>(scene.lights[0].kind);
+    const auto& rect = std::get<AreaLight>(scene.lights[0].source);
     CHECK(rect.shape == AreaShape::Rectangle);
     CHECK(rect.diffuseEstimator == AreaEstimator::ClosedForm);
     CHECK(rect.specularEstimator == AreaEstimator::Stratified);  // the default
     CHECK(rect.normal().y == Approx(-1));
-    const auto& disk = std::get<AreaLight>(scene.lights[1].kind);
+    const auto& disk = std::get<AreaLight>(scene.lights[1].source);
     CHECK(disk.shape == AreaShape::Disk);
     CHECK(disk.diskNormal.y == Approx(-1));  // normalised
     CHECK(disk.radius == 0.25);
@@ -131,7 +131,7 @@ TEST_CASE("area lights: rectangle, disk and polygon with sides and estimators", 
     CHECK(disk.diffuseEstimator == AreaEstimator::SolidAngle);
     CHECK(disk.specularEstimator == AreaEstimator::UniformArea);
     CHECK(disk.samples == 32);
-    const auto& poly = std::get<AreaLight>(scene.lights[2].kind);
+    const auto& poly = std::get<AreaLight>(scene.lights[2].source);
     CHECK(poly.shape == AreaShape::Polygon);
     CHECK(poly.corners().size() == 5);
     CHECK(poly.area() == Approx(1.25));
@@ -187,20 +187,20 @@ TEST_CASE("goniometric and area lights survive a save and reload", "[scene][roun
     ]})", path);
     const Scene copy = parseScene(sceneToJson(original), path);
     REQUIRE(copy.lights.size() == 4);
-    const auto& g0 = std::get<GoniometricLight>(original.lights[0].kind);
-    const auto& g1 = std::get<GoniometricLight>(copy.lights[0].kind);
+    const auto& g0 = std::get<GoniometricLight>(original.lights[0].source);
+    const auto& g1 = std::get<GoniometricLight>(copy.lights[0].source);
     CHECK(g1.iesPath == g0.iesPath);
     CHECK(g1.table.values == g0.table.values);
     CHECK(g1.table.interpolation == TableInterpolation::Nearest);
-    const auto& a0 = std::get<GoniometricLight>(copy.lights[1].kind);
+    const auto& a0 = std::get<GoniometricLight>(copy.lights[1].source);
     CHECK(a0.table.system == PhotometricSystem::TypeA);
     CHECK(a0.table.values == std::vector<double>{1, 2, 3, 4});
-    const auto& p0 = std::get<AreaLight>(original.lights[2].kind);
-    const auto& p1 = std::get<AreaLight>(copy.lights[2].kind);
+    const auto& p0 = std::get<AreaLight>(original.lights[2].source);
+    const auto& p1 = std::get<AreaLight>(copy.lights[2].source);
     CHECK(p1.corners() == p0.corners());
     CHECK(p1.twoSided);
     CHECK(p1.diffuseEstimator == AreaEstimator::UniformArea);
-    const auto& d1 = std::get<AreaLight>(copy.lights[3].kind);
+    const auto& d1 = std::get<AreaLight>(copy.lights[3].source);
     CHECK(d1.shape == AreaShape::Disk);
     CHECK(d1.radius == 0.5);
     CHECK(d1.specularEstimator == AreaEstimator::SolidAngle);
@@ -215,7 +215,7 @@ TEST_CASE("the photometry presets load, and their IES files are the ones in data
         const Scene scene = loadScene(entry.path().string());
         ++found;
         for (const auto& light : scene.lights)
-            if (const auto* g = std::get_if<GoniometricLight>(&light.kind); g && !g->iesPath.empty())
+            if (const auto* g = std::get_if<GoniometricLight>(&light.source); g && !g->iesPath.empty())
                 CHECK(fs::exists(g->sourceFile));
     }
     CHECK(found >= 2);

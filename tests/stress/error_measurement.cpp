@@ -253,11 +253,11 @@ ExponentRange rangeOf(double exponent) {
 
 Boundary boundaryOf(const ReferenceTerms& ref, const Scene& scene, const Material& m) {
     if (std::abs(ref.nDotL) < 1e-6) return Boundary::GrazingLight;
-    if (std::holds_alternative<SpotLight>(scene.lights[0].kind) && std::abs(ref.cosAlphaMinusCosCutoff) < 1e-6)
+    if (std::holds_alternative<SpotLight>(scene.lights[0].source) && std::abs(ref.cosAlphaMinusCosCutoff) < 1e-6)
         return Boundary::SpotConeEdge;
     if (scene.model == LightingModel::BlinnPhong && ref.lPlusELength < 1e-3) return Boundary::OppositeHalfVector;
     if (std::abs(ref.specularCosine) < 1e-6 && m.shininess < 1) return Boundary::ZeroCosineTinyExponent;
-    if (const auto* spot = std::get_if<SpotLight>(&scene.lights[0].kind))  // the same jump of x^n at cos α = 0
+    if (const auto* spot = std::get_if<SpotLight>(&scene.lights[0].source))  // the same jump of x^n at cos α = 0
         if (spot->exponent < 1 && std::abs(ref.cosAlpha) < 1e-6) return Boundary::ZeroCosineTinyExponent;
     return Boundary::None;
 }
@@ -267,7 +267,7 @@ std::string describeSample(const Scene& scene, const Sample& s) {
     out.precision(9);
     auto v = [&](const Vec3& a) { out << "(" << a.x << ", " << a.y << ", " << a.z << ")"; };
     out << toString(scene.model) << "; ";
-    const LightKind& kind = scene.lights[0].kind;
+    const LightSource& kind = scene.lights[0].source;
     if (const auto* d = std::get_if<DirectionalLight>(&kind)) {
         out << "directional toward ";
         v(d->direction);
@@ -309,7 +309,7 @@ void measureExplained(const Scene& scene, const Sample& s, ErrorTable& table) {
     ++table.samples;
     if (!resultIsFinite(f) || !resultIsFinite(d)) ++table.nonFiniteResults;
     const auto describe = [&] { return describeSample(scene, s); };
-    const bool isSpot = std::holds_alternative<SpotLight>(scene.lights[0].kind);
+    const bool isSpot = std::holds_alternative<SpotLight>(scene.lights[0].source);
     const Boundary boundary = boundaryOf(ref, scene, s.material);
     const int range = int(rangeOf(s.largestExponent));
     // The scales of docs/numerics.md: each term with all its cosines 1.
@@ -379,7 +379,7 @@ void measureFastBatch(std::mt19937_64& rng, ErrorTable& table) {
     scene.lights.assign(1, light);
     scene.model = model;
     double largest = 0;
-    if (const auto* sp = std::get_if<SpotLight>(&light.kind)) largest = sp->exponent;
+    if (const auto* sp = std::get_if<SpotLight>(&light.source)) largest = sp->exponent;
     for (const lightlab::Term t : {lightlab::Term::Diffuse, lightlab::Term::Specular, lightlab::Term::Total}) {
         const RenderedImage image = renderImage(scene, hits, t, ShadingImpl::Fast);
         const Term ours = t == lightlab::Term::Diffuse ? Term::Diffuse : t == lightlab::Term::Specular ? Term::Specular : Term::Total;

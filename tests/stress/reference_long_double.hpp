@@ -52,16 +52,16 @@ inline ReferenceTerms referenceShade(const lightlab::Scene& scene, const lightla
         const LD denominator = LD(a.constant) + LD(a.linear) * d + LD(a.quadratic) * d * d;
         return 1 / denominator;
     };
-    if (const auto* d = std::get_if<DirectionalLight>(&light.kind)) {
+    if (const auto* d = std::get_if<DirectionalLight>(&light.source)) {
         l = unitL(vl(d->direction));
         intensity = cl(d->intensity);
-    } else if (const auto* p = std::get_if<PointLight>(&light.kind)) {
+    } else if (const auto* p = std::get_if<PointLight>(&light.source)) {
         const VL toLight = sub(vl(p->position), x);
         const LD dist = std::sqrt(dotL(toLight, toLight));
         l = scale(toLight, 1 / dist);
         f = attenuate(p->attenuation, dist);
         intensity = cl(p->intensity);
-    } else if (const auto* s = std::get_if<SpotLight>(&light.kind)) {
+    } else if (const auto* s = std::get_if<SpotLight>(&light.source)) {
         const VL toLight = sub(vl(s->position), x);
         const LD dist = std::sqrt(dotL(toLight, toLight));
         l = scale(toLight, 1 / dist);

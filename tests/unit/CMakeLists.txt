@@ -1,6 +1,6 @@
 # Unit tests of core: formulas, lights, the explained path, scene files, rendering; and the CLI contract.
 add_executable(lightlab_unit_tests
-  test_lighting_terms.cpp test_lights.cpp test_shade_explained.cpp test_mutations.cpp test_scene_io.cpp
+  test_lighting_terms.cpp test_lights.cpp test_light_flux.cpp test_shade_explained.cpp test_mutations.cpp test_scene_io.cpp
   test_render.cpp)
 target_link_libraries(lightlab_unit_tests PRIVATE lightlab::core lightlab_catch_main)
 target_compile_definitions(lightlab_unit_tests PRIVATE LIGHTLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -1,5 +1,5 @@
 #pragma once
-// An independent implementation of DESIGN section 1, written from the formulas alone: its own
+// An independent implementation of the local model (E16), written from the formulas alone: its own
 // vector type, no GLM, no core code. The unit tests compare core's explained path with it on
 // randomised scenes. Keep it naive and obviously right; do not "share" code with core.
 #include <cmath>

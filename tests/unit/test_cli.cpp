@@ -1,4 +1,4 @@
-// The `lightlab` command as scripts use it (DESIGN section 4): exit codes, messages, shade's JSON.
+// The `lightlab` command as scripts use it (docs/design.md): exit codes, messages, shade's JSON.
 #include <catch2/catch.hpp>
 
 #include <array>

@@ -1,4 +1,6 @@
-// The lecture's formulas against values derived by hand (seed: Lambert, Phong, Blinn-Phong, spot).
+// The lecture's formulas against values derived by hand: Lambert (E11), reflection (E12), Phong (E13),
+// the half vector (E14), Blinn-Phong (E15), the spot falloff (E7), powers (E17), attenuation (E6).
+// These are the functions the explained path renders with.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -15,11 +17,11 @@ Vec3 inPlane(double angleDeg) { return {std::sin(deg(angleDeg)), 0, std::cos(deg
 
 TEST_CASE("Lambert: the diffuse factor is cos of the angle of incidence, and 0 from behind", "[terms][lambert]") {
     const Vec3 n(0, 0, 1);
-    // seed: I = I0 cos θ = I0 n·l; cos 60° = 1/2, cos 25° = 0.906307787, cos 0° = 1
+    // E11: I = I0 cos θ = I0 n·l; cos 60° = 1/2, cos 25° = 0.906307787, cos 0° = 1
     CHECK(lambertFactor(dot(n, inPlane(60))) == Approx(0.5));
     CHECK(lambertFactor(dot(n, inPlane(25))) == Approx(0.9063077870366499));
     CHECK(lambertFactor(dot(n, inPlane(0))) == Approx(1.0));
-    // seed: "n·l := max(0, n·l)": a light 120° off the normal contributes nothing, not −0.5
+    // E2, n·l := max(0, n·l): a light 120° off the normal contributes nothing, not −0.5
     CHECK(lambertFactor(dot(n, inPlane(120))) == 0.0);
     CHECK(clampedDot(n, Vec3(0, 0, -1)) == 0.0);
 }
@@ -41,25 +43,25 @@ TEST_CASE("Phong specular for the lecture's table: with the eye on the normal, (
         const Vec3 l = inPlane(phi);
         const Vec3 r = reflectAboutNormal(n, l);
         const double p = 20;
-        CHECK(phongSpecularFactor(dot(n, l), dot(r, e), p) == Approx(std::pow(std::cos(deg(phi)), p)));
+        CHECK(phongSpecularFactor(dot(n, l), r, e, p) == Approx(std::pow(std::cos(deg(phi)), p)));
     }
     // The eye at +30° and the light at −30°: the mirror direction hits the eye, (r·e)^p = 1.
     const Vec3 eye = inPlane(30), light = inPlane(-30);
-    CHECK(phongSpecularFactor(dot(n, light), dot(reflectAboutNormal(n, light), eye), 50.0) == Approx(1.0));
+    CHECK(phongSpecularFactor(dot(n, light), reflectAboutNormal(n, light), eye, 50.0) == Approx(1.0));
     // Eye at 40°, light at −10°: the angle between r (at +10°) and e is 30°.
-    CHECK(phongSpecularFactor(dot(n, inPlane(-10)), dot(reflectAboutNormal(n, inPlane(-10)), inPlane(40)), 8.0) ==
+    CHECK(phongSpecularFactor(dot(n, inPlane(-10)), reflectAboutNormal(n, inPlane(-10)), inPlane(40), 8.0) ==
           Approx(std::pow(std::cos(deg(30)), 8)));
 }
 
 TEST_CASE("Blinn-Phong uses the half vector: (h·n)^q = cos^q of half the angle between l and e", "[terms][blinn]") {
     const Vec3 n(0, 0, 1);
-    // seed: I'_spec = r_s I0 cos^q(θ/2), θ the angle between r and e. Eye at 40°, light at −10°:
+    // E15: I'_spec = r_s I0 cos^q(θ/2), θ the angle between r and e. Eye at 40°, light at −10°:
     // h bisects l and e, at 15° from n.
     const Vec3 l = inPlane(-10), e = inPlane(40);
     const Vec3 h = halfVector(l, e, n);
     CHECK(h.x == Approx(std::sin(deg(15))));
     CHECK(h.z == Approx(std::cos(deg(15))));
-    CHECK(blinnPhongSpecularFactor(dot(n, l), dot(n, h), 32.0) == Approx(std::pow(std::cos(deg(15)), 32)));
+    CHECK(blinnPhongSpecularFactor(dot(n, l), n, h, 32.0) == Approx(std::pow(std::cos(deg(15)), 32)));
 }
 
 TEST_CASE("no specular from a light behind the surface, whatever the eye sees", "[terms][behind]") {
@@ -69,8 +71,8 @@ TEST_CASE("no specular from a light behind the surface, whatever the eye sees", 
     // r·e is positive here (r = (−sin 100°, 0, cos 100°)·(−1, 0, 0)-ish), yet the light is behind.
     const Vec3 r = reflectAboutNormal(n, l);
     REQUIRE(dot(r, e) > 0);
-    CHECK(phongSpecularFactor(dot(n, l), dot(r, e), 1.0) == 0.0);
-    CHECK(blinnPhongSpecularFactor(dot(n, l), dot(n, halfVector(l, e, n)), 1.0) == 0.0);
+    CHECK(phongSpecularFactor(dot(n, l), r, e, 1.0) == 0.0);
+    CHECK(blinnPhongSpecularFactor(dot(n, l), n, halfVector(l, e, n), 1.0) == 0.0);
 }
 
 TEST_CASE("the half vector of opposite l and e takes the documented limit", "[terms][half-vector]") {
@@ -84,19 +86,29 @@ TEST_CASE("the half vector of opposite l and e takes the documented limit", "[te
 }
 
 TEST_CASE("exponent 0 means no falloff: 0^0 = 1", "[terms][pow]") {
-    CHECK(powerWithZeroToZeroIsOne(0.0, 0.0) == 1.0);
-    CHECK(powerWithZeroToZeroIsOne(0.0, 3.0) == 0.0);
-    CHECK(powerWithZeroToZeroIsOne(0.5, 2.0) == 0.25);
+    const Vec3 n(0, 0, 1);
+    // cos 90° = 0: 0^0 = 1, 0^3 = 0; cos 60° = 1/2: (1/2)^2 = 1/4; beyond 90° the clamp gives 0.
+    CHECK(cosinePower(n, Vec3(1, 0, 0), 0.0) == 1.0);
+    CHECK(cosinePower(n, Vec3(1, 0, 0), 3.0) == 0.0);
+    CHECK(cosinePower(n, inPlane(60), 2.0) == Approx(0.25));
+    CHECK(cosinePower(n, inPlane(120), 0.0) == 1.0);
+    CHECK(cosinePower(n, inPlane(120), 2.0) == 0.0);
+    // The Phong factor of a light in front with p = 0 is 1 even where r·e < 0.
+    CHECK(phongSpecularFactor(dot(n, inPlane(30)), reflectAboutNormal(n, inPlane(30)), inPlane(80), 0.0) == 1.0);
 }
 
 TEST_CASE("spot factor: cos^n inside the cone, 0 outside", "[terms][spot]") {
-    const double cosCutoff = std::cos(deg(30));
-    CHECK(spotFactor(std::cos(deg(20)), cosCutoff, 4.0) == Approx(std::pow(std::cos(deg(20)), 4)));
-    CHECK(spotFactor(std::cos(deg(31)), cosCutoff, 4.0) == 0.0);
-    CHECK(spotFactor(1.0, cosCutoff, 0.0) == 1.0);
+    // The axis points down (−z); l points from the lit point up toward the light, so α is the
+    // angle between the axis and −l.
+    const Vec3 axis(0, 0, -1);
+    auto towardLight = [](double alphaDeg) { return inPlane(alphaDeg); };  // −l at α from −z
+    CHECK(spotFactor(axis, towardLight(20), 30.0, 4.0) == Approx(std::pow(std::cos(deg(20)), 4)));
+    CHECK(spotFactor(axis, towardLight(31), 30.0, 4.0) == 0.0);
+    CHECK(spotFactor(axis, towardLight(0), 30.0, 0.0) == 1.0);
+    CHECK(spotFactor(axis, towardLight(29), 30.0, 0.0) == 1.0);  // n = 0: a hard-edged cone
     // A 180° cone with n = 0 lets every direction through with factor 1 (a point light).
-    CHECK(spotFactor(-1.0, -1.0, 0.0) == 1.0);
-    CHECK(spotFactor(0.0, -1.0, 0.0) == 1.0);
+    CHECK(spotFactor(axis, towardLight(180), 180.0, 0.0) == 1.0);
+    CHECK(spotFactor(axis, towardLight(90), 180.0, 0.0) == 1.0);
 }
 
 TEST_CASE("distance attenuation 1 / (kc + kl d + kq d²)", "[terms][attenuation]") {

@@ -47,14 +47,14 @@ int disagreements(independent::Mutation m, int cases) {
         in.preserveHue = false;
         for (const Light& light : s.lights) {
             independent::Light L;
-            if (auto* d = std::get_if<DirectionalLight>(&light.kind)) {
+            if (auto* d = std::get_if<DirectionalLight>(&light.source)) {
                 L.kind = independent::Directional; L.direction = {d->direction.x, d->direction.y, d->direction.z};
                 L.intensity = {d->intensity.r, d->intensity.g, d->intensity.b};
-            } else if (auto* pt = std::get_if<PointLight>(&light.kind)) {
+            } else if (auto* pt = std::get_if<PointLight>(&light.source)) {
                 L.kind = independent::Point; L.position = {pt->position.x, pt->position.y, pt->position.z};
                 L.intensity = {pt->intensity.r, pt->intensity.g, pt->intensity.b};
                 L.kc = 1; L.kl = 0.3; L.kq = 0.2;
-            } else if (auto* sp = std::get_if<SpotLight>(&light.kind)) {
+            } else if (auto* sp = std::get_if<SpotLight>(&light.source)) {
                 L.kind = independent::Spot; L.position = {sp->position.x, sp->position.y, sp->position.z};
                 L.direction = {sp->axis.x, sp->axis.y, sp->axis.z};
                 L.intensity = {2, 2, 2}; L.kc = 1; L.kl = 0; L.kq = 0.1; L.cutoffDeg = 4; L.exponent = 5;

@@ -54,9 +54,9 @@ TEST_CASE("a good scene parses with every field", "[scene]") {
     CHECK(s.display == DisplayMode::PreserveHue);
     CHECK(s.width == 64);
     REQUIRE(s.lights.size() == 3);
-    CHECK(std::get<DirectionalLight>(s.lights[0].kind).direction == Vec3(0, 0, 1));  // normalised
-    CHECK(std::get<PointLight>(s.lights[1].kind).attenuation.quadratic == 0.1);
-    CHECK(std::get<SpotLight>(s.lights[2].kind).cutoffDeg == 30);
+    CHECK(std::get<DirectionalLight>(s.lights[0].source).direction == Vec3(0, 0, 1));  // normalised
+    CHECK(std::get<PointLight>(s.lights[1].source).attenuation.quadratic == 0.1);
+    CHECK(std::get<SpotLight>(s.lights[2].source).cutoffDeg == 30);
     CHECK(s.objects[0].material.shininess == 32);
 }
 

@@ -1,4 +1,4 @@
-// The explained path against an independent implementation of DESIGN section 1, superposition,
+// The explained path against an independent implementation of the local model (E16), superposition,
 // float against double, skip reasons and the display step.
 #include <catch2/catch.hpp>
 
@@ -72,16 +72,16 @@ RandomCase randomCase(std::mt19937& rng) {
     t.preserveHue = s.display == DisplayMode::PreserveHue;
     for (const Light& light : s.lights) {
         independent::Light L;
-        if (auto* d = std::get_if<DirectionalLight>(&light.kind)) {
+        if (auto* d = std::get_if<DirectionalLight>(&light.source)) {
             L.kind = independent::Directional;
             L.direction = iv(d->direction);
             L.intensity = iv(d->intensity);
-        } else if (auto* p = std::get_if<PointLight>(&light.kind)) {
+        } else if (auto* p = std::get_if<PointLight>(&light.source)) {
             L.kind = independent::Point;
             L.position = iv(p->position);
             L.intensity = iv(p->intensity);
             L.kc = p->attenuation.constant; L.kl = p->attenuation.linear; L.kq = p->attenuation.quadratic;
-        } else if (auto* sp = std::get_if<SpotLight>(&light.kind)) {
+        } else if (auto* sp = std::get_if<SpotLight>(&light.source)) {
             L.kind = independent::Spot;
             L.position = iv(sp->position);
             L.direction = iv(sp->axis);
@@ -151,7 +151,7 @@ TEST_CASE("the float explained path stays within 1e-4 relative (or 1e-5 absolute
         // Points within 1e-4 of a spot's cone edge may flip sides in float: skip those cases.
         bool nearEdge = false;
         for (std::size_t j = 0; j < c.scene.lights.size(); ++j)
-            if (auto* s = std::get_if<SpotLight>(&c.scene.lights[j].kind))
+            if (auto* s = std::get_if<SpotLight>(&c.scene.lights[j].source))
                 nearEdge |= std::abs(d.lights[j].cosAlpha - std::cos(s->cutoffDeg * M_PI / 180)) < 1e-4;
         if (nearEdge) continue;
         for (int ch = 0; ch < 3; ++ch) REQUIRE(double(f.total[ch]) == Approx(d.total[ch]).epsilon(1e-4).margin(1e-5));

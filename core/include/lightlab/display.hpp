@@ -9,7 +9,8 @@
 
 namespace lightlab {
 
-/// Apply the display step to a linear colour. NaN channels (never produced by core) become 0.
+/// Apply the display step to a linear colour: clamp each channel (E18) or keep hue and saturation
+/// (E19). NaN channels (never produced by core) become 0.
 template <class Real> ColorT<Real> applyDisplay(DisplayMode mode, ColorT<Real> c) {
     for (int i = 0; i < 3; ++i)
         if (!(c[i] > Real(0))) c[i] = Real(0);  // negatives and NaN to 0
@@ -34,7 +35,7 @@ template <class Real> std::array<bool, 3> channelsOverRange(const ColorT<Real>& 
     return {c.r > Real(1), c.g > Real(1), c.b > Real(1)};
 }
 
-/// A displayed value in [0, 1] to an 8-bit level: round(255 v), no transfer curve (conventions.hpp).
+/// A displayed value in [0, 1] to an 8-bit level: round(255 v) (E20), no transfer curve (conventions.hpp).
 inline std::uint8_t toLevel8(double v) {
     if (!(v > 0)) return 0;
     if (v >= 1) return 255;

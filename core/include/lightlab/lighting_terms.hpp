@@ -1,8 +1,9 @@
 #pragma once
 /// \file lighting_terms.hpp
-/// The lecture's formulas, one small function each (seed: "Diffuse Reflexion", "Spiegelnde
-/// Reflexion", "Blinn-Phong"). Every path of LightLab -- explained, fast, the graders' reference --
-/// rests on these definitions. Vectors are unit and point away from the surface (conventions.hpp).
+/// The lecture's formulas, one function per term, each citing its equation (docs/equations.md).
+/// The explained path renders with exactly these functions, and the lab, student mode, the graders'
+/// reference and the unit tests call the same ones. Vectors are unit and point away from the surface
+/// (conventions.hpp).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -13,27 +14,19 @@
 
 namespace lightlab {
 
-/// The seed's convention for negative dot products: a · b := max(0, a · b).
+/// The convention for negative dot products, a · b := max(0, a · b) (E2).
 template <class Real> Real clampedDot(const Vec3T<Real>& a, const Vec3T<Real>& b) {
     return std::max(Real(0), glm::dot(a, b));
 }
 
-/// x^p for x ≥ 0 with the limit a student expects: 0^0 = 1 (exponent 0 means "no falloff"),
-/// and 0^p = 0 for p > 0. An exponent that is not positive (negative or NaN: scene files reject
-/// both, code could still pass them) counts as 0, so that 0^−1 = ∞ never happens
-/// (docs/numerics.md, "Exponents").
-template <class Real> Real powerWithZeroToZeroIsOne(Real x, Real p) {
-    if (!(p > Real(0))) return Real(1);
-    if (!(x > Real(0))) return Real(0);
-    return std::pow(x, p);
-}
-
-/// A cosine of two unit vectors, clamped to [0, 1]: max(0, ·) is the seed's convention, and the
+/// A cosine of two unit vectors, clamped to [0, 1] (E2): max(0, ·) is the convention, and the
 /// upper clamp undoes rounding (1 + 6e-8 in float), which an exponent of 1e9 would turn into
 /// e^60 -- a "cosine" power of 1e26 (docs/numerics.md, "Exponents").
 template <class Real> Real clampedCosine(Real c) { return std::clamp(c, Real(0), Real(1)); }
 
-/// cos^p θ for the angle θ between the unit vectors a and b, with max(0, cos θ) and 0^0 = 1.
+/// cos^p θ for the angle θ between the unit vectors a and b, with max(0, cos θ) and 0^0 = 1 (E17):
+/// exponent 0 means "no falloff", and an exponent that is not positive (negative or NaN: scene files
+/// reject both, code could still pass them) counts as 0, so that 0^−1 = ∞ never happens.
 /// Why not pow(a·b, p): near θ = 0 the dot product is 1 − θ²/2 rounded to ±ε (6e-8 in float), and
 /// the exponent multiplies that error by p -- 6% at p = 1e6. For unit vectors
 /// 1 − cos θ = |a − b|²/2 exactly, and the chord keeps its relative accuracy at small θ, so
@@ -49,13 +42,13 @@ template <class Real> Real cosinePower(const Vec3T<Real>& a, const Vec3T<Real>& 
     return std::exp(p * std::log1p(-oneMinusCos));
 }
 
-/// Reflection of l about n (seed: r is the ideal mirror direction): r = 2 (n·l) n − l.
+/// Reflection of l about n, the ideal mirror direction: r = 2 (n·l) n − l (E12).
 /// Uses the raw n·l, so r is defined for every l; the model only uses it when n·l > 0.
 template <class Real> Vec3T<Real> reflectAboutNormal(const Vec3T<Real>& n, const Vec3T<Real>& l) {
     return Real(2) * glm::dot(n, l) * n - l;
 }
 
-/// Half vector h = (l + e) / |l + e| (seed: "Winkelhalbierende").
+/// Half vector h = (l + e) / |l + e| (E14).
 /// When l ≈ −e the sum has no direction (0/0). We take the limit inside the plane of n and l:
 /// the unit vector perpendicular to l that is closest to n (and, if n ∥ l too, any perpendicular).
 /// Documented in docs/numerics.md; it only matters for a viewer behind the surface.
@@ -70,41 +63,26 @@ template <class Real> Vec3T<Real> halfVector(const Vec3T<Real>& l, const Vec3T<R
     return anyPerpendicular(l);
 }
 
-/// Lambert's cosine law (seed: I = I0 cos θ = I0 · n·l): the diffuse factor max(0, n·l), and at most 1:
+/// Lambert's cosine law (E11): the diffuse factor max(0, n·l), and at most 1:
 /// n·l of two unit vectors can round to 1 + ε, and diffuse must never exceed I0 · r_d (found by
 /// fuzz_shading; docs/numerics.md, "Exponents").
 template <class Real> Real lambertFactor(Real nDotL) { return clampedCosine(nDotL); }
 
-/// Phong's specular factor (seed: I_spec = r_s I0 (r·e)^p), zero for a light behind the surface.
-template <class Real> Real phongSpecularFactor(Real nDotL, Real rDotE, Real p) {
-    if (!(nDotL > Real(0))) return Real(0);
-    return powerWithZeroToZeroIsOne(clampedCosine(rDotE), p);
-}
-/// The same from the vectors r and e (unit): accurate for large p, see cosinePower.
+/// Phong's specular factor [n·l > 0] · max(0, r·e)^p (E13): zero for a light behind the surface.
+/// From the vectors r and e (unit), not from r·e: accurate for large p (cosinePower, E17).
 template <class Real> Real phongSpecularFactor(Real nDotL, const Vec3T<Real>& r, const Vec3T<Real>& e, Real p) {
     if (!(nDotL > Real(0))) return Real(0);
     return cosinePower(r, e, p);
 }
 
-/// Blinn-Phong's specular factor (seed: I'_spec = r_s I0 (h·n)^q), zero for a light behind the surface.
-template <class Real> Real blinnPhongSpecularFactor(Real nDotL, Real nDotH, Real q) {
-    if (!(nDotL > Real(0))) return Real(0);
-    return powerWithZeroToZeroIsOne(clampedCosine(nDotH), q);
-}
-/// The same from the vectors n and h (unit): accurate for large q, see cosinePower.
+/// Blinn-Phong's specular factor [n·l > 0] · max(0, n·h)^q (E15): zero for a light behind the surface.
+/// From the vectors n and h (unit), not from n·h: accurate for large q (cosinePower, E17).
 template <class Real> Real blinnPhongSpecularFactor(Real nDotL, const Vec3T<Real>& n, const Vec3T<Real>& h, Real q) {
     if (!(nDotL > Real(0))) return Real(0);
     return cosinePower(n, h, q);
 }
 
-/// Spot falloff (seed: "Strahler"): 0 if cos α < cos Θ, else cos^n α (with 0^0 = 1).
-/// cosAlpha is the cosine between the spot axis and the direction from the light to the point (−l).
-template <class Real> Real spotFactor(Real cosAlpha, Real cosCutoff, Real exponent) {
-    if (cosAlpha < cosCutoff) return Real(0);
-    return powerWithZeroToZeroIsOne(clampedCosine(cosAlpha), exponent);
-}
-
-/// Whether a point lies inside a spot's cone: α ≤ Θ, with α the angle between the unit axis and the
+/// The cone test of the spot falloff (E7): whether a point lies inside a spot's cone, α ≤ Θ, with α the angle between the unit axis and the
 /// direction from the light to the point, w = −l (l unit, toward the light).
 /// Compared as chords, not as cosines: for a 0.01° cone cos Θ = 1 − 1.5e-8 rounds to 1 in float and
 /// the cone would vanish. |axis − w|² = 4 sin²(α/2) keeps small angles, |axis + w|² = 4 cos²(α/2)
@@ -123,20 +101,22 @@ template <class Real> bool insideSpotCone(const Vec3T<Real>& axis, const Vec3T<R
     return double(glm::dot(awayFromAxis, awayFromAxis)) >= c * c;
 }
 
-/// The spot factor from the vectors: 0 outside the cone, else max(0, cos α)^n with 0^0 = 1, both
-/// accurate for small cones and large n (insideSpotCone, cosinePower).
+/// The spot falloff (E7): 0 outside the cone, else max(0, cos α)^n with 0^0 = 1 (E17), α between the
+/// axis and −l. From the vectors, so that small cones and large n stay accurate (insideSpotCone,
+/// cosinePower). SpotLight's incidence (lights/spot_light.cpp) computes its emission with it.
 template <class Real> Real spotFactor(const Vec3T<Real>& axis, const Vec3T<Real>& l, double cutoffDeg, Real exponent) {
     if (!insideSpotCone(axis, l, cutoffDeg)) return Real(0);
     return cosinePower(axis, Vec3T<Real>(-l), exponent);
 }
 
-/// Distance attenuation [kc, kl, kq]: 1 / (kc + kl d + kq d²). Scene validation guarantees that
+/// Distance attenuation [kc, kl, kq]: 1 / (kc + kl d + kq d²) (E6). Scene validation guarantees that
 /// the denominator is positive for every d > 0 (not all of kc, kl, kq are zero, none negative).
 inline constexpr double kMinAttenuationDenominator = 1e-30;
 struct Attenuation {
     double constant = 1, linear = 0, quadratic = 0;
     bool isNone() const { return constant == 1 && linear == 0 && quadratic == 0; }
 };
+/// The attenuation factor 1 / (kc + kl d + kq d²) at distance d (E6).
 template <class Real> Real attenuationFactor(const Attenuation& a, Real d) {
     // A term with a zero coefficient is left out, not multiplied: when d overflows (a light 1e20
     // away in float) 0 · ∞ would make the whole factor NaN (docs/numerics.md, "Attenuation").

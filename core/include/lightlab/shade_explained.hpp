@@ -15,10 +15,10 @@ struct SurfacePointT {
     Material material;
 };
 
-/// e at x for the scene's camera: toward the camera (local) or its backward axis (infinite).
+/// e at x for the scene's camera (E5): toward the camera (local) or its backward axis (infinite).
 template <class Real> Vec3T<Real> eyeDirection(const Camera&, const Vec3T<Real>& x);
 
-/// Shade one point with all of the scene's lights (DESIGN section 1).
+/// Shade one point with all of the scene's lights (E16).
 /// Throws std::invalid_argument if the normal has no direction (zero, NaN).
 template <class Real> ShadeResultT<Real> shadeExplained(const Scene&, const SurfacePointT<Real>&);
 

@@ -1,6 +1,6 @@
 #pragma once
 /// \file shade_json.hpp
-/// ShadeResult as the JSON object of `lightlab shade` (DESIGN section 5).
+/// ShadeResult as the JSON object of `lightlab shade` (docs/design.md).
 #include <string>
 
 #include "lightlab/scene.hpp"

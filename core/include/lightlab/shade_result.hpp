@@ -12,7 +12,7 @@
 
 namespace lightlab {
 
-/// One light's share of the result (DESIGN section 1, the j-th summand).
+/// One light's share of the result (the j-th summand of E16).
 template <class Real>
 struct LightTermsT {
     int lightIndex = 0;          ///< index into Scene::lights

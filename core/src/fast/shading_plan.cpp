@@ -107,7 +107,7 @@ ShadingPlan makeShadingPlan(const Scene& scene, Term term, const FastOptions& op
                        [&](const GoniometricLight&) { lp.path = LightPath::Scalar; },
                        [&](const AreaLight&) { lp.path = LightPath::Scalar; },
                    },
-                   light.kind);
+                   light.source);
         if (!light.enabled || !lightsMatter) lp.path = LightPath::Skipped;
         plan.lights.push_back(lp);
     }

@@ -120,7 +120,7 @@ bool lightCannotReach(const Light& light, const Span& span) {
                           [&](const SpotLight& s) { return maxNDotToward(s.position, span) <= 0 || outsideCone(s, span); },
                           [&](const auto&) { return false; },
                       },
-                      light.kind);
+                      light.source);
 }
 
 kernel::Power kernelPower(const PowerPlan& plan, bool ofSquare) {
@@ -217,7 +217,7 @@ void prepareFrameLights(const Scene& scene, const ShadingPlan& plan, FrameLights
                            },
                            [&](const auto&) { e.kind = FrameLights::Kind::Scalar; },
                        },
-                       scene.lights[std::size_t(lp.lightIndex)].kind);
+                       scene.lights[std::size_t(lp.lightIndex)].source);
             frame.lights.push_back(e);
         }
     }

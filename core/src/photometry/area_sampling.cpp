@@ -173,6 +173,22 @@ AreaSample directionSample(const AreaLight& light, const Vec3& m, const Vec3& x,
     return s;
 }
 
+/// The k × k strata of the light's area, each with its sample at (i + nextJitter(), j + nextJitter()) / k.
+template <class NextJitter>
+std::vector<AreaSample> strataSamples(const AreaLight& light, const Vec3& x, int k, NextJitter nextJitter) {
+    std::vector<AreaSample> samples;
+    const double area = light.area();
+    const AreaPointMap pointOnLight(light);
+    const Vec3 m = light.normal();
+    samples.reserve(std::size_t(k) * std::size_t(k));
+    for (int i = 0; i < k; ++i)
+        for (int j = 0; j < k; ++j) {
+            const double u1 = (i + nextJitter()) / k, u2 = (j + nextJitter()) / k;
+            samples.push_back(areaSample(light, m, x, pointOnLight(u1, u2), area, k * k));
+        }
+    return samples;
+}
+
 std::vector<AreaSample> solidAngleSamples(const AreaLight& light, const Vec3& x, int count, SampleSequence& random) {
     std::vector<AreaSample> samples;
     samples.reserve(std::size_t(count));
@@ -235,23 +251,17 @@ std::vector<AreaSample> sampleAreaLight(const AreaLight& light, const Vec3& x, A
     // A polygon needs 3 vertices to have an area (the scene reader ensures it; code building lights may not).
     if (light.shape == AreaShape::Polygon && light.polygonOffsets.size() < 3) return {};
     SampleSequence random(seed);
-    std::vector<AreaSample> samples;
-    const double area = light.area();
-    const AreaPointMap pointOnLight(light);
-    const Vec3 m = light.normal();
     switch (estimator) {
         case AreaEstimator::ClosedForm:  // not a sampler: the shading path never asks; give the stratified set
         case AreaEstimator::Stratified: {
             const int k = int(std::ceil(std::sqrt(double(count)) - 1e-9));
-            samples.reserve(std::size_t(k) * std::size_t(k));
-            for (int i = 0; i < k; ++i)
-                for (int j = 0; j < k; ++j) {
-                    const double u1 = (i + random.next()) / k, u2 = (j + random.next()) / k;
-                    samples.push_back(areaSample(light, m, x, pointOnLight(u1, u2), area, k * k));
-                }
-            return samples;
+            return strataSamples(light, x, k, [&] { return random.next(); });
         }
         case AreaEstimator::UniformArea: {
+            std::vector<AreaSample> samples;
+            const double area = light.area();
+            const AreaPointMap pointOnLight(light);
+            const Vec3 m = light.normal();
             samples.reserve(std::size_t(count));
             for (int i = 0; i < count; ++i) {
                 const double u1 = random.next(), u2 = random.next();
@@ -261,7 +271,14 @@ std::vector<AreaSample> sampleAreaLight(const AreaLight& light, const Vec3& x, A
         }
         case AreaEstimator::SolidAngle: return solidAngleSamples(light, x, count, random);
     }
-    return samples;
+    return {};
+}
+
+std::vector<AreaSample> stratifiedSamples(const AreaLight& light, const Vec3& x, int k, const std::vector<double>& jitter) {
+    if (k < 1 || jitter.size() < 2 * std::size_t(k) * std::size_t(k)) return {};
+    if (light.shape == AreaShape::Polygon && light.polygonOffsets.size() < 3) return {};
+    std::size_t next = 0;
+    return strataSamples(light, x, k, [&] { return jitter[next++]; });
 }
 
 double estimateProjectedSolidAngle(const std::vector<AreaSample>& samples, const Vec3& n) {

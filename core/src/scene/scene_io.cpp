@@ -1,4 +1,4 @@
-// Scene files (docs/scene-format.md, DESIGN section 5). Every field is read through FieldReader, so
+// Scene files (docs/scene-format.md). Every field is read through FieldReader, so
 // every error names the file, the field path and the value.
 #include "lightlab/scene_io.hpp"
 
@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "field_reader.hpp"
-#include "photometry/light_fields.hpp"
+#include "lights/light_type.hpp"
 
 namespace lightlab {
 
@@ -30,23 +30,6 @@ LocalizedText readText(FieldReader& r, const std::string& key) {
     text.de = t.string("de", "");
     t.finish("en, de");
     return text;
-}
-
-Attenuation readAttenuation(FieldReader& r) {
-    Attenuation a;
-    if (!r.has("attenuation")) return a;
-    const Json& v = r.raw("attenuation");
-    if (!v.is_array() || v.size() != 3)
-        r.fail("attenuation", detail::describeValue(v) + " is not allowed, expected [kc, kl, kq]");
-    const Vec3 k = r.vec3("attenuation");
-    if (k.x < 0 || k.y < 0 || k.z < 0)
-        r.fail("attenuation", detail::describeValue(v) + " has a negative coefficient, expected kc, kl, kq >= 0");
-    if (k.x == 0 && k.y == 0 && k.z == 0)
-        r.fail("attenuation", "[0, 0, 0] would divide by zero, expected at least one of kc, kl, kq > 0");
-    a.constant = k.x;
-    a.linear = k.y;
-    a.quadratic = k.z;
-    return a;
 }
 
 Camera readCamera(FieldReader& r) {
@@ -71,49 +54,28 @@ Camera readCamera(FieldReader& r) {
     return c;
 }
 
+/// "\"point\", \"directional\", ... or \"area\"": the registry's type names for messages.
+std::string lightTypeNamesForMessage() {
+    const auto types = detail::lightTypes();
+    std::string names;
+    for (std::size_t i = 0; i < types.size(); ++i) {
+        if (i > 0) names += i + 1 == types.size() ? " or " : ", ";
+        names.append("\"").append(types[i]->name).append("\"");
+    }
+    return names;
+}
+
 Light readLight(const Json& json, const std::string& file, const std::string& path, int index) {
     FieldReader r(json, file, path);
     Light light;
     const std::string type = r.string("type");
     light.name = r.string("name", type + std::to_string(index));
     light.enabled = r.boolean("enabled", true);
-    const std::string common = "type, name, enabled, ";
-    if (type == "point") {
-        PointLight p;
-        p.position = r.vec3("position");
-        p.intensity = r.color("intensity", p.intensity);
-        p.attenuation = readAttenuation(r);
-        light.kind = p;
-        r.finish(common + "position, intensity, attenuation");
-    } else if (type == "directional") {
-        DirectionalLight d;
-        d.direction = r.direction("direction");
-        d.intensity = r.color("intensity", d.intensity);
-        light.kind = d;
-        r.finish(common + "direction, intensity");
-    } else if (type == "spot") {
-        SpotLight s;
-        s.position = r.vec3("position");
-        s.axis = r.direction("axis");
-        s.cutoffDeg = r.numberInRange("cutoff_deg", s.cutoffDeg, 0, 180, true, "(0, 180] degrees");
-        s.exponent = r.numberInRange("exponent", s.exponent, 0, 1e9, false, "[0, 1e9]");
-        s.intensity = r.color("intensity", s.intensity);
-        s.attenuation = readAttenuation(r);
-        light.kind = s;
-        r.finish(common + "position, axis, cutoff_deg, exponent, intensity, attenuation");
-    } else if (type == "goniometric") {  // fields: photometry/light_fields.cpp, docs/photometry.md
-        std::string fields;
-        GoniometricLight g = detail::readGoniometricLight(r, file, fields);
-        g.attenuation = readAttenuation(r);
-        light.kind = g;
-        r.finish(common + fields);
-    } else if (type == "area") {
-        std::string fields;
-        light.kind = detail::readAreaLight(r, fields);
-        r.finish(common + fields);
-    } else {
-        r.fail("type", "\"" + type + "\" is not a light type, expected \"point\", \"directional\", \"spot\", \"goniometric\" or \"area\"");
-    }
+    const detail::LightType* lightType = detail::findLightType(type);
+    if (!lightType) r.fail("type", "\"" + type + "\" is not a light type, expected " + lightTypeNamesForMessage());
+    std::string fields;
+    light.source = lightType->parse(r, file, fields);  // the type's own fields: lights/<type>.cpp
+    r.finish("type, name, enabled, " + fields);
     return light;
 }
 

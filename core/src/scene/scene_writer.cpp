@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "lightlab/scene_io.hpp"
+#include "lights/light_type.hpp"
 
 namespace lightlab {
 
@@ -19,81 +20,13 @@ Json text(const LocalizedText& t) {
     if (t.de.empty()) return t.en;
     return Json{{"en", t.en}, {"de", t.de}};
 }
-Json attenuation(const Attenuation& a) { return Json::array({a.constant, a.linear, a.quadratic}); }
 
 Json lightJson(const Light& light) {
     Json j;
     j["type"] = std::string(lightTypeName(light));
     j["name"] = light.name;
     if (!light.enabled) j["enabled"] = false;
-    std::visit(Overloaded{
-                   [&](const PointLight& p) {
-                       j["position"] = vec(p.position);
-                       j["intensity"] = rgb(p.intensity);
-                       j["attenuation"] = attenuation(p.attenuation);
-                   },
-                   [&](const DirectionalLight& d) {
-                       j["direction"] = vec(d.direction);
-                       j["intensity"] = rgb(d.intensity);
-                   },
-                   [&](const SpotLight& s) {
-                       j["position"] = vec(s.position);
-                       j["axis"] = vec(s.axis);
-                       j["cutoff_deg"] = s.cutoffDeg;
-                       j["exponent"] = s.exponent;
-                       j["intensity"] = rgb(s.intensity);
-                       j["attenuation"] = attenuation(s.attenuation);
-                   },
-                   [&](const GoniometricLight& g) {
-                       j["position"] = vec(g.position);
-                       j["axis"] = vec(g.axis);
-                       j["phi_zero"] = vec(g.phiZero);
-                       j["intensity"] = rgb(g.intensity);
-                       j["attenuation"] = attenuation(g.attenuation);
-                       if (!g.iesPath.empty()) {  // read back from the file, as the scene named it
-                           j["ies"] = g.iesPath;
-                           j["interpolation"] = std::string(toString(g.table.interpolation));
-                           if (g.tiltDeg != 0) j["tilt_deg"] = g.tiltDeg;
-                           return;
-                       }
-                       Json rows = Json::array();
-                       for (std::size_t p = 0; p < g.table.phiDeg.size(); ++p) {
-                           Json row = Json::array();
-                           for (std::size_t t = 0; t < g.table.thetaDeg.size(); ++t) row.push_back(g.table.at(p, t));
-                           rows.push_back(row);
-                       }
-                       j["table"] = Json{{"theta_deg", g.table.thetaDeg}, {"phi_deg", g.table.phiDeg}, {"values", rows},
-                                         {"interpolation", std::string(toString(g.table.interpolation))}};
-                       if (g.table.system != PhotometricSystem::TypeC) j["table"]["system"] = std::string(toString(g.table.system));
-                   },
-                   [&](const AreaLight& a) {
-                       j["shape"] = std::string(toString(a.shape));
-                       switch (a.shape) {
-                           case AreaShape::Rectangle:
-                               j["center"] = vec(a.center);
-                               j["u"] = vec(a.edgeU);
-                               j["v"] = vec(a.edgeV);
-                               break;
-                           case AreaShape::Disk:
-                               j["center"] = vec(a.center);
-                               j["normal"] = vec(a.diskNormal);
-                               j["radius"] = a.radius;
-                               break;
-                           case AreaShape::Polygon: {
-                               Json vertices = Json::array();
-                               for (const Point3& p : a.corners()) vertices.push_back(vec(p));
-                               j["vertices"] = vertices;
-                               break;
-                           }
-                       }
-                       j["radiance"] = rgb(a.radiance);
-                       j["samples"] = a.samples;
-                       j["two_sided"] = a.twoSided;
-                       j["estimator"] = std::string(toString(a.diffuseEstimator));
-                       j["specular_estimator"] = std::string(toString(a.specularEstimator));
-                   },
-               },
-               light.kind);
+    detail::lightTypeOf(light.source).write(light.source, j);  // the type's own fields: lights/<type>.cpp
     return j;
 }
 

@@ -58,7 +58,7 @@ void drawPhotometryOverlays(ImDrawList* dl, AppContext& ctx) {
     if (ui.solidInView && ctx.bottomTab == BottomTab::Light) {
         const int g = shownGoniometricLight(scene, ctx.state.selectedLight);
         if (g >= 0 && scene.lights[std::size_t(g)].enabled)
-            ui.solidLinesDrawn = drawSolidWireframe(dl, ctx, std::get<GoniometricLight>(scene.lights[std::size_t(g)].kind),
+            ui.solidLinesDrawn = drawSolidWireframe(dl, ctx, std::get<GoniometricLight>(scene.lights[std::size_t(g)].source),
                                                     IM_COL32(255, 210, 120, 120));
     }
 

@@ -41,7 +41,7 @@ void drawAngleArc(ImDrawList* dl, const Canvas& c, glm::dvec2 a, glm::dvec2 b, f
 
 /// Move light j so that, seen from x, it lies in direction `l` (its distance from x is kept).
 void placeLight(Light& light, const Point3& x, const Vec3& l, double distance) {
-    if (std::holds_alternative<DirectionalLight>(light.kind)) setLightPositionOrDirection(light, l);
+    if (std::holds_alternative<DirectionalLight>(light.source)) setLightPositionOrDirection(light, l);
     else setLightPositionOrDirection(light, x + l * distance);
 }
 }  // namespace
@@ -162,9 +162,9 @@ void drawCrossSection(AppContext& ctx) {
         vector(t.r, VectorTag::R, "r", true);
         vector(t.h, VectorTag::H, "h", true);
     }
-    // Angles, from core's cosines.
+    // Angles, from core's vectors.
     drawAngleArc(dl, c, toPlane(frame, r.n), toPlane(frame, t.l), c.scale * 0.28f, vectorColor(VectorTag::L),
-                 "φ=" + degreesText(phiDegrees(t)));
+                 "φ=" + degreesText(phiDegrees(r, t)));
     if (front && r.model == LightingModel::Phong)
         drawAngleArc(dl, c, toPlane(frame, t.r), toPlane(frame, r.e), c.scale * 0.42f, vectorColor(VectorTag::R),
                      "Θ=" + degreesText(thetaDegrees(r, t)));

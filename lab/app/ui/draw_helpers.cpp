@@ -102,7 +102,7 @@ ImU32 lightGizmoColor(const Light& light) {
     std::visit([&](const auto& l) {
         if constexpr (requires { l.intensity; }) c = l.intensity;
         else if constexpr (requires { l.radiance; }) c = l.radiance;
-    }, light.kind);
+    }, light.source);
     const double m = std::max({c.r, c.g, c.b, 1e-9});
     auto level = [&](double v) { return int(std::clamp(60.0 + 195.0 * v / m, 0.0, 255.0)); };
     return IM_COL32(level(c.r), level(c.g), level(c.b), 255);

@@ -203,7 +203,7 @@ void goniometricPart(AppContext& ctx, int index, ImVec2 size) {
     LabState& st = ctx.state;
     const auto& tr = ctx.tr;
     Light& light = st.scene.lights[std::size_t(index)];
-    auto& g = std::get<GoniometricLight>(light.kind);
+    auto& g = std::get<GoniometricLight>(light.source);
     const float side = std::max(120.0f, std::min(size.y - 6, size.x * 0.3f));
     const ImVec2 start = ImGui::GetCursorScreenPos();
     drawPolar(ctx, g, start, side);
@@ -216,11 +216,11 @@ void goniometricPart(AppContext& ctx, int index, ImVec2 size) {
     // Which goniometric light.
     if (ImGui::BeginCombo(tr("photometry.light"), light.name.c_str())) {
         for (int j = 0; j < int(st.scene.lights.size()); ++j)
-            if (std::holds_alternative<GoniometricLight>(st.scene.lights[std::size_t(j)].kind) &&
+            if (std::holds_alternative<GoniometricLight>(st.scene.lights[std::size_t(j)].source) &&
                 ImGui::Selectable((st.scene.lights[std::size_t(j)].name + "##pl" + std::to_string(j)).c_str(), j == index))
                 st.selectedLight = j;
         for (int j = 0; j < int(st.scene.lights.size()); ++j)
-            if (std::holds_alternative<AreaLight>(st.scene.lights[std::size_t(j)].kind) &&
+            if (std::holds_alternative<AreaLight>(st.scene.lights[std::size_t(j)].source) &&
                 ImGui::Selectable((st.scene.lights[std::size_t(j)].name + " (" + tr("light.area") + ")##pa" + std::to_string(j)).c_str(), false))
                 st.selectedLight = j;
         ImGui::EndCombo();
@@ -271,7 +271,7 @@ void areaPart(AppContext& ctx, int index) {
     LabState& st = ctx.state;
     const auto& tr = ctx.tr;
     const Light& light = st.scene.lights[std::size_t(index)];
-    const auto& a = std::get<AreaLight>(light.kind);
+    const auto& a = std::get<AreaLight>(light.source);
     ImGui::Text("%s", format(tr("photometry.area_heading"), {light.name, std::string(toString(a.shape)), std::string(toString(a.diffuseEstimator)),
                                                              std::to_string(a.samples)}).c_str());
     const Pin* pin = st.selected();
@@ -320,7 +320,7 @@ void drawLightTab(AppContext& ctx, ImVec2 size) {
     ctx.photometry.solidCentre.reset();
     const int selected = ctx.state.selectedLight;
     const bool areaSelected = selected >= 0 && selected < int(scene.lights.size()) &&
-                              std::holds_alternative<AreaLight>(scene.lights[std::size_t(selected)].kind);
+                              std::holds_alternative<AreaLight>(scene.lights[std::size_t(selected)].source);
     const int g = shownGoniometricLight(scene, selected);
     const int a = shownAreaLight(scene, selected);
     if (!areaSelected && g >= 0) goniometricPart(ctx, g, size);

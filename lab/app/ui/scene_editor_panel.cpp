@@ -150,7 +150,7 @@ void lightEditor(AppContext& ctx, Light& light, bool& changed) {
             helpMarker(tr("editor.estimator_tip"));
             changed |= ImGui::Checkbox(tr("editor.two_sided"), &l.twoSided);
         }
-    }, light.kind);
+    }, light.source);
 }
 
 }  // namespace

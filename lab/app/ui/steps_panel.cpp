@@ -117,7 +117,7 @@ void drawPinsTab(AppContext& ctx) {
         rowLabel(format(ctx.tr("pins.phi_of"), {st.scene.lights[j].name}));
         for (int i = 0; i < n; ++i) {
             ImGui::TableSetColumnIndex(i + 1);
-            if (results[std::size_t(i)]) ImGui::Text("%s°", num(phiDegrees(results[std::size_t(i)]->lights[j])).c_str());
+            if (results[std::size_t(i)]) ImGui::Text("%s°", num(phiDegrees(*results[std::size_t(i)], results[std::size_t(i)]->lights[j])).c_str());
         }
         rowLabel(format(ctx.tr("pins.theta_of"), {st.scene.lights[j].name}));
         for (int i = 0; i < n; ++i) {

@@ -59,7 +59,7 @@ void drawGizmos(ImDrawList* dl, const AppContext& ctx, const std::vector<Gizmo>&
             drawLabel(dl, ImVec2(g.at.x - o.x * 30 - 10, g.at.y - o.y * 22 - 8), IM_COL32(235, 235, 235, 255), light.name);
             continue;
         }
-        if (auto* d = std::get_if<DirectionalLight>(&light.kind)) {
+        if (auto* d = std::get_if<DirectionalLight>(&light.source)) {
             // A sun: rays around a disc, and an arrow the way the light travels (−l).
             for (int k = 0; k < 8; ++k) {
                 const float a = float(k) * std::numbers::pi_v<float> / 4.0f;
@@ -69,13 +69,13 @@ void drawGizmos(ImDrawList* dl, const AppContext& ctx, const std::vector<Gizmo>&
             const Point3 anchor = gizmoAnchor(scene.camera, light);
             if (auto tip = projectToScreen(scene.camera, anchor - d->direction * (0.5 * glm::length(anchor - scene.camera.target)), ctx.view))
                 drawArrow(dl, g.at, *tip, col, 1.5f);
-        } else if (auto* s = std::get_if<SpotLight>(&light.kind)) {
+        } else if (auto* s = std::get_if<SpotLight>(&light.source)) {
             const double len = arrowWorldLength(scene.camera, s->position) * 1.5;
             if (auto tip = projectToScreen(scene.camera, s->position + s->axis * len, ctx.view)) drawArrow(dl, g.at, *tip, col, 1.5f);
-        } else if (auto* gl = std::get_if<GoniometricLight>(&light.kind)) {
+        } else if (auto* gl = std::get_if<GoniometricLight>(&light.source)) {
             const double len = arrowWorldLength(scene.camera, gl->position) * 1.2;
             if (auto tip = projectToScreen(scene.camera, gl->position + gl->axis * len, ctx.view)) drawArrow(dl, g.at, *tip, col, 1.5f);
-        } else if (auto* a = std::get_if<AreaLight>(&light.kind)) {
+        } else if (auto* a = std::get_if<AreaLight>(&light.source)) {
             // The light's outline: its corners, or for a disk a polygon of 32 points on its rim.
             std::vector<Point3> outline = a->corners();
             if (outline.empty()) {

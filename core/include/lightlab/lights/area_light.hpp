@@ -1,6 +1,6 @@
 #pragma once
 /// \file area_light.hpp
-/// Area light (seed: "Area light source"): a rectangle, disk or convex polygon emitting uniformly,
+/// Area light (E21, E22): a rectangle, disk or convex polygon emitting uniformly,
 /// i.e. with one radiance L over its surface and its front hemisphere (both, if two-sided).
 /// What it delivers is a superposition of small point emitters: a patch dA at y emits toward x the
 /// intensity L · cos θ' · dA (θ' between the light's normal and the direction to x), so the diffuse
@@ -52,7 +52,10 @@ struct AreaLight {
     void tangents(Vec3& first, Vec3& second) const;
 };
 
-/// The light's samples (its `samples` and `specularEstimator`; for a sampled diffuse term its
+/// Its total flux (E23): Φ = π L A one-sided, 2π L A two-sided (a uniform, Lambertian emitter).
+Color emittedFlux(const AreaLight&);
+
+/// The light's samples (E21: its `samples` and `specularEstimator`; for a sampled diffuse term its
 /// `diffuseEstimator`) as seen from x, each like a point light: its own l, distance and f_k = L · w_k,
 /// w_k its weight in the estimate of ∫ … dω. Deterministic (fixed random numbers), so images do not flicker.
 template <class Real> std::vector<IncidentT<Real>> sampleIncidents(const AreaLight&, const Vec3T<Real>& x);

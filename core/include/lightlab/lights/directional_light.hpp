@@ -4,8 +4,8 @@
 
 namespace lightlab {
 
-/// Directional light (seed: "Richtungslichtquelle: jeder Punkt im Raum wird aus derselben Richtung
-/// bestrahlt", e.g. the sun). No position, no attenuation.
+/// Directional light (E4): every point of space is lit from the same direction, e.g. by the sun.
+/// No position, no attenuation.
 struct DirectionalLight {
     Vec3 direction{0, 0, 1};   ///< unit, pointing TOWARD the light: this is l itself
     Color intensity{1, 1, 1};  ///< I, linear RGB

@@ -26,6 +26,17 @@ struct GoniometricLight {
     double tiltDeg = 0;         ///< the luminaire's tilt for an IES file's TILT data (0: as measured)
 };
 
+/// The direction of emission −l (l unit, from the lit point toward the light) in the light's frame
+/// (E8): θ from the axis and φ around it from phiZero toward axis × phiZero, in degrees (φ in
+/// [0°, 360°)), and cos θ. The table is read at (θ, φ).
+struct EmissionAngles {
+    double thetaDeg = 0, phiDeg = 0, cosTheta = 1;
+};
+EmissionAngles emissionAngles(const GoniometricLight&, const Vec3& l);
+
+/// What the light delivers at x (E9): the table at the direction of emission (E8), attenuated (E6).
 template <class Real> IncidentT<Real> incidentAt(const GoniometricLight&, const Vec3T<Real>& x);
+/// Its total flux Φ = intensity · ∫ table(θ, φ) dω (E23, photometry/flux.hpp: exact for the interpolant).
+Color emittedFlux(const GoniometricLight&);
 
 }  // namespace lightlab

@@ -1,8 +1,6 @@
 #pragma once
 /// \file goniometric_table.hpp
-/// A table I(θ, φ) of relative intensities (seed: "Goniometrische Lichtquelle: Abstrahlcharakteristik
-/// wird per Tabelle beschrieben. Zur Ermittlung von I(λ) muß evtl. zwischen Tabelleneinträgen
-/// interpoliert werden").
+/// A table I(θ, φ) of relative intensities, read between its entries by interpolation (E8).
 #include <string_view>
 #include <vector>
 

@@ -1,6 +1,6 @@
 #pragma once
 /// \file incident.hpp
-/// What one light delivers at a surface point x: the direction l toward it and f_j (DESIGN section 1:
+/// What one light delivers at a surface point x: the direction l toward it and f_j (E9:
 /// f_j = I_j · attenuation_j · spot_j).
 #include <limits>
 

@@ -1,6 +1,9 @@
 #pragma once
 /// \file light.hpp
-/// A light of the scene: one of the lecture's five kinds, with a name.
+/// A light of the scene: one of the lecture's five types, with a name. Each type lives in
+/// lights/<type>.hpp and .cpp: its parameters, incidence (E9), scene fields, description and power;
+/// the table of types is lights/light_types.cpp (docs/design.md#adding-a-light-type).
+#include <optional>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -13,11 +16,12 @@
 
 namespace lightlab {
 
-using LightKind = std::variant<PointLight, DirectionalLight, SpotLight, GoniometricLight, AreaLight>;
+/// The light itself: which type it is, with that type's parameters.
+using LightSource = std::variant<PointLight, DirectionalLight, SpotLight, GoniometricLight, AreaLight>;
 
 struct Light {
     std::string name;
-    LightKind kind;
+    LightSource source;  ///< the light itself: its type and parameters
     bool enabled = true;  ///< the lab can switch a light off without removing it
 };
 
@@ -30,5 +34,11 @@ bool isAtInfinity(const Light&);
 /// The light's position (for gizmos and dragging); the direction itself for a directional light.
 Vec3 lightPositionOrDirection(const Light&);
 void setLightPositionOrDirection(Light&, const Vec3&);
+/// The light's distance attenuation [kc, kl, kq] (E6); nullptr for a type without one.
+const Attenuation* attenuationOf(const Light&);
+/// The light's total emitted flux Φ = ∫ I(ω) dω over all directions (E23), per channel, in the units of
+/// its intensity times steradians (lm for cd); the emission alone, without distance attenuation.
+/// nullopt for a directional light: it delivers I everywhere, its power has no finite value.
+std::optional<Color> emittedFlux(const Light&);
 
 }  // namespace lightlab

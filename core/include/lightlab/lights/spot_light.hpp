@@ -5,7 +5,7 @@
 
 namespace lightlab {
 
-/// Spot light (seed: "Strahler"): I(α) = 0 if cos α < cos Θ, else I0 · cos^n α,
+/// Spot light (E7): I(α) = 0 if cos α < cos Θ, else I0 · cos^n α,
 /// α the angle between the cone axis and the direction from the light to the point.
 struct SpotLight {
     Point3 position{0, 0, 0};
@@ -16,6 +16,10 @@ struct SpotLight {
     Attenuation attenuation;    ///< [kc, kl, kq]
 };
 
+/// What the light delivers at x (E9).
 template <class Real> IncidentT<Real> incidentAt(const SpotLight&, const Vec3T<Real>& x);
+/// Its total flux Φ = 2π I0 (1 − cos^(n+1) Θ) / (n + 1) for Θ ≤ 90° (E23; lights/spot_light.cpp has
+/// the cases Θ > 90° and n = 0).
+Color emittedFlux(const SpotLight&);
 
 }  // namespace lightlab

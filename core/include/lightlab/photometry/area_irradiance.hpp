@@ -17,7 +17,7 @@
 
 namespace lightlab {
 
-/// ∫ max(0, n·ω) dω over the light's emitting side as seen from x (0 behind a one-sided light).
+/// ∫ max(0, n·ω) dω over the light's emitting side as seen from x (E22; 0 behind a one-sided light).
 double projectedSolidAngle(const AreaLight&, const Vec3& x, const Vec3& n);
 
 /// The same for a convex planar polygon given by its vertices relative to x (either winding);

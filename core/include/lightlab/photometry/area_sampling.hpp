@@ -39,7 +39,13 @@ struct AreaSample {
 std::vector<AreaSample> sampleAreaLight(const AreaLight&, const Vec3& x, AreaEstimator estimator, int count,
                                         std::uint64_t seed = 0);
 
-/// Σ_k w_k max(0, n·l_k): the estimate of projectedSolidAngle(light, x, n).
+/// The stratified estimator with its jitter given instead of drawn (E21; exercise ex13's contract):
+/// the sample of stratum (i, j), 0 ≤ i, j < k, lies at (u, v) = ((i + jitter[2(ik + j)]) / k,
+/// (j + jitter[2(ik + j) + 1]) / k) of the unit square, w = A cos θ' / (k² d²). `jitter` holds 2 k²
+/// numbers in [0, 1].
+std::vector<AreaSample> stratifiedSamples(const AreaLight&, const Vec3& x, int k, const std::vector<double>& jitter);
+
+/// Σ_k w_k max(0, n·l_k) (E21): the estimate of projectedSolidAngle(light, x, n).
 double estimateProjectedSolidAngle(const std::vector<AreaSample>&, const Vec3& n);
 
 /// The estimator the shading path samples with for this light (for the lab): its diffuse estimator

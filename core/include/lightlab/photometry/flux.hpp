@@ -5,7 +5,7 @@
 
 namespace lightlab {
 
-/// Φ of the table as its interpolation reads it, exactly for nearest and bilinear: each cell's
+/// Φ of the table (E23) as its interpolation reads it, exactly for nearest and bilinear: each cell's
 /// integral of the interpolant against the solid-angle element (sin θ dθ dφ for type C, cos V dV dH
 /// for types A and B) in closed form. Catmull-Rom (clamped ≥ 0) is integrated per cell by 8 × 8-point
 /// Gauss-Legendre quadrature. Zero outside the table's angles.

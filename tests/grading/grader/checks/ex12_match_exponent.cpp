@@ -23,10 +23,10 @@ struct PlaneSetup {
     dvec3 r = lightlab::reflectAboutNormal(n, l);
     dvec3 eyeAt(double deltaDeg) const { return rotate(r, {0, 1, 0}, deltaDeg); }  // toward l (+x)
     double phong(double deltaDeg, double p) const {
-        return lightlab::phongSpecularFactor(glm::dot(n, l), glm::dot(r, eyeAt(deltaDeg)), p);
+        return lightlab::phongSpecularFactor(glm::dot(n, l), r, eyeAt(deltaDeg), p);
     }
     double blinn(double deltaDeg, double q) const {
-        return lightlab::blinnPhongSpecularFactor(glm::dot(n, l), glm::dot(n, lightlab::halfVector(l, eyeAt(deltaDeg), n)), q);
+        return lightlab::blinnPhongSpecularFactor(glm::dot(n, l), n, lightlab::halfVector(l, eyeAt(deltaDeg), n), q);
     }
 };
 

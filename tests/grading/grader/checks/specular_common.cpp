@@ -24,11 +24,12 @@ double base(const Input& in, SpecularModel model) {
     return glm::dot(in.n, lightlab::halfVector(in.l, in.e, in.n));
 }
 
+/// Core's factor, the one the explained path renders with: E13 (Phong) or E15 (Blinn-Phong).
 double referenceFactor(const Input& in, SpecularModel model) {
     const double nDotL = glm::dot(in.n, in.l);
     if (model == SpecularModel::Phong)
-        return lightlab::phongSpecularFactor(nDotL, base(in, model), in.p);
-    return lightlab::blinnPhongSpecularFactor(nDotL, base(in, model), in.p);
+        return lightlab::phongSpecularFactor(nDotL, lightlab::reflectAboutNormal(in.n, in.l), in.e, in.p);
+    return lightlab::blinnPhongSpecularFactor(nDotL, in.n, lightlab::halfVector(in.l, in.e, in.n), in.p);
 }
 
 double clampedPow(double b, double p) { return p == 0 ? 1.0 : (b <= 0 ? 0.0 : std::pow(b, p)); }
