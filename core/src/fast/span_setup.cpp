@@ -188,7 +188,7 @@ void prepareFrameLights(const Scene& scene, const ShadingPlan& plan, FrameLights
                                throw std::logic_error("fast path: a goniometric or area light planned for the SIMD kernel");
                            },
                        },
-                       scene.lights[std::size_t(lp.lightIndex)].kind);
+                       scene.lights[std::size_t(lp.lightIndex)].source);
             frame.lights.push_back(e);
         }
     }
