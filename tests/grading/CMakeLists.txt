@@ -1,4 +1,4 @@
-# The graders (docs/grading: md) and the checks of the checks, all in ctest:
+# The graders (docs/grading.md) and the checks of the checks, all in ctest:
 #   grading: solutions_full_score      tests/grade's engine on solutions/: 100 / 100
 #   grading: stubs_score_zero          on the stubs: 0, each "not implemented yet", the grader does not fail
 #   grading: wrong.*                   each deliberately wrong file loses points in its own exercise only,
@@ -61,7 +61,7 @@ endforeach()
 
 # (The export test greps for a hidden seed and a line of the ex12 solution, split in two quoted halves
 # so that this file itself does not match.)
-# The tests/grade command (docs/grading: md), end to end, with this build's grader (no second build of core).
+# The tests/grade command (docs/grading.md), end to end, with this build's grader (no second build of core).
 set(_out ${PROJECT_BINARY_DIR}/grading-out)
 add_test(NAME "grading: tests_grade_script"
          COMMAND bash -c "rm -f '${_out}/results.json' '${_out}/junit.xml' && \

@@ -25,8 +25,10 @@ root=${1:?usage: check_references.sh ROOT}
 cd "$root" || exit 2
 
 # Data that names no references: images, IES files, fuzz inputs, recorded UI scripts.
-# And the self-test of this check, which writes broken references on purpose.
-skipped='^(data/|docs/images/|fuzz/regressions/|fuzz/corpus/|fuzz/dictionaries/|tests/repo/check_references_selftest.sh$)|\.(png|ies|jsonl|csv)$'
+# And the self-tests that write broken references on purpose (this check's; the layering check's,
+# which names the files of its scratch tree), and the handout's README, whose links are relative to
+# the handout's root, where the export puts it (tests/grading/export-handout).
+skipped='^(data/|docs/images/|fuzz/regressions/|fuzz/corpus/|fuzz/dictionaries/|tests/repo/check_references_selftest.sh$|tests/architecture/check_layering.sh$|tests/grading/handout/README.md$)|\.(png|ies|jsonl|csv)$'
 
 if [ -e .git ] && git rev-parse --show-toplevel >/dev/null 2>&1; then
     mapfile -t all < <(git ls-files)

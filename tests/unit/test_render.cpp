@@ -11,7 +11,7 @@
 using namespace lightlab;
 
 TEST_CASE("S1's unit sphere covers 823,592 of its 1024x1024 pixels", "[render][camera]") {
-    // The figure is the benchmark README's (../shared/bench/README.md), not ours.
+    // The figure is the benchmark README's (bench/README.md), not ours.
     const Scene s1 = loadScene(LIGHTLAB_SOURCE_DIR "/bench/S1.json");
     const HitBuffer hits = traceHitBuffer(s1, s1.width, s1.height);
     CHECK(hits.coveredPixels() == 823592);

@@ -27,7 +27,7 @@ Vec3 halfVector(Vec3 l, Vec3 e, Vec3 n) {
 
 }  // namespace
 
-/// Blinn-Phong's specular term (seed: "I'_spec = r_s I0 cos^q (θ/2) = r_s I0 (h·n)^q"), with the
+/// Blinn-Phong's specular term (lecture: "I'_spec = r_s I0 cos^q (θ/2) = r_s I0 (h·n)^q"), with the
 /// model's conventions: max(0, ·) on the dot product, no specular from a light behind the surface:
 ///
 ///     specular = r_s ∘ I · max(0, n·h)^q     if n·l > 0

@@ -17,7 +17,7 @@ namespace {
 // Helpers of your own go here: inside this unnamed namespace they cannot clash with other files.
 }  // namespace
 
-/// The spot light's falloff (seed: "Strahler: I(λ) = 0 falls cos α < cos Θ, sonst I0(λ) cos^n α"):
+/// The spot light's falloff (lecture: "Strahler: I(λ) = 0 falls cos α < cos Θ, sonst I0(λ) cos^n α"):
 ///
 ///     spot = 0                  if cos α < cos Θ      (outside the cone)
 ///          = max(0, cos α)^n    otherwise             (pow(0, 0) = 1)

@@ -14,7 +14,7 @@ namespace {
 // Helpers of your own go here: inside this unnamed namespace they cannot clash with other files.
 }  // namespace
 
-/// The hue-preserving display step (seed: "Problem: Werte > 1 können entstehen! Abhilfe: Clamping.
+/// The hue-preserving display step (lecture: "Problem: Werte > 1 können entstehen! Abhilfe: Clamping.
 /// Besser wäre: Erhalten von Farbton und Sättigung"):
 ///
 ///     c' = max(c, 0)                       per channel: negative channels become 0

@@ -35,7 +35,7 @@ float specularFactor(Model model, Vec3 n, Vec3 l, Vec3 e, float p) {
 
 }  // namespace
 
-/// The full local lighting model summed over several lights (seed: superposition, "I(λ) = Σ_j I_j(λ)",
+/// The full local lighting model summed over several lights (lecture: superposition, "I(λ) = Σ_j I_j(λ)",
 /// and "I = r_d · I_a + Σ_j (r_d cos φ_j + r_s cos^p Θ_j) · I_j"):
 ///
 ///     I   = r_d ∘ I_a + Σ_j  f_j ∘ ( r_d max(0, n·l_j) + r_s S_j )

@@ -12,7 +12,7 @@ namespace {
 // Helpers of your own go here: inside this unnamed namespace they cannot clash with other files.
 }  // namespace
 
-/// Lambert's cosine law (seed: "I = I0 cos θ = I0 · n·l", with the convention for negative dot
+/// Lambert's cosine law (lecture: "I = I0 cos θ = I0 · n·l", with the convention for negative dot
 /// products "n·l := max(0, n·l)"):
 ///
 ///     diffuse = r_d ∘ I · max(0, n·l)

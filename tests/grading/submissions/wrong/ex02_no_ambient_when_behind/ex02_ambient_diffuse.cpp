@@ -12,7 +12,7 @@ namespace {
 // Helpers of your own go here: inside this unnamed namespace they cannot clash with other files.
 }  // namespace
 
-/// Ambient plus diffuse (seed: "Füge für alle Objekte einen ambienten Beleuchtungsterm ein:
+/// Ambient plus diffuse (lecture: "Füge für alle Objekte einen ambienten Beleuchtungsterm ein:
 /// I = I_a + I0 · n·l"; with the material colour of the full model, I = r_d I_a + r_d cos φ I_j):
 ///
 ///     result = r_d ∘ I_a + r_d ∘ I · max(0, n·l)

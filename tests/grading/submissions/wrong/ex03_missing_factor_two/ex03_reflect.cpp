@@ -10,7 +10,7 @@ namespace {
 // Helpers of your own go here: inside this unnamed namespace they cannot clash with other files.
 }  // namespace
 
-/// The reflection vector (seed: the ideal mirror direction r, "bei idealer spiegelnder Reflexion sieht
+/// The reflection vector (lecture: the ideal mirror direction r, "bei idealer spiegelnder Reflexion sieht
 /// man nur dann Licht von der Lichtquelle, wenn r = v"):
 ///
 ///     r = 2 (n·l) n − l

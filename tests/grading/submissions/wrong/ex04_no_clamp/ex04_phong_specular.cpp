@@ -16,7 +16,7 @@ Vec3 reflect(Vec3 n, Vec3 l) { return 2.0f * glm::dot(n, l) * n - l; }
 
 }  // namespace
 
-/// Phong's specular term (seed: "I_spec = r_s I0 cos^p Θ = r_s I0 (r·e)^p"), with the model's
+/// Phong's specular term (lecture: "I_spec = r_s I0 cos^p Θ = r_s I0 (r·e)^p"), with the model's
 /// conventions: max(0, ·) on the dot product and no specular from a light behind the surface:
 ///
 ///     specular = r_s ∘ I · max(0, r·e)^p     if n·l > 0

@@ -12,7 +12,7 @@ namespace {
 // Helpers of your own go here: inside this unnamed namespace they cannot clash with other files.
 }  // namespace
 
-/// The half vector (seed: "verwende Winkelhalbierende h und n statt r und e: h = (l + e) / |l + e|"):
+/// The half vector (lecture: "verwende Winkelhalbierende h und n statt r und e: h = (l + e) / |l + e|"):
 ///
 ///     h = (l + e) / |l + e|
 ///

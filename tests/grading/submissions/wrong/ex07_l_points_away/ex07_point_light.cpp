@@ -10,7 +10,7 @@ namespace {
 // Helpers of your own go here: inside this unnamed namespace they cannot clash with other files.
 }  // namespace
 
-/// A point light at a surface point x (seed: "Punktlichtquelle: strahlt in alle Richtungen
+/// A point light at a surface point x (lecture: "Punktlichtquelle: strahlt in alle Richtungen
 /// gleichmäßig ab; charakterisiert durch Position und I(λ)"), with distance attenuation:
 ///
 ///     d           = |lightPosition − x|

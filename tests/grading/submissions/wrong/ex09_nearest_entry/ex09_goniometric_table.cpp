@@ -20,7 +20,7 @@ float locate(const std::vector<float>& axis, float v, std::size_t& i) {
 
 }  // namespace
 
-/// Bilinear lookup in a goniometric table (seed: "Abstrahlcharakteristik wird per Tabelle beschrieben.
+/// Bilinear lookup in a goniometric table (lecture: "Abstrahlcharakteristik wird per Tabelle beschrieben.
 /// Zur Ermittlung von I(λ) muß evtl. zwischen Tabelleneinträgen interpoliert werden"):
 ///
 ///     find i with θ_i ≤ θ ≤ θ_{i+1} and j with φ_j ≤ φ ≤ φ_{j+1}

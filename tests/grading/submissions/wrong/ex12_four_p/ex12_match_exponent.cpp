@@ -12,7 +12,7 @@ namespace {
 // Helpers of your own go here: inside this unnamed namespace they cannot clash with other files.
 }  // namespace
 
-/// Which Blinn-Phong exponent q gives "the same" highlight as Phong with exponent p? (seed: "Frage:
+/// Which Blinn-Phong exponent q gives "the same" highlight as Phong with exponent p? (lecture: "Frage:
 /// ist es dasselbe Modell? -> fast").
 /// Put l, n and e in one plane and turn e away from the mirror direction r by an angle δ. Then the
 /// angle between n and h is δ/2 (h bisects l and e), so

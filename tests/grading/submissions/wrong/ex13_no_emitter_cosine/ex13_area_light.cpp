@@ -16,7 +16,7 @@ namespace {
 // Helpers of your own go here: inside this unnamed namespace they cannot clash with other files.
 }  // namespace
 
-/// A stratified estimate of an area light's diffuse term (seed: "Area light source"; superposition,
+/// A stratified estimate of an area light's diffuse term (lecture: "Area light source"; superposition,
 /// "I(λ) = Σ_j I_j(λ)": the rectangle acts as k × k small point emitters, one per stratum):
 ///
 ///     A = |edgeU × edgeV|,  N_L = (edgeU × edgeV) / A        the light's area and front normal
