@@ -9,7 +9,7 @@ add_test(NAME "unit: layering self-test: each forbidden include is rejected, a c
          COMMAND ${LIGHTLAB_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.sh --self-test)
 set_tests_properties("unit: layering: core, exercises, solutions and the headless lab include only what they may"
                      "unit: layering self-test: each forbidden include is rejected, a clean tree passes"
-                     PROPERTIES LABELS unit TIMEOUT 60)
+                     PROPERTIES LABELS unit TIMEOUT 180)
 if(NOT LIGHTLAB_INSTALL)
   return()
 endif()

@@ -24,8 +24,8 @@ check() {
         while IFS= read -r hit; do
             local file=${hit%%:*} rest=${hit#*:}
             local line=${rest%%:*} text=${rest#*:}
-            local target
-            target=$(sed -E 's/^[[:space:]]*#[[:space:]]*include[[:space:]]*[<"]([^>"]*)[>"].*/\1/' <<<"$text")
+            local target=$text
+            [[ $text =~ include[[:space:]]*[\<\"]([^\>\"]*) ]] && target=${BASH_REMATCH[1]}
             if [[ $target =~ $pattern ]] && { [ -z "$allowed" ] || ! [[ $target =~ $allowed ]]; }; then
                 echo "${file#"$root"/}:$line: #include \"$target\": $why"
                 broken=1

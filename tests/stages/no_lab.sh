@@ -8,7 +8,8 @@
 # files (ImGui is found through pkg-config). Then the generated compile and link lines are searched for
 # sfml, imgui and libGL, and ctest runs the whole suite of that build.
 # Uses ccache when it is installed: then the objects the Release build made are reused (core, the fast
-# path and the tests compile to the same objects), and only what differs is compiled.
+# path and the tests compile to the same objects), and only what differs is compiled. Warnings are
+# errors as in run.sh test's build (LIGHTLAB_WERROR=OFF matches a build/ configured without them).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 
@@ -27,7 +28,7 @@ launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
 
 PKG_CONFIG_LIBDIR=$pc_dir PKG_CONFIG_PATH= cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DLIGHTLAB_BUILD_LAB=OFF \
-    --no-warn-unused-cli -DLIGHTLAB_WERROR=ON -DCMAKE_DISABLE_FIND_PACKAGE_SFML=ON -DCMAKE_DISABLE_FIND_PACKAGE_OpenGL=ON \
+    --no-warn-unused-cli -DLIGHTLAB_WERROR=${LIGHTLAB_WERROR:-ON} -DCMAKE_DISABLE_FIND_PACKAGE_SFML=ON -DCMAKE_DISABLE_FIND_PACKAGE_OpenGL=ON \
     "${launcher[@]}" >/dev/null
 echo "no-lab: building everything but the window (-j$jobs)"
 cmake --build "$build" -j"$jobs"
