@@ -21,7 +21,7 @@ if grep -qE '^CMAKE_BUILD_TYPE:[A-Z]+=.+' "$build/CMakeCache.txt"; then
     exit 1
 fi
 # Then built as CI's Release build is (same flags, so ccache reuses its objects).
-cmake "$build" -DCMAKE_BUILD_TYPE=Release -DLIGHTLAB_WERROR=ON >/dev/null
+cmake "$build" -DCMAKE_BUILD_TYPE=Release -DLIGHTLAB_WERROR="${LIGHTLAB_WERROR:-ON}" >/dev/null
 cmake --build "$build" -j"${LIGHTLAB_SUBPROJECT_JOBS:-2}" --target course_shades_a_point lightlab
 built=$SECONDS
 
