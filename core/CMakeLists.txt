@@ -20,6 +20,8 @@ file(RELATIVE_PATH _scenes_from_bin /lightlab-prefix/bin /lightlab-prefix/${LIGH
 target_compile_definitions(lightlab_core PRIVATE LIGHTLAB_SCENES_DIR="${LIGHTLAB_SCENES_DIR}"
                                                  LIGHTLAB_SCENES_FROM_BIN="${_scenes_from_bin}")
 set_target_properties(lightlab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Whoever links core compiles its headers as C++20, also a parent project that sets no standard.
+target_compile_features(lightlab_core PUBLIC cxx_std_20)
 
 if((NOT DEFINED LIGHTLAB_BUILD_FAST OR LIGHTLAB_BUILD_FAST) AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/fast/CMakeLists.txt)
   add_subdirectory(src/fast)
