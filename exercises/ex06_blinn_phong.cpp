@@ -24,7 +24,8 @@ namespace {
 /// (pow(0, 0) = 1). The grader does not test l = −e here (ex05 does).
 /// You need h from ex05: copy your function into the unnamed namespace below.
 Color blinnPhongSpecular(Vec3 n, Vec3 l, Vec3 e, Color rs, Color I, float q) {
-    throw NotImplemented("ex06", "compute h = normalize(l + e), then raise max(0, n·h) to the power q; black when n·l <= 0");
+    throw NotImplemented("ex06",
+                         "compute h = normalize(l + e), then raise max(0, n·h) to the power q; black when n·l <= 0");
 }
 
 }  // namespace lightlab::exercise

@@ -33,7 +33,8 @@ namespace {
 /// Edge cases: a light behind the surface, or facing away from x, gives black; k = 1 is a single
 /// sample; each sample stands for the area A/k², so more samples must not make the light brighter.
 Color areaLightDiffuse(const RectangleLight& light, int k, const std::vector<float>& jitter, Vec3 x, Vec3 n, Color rd) {
-    throw NotImplemented("ex13", "sum k*k point-like samples, each delivering L cos(theta) (A/k^2) / d^2, times rd max(0, n·l)");
+    throw NotImplemented(
+        "ex13", "sum k*k point-like samples, each delivering L cos(theta) (A/k^2) / d^2, times rd max(0, n·l)");
 }
 
 }  // namespace lightlab::exercise

@@ -19,8 +19,6 @@ namespace {
 /// surface, the opposite of our l.
 /// Edge cases: use the RAW n·l here (no max(0, ·)): r is defined for every l, also for a light behind
 /// the surface (the specular terms decide later that such a light adds nothing); l = n gives r = n.
-Vec3 reflectionVector(Vec3 n, Vec3 l) {
-    return 2.0f * glm::dot(n, l) * n - l;
-}
+Vec3 reflectionVector(Vec3 n, Vec3 l) { return 2.0f * glm::dot(n, l) * n - l; }
 
 }  // namespace lightlab::exercise

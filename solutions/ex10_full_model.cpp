@@ -56,7 +56,8 @@ Color shadeAllLights(Vec3 n, Vec3 e, const Material& material, Model model, Colo
         const float nDotL = glm::dot(n, light.l);
         if (nDotL <= 0.0f) continue;  // behind the surface: no diffuse, no specular
         Color reflected = material.diffuse * nDotL;
-        if (model != Model::Lambert) reflected += material.specular * specularFactor(model, n, light.l, e, material.shininess);
+        if (model != Model::Lambert)
+            reflected += material.specular * specularFactor(model, n, light.l, e, material.shininess);
         total += light.delivered * reflected;
     }
     return total;

@@ -26,7 +26,7 @@ namespace {
 /// Edge cases: for a narrow highlight (large p) q approaches 4p, but 4p is only that limit: for
 /// p = 1 the match is q ≈ 4.82. Float precision matters for large p: use double inside if needed.
 float blinnPhongExponentMatchingPhong(float p) {
-    if (p == 0.0f) return 0.0f;  // no highlight: both factors are 1 everywhere
+    if (p == 0.0f) return 0.0f;                                          // no highlight: both factors are 1 everywhere
     const double halfWidth = std::acos(std::pow(0.5, 1.0 / double(p)));  // δ½, where cos^p δ = 1/2
     return float(std::log(0.5) / std::log(std::cos(halfWidth / 2.0)));
 }

@@ -29,13 +29,21 @@ std::vector<Configuration> configurations() {
     rect.center = {0, 0, 1};
     rect.edgeU = {0, 1.5, 0};
     rect.edgeV = {2, 0, 0};
-    c.push_back({"rectangle", "Rectangle 2 x 1.5 at distance 1, oblique receiver", rect, {0.4, 0.3, 0}, glm::normalize(Vec3(0.3, 0.1, 1))});
+    c.push_back({"rectangle",
+                 "Rectangle 2 x 1.5 at distance 1, oblique receiver",
+                 rect,
+                 {0.4, 0.3, 0},
+                 glm::normalize(Vec3(0.3, 0.1, 1))});
     AreaLight d;  // a disk cut by the receiver's horizon: the integrand has a kink
     d.shape = AreaShape::Disk;
     d.center = {0, 0, 1};
     d.diskNormal = glm::normalize(Vec3(0.2, 0, -1));
     d.radius = 0.8;
-    c.push_back({"disk-horizon", "Disk r = 0.8 cut by the receiver's horizon", d, {0.5, 0, 0.2}, glm::normalize(Vec3(1, 0.2, 0.6))});
+    c.push_back({"disk-horizon",
+                 "Disk r = 0.8 cut by the receiver's horizon",
+                 d,
+                 {0.5, 0, 0.2},
+                 glm::normalize(Vec3(1, 0.2, 0.6))});
     AreaLight p;  // a small distant pentagon: all estimators easy, solid angle nearly exact
     p.shape = AreaShape::Polygon;
     p.center = {0, 0, 4};
@@ -43,7 +51,8 @@ std::vector<Configuration> configurations() {
         const double t = -2 * kPi * k / 5;  // clockwise seen from +z: the front faces down
         p.polygonOffsets.push_back({0.5 * std::cos(t), 0.4 * std::sin(t), 0});
     }
-    c.push_back({"pentagon-far", "Pentagon (area 0.48) at distance 4", p, {0.3, 0, 0}, glm::normalize(Vec3(0, 0.2, 1))});
+    c.push_back(
+        {"pentagon-far", "Pentagon (area 0.48) at distance 4", p, {0.3, 0, 0}, glm::normalize(Vec3(0, 0.2, 1))});
     return c;
 }
 
@@ -54,7 +63,8 @@ AreaStudy areaStudy(const Options& options) {
     const std::vector<int> counts = options.smoke   ? std::vector<int>{1, 4, 16, 64}
                                     : options.quick ? std::vector<int>{1, 4, 16, 64, 256, 1024}
                                                     : std::vector<int>{1, 4, 16, 64, 256, 1024, 4096, 16384};
-    const AreaEstimator estimators[] = {AreaEstimator::UniformArea, AreaEstimator::Stratified, AreaEstimator::SolidAngle};
+    const AreaEstimator estimators[] = {AreaEstimator::UniformArea, AreaEstimator::Stratified,
+                                        AreaEstimator::SolidAngle};
     const Rgb colours[] = {{200, 80, 40}, {40, 110, 200}, {30, 150, 70}};
     const std::string csvPath = options.csv("area-convergence.csv");
     std::ofstream csv(csvPath);
@@ -68,10 +78,13 @@ AreaStudy areaStudy(const Options& options) {
         double sink = 0;
         const auto t0 = std::chrono::steady_clock::now();
         for (int i = 0; i < repeats; ++i) sink += projectedSolidAngle(c.light, c.x + Vec3(0, 0, 1e-12 * i), c.n);
-        const double closedNs = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / repeats;
+        const double closedNs =
+            std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / repeats;
         csv << c.name << ",closed-form,0,0,0," << closedNs << "," << exact << "\n";
         result.rows.push_back({c.name, "closed-form", 0, 0, 0, closedNs, exact});
-        if (options.verbose) std::printf("area %s: closed form %.10f (%.0f ns; checksum %.3g)\n", c.name.c_str(), exact, closedNs, sink / repeats);
+        if (options.verbose)
+            std::printf("area %s: closed form %.10f (%.0f ns; checksum %.3g)\n", c.name.c_str(), exact, closedNs,
+                        sink / repeats);
 
         Chart errorChart{c.title, "samples N", "relative RMS error", {}, {}};
         Chart timeChart{c.title, "time per estimate (ns)", "relative RMS error", {}, {}};
@@ -90,17 +103,23 @@ AreaStudy areaStudy(const Options& options) {
                     const double v = estimateProjectedSolidAngle(samples, c.n);
                     sum2 += (v - exact) * (v - exact);
                 }
-                const double ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start).count() / trials;
+                const double ns =
+                    std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start).count() / trials;
                 const double error = std::sqrt(sum2 / trials) / exact;
                 // Stratified rounds N up to k × k: plot it at the count it really used.
-                const int used = estimators[e] == AreaEstimator::Stratified ? int(std::pow(std::ceil(std::sqrt(double(n)) - 1e-9), 2)) : n;
-                csv << c.name << "," << toString(estimators[e]) << "," << used << "," << trials << "," << error << "," << ns << "," << exact << "\n";
+                const int used = estimators[e] == AreaEstimator::Stratified
+                                     ? int(std::pow(std::ceil(std::sqrt(double(n)) - 1e-9), 2))
+                                     : n;
+                csv << c.name << "," << toString(estimators[e]) << "," << used << "," << trials << "," << error << ","
+                    << ns << "," << exact << "\n";
                 result.rows.push_back({c.name, std::string(toString(estimators[e])), used, trials, error, ns, exact});
                 byCount.x.push_back(used);
                 byCount.y.push_back(error);
                 byTime.x.push_back(ns);
                 byTime.y.push_back(error);
-                if (options.verbose) std::printf("  %-11s N = %5d: %.3e  (%.0f ns)\n", std::string(toString(estimators[e])).c_str(), used, error, ns);
+                if (options.verbose)
+                    std::printf("  %-11s N = %5d: %.3e  (%.0f ns)\n", std::string(toString(estimators[e])).c_str(),
+                                used, error, ns);
             }
             errorChart.series.push_back(byCount);
             timeChart.series.push_back(byTime);
@@ -118,7 +137,8 @@ AreaStudy areaStudy(const Options& options) {
     writeChartsPng(errorCharts, 3, options.png("area-convergence.png"));
     writeChartsPng(timeCharts, 3, options.png("area-time.png"));
     result.files = {csvPath, options.png("area-convergence.png"), options.png("area-time.png")};
-    if (options.verbose) std::printf("  wrote %s, %s, %s\n", csvPath.c_str(), result.files[1].c_str(), result.files[2].c_str());
+    if (options.verbose)
+        std::printf("  wrote %s, %s, %s\n", csvPath.c_str(), result.files[1].c_str(), result.files[2].c_str());
     return result;
 }
 

@@ -30,9 +30,10 @@ void iesFluxStudy(const Options& options) {
             int k = 0;
             for (auto i : {TableInterpolation::Nearest, TableInterpolation::Bilinear, TableInterpolation::CatmullRom})
                 flux[k++] = luminousFlux(goniometricTableFromIes(f, 0, i));
-            csv << name << "," << toString(f.edition) << "," << f.photometricType << ",\"" << describe(symmetryOf(f)) << "\","
-                << f.declaredLampLumens() << "," << flux[0] << "," << flux[1] << "," << flux[2] << ",ok\n";
-            std::printf("  %-50s %9.1f %9.1f %9.1f  declared %g\n", name.c_str(), flux[0], flux[1], flux[2], f.declaredLampLumens());
+            csv << name << "," << toString(f.edition) << "," << f.photometricType << ",\"" << describe(symmetryOf(f))
+                << "\"," << f.declaredLampLumens() << "," << flux[0] << "," << flux[1] << "," << flux[2] << ",ok\n";
+            std::printf("  %-50s %9.1f %9.1f %9.1f  declared %g\n", name.c_str(), flux[0], flux[1], flux[2],
+                        f.declaredLampLumens());
         } catch (const InputError& e) {
             csv << name << ",,,,,,,,\"rejected: " << e.what() << "\"\n";
             std::printf("  %-50s rejected: %s\n", name.c_str(), e.what());

@@ -55,11 +55,14 @@ InterpolationStudy interpolationStudy(const Options& options) {
     std::ofstream csv(csvPath);
     csv.precision(10);
     csv << "interpolation,step_deg,table_entries,rms_error,max_error,relative_rms_error,ns_per_sample\n";
-    const TableInterpolation methods[] = {TableInterpolation::Nearest, TableInterpolation::Bilinear, TableInterpolation::CatmullRom};
+    const TableInterpolation methods[] = {TableInterpolation::Nearest, TableInterpolation::Bilinear,
+                                          TableInterpolation::CatmullRom};
     const Rgb colours[] = {{200, 80, 40}, {40, 110, 200}, {30, 150, 70}};
-    Chart rmsChart{"Interpolation error vs table step (smooth analytic I)", "table step (degrees)", "relative RMS error", {}, {}};
+    Chart rmsChart{
+        "Interpolation error vs table step (smooth analytic I)", "table step (degrees)", "relative RMS error", {}, {}};
     Chart maxChart{"Largest error vs table step", "table step (degrees)", "max error / mean I", {}, {}};
-    if (options.verbose) std::printf("interpolation: relative RMS error (mean I = %.4f) over %d directions\n", meanValue, directions);
+    if (options.verbose)
+        std::printf("interpolation: relative RMS error (mean I = %.4f) over %d directions\n", meanValue, directions);
     for (int m = 0; m < 3; ++m) {
         Series rms{std::string(toString(methods[m])), {}, {}, colours[m]}, mx = rms;
         for (double step : stepsDeg) {
@@ -71,17 +74,20 @@ InterpolationStudy interpolationStudy(const Options& options) {
                 sum2 += e * e;
                 worst = std::max(worst, std::abs(e));
             }
-            const double ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start).count() / directions;
+            const double ns =
+                std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start).count() / directions;
             const double rmsError = std::sqrt(sum2 / directions);
-            csv << toString(methods[m]) << "," << step << "," << t.values.size() << "," << rmsError << "," << worst << ","
-                << rmsError / meanValue << "," << ns << "\n";
-            result.rows.push_back({std::string(toString(methods[m])), step, t.values.size(), rmsError, worst, rmsError / meanValue, ns});
+            csv << toString(methods[m]) << "," << step << "," << t.values.size() << "," << rmsError << "," << worst
+                << "," << rmsError / meanValue << "," << ns << "\n";
+            result.rows.push_back(
+                {std::string(toString(methods[m])), step, t.values.size(), rmsError, worst, rmsError / meanValue, ns});
             rms.x.push_back(step);
             rms.y.push_back(rmsError / meanValue);
             mx.x.push_back(step);
             mx.y.push_back(worst / meanValue);
-            if (options.verbose) std::printf("  %-12s step %5.2f°: %.3e (max %.3e)\n", std::string(toString(methods[m])).c_str(), step,
-                        rmsError / meanValue, worst / meanValue);
+            if (options.verbose)
+                std::printf("  %-12s step %5.2f°: %.3e (max %.3e)\n", std::string(toString(methods[m])).c_str(), step,
+                            rmsError / meanValue, worst / meanValue);
         }
         rmsChart.series.push_back(rms);
         maxChart.series.push_back(mx);

@@ -70,8 +70,10 @@ public:
         for (int q = 0; q < quads; ++q) {
             const float* quad = v + q * 16;  // four vertices of (x, y, z, colour) = 4 floats each
             const double qx0 = quad[0], qy0 = quad[1], qx1 = quad[8], qy1 = quad[9];
-            if (!vertical) fillRect(x + qx0 * scale, y + qy0 * scale, x + qx1 * scale, y + qy1 * scale, c);
-            else fillRect(x + qy0 * scale, y - qx1 * scale, x + qy1 * scale, y - qx0 * scale, c);
+            if (!vertical)
+                fillRect(x + qx0 * scale, y + qy0 * scale, x + qx1 * scale, y + qy1 * scale, c);
+            else
+                fillRect(x + qy0 * scale, y - qx1 * scale, x + qy1 * scale, y - qx0 * scale, c);
         }
     }
     static double textWidth(const std::string& s, double scale) {
@@ -125,13 +127,15 @@ void drawChart(Canvas& canvas, const Chart& chart, int ox, int oy, int w, int h)
 
     // Grid: decades with labels, minor lines at 2…9.
     for (int e = int(lx0); e <= int(lx1); ++e) {
-        for (int m = 2; m <= 9 && e < int(lx1); ++m) canvas.line(X(m * std::pow(10.0, e)), top, X(m * std::pow(10.0, e)), bottom, 1, minorGrid);
+        for (int m = 2; m <= 9 && e < int(lx1); ++m)
+            canvas.line(X(m * std::pow(10.0, e)), top, X(m * std::pow(10.0, e)), bottom, 1, minorGrid);
         canvas.line(X(std::pow(10.0, e)), top, X(std::pow(10.0, e)), bottom, 1, grid);
         const std::string label = decadeLabel(e);
         canvas.text(X(std::pow(10.0, e)) - Canvas::textWidth(label, scale) / 2, bottom + 8, label, scale, ink);
     }
     for (int e = int(ly0); e <= int(ly1); ++e) {
-        for (int m = 2; m <= 9 && e < int(ly1); ++m) canvas.line(left, Y(m * std::pow(10.0, e)), right, Y(m * std::pow(10.0, e)), 1, minorGrid);
+        for (int m = 2; m <= 9 && e < int(ly1); ++m)
+            canvas.line(left, Y(m * std::pow(10.0, e)), right, Y(m * std::pow(10.0, e)), 1, minorGrid);
         canvas.line(left, Y(std::pow(10.0, e)), right, Y(std::pow(10.0, e)), 1, grid);
         const std::string label = decadeLabel(e);
         canvas.text(left - 8 - Canvas::textWidth(label, scale), Y(std::pow(10.0, e)) - 7, label, scale, ink);
@@ -140,7 +144,8 @@ void drawChart(Canvas& canvas, const Chart& chart, int ox, int oy, int w, int h)
     canvas.line(left, top, left, bottom, 1.5, ink);
     canvas.text(left, oy + 14, chart.title, scale, ink);
     canvas.text((left + right) / 2 - Canvas::textWidth(chart.xLabel, scale) / 2, bottom + 32, chart.xLabel, scale, ink);
-    canvas.text(ox + 10, (top + bottom) / 2 + Canvas::textWidth(chart.yLabel, scale) / 2, chart.yLabel, scale, ink, true);
+    canvas.text(ox + 10, (top + bottom) / 2 + Canvas::textWidth(chart.yLabel, scale) / 2, chart.yLabel, scale, ink,
+                true);
 
     // Series: reference lines first (behind), then data.
     for (int pass = 0; pass < 2; ++pass)
@@ -155,7 +160,8 @@ void drawChart(Canvas& canvas, const Chart& chart, int ox, int oy, int w, int h)
                 }
                 const double len = std::hypot(bx - ax, by - ay);
                 for (double t = 0; t < len; t += 14)
-                    canvas.line(ax + (bx - ax) * t / len, ay + (by - ay) * t / len, ax + (bx - ax) * std::min(len, t + 8) / len,
+                    canvas.line(ax + (bx - ax) * t / len, ay + (by - ay) * t / len,
+                                ax + (bx - ax) * std::min(len, t + 8) / len,
                                 ay + (by - ay) * std::min(len, t + 8) / len, 1.8, s.color);
             }
             if (s.markers && !s.dashed)
@@ -206,16 +212,21 @@ void writePolarPng(const std::vector<PolarChart>& charts, int columns, const std
         const double decade = std::pow(10.0, std::floor(std::log10(std::max(peak, 1e-300))));
         double top = decade;
         for (double m : {1.0, 2.0, 2.5, 5.0, 10.0})
-            if (m * decade >= peak) { top = m * decade; break; }
+            if (m * decade >= peak) {
+                top = m * decade;
+                break;
+            }
         for (int ring = 1; ring <= 4; ++ring) {
             const double r = radius * ring / 4;
             for (int i = 0; i < 180; ++i) {
                 const double a0 = 2 * pi * i / 180, a1 = 2 * pi * (i + 1) / 180;
-                canvas.line(cx + r * std::cos(a0), cy + r * std::sin(a0), cx + r * std::cos(a1), cy + r * std::sin(a1), 1, grid);
+                canvas.line(cx + r * std::cos(a0), cy + r * std::sin(a0), cx + r * std::cos(a1), cy + r * std::sin(a1),
+                            1, grid);
             }
             char label[48];
             std::snprintf(label, sizeof label, "%g %s", top * ring / 4, chart.unit.c_str());
-            canvas.text(cx + 0.71 * r + 4, cy - 0.71 * r - 12, label, 1.5, Rgb{120, 120, 120});  // beside the 135° spoke
+            canvas.text(cx + 0.71 * r + 4, cy - 0.71 * r - 12, label, 1.5,
+                        Rgb{120, 120, 120});  // beside the 135° spoke
         }
         for (int a = 0; a < 360; a += 30) {  // spokes every 30° from the axis (down)
             const double t = a * pi / 180;
@@ -264,7 +275,8 @@ void writeChartsPng(const std::vector<Chart>& charts, int columns, const std::st
     const int rows = (int(charts.size()) + columns - 1) / columns;
     Canvas canvas(width * std::min(columns, int(charts.size())), height * rows);
     for (std::size_t i = 0; i < charts.size(); ++i)
-        drawChart(canvas, charts[i], int(i % std::size_t(columns)) * width, int(i / std::size_t(columns)) * height, width, height);
+        drawChart(canvas, charts[i], int(i % std::size_t(columns)) * width, int(i / std::size_t(columns)) * height,
+                  width, height);
     writePng(path, canvas.width(), canvas.height(), canvas.rgba());
 }
 

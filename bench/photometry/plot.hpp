@@ -14,7 +14,7 @@ struct Series {
     std::string label;
     std::vector<double> x, y;
     Rgb color;
-    bool dashed = false;   ///< reference lines (the expected slopes)
+    bool dashed = false;  ///< reference lines (the expected slopes)
     bool markers = true;
 };
 
@@ -27,7 +27,8 @@ struct Chart {
 
 /// Charts side by side in a grid of `columns`, each `width` × `height` pixels, saved as PNG.
 /// Both axes are logarithmic (every value must be > 0; others are skipped).
-void writeChartsPng(const std::vector<Chart>& charts, int columns, const std::string& path, int width = 760, int height = 560);
+void writeChartsPng(const std::vector<Chart>& charts, int columns, const std::string& path, int width = 760,
+                    int height = 560);
 
 /// A polar diagram as on luminaire data sheets: the light's axis points down, angles from it.
 struct PolarCurve {

@@ -14,8 +14,10 @@ int main(int argc, char** argv) {
     lightlab::report::Options options;
     options.outDir = std::string(LIGHTLAB_SOURCE_DIR) + "/docs/images";
     for (int i = 1; i < argc; ++i) {
-        if (!std::strcmp(argv[i], "--quick")) options.quick = true;
-        else if (!std::strcmp(argv[i], "--out") && i + 1 < argc) options.outDir = argv[++i];
+        if (!std::strcmp(argv[i], "--quick"))
+            options.quick = true;
+        else if (!std::strcmp(argv[i], "--out") && i + 1 < argc)
+            options.outDir = argv[++i];
         else {
             std::fprintf(stderr, "usage: %s [--quick] [--out DIR]\n", argv[0]);
             return 2;

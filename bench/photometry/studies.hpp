@@ -8,29 +8,33 @@
 namespace lightlab::report {
 
 struct Options {
-    bool quick = false;     ///< fewer trials and directions (seconds instead of ten)
-    bool smoke = false;     ///< a handful of trials: checks that everything runs (figures meaningless)
-    std::string outDir;     ///< the report's folder (files photometry-NAME)
+    bool quick = false;  ///< fewer trials and directions (seconds instead of ten)
+    bool smoke = false;  ///< a handful of trials: checks that everything runs (figures meaningless)
+    std::string outDir;  ///< the report's folder (files photometry-NAME)
     /// When set, the path prefixes of the CSV and PNG files instead of outDir + "/photometry-"
     /// (the benchmark: FILE-photometry-NAME next to its own --csv FILE and --plot FILE.png).
     std::string csvPrefix, pngPrefix;
-    bool verbose = true;    ///< print every row (the report); the benchmark prints its own short table
-    std::string csv(const std::string& name) const { return (csvPrefix.empty() ? outDir + "/photometry-" : csvPrefix) + name; }
-    std::string png(const std::string& name) const { return (pngPrefix.empty() ? outDir + "/photometry-" : pngPrefix) + name; }
+    bool verbose = true;  ///< print every row (the report); the benchmark prints its own short table
+    std::string csv(const std::string& name) const {
+        return (csvPrefix.empty() ? outDir + "/photometry-" : csvPrefix) + name;
+    }
+    std::string png(const std::string& name) const {
+        return (pngPrefix.empty() ? outDir + "/photometry-" : pngPrefix) + name;
+    }
 };
 
 /// One line of photometry-interpolation.csv.
 struct InterpolationRow {
-    std::string interpolation;   ///< nearest | bilinear | catmull-rom
-    double stepDeg = 0;          ///< the table's step in θ and φ
+    std::string interpolation;  ///< nearest | bilinear | catmull-rom
+    double stepDeg = 0;         ///< the table's step in θ and φ
     std::size_t tableEntries = 0;
     double rmsError = 0, maxError = 0;
-    double relativeRmsError = 0; ///< rmsError / mean I
+    double relativeRmsError = 0;  ///< rmsError / mean I
     double nsPerSample = 0;
 };
 struct InterpolationStudy {
     std::vector<InterpolationRow> rows;
-    std::vector<std::string> files;   ///< what was written
+    std::vector<std::string> files;  ///< what was written
 };
 
 /// One line of photometry-area-convergence.csv (estimator closed-form: samples 0, error 0).
@@ -39,7 +43,7 @@ struct AreaRow {
     int samples = 0, trials = 0;
     double rmsRelativeError = 0;
     double nsPerEstimate = 0;
-    double exact = 0;            ///< the closed form's value (projected solid angle)
+    double exact = 0;  ///< the closed form's value (projected solid angle)
 };
 struct AreaStudy {
     std::vector<AreaRow> rows;

@@ -45,17 +45,17 @@ struct Options {
 
 void usage(std::ostream& out) {
     out << "usage: lightlab bench [--quick] [--csv FILE] [--plot FILE.png] [--threads N] [--samples N]\n"
-                 "                      [--no-growth] [--smoke] [SCENE.json ...]\n"
-                 "  --quick      S1 and its skip scenes, fewer samples (under a minute)\n"
-                 "  --csv FILE   the table (default lightlab-bench.csv; growth curves in FILE-growth.csv)\n"
-                 "  --plot FILE  error against time, log-log, with the Pareto front (default lightlab-bench.png;\n"
-                 "               the growth curves in FILE-growth.png)\n"
-                 "  --threads N  threads for the explained and fast paths (default: all cores)\n"
-                 "  --samples N  timing samples per measurement (the median is reported)\n"
-                 "  --smoke      tiny images, one sample: checks that everything runs (figures meaningless)\n"
-                 "  SCENE.json   more scenes to measure (exact variants, naive, explained)\n"
-                 "The run ends with the photometry studies (docs/photometry.md): their CSVs beside --csv FILE\n"
-                 "(FILE-photometry-*.csv), their pictures beside --plot FILE.png (FILE-photometry-*.png).\n";
+           "                      [--no-growth] [--smoke] [SCENE.json ...]\n"
+           "  --quick      S1 and its skip scenes, fewer samples (under a minute)\n"
+           "  --csv FILE   the table (default lightlab-bench.csv; growth curves in FILE-growth.csv)\n"
+           "  --plot FILE  error against time, log-log, with the Pareto front (default lightlab-bench.png;\n"
+           "               the growth curves in FILE-growth.png)\n"
+           "  --threads N  threads for the explained and fast paths (default: all cores)\n"
+           "  --samples N  timing samples per measurement (the median is reported)\n"
+           "  --smoke      tiny images, one sample: checks that everything runs (figures meaningless)\n"
+           "  SCENE.json   more scenes to measure (exact variants, naive, explained)\n"
+           "The run ends with the photometry studies (docs/photometry.md): their CSVs beside --csv FILE\n"
+           "(FILE-photometry-*.csv), their pictures beside --plot FILE.png (FILE-photometry-*.png).\n";
 }
 
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
@@ -68,8 +68,10 @@ public:
         ++done_;
         char head[64];
         std::snprintf(head, sizeof head, "[%3d/%3d %5.1fs] ", done_, total_, secondsSince(start_));
-        if (tty_) std::cerr << "\r\033[K" << head << what << std::flush;
-        else std::cerr << head << what << "\n";
+        if (tty_)
+            std::cerr << "\r\033[K" << head << what << std::flush;
+        else
+            std::cerr << head << what << "\n";
     }
     void finish() {
         if (tty_) std::cerr << "\r\033[K";
@@ -139,7 +141,8 @@ void shadeBufferExplainedFloat(const Scene& scene, const HitBuffer& hits, std::v
             for (std::size_t i = begin; i < end; ++i) {
                 const PixelHit& px = hits.pixels[i];
                 if (!px.hit()) continue;
-                const SurfacePointT<float> point{Vec3F(px.position), Vec3F(px.normal), scene.objects[std::size_t(px.object)].material};
+                const SurfacePointT<float> point{Vec3F(px.position), Vec3F(px.normal),
+                                                 scene.objects[std::size_t(px.object)].material};
                 out[i] = Color(termOf(shadeExplained(scene, point), Term::Total));
             }
         },
@@ -221,29 +224,43 @@ void measureScene(const BenchScene& bs, const Options& o, Report& report, Progre
     const bool benchScene = bs.why.rfind("lecture preset", 0) != 0 && bs.why.rfind("given on", 0) != 0;
     Timing t = referenceTiming;
     if (budget.explainedSamples > 1 && benchScene)
-        t = timeFrames([&] { shadeBufferExplained(scene, hits, Term::Total, linear); rgba = toRgba8(scene, hits, linear, Term::Total); },
-                       budget.explainedSamples, 0);
+        t = timeFrames(
+            [&] {
+                shadeBufferExplained(scene, hits, Term::Total, linear);
+                rgba = toRgba8(scene, hits, linear, Term::Total);
+            },
+            budget.explainedSamples, 0);
     row("explained", "double", "scalar", threads, t, reference, referenceRgba);
 
     progress.step(bs.name + ": explained, float");
     if ((!o.quick && benchScene) || bs.name == "S1") {
-        t = timeFrames([&] { shadeBufferExplainedFloat(scene, hits, linear, threads); rgba = toRgba8(scene, hits, linear, Term::Total); },
-                       budget.explainedSamples, 0, !o.quick);
+        t = timeFrames(
+            [&] {
+                shadeBufferExplainedFloat(scene, hits, linear, threads);
+                rgba = toRgba8(scene, hits, linear, Term::Total);
+            },
+            budget.explainedSamples, 0, !o.quick);
         row("explained", "float", "scalar", threads, t, linear, rgba);
     }
 
     progress.step(bs.name + ": naive");
     if (naiveSupports(scene)) {
-        t = timeFrames([&] { shadeNaive(scene, hits, linear); rgba = toRgba8(scene, hits, linear, Term::Total); },
-                       budget.slowSamples, 0, !o.quick);
+        t = timeFrames(
+            [&] {
+                shadeNaive(scene, hits, linear);
+                rgba = toRgba8(scene, hits, linear, Term::Total);
+            },
+            budget.slowSamples, 0, !o.quick);
         row("naive", "float", "scalar", 1, t, linear, rgba);
     } else {
-        report.notes.push_back(bs.name + ": no naive row: the scene has goniometric or area lights, which the naive loop does not know");
+        report.notes.push_back(
+            bs.name + ": no naive row: the scene has goniometric or area lights, which the naive loop does not know");
     }
 
     for (const FastVariant& v : fastVariantsFor(bs.name, o)) {
         progress.step(bs.name + ": fast " + v.name);
-        if (!v.options.simdTarget.empty() && fast::resolveSimdTarget(v.options.simdTarget).name != v.options.simdTarget) {
+        if (!v.options.simdTarget.empty() &&
+            fast::resolveSimdTarget(v.options.simdTarget).name != v.options.simdTarget) {
             report.notes.push_back(bs.name + ": no " + v.name + " row: this CPU has no " + v.options.simdTarget);
             continue;
         }
@@ -251,7 +268,8 @@ void measureScene(const BenchScene& bs, const Options& o, Report& report, Progre
         const auto p0 = Clock::now();
         renderer.setGeometry(hits);
         const double prepareSeconds = secondsSince(p0);
-        t = timeFrames([&] { renderer.shadeRgba8(scene, Term::Total, rgba); }, budget.fastSamples, budget.fastSampleSeconds);
+        t = timeFrames([&] { renderer.shadeRgba8(scene, Term::Total, rgba); }, budget.fastSamples,
+                       budget.fastSampleSeconds);
         const fast::FrameReport stats = renderer.lastFrame();
         renderer.shadeLinear(scene, Term::Total, linear);
         const std::size_t k = row("fast", v.name, stats.simdTarget, stats.threads, t, linear, rgba);
@@ -271,7 +289,8 @@ void measureGrowth(const Options& o, Report& report, Progress& progress) {
     const std::vector<int> sizes = o.smoke ? std::vector<int>{32, 64} : std::vector<int>{256, 512, 1024, 2048};
     const bool naive = !o.quick;
 
-    auto measure = [&](const std::string& kind, const Scene& scene, int size, const HitBuffer& hits, double hitSeconds) {
+    auto measure = [&](const std::string& kind, const Scene& scene, int size, const HitBuffer& hits,
+                       double hitSeconds) {
         for (int variant = 0; variant < (naive ? 3 : 2); ++variant) {
             GrowthRow g;
             g.kind = kind;
@@ -287,14 +306,19 @@ void measureGrowth(const Options& o, Report& report, Progress& progress) {
                 const auto p0 = Clock::now();
                 renderer.setGeometry(hits);
                 g.prepareSeconds = secondsSince(p0);
-                g.timing = timeFrames([&] { renderer.shadeRgba8(scene, Term::Total, rgba); }, budget.fastSamples, budget.fastSampleSeconds);
+                g.timing = timeFrames([&] { renderer.shadeRgba8(scene, Term::Total, rgba); }, budget.fastSamples,
+                                      budget.fastSampleSeconds);
                 g.path = "fast";
                 g.variant = "exact";
                 g.threads = renderer.lastFrame().threads;
             } else {
                 std::vector<Color> linear;
-                g.timing = timeFrames([&] { shadeNaive(scene, hits, linear); rgba = toRgba8(scene, hits, linear, Term::Total); },
-                                      std::min(budget.slowSamples, 3), 0);
+                g.timing = timeFrames(
+                    [&] {
+                        shadeNaive(scene, hits, linear);
+                        rgba = toRgba8(scene, hits, linear, Term::Total);
+                    },
+                    std::min(budget.slowSamples, 3), 0);
                 g.path = "naive";
                 g.variant = "float";
                 g.threads = 1;
@@ -367,13 +391,20 @@ int benchCommand(const std::vector<std::string>& args) {
                 throw InputError("command line", flag, "'" + v + "' is not a whole number from 1 to 4096");
             return int(n);
         };
-        if (a == "--quick") o.quick = true;
-        else if (a == "--smoke") o.smoke = o.quick = true;
-        else if (a == "--no-growth") o.growth = false;
-        else if (a == "--csv") o.csv = value(a);
-        else if (a == "--plot") o.plot = value(a);
-        else if (a == "--threads") o.threads = unsigned(positiveInt(a));
-        else if (a == "--samples") o.samples = positiveInt(a);
+        if (a == "--quick")
+            o.quick = true;
+        else if (a == "--smoke")
+            o.smoke = o.quick = true;
+        else if (a == "--no-growth")
+            o.growth = false;
+        else if (a == "--csv")
+            o.csv = value(a);
+        else if (a == "--plot")
+            o.plot = value(a);
+        else if (a == "--threads")
+            o.threads = unsigned(positiveInt(a));
+        else if (a == "--samples")
+            o.samples = positiveInt(a);
         else if (a == "--help" || a == "-h") {
             usage(std::cout);
             return 0;
@@ -399,9 +430,12 @@ int benchCommand(const std::vector<std::string>& args) {
     for (const BenchScene& s : scenes) steps += 4 + int(fastVariantsFor(s.name, o).size());
     steps += o.growth ? (o.smoke ? 4 : 11) : 0;
     Progress progress(steps + 1);
-    std::cerr << "lightlab bench" << (o.smoke ? " --smoke" : o.quick ? " --quick" : "") << ": " << scenes.size()
-              << " scenes; medians of " << budgetFor(o).fastSamples << " samples (fast path), " << budgetFor(o).slowSamples
-              << " (naive), " << budgetFor(o).explainedSamples << " (explained)\n";
+    std::cerr << "lightlab bench"
+              << (o.smoke   ? " --smoke"
+                  : o.quick ? " --quick"
+                            : "")
+              << ": " << scenes.size() << " scenes; medians of " << budgetFor(o).fastSamples << " samples (fast path), "
+              << budgetFor(o).slowSamples << " (naive), " << budgetFor(o).explainedSamples << " (explained)\n";
     for (const BenchScene& s : scenes) measureScene(s, o, report, progress);
     if (o.growth) measureGrowth(o, report, progress);
     progress.step("arithmetic bound: peak FMA throughput");
@@ -411,7 +445,8 @@ int benchCommand(const std::vector<std::string>& args) {
     report.peakTarget = peak.target;
     // One thread alone too: whether the threads really have FMA units of their own (two vCPUs of a
     // virtual machine may be two hyperthreads of one core).
-    report.peakFlopsOneThread = peak.threads > 1 ? measureFmaPeak(1, o.smoke ? 0.02 : 0.3).flopsPerSecond : peak.flopsPerSecond;
+    report.peakFlopsOneThread =
+        peak.threads > 1 ? measureFmaPeak(1, o.smoke ? 0.02 : 0.3).flopsPerSecond : peak.flopsPerSecond;
     progress.addSteps(1);
     progress.step("divider bound: square roots and divisions per second");
     const DividerPeak divider = measureDividerPeak(peak.threads, o.smoke ? 0.02 : 0.3);

@@ -35,7 +35,8 @@ std::ofstream openForWriting(const std::string& file) {
 void Report::computeSpeedups() {
     for (Row& r : rows) {
         const Row* naive = find(r.scene, "naive", "float");
-        if (naive && r.timing.medianSeconds > 0) r.speedupVsNaive = naive->timing.medianSeconds / r.timing.medianSeconds;
+        if (naive && r.timing.medianSeconds > 0)
+            r.speedupVsNaive = naive->timing.medianSeconds / r.timing.medianSeconds;
     }
 }
 
@@ -48,17 +49,21 @@ const Row* Report::find(const std::string& scene, const std::string& path, const
 void Report::printTable(std::ostream& out) const {
     out << "\n";
     for (const SceneFacts& s : scenes) {
-        out << s.name << " (" << s.width << "x" << s.height << ", " << s.coveredPixels << " covered pixels, " << s.lights
-            << " lights; hit buffer traced in " << format("%.3f", s.hitBufferSeconds) << " s): " << s.why << "\n";
+        out << s.name << " (" << s.width << "x" << s.height << ", " << s.coveredPixels << " covered pixels, "
+            << s.lights << " lights; hit buffer traced in " << format("%.3f", s.hitBufferSeconds) << " s): " << s.why
+            << "\n";
         out << "  " << pad("path", 10) << pad("variant", 17) << pad("simd", 8) << pad("thr", 4, true)
             << pad("G pl/s", 9, true) << pad("ns/pl", 9, true) << pad("max err", 10, true) << pad("rms err", 10, true)
             << pad("lvl", 5, true) << pad("edge", 6, true) << pad("culled", 8, true) << pad("x naive", 9, true) << "\n";
         for (const Row& r : rows) {
             if (r.scene != s.name) continue;
-            out << "  " << pad(r.path, 10) << pad(r.variant, 17) << pad(r.simd, 8) << pad(std::to_string(r.threads), 4, true)
-                << pad(giga(r.pixelLightsPerSecond()), 9, true) << pad(format("%.3f", r.nsPerPixelLight()), 9, true)
-                << pad(format("%.2e", r.accuracy.maxAbsError), 10, true) << pad(format("%.2e", r.accuracy.rmsError), 10, true)
-                << pad(std::to_string(r.accuracy.maxLevelDiff), 5, true) << pad(std::to_string(r.accuracy.edgePixels), 6, true)
+            out << "  " << pad(r.path, 10) << pad(r.variant, 17) << pad(r.simd, 8)
+                << pad(std::to_string(r.threads), 4, true) << pad(giga(r.pixelLightsPerSecond()), 9, true)
+                << pad(format("%.3f", r.nsPerPixelLight()), 9, true)
+                << pad(format("%.2e", r.accuracy.maxAbsError), 10, true)
+                << pad(format("%.2e", r.accuracy.rmsError), 10, true)
+                << pad(std::to_string(r.accuracy.maxLevelDiff), 5, true)
+                << pad(std::to_string(r.accuracy.edgePixels), 6, true)
                 << pad(r.path == "fast" ? format("%.0f%%", 100 * r.culledFraction) : "", 8, true)
                 << pad(r.speedupVsNaive ? format("%.1f", *r.speedupVsNaive) : "", 9, true) << "\n";
         }
@@ -69,20 +74,22 @@ void Report::printTable(std::ostream& out) const {
         for (const char* kind : {"lights", "resolution"}) {
             for (const GrowthRow& g : growth) {
                 if (g.kind != kind) continue;
-                out << "  " << pad(kind, 11) << pad(g.path + " " + g.variant, 12) << pad(std::to_string(g.threads) + " thr", 7)
-                    << pad(std::to_string(g.lights) + " lights", 11, true)
+                out << "  " << pad(kind, 11) << pad(g.path + " " + g.variant, 12)
+                    << pad(std::to_string(g.threads) + " thr", 7) << pad(std::to_string(g.lights) + " lights", 11, true)
                     << pad(std::to_string(g.width) + "x" + std::to_string(g.height), 11, true)
                     << pad(format("%.3f ms", g.timing.medianSeconds * 1e3), 14, true)
                     << pad(format("%.3f G pl/s", g.pixelLights() / g.timing.medianSeconds / 1e9), 15, true);
                 if (g.hitBufferSeconds > 0 && g.path == "fast" && g.threads > 1)
-                    out << "   (hit buffer " << format("%.3f", g.hitBufferSeconds) << " s, SoA tiles " << format("%.4f", g.prepareSeconds) << " s)";
+                    out << "   (hit buffer " << format("%.3f", g.hitBufferSeconds) << " s, SoA tiles "
+                        << format("%.4f", g.prepareSeconds) << " s)";
                 out << "\n";
             }
         }
         out << "\n";
     }
 
-    out << "Summary (against the project's targets; pixel-light evaluations per second = covered pixels x lights / time):\n";
+    out << "Summary (against the project's targets; pixel-light evaluations per second = covered pixels x lights / "
+           "time):\n";
     auto figure = [&](const std::string& scene, const std::string& variant, const char* what, double target) {
         const Row* r = find(scene, "fast", variant);
         if (!r) return;
@@ -97,23 +104,30 @@ void Report::printTable(std::ostream& out) const {
     figure("S1-matte", "exact", "r_s = 0 (S1-matte), exact:", 5.0);
     figure("S1-directional", "exact", "directional + infinite viewer, exact:", 7.5);
     if (const Row* naive = find("S1", "naive", "float"))
-        out << "  " << pad("S1, naive loop (1 thread):", 44) << giga(naive->pixelLightsPerSecond()) << " G pixel-light/s\n";
+        out << "  " << pad("S1, naive loop (1 thread):", 44) << giga(naive->pixelLightsPerSecond())
+            << " G pixel-light/s\n";
     if (const Row* r = find("S1", "fast", "exact"); r && r->speedupVsNaive)
-        out << "  S1 exact is " << format("%.0f", *r->speedupVsNaive) << "x the naive baseline of this run (target >= 80x)\n";
+        out << "  S1 exact is " << format("%.0f", *r->speedupVsNaive)
+            << "x the naive baseline of this run (target >= 80x)\n";
     if (peakFlopsPerSecond > 0) {
         const double bound = peakFlopsPerSecond / kS1FlopPerPixelLight;
-        out << "  arithmetic bound: " << format("%.1f", peakFlopsPerSecond / 1e9) << " GFLOP/s measured peak FMA (" << peakTarget
-            << ", " << peakThreads << " threads) / " << kS1FlopPerPixelLight << " FLOP per pixel-light = " << giga(bound)
-            << " G pixel-light/s\n";
+        out << "  arithmetic bound: " << format("%.1f", peakFlopsPerSecond / 1e9) << " GFLOP/s measured peak FMA ("
+            << peakTarget << ", " << peakThreads << " threads) / " << kS1FlopPerPixelLight
+            << " FLOP per pixel-light = " << giga(bound) << " G pixel-light/s\n";
         if (peakThreads > 1 && peakFlopsOneThread > 0)
-            out << "    (one thread alone: " << format("%.1f", peakFlopsOneThread / 1e9) << " GFLOP/s; the " << peakThreads
-                << " threads together reach " << format("%.2f", peakFlopsPerSecond / peakFlopsOneThread)
-                << "x that" << (peakFlopsPerSecond < 1.5 * peakFlopsOneThread ? ": they share FMA units (hyperthreads of one core?)" : "")
+            out << "    (one thread alone: " << format("%.1f", peakFlopsOneThread / 1e9) << " GFLOP/s; the "
+                << peakThreads << " threads together reach " << format("%.2f", peakFlopsPerSecond / peakFlopsOneThread)
+                << "x that"
+                << (peakFlopsPerSecond < 1.5 * peakFlopsOneThread ? ": they share FMA units (hyperthreads of one core?)"
+                                                                  : "")
                 << ")\n";
         for (const char* variant : {"exact", "exact-noculling"}) {
             if (const Row* r = find("S1", "fast", variant))
-                out << "    S1 fast " << variant << " reaches " << format("%.0f", 100 * r->pixelLightsPerSecond() / bound)
-                    << "% of it" << (r->culledFraction > 0 ? format(" (tile culling skipped %.0f%% of the tile-light pairs)", 100 * r->culledFraction) : "")
+                out << "    S1 fast " << variant << " reaches "
+                    << format("%.0f", 100 * r->pixelLightsPerSecond() / bound) << "% of it"
+                    << (r->culledFraction > 0
+                            ? format(" (tile culling skipped %.0f%% of the tile-light pairs)", 100 * r->culledFraction)
+                            : "")
                     << "\n";
         }
     }
@@ -122,11 +136,12 @@ void Report::printTable(std::ostream& out) const {
         const double perPixel = kS1SqrtPerPixel / sqrtLanesPerSecond + kS1DivisionsPerPixel / divLanesPerSecond;
         const double bound = 7 / perPixel;
         out << "  divider bound: " << giga(sqrtLanesPerSecond) << " G square roots/s and " << giga(divLanesPerSecond)
-            << " G divisions/s measured (lanes, " << peakTarget << ", " << peakThreads << " threads); the exact kernel's "
-            << kS1SqrtPerPixel << " square roots and " << kS1DivisionsPerPixel << " divisions per pixel of S1 allow "
-            << giga(bound) << " G pixel-light/s\n";
+            << " G divisions/s measured (lanes, " << peakTarget << ", " << peakThreads
+            << " threads); the exact kernel's " << kS1SqrtPerPixel << " square roots and " << kS1DivisionsPerPixel
+            << " divisions per pixel of S1 allow " << giga(bound) << " G pixel-light/s\n";
         if (const Row* r = find("S1", "fast", "exact"))
-            out << "    S1 fast exact reaches " << format("%.0f", 100 * r->pixelLightsPerSecond() / bound) << "% of it\n";
+            out << "    S1 fast exact reaches " << format("%.0f", 100 * r->pixelLightsPerSecond() / bound)
+                << "% of it\n";
     }
     if (!planLines.empty()) {
         out << "\nThe shading plan for S1 (made once per frame):\n";
@@ -146,14 +161,15 @@ void Report::writeCsv(const std::string& file) const {
         double hit = 0;
         for (const SceneFacts& s : scenes)
             if (s.name == r.scene) hit = s.hitBufferSeconds;
-        out << r.scene << ',' << r.path << ',' << r.variant << ',' << r.threads << ',' << format("%.6g", r.pixelLightsPerSecond())
-            << ',' << format("%.6g", r.nsPerPixelLight()) << ',' << format("%.6g", r.accuracy.maxAbsError) << ','
-            << format("%.6g", r.accuracy.rmsError) << ',' << r.accuracy.maxLevelDiff << ','
-            << (r.speedupVsNaive ? format("%.6g", *r.speedupVsNaive) : "") << ',' << r.simd << ',' << r.width << ','
-            << r.height << ',' << r.coveredPixels << ',' << r.lights << ',' << format("%.6g", r.timing.medianSeconds) << ','
-            << format("%.6g", r.timing.minSeconds) << ',' << r.timing.samples << ',' << r.accuracy.edgePixels << ','
-            << r.accuracy.edgeMaxLevelDiff << ',' << format("%.4f", r.culledFraction) << ',' << format("%.6g", r.prepareSeconds)
-            << ',' << format("%.6g", hit) << '\n';
+        out << r.scene << ',' << r.path << ',' << r.variant << ',' << r.threads << ','
+            << format("%.6g", r.pixelLightsPerSecond()) << ',' << format("%.6g", r.nsPerPixelLight()) << ','
+            << format("%.6g", r.accuracy.maxAbsError) << ',' << format("%.6g", r.accuracy.rmsError) << ','
+            << r.accuracy.maxLevelDiff << ',' << (r.speedupVsNaive ? format("%.6g", *r.speedupVsNaive) : "") << ','
+            << r.simd << ',' << r.width << ',' << r.height << ',' << r.coveredPixels << ',' << r.lights << ','
+            << format("%.6g", r.timing.medianSeconds) << ',' << format("%.6g", r.timing.minSeconds) << ','
+            << r.timing.samples << ',' << r.accuracy.edgePixels << ',' << r.accuracy.edgeMaxLevelDiff << ','
+            << format("%.4f", r.culledFraction) << ',' << format("%.6g", r.prepareSeconds) << ',' << format("%.6g", hit)
+            << '\n';
     }
 }
 
@@ -163,17 +179,18 @@ void Report::writeGrowthCsv(const std::string& file) const {
            "ns_per_pixel_light,hit_buffer_seconds,prepare_seconds\n";
     for (const GrowthRow& g : growth) {
         const double t = g.timing.medianSeconds;
-        out << g.kind << ',' << g.path << ',' << g.variant << ',' << g.threads << ',' << g.lights << ',' << g.width << ','
-            << g.height << ',' << g.coveredPixels << ',' << format("%.6g", t) << ',' << format("%.6g", g.pixelLights() / t)
-            << ',' << format("%.6g", t * 1e9 / g.pixelLights()) << ',' << format("%.6g", g.hitBufferSeconds) << ','
-            << format("%.6g", g.prepareSeconds) << '\n';
+        out << g.kind << ',' << g.path << ',' << g.variant << ',' << g.threads << ',' << g.lights << ',' << g.width
+            << ',' << g.height << ',' << g.coveredPixels << ',' << format("%.6g", t) << ','
+            << format("%.6g", g.pixelLights() / t) << ',' << format("%.6g", t * 1e9 / g.pixelLights()) << ','
+            << format("%.6g", g.hitBufferSeconds) << ',' << format("%.6g", g.prepareSeconds) << '\n';
     }
 }
 
 void Report::writePlots(const std::string& paretoFile, const std::string& growthFile) const {
     std::vector<ParetoPoint> points;
     for (const Row& r : rows)
-        if (r.scene == "S1") points.push_back({r.path + " " + r.variant, r.path, r.nsPerPixelLight(), r.accuracy.maxAbsError});
+        if (r.scene == "S1")
+            points.push_back({r.path + " " + r.variant, r.path, r.nsPerPixelLight(), r.accuracy.maxAbsError});
     writeParetoPlot(paretoFile, "LightLab benchmark S1: error against time (" + conditions.substr(0, 10) + ")", points);
     if (growth.empty()) return;
     std::vector<GrowthSeries> byLights, byPixels;
@@ -183,7 +200,8 @@ void Report::writePlots(const std::string& paretoFile, const std::string& growth
                 GrowthSeries s;
                 for (const GrowthRow& g : growth) {
                     if (g.kind != kind || g.path != path || (g.threads == 1) != oneThread) continue;
-                    s.label = path + " " + g.variant + ", " + std::to_string(g.threads) + (g.threads == 1 ? " thread" : " threads");
+                    s.label = path + " " + g.variant + ", " + std::to_string(g.threads) +
+                              (g.threads == 1 ? " thread" : " threads");
                     s.path = path;
                     s.x.push_back(std::string(kind) == "lights" ? double(g.lights) : double(g.width) * g.height);
                     s.seconds.push_back(g.timing.medianSeconds);
@@ -192,7 +210,9 @@ void Report::writePlots(const std::string& paretoFile, const std::string& growth
             }
         }
     }
-    writeGrowthPlot(growthFile, "How the cost grows: time per frame (S1's scene, fast path exact; naive for comparison)", byLights, byPixels);
+    writeGrowthPlot(growthFile,
+                    "How the cost grows: time per frame (S1's scene, fast path exact; naive for comparison)", byLights,
+                    byPixels);
 }
 
 }  // namespace lightlab::bench

@@ -18,8 +18,8 @@ struct Row {
     Timing timing;
     Accuracy accuracy;
     std::optional<double> speedupVsNaive;
-    double culledFraction = 0;   ///< fast path: share of (tile, light) pairs skipped by tile culling
-    double prepareSeconds = 0;   ///< fast path: hit buffer → SoA tiles (once per camera)
+    double culledFraction = 0;  ///< fast path: share of (tile, light) pairs skipped by tile culling
+    double prepareSeconds = 0;  ///< fast path: hit buffer → SoA tiles (once per camera)
     double pixelLights() const { return double(coveredPixels) * double(lights); }
     double pixelLightsPerSecond() const { return timing.medianSeconds > 0 ? pixelLights() / timing.medianSeconds : 0; }
     double nsPerPixelLight() const { return pixelLights() > 0 ? timing.medianSeconds * 1e9 / pixelLights() : 0; }

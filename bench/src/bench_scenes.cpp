@@ -26,15 +26,17 @@ std::string benchDirectory() {
         if (!list.empty()) list += ", ";
         list += t;
     }
-    throw InputError("bench", "S1.json", "the benchmark scenes were not found (looked in " + list +
-                                             "); set LIGHTLAB_BENCH_DIR to the repository's bench/ folder");
+    throw InputError("bench", "S1.json",
+                     "the benchmark scenes were not found (looked in " + list +
+                         "); set LIGHTLAB_BENCH_DIR to the repository's bench/ folder");
 }
 
 std::vector<BenchScene> benchmarkScenes() {
     const std::string dir = benchDirectory();
     auto at = [&](const std::string& stem) { return (std::filesystem::path(dir) / (stem + ".json")).string(); };
     return {
-        {"S1", at("S1"), "the benchmark workload: 1 directional, 4 point, 2 spot lights, Blinn-Phong q = 32, local viewer"},
+        {"S1", at("S1"),
+         "the benchmark workload: 1 directional, 4 point, 2 spot lights, Blinn-Phong q = 32, local viewer"},
         {"S1-matte", at("S1-matte"), "r_s = 0: the plan skips the specular term"},
         {"S1-directional", at("S1-directional"), "only directional lights and an infinite viewer: h once per frame"},
         {"S1-fractional", at("S1-fractional"), "q = 32.5, spot n = 20.5: no repeated squaring, exp/log powers"},
@@ -52,7 +54,8 @@ Scene withLights(const Scene& s1, int count) {
         // Rodrigues' rotation by a golden-angle step per copy: the copies spread around the view axis.
         const double angle = copy * std::numbers::pi * (3 - std::sqrt(5.0));
         auto turn = [&](const Vec3& v) {
-            return v * std::cos(angle) + glm::cross(axis, v) * std::sin(angle) + axis * glm::dot(axis, v) * (1 - std::cos(angle));
+            return v * std::cos(angle) + glm::cross(axis, v) * std::sin(angle) +
+                   axis * glm::dot(axis, v) * (1 - std::cos(angle));
         };
         if (auto* p = std::get_if<PointLight>(&light.source)) p->position = turn(p->position);
         if (auto* d = std::get_if<DirectionalLight>(&light.source)) d->direction = turn(d->direction);

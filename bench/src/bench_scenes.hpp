@@ -13,9 +13,9 @@ std::string benchDirectory();
 
 /// One scene of the main table: the file stem is its name in the CSV.
 struct BenchScene {
-    std::string name;   ///< file stem: "S1", "S1-matte", "01-point-vs-directional", ...
+    std::string name;  ///< file stem: "S1", "S1-matte", "01-point-vs-directional", ...
     std::string path;
-    std::string why;    ///< what it measures
+    std::string why;  ///< what it measures
 };
 
 /// S1 and the scenes that exercise each skip of the shading plan (bench/README.md).

@@ -20,12 +20,22 @@ double FmaRounds(std::size_t rounds, float* sink) {
     auto a4 = hn::Set(d, 1.4f), a5 = hn::Set(d, 1.5f), a6 = hn::Set(d, 1.6f), a7 = hn::Set(d, 1.7f);
     auto a8 = hn::Set(d, 1.8f), a9 = hn::Set(d, 1.9f), a10 = hn::Set(d, 2.0f), a11 = hn::Set(d, 2.1f);
     for (std::size_t r = 0; r < rounds; ++r) {
-        a0 = hn::MulAdd(a0, b, c); a1 = hn::MulAdd(a1, b, c); a2 = hn::MulAdd(a2, b, c); a3 = hn::MulAdd(a3, b, c);
-        a4 = hn::MulAdd(a4, b, c); a5 = hn::MulAdd(a5, b, c); a6 = hn::MulAdd(a6, b, c); a7 = hn::MulAdd(a7, b, c);
-        a8 = hn::MulAdd(a8, b, c); a9 = hn::MulAdd(a9, b, c); a10 = hn::MulAdd(a10, b, c); a11 = hn::MulAdd(a11, b, c);
+        a0 = hn::MulAdd(a0, b, c);
+        a1 = hn::MulAdd(a1, b, c);
+        a2 = hn::MulAdd(a2, b, c);
+        a3 = hn::MulAdd(a3, b, c);
+        a4 = hn::MulAdd(a4, b, c);
+        a5 = hn::MulAdd(a5, b, c);
+        a6 = hn::MulAdd(a6, b, c);
+        a7 = hn::MulAdd(a7, b, c);
+        a8 = hn::MulAdd(a8, b, c);
+        a9 = hn::MulAdd(a9, b, c);
+        a10 = hn::MulAdd(a10, b, c);
+        a11 = hn::MulAdd(a11, b, c);
     }
-    const auto sum = hn::Add(hn::Add(hn::Add(a0, a1), hn::Add(a2, a3)),
-                             hn::Add(hn::Add(hn::Add(a4, a5), hn::Add(a6, a7)), hn::Add(hn::Add(a8, a9), hn::Add(a10, a11))));
+    const auto sum =
+        hn::Add(hn::Add(hn::Add(a0, a1), hn::Add(a2, a3)),
+                hn::Add(hn::Add(hn::Add(a4, a5), hn::Add(a6, a7)), hn::Add(hn::Add(a8, a9), hn::Add(a10, a11))));
     *sink = hn::GetLane(sum);
     return double(rounds) * 12.0 * 2.0 * double(hn::Lanes(d));
 }
@@ -40,13 +50,25 @@ double DividerRounds(std::size_t rounds, int kind, float* sink) {
     auto a4 = hn::Set(d, 1.9f), a5 = hn::Set(d, 2.0f), a6 = hn::Set(d, 2.1f), a7 = hn::Set(d, 2.2f);
     if (kind == 0) {
         for (std::size_t r = 0; r < rounds; ++r) {
-            a0 = hn::Sqrt(a0); a1 = hn::Sqrt(a1); a2 = hn::Sqrt(a2); a3 = hn::Sqrt(a3);
-            a4 = hn::Sqrt(a4); a5 = hn::Sqrt(a5); a6 = hn::Sqrt(a6); a7 = hn::Sqrt(a7);
+            a0 = hn::Sqrt(a0);
+            a1 = hn::Sqrt(a1);
+            a2 = hn::Sqrt(a2);
+            a3 = hn::Sqrt(a3);
+            a4 = hn::Sqrt(a4);
+            a5 = hn::Sqrt(a5);
+            a6 = hn::Sqrt(a6);
+            a7 = hn::Sqrt(a7);
         }
     } else {
         for (std::size_t r = 0; r < rounds; ++r) {
-            a0 = hn::Div(b, a0); a1 = hn::Div(b, a1); a2 = hn::Div(b, a2); a3 = hn::Div(b, a3);
-            a4 = hn::Div(b, a4); a5 = hn::Div(b, a5); a6 = hn::Div(b, a6); a7 = hn::Div(b, a7);
+            a0 = hn::Div(b, a0);
+            a1 = hn::Div(b, a1);
+            a2 = hn::Div(b, a2);
+            a3 = hn::Div(b, a3);
+            a4 = hn::Div(b, a4);
+            a5 = hn::Div(b, a5);
+            a6 = hn::Div(b, a6);
+            a7 = hn::Div(b, a7);
         }
     }
     const auto sum = hn::Add(hn::Add(hn::Add(a0, a1), hn::Add(a2, a3)), hn::Add(hn::Add(a4, a5), hn::Add(a6, a7)));
@@ -78,8 +100,7 @@ namespace {
 
 /// The best of three trials of `seconds` each: units of work per second on `threads` threads
 /// together, each thread calling work(sink) (which returns the units it did) until the time is up.
-template <class Work>
-double bestRate(unsigned threads, double seconds, const Work& work) {
+template <class Work> double bestRate(unsigned threads, double seconds, const Work& work) {
     double best = 0;
     for (int trial = 0; trial < 3; ++trial) {
         std::vector<double> done(threads, 0);
@@ -108,7 +129,8 @@ FmaPeak measureFmaPeak(unsigned threads, double seconds) {
     FmaPeak peak;
     peak.threads = std::max(1u, threads);
     peak.target = HWY_DYNAMIC_DISPATCH(TargetNameHere)();
-    peak.flopsPerSecond = bestRate(peak.threads, seconds, [](float* sink) { return HWY_DYNAMIC_DISPATCH(FmaRounds)(2'000'000, sink); });
+    peak.flopsPerSecond =
+        bestRate(peak.threads, seconds, [](float* sink) { return HWY_DYNAMIC_DISPATCH(FmaRounds)(2'000'000, sink); });
     return peak;
 }
 
@@ -116,10 +138,10 @@ DividerPeak measureDividerPeak(unsigned threads, double seconds) {
     DividerPeak peak;
     peak.threads = std::max(1u, threads);
     peak.target = HWY_DYNAMIC_DISPATCH(TargetNameHere)();
-    peak.sqrtLanesPerSecond =
-        bestRate(peak.threads, seconds, [](float* sink) { return HWY_DYNAMIC_DISPATCH(DividerRounds)(200'000, 0, sink); });
-    peak.divLanesPerSecond =
-        bestRate(peak.threads, seconds, [](float* sink) { return HWY_DYNAMIC_DISPATCH(DividerRounds)(200'000, 1, sink); });
+    peak.sqrtLanesPerSecond = bestRate(
+        peak.threads, seconds, [](float* sink) { return HWY_DYNAMIC_DISPATCH(DividerRounds)(200'000, 0, sink); });
+    peak.divLanesPerSecond = bestRate(
+        peak.threads, seconds, [](float* sink) { return HWY_DYNAMIC_DISPATCH(DividerRounds)(200'000, 1, sink); });
     return peak;
 }
 

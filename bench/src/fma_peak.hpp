@@ -9,7 +9,7 @@ namespace lightlab::bench {
 struct FmaPeak {
     double flopsPerSecond = 0;  ///< 2 FLOP per lane per FMA, all threads together
     unsigned threads = 1;
-    std::string target;         ///< the instruction set it ran on
+    std::string target;  ///< the instruction set it ran on
 };
 
 FmaPeak measureFmaPeak(unsigned threads, double seconds);

@@ -62,7 +62,8 @@ Accuracy measureAccuracy(const HitBuffer& hits, const std::vector<std::uint8_t>&
     for (std::size_t i = 0; i < hits.pixels.size(); ++i) {
         if (!hits.pixels[i].hit()) continue;
         int levels = 0;
-        for (int c = 0; c < 3; ++c) levels = std::max(levels, std::abs(int(rgba[4 * i + c]) - int(referenceRgba[4 * i + c])));
+        for (int c = 0; c < 3; ++c)
+            levels = std::max(levels, std::abs(int(rgba[4 * i + c]) - int(referenceRgba[4 * i + c])));
         if (edges[i]) {
             ++a.edgePixels;
             a.edgeMaxLevelDiff = std::max(a.edgeMaxLevelDiff, levels);

@@ -24,16 +24,16 @@ Timing timeFrames(const std::function<void()>& frame, int samples, double minSam
 std::vector<std::uint8_t> coneEdgePixels(const Scene&, const HitBuffer&);
 
 struct Accuracy {
-    double maxAbsError = 0;        ///< linear, per channel, over covered pixels off the cone edges
-    double rmsError = 0;           ///< same pixels and channels
-    int maxLevelDiff = 0;          ///< 8-bit, after the display step, same pixels
-    std::size_t edgePixels = 0;    ///< counted apart
+    double maxAbsError = 0;      ///< linear, per channel, over covered pixels off the cone edges
+    double rmsError = 0;         ///< same pixels and channels
+    int maxLevelDiff = 0;        ///< 8-bit, after the display step, same pixels
+    std::size_t edgePixels = 0;  ///< counted apart
     int edgeMaxLevelDiff = 0;
 };
 
 /// Compares an image (linear and 8-bit) with the reference's.
-Accuracy measureAccuracy(const HitBuffer&, const std::vector<std::uint8_t>& edges, const std::vector<Color>& referenceLinear,
-                         const std::vector<std::uint8_t>& referenceRgba, const std::vector<Color>& linear,
-                         const std::vector<std::uint8_t>& rgba);
+Accuracy measureAccuracy(const HitBuffer&, const std::vector<std::uint8_t>& edges,
+                         const std::vector<Color>& referenceLinear, const std::vector<std::uint8_t>& referenceRgba,
+                         const std::vector<Color>& linear, const std::vector<std::uint8_t>& rgba);
 
 }  // namespace lightlab::bench

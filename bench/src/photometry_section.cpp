@@ -80,7 +80,8 @@ void printPhotometrySection(const PhotometrySection& s, std::ostream& out) {
     out << "\nphotometry: area-light estimators against the closed form (relative RMS error; slope of log error\n"
            "against log N from N = 16 on; expected -0.5 for independent samples, about -1 for strata)\n";
     char line[200];
-    std::snprintf(line, sizeof line, "  %-14s %-12s %10s %10s %9s %8s\n", "configuration", "estimator", "N = 16", "largest N", "N", "slope");
+    std::snprintf(line, sizeof line, "  %-14s %-12s %10s %10s %9s %8s\n", "configuration", "estimator", "N = 16",
+                  "largest N", "N", "slope");
     out << line;
     for (const auto& key : order) {
         const Curve& c = curves[key];
@@ -88,8 +89,8 @@ void printPhotometrySection(const PhotometrySection& s, std::ostream& out) {
         for (std::size_t i = 0; i < c.n.size(); ++i)
             if (c.n[i] == 16) at16 = c.error[i];
         const double slope = report::logLogSlope(c.n, c.error, 16, 1e9);
-        std::snprintf(line, sizeof line, "  %-14s %-12s %10s %10s %9d %8s\n", key.first.c_str(), key.second.c_str(), sci(at16).c_str(),
-                      sci(c.error.back()).c_str(), int(c.n.back()), fixed2(slope).c_str());
+        std::snprintf(line, sizeof line, "  %-14s %-12s %10s %10s %9d %8s\n", key.first.c_str(), key.second.c_str(),
+                      sci(at16).c_str(), sci(c.error.back()).c_str(), int(c.n.back()), fixed2(slope).c_str());
         out << line;
     }
     for (const auto& [name, ns] : closedNs) {
@@ -100,7 +101,8 @@ void printPhotometrySection(const PhotometrySection& s, std::ostream& out) {
     // Interpolation: error at 10° and 1° steps and the measured order between 10° and 1°.
     out << "photometry: goniometric table interpolation against table step (relative RMS error on a smooth\n"
            "analytic I; order = slope of log error against log step from 10° to 1°, expected 1, 2, 3)\n";
-    std::snprintf(line, sizeof line, "  %-12s %10s %10s %10s %8s\n", "interpolation", "step 10°", "step 1°", "step 0.5°", "order");
+    std::snprintf(line, sizeof line, "  %-12s %10s %10s %10s %8s\n", "interpolation", "step 10°", "step 1°",
+                  "step 0.5°", "order");
     out << line;
     std::map<std::string, Curve> byMethod;
     std::vector<std::string> methods;
@@ -116,7 +118,8 @@ void printPhotometrySection(const PhotometrySection& s, std::ostream& out) {
                 if (std::abs(c.n[i] - step) < 1e-9) return c.error[i];
             return 0.0;
         };
-        std::snprintf(line, sizeof line, "  %-12s %10s %10s %10s %8s\n", m.c_str(), sci(at(10)).c_str(), sci(at(1)).c_str(), sci(at(0.5)).c_str(),
+        std::snprintf(line, sizeof line, "  %-12s %10s %10s %10s %8s\n", m.c_str(), sci(at(10)).c_str(),
+                      sci(at(1)).c_str(), sci(at(0.5)).c_str(),
                       fixed2(report::logLogSlope(c.n, c.error, 1, 10)).c_str());
         out << line;
     }

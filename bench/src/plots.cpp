@@ -83,12 +83,9 @@ struct Box {
 /// Puts a label beside a point where it overlaps no earlier label (right, left, above, below).
 void placeLabel(Canvas& c, std::vector<Box>& placed, double x, double y, const std::string& s, Rgb color) {
     const double w = Canvas::textWidth(s), h = Canvas::textHeight();
-    const Box candidates[] = {{x + 9, y - h / 2, x + 9 + w, y + h / 2},
-                              {x - 9 - w, y - h / 2, x - 9, y + h / 2},
-                              {x - w / 2, y - 10 - h, x + w / 2, y - 10},
-                              {x - w / 2, y + 10, x + w / 2, y + 10 + h},
-                              {x + 9, y - 12 - h, x + 9 + w, y - 12},
-                              {x + 9, y + 12, x + 9 + w, y + 12 + h}};
+    const Box candidates[] = {{x + 9, y - h / 2, x + 9 + w, y + h / 2},   {x - 9 - w, y - h / 2, x - 9, y + h / 2},
+                              {x - w / 2, y - 10 - h, x + w / 2, y - 10}, {x - w / 2, y + 10, x + w / 2, y + 10 + h},
+                              {x + 9, y - 12 - h, x + 9 + w, y - 12},     {x + 9, y + 12, x + 9 + w, y + 12 + h}};
     for (const Box& b : candidates) {
         bool free = b.x0 >= 0 && b.x1 <= c.width();
         for (const Box& p : placed) free = free && !b.overlaps(p);
@@ -163,8 +160,10 @@ void writeParetoPlot(const std::string& file, const std::string& title, const st
         const auto& p = points[i];
         const double x = panel.px(p.nsPerPixelLight), y = panel.py(yOf(p.error));
         const Rgb color = colorFor(p.path);
-        if (front[i]) c.disk(x, y, 6, color);
-        else c.ring(x, y, 5.5, color, 2);
+        if (front[i])
+            c.disk(x, y, 6, color);
+        else
+            c.ring(x, y, 5.5, color, 2);
         const std::string id = std::to_string(number);
         placeLabel(c, placed, x, y, id, color);
         char ns[32], err[32];

@@ -7,10 +7,10 @@
 namespace lightlab::bench {
 
 struct ParetoPoint {
-    std::string label;     ///< "fast exact", "naive", ...
-    std::string path;      ///< naive | explained | fast (chooses the colour)
+    std::string label;  ///< "fast exact", "naive", ...
+    std::string path;   ///< naive | explained | fast (chooses the colour)
     double nsPerPixelLight = 0;
-    double error = 0;      ///< max abs error against the double reference (0 for the reference itself)
+    double error = 0;  ///< max abs error against the double reference (0 for the reference itself)
 };
 
 /// Log-log scatter of error against time; the points no other point beats in both are the Pareto
@@ -19,8 +19,8 @@ void writeParetoPlot(const std::string& file, const std::string& title, const st
 
 struct GrowthSeries {
     std::string label;
-    std::string path;                  ///< colour as above
-    std::vector<double> x, seconds;    ///< number of lights or pixels; seconds per frame
+    std::string path;                ///< colour as above
+    std::vector<double> x, seconds;  ///< number of lights or pixels; seconds per frame
 };
 
 /// Two log-log panels: seconds per frame against the number of lights, and against pixels.

@@ -64,14 +64,24 @@ std::optional<Hit> intersectBox(const Box& b, const Ray& ray, double tMin) {
         }
         double t0 = (lo[a] - ray.origin[a]) / ray.direction[a], t1 = (hi[a] - ray.origin[a]) / ray.direction[a];
         if (t0 > t1) std::swap(t0, t1);
-        if (t0 > tNear) { tNear = t0; nearAxis = a; }
-        if (t1 < tFar) { tFar = t1; farAxis = a; }
+        if (t0 > tNear) {
+            tNear = t0;
+            nearAxis = a;
+        }
+        if (t1 < tFar) {
+            tFar = t1;
+            farAxis = a;
+        }
     }
     if (tNear > tFar) return std::nullopt;
     double t = tNear;
     int axis = nearAxis;
     bool leaving = false;
-    if (!(t > tMin)) { t = tFar; axis = farAxis; leaving = true; }
+    if (!(t > tMin)) {
+        t = tFar;
+        axis = farAxis;
+        leaving = true;
+    }
     if (!(t > tMin)) return std::nullopt;
     Hit hit;
     hit.t = t;

@@ -1,10 +1,10 @@
 #include "lightlab/presets.hpp"
 
+#include <unistd.h>
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
 #include <filesystem>
-#include <unistd.h>
 
 #include "lightlab/scene_io.hpp"
 
@@ -28,7 +28,8 @@ fs::path executableDirectory() {
 
 /// "03-phong-table" -> "phong-table": the two-digit prefix only orders the list.
 std::string stripOrderPrefix(const std::string& stem) {
-    if (stem.size() > 3 && std::isdigit((unsigned char)stem[0]) && std::isdigit((unsigned char)stem[1]) && stem[2] == '-')
+    if (stem.size() > 3 && std::isdigit((unsigned char)stem[0]) && std::isdigit((unsigned char)stem[1]) &&
+        stem[2] == '-')
         return stem.substr(3);
     return stem;
 }
@@ -75,8 +76,8 @@ std::string presetPath(const std::string& name) {
                 return entry.path().string();
         }
     }
-    throw InputError("--preset", "", "no preset named '" + name + "' in " + dir.string() +
-                                         " (run `lightlab presets` for the list)");
+    throw InputError("--preset", "",
+                     "no preset named '" + name + "' in " + dir.string() + " (run `lightlab presets` for the list)");
 }
 
 }  // namespace lightlab

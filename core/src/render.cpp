@@ -10,8 +10,7 @@
 
 namespace lightlab {
 
-template <class Real>
-ColorT<Real> termOf(const ShadeResultT<Real>& result, Term term) {
+template <class Real> ColorT<Real> termOf(const ShadeResultT<Real>& result, Term term) {
     switch (term) {
         case Term::Ambient: return result.ambient;
         case Term::Diffuse: return result.diffuseSum;
@@ -86,7 +85,8 @@ RenderedImage renderImage(const Scene& scene, const HitBuffer& hits, Term term, 
             if (it != registry().shaders.end()) shader = it->second;
         }
         if (!shader)
-            throw std::runtime_error("the '" + std::string(toString(impl)) + "' implementation is not built into this program");
+            throw std::runtime_error("the '" + std::string(toString(impl)) +
+                                     "' implementation is not built into this program");
         image.linear.assign(hits.pixels.size(), scene.background);
         shader(scene, hits, term, image.linear);
         for (std::size_t i = 0; i < hits.pixels.size(); ++i)

@@ -11,7 +11,8 @@ double incidenceAngleDeg(const ShadeResult& result, const LightTermsT<double>& t
 }
 
 double specularAngleDeg(const ShadeResult& result, const LightTermsT<double>& terms) {
-    return result.model == LightingModel::BlinnPhong ? degreesBetween(result.n, terms.h) : degreesBetween(terms.r, result.e);
+    return result.model == LightingModel::BlinnPhong ? degreesBetween(result.n, terms.h)
+                                                     : degreesBetween(terms.r, result.e);
 }
 
 }  // namespace lightlab

@@ -44,16 +44,17 @@ void evaluateDirection(const Vec3T<Real>& l, const Vec3T<Real>& n, const Vec3T<R
 template <class Real>
 void classifySpecularSkip(const Material& material, LightingModel model, LightTermsT<Real>& terms) {
     if (terms.skippedSpecular != SkipReason::None) return;
-    if (model == LightingModel::Lambert) terms.skippedSpecular = SkipReason::LambertModel;
-    else if (isBlack(material.specular)) terms.skippedSpecular = SkipReason::ZeroSpecularColor;
+    if (model == LightingModel::Lambert)
+        terms.skippedSpecular = SkipReason::LambertModel;
+    else if (isBlack(material.specular))
+        terms.skippedSpecular = SkipReason::ZeroSpecularColor;
 }
 
 /// The j-th summand of E16 from the record: f_j ∘ r_d max(0, n·l) (E11) and f_j ∘ r_s S_j, each only
 /// where it was not skipped. A skipped term adds nothing: a light that delivers zero adds zero anyway.
 /// Every product saturates instead of overflowing (docs/numerics.md, "Overflow"): ∞ · r_d = NaN where
 /// a channel of r_d is 0.
-template <class Real>
-void addTerms(const Material& material, LightTermsT<Real>& terms) {
+template <class Real> void addTerms(const Material& material, LightTermsT<Real>& terms) {
     if (terms.skippedDiffuse != SkipReason::None) return;
     const ColorT<Real> rd = saturatingConvert<Real>(material.diffuse), rs = saturatingConvert<Real>(material.specular);
     terms.diffuse = saturateOverflow(terms.diffuse + saturateOverflow(terms.delivered * rd) * terms.lambert);
@@ -74,16 +75,18 @@ LightTermsT<Real> pointLikeTerms(const IncidentT<Real>& in, const Vec3T<Real>& n
     terms.cosAlpha = in.cosAlpha;
     terms.delivered = saturateOverflow(in.delivered);
     if (in.skipped != SkipReason::LightAtSurfacePoint) evaluateDirection(in.l, n, e, material, model, terms);
-    if (in.skipped != SkipReason::None) terms.skippedDiffuse = terms.skippedSpecular = in.skipped;
-    else if (!(terms.nDotL > Real(0))) terms.skippedDiffuse = terms.skippedSpecular = SkipReason::LightBehindSurface;
+    if (in.skipped != SkipReason::None)
+        terms.skippedDiffuse = terms.skippedSpecular = in.skipped;
+    else if (!(terms.nDotL > Real(0)))
+        terms.skippedDiffuse = terms.skippedSpecular = SkipReason::LightBehindSurface;
     classifySpecularSkip(material, model, terms);
     addTerms(material, terms);
     return terms;
 }
 
 template <class Real>
-LightTermsT<Real> areaTerms(const AreaLight& light, const Vec3T<Real>& x, const Vec3T<Real>& n,
-                            const Vec3T<Real>& e, const Material& material, LightingModel model) {
+LightTermsT<Real> areaTerms(const AreaLight& light, const Vec3T<Real>& x, const Vec3T<Real>& n, const Vec3T<Real>& e,
+                            const Material& material, LightingModel model) {
     // Superposition over the light's samples (E1, E21), each sample a small point emitter with its own
     // record. With the closed-form estimator the diffuse term is exact, r_d ∘ L · ∫ max(0, n·l) dω
     // (E22, photometry/area_irradiance.hpp), and only the specular term comes from the samples.
@@ -118,14 +121,15 @@ LightTermsT<Real> areaTerms(const AreaLight& light, const Vec3T<Real>& x, const 
     if (auto l = tryNormalize(toCenter)) evaluateDirection(*l, n, e, material, model, terms);
     terms.attenuation = Real(1);
     terms.spot = Real(1);
-    if (!anyFacing) terms.skippedDiffuse = terms.skippedSpecular = SkipReason::AreaLightFacingAway;
-    else if (!anyInFront) terms.skippedDiffuse = terms.skippedSpecular = SkipReason::LightBehindSurface;
+    if (!anyFacing)
+        terms.skippedDiffuse = terms.skippedSpecular = SkipReason::AreaLightFacingAway;
+    else if (!anyInFront)
+        terms.skippedDiffuse = terms.skippedSpecular = SkipReason::LightBehindSurface;
     classifySpecularSkip(material, model, terms);
     return terms;
 }
 
-template <class Real>
-Vec3T<Real> unitNormal(const Vec3T<Real>& n) {
+template <class Real> Vec3T<Real> unitNormal(const Vec3T<Real>& n) {
     auto u = tryNormalize(n);
     if (!u) throw std::invalid_argument("shadeExplained: the normal has no direction (zero or not finite)");
     return *u;
@@ -133,8 +137,7 @@ Vec3T<Real> unitNormal(const Vec3T<Real>& n) {
 
 }  // namespace
 
-template <class Real>
-Vec3T<Real> eyeDirection(const Camera& camera, const Vec3T<Real>& x) {
+template <class Real> Vec3T<Real> eyeDirection(const Camera& camera, const Vec3T<Real>& x) {
     if (camera.viewer == ViewerMode::Infinite) return Vec3T<Real>(camera.backward());
     // A point exactly at the eye has no direction to it; the camera's backward axis is the limit
     // that keeps the picture continuous.
@@ -171,7 +174,8 @@ ShadeResultT<Real> shadeExplainedWithEye(const Scene& scene, const SurfacePointT
     result.model = scene.model;
     result.displayMode = scene.display;
     // Ambient: r_d ∘ I_a (E10).
-    result.ambient = saturateOverflow(saturatingConvert<Real>(point.material.diffuse) * saturatingConvert<Real>(scene.ambient));
+    result.ambient =
+        saturateOverflow(saturatingConvert<Real>(point.material.diffuse) * saturatingConvert<Real>(scene.ambient));
     result.lights.reserve(scene.lights.size());
     for (int j = 0; j < int(scene.lights.size()); ++j) {
         LightTermsT<Real> terms = shadeOneLight(scene, j, result.x, result.n, result.e, point.material);
@@ -184,17 +188,15 @@ ShadeResultT<Real> shadeExplainedWithEye(const Scene& scene, const SurfacePointT
     return result;
 }
 
-template <class Real>
-ShadeResultT<Real> shadeExplained(const Scene& scene, const SurfacePointT<Real>& point) {
+template <class Real> ShadeResultT<Real> shadeExplained(const Scene& scene, const SurfacePointT<Real>& point) {
     return shadeExplainedWithEye(scene, point, eyeDirection<Real>(scene.camera, point.x));
 }
 
-#define LIGHTLAB_INSTANTIATE(Real)                                                                          \
-    template Vec3T<Real> eyeDirection(const Camera&, const Vec3T<Real>&);                                 \
-    template LightTermsT<Real> shadeOneLight(const Scene&, int, const Vec3T<Real>&, const Vec3T<Real>&,   \
-                                             const Vec3T<Real>&, const Material&);                         \
-    template ShadeResultT<Real> shadeExplainedWithEye(const Scene&, const SurfacePointT<Real>&,           \
-                                                      const Vec3T<Real>&);                                 \
+#define LIGHTLAB_INSTANTIATE(Real)                                                                                   \
+    template Vec3T<Real> eyeDirection(const Camera&, const Vec3T<Real>&);                                            \
+    template LightTermsT<Real> shadeOneLight(const Scene&, int, const Vec3T<Real>&, const Vec3T<Real>&,              \
+                                             const Vec3T<Real>&, const Material&);                                   \
+    template ShadeResultT<Real> shadeExplainedWithEye(const Scene&, const SurfacePointT<Real>&, const Vec3T<Real>&); \
     template ShadeResultT<Real> shadeExplained(const Scene&, const SurfacePointT<Real>&);
 LIGHTLAB_INSTANTIATE(float)
 LIGHTLAB_INSTANTIATE(double)

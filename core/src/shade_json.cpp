@@ -49,8 +49,8 @@ std::string shadeResultToJson(const Scene& scene, const ShadeResult& result, con
         l["n_dot_l_clamped"] = t.lambert;
         l["specular_base"] = t.specularBase;
         l["specular_factor"] = t.specularFactor;
-        l["phi_deg"] = incidenceAngleDeg(result, t);    // angle of incidence φ, cos φ = n·l (E11)
-        l["theta_deg"] = specularAngleDeg(result, t);   // Θ of cos^p Θ (E13) or of (h·n)^q (E15)
+        l["phi_deg"] = incidenceAngleDeg(result, t);   // angle of incidence φ, cos φ = n·l (E11)
+        l["theta_deg"] = specularAngleDeg(result, t);  // Θ of cos^p Θ (E13) or of (h·n)^q (E15)
         l["attenuation"] = t.attenuation;
         l["spot"] = t.spot;
         l["cos_alpha"] = t.cosAlpha;
@@ -69,7 +69,8 @@ std::string shadeResultToJson(const Scene& scene, const ShadeResult& result, con
     j["specular"] = rgb(result.specularSum);
     j["total"] = rgb(result.total);
     j["display"] = rgb(result.displayed);
-    j["display_8bit"] = Json::array({toLevel8(result.displayed.r), toLevel8(result.displayed.g), toLevel8(result.displayed.b)});
+    j["display_8bit"] =
+        Json::array({toLevel8(result.displayed.r), toLevel8(result.displayed.g), toLevel8(result.displayed.b)});
     j["over_range"] = Json::array({result.total.r > 1, result.total.g > 1, result.total.b > 1});
     return j.dump(2);
 }

@@ -47,7 +47,9 @@ double within(ByteReader& in, double limit) {
 double nonNegativeWithin(ByteReader& in, double limit) { return std::min(std::abs(double(in.finiteFloat())), limit); }
 Vec3 position(ByteReader& in) { return {within(in, 1e15), within(in, 1e15), within(in, 1e15)}; }
 Vec3 direction(ByteReader& in) { return normalizeOr(position(in), Vec3(0, 0, 1)); }
-Color color(ByteReader& in) { return {nonNegativeWithin(in, 1e30), nonNegativeWithin(in, 1e30), nonNegativeWithin(in, 1e30)}; }
+Color color(ByteReader& in) {
+    return {nonNegativeWithin(in, 1e30), nonNegativeWithin(in, 1e30), nonNegativeWithin(in, 1e30)};
+}
 Attenuation attenuation(ByteReader& in) {
     Attenuation a{nonNegativeWithin(in, 1e15), nonNegativeWithin(in, 1e15), nonNegativeWithin(in, 1e15)};
     if (a.constant == 0 && a.linear == 0 && a.quadratic == 0) a.constant = 1;
@@ -126,7 +128,8 @@ void checkFastShading(const std::uint8_t* data, std::size_t size) {
         px.object = std::int32_t(in.choice(objects + 1)) - 1;  // -1: background
         hits.pixels.push_back(px);
     }
-    for (lightlab::Term term : {lightlab::Term::Ambient, lightlab::Term::Diffuse, lightlab::Term::Specular, lightlab::Term::Total}) {
+    for (lightlab::Term term :
+         {lightlab::Term::Ambient, lightlab::Term::Diffuse, lightlab::Term::Specular, lightlab::Term::Total}) {
         RenderedImage image;
         try {
             image = renderImage(scene, hits, term, ShadingImpl::Fast);
@@ -135,13 +138,13 @@ void checkFastShading(const std::uint8_t* data, std::size_t size) {
         }
         for (std::size_t i = 0; i < image.linear.size(); ++i) {
             const Color& c = image.linear[i];
-            std::string at = "pixel " + std::to_string(i) + " of the " + std::string(toString(term)) + " image (" + g(c.r) +
-                             ", " + g(c.g) + ", " + g(c.b) + ")";
+            std::string at = "pixel " + std::to_string(i) + " of the " + std::string(toString(term)) + " image (" +
+                             g(c.r) + ", " + g(c.g) + ", " + g(c.b) + ")";
             if (hits.pixels[i].hit()) {  // say what shaded it, for whoever reads the failure
                 const Material& m = scene.objects[std::size_t(hits.pixels[i].object)].material;
                 at += " at " + g(hits.pixels[i].position) + ", n " + g(hits.pixels[i].normal) + "; camera at " +
-                      g(scene.camera.position) + "; model " + std::string(toString(scene.model)) + ", r_d " + g(m.diffuse.r) +
-                      ".., r_s " + g(m.specular.r) + ".., shininess " + g(m.shininess);
+                      g(scene.camera.position) + "; model " + std::string(toString(scene.model)) + ", r_d " +
+                      g(m.diffuse.r) + ".., r_s " + g(m.specular.r) + ".., shininess " + g(m.shininess);
                 for (const Light& light : scene.lights) at += "; " + describe(light);
             }
             if (!isFinite(c)) fail(at + " is not finite");

@@ -24,7 +24,8 @@ const char* kFileName = "fuzz.ies";
 void requireAscending(const std::vector<double>& axis, double lo, double hi, const char* name) {
     if (axis.empty()) fail(std::string("table has no ") + name + " angles");
     for (std::size_t i = 0; i < axis.size(); ++i) {
-        if (!std::isfinite(axis[i]) || axis[i] < lo || axis[i] > hi) fail(std::string("table ") + name + " angle out of range");
+        if (!std::isfinite(axis[i]) || axis[i] < lo || axis[i] > hi)
+            fail(std::string("table ") + name + " angle out of range");
         if (i > 0 && !(axis[i] > axis[i - 1])) fail(std::string("table ") + name + " angles do not ascend");
     }
 }
@@ -40,14 +41,16 @@ void checkTable(const GoniometricTable& table, ByteReader& angles) {
         if (!std::isfinite(v) || v < 0) fail("table value negative or not finite");
     auto probe = [&](double theta, double phi) {
         const double v = table.sample(theta, phi);
-        if (!std::isfinite(v) || v < 0) fail("sample(" + std::to_string(theta) + ", " + std::to_string(phi) + ") = " + std::to_string(v));
+        if (!std::isfinite(v) || v < 0)
+            fail("sample(" + std::to_string(theta) + ", " + std::to_string(phi) + ") = " + std::to_string(v));
         if (!table.contains(theta, phi) && v != 0) fail("sample outside the table's angles is not 0");
     };
     // A fixed grid over the whole sphere, the edges exactly, and a few angles from the input (any float).
     for (double theta = 0; theta <= 180; theta += 15)
         for (double phi = 0; phi <= 360; phi += 30) probe(theta, phi);
     for (double theta : {table.thetaDeg.front(), table.thetaDeg.back()})
-        for (double phi : {table.phiDeg.front(), table.phiDeg.back(), -1e-300, 360.0 + 1e-9, -720.0, 1e300}) probe(theta, phi);
+        for (double phi : {table.phiDeg.front(), table.phiDeg.back(), -1e-300, 360.0 + 1e-9, -720.0, 1e300})
+            probe(theta, phi);
     for (int k = 0; k < 8 && !angles.empty(); ++k) {
         const float theta = angles.anyFloat(), phi = angles.anyFloat();
         if (std::isfinite(theta) && std::isfinite(phi)) probe(theta, phi);

@@ -30,10 +30,12 @@ void requireUnit(const Vec3& v, const std::string& what) {
 }
 void requireColor(const Color& c, const std::string& what) {
     for (int i = 0; i < 3; ++i)
-        if (!std::isfinite(c[i]) || c[i] < 0 || c[i] > 1e30) fail(what + " has a channel outside [0, 1e30] after a successful parse");
+        if (!std::isfinite(c[i]) || c[i] < 0 || c[i] > 1e30)
+            fail(what + " has a channel outside [0, 1e30] after a successful parse");
 }
 void requireAttenuation(const Attenuation& a, const std::string& what) {
-    if (!(a.constant >= 0 && a.linear >= 0 && a.quadratic >= 0) || (a.constant == 0 && a.linear == 0 && a.quadratic == 0))
+    if (!(a.constant >= 0 && a.linear >= 0 && a.quadratic >= 0) ||
+        (a.constant == 0 && a.linear == 0 && a.quadratic == 0))
         fail(what + ".attenuation is negative or all zero after a successful parse");
 }
 
@@ -43,7 +45,8 @@ void requireSceneRanges(const Scene& scene) {
     requireVec(scene.camera.target, "camera.target");
     requireUnit(scene.camera.up, "camera.up");
     if (!(scene.camera.fovDeg > 0 && scene.camera.fovDeg <= 179)) fail("camera.fov_deg out of (0, 179]");
-    if (scene.width < 1 || scene.height < 1 || scene.width > 16384 || scene.height > 16384) fail("image size out of range");
+    if (scene.width < 1 || scene.height < 1 || scene.width > 16384 || scene.height > 16384)
+        fail("image size out of range");
     requireColor(scene.ambient, "ambient");
     requireColor(scene.background, "background");
     for (std::size_t j = 0; j < scene.lights.size(); ++j) {
@@ -96,7 +99,7 @@ void requireFiniteShading(const Scene& scene) {
         const PixelHit& px = hits.pixels[i];
         if (!px.hit()) continue;
         const auto f = shadeExplained(scene, SurfacePointT<float>{glm::vec3(px.position), glm::vec3(px.normal),
-                                                                   scene.objects[std::size_t(px.object)].material});
+                                                                  scene.objects[std::size_t(px.object)].material});
         if (!isFinite(f.total)) fail("pixel " + std::to_string(i) + " of the explained float path is not finite");
     }
 }
@@ -127,9 +130,10 @@ void requireClearInputError(const std::exception& e, const std::string& fileName
     const std::string& file = input->file();
     if (what.rfind(file, 0) != 0) fail("InputError message does not start with the file: " + what);
     // A field (or line) must be named, unless the problem is the file as a whole.
-    const bool wholeFile = what.find("not valid JSON") != std::string::npos || what.find("is empty") != std::string::npos ||
-                           what.find("no such file") != std::string::npos || what.find("cannot be opened") != std::string::npos ||
-                           what.find("is a folder") != std::string::npos;
+    const bool wholeFile =
+        what.find("not valid JSON") != std::string::npos || what.find("is empty") != std::string::npos ||
+        what.find("no such file") != std::string::npos || what.find("cannot be opened") != std::string::npos ||
+        what.find("is a folder") != std::string::npos;
     if (input->file() == fileName && input->field().empty() && !wholeFile)
         fail("InputError names no field or line, though the problem is not the whole file: " + what);
     // Something must follow "file: field: ".

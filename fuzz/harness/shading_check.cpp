@@ -81,14 +81,15 @@ template <class Real> void requireUnit(const Vec3T<Real>& v, const char* what) {
     if (std::abs(double(glm::length(v)) - 1) > 1e-4) fail(std::string(what) + " is not unit length");
 }
 void requireIn(double v, double lo, double hi, const char* what) {
-    if (!(v >= lo && v <= hi)) fail(std::string(what) + " = " + std::to_string(v) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    if (!(v >= lo && v <= hi))
+        fail(std::string(what) + " = " + std::to_string(v) + " is outside [" + std::to_string(lo) + ", " +
+             std::to_string(hi) + "]");
 }
 template <class Real> void requireFinite(const ColorT<Real>& c, const char* what) {
     if (!isFinite(c)) fail(std::string(what) + " is not finite");
 }
 
-template <class Real>
-void checkResult(const ShadeResultT<Real>& r, bool nonNegativeInputs, const Scene& scene) {
+template <class Real> void checkResult(const ShadeResultT<Real>& r, bool nonNegativeInputs, const Scene& scene) {
     requireUnit(r.n, "n");
     requireUnit(r.e, "e");
     requireFinite(r.ambient, "ambient");
@@ -111,7 +112,8 @@ void checkResult(const ShadeResultT<Real>& r, bool nonNegativeInputs, const Scen
         requireIn(t.specularBase, 0, 1, "specular base");
         requireIn(t.specularFactor, 0, 1, "specular factor");
         requireIn(t.attenuation, 0, 1e30 * (1 + 1e-6), "attenuation");
-        if (std::holds_alternative<SpotLight>(scene.lights[std::size_t(t.lightIndex)].source)) requireIn(t.spot, 0, 1, "spot factor");
+        if (std::holds_alternative<SpotLight>(scene.lights[std::size_t(t.lightIndex)].source))
+            requireIn(t.spot, 0, 1, "spot factor");
         if (!std::isfinite(t.spot) || !std::isfinite(t.cosAlpha)) fail("spot or cos α not finite");
         if (nonNegativeInputs) {
             for (int c = 0; c < 3; ++c) {
@@ -126,7 +128,8 @@ void checkResult(const ShadeResultT<Real>& r, bool nonNegativeInputs, const Scen
 }
 
 template <class Real>
-void shadeAndCheck(const Scene& scene, const Vec3& x, const Vec3& n, const Vec3& e, const Material& m, bool nonNegative) {
+void shadeAndCheck(const Scene& scene, const Vec3& x, const Vec3& n, const Vec3& e, const Material& m,
+                   bool nonNegative) {
     const Vec3T<Real> xr(x), nr(n), er(e);
     ShadeResultT<Real> r;
     try {
@@ -159,19 +162,27 @@ void checkExplainedShading(const std::uint8_t* data, std::size_t size) {
     const Vec3 x = vec(in), n = vec(in), e = vec(in);
     bool allNonNegative = nonNegative(scene.ambient) && nonNegative(m.diffuse) && nonNegative(m.specular);
     for (const Light& light : scene.lights) {
-        std::visit([&](const auto& l) {
-            using L = std::decay_t<decltype(l)>;
-            if constexpr (std::is_same_v<L, AreaLight>) allNonNegative = allNonNegative && nonNegative(l.radiance);
-            else allNonNegative = allNonNegative && nonNegative(l.intensity);
-            if constexpr (std::is_same_v<L, PointLight> || std::is_same_v<L, SpotLight> || std::is_same_v<L, GoniometricLight>)
-                allNonNegative = allNonNegative && l.attenuation.constant >= 0 && l.attenuation.linear >= 0 && l.attenuation.quadratic >= 0;
-        }, light.source);
+        std::visit(
+            [&](const auto& l) {
+                using L = std::decay_t<decltype(l)>;
+                if constexpr (std::is_same_v<L, AreaLight>)
+                    allNonNegative = allNonNegative && nonNegative(l.radiance);
+                else
+                    allNonNegative = allNonNegative && nonNegative(l.intensity);
+                if constexpr (std::is_same_v<L, PointLight> || std::is_same_v<L, SpotLight> ||
+                              std::is_same_v<L, GoniometricLight>)
+                    allNonNegative = allNonNegative && l.attenuation.constant >= 0 && l.attenuation.linear >= 0 &&
+                                     l.attenuation.quadratic >= 0;
+            },
+            light.source);
     }
     auto context = [&](const char* precision) {  // the inputs, for whoever reads the failure
         char buf[400];
-        std::snprintf(buf, sizeof buf, " (%s; %s model; x (%g, %g, %g), n (%g, %g, %g), e (%g, %g, %g); r_d (%g, %g, %g), r_s (%g, %g, %g), p %g; ambient (%g, %g, %g))",
-                      precision, std::string(toString(scene.model)).c_str(), x.x, x.y, x.z, n.x, n.y, n.z, e.x, e.y, e.z,
-                      m.diffuse.r, m.diffuse.g, m.diffuse.b, m.specular.r, m.specular.g, m.specular.b, m.shininess,
+        std::snprintf(buf, sizeof buf,
+                      " (%s; %s model; x (%g, %g, %g), n (%g, %g, %g), e (%g, %g, %g); r_d (%g, %g, %g), r_s (%g, %g, "
+                      "%g), p %g; ambient (%g, %g, %g))",
+                      precision, std::string(toString(scene.model)).c_str(), x.x, x.y, x.z, n.x, n.y, n.z, e.x, e.y,
+                      e.z, m.diffuse.r, m.diffuse.g, m.diffuse.b, m.specular.r, m.specular.g, m.specular.b, m.shininess,
                       scene.ambient.r, scene.ambient.g, scene.ambient.b);
         std::string text = buf;
         for (const Light& light : scene.lights) text += "; " + describe(light);

@@ -42,7 +42,8 @@ int checkCommand(const std::vector<std::string>& argv) {
     for (const auto& file : files) {
         try {
             status = std::max(status, isSpectrumArgument(file) ? checkSpectrum(file)
-                                       : hasIesExtension(file) ? checkIes(file) : checkScene(file));
+                                      : hasIesExtension(file)  ? checkIes(file)
+                                                               : checkScene(file));
         } catch (const InputError& e) {
             std::cerr << "error: " << e.what() << "\n";
             status = 1;

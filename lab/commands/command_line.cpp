@@ -8,7 +8,9 @@
 
 namespace lightlab::cli {
 
-void usageError(const std::string& field, const std::string& problem) { throw InputError(kCommandLine, field, problem); }
+void usageError(const std::string& field, const std::string& problem) {
+    throw InputError(kCommandLine, field, problem);
+}
 
 std::optional<std::string> Arguments::take(const std::string& option) {
     for (std::size_t i = 0; i < args_.size(); ++i) {
@@ -52,8 +54,7 @@ std::vector<double> numbers(const std::string& option, const std::string& text, 
     while (std::getline(in, part, sep)) {
         char* end = nullptr;
         const double v = std::strtod(part.c_str(), &end);
-        if (part.empty() || *end != '\0' || !std::isfinite(v))
-            usageError(option, "'" + text + "' is not " + form);
+        if (part.empty() || *end != '\0' || !std::isfinite(v)) usageError(option, "'" + text + "' is not " + form);
         out.push_back(v);
     }
     if (out.size() != count) usageError(option, "'" + text + "' is not " + form);

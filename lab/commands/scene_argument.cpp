@@ -17,8 +17,9 @@ Scene loadSceneArgument(const std::string& pathOrPreset, const std::string& vari
     if (!v) {
         std::string names;
         for (const auto& candidate : scene.variants) names += (names.empty() ? "" : ", ") + candidate.name;
-        throw InputError(scene.sourceFile, "--variant", "'" + variant + "' is not a variant of this scene" +
-                                                            (names.empty() ? std::string(" (it has none)") : ", expected one of: " + names));
+        throw InputError(scene.sourceFile, "--variant",
+                         "'" + variant + "' is not a variant of this scene" +
+                             (names.empty() ? std::string(" (it has none)") : ", expected one of: " + names));
     }
     return *v->scene;
 }

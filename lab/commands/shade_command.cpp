@@ -24,7 +24,8 @@ int shadeCommand(const std::vector<std::string>& argv) {
     const std::string variant = args.take("--variant").value_or("");
     const auto files = args.positionals("shade");
     if (files.size() != 1) usageError("SCENE", "shade takes exactly one scene (a file or a preset name)");
-    if (pixel.has_value() == at.has_value()) usageError("--pixel", "give either --pixel X,Y or --at X,Y,Z --normal X,Y,Z");
+    if (pixel.has_value() == at.has_value())
+        usageError("--pixel", "give either --pixel X,Y or --at X,Y,Z --normal X,Y,Z");
     if (at.has_value() != normal.has_value()) usageError(at ? "--normal" : "--at", "--at and --normal go together");
     const Scene scene = loadSceneArgument(files[0], variant);
     ShadeOrigin origin;
@@ -34,8 +35,9 @@ int shadeCommand(const std::vector<std::string>& argv) {
         if (size) parseSize("--size", *size, width, height);
         parsePixel("--pixel", *pixel, origin.pixelX, origin.pixelY);
         if (origin.pixelX < 0 || origin.pixelY < 0 || origin.pixelX >= width || origin.pixelY >= height)
-            throw InputError(scene.sourceFile, "--pixel", "'" + *pixel + "' lies outside the " + std::to_string(width) + "x" +
-                                                            std::to_string(height) + " image");
+            throw InputError(
+                scene.sourceFile, "--pixel",
+                "'" + *pixel + "' lies outside the " + std::to_string(width) + "x" + std::to_string(height) + " image");
         const PixelHit hit = tracePixel(scene, origin.pixelX, origin.pixelY, width, height);
         if (!hit.hit()) {
             const Color bg = applyDisplay(DisplayMode::Clamp, scene.background);
@@ -51,7 +53,8 @@ int shadeCommand(const std::vector<std::string>& argv) {
         if (!tryNormalize(point.n)) usageError("--normal", "'" + *normal + "' has no direction (length 0)");
         if (objectName) {
             origin.object = scene.findObject(*objectName);
-            if (origin.object < 0) throw InputError(scene.sourceFile, "--object", "no object named '" + *objectName + "'");
+            if (origin.object < 0)
+                throw InputError(scene.sourceFile, "--object", "no object named '" + *objectName + "'");
         } else if (!scene.objects.empty()) {
             origin.object = 0;
         }

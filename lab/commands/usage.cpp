@@ -21,9 +21,11 @@ constexpr const char* kShade =
     "  lightlab shade SCENE --at X,Y,Z --normal X,Y,Z [--object NAME] [--variant NAME]\n";
 constexpr const char* kCheck = "  lightlab check SCENE.json|FILE.ies ...\n";
 constexpr const char* kPresets = "  lightlab presets [--lang en|de]\n";
-constexpr const char* kBench = "  lightlab bench [--quick] [--csv FILE] [--plot FILE.png] (lightlab bench --help: every option)\n";
-constexpr const char* kOthers = "  lightlab help | --help | -h          this text\n"
-                                "  lightlab --version                   the version\n";
+constexpr const char* kBench =
+    "  lightlab bench [--quick] [--csv FILE] [--plot FILE.png] (lightlab bench --help: every option)\n";
+constexpr const char* kOthers =
+    "  lightlab help | --help | -h          this text\n"
+    "  lightlab --version                   the version\n";
 constexpr const char* kFooter =
     "\n"
     "SCENE is a scene file or the name of a preset (see `lightlab presets`).\n"

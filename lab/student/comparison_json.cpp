@@ -12,10 +12,15 @@ std::string comparisonJson(const PointComparison& c) {
     };
     nlohmann::json values = nlohmann::json::array();
     for (const ComparedValue& v : c.values) {
-        values.push_back({{"label", v.label}, {"quantity", v.quantity}, {"exercise", v.exercise},
+        values.push_back({{"label", v.label},
+                          {"quantity", v.quantity},
+                          {"exercise", v.exercise},
                           {"light", v.lightIndex >= 0 ? nlohmann::json(v.lightIndex) : nlohmann::json(nullptr)},
-                          {"student", value(v, v.student)}, {"reference", value(v, v.reference)},
-                          {"implemented", v.implemented}, {"differs", v.differs}, {"note", v.note}});
+                          {"student", value(v, v.student)},
+                          {"reference", value(v, v.reference)},
+                          {"implemented", v.implemented},
+                          {"differs", v.differs},
+                          {"note", v.note}});
     }
     nlohmann::json root = {
         {"first_difference", c.firstDifference >= 0 ? nlohmann::json(c.values[std::size_t(c.firstDifference)].label)

@@ -101,7 +101,8 @@ void IssueLog::threw(Exercise e, const std::string& what) {
         const std::size_t colon = what.find(':');
         std::string type = what.substr(0, colon);
         int status = 0;
-        std::unique_ptr<char, void (*)(void*)> name(abi::__cxa_demangle(type.c_str(), nullptr, nullptr, &status), std::free);
+        std::unique_ptr<char, void (*)(void*)> name(abi::__cxa_demangle(type.c_str(), nullptr, nullptr, &status),
+                                                    std::free);
         if (status == 0 && name) type = name.get();
         firstMessage_[indexOf(e)] = type + (colon == std::string::npos ? "" : what.substr(colon));
     }

@@ -17,8 +17,19 @@ namespace lightlab::student {
 
 /// The exercises in the manifest's order (exercises/manifest.json).
 enum class Exercise {
-    Lambert, AmbientDiffuse, Reflection, Phong, HalfVector, BlinnPhong, PointLight, SpotFactor,
-    TableLookup, FullModel, PreserveHue, MatchExponent, AreaLight
+    Lambert,
+    AmbientDiffuse,
+    Reflection,
+    Phong,
+    HalfVector,
+    BlinnPhong,
+    PointLight,
+    SpotFactor,
+    TableLookup,
+    FullModel,
+    PreserveHue,
+    MatchExponent,
+    AreaLight
 };
 inline constexpr std::size_t kExerciseCount = 13;
 inline std::size_t indexOf(Exercise e) { return static_cast<std::size_t>(e); }
@@ -55,8 +66,7 @@ private:
 
 /// Calls the student's function; nothing when the exercise is not implemented or it threw (then
 /// core's value is used). A NaN or infinite result is returned, and logged: it is the student's answer.
-template <class F>
-auto attempt(Exercise exercise, IssueLog& log, F&& call) -> std::optional<decltype(call())> {
+template <class F> auto attempt(Exercise exercise, IssueLog& log, F&& call) -> std::optional<decltype(call())> {
     if (!isImplemented(exercise)) return std::nullopt;
     try {
         auto value = call();

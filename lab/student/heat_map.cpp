@@ -10,12 +10,12 @@ namespace {
 
 /// The colour ramp, one stop per decade from 1e-5 to 1 (a perceptually ordered dark-to-bright ramp).
 constexpr std::array<std::array<double, 3>, 6> kStops{{
-    {0.00, 0.00, 0.00},   // 1e-5 and below: no difference
-    {0.10, 0.05, 0.45},   // 1e-4: dark blue
-    {0.45, 0.10, 0.55},   // 1e-3: purple
-    {0.90, 0.35, 0.15},   // 1e-2: orange (about 2.5 of 255 levels)
-    {1.00, 0.85, 0.10},   // 1e-1: yellow
-    {1.00, 1.00, 1.00},   // 1 and above: white
+    {0.00, 0.00, 0.00},  // 1e-5 and below: no difference
+    {0.10, 0.05, 0.45},  // 1e-4: dark blue
+    {0.45, 0.10, 0.55},  // 1e-3: purple
+    {0.90, 0.35, 0.15},  // 1e-2: orange (about 2.5 of 255 levels)
+    {1.00, 0.85, 0.10},  // 1e-1: yellow
+    {1.00, 1.00, 1.00},  // 1 and above: white
 }};
 constexpr std::array<std::uint8_t, 3> kNonFinite{255, 0, 255};
 constexpr std::array<std::uint8_t, 3> kBackground{40, 40, 40};

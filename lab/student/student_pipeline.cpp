@@ -57,9 +57,13 @@ void record(Trace* trace, std::string label, std::string quantity, Exercise exer
         finiteValue = finiteValue && std::isfinite(v.student[std::size_t(i)]);
         if (!sameWithinFloat(v.student[std::size_t(i)], v.reference[std::size_t(i)])) v.differs = true;
     }
-    if (!finiteValue) v.note = "NaN or infinite";
-    else if (!fromStudent && whyCore) v.note = whyCore;
-    else if (!fromStudent) v.note = isImplemented(exercise) ? "the exercise failed here: core's value" : "not implemented yet: core's value";
+    if (!finiteValue)
+        v.note = "NaN or infinite";
+    else if (!fromStudent && whyCore)
+        v.note = whyCore;
+    else if (!fromStudent)
+        v.note =
+            isImplemented(exercise) ? "the exercise failed here: core's value" : "not implemented yet: core's value";
     trace->values->push_back(std::move(v));
 }
 
@@ -113,7 +117,8 @@ struct Incoming {
 Incoming incomingLight(const Scene& scene, const LightPlan& plan, int j, const Vec3& x, IssueLog& log, Trace* trace) {
     const Light& light = scene.lights[std::size_t(j)];
     const LightTermsT<double>* ref = trace && trace->reference ? &trace->reference->lights[std::size_t(j)] : nullptr;
-    const std::string prefix = ref ? "lights[" + std::to_string(j) + "] '" + light.name + "': " : std::string();  // rows only
+    const std::string prefix =
+        ref ? "lights[" + std::to_string(j) + "] '" + light.name + "': " : std::string();  // rows only
     Incoming result;
     auto pointPart = [&](const Point3& position, const Color& intensity, const Attenuation& attenuation,
                          const IncidentT<double>& core) {
@@ -136,8 +141,10 @@ Incoming incomingLight(const Scene& scene, const LightPlan& plan, int j, const V
         }
         if (ref) {
             record(trace, prefix + "l", "l", Exercise::PointLight, j, bool(student), in.l, ref->l);
-            record(trace, prefix + "distance", "distance", Exercise::PointLight, j, bool(student), in.distance, ref->distance);
-            record(trace, prefix + "attenuation", "attenuation", Exercise::PointLight, j, bool(student), in.attenuation, ref->attenuation);
+            record(trace, prefix + "distance", "distance", Exercise::PointLight, j, bool(student), in.distance,
+                   ref->distance);
+            record(trace, prefix + "attenuation", "attenuation", Exercise::PointLight, j, bool(student), in.attenuation,
+                   ref->attenuation);
         }
         return std::pair{in, bool(student)};
     };
@@ -148,7 +155,9 @@ Incoming incomingLight(const Scene& scene, const LightPlan& plan, int j, const V
                        result.reaches = core.skipped != SkipReason::LightAtSurfacePoint;
                        result.l = in.l;
                        result.delivered = in.delivered;
-                       if (ref) record(trace, prefix + "delivered f", "delivered", Exercise::PointLight, j, student, in.delivered, ref->delivered);
+                       if (ref)
+                           record(trace, prefix + "delivered f", "delivered", Exercise::PointLight, j, student,
+                                  in.delivered, ref->delivered);
                    },
                    [&](const SpotLight& s) {
                        const IncidentT<double> core = incidentAt(s, x);
@@ -157,14 +166,17 @@ Incoming incomingLight(const Scene& scene, const LightPlan& plan, int j, const V
                        result.l = in.l;
                        // ex08: the spot factor for the student's l.
                        const auto spot = attempt(Exercise::SpotFactor, log, [&] {
-                           return exercise::spotFactor(toFloat(s.axis), toFloat(in.l), float(s.cutoffDeg), float(s.exponent));
+                           return exercise::spotFactor(toFloat(s.axis), toFloat(in.l), float(s.cutoffDeg),
+                                                       float(s.exponent));
                        });
                        const double factor = spot ? double(*spot) : core.emission;
                        result.delivered = in.delivered * factor;
                        if (ref) {
-                           record(trace, prefix + "spot factor", "spot", Exercise::SpotFactor, j, bool(spot), factor, ref->spot);
-                           record(trace, prefix + "delivered f", "delivered", spot ? Exercise::SpotFactor : Exercise::PointLight, j,
-                                  student || bool(spot), result.delivered, ref->delivered);
+                           record(trace, prefix + "spot factor", "spot", Exercise::SpotFactor, j, bool(spot), factor,
+                                  ref->spot);
+                           record(trace, prefix + "delivered f", "delivered",
+                                  spot ? Exercise::SpotFactor : Exercise::PointLight, j, student || bool(spot),
+                                  result.delivered, ref->delivered);
                        }
                    },
                    [&](const DirectionalLight& d) {
@@ -188,9 +200,10 @@ Incoming incomingLight(const Scene& scene, const LightPlan& plan, int j, const V
                        result.delivered = g.intensity * (core.attenuation * factor);
                        if (ref) {
                            const char* why = plan.tableExercise ? nullptr : kTableNotForExercise;
-                           record(trace, prefix + "table value", "table", Exercise::TableLookup, j, bool(value), factor, ref->spot, why);
-                           record(trace, prefix + "delivered f", "delivered", Exercise::TableLookup, j, bool(value), result.delivered,
-                                  ref->delivered, why);
+                           record(trace, prefix + "table value", "table", Exercise::TableLookup, j, bool(value), factor,
+                                  ref->spot, why);
+                           record(trace, prefix + "delivered f", "delivered", Exercise::TableLookup, j, bool(value),
+                                  result.delivered, ref->delivered, why);
                        }
                    },
                    [&](const AreaLight&) {},
@@ -246,8 +259,8 @@ std::vector<LightPlan> planLights(const Scene& scene) {
     return plans;
 }
 
-StudentShade evaluateWithStudent(const Scene& scene, const std::vector<LightPlan>& plans, const SurfacePointT<double>& point,
-                                 IssueLog& log, Trace* trace) {
+StudentShade evaluateWithStudent(const Scene& scene, const std::vector<LightPlan>& plans,
+                                 const SurfacePointT<double>& point, IssueLog& log, Trace* trace) {
     const Material& m = point.material;
     const Vec3 n = normalizeOr(point.n, Vec3(0, 0, 1));
     const Vec3 x = point.x;
@@ -263,7 +276,8 @@ StudentShade evaluateWithStudent(const Scene& scene, const std::vector<LightPlan
         const Light& light = scene.lights[std::size_t(j)];
         if (!light.enabled) continue;
         const LightTermsT<double>* refLight = ref ? &ref->lights[std::size_t(j)] : nullptr;
-        const std::string prefix = refLight ? "lights[" + std::to_string(j) + "] '" + light.name + "': " : std::string();
+        const std::string prefix =
+            refLight ? "lights[" + std::to_string(j) + "] '" + light.name + "': " : std::string();
         if (const auto* area = std::get_if<AreaLight>(&light.source)) {
             // Area light: core's sampled specular; the diffuse from ex13 where it applies.
             const LightTermsT<double> core = shadeOneLight<double>(scene, j, x, n, e, m);
@@ -271,12 +285,13 @@ StudentShade evaluateWithStudent(const Scene& scene, const std::vector<LightPlan
             if (plans[std::size_t(j)].areaExercise)
                 diffuse = attempt(Exercise::AreaLight, log, [&] {
                     const LightPlan& plan = plans[std::size_t(j)];
-                    return exercise::areaLightDiffuse(rectangleOf(*area), plan.areaStrata, plan.areaJitter, toFloat(x), nf, toFloat(m.diffuse));
+                    return exercise::areaLightDiffuse(rectangleOf(*area), plan.areaStrata, plan.areaJitter, toFloat(x),
+                                                      nf, toFloat(m.diffuse));
                 });
             const Color d = diffuse ? toColor(*diffuse) : core.diffuse;
             if (refLight)
-                record(trace, prefix + "diffuse", "diffuse", Exercise::AreaLight, j, bool(diffuse), d, refLight->diffuse,
-                       plans[std::size_t(j)].areaExercise ? nullptr : kAreaNotForExercise);
+                record(trace, prefix + "diffuse", "diffuse", Exercise::AreaLight, j, bool(diffuse), d,
+                       refLight->diffuse, plans[std::size_t(j)].areaExercise ? nullptr : kAreaNotForExercise);
             shade.diffuse += d;
             shade.specular += core.specular;
             areaTotal += d + core.specular;
@@ -292,13 +307,17 @@ StudentShade evaluateWithStudent(const Scene& scene, const std::vector<LightPlan
         const auto r = attempt(Exercise::Reflection, log, [&] { return exercise::reflectionVector(nf, lf); });
         const auto h = attempt(Exercise::HalfVector, log, [&] { return exercise::halfVector(lf, ef, nf); });
         if (refLight) {
-            record(trace, prefix + "r", "r", Exercise::Reflection, j, bool(r), r ? toVec3(*r) : reflectAboutNormal(n, in.l), refLight->r);
-            record(trace, prefix + "h", "h", Exercise::HalfVector, j, bool(h), h ? toVec3(*h) : lightlab::halfVector(in.l, e, n), refLight->h);
+            record(trace, prefix + "r", "r", Exercise::Reflection, j, bool(r),
+                   r ? toVec3(*r) : reflectAboutNormal(n, in.l), refLight->r);
+            record(trace, prefix + "h", "h", Exercise::HalfVector, j, bool(h),
+                   h ? toVec3(*h) : lightlab::halfVector(in.l, e, n), refLight->h);
         }
         // diffuse_j (ex01).
-        const auto diffuse = attempt(Exercise::Lambert, log, [&] { return exercise::lambertDiffuse(nf, lf, toFloat(m.diffuse), ff); });
+        const auto diffuse =
+            attempt(Exercise::Lambert, log, [&] { return exercise::lambertDiffuse(nf, lf, toFloat(m.diffuse), ff); });
         const Color d = diffuse ? toColor(*diffuse) : in.delivered * m.diffuse * lambertFactor(glm::dot(n, in.l));
-        if (refLight) record(trace, prefix + "diffuse", "diffuse", Exercise::Lambert, j, bool(diffuse), d, refLight->diffuse);
+        if (refLight)
+            record(trace, prefix + "diffuse", "diffuse", Exercise::Lambert, j, bool(diffuse), d, refLight->diffuse);
         shade.diffuse += d;
         // specular_j (ex04 or ex06).
         if (scene.model != LightingModel::Lambert) {
@@ -313,11 +332,13 @@ StudentShade evaluateWithStudent(const Scene& scene, const std::vector<LightPlan
                 s = toColor(*specular);
             } else {
                 const double nDotL = glm::dot(n, in.l);
-                const double factor = phong ? phongSpecularFactor(nDotL, reflectAboutNormal(n, in.l), e, m.shininess)
-                                            : blinnPhongSpecularFactor(nDotL, n, lightlab::halfVector(in.l, e, n), m.shininess);
+                const double factor =
+                    phong ? phongSpecularFactor(nDotL, reflectAboutNormal(n, in.l), e, m.shininess)
+                          : blinnPhongSpecularFactor(nDotL, n, lightlab::halfVector(in.l, e, n), m.shininess);
                 s = in.delivered * m.specular * factor;
             }
-            if (refLight) record(trace, prefix + "specular", "specular", which, j, bool(specular), s, refLight->specular);
+            if (refLight)
+                record(trace, prefix + "specular", "specular", which, j, bool(specular), s, refLight->specular);
             shade.specular += s;
         }
     }
@@ -327,7 +348,8 @@ StudentShade evaluateWithStudent(const Scene& scene, const std::vector<LightPlan
         return exercise::ambientPlusDiffuse(nf, nf, toFloat(m.diffuse), toFloat(scene.ambient), exercise::Color(0.0f));
     });
     shade.ambient = ambient ? toColor(*ambient) : m.diffuse * scene.ambient;
-    if (ref) record(trace, "ambient", "ambient", Exercise::AmbientDiffuse, -1, bool(ambient), shade.ambient, ref->ambient);
+    if (ref)
+        record(trace, "ambient", "ambient", Exercise::AmbientDiffuse, -1, bool(ambient), shade.ambient, ref->ambient);
 
     // The total: ex10 over the point-like lights (plus the area lights' terms), else the sum.
     exercise::Material material;
@@ -341,7 +363,9 @@ StudentShade evaluateWithStudent(const Scene& scene, const std::vector<LightPlan
         return exercise::shadeAllLights(nf, ef, material, model, toFloat(scene.ambient), forFullModel);
     });
     shade.total = full ? toColor(*full) + areaTotal : shade.ambient + shade.diffuse + shade.specular;
-    if (ref) record(trace, "total (before the display step)", "total", Exercise::FullModel, -1, bool(full), shade.total, ref->total);
+    if (ref)
+        record(trace, "total (before the display step)", "total", Exercise::FullModel, -1, bool(full), shade.total,
+               ref->total);
 
     // The display step: ex11 for the hue-preserving display; clamping is not an exercise.
     std::optional<exercise::Color> shown;
@@ -349,7 +373,8 @@ StudentShade evaluateWithStudent(const Scene& scene, const std::vector<LightPlan
         shown = attempt(Exercise::PreserveHue, log, [&] { return exercise::displayPreserveHue(toFloat(shade.total)); });
     shade.displayed = shown ? toColor(*shown) : applyDisplay(scene.display, shade.total);
     if (ref && scene.display == DisplayMode::PreserveHue)
-        record(trace, "displayed", "displayed", Exercise::PreserveHue, -1, bool(shown), shade.displayed, ref->displayed);
+        record(trace, "displayed", "displayed", Exercise::PreserveHue, -1, bool(shown), shade.displayed,
+               ref->displayed);
     return shade;
 }
 

@@ -68,8 +68,9 @@ void registerStudentShader(bool printSummary) {
         IssueLog log;
         if (printSummary) {
             const std::string banner = missingExercisesBanner();
-            std::cerr << (banner.empty() ? "Student mode: every exercise is implemented; no core function is used for the model.\n"
-                                         : banner + "\n");
+            std::cerr << (banner.empty()
+                              ? "Student mode: every exercise is implemented; no core function is used for the model.\n"
+                              : banner + "\n");
         }
         shadeBufferStudent(scene, hits, term, out, log);
         if (printSummary)
@@ -100,7 +101,9 @@ std::optional<PointComparison> compareAtPixel(const Scene& scene, const HitBuffe
     return compareAtPoint(scene, {hit.position, hit.normal, scene.objects[std::size_t(hit.object)].material});
 }
 
-HeatMap renderDifferenceHeatMap(const Scene& scene, const HitBuffer& hits, Term term) { return checkImage(scene, hits, term).heat; }
+HeatMap renderDifferenceHeatMap(const Scene& scene, const HitBuffer& hits, Term term) {
+    return checkImage(scene, hits, term).heat;
+}
 
 ImageCheck checkImage(const Scene& scene, const HitBuffer& hits, Term term) {
     IssueLog log;

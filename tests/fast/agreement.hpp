@@ -35,12 +35,12 @@ inline bool nearSpotConeEdge(const Scene& scene, const PixelHit& px) {
 }
 
 struct Agreement {
-    int maxLevelDiff = 0;          ///< over pixels away from a cone edge
-    double maxAbsError = 0;        ///< linear, over pixels away from a cone edge
-    double maxRelativeError = 0;   ///< |Δ| / (1 + |reference|), same pixels
+    int maxLevelDiff = 0;         ///< over pixels away from a cone edge
+    double maxAbsError = 0;       ///< linear, over pixels away from a cone edge
+    double maxRelativeError = 0;  ///< |Δ| / (1 + |reference|), same pixels
     std::size_t edgePixels = 0;
     std::size_t comparedPixels = 0;
-    std::string worst;             ///< where the largest level difference is, for failure messages
+    std::string worst;  ///< where the largest level difference is, for failure messages
 };
 
 /// Compare linear colours (fast vs reference) of the covered pixels, and their 8-bit images.
@@ -84,7 +84,8 @@ struct Renders {
     std::vector<Color> reference, fast;
 };
 
-inline Renders render(const Scene& scene, int width, int height, const FastOptions& options = {}, Term term = Term::Total) {
+inline Renders render(const Scene& scene, int width, int height, const FastOptions& options = {},
+                      Term term = Term::Total) {
     Renders r;
     r.hits = traceHitBuffer(scene, width, height);
     shadeBufferExplained(scene, r.hits, term, r.reference);

@@ -72,9 +72,12 @@ public:
         SceneObject o;
         o.name = "object" + std::to_string(index);
         const int kind = integer(0, 2);
-        if (kind == 0) o.shape = Sphere{vec(-1, 1), uniform(0.4, 1.3)};
-        else if (kind == 1) o.shape = Plane{Vec3(0, uniform(-1.5, -0.5), 0), direction(), chance(0.5) ? 0.0 : uniform(1, 3)};
-        else o.shape = Box{vec(-1, 1), vec(0.4, 1.6)};
+        if (kind == 0)
+            o.shape = Sphere{vec(-1, 1), uniform(0.4, 1.3)};
+        else if (kind == 1)
+            o.shape = Plane{Vec3(0, uniform(-1.5, -0.5), 0), direction(), chance(0.5) ? 0.0 : uniform(1, 3)};
+        else
+            o.shape = Box{vec(-1, 1), vec(0.4, 1.6)};
         o.material.diffuse = color(1);
         o.material.specular = chance(0.25) ? Color(0, 0, 0) : color(1);
         o.material.shininess = exponent();

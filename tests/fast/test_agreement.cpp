@@ -23,8 +23,8 @@ constexpr double kExactRelativeTolerance = 2e-4;
 void requireExactAgreement(const Scene& scene, const Renders& r, const std::string& what) {
     const Agreement a = compare(scene, r.hits, r.reference, r.fast);
     INFO("scene: " << sceneToJson(scene));
-    INFO(what << ": " << a.comparedPixels << " pixels compared, " << a.edgePixels << " at a cone edge; worst " << a.worst
-              << "; max linear error " << a.maxAbsError);
+    INFO(what << ": " << a.comparedPixels << " pixels compared, " << a.edgePixels << " at a cone edge; worst "
+              << a.worst << "; max linear error " << a.maxAbsError);
     CHECK(a.maxLevelDiff <= 1);
     CHECK(a.maxRelativeError <= kExactRelativeTolerance);
 }
@@ -79,7 +79,8 @@ TEST_CASE("every preset's variants agree", "[fast][agreement][variants]") {
     }
 }
 
-TEST_CASE("randomised scenes: fast exact agrees with the explained double path on every SIMD target", "[fast][agreement][random]") {
+TEST_CASE("randomised scenes: fast exact agrees with the explained double path on every SIMD target",
+          "[fast][agreement][random]") {
     // $LIGHTLAB_FAST_TEST_SCENES and _SEED run more or other scenes (for a longer hunt by hand).
     const char* countEnv = std::getenv("LIGHTLAB_FAST_TEST_SCENES");
     const char* seedEnv = std::getenv("LIGHTLAB_FAST_TEST_SEED");
@@ -121,10 +122,11 @@ TEST_CASE("without a specular term two lights share one division, also where its
         std::string list;
         for (int k = 0; k < count; ++k) list += (k ? ", " : "") + lights[k];
         for (const char* model : {"lambert", "blinn-phong"}) {
-            const Scene scene = parseScene(std::string(R"({"camera": {"position": [0, 0, 6], "target": [0, 0, 0]}, "model": ")") + model +
-                                               R"(", "lights": [)" + list + R"(], "objects": [{"shape": "sphere", "material":
+            const Scene scene =
+                parseScene(std::string(R"({"camera": {"position": [0, 0, 6], "target": [0, 0, 0]}, "model": ")") +
+                               model + R"(", "lights": [)" + list + R"(], "objects": [{"shape": "sphere", "material":
                                                {"diffuse": [0.7, 0.55, 0.45], "specular": [0, 0, 0]}}]})",
-                                           "paired.json");
+                           "paired.json");
             for (const std::string& target : targetsToTest()) {
                 FastOptions options;
                 options.simdTarget = target;
@@ -162,7 +164,8 @@ TEST_CASE("the 8-bit image is the display step of the linear image", "[fast][rgb
         const std::vector<std::uint8_t> expected = toRgba8(scene, hits, linear, Term::Total);
         REQUIRE(rgba.size() == expected.size());
         int worst = 0;
-        for (std::size_t i = 0; i < rgba.size(); ++i) worst = std::max(worst, std::abs(int(rgba[i]) - int(expected[i])));
+        for (std::size_t i = 0; i < rgba.size(); ++i)
+            worst = std::max(worst, std::abs(int(rgba[i]) - int(expected[i])));
         // float vs double rounding of 255 v + 0.5 can differ by one level exactly at a half.
         CHECK(worst <= 1);
     }
@@ -174,12 +177,13 @@ TEST_CASE("tiles inside an object are written into the image by the kernel, the 
     // and lower edges (200 and 160 are not multiples of 32) are copied from the worker's buffer.
     // Both ways must give toRgba8 of the linear image, every pixel, background included.
     for (const char* display : {"clamp", "preserve-hue"}) {
-        const Scene scene = parseScene(std::string(R"({"camera": {"position": [0, 0, 3.2], "target": [0, 0, 0]}, "display": ")") + display +
-                                           R"(", "ambient": [0.1, 0.1, 0.1], "background": [0.2, 0.3, 0.4], "lights": [
+        const Scene scene = parseScene(
+            std::string(R"({"camera": {"position": [0, 0, 3.2], "target": [0, 0, 0]}, "display": ")") + display +
+                R"(", "ambient": [0.1, 0.1, 0.1], "background": [0.2, 0.3, 0.4], "lights": [
             {"type": "point", "position": [1, 1.5, 2], "intensity": [1.6, 1.2, 0.9]},
             {"type": "spot", "position": [-1, 2, 2], "axis": [1, -2, -2], "cutoff_deg": 20, "exponent": 10, "intensity": [2, 2, 2]}],
             "objects": [{"shape": "sphere", "material": {"diffuse": [0.8, 0.6, 0.4], "specular": [0.6, 0.6, 0.6], "shininess": 20}}]})",
-                                       "whole-tiles.json");
+            "whole-tiles.json");
         const HitBuffer hits = traceHitBuffer(scene, 200, 160);
         FastRenderer renderer;
         renderer.setGeometry(hits);
@@ -190,7 +194,8 @@ TEST_CASE("tiles inside an object are written into the image by the kernel, the 
         const std::vector<std::uint8_t> expected = toRgba8(scene, hits, linear, Term::Total);
         REQUIRE(rgba.size() == expected.size());
         int worst = 0;
-        for (std::size_t i = 0; i < rgba.size(); ++i) worst = std::max(worst, std::abs(int(rgba[i]) - int(expected[i])));
+        for (std::size_t i = 0; i < rgba.size(); ++i)
+            worst = std::max(worst, std::abs(int(rgba[i]) - int(expected[i])));
         INFO("display " << display);
         CHECK(worst <= 1);
         // And the image changes with the scene: a second frame with the light moved writes every tile again.
@@ -200,7 +205,8 @@ TEST_CASE("tiles inside an object are written into the image by the kernel, the 
         renderer.shadeLinear(moved, Term::Total, linear);
         const std::vector<std::uint8_t> expectedMoved = toRgba8(moved, hits, linear, Term::Total);
         worst = 0;
-        for (std::size_t i = 0; i < rgba.size(); ++i) worst = std::max(worst, std::abs(int(rgba[i]) - int(expectedMoved[i])));
+        for (std::size_t i = 0; i < rgba.size(); ++i)
+            worst = std::max(worst, std::abs(int(rgba[i]) - int(expectedMoved[i])));
         CHECK(worst <= 1);
     }
 }

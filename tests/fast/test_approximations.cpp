@@ -55,7 +55,8 @@ double powerChangeBound(double q, double delta) {
 }
 
 /// The most an approximation may move one linear channel of one pixel, from the reference's terms.
-double allowedChange(const Scene& scene, const ShadeResult& ref, const Material& m, const Approximations& approx, int channel) {
+double allowedChange(const Scene& scene, const ShadeResult& ref, const Material& m, const Approximations& approx,
+                     int channel) {
     const double q = m.shininess;
     double bound = 0;
     for (const LightTermsT<double>& t : ref.lights) {
@@ -82,8 +83,8 @@ double allowedChange(const Scene& scene, const ShadeResult& ref, const Material&
 }
 
 struct BoundCheck {
-    double worstExcess = -1;   ///< max over pixels of (|Δ| − allowed) / (1 + |ref|); ≤ tolerance passes
-    double maxChange = 0;      ///< the largest |fast approx − reference| seen (the approximation's effect)
+    double worstExcess = -1;  ///< max over pixels of (|Δ| − allowed) / (1 + |ref|); ≤ tolerance passes
+    double maxChange = 0;     ///< the largest |fast approx − reference| seen (the approximation's effect)
     std::string where;
 };
 
@@ -100,7 +101,8 @@ BoundCheck checkBound(const Scene& scene, const Renders& r, const Approximations
         const ShadeResult ref = shadeExplained(scene, SurfacePointT<double>{px.position, px.normal, m});
         for (int c = 0; c < 3; ++c) {
             const double change = std::abs(r.fast[i][c] - r.reference[i][c]);
-            const double excess = (change - allowedChange(scene, ref, m, approx, c)) / (1 + std::abs(r.reference[i][c]));
+            const double excess =
+                (change - allowedChange(scene, ref, m, approx, c)) / (1 + std::abs(r.reference[i][c]));
             if (excess > b.worstExcess) {
                 b.worstExcess = excess;
                 b.where = "pixel " + std::to_string(i) + " channel " + std::to_string(c) + ": reference " +
@@ -145,7 +147,8 @@ TEST_CASE("the kernels' integer powers are repeated squaring, accurate to float 
     }
 }
 
-TEST_CASE("exp/log powers (fractional exponents, exact variant) are accurate to a few ulps times p ln x", "[fast][approx][pow]") {
+TEST_CASE("exp/log powers (fractional exponents, exact variant) are accurate to a few ulps times p ln x",
+          "[fast][approx][pow]") {
     const auto xs = sweep();
     for (const std::string& target : targetsToTest()) {
         for (float p : {0.3f, 1.0f, 2.5f, 16.25f, 32.5f, 117.7f}) {
@@ -184,7 +187,8 @@ TEST_CASE("fast-pow: exp2/log2 polynomials within the stated relative error", "[
     }
 }
 
-TEST_CASE("Schlick's substitute is x / (n - n x + x), and its lobe differs from x^n by the stated amount", "[fast][approx][schlick]") {
+TEST_CASE("Schlick's substitute is x / (n - n x + x), and its lobe differs from x^n by the stated amount",
+          "[fast][approx][schlick]") {
     const auto xs = sweep();
     for (const std::string& target : targetsToTest()) {
         for (float n : {1.0f, 8.0f, 32.0f, 200.0f}) {
@@ -232,7 +236,8 @@ TEST_CASE("every approximation stays within its bound on S1, the presets and ran
     }
 }
 
-TEST_CASE("rsqrt+Newton changes the arithmetic (not a renamed exact variant) on SIMD targets", "[fast][approx][rsqrt]") {
+TEST_CASE("rsqrt+Newton changes the arithmetic (not a renamed exact variant) on SIMD targets",
+          "[fast][approx][rsqrt]") {
     const Scene s1 = loadScene(LIGHTLAB_SOURCE_DIR "/bench/S1.json");
     const HitBuffer hits = traceHitBuffer(s1, 128, 128);
     for (const std::string& target : targetsToTest()) {

@@ -39,8 +39,9 @@ TEST_CASE("lightlab bench --smoke writes the contract CSV, the growth CSV and bo
     std::ifstream in(csv);
     std::string header;
     REQUIRE(std::getline(in, header));
-    const std::string contract = "scene,path,variant,threads,pixel_lights_per_s,ns_per_pixel_light,max_abs_err,rms_err,"
-                                 "max_level_diff,speedup_vs_naive";
+    const std::string contract =
+        "scene,path,variant,threads,pixel_lights_per_s,ns_per_pixel_light,max_abs_err,rms_err,"
+        "max_level_diff,speedup_vs_naive";
     CHECK(header.rfind(contract, 0) == 0);
     const auto columns = splitCsvLine(header);
     std::set<std::string> keys, paths;
@@ -52,13 +53,13 @@ TEST_CASE("lightlab bench --smoke writes the contract CSV, the growth CSV and bo
         INFO(line);
         CHECK(keys.insert(cells[0] + "," + cells[1] + "," + cells[2]).second);  // one row per scene, path, variant
         paths.insert(cells[1]);
-        CHECK(std::stod(cells[4]) > 0);                                       // pixel_lights_per_s
+        CHECK(std::stod(cells[4]) > 0);                                                 // pixel_lights_per_s
         CHECK(std::stod(cells[5]) == Approx(1e9 / std::stod(cells[4])).epsilon(1e-4));  // ns per pixel-light
         CHECK(std::stoi(cells[3]) >= 1);
         if (cells[0] == "S1" && cells[1] == "fast" && cells[2] == "exact") {
             s1Exact = true;
-            CHECK(std::stoi(cells[8]) <= 1);   // the exact variant: ≤ 1 level off the cone edges
-            CHECK(!cells[9].empty());           // a naive baseline was measured in the same run
+            CHECK(std::stoi(cells[8]) <= 1);  // the exact variant: ≤ 1 level off the cone edges
+            CHECK(!cells[9].empty());         // a naive baseline was measured in the same run
         }
         if (cells[0] == "S1" && cells[1] == "naive") {
             s1Naive = true;

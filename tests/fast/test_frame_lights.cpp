@@ -25,7 +25,8 @@ int countIn(const FrameLights& frame, LightPath path) {
 
 }  // namespace
 
-TEST_CASE("the frame's lights are listed by path in the kernel's order, each with what its path needs", "[fast][plan]") {
+TEST_CASE("the frame's lights are listed by path in the kernel's order, each with what its path needs",
+          "[fast][plan]") {
     Scene scene = s1();
     // Spots first in the file, the directional light last: the kernel's order is not the file's.
     std::rotate(scene.lights.begin(), scene.lights.begin() + 5, scene.lights.end());
@@ -36,7 +37,8 @@ TEST_CASE("the frame's lights are listed by path in the kernel's order, each wit
     FrameLights frame;
     prepareFrameLights(scene, plan, frame);
     REQUIRE(frame.lights.size() == scene.lights.size());  // S1: every light is the kernel's
-    for (std::size_t i = 1; i < frame.lights.size(); ++i) CHECK(int(frame.lights[i - 1].path) <= int(frame.lights[i].path));
+    for (std::size_t i = 1; i < frame.lights.size(); ++i)
+        CHECK(int(frame.lights[i - 1].path) <= int(frame.lights[i].path));
     CHECK(countIn(frame, LightPath::Directional) == 1);
     CHECK(countIn(frame, LightPath::Point) == 4);
     CHECK(countIn(frame, LightPath::Spot) == 2);

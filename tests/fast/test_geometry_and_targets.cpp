@@ -55,8 +55,9 @@ TEST_CASE("the tiles hold every covered pixel exactly once and no background pix
 TEST_CASE("whole tiles inside an object are marked, and only they", "[fast][geometry]") {
     // Span::wholeRows lets the kernel write a span into the image row by row: it must hold exactly
     // for the spans that are tileSize rows of tileSize pixels, one image row apart.
-    const Scene scene = parseScene(R"({"camera": {"position": [0, 0, 3.2], "target": [0, 0, 0]}, "objects": [{"shape": "sphere"}]})",
-                                   "whole.json");
+    const Scene scene =
+        parseScene(R"({"camera": {"position": [0, 0, 3.2], "target": [0, 0, 0]}, "objects": [{"shape": "sphere"}]})",
+                   "whole.json");
     const HitBuffer hits = traceHitBuffer(scene, 200, 160);
     for (int tile : {32, 16, 24}) {
         const FastGeometry g = prepareGeometry(hits, tile);
@@ -65,15 +66,18 @@ TEST_CASE("whole tiles inside an object are marked, and only they", "[fast][geom
             bool rows = tile >= kMaxLanes && (tile & (tile - 1)) == 0 && span.runCount == std::uint32_t(tile);
             for (std::uint32_t r = 0; rows && r < span.runCount; ++r) {
                 const PixelRun& run = g.runs[span.firstRun + r];
-                rows = run.length == std::uint32_t(tile) && run.imageIndex == g.runs[span.firstRun].imageIndex + r * std::uint32_t(g.width);
+                rows = run.length == std::uint32_t(tile) &&
+                       run.imageIndex == g.runs[span.firstRun].imageIndex + r * std::uint32_t(g.width);
             }
             INFO("tile " << tile << ", span at entry " << span.begin);
             CHECK(span.wholeRows == rows);
             whole += span.wholeRows;
         }
         INFO("tile " << tile);
-        if (tile == 24) CHECK(whole == 0);  // not a power of two: a block could straddle two rows
-        else CHECK(whole > 5);              // the sphere's inside
+        if (tile == 24)
+            CHECK(whole == 0);  // not a power of two: a block could straddle two rows
+        else
+            CHECK(whole > 5);  // the sphere's inside
     }
 }
 
@@ -113,7 +117,8 @@ TEST_CASE("a covered pixel without a usable normal is an error naming the pixel"
     CHECK_THROWS_AS(prepareGeometry(hits), std::invalid_argument);
 }
 
-TEST_CASE("the SIMD targets: the portable one is always there, names resolve as caps, nonsense is an error", "[fast][targets]") {
+TEST_CASE("the SIMD targets: the portable one is always there, names resolve as caps, nonsense is an error",
+          "[fast][targets]") {
     const auto targets = availableSimdTargets();
     REQUIRE(!targets.empty());
     std::set<std::string> names;
@@ -164,7 +169,8 @@ TEST_CASE("registered with core, --impl fast renders what the explained path ren
     const Agreement a = compare(scene, hits, reference.linear, fast.linear);
     CHECK(a.maxLevelDiff <= 1);
     int worst = 0;
-    for (std::size_t i = 0; i < fast.rgba8.size(); ++i) worst = std::max(worst, std::abs(int(fast.rgba8[i]) - int(reference.rgba8[i])));
+    for (std::size_t i = 0; i < fast.rgba8.size(); ++i)
+        worst = std::max(worst, std::abs(int(fast.rgba8[i]) - int(reference.rgba8[i])));
     CHECK(worst <= 1 + 255 * (a.edgePixels > 0));  // edge pixels may differ by the whole spot term
 }
 

@@ -30,13 +30,15 @@ double planVsGeneral(const Scene& scene, int w, int h, FastOptions planned = {})
     double worst = 0;
     for (std::size_t i = 0; i < ca.size(); ++i)
         if (hits.pixels[i].hit() && !nearSpotConeEdge(scene, hits.pixels[i]))
-            for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(ca[i][c] - cb[i][c]) / (1 + std::abs(cb[i][c])));
+            for (int c = 0; c < 3; ++c)
+                worst = std::max(worst, std::abs(ca[i][c] - cb[i][c]) / (1 + std::abs(cb[i][c])));
     return worst;
 }
 
 }  // namespace
 
-TEST_CASE("S1's plan: integer power by squaring, one directional, four point, two spot lights, culling on", "[fast][plan]") {
+TEST_CASE("S1's plan: integer power by squaring, one directional, four point, two spot lights, culling on",
+          "[fast][plan]") {
     const Scene scene = s1();
     const ShadingPlan plan = makeShadingPlan(scene, Term::Total, {});
     CHECK(plan.ambient);
@@ -92,7 +94,8 @@ TEST_CASE("light and eye at infinity: h once per frame, while a local viewer kee
 TEST_CASE("no cone test without spots, and point lights skip the attenuation they do not have", "[fast][plan]") {
     Scene points = s1();
     for (Light& l : points.lights)
-        if (auto* s = std::get_if<SpotLight>(&l.source)) l.source = PointLight{s->position, s->intensity, s->attenuation};
+        if (auto* s = std::get_if<SpotLight>(&l.source))
+            l.source = PointLight{s->position, s->intensity, s->attenuation};
     const ShadingPlan plan = makeShadingPlan(points, Term::Total, {});
     CHECK(plan.count(LightPath::Spot) == 0);
     CHECK(plan.count(LightPath::Point) == 6);
@@ -115,7 +118,10 @@ TEST_CASE("fractional exponents use exp/log, integer ones repeated squaring, 0 i
     }
 }
 
-TEST_CASE("switched-off and black lights are skipped, while goniometric, area and hair-thin spot lights go to core's scalar code", "[fast][plan]") {
+TEST_CASE(
+    "switched-off and black lights are skipped, while goniometric, area and hair-thin spot lights go to core's scalar "
+    "code",
+    "[fast][plan]") {
     Scene scene = s1();
     scene.lights[1].enabled = false;
     std::get<PointLight>(scene.lights[2].source).intensity = Color(0, 0, 0);
@@ -129,7 +135,8 @@ TEST_CASE("switched-off and black lights are skipped, while goniometric, area an
         const ShadingPlan pp = makeShadingPlan(p, Term::Total, {});
         for (const LightPlan& l : pp.lights) {
             const Light& light = p.lights[std::size_t(l.lightIndex)];
-            if (std::holds_alternative<GoniometricLight>(light.source) || std::holds_alternative<AreaLight>(light.source))
+            if (std::holds_alternative<GoniometricLight>(light.source) ||
+                std::holds_alternative<AreaLight>(light.source))
                 CHECK((l.path == LightPath::Scalar || l.path == LightPath::Skipped));
         }
     }
@@ -181,7 +188,8 @@ TEST_CASE("culling on random scenes never drops a light that reaches a pixel", "
     }
 }
 
-TEST_CASE("the term images use the plan too: ambient only, diffuse without specular, specular without diffuse", "[fast][plan][terms]") {
+TEST_CASE("the term images use the plan too: ambient only, diffuse without specular, specular without diffuse",
+          "[fast][plan][terms]") {
     const Scene scene = s1();
     for (Term term : {Term::Ambient, Term::Diffuse, Term::Specular}) {
         const Renders r = render(scene, 128, 128, {}, term);

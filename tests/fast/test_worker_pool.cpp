@@ -35,9 +35,10 @@ TEST_CASE("worker pool: every index runs exactly once, on a valid worker", "[fas
 
 TEST_CASE("worker pool: a task's exception reaches the caller, and the pool runs the next job", "[fast][pool]") {
     WorkerPool pool(2);
-    CHECK_THROWS_AS(pool.run(100, [](std::size_t i, unsigned) {
-        if (i == 37) throw std::runtime_error("task 37");
-    }),
+    CHECK_THROWS_AS(pool.run(100,
+                             [](std::size_t i, unsigned) {
+                                 if (i == 37) throw std::runtime_error("task 37");
+                             }),
                     std::runtime_error);
     std::atomic<std::size_t> done{0};
     pool.run(100, [&](std::size_t, unsigned) { done.fetch_add(1); });

@@ -1,10 +1,10 @@
 #include "lab_process.hpp"
 
+#include <sys/wait.h>
+#include <unistd.h>
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #define STBI_ONLY_PNG
 #include <stb_image.h>
@@ -26,7 +26,9 @@ namespace {
 std::string environment() { return "LIGHTLAB_SCENES=" + quote(LIGHTLAB_SOURCE_DIR "/scenes") + " "; }
 }  // namespace
 
-int runLab(const std::string& args, const std::string& stderrFile) { return runLabWith(LIGHTLAB_BIN, args, stderrFile); }
+int runLab(const std::string& args, const std::string& stderrFile) {
+    return runLabWith(LIGHTLAB_BIN, args, stderrFile);
+}
 
 int runLabWith(const std::string& binary, const std::string& args, const std::string& stderrFile) {
     // xvfb-run -a takes the first free display number from 99 on; several test runs starting at the
@@ -50,11 +52,13 @@ int runLabWith(const std::string& binary, const std::string& args, const std::st
     return status;
 }
 
-int runCli(const std::string& args, const std::string& stdoutFile) { return runCliWith(LIGHTLAB_BIN, args, stdoutFile); }
+int runCli(const std::string& args, const std::string& stdoutFile) {
+    return runCliWith(LIGHTLAB_BIN, args, stdoutFile);
+}
 
 int runCliWith(const std::string& binary, const std::string& args, const std::string& stdoutFile) {
-    return run(environment() + quote(binary) + " " + args + (stdoutFile.empty() ? " >/dev/null" : " >" + quote(stdoutFile)) +
-               " 2>/dev/null");
+    return run(environment() + quote(binary) + " " + args +
+               (stdoutFile.empty() ? " >/dev/null" : " >" + quote(stdoutFile)) + " 2>/dev/null");
 }
 
 std::string tempPath(const std::string& name) { return std::string(LIGHTLAB_TEST_TMP) + "/" + name; }

@@ -30,7 +30,9 @@ nlohmann::json readJson(const std::string& path);
 struct Image {
     int width = 0, height = 0;
     std::vector<std::uint8_t> rgba;
-    const std::uint8_t* at(int x, int y) const { return &rgba[4 * (std::size_t(y) * std::size_t(width) + std::size_t(x))]; }
+    const std::uint8_t* at(int x, int y) const {
+        return &rgba[4 * (std::size_t(y) * std::size_t(width) + std::size_t(x))];
+    }
 };
 Image readPng(const std::string& path);
 

@@ -1,6 +1,6 @@
 // The SFML -> ImGui input adapter (no display needed: ImGui's context without a renderer).
-#include <catch2/catch.hpp>
 #include <imgui.h>
+#include <catch2/catch.hpp>
 
 #include "app/ui/imgui_sfml_adapter.hpp"
 
@@ -51,7 +51,7 @@ TEST_CASE("a held button stays down across frames until released", "[lab][adapte
     adapter.handleEvent(button(true, 5, 5, sf::Mouse::Right));
     adapter.newFrame({800, 600}, 0.016f);
     adapter.newFrame({800, 600}, 0.016f);
-    CHECK(io.MouseDown[1]);   // SFML's Right is ImGui's 1
+    CHECK(io.MouseDown[1]);  // SFML's Right is ImGui's 1
     CHECK_FALSE(io.MouseDown[0]);
     adapter.handleEvent(button(false, 5, 5, sf::Mouse::Right));
     adapter.newFrame({800, 600}, 0.016f);

@@ -5,10 +5,10 @@
 
 #include <algorithm>
 
+#include "app/ui/value_rows.hpp"
 #include "app/views/formula.hpp"
 #include "app/views/inspection.hpp"
 #include "app/views/steps.hpp"
-#include "app/ui/value_rows.hpp"
 #include "lab_test_scenes.hpp"
 
 using namespace lightlab;
@@ -34,8 +34,8 @@ TEST_CASE("Phong: the steps follow the lecture's order and carry the pixel's num
     const auto result = inspectPin(scene, frontPoint());
     REQUIRE(result);
     const auto steps = buildSteps(scene, frontPoint(), &*result, tr);
-    CHECK(ids(steps) == std::vector<std::string>{"hit", "eye", "ambient", "light", "attenuation", "spot", "n_dot_l", "diffuse",
-                                                 "reflect", "specular_power", "specular", "sum", "display"});
+    CHECK(ids(steps) == std::vector<std::string>{"hit", "eye", "ambient", "light", "attenuation", "spot", "n_dot_l",
+                                                 "diffuse", "reflect", "specular_power", "specular", "sum", "display"});
     CHECK(stepWithId(steps, "hit").vector == VectorTag::N);
     CHECK(stepWithId(steps, "eye").vector == VectorTag::E);
     CHECK(stepWithId(steps, "reflect").vector == VectorTag::R);
@@ -66,8 +66,8 @@ TEST_CASE("Blinn-Phong uses h and Lambert has no specular steps", "[lab][steps]"
         const Scene scene = lab_tests::sphereWithSun(LightingModel::Lambert);
         const auto r = inspectPin(scene, frontPoint());
         const auto steps = buildSteps(scene, frontPoint(), &*r, tr);
-        CHECK(ids(steps) == std::vector<std::string>{"hit", "eye", "ambient", "light", "attenuation", "spot", "n_dot_l", "diffuse",
-                                                     "specular", "sum", "display"});
+        CHECK(ids(steps) == std::vector<std::string>{"hit", "eye", "ambient", "light", "attenuation", "spot", "n_dot_l",
+                                                     "diffuse", "specular", "sum", "display"});
         CHECK(contains(stepWithId(steps, "specular").sentence, "Lambert"));
     }
 }
@@ -77,7 +77,8 @@ TEST_CASE("a light behind the surface stops at n·l and says why in both languag
     std::get<DirectionalLight>(scene.lights[0].source).direction = {0, 0, -1};
     const auto r = inspectPin(scene, frontPoint());
     const auto en = buildSteps(scene, frontPoint(), &*r, Translator(Lang::En));
-    CHECK(ids(en) == std::vector<std::string>{"hit", "eye", "ambient", "light", "attenuation", "spot", "n_dot_l", "sum", "display"});
+    CHECK(ids(en) == std::vector<std::string>{"hit", "eye", "ambient", "light", "attenuation", "spot", "n_dot_l", "sum",
+                                              "display"});
     CHECK(contains(stepWithId(en, "n_dot_l").sentence, "behind the surface"));
     const auto de = buildSteps(scene, frontPoint(), &*r, Translator(Lang::De));
     CHECK(contains(stepWithId(de, "n_dot_l").sentence, "hinter der Fläche"));
@@ -91,7 +92,8 @@ TEST_CASE("a spot that does not reach the point says so at the spot step", "[lab
     scene.lights = {spot};
     const auto r = inspectPin(scene, frontPoint());
     const auto steps = buildSteps(scene, frontPoint(), &*r, Translator(Lang::En));
-    CHECK(ids(steps) == std::vector<std::string>{"hit", "eye", "ambient", "light", "attenuation", "spot", "sum", "display"});
+    CHECK(ids(steps) ==
+          std::vector<std::string>{"hit", "eye", "ambient", "light", "attenuation", "spot", "sum", "display"});
     CHECK(contains(stepWithId(steps, "spot").sentence, "outside the cone"));
 }
 

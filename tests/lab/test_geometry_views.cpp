@@ -16,7 +16,8 @@ const double kSin60 = std::sin(60 * std::numbers::pi / 180);
 SurfacePointT<double> frontPoint(const Scene& s) { return {{0, 0, 1}, {0, 0, 1}, s.objects[0].material}; }
 }  // namespace
 
-TEST_CASE("in the plane of n and l the light direction has components sin φ and cos φ and nothing out of the plane", "[lab][cross]") {
+TEST_CASE("in the plane of n and l the light direction has components sin φ and cos φ and nothing out of the plane",
+          "[lab][cross]") {
     const PlaneFrame f = makePlaneFrame({0, 0, 1}, {0, 0, 1}, {kSin60, 0, 0.5});
     CHECK(glm::dot(f.u, f.n) == Approx(0).margin(1e-12));
     CHECK(glm::length(f.b) == Approx(1));
@@ -44,13 +45,15 @@ TEST_CASE("the cut of a unit sphere through a surface point is a unit circle bel
     for (const auto& p : floor[0]) CHECK(p.y == Approx(0).margin(1e-12));
 }
 
-TEST_CASE("Lambert's lobe is a circle of radius r_d · I · cos φ and Phong's peaks at r with r_s · I", "[lab][cross][lobe]") {
+TEST_CASE("Lambert's lobe is a circle of radius r_d · I · cos φ and Phong's peaks at r with r_s · I",
+          "[lab][cross][lobe]") {
     Scene scene = lab_tests::sphereWithSun(LightingModel::Phong);
     const PlaneFrame f = makePlaneFrame({0, 0, 1}, {0, 0, 1}, {kSin60, 0, 0.5});
     const auto lobe = sampleLobe(scene, frontPoint(scene), f, 0, 181);
     REQUIRE(lobe.size() == 181);
     for (const auto& s : lobe) CHECK(s.diffuse == Approx(0.8 * 0.5));  // gray, so luminance = the channel
-    const auto peak = std::max_element(lobe.begin(), lobe.end(), [](auto& a, auto& b) { return a.specular < b.specular; });
+    const auto peak =
+        std::max_element(lobe.begin(), lobe.end(), [](auto& a, auto& b) { return a.specular < b.specular; });
     // r = 2(n·l)n − l = (−sin 60°, 0, cos 60°): 60° from n on the side away from l.
     CHECK(peak->angleDeg == Approx(-60).margin(1.0));
     CHECK(peak->specular == Approx(0.5).epsilon(1e-3));

@@ -4,8 +4,8 @@
 #include <set>
 
 #include "app/i18n/i18n.hpp"
-#include "app/state/lab_options.hpp"
 #include "app/script/script.hpp"
+#include "app/state/lab_options.hpp"
 #include "lightlab/errors.hpp"
 
 using namespace lightlab::lab;
@@ -41,7 +41,8 @@ TEST_CASE("format fills numbered placeholders in any order and repeated", "[lab]
 }
 
 TEST_CASE("a script is JSON lines and comments and blank lines are skipped", "[lab][script]") {
-    const auto actions = parseScript("# a comment\n\n{\"action\": \"pin\", \"x\": 3, \"y\": 4}\n{\"action\":\"quit\"}\n", "s.jsonl");
+    const auto actions =
+        parseScript("# a comment\n\n{\"action\": \"pin\", \"x\": 3, \"y\": 4}\n{\"action\":\"quit\"}\n", "s.jsonl");
     REQUIRE(actions.size() == 2);
     CHECK(actions[0].line == 3);
     CHECK(actions[0].action == "pin");
@@ -66,7 +67,8 @@ TEST_CASE("a bad script line is an error naming the file and the line and what w
 }
 
 TEST_CASE("the lab's options", "[lab][options]") {
-    const LabOptions o = parseLabOptions({"--preset", "phong-table", "--lang", "de", "--screenshot", "a.png", "--window", "1024x768"});
+    const LabOptions o =
+        parseLabOptions({"--preset", "phong-table", "--lang", "de", "--screenshot", "a.png", "--window", "1024x768"});
     CHECK(o.preset == "phong-table");
     CHECK(o.lang == Lang::De);
     CHECK(o.screenshot == "a.png");

@@ -5,9 +5,9 @@
 #include <cstdio>
 #include <fstream>
 
+#include "app/state/scene_session.hpp"
 #include "app/views/image_ops.hpp"
 #include "app/views/progressive_image.hpp"
-#include "app/state/scene_session.hpp"
 #include "lab_test_scenes.hpp"
 #include "lightlab/render.hpp"
 
@@ -112,7 +112,8 @@ TEST_CASE("a scene file that fails to load keeps the current scene and names fil
     std::remove(bad.c_str());
 }
 
-TEST_CASE("variants switch the shown scene and pins are traced again and pins outside the image are refused", "[lab][session]") {
+TEST_CASE("variants switch the shown scene and pins are traced again and pins outside the image are refused",
+          "[lab][session]") {
     LabState state;
     REQUIRE(openSceneFile(state, std::string(LIGHTLAB_SOURCE_DIR) + "/scenes/03-phong-table.json", "phong-table"));
     REQUIRE(state.loaded.variants.size() == 3);

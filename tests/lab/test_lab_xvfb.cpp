@@ -45,19 +45,21 @@ int compareWithShade(const Json& values, const Json& shade) {
         } else {
             REQUIRE(a.is_array());
             REQUIRE(a.size() == b.size());
-            for (std::size_t i = 0; i < b.size(); ++i) CHECK(a[i].get<double>() == Approx(b[i].get<double>()).epsilon(1e-12).margin(1e-12));
+            for (std::size_t i = 0; i < b.size(); ++i)
+                CHECK(a[i].get<double>() == Approx(b[i].get<double>()).epsilon(1e-12).margin(1e-12));
         }
         ++compared;
     };
-    for (const char* key : {"x", "n", "e", "n_dot_e", "ambient", "diffuse", "specular", "total", "display", "display_8bit"}) {
+    for (const char* key :
+         {"x", "n", "e", "n_dot_e", "ambient", "diffuse", "specular", "total", "display", "display_8bit"}) {
         REQUIRE(values.contains(key));
         same(key, values[key], shade[key]);
     }
     for (std::size_t j = 0; j < shade["lights"].size(); ++j) {
         const Json& l = shade["lights"][j];
-        for (const char* field : {"l", "r", "h", "distance", "n_dot_l", "r_dot_e", "n_dot_h", "n_dot_l_clamped", "specular_base",
-                                  "specular_factor", "phi_deg", "theta_deg", "attenuation", "spot", "cos_alpha", "delivered",
-                                  "diffuse", "specular"}) {
+        for (const char* field : {"l", "r", "h", "distance", "n_dot_l", "r_dot_e", "n_dot_h", "n_dot_l_clamped",
+                                  "specular_base", "specular_factor", "phi_deg", "theta_deg", "attenuation", "spot",
+                                  "cos_alpha", "delivered", "diffuse", "specular"}) {
             const std::string key = "lights[" + std::to_string(j) + "]." + field;
             REQUIRE(values.contains(key));
             same(key, values[key], l[field]);
@@ -99,8 +101,8 @@ TEST_CASE("every preset opens and screenshots and the 3D view shows core's image
         const int x0 = dump["view"]["image_rect"][0], y0 = dump["view"]["image_rect"][1];
         const int w = dump["view"]["render_size"][0], h = dump["view"]["render_size"][1];
         const std::string reference = tempPath("preset_ref_" + std::to_string(i) + ".png");
-        REQUIRE(runCli("render " + quote(list[i].path) + " -o " + quote(reference) + " --size " + std::to_string(w) + "x" +
-                       std::to_string(h) + " --impl " + dump["render"]["impl"].get<std::string>()) == 0);
+        REQUIRE(runCli("render " + quote(list[i].path) + " -o " + quote(reference) + " --size " + std::to_string(w) +
+                       "x" + std::to_string(h) + " --impl " + dump["render"]["impl"].get<std::string>()) == 0);
         const Image ref = readPng(reference);
         REQUIRE(ref.width == w);
         // Light markers and labels cover a few percent; everything else is core's pixels.
@@ -130,13 +132,18 @@ TEST_CASE("pinning a pixel and stepping shows exactly the numbers of `lightlab s
         int x, y;
     };
     // Point lights with attenuation, a spot, a goniometric table, an area light, Phong and Blinn-Phong.
-    const std::vector<Case> cases = {{"superposition", 300, 260}, {"spot-light", 320, 330}, {"goniometric", 320, 300},
-                                     {"phong-vs-blinn-phong", 300, 200}, {"area-light", 330, 300}};
+    const std::vector<Case> cases = {{"superposition", 300, 260},
+                                     {"spot-light", 320, 330},
+                                     {"goniometric", 320, 300},
+                                     {"phong-vs-blinn-phong", 300, 200},
+                                     {"area-light", 330, 300}};
     std::vector<Json> script;
     for (std::size_t i = 0; i < cases.size(); ++i) {
         script.push_back(act("set_preset", {{"name", cases[i].preset}}));
-        if (i == 0) script.push_back(act("click_pixel", {{"x", cases[i].x}, {"y", cases[i].y}}));  // the real mouse path
-        else script.push_back(act("pin", {{"x", cases[i].x}, {"y", cases[i].y}}));
+        if (i == 0)
+            script.push_back(act("click_pixel", {{"x", cases[i].x}, {"y", cases[i].y}}));  // the real mouse path
+        else
+            script.push_back(act("pin", {{"x", cases[i].x}, {"y", cases[i].y}}));
         script.push_back(act("step", {{"n", 5}}));
         script.push_back(act("dump_state", {{"file", tempPath("pin_" + std::to_string(i) + ".json")}}));
     }
@@ -150,7 +157,9 @@ TEST_CASE("pinning a pixel and stepping shows exactly the numbers of `lightlab s
         CHECK(pin["pixel"] == Json::array({cases[i].x, cases[i].y}));
         REQUIRE(pin["hit"] == true);
         const std::string shadeFile = tempPath("shade_" + std::to_string(i) + ".json");
-        REQUIRE(runCli("shade " + cases[i].preset + " --pixel " + std::to_string(cases[i].x) + "," + std::to_string(cases[i].y), shadeFile) == 0);
+        REQUIRE(runCli("shade " + cases[i].preset + " --pixel " + std::to_string(cases[i].x) + "," +
+                           std::to_string(cases[i].y),
+                       shadeFile) == 0);
         const Json shade = readJson(shadeFile);
         CHECK(pin["object"] == shade["object"]);
         CHECK(compareWithShade(pin["values"], shade) >= 10 + 18);
@@ -166,7 +175,9 @@ TEST_CASE("pinning a pixel and stepping shows exactly the numbers of `lightlab s
     }
 }
 
-TEST_CASE("dragging a light by its marker or by the script action moves it and changes the image and the edited scene saves", "[lab][xvfb]") {
+TEST_CASE(
+    "dragging a light by its marker or by the script action moves it and changes the image and the edited scene saves",
+    "[lab][xvfb]") {
     std::vector<Json> script = {
         act("set_preset", {{"name", "point-vs-directional"}}),
         act("dump_state", {{"file", tempPath("drag_0.json")}}),
@@ -194,7 +205,8 @@ TEST_CASE("dragging a light by its marker or by the script action moves it and c
     CHECK(std::get<lightlab::PointLight>(saved.lights[0].source).position.x == Approx(-1.5));
     CHECK(std::holds_alternative<lightlab::SpotLight>(saved.lights[1].source));
     // The bulb is now under the pixel it was dragged to (scene pixels).
-    lightlab::Scene scene = lightlab::loadScene(std::string(LIGHTLAB_SOURCE_DIR) + "/scenes/01-point-vs-directional.json");
+    lightlab::Scene scene =
+        lightlab::loadScene(std::string(LIGHTLAB_SOURCE_DIR) + "/scenes/01-point-vs-directional.json");
     const auto& p = after["lights"][0]["position"];
     double px = 0, py = 0;
     REQUIRE(scene.camera.projectToPixel({p[0], p[1], p[2]}, scene.width, scene.height, px, py));
@@ -209,7 +221,8 @@ TEST_CASE("dragging a light by its marker or by the script action moves it and c
 
 TEST_CASE("a broken scene file leaves the lab running with the scene as it was and the message shown", "[lab][xvfb]") {
     const std::string broken = tempPath("broken_scene.json");
-    writeText(broken, R"({"camera": {"position": [0, 0, 5]}, "lights": [{"type": "point", "name": "p", "position": [1, 1, 1],
+    writeText(broken,
+              R"({"camera": {"position": [0, 0, 5]}, "lights": [{"type": "point", "name": "p", "position": [1, 1, 1],
       "intensity": [1, 1, 1], "attenuation": [0, 0, 0]}], "objects": []})");
     const std::string notJson = tempPath("not_json.json");
     writeText(notJson, "{ this is not json");
@@ -249,7 +262,8 @@ TEST_CASE("English and German - every text exists in both and German sentences a
         script.push_back(act("set_lang", {{"lang", lang}}));
         script.push_back(act("set_preset", {{"name", "spot-light"}}));
         script.push_back(act("pin", {{"x", 320}, {"y", 330}}));
-        for (const char* tab : {"steps", "values", "pins", "editor", "terms", "table", "compare"}) script.push_back(act("tab", {{"name", tab}}));
+        for (const char* tab : {"steps", "values", "pins", "editor", "terms", "table", "compare"})
+            script.push_back(act("tab", {{"name", tab}}));
         script.push_back(act("key", {{"key", "F1"}}));
         script.push_back(act("presentation", {{"on", true}}));
         script.push_back(act("wait_frames", {{"n", 1}}));
@@ -298,7 +312,9 @@ TEST_CASE("presets open by key and presentation mode steps through them with the
     CHECK(k3["preset"] == list[2].name);
 }
 
-TEST_CASE("the comparison of two variants shows their difference and a variant against itself shows none beyond rounding", "[lab][xvfb]") {
+TEST_CASE(
+    "the comparison of two variants shows their difference and a variant against itself shows none beyond rounding",
+    "[lab][xvfb]") {
     std::vector<Json> script = {
         act("set_preset", {{"name", "point-vs-directional"}}),
         act("compare", {{"a", "point"}, {"b", "directional"}}),
@@ -331,10 +347,12 @@ TEST_CASE("a bad script is refused before the window opens and names the line", 
     CHECK(message.find("line 2") != std::string::npos);
     CHECK(message.find("\"fly\" is not an action") != std::string::npos);
     // A script action that fails at run time (pixel outside the image) makes the run fail too.
-    CHECK(runScript("outside", {act("set_preset", {{"name", "phong-table"}}), act("pin", {{"x", 5000}, {"y", 1}}), act("quit")}) == 1);
+    CHECK(runScript("outside", {act("set_preset", {{"name", "phong-table"}}), act("pin", {{"x", 5000}, {"y", 1}}),
+                                act("quit")}) == 1);
 }
 
-TEST_CASE("dragging the light's handle in the 2D cross-section moves the light around the point", "[lab][xvfb][cross]") {
+TEST_CASE("dragging the light's handle in the 2D cross-section moves the light around the point",
+          "[lab][xvfb][cross]") {
     std::vector<Json> script = {
         act("set_preset", {{"name", "point-vs-directional"}}),
         act("cross_plane", {{"plane", "n-e"}}),
@@ -349,7 +367,8 @@ TEST_CASE("dragging the light's handle in the 2D cross-section moves the light a
     const double ox = c["origin"][0], hx = c["light_handle"][0], hy = c["light_handle"][1];
     // The same start, then the handle dragged to its mirror image across n (the plot's vertical axis).
     script.pop_back();
-    script.push_back(act("drag", {{"from", Json::array({hx, hy})}, {"to", Json::array({2 * ox - hx, hy})}, {"frames", 6}}));
+    script.push_back(
+        act("drag", {{"from", Json::array({hx, hy})}, {"to", Json::array({2 * ox - hx, hy})}, {"frames", 6}}));
     script.push_back(act("dump_state", {{"file", tempPath("cross_1.json")}}));
     script.push_back(act("quit"));
     REQUIRE(runScript("cross_1", script) == 0);
@@ -359,11 +378,12 @@ TEST_CASE("dragging the light's handle in the 2D cross-section moves the light a
     const lightlab::Vec3 x = vec(before["pins"][0]["values"]["x"]), n = vec(before["pins"][0]["values"]["n"]);
     const lightlab::Vec3 u = vec(c["u"]), b = glm::cross(u, n);
     const lightlab::Vec3 p0 = vec(before["lights"][0]["position"]), p1 = vec(after["lights"][0]["position"]);
-    const lightlab::Vec3 l0 = vec(before["pins"][0]["values"]["lights[0].l"]), l1 = vec(after["pins"][0]["values"]["lights[0].l"]);
+    const lightlab::Vec3 l0 = vec(before["pins"][0]["values"]["lights[0].l"]),
+                         l1 = vec(after["pins"][0]["values"]["lights[0].l"]);
     CHECK(glm::length(p1 - p0) > 0.5);
     CHECK(glm::length(p1 - x) == Approx(glm::length(p0 - x)).epsilon(1e-6));  // its distance from x is kept
     CHECK(glm::dot(l0, u) > 0.1);
-    CHECK(glm::dot(l1, u) < -0.1);                                            // now on the other side of n
-    CHECK(glm::dot(l1, b) == Approx(glm::dot(l0, b)).margin(1e-6));           // its part out of the plane is kept
-    CHECK(glm::dot(l1, n) == Approx(glm::dot(l0, n)).margin(0.03));           // mirrored: about the same φ
+    CHECK(glm::dot(l1, u) < -0.1);                                   // now on the other side of n
+    CHECK(glm::dot(l1, b) == Approx(glm::dot(l0, b)).margin(1e-6));  // its part out of the plane is kept
+    CHECK(glm::dot(l1, n) == Approx(glm::dot(l0, n)).margin(0.03));  // mirrored: about the same φ
 }

@@ -48,8 +48,7 @@ double rawCandela(const lightlab::IesFile& f, double c, double v) {
 }
 
 /// Any pixel within `r` of (x, y) for which `pred(rgb)` holds.
-template <class Pred>
-bool pixelNear(const Image& img, double x, double y, int r, Pred pred) {
+template <class Pred> bool pixelNear(const Image& img, double x, double y, int r, Pred pred) {
     for (int dy = -r; dy <= r; ++dy)
         for (int dx = -r; dx <= r; ++dx) {
             const int px = int(std::lround(x)) + dx, py = int(std::lround(y)) + dy;
@@ -139,11 +138,13 @@ TEST_CASE("the Light tab draws the IES file's candela values in the chosen C-pla
     CHECK(g1["integrated_lumens_bilinear"].get<double>() == Approx(g0["integrated_lumens_bilinear"].get<double>()));
     const Image s0 = readPng(tempPath("gonio_0.png")), s1 = readPng(tempPath("gonio_1.png"));
     const auto& rect = d0["view"]["image_rect"];
-    CHECK(changedFraction(s0, s1, rect[0].get<int>(), rect[1].get<int>(), rect[2].get<int>(), rect[3].get<int>(), 2) > 0.01);
+    CHECK(changedFraction(s0, s1, rect[0].get<int>(), rect[1].get<int>(), rect[2].get<int>(), rect[3].get<int>(), 2) >
+          0.01);
 
     // The C0–C180 curve is drawn where the dump says: the brightest of the listed points of section 0, in amber.
     REQUIRE(d0["photometry"]["polar_origin"].is_array());
-    const double ox = d0["photometry"]["polar_origin"][0].get<double>(), oy = d0["photometry"]["polar_origin"][1].get<double>();
+    const double ox = d0["photometry"]["polar_origin"][0].get<double>(),
+                 oy = d0["photometry"]["polar_origin"][1].get<double>();
     const double peak = std::max(g0["sections"][0]["max_cd"].get<double>(), g0["sections"][1]["max_cd"].get<double>());
     const double k = d0["photometry"]["polar_radius_px"].get<double>() / peak;
     int drawn = 0, tested = 0;
@@ -167,8 +168,10 @@ TEST_CASE("the Light tab draws the IES file's candela values in the chosen C-pla
     CHECK(de["missing_translations"].empty());
 }
 
-TEST_CASE("the pinned pixel's area-light samples are core's, drawn on the lights, with shade's closed form next to the estimate",
-          "[lab][xvfb][photometry]") {
+TEST_CASE(
+    "the pinned pixel's area-light samples are core's, drawn on the lights, with shade's closed form next to the "
+    "estimate",
+    "[lab][xvfb][photometry]") {
     const std::vector<std::pair<std::string, std::string>> variants = {
         {"stratified-4", "stratified"}, {"uniform-4", "uniform"}, {"solid-angle-4", "solid-angle"}};
     const int px = 400, py = 450;
@@ -202,16 +205,20 @@ TEST_CASE("the pinned pixel's area-light samples are core's, drawn on the lights
         CHECK(saved["lights"][0]["vertices"].size() == 6);
         REQUIRE(runCli("check " + quote(tempPath("area_polygon.json"))) == 0);  // convex, planar, counter-clockwise
         const std::string shadeFile = tempPath("area_polygon_shade.json");
-        REQUIRE(runCli("shade " + quote(tempPath("area_polygon.json")) + " --pixel " + std::to_string(px) + "," + std::to_string(py), shadeFile) == 0);
+        REQUIRE(runCli("shade " + quote(tempPath("area_polygon.json")) + " --pixel " + std::to_string(px) + "," +
+                           std::to_string(py),
+                       shadeFile) == 0);
         const Json shade = readJson(shadeFile), dump = readJson(tempPath("area_polygon_dump.json"));
         const Json& values = dump["pins"][0]["values"];
         for (int c = 0; c < 3; ++c)
-            CHECK(values["lights[0].diffuse_sampled"][c].get<double>() == Approx(shade["lights"][0]["diffuse"][c].get<double>()).epsilon(1e-12));
+            CHECK(values["lights[0].diffuse_sampled"][c].get<double>() ==
+                  Approx(shade["lights"][0]["diffuse"][c].get<double>()).epsilon(1e-12));
         CHECK(dump["photometry"]["area_samples"][0]["count"] == 4);
     }
     {
         INFO("the hexagon dragged by its marker");
-        const Json before = readJson(tempPath("area_polygon_dump.json")), after = readJson(tempPath("area_dragged.json"));
+        const Json before = readJson(tempPath("area_polygon_dump.json")),
+                   after = readJson(tempPath("area_dragged.json"));
         REQUIRE(after["lights"][2]["name"] == "hexagon");
         const auto& c = after["lights"][2]["position"];
         CHECK(c != before["lights"][2]["position"]);
@@ -232,7 +239,8 @@ TEST_CASE("the pinned pixel's area-light samples are core's, drawn on the lights
     }
 
     const std::string closedFile = tempPath("area_shade_closed.json");
-    REQUIRE(runCli("shade area-shapes --variant closed-form --pixel " + std::to_string(px) + "," + std::to_string(py), closedFile) == 0);
+    REQUIRE(runCli("shade area-shapes --variant closed-form --pixel " + std::to_string(px) + "," + std::to_string(py),
+                   closedFile) == 0);
     const Json closed = readJson(closedFile);
     setenv("LIGHTLAB_SCENES", LIGHTLAB_SOURCE_DIR "/scenes", 1);
     const lightlab::Scene base = lightlab::loadScene(lightlab::presetPath("area-shapes"));
@@ -240,22 +248,27 @@ TEST_CASE("the pinned pixel's area-light samples are core's, drawn on the lights
         INFO("variant " << variant);
         const Json dump = readJson(tempPath("area_" + variant + ".json"));
         const std::string shadeFile = tempPath("area_shade_" + variant + ".json");
-        REQUIRE(runCli("shade area-shapes --variant " + variant + " --pixel " + std::to_string(px) + "," + std::to_string(py), shadeFile) == 0);
+        REQUIRE(runCli("shade area-shapes --variant " + variant + " --pixel " + std::to_string(px) + "," +
+                           std::to_string(py),
+                       shadeFile) == 0);
         const Json shade = readJson(shadeFile);
         REQUIRE(dump["pins"].size() == 1);
         const Json& values = dump["pins"][0]["values"];
         const Json& areas = dump["photometry"]["area_samples"];
         REQUIRE(areas.size() == 3);
         const lightlab::Scene& scene = *base.findVariant(variant)->scene;
-        const lightlab::Vec3 x(values["x"][0].get<double>(), values["x"][1].get<double>(), values["x"][2].get<double>());
+        const lightlab::Vec3 x(values["x"][0].get<double>(), values["x"][1].get<double>(),
+                               values["x"][2].get<double>());
         int drawnOnLight = 0;
         for (int j = 0; j < 3; ++j) {
             INFO("light " << j);
             const std::string key = "lights[" + std::to_string(j) + "].";
             // The inspector: the closed form is shade's closed-form diffuse, the sampled one shade's estimate.
             for (int c = 0; c < 3; ++c) {
-                CHECK(values[key + "diffuse_closed_form"][c].get<double>() == Approx(closed["lights"][j]["diffuse"][c].get<double>()).epsilon(1e-12));
-                CHECK(values[key + "diffuse_sampled"][c].get<double>() == Approx(shade["lights"][j]["diffuse"][c].get<double>()).epsilon(1e-12));
+                CHECK(values[key + "diffuse_closed_form"][c].get<double>() ==
+                      Approx(closed["lights"][j]["diffuse"][c].get<double>()).epsilon(1e-12));
+                CHECK(values[key + "diffuse_sampled"][c].get<double>() ==
+                      Approx(shade["lights"][j]["diffuse"][c].get<double>()).epsilon(1e-12));
             }
             CHECK(values[key + "sampled_relative_error"].get<double>() > 0);  // four samples are never exact here
             CHECK(values[key + "sample_estimator"].get<std::string>().find(estimator) != std::string::npos);
@@ -267,7 +280,8 @@ TEST_CASE("the pinned pixel's area-light samples are core's, drawn on the lights
             REQUIRE(a["points"].size() == expected.size());
             CHECK(a["count"] == 4);
             for (std::size_t k = 0; k < expected.size(); ++k) {
-                for (int c = 0; c < 3; ++c) CHECK(a["points"][k]["y"][c].get<double>() == Approx(expected[k].y[c]).margin(1e-12));
+                for (int c = 0; c < 3; ++c)
+                    CHECK(a["points"][k]["y"][c].get<double>() == Approx(expected[k].y[c]).margin(1e-12));
                 CHECK(a["points"][k]["weight"].get<double>() == Approx(expected[k].weight).epsilon(1e-12));
             }
             CHECK(a["diffuse_closed_form"] == values[key + "diffuse_closed_form"]);

@@ -7,10 +7,10 @@
 #include <set>
 
 #include "app/i18n/i18n.hpp"
-#include "app/state/lab_options.hpp"
-#include "app/views/progressive_image.hpp"
 #include "app/script/script.hpp"
+#include "app/state/lab_options.hpp"
 #include "app/ui/student_session.hpp"
+#include "app/views/progressive_image.hpp"
 #include "lab_test_scenes.hpp"
 #include "lightlab/presets.hpp"
 #include "lightlab/scene_io.hpp"
@@ -27,7 +27,8 @@ TEST_CASE("the lab option --student and the student_mode script action", "[lab][
 }
 
 #ifdef LIGHTLAB_HAVE_STUDENT
-TEST_CASE("the session checks the whole image at the scene's size and with the stubs nothing differs", "[lab][student]") {
+TEST_CASE("the session checks the whole image at the scene's size and with the stubs nothing differs",
+          "[lab][student]") {
     StudentSession::attach();
     StudentSession session;
     REQUIRE(StudentSession::available());
@@ -56,7 +57,8 @@ TEST_CASE("the session checks the whole image at the scene's size and with the s
     CHECK_FALSE(session.on());
 }
 
-TEST_CASE("a student request shades through the student's shader and a request without one through core's", "[lab][student]") {
+TEST_CASE("a student request shades through the student's shader and a request without one through core's",
+          "[lab][student]") {
     StudentSession::attach();
     const Scene scene = lab_tests::sphereWithSun(LightingModel::BlinnPhong);
     RenderRequest r;

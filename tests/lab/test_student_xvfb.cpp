@@ -74,13 +74,15 @@ std::pair<int, int> windowPixel(const Json& rect, const Json& sceneSize, int px,
 
 }  // namespace
 
-TEST_CASE("student mode with the stubs names every exercise in its banner and shows core's image", "[lab][xvfb][student]") {
+TEST_CASE("student mode with the stubs names every exercise in its banner and shows core's image",
+          "[lab][xvfb][student]") {
     const std::string dumpFile = tempPath("student_stubs.json"), shotFile = tempPath("student_stubs.png");
     const std::string offFile = tempPath("student_stubs_off.json");
     std::remove(dumpFile.c_str());
     std::remove(offFile.c_str());
     REQUIRE(runScriptWith(LIGHTLAB_BIN, "student_stubs",
-                          {act("set_preset", {{"name", "spot-light"}}), act("pin", {{"x", 320}, {"y", 300}, {"follow_mouse", false}}),
+                          {act("set_preset", {{"name", "spot-light"}}),
+                           act("pin", {{"x", 320}, {"y", 300}, {"follow_mouse", false}}),
                            act("dump_state", {{"file", dumpFile}}), act("screenshot", {{"file", shotFile}}),
                            act("key", {{"key", "S"}}), act("dump_state", {{"file", offFile}}), act("quit")},
                           "--student") == 0);  // --student on the command line, the key S turns it off
@@ -125,7 +127,8 @@ TEST_CASE("student mode with the stubs names every exercise in its banner and sh
     // On screen, below the banner: core's explained image of the scene.
     const ViewRect v = viewRect(dump);
     const std::string reference = tempPath("student_stubs_core.png");
-    REQUIRE(runCli("render spot-light -o " + quote(reference) + " --size " + std::to_string(v.w) + "x" + std::to_string(v.h)) == 0);
+    REQUIRE(runCli("render spot-light -o " + quote(reference) + " --size " + std::to_string(v.w) + "x" +
+                   std::to_string(v.h)) == 0);
     CHECK(matchBelowBanner(readPng(shotFile), dump, readPng(reference)) > 0.95);
 
     // S again: student mode off, core's usual path shades the view again, no banner.
@@ -136,7 +139,8 @@ TEST_CASE("student mode with the stubs names every exercise in its banner and sh
 }
 
 #ifdef LIGHTLAB_WRONG_STUDENT_BIN
-TEST_CASE("student mode with a wrong ex08 marks the spot factor as the first difference and the heat map shows where", "[lab][xvfb][student]") {
+TEST_CASE("student mode with a wrong ex08 marks the spot factor as the first difference and the heat map shows where",
+          "[lab][xvfb][student]") {
     const std::string bin = LIGHTLAB_WRONG_STUDENT_BIN;
     // (320, 300): on the floor 12.5° from the spot's axis, inside the 25° cone but outside the 7.6° one
     // the wrong ex08 gives (std::cos(25) taken as radians); (320, 280): 6.8° from the axis, inside both.
@@ -146,11 +150,13 @@ TEST_CASE("student mode with a wrong ex08 marks the spot factor as the first dif
     for (const auto& f : {d1, d2, d3}) std::remove(f.c_str());
     REQUIRE(runScriptWith(bin, "student_wrong",
                           {act("set_preset", {{"name", "spot-light"}}), act("student_mode", {{"on", true}}),
-                           act("pin", {{"x", 320}, {"y", 300}, {"follow_mouse", false}}), act("pin", {{"x", 320}, {"y", 280}, {"add", true}}),
-                           act("select_pin", {{"index", 0}}), act("dump_state", {{"file", d1}}), act("screenshot", {{"file", s1}}),
+                           act("pin", {{"x", 320}, {"y", 300}, {"follow_mouse", false}}),
+                           act("pin", {{"x", 320}, {"y", 280}, {"add", true}}), act("select_pin", {{"index", 0}}),
+                           act("dump_state", {{"file", d1}}), act("screenshot", {{"file", s1}}),
                            act("main_view", {{"view", "student-difference"}}), act("wait_frames", {{"n", 2}}),
                            act("dump_state", {{"file", d2}}), act("screenshot", {{"file", s2}}),
-                           act("student_mode", {{"on", true}, {"term", "diffuse"}}), act("dump_state", {{"file", d3}}), act("quit")}) == 0);
+                           act("student_mode", {{"on", true}, {"term", "diffuse"}}), act("dump_state", {{"file", d3}}),
+                           act("quit")}) == 0);
 
     const Json dump = readJson(d1);
     const Json& s = dump["student"];
@@ -217,8 +223,8 @@ TEST_CASE("student mode with a wrong ex08 marks the spot factor as the first dif
     const auto [x1, y1] = windowPixel(rect, heatDump["scene_size"], 320, 280);
     const std::uint8_t* ring = heat.at(x0, y0);
     const std::uint8_t* inside = heat.at(x1, y1);
-    INFO("heat at pin 0: " << int(ring[0]) << " " << int(ring[1]) << " " << int(ring[2]) << "; at pin 1: " << int(inside[0]) << " "
-                           << int(inside[1]) << " " << int(inside[2]));
+    INFO("heat at pin 0: " << int(ring[0]) << " " << int(ring[1]) << " " << int(ring[2])
+                           << "; at pin 1: " << int(inside[0]) << " " << int(inside[1]) << " " << int(inside[2]));
     CHECK(ring[0] > 200);
     CHECK(ring[1] > 150);
     CHECK(std::max({inside[0], inside[1], inside[2]}) < 40);
@@ -235,8 +241,8 @@ TEST_CASE("student mode with a wrong ex08 marks the spot factor as the first dif
     REQUIRE(runScriptWith(bin, "student_wrong_click",
                           {act("set_preset", {{"name", "spot-light"}}), act("student_mode", {{"on", true}}),
                            act("main_view", {{"view", "student-difference"}}), act("wait_frames", {{"n", 3}}),
-                           act("click", {{"x", x0}, {"y", y0}}), act("wait_frames", {{"n", 2}}), act("dump_state", {{"file", d4}}),
-                           act("quit")}) == 0);
+                           act("click", {{"x", x0}, {"y", y0}}), act("wait_frames", {{"n", 2}}),
+                           act("dump_state", {{"file", d4}}), act("quit")}) == 0);
     const Json clicked = readJson(d4);
     REQUIRE(clicked["pins"].size() == 1);
     CHECK(std::abs(clicked["pins"][0]["pixel"][0].get<int>() - 320) <= 1);

@@ -2,9 +2,9 @@
 // Shared by the photometry tests: where the data live, and small builders of synthetic IES text.
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 #include <string>
 #include <vector>
 

@@ -18,7 +18,8 @@ namespace {
 double cornerFormFactor(double a, double b, double c) {
     const double A = a / c, B = b / c;
     return (A / std::sqrt(1 + A * A) * std::atan(B / std::sqrt(1 + A * A)) +
-            B / std::sqrt(1 + B * B) * std::atan(A / std::sqrt(1 + B * B))) / (2 * kPi);
+            B / std::sqrt(1 + B * B) * std::atan(A / std::sqrt(1 + B * B))) /
+           (2 * kPi);
 }
 
 /// The integrand of the projected solid angle at a point y of the light with unit normal m.
@@ -39,7 +40,8 @@ double quadratureParallelogram(const Vec3& x, const Vec3& n, const Vec3& center,
 }
 
 /// Midpoint rule on a disk in polar coordinates with equal-area rings.
-double quadratureDisk(const Vec3& x, const Vec3& n, const Vec3& center, const Vec3& m, double R, int rings, int sectors) {
+double quadratureDisk(const Vec3& x, const Vec3& n, const Vec3& center, const Vec3& m, double R, int rings,
+                      int sectors) {
     const Vec3 u = anyPerpendicular(m), v = glm::cross(m, u);
     double sum = 0;
     for (int i = 0; i < rings; ++i) {
@@ -60,7 +62,8 @@ double quadratureTriangle(const Vec3& x, const Vec3& n, const Vec3& a, const Vec
         for (int j = 0; j < k - i; ++j) {
             // The upward sub-triangle (i, j) and, except on the diagonal, the downward one.
             sum += integrand(x, n, a + ((i + 1.0 / 3) / k) * (b - a) + ((j + 1.0 / 3) / k) * (c - a), m);
-            if (j < k - i - 1) sum += integrand(x, n, a + ((i + 2.0 / 3) / k) * (b - a) + ((j + 2.0 / 3) / k) * (c - a), m);
+            if (j < k - i - 1)
+                sum += integrand(x, n, a + ((i + 2.0 / 3) / k) * (b - a) + ((j + 2.0 / 3) / k) * (c - a), m);
         }
     return sum * 0.5 * glm::length(glm::cross(b - a, c - a)) / (double(k) * k);
 }
@@ -101,14 +104,16 @@ TEST_CASE("rectangle: Lambert's formula equals Howell's corner form factor times
         INFO(a << " x " << b << " at " << c);
         const AreaLight light = rectangle({a / 2, b / 2, c}, {0, b, 0}, {a, 0, 0});  // u × v = −z: the front faces down
         REQUIRE(light.normal().z == Approx(-1));
-        CHECK(projectedSolidAngle(light, {0, 0, 0}, {0, 0, 1}) == Approx(kPi * cornerFormFactor(a, b, c)).epsilon(1e-12));
+        CHECK(projectedSolidAngle(light, {0, 0, 0}, {0, 0, 1}) ==
+              Approx(kPi * cornerFormFactor(a, b, c)).epsilon(1e-12));
         // Below its centre: four corner rectangles of a/2 × b/2.
         CHECK(projectedSolidAngle(light, {a / 2, b / 2, 0}, {0, 0, 1}) ==
               Approx(4 * kPi * cornerFormFactor(a / 2, b / 2, c)).epsilon(1e-12));
     }
 }
 
-TEST_CASE("rectangle: a tilted light and receiver equal the quadrature of the defining integral", "[area][closed-form]") {
+TEST_CASE("rectangle: a tilted light and receiver equal the quadrature of the defining integral",
+          "[area][closed-form]") {
     const AreaLight light = rectangle({0.2, 0.1, 1.5}, {1.2, 0, 0.3}, {0, -0.8, 0.2});
     const Vec3 x(-0.3, 0.4, 0.1);
     const Vec3 n = glm::normalize(Vec3(0.2, -0.1, 1));
@@ -132,7 +137,8 @@ TEST_CASE("polygons clipped at the horizon equal the quadrature with max(0, n·l
     CHECK(projectedSolidAngle(tri, x, n) == Approx(quadratureTriangle(x, n, a, b, c, 2000)).epsilon(2e-5));
 }
 
-TEST_CASE("disk: the arc integral equals Howell's parallel and perpendicular form factors", "[area][closed-form][disk]") {
+TEST_CASE("disk: the arc integral equals Howell's parallel and perpendicular form factors",
+          "[area][closed-form][disk]") {
     // Disk of radius R in z = 0 facing up; the point at height h and offset a from the axis.
     const double R = 0.7, h = 1.3;
     for (double a : {0.0, 0.3, 0.9, 2.5}) {
@@ -150,18 +156,22 @@ TEST_CASE("disk: the arc integral equals Howell's parallel and perpendicular for
         }
     }
     // On the axis: π R² / (R² + h²).
-    CHECK(projectedSolidAngle(disk({0, 0, 2}, {0, 0, -1}, 0.5), {0, 0, 0}, {0, 0, 1}) == Approx(kPi * 0.25 / 4.25).epsilon(1e-12));
+    CHECK(projectedSolidAngle(disk({0, 0, 2}, {0, 0, -1}, 0.5), {0, 0, 0}, {0, 0, 1}) ==
+          Approx(kPi * 0.25 / 4.25).epsilon(1e-12));
 }
 
-TEST_CASE("disk: tilted, and cut by the horizon, equals the quadrature of the defining integral", "[area][closed-form][disk][horizon]") {
+TEST_CASE("disk: tilted, and cut by the horizon, equals the quadrature of the defining integral",
+          "[area][closed-form][disk][horizon]") {
     const AreaLight tilted = disk({0.4, -0.2, 1.1}, {0.3, 0.2, -1}, 0.6);
     const Vec3 x(0.1, 0.2, 0), n = glm::normalize(Vec3(0.1, 0.3, 1));
-    CHECK(projectedSolidAngle(tilted, x, n) == Approx(quadratureDisk(x, n, tilted.center, tilted.normal(), 0.6, 1000, 3000)).epsilon(1e-5));
+    CHECK(projectedSolidAngle(tilted, x, n) ==
+          Approx(quadratureDisk(x, n, tilted.center, tilted.normal(), 0.6, 1000, 3000)).epsilon(1e-5));
     // The receiver's plane cuts the disk (the point sits beside and just below it, tilted toward it).
     AreaLight cut = disk({0, 0, 0}, {0, 0, 1}, 0.7);
     cut.twoSided = true;
-    for (const auto& [p, normal] : {std::pair{Vec3(0.3, 0.2, 0.4), Vec3(1, 0.3, 0.2)}, {Vec3(1.5, 0, 0.2), Vec3(-1, 0, -0.4)},
-                                     {Vec3(0, 0, -0.5), Vec3(0.8, 0, 1)}}) {
+    for (const auto& [p, normal] : {std::pair{Vec3(0.3, 0.2, 0.4), Vec3(1, 0.3, 0.2)},
+                                    {Vec3(1.5, 0, 0.2), Vec3(-1, 0, -0.4)},
+                                    {Vec3(0, 0, -0.5), Vec3(0.8, 0, 1)}}) {
         const Vec3 m = glm::normalize(normal);
         INFO(p.x << " " << p.y << " " << p.z);
         const double reference = quadratureDisk(p, m, cut.center, cut.normal(), 0.7, 1500, 4000);
@@ -196,7 +206,8 @@ TEST_CASE("one-sided lights are dark behind; two-sided ones light both sides ali
     CHECK(projectedSolidAngle(light, below, {0, 0, 1}) > 0);
     CHECK(projectedSolidAngle(light, above, {0, 0, -1}) == 0.0);  // behind its front
     light.twoSided = true;
-    CHECK(projectedSolidAngle(light, above, {0, 0, -1}) == Approx(projectedSolidAngle(light, below, {0, 0, 1})).epsilon(1e-12));
+    CHECK(projectedSolidAngle(light, above, {0, 0, -1}) ==
+          Approx(projectedSolidAngle(light, below, {0, 0, 1})).epsilon(1e-12));
     // Reversing a polygon's vertices turns its front around.
     std::vector<Vec3> corners = light.corners();
     AreaLight front = polygon(corners);
@@ -209,8 +220,8 @@ TEST_CASE("one-sided lights are dark behind; two-sided ones light both sides ali
 
 TEST_CASE("a light wholly below the horizon, or seen edge-on, adds nothing", "[area][closed-form]") {
     const AreaLight light = rectangle({0, 0, 1}, {0, 1, 0}, {1, 0, 0});
-    CHECK(projectedSolidAngle(light, {0, 0, 0}, {0, 0, -1}) == 0.0);   // the receiver faces away
-    CHECK(projectedSolidAngle(light, {3, 0, 1}, {-1, 0, 0}) == 0.0);   // in the light's plane
+    CHECK(projectedSolidAngle(light, {0, 0, 0}, {0, 0, -1}) == 0.0);  // the receiver faces away
+    CHECK(projectedSolidAngle(light, {3, 0, 1}, {-1, 0, 0}) == 0.0);  // in the light's plane
     const AreaLight d = disk({0, 0, 1}, {0, 0, -1}, 0.5);
     CHECK(projectedSolidAngle(d, {0, 0, 0}, {0, 0, -1}) == 0.0);
     CHECK(projectedSolidAngle(d, {2, 0, 1}, {-1, 0, 0}) == 0.0);

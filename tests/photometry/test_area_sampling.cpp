@@ -37,7 +37,8 @@ std::vector<Setup> setups() {
     p.twoSided = true;
     p.center = {0, 0, 1};
     for (int k = 0; k < 5; ++k)
-        p.polygonOffsets.push_back({0.6 * std::cos(2 * kPi * k / 5), 0.4 * std::sin(2 * kPi * k / 5), 0.1 * std::cos(2 * kPi * k / 5)});
+        p.polygonOffsets.push_back(
+            {0.6 * std::cos(2 * kPi * k / 5), 0.4 * std::sin(2 * kPi * k / 5), 0.1 * std::cos(2 * kPi * k / 5)});
     s.push_back({"two-sided pentagon", p, {0.2, 0.1, 2.0}, glm::normalize(Vec3(0, 0.2, -1))});
     return s;
 }
@@ -46,7 +47,8 @@ std::vector<Setup> setups() {
 void meanAndError(const Setup& s, AreaEstimator e, int count, int trials, double& mean, double& standardError) {
     double sum = 0, sum2 = 0;
     for (int t = 0; t < trials; ++t) {
-        const double v = estimateProjectedSolidAngle(sampleAreaLight(s.light, s.x, e, count, 1000 + std::uint64_t(t)), s.n);
+        const double v =
+            estimateProjectedSolidAngle(sampleAreaLight(s.light, s.x, e, count, 1000 + std::uint64_t(t)), s.n);
         sum += v;
         sum2 += v * v;
     }
@@ -58,17 +60,20 @@ double rmsError(const Setup& s, AreaEstimator e, int count, int trials) {
     const double exact = projectedSolidAngle(s.light, s.x, s.n);
     double sum = 0;
     for (int t = 0; t < trials; ++t) {
-        const double v = estimateProjectedSolidAngle(sampleAreaLight(s.light, s.x, e, count, 5000 + std::uint64_t(t)), s.n);
+        const double v =
+            estimateProjectedSolidAngle(sampleAreaLight(s.light, s.x, e, count, 5000 + std::uint64_t(t)), s.n);
         sum += (v - exact) * (v - exact);
     }
     return std::sqrt(sum / trials);
 }
 
-constexpr AreaEstimator kSamplers[] = {AreaEstimator::Stratified, AreaEstimator::UniformArea, AreaEstimator::SolidAngle};
+constexpr AreaEstimator kSamplers[] = {AreaEstimator::Stratified, AreaEstimator::UniformArea,
+                                       AreaEstimator::SolidAngle};
 
 }  // namespace
 
-TEST_CASE("every estimator is unbiased: its mean lies within 4 standard errors of the closed form", "[area][sampling]") {
+TEST_CASE("every estimator is unbiased: its mean lies within 4 standard errors of the closed form",
+          "[area][sampling]") {
     for (const Setup& s : setups()) {
         const double exact = projectedSolidAngle(s.light, s.x, s.n);
         REQUIRE(exact > 0);
@@ -108,7 +113,8 @@ TEST_CASE("independent samples converge like N^-1/2, stratified ones faster", "[
     CHECK(rmsError(s, AreaEstimator::Stratified, 256, 200) < rmsError(s, AreaEstimator::UniformArea, 256, 200) / 4);
 }
 
-TEST_CASE("solid-angle sampling of a polygon: the weights sum to its solid angle, every sample hits it", "[area][sampling]") {
+TEST_CASE("solid-angle sampling of a polygon: the weights sum to its solid angle, every sample hits it",
+          "[area][sampling]") {
     const Setup s = setups()[0];
     std::vector<Vec3> corners = s.light.corners();
     for (Vec3& c : corners) c -= s.x;
@@ -221,7 +227,8 @@ TEST_CASE("the lab's sample points for a pixel are the explained path's samples"
     }
 }
 
-TEST_CASE("a polygon light without vertices (built in code) adds nothing and does not crash", "[area][sampling][degenerate]") {
+TEST_CASE("a polygon light without vertices (built in code) adds nothing and does not crash",
+          "[area][sampling][degenerate]") {
     AreaLight p;
     p.shape = AreaShape::Polygon;
     for (AreaEstimator e : kSamplers) CHECK(sampleAreaLight(p, Vec3(0, 0, 1), e, 16, 0).empty());

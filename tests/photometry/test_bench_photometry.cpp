@@ -2,6 +2,7 @@
 // writes the area-estimator convergence and the interpolation study as CSV (the columns documented in
 // docs/photometry.md, "In the benchmark") and PNG, and prints a short table with the measured slopes.
 // The rates themselves are asserted by test_area_sampling.cpp and test_interpolation.cpp.
+#include <sys/wait.h>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -9,7 +10,6 @@
 #include <map>
 #include <set>
 #include <sstream>
-#include <sys/wait.h>
 
 #include "photometry_test_helpers.hpp"
 
@@ -45,15 +45,16 @@ bool isPng(const std::string& path, int& width, int& height) {
 
 }  // namespace
 
-TEST_CASE("lightlab bench writes the photometry CSVs with their columns and PNGs beside its outputs and prints the slopes",
-          "[bench][photometry]") {
+TEST_CASE(
+    "lightlab bench writes the photometry CSVs with their columns and PNGs beside its outputs and prints the slopes",
+    "[bench][photometry]") {
     const std::filesystem::path dir = std::filesystem::temp_directory_path() / "lightlab-bench-photometry-test";
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir / "plots");
     const std::string csv = (dir / "run.csv").string(), png = (dir / "plots" / "run.png").string();
     const std::string out = (dir / "stdout.txt").string();
-    const std::string command = std::string("\"") + LIGHTLAB_EXECUTABLE + "\" bench --smoke --no-growth --csv \"" + csv + "\" --plot \"" +
-                                png + "\" > \"" + out + "\" 2> /dev/null";
+    const std::string command = std::string("\"") + LIGHTLAB_EXECUTABLE + "\" bench --smoke --no-growth --csv \"" +
+                                csv + "\" --plot \"" + png + "\" > \"" + out + "\" 2> /dev/null";
     const int status = std::system(command.c_str());
     REQUIRE(WIFEXITED(status));
     REQUIRE(WEXITSTATUS(status) == 0);
@@ -64,7 +65,8 @@ TEST_CASE("lightlab bench writes the photometry CSVs with their columns and PNGs
     const auto area = readCsv(areaCsv), interp = readCsv(interpCsv);
     REQUIRE(area.size() > 1);
     REQUIRE(interp.size() > 1);
-    CHECK(area[0] == std::vector<std::string>{"configuration", "estimator", "samples", "trials", "rms_relative_error", "ns_per_estimate", "exact"});
+    CHECK(area[0] == std::vector<std::string>{"configuration", "estimator", "samples", "trials", "rms_relative_error",
+                                              "ns_per_estimate", "exact"});
     CHECK(interp[0] == std::vector<std::string>{"interpolation", "step_deg", "table_entries", "rms_error", "max_error",
                                                 "relative_rms_error", "ns_per_sample"});
 
@@ -102,7 +104,8 @@ TEST_CASE("lightlab bench writes the photometry CSVs with their columns and PNGs
     }
     CHECK(methods == std::set<std::string>{"nearest", "bilinear", "catmull-rom"});
 
-    for (const char* name : {"run-photometry-area-convergence.png", "run-photometry-area-time.png", "run-photometry-interpolation.png"}) {
+    for (const char* name :
+         {"run-photometry-area-convergence.png", "run-photometry-area-time.png", "run-photometry-interpolation.png"}) {
         INFO(name);
         int w = 0, h = 0;
         REQUIRE(isPng((dir / "plots" / name).string(), w, h));

@@ -1,9 +1,9 @@
 // `lightlab check FILE.ies` (docs/design.md#command-line): exit 0 with the integrated flux next to the declared
 // lamp lumens for a good file, exit 1 with a clear message for a bad one.
+#include <sys/wait.h>
 #include <array>
 #include <cstdio>
 #include <filesystem>
-#include <sys/wait.h>
 
 #include "photometry_test_helpers.hpp"
 
@@ -33,7 +33,9 @@ Run run(const std::string& arguments) {
 
 TEST_CASE("lightlab check prints the integrated flux and the declared lamp lumens of each real file", "[cli][ies]") {
     for (const auto& entry : std::filesystem::directory_iterator(lightlab::test::iesDir())) {
-        if (entry.path().extension() != ".ies" || entry.path().filename().string().find("format_error") != std::string::npos) continue;
+        if (entry.path().extension() != ".ies" ||
+            entry.path().filename().string().find("format_error") != std::string::npos)
+            continue;
         INFO(entry.path().filename().string());
         const Run r = run("check \"" + entry.path().string() + "\"");
         INFO(r.output);
@@ -43,8 +45,8 @@ TEST_CASE("lightlab check prints the integrated flux and the declared lamp lumen
         CHECK(r.output.find("lamps:") != std::string::npos);
     }
     const Run road = run("check \"" + lightlab::test::iesPath("ael_asa_roadway_ASA_15M_R2.ies") + "\"");
-    CHECK(road.output.find("luminous flux:    9560.8 lm integrated (bilinear table, exact), 73.5 % of the 13000 lamp lumens declared") !=
-          std::string::npos);
+    CHECK(road.output.find("luminous flux:    9560.8 lm integrated (bilinear table, exact), 73.5 % of the 13000 lamp "
+                           "lumens declared") != std::string::npos);
     const Run rim = run("check \"" + lightlab::test::iesPath("mdl_rimlight_example_modules.ies") + "\"");
     CHECK(rim.output.find("absolute photometry") != std::string::npos);
 }
@@ -54,7 +56,8 @@ TEST_CASE("lightlab check rejects the malformed file with exit 1, naming it and 
     const Run r = run("check \"" + path + "\"");
     INFO(r.output);
     CHECK(r.status == 1);
-    CHECK(r.output.find("error: " + path + ": line 3: 'file' is not a number; expected the number of lamps") != std::string::npos);
+    CHECK(r.output.find("error: " + path + ": line 3: 'file' is not a number; expected the number of lamps") !=
+          std::string::npos);
     // A good and a bad file together: every file is checked, the status is the worst one.
     const Run both = run("check \"" + lightlab::test::iesPath("hew_bollard.ies") + "\" \"" + path + "\"");
     CHECK(both.status == 1);

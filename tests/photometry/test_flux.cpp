@@ -37,9 +37,11 @@ TEST_CASE("an isotropic table radiates 4 pi times its intensity", "[flux]") {
 
 TEST_CASE("a linear falloff from 1 at 0 to 0 at 90 degrees radiates 2 pi - 4", "[flux]") {
     // Φ = 2π ∫_0^{π/2} (1 − 2θ/π) sin θ dθ = 2π (1 − 2/π) by hand.
-    CHECK(luminousFlux(axialTable({0, 90}, {1, 0}, TableInterpolation::Bilinear)) == Approx(2 * kPi - 4).epsilon(1e-12));
+    CHECK(luminousFlux(axialTable({0, 90}, {1, 0}, TableInterpolation::Bilinear)) ==
+          Approx(2 * kPi - 4).epsilon(1e-12));
     // Nearest: 1 up to 45°, 0 beyond: Φ = 2π (1 − cos 45°).
-    CHECK(luminousFlux(axialTable({0, 90}, {1, 0}, TableInterpolation::Nearest)) == Approx(2 * kPi * (1 - std::sqrt(0.5))).epsilon(1e-12));
+    CHECK(luminousFlux(axialTable({0, 90}, {1, 0}, TableInterpolation::Nearest)) ==
+          Approx(2 * kPi * (1 - std::sqrt(0.5))).epsilon(1e-12));
 }
 
 TEST_CASE("a Lambertian emitter I0 cos theta tabulated at 1 degree radiates pi I0", "[flux]") {
@@ -52,9 +54,12 @@ TEST_CASE("a Lambertian emitter I0 cos theta tabulated at 1 degree radiates pi I
         CHECK(luminousFlux(axialTable(theta, values, i)) == Approx(1000 * kPi).epsilon(1e-4));
 }
 
-TEST_CASE("exact flux weights agree with brute-force quadrature for every real file and interpolation", "[flux][real]") {
+TEST_CASE("exact flux weights agree with brute-force quadrature for every real file and interpolation",
+          "[flux][real]") {
     for (const auto& entry : std::filesystem::directory_iterator(lightlab::test::iesDir())) {
-        if (entry.path().extension() != ".ies" || entry.path().filename().string().find("format_error") != std::string::npos) continue;
+        if (entry.path().extension() != ".ies" ||
+            entry.path().filename().string().find("format_error") != std::string::npos)
+            continue;
         const IesFile f = loadIes(entry.path().string());
         for (auto i : {TableInterpolation::Nearest, TableInterpolation::Bilinear, TableInterpolation::CatmullRom}) {
             INFO(entry.path().filename().string() << " " << toString(i));

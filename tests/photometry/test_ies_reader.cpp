@@ -87,7 +87,8 @@ TEST_CASE("Latin-1 header bytes become UTF-8, valid UTF-8 stays as it is", "[ies
     CHECK(*utf8.keyword("TEST") == "30\xC2\xB0 beam");
 }
 
-TEST_CASE("TILT=INCLUDE: geometry, angles and factors are read and scale the table at the given tilt", "[ies][reader][tilt]") {
+TEST_CASE("TILT=INCLUDE: geometry, angles and factors are read and scale the table at the given tilt",
+          "[ies][reader][tilt]") {
     const std::string tilt = "TILT=INCLUDE\n1\n4\n0 30 60 90\n1.0 0.9 0.7 0.5";
     const IesFile f = parseIes("IESNA:LM-63-1995\n[TEST] t\n[MANUFAC] m\n" + body(tilt), "t.ies");
     CHECK(f.tilt.kind == IesTilt::Kind::Include);
@@ -95,9 +96,9 @@ TEST_CASE("TILT=INCLUDE: geometry, angles and factors are read and scale the tab
     CHECK(f.tilt.anglesDeg == std::vector<double>{0, 30, 60, 90});
     CHECK(f.tilt.factors == std::vector<double>{1.0, 0.9, 0.7, 0.5});
     CHECK(f.tilt.factorAt(0) == 1.0);
-    CHECK(f.tilt.factorAt(45) == Approx(0.8));   // halfway between 0.9 and 0.7
-    CHECK(f.tilt.factorAt(120) == 0.5);          // constant beyond the last angle
-    CHECK(f.candela.size() == 6);                // the numbers after the tilt block are the usual ones
+    CHECK(f.tilt.factorAt(45) == Approx(0.8));  // halfway between 0.9 and 0.7
+    CHECK(f.tilt.factorAt(120) == 0.5);         // constant beyond the last angle
+    CHECK(f.candela.size() == 6);               // the numbers after the tilt block are the usual ones
     // The table at tilt 45°: every candela value × 0.8 (C0, 0°: 100 cd).
     const GoniometricTable t = goniometricTableFromIes(f, 45);
     CHECK(t.sample(0, 0) == Approx(80.0));
@@ -114,7 +115,8 @@ TEST_CASE("TILT=<file> reads the tilt data from a file next to the IES file", "[
     CHECK(f.tilt.lampToLuminaireGeometry == 2);
     CHECK(f.tilt.factorAt(90) == 0.6);
     // A missing tilt file is an error naming it.
-    const std::string message = lightlab::test::errorOf([&] { parseIes(ies, (dir / "elsewhere" / "lum.ies").string()); });
+    const std::string message =
+        lightlab::test::errorOf([&] { parseIes(ies, (dir / "elsewhere" / "lum.ies").string()); });
     CHECK(message.find("lamp.tlt") != std::string::npos);
     CHECK(message.find("no such file") != std::string::npos);
 }
@@ -123,11 +125,13 @@ TEST_CASE("multipliers: candela multiplier, ballast factor, and the third factor
     const std::string numbers = "TILT=NONE\n1 -1 2.0 2 1 1 2 0 0 0\n0.5 0.8 10\n0 90\n0\n100 100\n";
     const IesFile y1995 = parseIes("IESNA:LM-63-1995\n[TEST] t\n[MANUFAC] m\n" + numbers, "a.ies");
     CHECK(y1995.candelaScale() == Approx(2.0 * 0.5 * 0.8));  // ballast-lamp photometric factor applies
-    const IesFile y2002 = parseIes("IESNA:LM-63-2002\n[TEST] t\n[TESTLAB] l\n[ISSUEDATE] d\n[MANUFAC] m\n" + numbers, "b.ies");
-    CHECK(y2002.candelaScale() == Approx(2.0 * 0.5));        // "future use": not a factor
-    const IesFile y2019 = parseIes("IES:LM-63-2019\n[TEST] t\n[TESTLAB] l\n[ISSUEDATE] d\n[MANUFAC] m\n" + numbers, "c.ies");
-    CHECK(y2019.thirdFactor == 0.8);                          // the file generation type is kept...
-    CHECK(y2019.candelaScale() == Approx(2.0 * 0.5));        // ...but does not scale the candela
+    const IesFile y2002 =
+        parseIes("IESNA:LM-63-2002\n[TEST] t\n[TESTLAB] l\n[ISSUEDATE] d\n[MANUFAC] m\n" + numbers, "b.ies");
+    CHECK(y2002.candelaScale() == Approx(2.0 * 0.5));  // "future use": not a factor
+    const IesFile y2019 =
+        parseIes("IES:LM-63-2019\n[TEST] t\n[TESTLAB] l\n[ISSUEDATE] d\n[MANUFAC] m\n" + numbers, "c.ies");
+    CHECK(y2019.thirdFactor == 0.8);                   // the file generation type is kept...
+    CHECK(y2019.candelaScale() == Approx(2.0 * 0.5));  // ...but does not scale the candela
     CHECK(goniometricTableFromIes(y1995).sample(45, 0) == Approx(100 * 0.8));
     CHECK(y1995.absolutePhotometry());
 }

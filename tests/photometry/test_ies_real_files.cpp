@@ -25,7 +25,8 @@ double trapezoidFluxTypeC(const IesFile& f) {
         double s = 0;
         for (std::size_t i = 0; i + 1 < v.size(); ++i)
             s += 0.5 * (v[i + 1] - v[i]) * k *
-                 (f.candela[row * v.size() + i] * std::sin(v[i] * k) + f.candela[row * v.size() + i + 1] * std::sin(v[i + 1] * k));
+                 (f.candela[row * v.size() + i] * std::sin(v[i] * k) +
+                  f.candela[row * v.size() + i + 1] * std::sin(v[i + 1] * k));
         return s;
     };
     if (h.size() == 1) return 2 * std::numbers::pi * ring(0) * f.candelaScale();
@@ -88,7 +89,7 @@ TEST_CASE("the IESNA91 Lithonia lamphead: commas, one header number per line", "
     CHECK(f.verticalDeg[1] == 2.5);
     CHECK(f.horizontalDeg == std::vector<double>{0, 22.5, 45, 67.5, 90});
     CHECK(f.inputWatts == Approx(5.4));
-    CHECK(f.candela[37] == 166);  // the C22.5 row starts again at 166 cd
+    CHECK(f.candela[37] == 166);                    // the C22.5 row starts again at 166 cd
     CHECK(f.keyword("MORE").has_value() == false);  // [MORE] joins the previous keyword...
     CHECK(f.keyword("LAMP").value_or("").find("\n6 VOLTS DC") != std::string::npos);  // ...as a new line
 }
@@ -107,7 +108,8 @@ TEST_CASE("the 1986 ERCO file: no version line, free text, multiplier 2.2, END a
     CHECK(f.warnings.empty());
 }
 
-TEST_CASE("the Ledalite pendant: the invalid tag IESNA95 and a bracket-less line are tolerated and reported", "[ies][real]") {
+TEST_CASE("the Ledalite pendant: the invalid tag IESNA95 and a bracket-less line are tolerated and reported",
+          "[ies][real]") {
     const IesFile f = loadIes(iesPath("ledalite_pendant_radiance_examp1.ies"));
     CHECK(f.edition == IesEdition::LM63_1995);
     CHECK(f.versionLine == "IESNA95");
@@ -119,8 +121,8 @@ TEST_CASE("the Ledalite pendant: the invalid tag IESNA95 and a bracket-less line
     bool warnedAboutTag = false;
     for (const auto& w : f.warnings) warnedAboutTag |= w.find("IESNA95") != std::string::npos;
     CHECK(warnedAboutTag);
-    CHECK(f.candela[36] == 0.0);   // C0, 90°: nothing sideways
-    CHECK(f.candela[72] == 801.4); // C0, 180°: the uplight part
+    CHECK(f.candela[36] == 0.0);    // C0, 90°: nothing sideways
+    CHECK(f.candela[72] == 801.4);  // C0, 180°: the uplight part
 }
 
 TEST_CASE("the LM-63-2002 AEL roadway file: CRLF, user keywords, bilateral 0-180", "[ies][real]") {
@@ -156,7 +158,8 @@ TEST_CASE("the MDL type B file: photometric type 2, angles -90..90, CRLF", "[ies
     CHECK(t.system == PhotometricSystem::TypeB);
 }
 
-TEST_CASE("the MDL file with a format error is rejected, naming the file, the line and what was expected", "[ies][real]") {
+TEST_CASE("the MDL file with a format error is rejected, naming the file, the line and what was expected",
+          "[ies][real]") {
     const std::string path = iesPath("mdl_typeB_test_file_format_error.ies");
     const std::string message = lightlab::test::errorOf([&] { loadIes(path); });
     CHECK(message.find(path) != std::string::npos);
@@ -165,16 +168,21 @@ TEST_CASE("the MDL file with a format error is rejected, naming the file, the li
     CHECK(message.find("number of lamps") != std::string::npos);
 }
 
-TEST_CASE("the integrated flux of every real file is below its lamp lumens and near SOURCES.md's figures", "[ies][real][flux]") {
+TEST_CASE("the integrated flux of every real file is below its lamp lumens and near SOURCES.md's figures",
+          "[ies][real][flux]") {
     struct Case {
         const char* file;
         double sourcesFlux;  // SOURCES.md's approximate figure (trapezoid rule), lm
     };
     const Case cases[] = {
-        {"erco_lightcast_downlight_defined_spot.ies", 1878}, {"hew_t5ho_cable_overhead.ies", 36901},
-        {"hew_bollard.ies", 2556},                           {"lithonia_esg_lamphead_star_focused.ies", 32.8},
-        {"erco_double_focus_lm63_1986_defined_diffuse.ies", 1294}, {"ledalite_pendant_radiance_examp1.ies", 5294},
-        {"ael_asa_roadway_ASA_15M_R2.ies", 9559},            {"mdl_rimlight_example_modules.ies", 18.9},
+        {"erco_lightcast_downlight_defined_spot.ies", 1878},
+        {"hew_t5ho_cable_overhead.ies", 36901},
+        {"hew_bollard.ies", 2556},
+        {"lithonia_esg_lamphead_star_focused.ies", 32.8},
+        {"erco_double_focus_lm63_1986_defined_diffuse.ies", 1294},
+        {"ledalite_pendant_radiance_examp1.ies", 5294},
+        {"ael_asa_roadway_ASA_15M_R2.ies", 9559},
+        {"mdl_rimlight_example_modules.ies", 18.9},
     };
     for (const Case& c : cases) {
         INFO(c.file);

@@ -16,13 +16,15 @@ namespace {
 /// 100·(h + 1) + v, so every row is distinguishable.
 IesFile typeC(const std::vector<double>& horizontal, std::vector<double> vertical = {0, 45, 90}) {
     std::string text = "IESNA:LM-63-2002\n[TEST] t\n[TESTLAB] l\n[ISSUEDATE] d\n[MANUFAC] m\nTILT=NONE\n";
-    text += "1 1000 1 " + std::to_string(vertical.size()) + " " + std::to_string(horizontal.size()) + " 1 2 0 0 0\n1 1 10\n";
+    text += "1 1000 1 " + std::to_string(vertical.size()) + " " + std::to_string(horizontal.size()) +
+            " 1 2 0 0 0\n1 1 10\n";
     for (double v : vertical) text += std::to_string(v) + " ";
     text += "\n";
     for (double h : horizontal) text += std::to_string(h) + " ";
     text += "\n";
     for (std::size_t h = 0; h < horizontal.size(); ++h) {
-        for (std::size_t v = 0; v < vertical.size(); ++v) text += std::to_string(100.0 * double(h + 1) + double(v)) + " ";
+        for (std::size_t v = 0; v < vertical.size(); ++v)
+            text += std::to_string(100.0 * double(h + 1) + double(v)) + " ";
         text += "\n";
     }
     return parseIes(text, "synthetic.ies");
@@ -51,8 +53,8 @@ TEST_CASE("quadrant symmetry: C 0-90 mirrored about the C0-C180 and C90-C270 pla
     for (double c : {30.0, 150.0, 210.0, 330.0}) CHECK(atC(t, 0, c) == 200);
     for (double c : {90.0, 270.0}) CHECK(atC(t, 45, c) == 301);
     for (double c : {0.0, 180.0, 360.0}) CHECK(atC(t, 90, c) == 102);
-    CHECK(atC(t, 0, 60) == Approx(250));  // halfway between C30 (200) and C90 (300)
-    CHECK(atC(t, 0, 120) == Approx(250)); // its mirror image about C90
+    CHECK(atC(t, 0, 60) == Approx(250));   // halfway between C30 (200) and C90 (300)
+    CHECK(atC(t, 0, 120) == Approx(250));  // its mirror image about C90
 }
 
 TEST_CASE("bilateral symmetry about C0-C180: C 0-180 mirrored to 180-360", "[ies][symmetry]") {
@@ -88,7 +90,8 @@ TEST_CASE("no symmetry: C 0-360 as given; a missing 360° entry is taken equal t
     CHECK(atC(u, 0, 315) == Approx(0.5 * (400 + 100)));
 }
 
-TEST_CASE("the C-angles turn counter-clockwise seen from above: C90 lies toward phi_zero x axis", "[ies][orientation]") {
+TEST_CASE("the C-angles turn counter-clockwise seen from above: C90 lies toward phi_zero x axis",
+          "[ies][orientation]") {
     // A downlight (axis −y) whose C90 half shines 10× more than the rest; phi_zero = +x.
     const IesFile f = typeC({0, 90, 180, 270, 360});
     GoniometricLight g;
@@ -99,7 +102,9 @@ TEST_CASE("the C-angles turn counter-clockwise seen from above: C90 lies toward 
     // Seen from above (looking down −y with x to the right), counter-clockwise from +x is toward −z.
     const Vec3 c90 = glm::cross(g.phiZero, g.axis);
     CHECK(c90.z == Approx(-1.0));
-    auto emitted = [&](const Vec3& toward) { return incidentAt(g, g.position + 3.0 * glm::normalize(toward)).emission; };
+    auto emitted = [&](const Vec3& toward) {
+        return incidentAt(g, g.position + 3.0 * glm::normalize(toward)).emission;
+    };
     CHECK(emitted({0, -1, -1}) == Approx(atC(g.table, 45, 90)));
     CHECK(emitted({0, -1, -1}) == Approx(201));  // C90 row, 45°
     CHECK(emitted({0, -1, 1}) == Approx(401));   // C270 row
@@ -115,11 +120,11 @@ TEST_CASE("type B: the beam along the axis, V toward phi_zero, H toward axis x p
     t.tableCoordinates(0, 0, v, h);  // along the axis: the beam centre
     CHECK(v == Approx(0).margin(1e-12));
     CHECK(h == Approx(0).margin(1e-12));
-    CHECK(t.sample(0, 0) == Approx(0.55));   // H 0 row (0.5 at V −90, 0.6 at V 90), halfway
-    t.tableCoordinates(90, 0, v, h);         // toward phi_zero: the pole V = 90°
+    CHECK(t.sample(0, 0) == Approx(0.55));  // H 0 row (0.5 at V −90, 0.6 at V 90), halfway
+    t.tableCoordinates(90, 0, v, h);        // toward phi_zero: the pole V = 90°
     CHECK(v == Approx(90));
     CHECK(t.sample(90, 0) == Approx(0.6));
-    t.tableCoordinates(90, 90, v, h);        // toward axis × phi_zero: H = 90°, V = 0
+    t.tableCoordinates(90, 90, v, h);  // toward axis × phi_zero: H = 90°, V = 0
     CHECK(v == Approx(0).margin(1e-12));
     CHECK(h == Approx(90));
     CHECK(t.sample(90, 90) == Approx(0.95));
@@ -130,7 +135,8 @@ TEST_CASE("type B: the beam along the axis, V toward phi_zero, H toward axis x p
 
 TEST_CASE("type A is type B turned 90 degrees about the beam axis", "[ies][typeA]") {
     auto file = [](int type, const char* h) {
-        std::string text = "IESNA:LM-63-2002\n[TEST] t\n[TESTLAB] l\n[ISSUEDATE] d\n[MANUFAC] m\nTILT=NONE\n1 -1 1 3 2 ";
+        std::string text =
+            "IESNA:LM-63-2002\n[TEST] t\n[TESTLAB] l\n[ISSUEDATE] d\n[MANUFAC] m\nTILT=NONE\n1 -1 1 3 2 ";
         text += std::to_string(type) + " 2 0 0 0\n1 1 10\n-90 0 90\n" + h + "\n1 2 3 4 5 6\n";
         return parseIes(text, "ab.ies");
     };
@@ -146,8 +152,9 @@ TEST_CASE("type A is type B turned 90 degrees about the beam axis", "[ies][typeA
 }
 
 TEST_CASE("the table holds candela x multiplier x ballast factor", "[ies][table]") {
-    const std::string text = "IESNA:LM-63-2002\n[TEST] t\n[TESTLAB] l\n[ISSUEDATE] d\n[MANUFAC] m\nTILT=NONE\n"
-                             "1 1000 1.5 2 1 1 2 0 0 0\n0.9 1 10\n0 90\n0\n200 100\n";
+    const std::string text =
+        "IESNA:LM-63-2002\n[TEST] t\n[TESTLAB] l\n[ISSUEDATE] d\n[MANUFAC] m\nTILT=NONE\n"
+        "1 1000 1.5 2 1 1 2 0 0 0\n0.9 1 10\n0 90\n0\n200 100\n";
     const GoniometricTable t = goniometricTableFromIes(parseIes(text, "m.ies"), 0, TableInterpolation::Nearest);
     CHECK(t.interpolation == TableInterpolation::Nearest);
     CHECK(t.sample(0, 0) == Approx(200 * 1.5 * 0.9));

@@ -12,8 +12,8 @@ constexpr double kRadians = std::numbers::pi / 180;
 
 namespace {
 
-GoniometricTable tabulate(const std::vector<double>& theta, const std::vector<double>& phi,
-                          double (*f)(double, double), TableInterpolation interpolation) {
+GoniometricTable tabulate(const std::vector<double>& theta, const std::vector<double>& phi, double (*f)(double, double),
+                          TableInterpolation interpolation) {
     GoniometricTable t;
     t.thetaDeg = theta;
     t.phiDeg = phi;
@@ -81,7 +81,8 @@ TEST_CASE("bilinear and Catmull-Rom reproduce a linear function on a non-uniform
 
 TEST_CASE("Catmull-Rom reproduces a quadratic on a uniform grid (its tangents are exact for it)", "[interpolation]") {
     auto quadratic = [](double th, double ph) { return 1 + 0.001 * (th - 40) * (th - 40) + 0.0002 * ph * ph; };
-    const GoniometricTable t = tabulate(steps(10, 80, 10), steps(0, 90, 15), +quadratic, TableInterpolation::CatmullRom);
+    const GoniometricTable t =
+        tabulate(steps(10, 80, 10), steps(0, 90, 15), +quadratic, TableInterpolation::CatmullRom);
     // Inside (away from the linearly extrapolated end intervals).
     for (double th = 20; th <= 70; th += 1.3)
         for (double ph = 15; ph <= 75; ph += 2.1) CHECK(t.sample(th, ph) == Approx(quadratic(th, ph)).epsilon(1e-12));
@@ -109,7 +110,8 @@ TEST_CASE("a periodic phi range is continuous across 0 = 360 degrees for every i
     }
 }
 
-TEST_CASE("orders of accuracy on a smooth distribution: nearest 1, bilinear 2, Catmull-Rom 3", "[interpolation][convergence]") {
+TEST_CASE("orders of accuracy on a smooth distribution: nearest 1, bilinear 2, Catmull-Rom 3",
+          "[interpolation][convergence]") {
     // The error of each method when the table step halves from 5° to 2.5°: 2^order.
     struct Case {
         TableInterpolation interpolation;
@@ -127,9 +129,12 @@ TEST_CASE("orders of accuracy on a smooth distribution: nearest 1, bilinear 2, C
 }
 
 TEST_CASE("at the same table, Catmull-Rom beats bilinear beats nearest on a smooth distribution", "[interpolation]") {
-    const double nearest = rmsError(tabulate(steps(0, 180, 10), steps(0, 360, 10), smoothOnSphere, TableInterpolation::Nearest));
-    const double bilinear = rmsError(tabulate(steps(0, 180, 10), steps(0, 360, 10), smoothOnSphere, TableInterpolation::Bilinear));
-    const double cubic = rmsError(tabulate(steps(0, 180, 10), steps(0, 360, 10), smoothOnSphere, TableInterpolation::CatmullRom));
+    const double nearest =
+        rmsError(tabulate(steps(0, 180, 10), steps(0, 360, 10), smoothOnSphere, TableInterpolation::Nearest));
+    const double bilinear =
+        rmsError(tabulate(steps(0, 180, 10), steps(0, 360, 10), smoothOnSphere, TableInterpolation::Bilinear));
+    const double cubic =
+        rmsError(tabulate(steps(0, 180, 10), steps(0, 360, 10), smoothOnSphere, TableInterpolation::CatmullRom));
     CHECK(bilinear < nearest / 5);
     CHECK(cubic < bilinear / 5);
 }

@@ -52,8 +52,8 @@ TEST_CASE("\"ies\" is read relative to the scene file, with frame, scale and int
     CHECK(g.phiZero.z == Approx(1));
     CHECK(g.intensity.r == 0.001);
     // The table is the file's, in candela: same flux as loading the file directly.
-    const GoniometricTable direct = goniometricTableFromIes(loadIes(lightlab::test::iesPath("ael_asa_roadway_ASA_15M_R2.ies")), 0,
-                                                            TableInterpolation::CatmullRom);
+    const GoniometricTable direct = goniometricTableFromIes(
+        loadIes(lightlab::test::iesPath("ael_asa_roadway_ASA_15M_R2.ies")), 0, TableInterpolation::CatmullRom);
     CHECK(luminousFlux(g.table) == Approx(luminousFlux(direct)));
     // The light straight below: the C0 vertical 0° value, 1666 cd, × 0.001 / 5².
     const auto in = incidentAt(g, Vec3(0, 0, 0));
@@ -63,13 +63,15 @@ TEST_CASE("\"ies\" is read relative to the scene file, with frame, scale and int
 TEST_CASE("tilt_deg scales an IES file with TILT data by its factor at that tilt", "[scene][goniometric][tilt]") {
     const lightlab::test::ScratchDir dir("scenes");
     addIesFiles(dir);
-    const Scene scene = sceneWithLight(dir, R"({"type": "goniometric", "position": [0, 1, 0], "ies": "ies/tilted.ies", "tilt_deg": 45})");
+    const Scene scene = sceneWithLight(
+        dir, R"({"type": "goniometric", "position": [0, 1, 0], "ies": "ies/tilted.ies", "tilt_deg": 45})");
     const auto& tilted = std::get<GoniometricLight>(scene.lights[0].source);
     CHECK(tilted.tiltDeg == 45);
     CHECK(tilted.table.sample(0, 0) == Approx(100 * 0.75));  // factor 1 at 0°, 0.5 at 90°: 0.75 at 45°
 }
 
-TEST_CASE("bad goniometric fields are errors naming the file, the field and the problem", "[scene][goniometric][errors]") {
+TEST_CASE("bad goniometric fields are errors naming the file, the field and the problem",
+          "[scene][goniometric][errors]") {
     const lightlab::test::ScratchDir dir("scenes");
     addIesFiles(dir);
     const std::string scene = (dir / "scene.json").string();
@@ -81,13 +83,16 @@ TEST_CASE("bad goniometric fields are errors naming the file, the field and the 
         {R"({"type": "goniometric", "position": [0, 1, 0]})", {"lights[0].table", "missing", "\"ies\""}},
         {R"({"type": "goniometric", "position": [0, 1, 0], "ies": "ies/road.ies", "table": {"theta_deg": [0], "phi_deg": [0], "values": [[1]]}})",
          {"lights[0].table", "together with \"ies\""}},
-        {R"({"type": "goniometric", "position": [0, 1, 0], "ies": "ies/none.ies"})", {"lights[0].ies", "\"ies/none.ies\" cannot be used", "no such file"}},
+        {R"({"type": "goniometric", "position": [0, 1, 0], "ies": "ies/none.ies"})",
+         {"lights[0].ies", "\"ies/none.ies\" cannot be used", "no such file"}},
         {R"({"type": "goniometric", "position": [0, 1, 0], "ies": "ies/broken.ies"})",
          {"lights[0].ies", "broken.ies: line 3: 'file' is not a number"}},
         {R"({"type": "goniometric", "position": [0, 1, 0], "ies": ""})", {"lights[0].ies", "not a file name"}},
         {R"({"type": "goniometric", "position": [0, 1, 0], "ies": 3})", {"lights[0].ies", "expected a string"}},
-        {R"({"type": "goniometric", "position": [0, 1, 0], "ies": "ies/road.ies", "tilt_deg": 10})", {"lights[0].tilt_deg", "TILT=NONE"}},
-        {R"({"type": "goniometric", "position": [0, 1, 0], "ies": "ies/tilted.ies", "tilt_deg": 400})", {"lights[0].tilt_deg", "out of range"}},
+        {R"({"type": "goniometric", "position": [0, 1, 0], "ies": "ies/road.ies", "tilt_deg": 10})",
+         {"lights[0].tilt_deg", "TILT=NONE"}},
+        {R"({"type": "goniometric", "position": [0, 1, 0], "ies": "ies/tilted.ies", "tilt_deg": 400})",
+         {"lights[0].tilt_deg", "out of range"}},
         {R"({"type": "goniometric", "position": [0, 1, 0], "ies": "ies/road.ies", "interpolation": "cubic"})",
          {"lights[0].interpolation", "\"cubic\" is not known"}},
         {R"({"type": "goniometric", "position": [0, 1, 0], "interpolation": "nearest", "table": {"theta_deg": [0, 90], "phi_deg": [0], "values": [[1, 0]], "interpolation": "nearest"}})",
@@ -98,7 +103,8 @@ TEST_CASE("bad goniometric fields are errors naming the file, the field and the 
          {"lights[0].table.system", "\"D\" is not a photometric system"}},
         {R"({"type": "goniometric", "position": [0, 1, 0], "table": {"theta_deg": [-100, 90], "phi_deg": [0, 90], "values": [[1, 0], [1, 0]], "system": "B"}})",
          {"lights[0].table.theta_deg[0]", "out of range", "[-90, 90]"}},
-        {R"({"type": "goniometric", "position": [0, 1, 0], "ies": "ies/road.ies", "ies_path": "x"})", {"lights[0].ies_path", "unknown field"}},
+        {R"({"type": "goniometric", "position": [0, 1, 0], "ies": "ies/road.ies", "ies_path": "x"})",
+         {"lights[0].ies_path", "unknown field"}},
     };
     for (const Case& c : cases) {
         INFO(c.light);
@@ -116,7 +122,8 @@ TEST_CASE("area lights: rectangle, disk and polygon with sides and estimators", 
         {"type": "area", "shape": "disk", "center": [0, 2, 0], "normal": [0, -2, 0], "radius": 0.25, "two_sided": true,
          "estimator": "solid-angle", "specular_estimator": "uniform", "samples": 32, "radiance": [2, 2, 2]},
         {"type": "area", "shape": "polygon", "vertices": [[0, 2, 0], [0, 2, 1], [1, 2, 1], [1.5, 2, 0.5], [1, 2, 0]]}
-    ]})", (dir / "scene.json").string());
+    ]})",
+                                   (dir / "scene.json").string());
     REQUIRE(scene.lights.size() == 3);
     const auto& rect = std::get<AreaLight>(scene.lights[0].source);
     CHECK(rect.shape == AreaShape::Rectangle);
@@ -147,22 +154,37 @@ TEST_CASE("bad area fields are errors naming the field and the value", "[scene][
         std::vector<std::string> expected;
     };
     const Case cases[] = {
-        {R"({"type": "area", "shape": "triangle", "center": [0, 0, 0]})", {"lights[0].shape", "\"triangle\"", "\"disk\" or \"polygon\""}},
+        {R"({"type": "area", "shape": "triangle", "center": [0, 0, 0]})",
+         {"lights[0].shape", "\"triangle\"", "\"disk\" or \"polygon\""}},
         {R"({"type": "area", "shape": "disk", "center": [0, 0, 0], "radius": 1})", {"lights[0].normal", "missing"}},
-        {R"({"type": "area", "shape": "disk", "center": [0, 0, 0], "normal": [0, 0, 0]})", {"lights[0].normal", "no direction"}},
-        {R"({"type": "area", "shape": "disk", "center": [0, 0, 0], "normal": [0, 1, 0], "radius": 0})", {"lights[0].radius", "out of range"}},
-        {R"({"type": "area", "shape": "disk", "center": [0, 0, 0], "normal": [0, 1, 0], "u": [1, 0, 0]})", {"lights[0].u", "unknown field", "radius"}},
-        {R"({"type": "area", "shape": "rectangle", "center": [0, 0, 0], "radius": 2})", {"lights[0].radius", "unknown field"}},
-        {R"({"type": "area", "shape": "rectangle", "center": [0, 0, 0], "u": [1, 0, 0], "v": [2, 0, 0]})", {"lights[0].v", "spans no area"}},
-        {R"({"type": "area", "shape": "polygon", "vertices": [[0, 0, 0], [1, 0, 0]]})", {"lights[0].vertices", "at least 3 points"}},
-        {R"({"type": "area", "shape": "polygon", "vertices": [[0, 0, 0], [1, 0, 0], [2, 0, 0]]})", {"lights[0].vertices", "span no area"}},
-        {R"({"type": "area", "shape": "polygon", "vertices": [[0, 0, 0], [1, 0, 0], [1, 1, 0.5], [0, 1, 0]]})", {"lights[0].vertices[", "off the plane"}},
-        {R"({"type": "area", "shape": "polygon", "vertices": [[0, 0, 0], [2, 0, 0], [1, 0.2, 0], [2, 2, 0], [0, 2, 0]]})", {"lights[0].vertices[2]", "non-convex"}},
-        {R"({"type": "area", "shape": "polygon", "vertices": [[0, 0, 0], [1, 0, 0], [1, 0, 0], [0, 1, 0]]})", {"lights[0].vertices[1]", "repeats the next vertex"}},
-        {R"({"type": "area", "shape": "polygon", "vertices": [[0, 0, 0], [1, 0, "a"], [0, 1, 0]]})", {"lights[0].vertices[1]", "3 finite numbers"}},
-        {R"({"type": "area", "shape": "polygon", "center": [0, 0, 0], "vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0]]})", {"lights[0].center", "unknown field", "vertices"}},
-        {R"({"type": "area", "center": [0, 0, 0], "estimator": "monte-carlo"})", {"lights[0].estimator", "\"monte-carlo\"", "\"closed-form\""}},
-        {R"({"type": "area", "center": [0, 0, 0], "specular_estimator": "closed-form"})", {"lights[0].specular_estimator", "no closed form"}},
+        {R"({"type": "area", "shape": "disk", "center": [0, 0, 0], "normal": [0, 0, 0]})",
+         {"lights[0].normal", "no direction"}},
+        {R"({"type": "area", "shape": "disk", "center": [0, 0, 0], "normal": [0, 1, 0], "radius": 0})",
+         {"lights[0].radius", "out of range"}},
+        {R"({"type": "area", "shape": "disk", "center": [0, 0, 0], "normal": [0, 1, 0], "u": [1, 0, 0]})",
+         {"lights[0].u", "unknown field", "radius"}},
+        {R"({"type": "area", "shape": "rectangle", "center": [0, 0, 0], "radius": 2})",
+         {"lights[0].radius", "unknown field"}},
+        {R"({"type": "area", "shape": "rectangle", "center": [0, 0, 0], "u": [1, 0, 0], "v": [2, 0, 0]})",
+         {"lights[0].v", "spans no area"}},
+        {R"({"type": "area", "shape": "polygon", "vertices": [[0, 0, 0], [1, 0, 0]]})",
+         {"lights[0].vertices", "at least 3 points"}},
+        {R"({"type": "area", "shape": "polygon", "vertices": [[0, 0, 0], [1, 0, 0], [2, 0, 0]]})",
+         {"lights[0].vertices", "span no area"}},
+        {R"({"type": "area", "shape": "polygon", "vertices": [[0, 0, 0], [1, 0, 0], [1, 1, 0.5], [0, 1, 0]]})",
+         {"lights[0].vertices[", "off the plane"}},
+        {R"({"type": "area", "shape": "polygon", "vertices": [[0, 0, 0], [2, 0, 0], [1, 0.2, 0], [2, 2, 0], [0, 2, 0]]})",
+         {"lights[0].vertices[2]", "non-convex"}},
+        {R"({"type": "area", "shape": "polygon", "vertices": [[0, 0, 0], [1, 0, 0], [1, 0, 0], [0, 1, 0]]})",
+         {"lights[0].vertices[1]", "repeats the next vertex"}},
+        {R"({"type": "area", "shape": "polygon", "vertices": [[0, 0, 0], [1, 0, "a"], [0, 1, 0]]})",
+         {"lights[0].vertices[1]", "3 finite numbers"}},
+        {R"({"type": "area", "shape": "polygon", "center": [0, 0, 0], "vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0]]})",
+         {"lights[0].center", "unknown field", "vertices"}},
+        {R"({"type": "area", "center": [0, 0, 0], "estimator": "monte-carlo"})",
+         {"lights[0].estimator", "\"monte-carlo\"", "\"closed-form\""}},
+        {R"({"type": "area", "center": [0, 0, 0], "specular_estimator": "closed-form"})",
+         {"lights[0].specular_estimator", "no closed form"}},
         {R"({"type": "area", "center": [0, 0, 0], "samples": 0})", {"lights[0].samples", "from 1 to 65536"}},
         {R"({"type": "area", "center": [0, 0, 0], "two_sided": "yes"})", {"lights[0].two_sided", "true or false"}},
     };
@@ -184,7 +206,8 @@ TEST_CASE("goniometric and area lights survive a save and reload", "[scene][roun
         {"type": "goniometric", "position": [0, 5, 0], "table": {"theta_deg": [-90, 90], "phi_deg": [-90, 90], "values": [[1, 2], [3, 4]], "system": "A"}},
         {"type": "area", "shape": "polygon", "vertices": [[0, 2, 0], [0, 2, 1], [1, 2, 1]], "two_sided": true, "estimator": "uniform"},
         {"type": "area", "shape": "disk", "center": [1, 2, 3], "normal": [0, 0, 1], "radius": 0.5, "specular_estimator": "solid-angle"}
-    ]})", path);
+    ]})",
+                                      path);
     const Scene copy = parseScene(sceneToJson(original), path);
     REQUIRE(copy.lights.size() == 4);
     const auto& g0 = std::get<GoniometricLight>(original.lights[0].source);

@@ -14,7 +14,7 @@ TEST_CASE("the polar section shows the phi half-plane on the right and phi + 180
     GoniometricTable t;  // I = 100 + θ in the half-plane φ = 0…180, 10 elsewhere (a made-up asymmetry)
     t.thetaDeg = {0, 90, 180};
     t.phiDeg = {0, 90, 180, 270, 360};
-    t.values = {100, 190, 280,  100, 190, 280,  100, 190, 280,  10, 10, 10,  100, 190, 280};
+    t.values = {100, 190, 280, 100, 190, 280, 100, 190, 280, 10, 10, 10, 100, 190, 280};
     const PolarSection s = polarSection(t, 90, 360);
     REQUIRE(s.points.size() == 361);
     CHECK(s.points.front().angleDeg == -180);
@@ -52,7 +52,8 @@ TEST_CASE("the light frame maps to the world: x to phi_zero, y to axis x phi_zer
     GoniometricLight g;
     g.axis = {0, -1, 0};
     g.phiZero = {0, 0, 1};
-    const Vec3 z = lightFrameToWorld(g, {0, 0, 1}), x = lightFrameToWorld(g, {1, 0, 0}), y = lightFrameToWorld(g, {0, 1, 0});
+    const Vec3 z = lightFrameToWorld(g, {0, 0, 1}), x = lightFrameToWorld(g, {1, 0, 0}),
+               y = lightFrameToWorld(g, {0, 1, 0});
     CHECK(z == g.axis);
     CHECK(x == g.phiZero);
     CHECK(y == glm::cross(g.axis, g.phiZero));

@@ -5,7 +5,8 @@
 
 using namespace lightlab;
 
-TEST_CASE("colord's CIE 1931 file: identifier CMF and 95 fields SPEC_360 ... SPEC_830 and three sets x̄ ȳ z̄", "[cgats]") {
+TEST_CASE("colord's CIE 1931 file: identifier CMF and 95 fields SPEC_360 ... SPEC_830 and three sets x̄ ȳ z̄",
+          "[cgats]") {
     const CgatsFile f = loadCgats(test::colord().dir().string() + "/cmf/CIE1931-2deg-XYZ.cmf");
     CHECK(f.identifier == "CMF");
     REQUIRE(f.fields.size() == 95);
@@ -23,7 +24,8 @@ TEST_CASE("colord's CIE 1931 file: identifier CMF and 95 fields SPEC_360 ... SPE
     CHECK(sets[0].spectrum.lastNm() == 830);
 }
 
-TEST_CASE("colord's CIE-A file names its 1 nm fields in thousandths of a nm (SPEC_300000) and reads as 300-830 nm", "[cgats]") {
+TEST_CASE("colord's CIE-A file names its 1 nm fields in thousandths of a nm (SPEC_300000) and reads as 300-830 nm",
+          "[cgats]") {
     const CgatsFile f = loadCgats(test::colord().dir().string() + "/illuminant/CIE-A.sp");
     CHECK(f.identifier == "SPECT");
     CHECK(f.fields.front() == "SPEC_300000");
@@ -36,7 +38,8 @@ TEST_CASE("colord's CIE-A file names its 1 nm fields in thousandths of a nm (SPE
     CHECK(a.at(560) == Approx(1.0).margin(1e-12));  // CIE A is 100 at 560 nm; colord scales it to 1
 }
 
-TEST_CASE("colord's test-colour samples: SAMPLE_ID then 95 reflectances with blank lines between the blocks", "[cgats]") {
+TEST_CASE("colord's test-colour samples: SAMPLE_ID then 95 reflectances with blank lines between the blocks",
+          "[cgats]") {
     const CgatsFile f = loadCgats(test::colord().dir().string() + "/ref/CIE-TCS.sp");
     CHECK(f.fields.size() == 96);
     CHECK(f.fields.front() == "SAMPLE_ID");
@@ -68,7 +71,9 @@ TEST_CASE("every colord illuminant the library names reads as an emission spectr
     }
 }
 
-TEST_CASE("CGATS details the reader accepts: comments and CRLF and quoted strings with spaces and keywords after the format", "[cgats]") {
+TEST_CASE(
+    "CGATS details the reader accepts: comments and CRLF and quoted strings with spaces and keywords after the format",
+    "[cgats]") {
     const std::string text =
         "SPECT\r\n# a comment line\r\nDESCRIPTOR\t\"my lamp, measured\"  # trailing comment\r\nNUMBER_OF_FIELDS 3\r\n"
         "BEGIN_DATA_FORMAT\r\nSAMPLE_ID SPEC_380 SPEC_780\r\nEND_DATA_FORMAT\r\nNUMBER_OF_SETS 1\r\n"
@@ -80,10 +85,11 @@ TEST_CASE("CGATS details the reader accepts: comments and CRLF and quoted string
     CHECK(sets[0].name == "lamp one");
     CHECK(sets[0].spectrum.at(580) == Approx(1.0));
     // ArgyllCMS writes other identifiers and quotes its keyword values.
-    const CgatsFile argyll = parseCgats("CTI3\nSPECTRAL_START_NM \"380.000000\"\nSPECTRAL_END_NM \"780.000000\"\n"
-                                        "SPECTRAL_BANDS \"2\"\nBEGIN_DATA_FORMAT\nSAMPLE_ID SPEC_380 SPEC_780\nEND_DATA_FORMAT\n"
-                                        "BEGIN_DATA\n1 0.25 0.75\nEND_DATA\n",
-                                        "argyll.ti3");
+    const CgatsFile argyll = parseCgats(
+        "CTI3\nSPECTRAL_START_NM \"380.000000\"\nSPECTRAL_END_NM \"780.000000\"\n"
+        "SPECTRAL_BANDS \"2\"\nBEGIN_DATA_FORMAT\nSAMPLE_ID SPEC_380 SPEC_780\nEND_DATA_FORMAT\n"
+        "BEGIN_DATA\n1 0.25 0.75\nEND_DATA\n",
+        "argyll.ti3");
     CHECK(argyll.identifier == "CTI3");
     CHECK(spectraFromCgats(argyll, SpectrumUse::Reflectance)[0].spectrum.at(480) == Approx(0.375));
 }

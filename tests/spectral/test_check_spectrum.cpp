@@ -1,7 +1,7 @@
 // `lightlab check SPECTRUM`: the real program on illuminant names, files and bad input.
+#include <sys/wait.h>
 #include <array>
 #include <cstdio>
-#include <sys/wait.h>
 
 #include "spectral_test_helpers.hpp"
 
@@ -59,14 +59,17 @@ TEST_CASE("lightlab check reads a .sp file and blackbody:T", "[cli][spectral]") 
     CHECK(b.output.find("Ra 100.0") != std::string::npos);
 }
 
-TEST_CASE("lightlab check rejects a bad spectrum with exit 1 naming the file and line and field and value", "[cli][spectral]") {
+TEST_CASE("lightlab check rejects a bad spectrum with exit 1 naming the file and line and field and value",
+          "[cli][spectral]") {
     lightlab::test::ScratchDir dir("check");
     const auto path = dir / "bad.sp";
-    lightlab::test::writeFile(path, "SPECT\nBEGIN_DATA_FORMAT\nSPEC_380 SPEC_580 SPEC_780\nEND_DATA_FORMAT\nBEGIN_DATA\n1 -3 1\nEND_DATA\n");
+    lightlab::test::writeFile(
+        path, "SPECT\nBEGIN_DATA_FORMAT\nSPEC_380 SPEC_580 SPEC_780\nEND_DATA_FORMAT\nBEGIN_DATA\n1 -3 1\nEND_DATA\n");
     const Run r = run("check \"" + path.string() + "\"");
     INFO(r.output);
     CHECK(r.status == 1);
-    CHECK(r.output.find(path.string() + ": line 6, SPEC_580: spectral power -3 at 580 nm is negative") != std::string::npos);
+    CHECK(r.output.find(path.string() + ": line 6, SPEC_580: spectral power -3 at 580 nm is negative") !=
+          std::string::npos);
     const Run t = run("check blackbody:hot");
     CHECK(t.status == 1);
     CHECK(t.output.find("'hot' is not a temperature") != std::string::npos);
@@ -76,6 +79,7 @@ TEST_CASE("lightlab check says when the colord data are missing", "[cli][spectra
     const Run r = run("check D65", "LIGHTLAB_COLORD_DIR=/nonexistent-colord ");
     INFO(r.output);
     CHECK(r.status == 1);
-    CHECK(r.output.find("/nonexistent-colord: LIGHTLAB_COLORD_DIR: the colord data folder does not exist") != std::string::npos);
+    CHECK(r.output.find("/nonexistent-colord: LIGHTLAB_COLORD_DIR: the colord data folder does not exist") !=
+          std::string::npos);
 }
 #endif

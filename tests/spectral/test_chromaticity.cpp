@@ -10,7 +10,8 @@ Chromaticity xyOf(const std::string& name, BandWidth band) {
 }
 }  // namespace
 
-TEST_CASE("A and D65 and E at 5 nm: CIE 15:2004's x y within 2e-5 - D50 (3-digit data in colord) within 1e-4", "[colorimetry][published]") {
+TEST_CASE("A and D65 and E at 5 nm: CIE 15:2004's x y within 2e-5 - D50 (3-digit data in colord) within 1e-4",
+          "[colorimetry][published]") {
     // CIE 15:2004 (and ISO 11664-2): A (0.44757, 0.40745), D65 (0.31271, 0.32902),
     // D50 (0.34567, 0.35850); E is (1/3, 1/3) by definition. CIE tabulates at 5 nm. colord's D50
     // file holds three significant digits only (0.245 for CIE's 24.488 at 380 nm): a wider margin.
@@ -28,7 +29,8 @@ TEST_CASE("A and D65 and E at 5 nm: CIE 15:2004's x y within 2e-5 - D50 (3-digit
     }
 }
 
-TEST_CASE("A and D65 at the 1 nm reference (CMF interpolated linearly): within 6e-5 of CIE's values", "[colorimetry][published]") {
+TEST_CASE("A and D65 at the 1 nm reference (CMF interpolated linearly): within 6e-5 of CIE's values",
+          "[colorimetry][published]") {
     const Chromaticity a = xyOf("A", BandWidth::Nm1), d65 = xyOf("D65", BandWidth::Nm1);
     CHECK(a.x == Approx(0.44757).margin(6e-5));
     CHECK(a.y == Approx(0.40745).margin(6e-5));
@@ -42,7 +44,8 @@ TEST_CASE("F2 F7 F11 at 5 nm: CIE 15:2004's x y within 3e-4 (their mercury lines
         const char* name;
         double x, y;
     };
-    for (const Published p : {Published{"F2", 0.37208, 0.37529}, Published{"F7", 0.31292, 0.32933}, Published{"F11", 0.38052, 0.37713}}) {
+    for (const Published p :
+         {Published{"F2", 0.37208, 0.37529}, Published{"F7", 0.31292, 0.32933}, Published{"F11", 0.38052, 0.37713}}) {
         INFO(p.name);
         const Chromaticity c = xyOf(p.name, BandWidth::Nm5);
         CHECK(c.x == Approx(p.x).margin(3e-4));
@@ -57,10 +60,12 @@ TEST_CASE("every band width gives A's chromaticity within 1e-3 and only 1 5 10 2
         CHECK(c.y == Approx(0.40745).margin(1e-3));
     }
     CHECK(bandWidthFromNm(10, "band_nm") == BandWidth::Nm10);
-    CHECK(test::errorOf([] { bandWidthFromNm(3, "band_nm"); }).find("band_nm: 3 nm is not a band width") != std::string::npos);
+    CHECK(test::errorOf([] { bandWidthFromNm(3, "band_nm"); }).find("band_nm: 3 nm is not a band width") !=
+          std::string::npos);
 }
 
-TEST_CASE("normalisation: a light has Y = 100 and so has the perfect white under it - a grey of 0.5 has Y = 50", "[colorimetry]") {
+TEST_CASE("normalisation: a light has Y = 100 and so has the perfect white under it - a grey of 0.5 has Y = 50",
+          "[colorimetry]") {
     const SampledObserver o(test::colord().cmf(), BandWidth::Nm1);
     const Spectrum f11 = test::colord().illuminant("F11");
     CHECK(lightXyz(f11.scaled(37), o).Y == Approx(100));
@@ -72,14 +77,16 @@ TEST_CASE("normalisation: a light has Y = 100 and so has the perfect white under
     CHECK_THROWS_AS(lightXyz(Spectrum({380, 780}, {0, 0}), o), std::invalid_argument);
 }
 
-TEST_CASE("the sRGB matrix made from the IEC 61966-2-1 primaries matches the standard's printed matrix to 5e-4", "[colorimetry][published]") {
+TEST_CASE("the sRGB matrix made from the IEC 61966-2-1 primaries matches the standard's printed matrix to 5e-4",
+          "[colorimetry][published]") {
     // IEC 61966-2-1:1999, equation (F.8) / section 5.2: the XYZ -> linear RGB matrix, four decimals.
     const double printed[3][3] = {{3.2406, -1.5372, -0.4986}, {-0.9689, 1.8758, 0.0415}, {0.0557, -0.2040, 1.0570}};
     const Mat3 m = xyzToLinearSrgbMatrix();
     for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) CHECK(m.m[i][j] == Approx(printed[i][j]).margin(5e-4));
     // D65 itself is white: R = G = B = 1 within 1e-3 (its x, y differ from sRGB's 0.3127, 0.3290 by 1e-5).
-    const LinearRgb rgb = linearSrgbFromXyz(lightXyz(test::colord().illuminant("D65"), SampledObserver(test::colord().cmf(), BandWidth::Nm5)));
+    const LinearRgb rgb = linearSrgbFromXyz(
+        lightXyz(test::colord().illuminant("D65"), SampledObserver(test::colord().cmf(), BandWidth::Nm5)));
     CHECK(rgb.r == Approx(1).margin(1e-3));
     CHECK(rgb.g == Approx(1).margin(1e-3));
     CHECK(rgb.b == Approx(1).margin(1e-3));

@@ -23,12 +23,14 @@ TEST_CASE("LIGHTLAB_COLORD_DIR chooses the data folder - a missing one says so a
     }
 }
 
-TEST_CASE("a copy of colord's folder elsewhere is read through LIGHTLAB_COLORD_DIR and a broken table there is named", "[colord]") {
+TEST_CASE("a copy of colord's folder elsewhere is read through LIGHTLAB_COLORD_DIR and a broken table there is named",
+          "[colord]") {
     test::ScratchDir dir("colord-copy");
     std::filesystem::copy(test::colord().dir(), dir, std::filesystem::copy_options::recursive);
     const test::ScopedEnv env("LIGHTLAB_COLORD_DIR", dir.string());
     CHECK(ColordData::open().testColourSamples().size() == 14);
-    test::writeFile(dir / "illuminant/CIE-F2.sp", "SPECT\nBEGIN_DATA_FORMAT\nSPEC_380 SPEC_780\nEND_DATA_FORMAT\nBEGIN_DATA\n1 -1\nEND_DATA\n");
+    test::writeFile(dir / "illuminant/CIE-F2.sp",
+                    "SPECT\nBEGIN_DATA_FORMAT\nSPEC_380 SPEC_780\nEND_DATA_FORMAT\nBEGIN_DATA\n1 -1\nEND_DATA\n");
     const std::string m = test::errorOf([] { ColordData::open().illuminant("F2"); });
     CHECK(m.find("CIE-F2.sp: line 6, SPEC_780: spectral power -1 at 780 nm is negative") != std::string::npos);
 }
@@ -37,7 +39,9 @@ TEST_CASE("unknown illuminant and sample names are errors listing the known ones
     const std::string m = test::errorOf([] { test::colord().illuminant("D66"); });
     CHECK(m.find("'D66' is not a known CIE illuminant") != std::string::npos);
     CHECK(m.find("A, D50, D65, E, F1") != std::string::npos);
-    CHECK(test::errorOf([] { test::colord().testColourSample("TCS15"); }).find("'TCS15' is not a CIE 13.3 test-colour sample") != std::string::npos);
+    CHECK(test::errorOf([] {
+              test::colord().testColourSample("TCS15");
+          }).find("'TCS15' is not a CIE 13.3 test-colour sample") != std::string::npos);
     CHECK(test::errorOf([] { test::colord().illuminant("d65"); }).empty());  // names are case-insensitive
     CHECK(&test::colord().testColourSample("tcs9") == &test::colord().testColourSample("TCS09"));
     CHECK(isCieIlluminantName("f11"));

@@ -35,7 +35,8 @@ TEST_CASE("the reference: a blackbody below 5000 K and CIE daylight above - A an
     CHECK(bb.ra == Approx(100).margin(1e-6));
 }
 
-TEST_CASE("CIE daylight from S0 S1 S2 at 6504 K reproduces the D65 table within 1 % from 380 to 780 nm", "[cri][published]") {
+TEST_CASE("CIE daylight from S0 S1 S2 at 6504 K reproduces the D65 table within 1 % from 380 to 780 nm",
+          "[cri][published]") {
     const Spectrum d = daylightSpectrum(6504, test::colord().daylight());
     const Spectrum d65 = test::colord().illuminant("D65");
     const double scale = d65.at(560) / d.at(560);

@@ -39,7 +39,8 @@ void check(const std::vector<std::uint8_t>& bytes, const std::string& what) {
 
 }  // namespace
 
-TEST_CASE("fuzz_spectrum: colord's tables and every spectrum corpus and regression input keep the property", "[fuzz][cgats]") {
+TEST_CASE("fuzz_spectrum: colord's tables and every spectrum corpus and regression input keep the property",
+          "[fuzz][cgats]") {
     const fs::path source = LIGHTLAB_SOURCE_DIR;
     const fs::path colord = lightlab::test::colord().dir();
     const auto files = filesIn({colord / "cmf", colord / "illuminant", colord / "ref", source / "fuzz/corpus/spectrum",

@@ -15,7 +15,7 @@ TEST_CASE("a spectrum is linear between its samples and keeps its end values out
     CHECK(s.at(500) == 3);
     CHECK(s.at(650) == Approx(0.75));
     CHECK(s.at(700) == 0);
-    CHECK(s.at(300) == 1);   // held, docs/spectral.md#spectrum
+    CHECK(s.at(300) == 1);  // held, docs/spectral.md#spectrum
     CHECK(s.at(800) == 0);
     CHECK(s.at(std::nan("")) == 1);  // never NaN
     CHECK_FALSE(s.coversVisibleRange());
@@ -23,7 +23,8 @@ TEST_CASE("a spectrum is linear between its samples and keeps its end values out
     CHECK(s.scaled(2).at(450) == Approx(4));
 }
 
-TEST_CASE("a spectrum refuses fewer than two samples and non-increasing or non-finite wavelengths and values", "[spectrum]") {
+TEST_CASE("a spectrum refuses fewer than two samples and non-increasing or non-finite wavelengths and values",
+          "[spectrum]") {
     CHECK_THROWS_AS(Spectrum({500}, {1}), std::invalid_argument);
     CHECK_THROWS_AS(Spectrum({500, 500}, {1, 1}), std::invalid_argument);
     CHECK_THROWS_AS(Spectrum({500, 400}, {1, 1}), std::invalid_argument);
@@ -41,7 +42,8 @@ TEST_CASE("Planck's law: Wien's displacement law and the ratio of two wavelength
     CHECK(planckRelative(560, T) == Approx(1.0));
     // Planck by hand at 400 nm, 3000 K: (560/400)^5 (e^{c2/(560e-9·3000)} - 1) / (e^{c2/(400e-9·3000)} - 1).
     const double c2 = 1.438776877e-2;
-    const double expected = std::pow(560.0 / 400.0, 5) * std::expm1(c2 / (560e-9 * 3000)) / std::expm1(c2 / (400e-9 * 3000));
+    const double expected =
+        std::pow(560.0 / 400.0, 5) * std::expm1(c2 / (560e-9 * 3000)) / std::expm1(c2 / (400e-9 * 3000));
     CHECK(planckRelative(400, 3000) == Approx(expected).epsilon(1e-12));
     const Spectrum bb = blackbodySpectrum(3000);
     CHECK(bb.firstNm() == 360);

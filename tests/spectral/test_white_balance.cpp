@@ -9,9 +9,12 @@ namespace {
 const Xyz kD65{95.047, 100.0, 108.883}, kD50{96.422, 100.0, 82.521};
 }  // namespace
 
-TEST_CASE("Bradford and von Kries from D65 to D50: Lindbloom's published matrices to 1e-7", "[white-balance][published]") {
-    const double bradford[3][3] = {{1.0478112, 0.0228866, -0.0501270}, {0.0295424, 0.9904844, -0.0170491}, {-0.0092345, 0.0150436, 0.7521316}};
-    const double vonKries[3][3] = {{1.0160803, 0.0552297, -0.0521326}, {0.0060666, 0.9955661, -0.0012235}, {0.0, 0.0, 0.7578869}};
+TEST_CASE("Bradford and von Kries from D65 to D50: Lindbloom's published matrices to 1e-7",
+          "[white-balance][published]") {
+    const double bradford[3][3] = {
+        {1.0478112, 0.0228866, -0.0501270}, {0.0295424, 0.9904844, -0.0170491}, {-0.0092345, 0.0150436, 0.7521316}};
+    const double vonKries[3][3] = {
+        {1.0160803, 0.0552297, -0.0521326}, {0.0060666, 0.9955661, -0.0012235}, {0.0, 0.0, 0.7578869}};
     const Mat3 b = chromaticAdaptation(kD65, kD50, WhiteBalance::Bradford);
     const Mat3 v = chromaticAdaptation(kD65, kD50, WhiteBalance::VonKries);
     for (int i = 0; i < 3; ++i)

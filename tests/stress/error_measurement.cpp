@@ -189,7 +189,8 @@ Sample drawSample(std::mt19937_64& rng, Scene& scene) {
     Sample s;
     s.x = floatValued(Vec3(uniform(rng, -2, 2), uniform(rng, -2, 2), uniform(rng, -2, 2)));
     s.n = randomDirection(rng);
-    if (uniform(rng, 0, 1) < 0.2f) s.n = floatValued(Vec3(s.n * double(std::exp(uniform(rng, -8, 8)))));  // unnormalised
+    if (uniform(rng, 0, 1) < 0.2f)
+        s.n = floatValued(Vec3(s.n * double(std::exp(uniform(rng, -8, 8)))));  // unnormalised
     scene.model = uniform(rng, 0, 1) < 0.5f ? LightingModel::Phong : LightingModel::BlinnPhong;
     scene.ambient = randomColor(rng, 0.2f);
     s.material.diffuse = randomColor(rng, 1);
@@ -274,7 +275,8 @@ std::string describeSample(const Scene& scene, const Sample& s) {
     } else if (const auto* p = std::get_if<PointLight>(&kind)) {
         out << "point at ";
         v(p->position);
-        out << " attenuation [" << p->attenuation.constant << ", " << p->attenuation.linear << ", " << p->attenuation.quadratic << "]";
+        out << " attenuation [" << p->attenuation.constant << ", " << p->attenuation.linear << ", "
+            << p->attenuation.quadratic << "]";
     } else if (const auto* sp = std::get_if<SpotLight>(&kind)) {
         out << "spot at ";
         v(sp->position);
@@ -295,7 +297,8 @@ std::string describeSample(const Scene& scene, const Sample& s) {
 template <class Real> bool resultIsFinite(const ShadeResultT<Real>& r) {
     if (!isFinite(r.total) || !isFinite(r.ambient)) return false;
     for (const auto& t : r.lights)
-        if (!isFinite(t.diffuse) || !isFinite(t.specular) || !isFinite(t.delivered) || !std::isfinite(t.spot)) return false;
+        if (!isFinite(t.diffuse) || !isFinite(t.specular) || !isFinite(t.delivered) || !std::isfinite(t.spot))
+            return false;
     return true;
 }
 
@@ -323,8 +326,10 @@ void measureExplained(const Scene& scene, const Sample& s, ErrorTable& table) {
     if (boundary != Boundary::None) {
         ++table.boundarySamples[int(boundary)];
         for (int c = 0; c < 3; ++c) {
-            table.floatAtBoundary[int(Term::Diffuse)].add(f.lights[0].diffuse[c], t.diffuse[c], diffuseScale[c], ulpOfFloat, describe);
-            table.floatAtBoundary[int(Term::Specular)].add(f.lights[0].specular[c], t.specular[c], specularScale[c], ulpOfFloat, describe);
+            table.floatAtBoundary[int(Term::Diffuse)].add(f.lights[0].diffuse[c], t.diffuse[c], diffuseScale[c],
+                                                          ulpOfFloat, describe);
+            table.floatAtBoundary[int(Term::Specular)].add(f.lights[0].specular[c], t.specular[c], specularScale[c],
+                                                           ulpOfFloat, describe);
             table.floatAtBoundary[int(Term::Total)].add(f.total[c], d.total[c], totalScale[c], ulpOfFloat, describe);
         }
         if (isSpot) table.floatAtBoundary[int(Term::Spot)].add(f.lights[0].spot, t.spot, 1, ulpOfFloat, describe);
@@ -362,14 +367,15 @@ void measureFastBatch(std::mt19937_64& rng, ErrorTable& table) {
     const LightingModel model = scene.model;
     for (int i = 0; i < kPixels; ++i) {
         Scene scratch;
-        Sample s = drawSample(rng, scratch);  // its point, normal and material; the light stays the batch's
+        Sample s = drawSample(rng, scratch);     // its point, normal and material; the light stays the batch's
         s.n = floatValued(glm::normalize(s.n));  // the hit buffer holds unit normals
-        if (uniform(rng, 0, 1) < 0.5f) {      // aim the normal at the specular peak for the camera
+        if (uniform(rng, 0, 1) < 0.5f) {         // aim the normal at the specular peak for the camera
             const Vec3 l = tryNormalize(lightPositionOrDirection(light) - s.x).value_or(Vec3(0, 0, 1));
             const Vec3 lDir = isAtInfinity(light) ? glm::normalize(lightPositionOrDirection(light)) : l;
             const Vec3 e = glm::normalize(scene.camera.position - s.x);
             const Vec3 h = normalizeOr(lDir + e, s.n);
-            s.n = floatValued(glm::normalize(perturbed(rng, h, double(uniform(rng, 0, 1)) * peakWidth(s.material.shininess))));
+            s.n = floatValued(
+                glm::normalize(perturbed(rng, h, double(uniform(rng, 0, 1)) * peakWidth(s.material.shininess))));
         }
         s.e = eyeDirection<double>(scene.camera, s.x);
         samples[std::size_t(i)] = s;
@@ -382,7 +388,9 @@ void measureFastBatch(std::mt19937_64& rng, ErrorTable& table) {
     if (const auto* sp = std::get_if<SpotLight>(&light.source)) largest = sp->exponent;
     for (const lightlab::Term t : {lightlab::Term::Diffuse, lightlab::Term::Specular, lightlab::Term::Total}) {
         const RenderedImage image = renderImage(scene, hits, t, ShadingImpl::Fast);
-        const Term ours = t == lightlab::Term::Diffuse ? Term::Diffuse : t == lightlab::Term::Specular ? Term::Specular : Term::Total;
+        const Term ours = t == lightlab::Term::Diffuse    ? Term::Diffuse
+                          : t == lightlab::Term::Specular ? Term::Specular
+                                                          : Term::Total;
         for (int i = 0; i < kPixels; ++i) {
             const Sample& s = samples[std::size_t(i)];
             const ShadeResult d = shadeExplained(scene, SurfacePointT<double>{s.x, s.n, s.material});
@@ -394,11 +402,14 @@ void measureFastBatch(std::mt19937_64& rng, ErrorTable& table) {
             const int range = int(rangeOf(std::max(largest, s.material.shininess)));
             for (int c = 0; c < 3; ++c) {
                 const double f = d.lights[0].delivered[c];
-                const double scale = t == lightlab::Term::Diffuse    ? f * s.material.diffuse[c]
-                                     : t == lightlab::Term::Specular ? f * s.material.specular[c]
-                                                                     : d.ambient[c] + f * (s.material.diffuse[c] + s.material.specular[c]);
-                if (boundary != Boundary::None) table.fastAtBoundary[int(ours)].add(got[c], want[c], scale, ulpOfFloat, describe);
-                else table.fastVsDouble[int(ours)][range].add(got[c], want[c], scale, ulpOfFloat, describe);
+                const double scale = t == lightlab::Term::Diffuse ? f * s.material.diffuse[c]
+                                     : t == lightlab::Term::Specular
+                                         ? f * s.material.specular[c]
+                                         : d.ambient[c] + f * (s.material.diffuse[c] + s.material.specular[c]);
+                if (boundary != Boundary::None)
+                    table.fastAtBoundary[int(ours)].add(got[c], want[c], scale, ulpOfFloat, describe);
+                else
+                    table.fastVsDouble[int(ours)][range].add(got[c], want[c], scale, ulpOfFloat, describe);
             }
         }
     }
@@ -428,7 +439,8 @@ void measureEdgeCases(ErrorTable& table) {
                     d.intensity = {1, 1, 1};
                     scene.lights.assign(1, Light{"edge", d, true});
                     for (double eg : grazing) {
-                        s.e = floatValued(Vec3(glm::normalize(Vec3(-1, 0.0, 0) + eg * nUnit)));  // near the mirror direction
+                        s.e = floatValued(
+                            Vec3(glm::normalize(Vec3(-1, 0.0, 0) + eg * nUnit)));  // near the mirror direction
                         measureExplained(scene, s, table);
                         s.e = floatValued(Vec3(-d.direction + Vec3(0, 1e-7, 0)));  // l nearly opposite e
                         measureExplained(scene, s, table);
@@ -464,22 +476,25 @@ ErrorTable measureErrors(const MeasureConfig& config) {
     constexpr std::uint64_t kBlock = 4096;
     const std::uint64_t blocks = (config.samples + kBlock - 1) / kBlock;
     std::mutex mutex;
-    parallelFor(std::size_t(blocks), 1, [&](std::size_t b0, std::size_t b1) {
-        for (std::size_t b = b0; b < b1; ++b) {
-            ErrorTable part;
-            // One generator per block, seeded by its index: the same samples for any thread count.
-            std::mt19937_64 rng(config.seed * 0x9E3779B97F4A7C15ull + b);
-            Scene scene;
-            const std::uint64_t n = std::min<std::uint64_t>(kBlock, config.samples - b * kBlock);
-            for (std::uint64_t i = 0; i < n; ++i) {
-                const Sample s = drawSample(rng, scene);
-                measureExplained(scene, s, part);
+    parallelFor(
+        std::size_t(blocks), 1,
+        [&](std::size_t b0, std::size_t b1) {
+            for (std::size_t b = b0; b < b1; ++b) {
+                ErrorTable part;
+                // One generator per block, seeded by its index: the same samples for any thread count.
+                std::mt19937_64 rng(config.seed * 0x9E3779B97F4A7C15ull + b);
+                Scene scene;
+                const std::uint64_t n = std::min<std::uint64_t>(kBlock, config.samples - b * kBlock);
+                for (std::uint64_t i = 0; i < n; ++i) {
+                    const Sample s = drawSample(rng, scene);
+                    measureExplained(scene, s, part);
+                }
+                if (table.haveFast) measureFastBatch(rng, part);  // 256 pixels per 4096 samples
+                std::lock_guard lock(mutex);
+                mergeInto(table, part);
             }
-            if (table.haveFast) measureFastBatch(rng, part);  // 256 pixels per 4096 samples
-            std::lock_guard lock(mutex);
-            mergeInto(table, part);
-        }
-    }, config.threads);
+        },
+        config.threads);
     ErrorTable edges;
     measureEdgeCases(edges);
     mergeInto(table, edges);
@@ -500,12 +515,13 @@ std::string ulps(double v) { return v < 10 ? fmt("%.2g", v) : fmt("%.3g", v); }
 
 std::string toMarkdown(const ErrorTable& t, const MeasureConfig& config) {
     std::ostringstream out;
-    out << "Measured by `lightlab_error_table --samples " << config.samples << " --seed " << config.seed << "`: "
-        << t.samples << " samples (random plus edge cases) in " << fmt("%.0f", t.seconds) << " s; "
+    out << "Measured by `lightlab_error_table --samples " << config.samples << " --seed " << config.seed
+        << "`: " << t.samples << " samples (random plus edge cases) in " << fmt("%.0f", t.seconds) << " s; "
         << t.nonFiniteResults << " results with NaN or Inf.\n\n";
-    auto section = [&](const char* title, const ErrorStats (&cells)[kTerms][kExponentRanges], bool withSpot) {
+    auto section = [&](const char* title, const ErrorStats(&cells)[kTerms][kExponentRanges], bool withSpot) {
         out << "**" << title << "**\n\n"
-            << "| term | exponents | values | max abs error | max ULP | ULP p99.9 | max ULP, cosines ≥ 1/16 | max error in ULPs of the scale |\n"
+            << "| term | exponents | values | max abs error | max ULP | ULP p99.9 | max ULP, cosines ≥ 1/16 | max "
+               "error in ULPs of the scale |\n"
             << "|---|---|---:|---:|---:|---:|---:|---:|\n";
         for (int term = 0; term < kTerms; ++term) {
             if (!withSpot && Term(term) == Term::Spot) continue;
@@ -527,17 +543,22 @@ std::string toMarkdown(const ErrorTable& t, const MeasureConfig& config) {
            "term itself)\n\n| boundary | samples |\n|---|---:|\n";
     for (int b = 1; b < kBoundaries; ++b) {
         std::string name = boundaryName(Boundary(b));  // its |x| bars would end the Markdown cell
-        for (std::size_t at = name.find('|'); at != std::string::npos; at = name.find('|', at + 2)) name.replace(at, 1, "\\|");
+        for (std::size_t at = name.find('|'); at != std::string::npos; at = name.find('|', at + 2))
+            name.replace(at, 1, "\\|");
         out << "| " << name << " | " << t.boundarySamples[b] << " |\n";
     }
-    out << "\n| term | float explained: max abs error | max ULP of the scale |" << (t.haveFast ? " fast: max abs error | max ULP of the scale |" : "")
-        << "\n|---|---:|---:|" << (t.haveFast ? "---:|---:|" : "") << "\n";
+    out << "\n| term | float explained: max abs error | max ULP of the scale |"
+        << (t.haveFast ? " fast: max abs error | max ULP of the scale |" : "") << "\n|---|---:|---:|"
+        << (t.haveFast ? "---:|---:|" : "") << "\n";
     for (int term = 0; term < kTerms; ++term) {
         out << "| " << termName(Term(term)) << " | " << sci(t.floatAtBoundary[term].maxAbs) << " | "
             << ulps(t.floatAtBoundary[term].maxScaleUlp) << " |";
         if (t.haveFast) {
-            if (Term(term) == Term::Spot) out << " – | – |";
-            else out << " " << sci(t.fastAtBoundary[term].maxAbs) << " | " << ulps(t.fastAtBoundary[term].maxScaleUlp) << " |";
+            if (Term(term) == Term::Spot)
+                out << " – | – |";
+            else
+                out << " " << sci(t.fastAtBoundary[term].maxAbs) << " | " << ulps(t.fastAtBoundary[term].maxScaleUlp)
+                    << " |";
         }
         out << "\n";
     }

@@ -32,17 +32,18 @@ inline constexpr double kVisibleValue = 1.0 / 1024;
 /// the term's scale -- what the term would be with its cosine 1 (diffuse: f ∘ r_d; specular: f ∘ r_s;
 /// spot: 1; total: ambient + Σ f ∘ (r_d + r_s)), at least kVisibleValue (docs/numerics.md).
 struct ErrorStats {
-    std::uint64_t values = 0;        ///< compared values (colour channels count separately)
-    double maxAbs = 0;               ///< largest |got − reference|
-    double maxUlp = 0;               ///< largest error in ULPs of the value, over values ≥ kVisibleValue
-    double maxUlpWell = 0;           ///< the same over values that are also ≥ scale / 16 (cosine ≥ 1/16, angle ≤ 86°)
-    double maxScaleUlp = 0;          ///< largest |got − reference| / ulp(max(scale, kVisibleValue)), over all values
+    std::uint64_t values = 0;  ///< compared values (colour channels count separately)
+    double maxAbs = 0;         ///< largest |got − reference|
+    double maxUlp = 0;         ///< largest error in ULPs of the value, over values ≥ kVisibleValue
+    double maxUlpWell = 0;     ///< the same over values that are also ≥ scale / 16 (cosine ≥ 1/16, angle ≤ 86°)
+    double maxScaleUlp = 0;    ///< largest |got − reference| / ulp(max(scale, kVisibleValue)), over all values
     std::array<std::uint64_t, 48> ulpHistogram{};  ///< values ≥ kVisibleValue; bucket 0: < 1 ULP, k: [2^(k−1), 2^k)
-    std::string worstUlp;            ///< the inputs with the largest maxUlp
-    std::string worstScale;          ///< the inputs with the largest maxScaleUlp
+    std::string worstUlp;                          ///< the inputs with the largest maxUlp
+    std::string worstScale;                        ///< the inputs with the largest maxScaleUlp
 
     /// `ulp`: the spacing function of the compared type (ulpOfFloat / ulpOfDouble).
-    void add(double got, double reference, double scale, double (*ulp)(double), const std::function<std::string()>& describe);
+    void add(double got, double reference, double scale, double (*ulp)(double),
+             const std::function<std::string()>& describe);
     void merge(const ErrorStats&);
     /// An upper bound of the q-quantile of the ULP errors of visible values (from the histogram).
     double ulpQuantile(double q) const;
@@ -63,19 +64,19 @@ struct ErrorTable {
     std::uint64_t boundarySamples[kBoundaries] = {};
     ErrorStats floatVsDouble[kTerms][kExponentRanges];
     ErrorStats doubleVsLongDouble[kTerms][kExponentRanges];
-    ErrorStats floatAtBoundary[kTerms];       ///< float vs double on the decision-boundary samples
+    ErrorStats floatAtBoundary[kTerms];  ///< float vs double on the decision-boundary samples
     bool haveFast = false;
     ErrorStats fastVsDouble[kTerms][kExponentRanges];  ///< Spot is not available from the fast path
     ErrorStats fastAtBoundary[kTerms];
-    std::uint64_t nonFiniteResults = 0;       ///< NaN or Inf anywhere in a result (must be 0)
+    std::uint64_t nonFiniteResults = 0;  ///< NaN or Inf anywhere in a result (must be 0)
     double seconds = 0;
 };
 
 struct MeasureConfig {
     std::uint64_t samples = 1'000'000;
     std::uint64_t seed = 20240601;
-    bool fastPath = true;   ///< also measure the fast path when it is built
-    unsigned threads = 0;   ///< 0: all cores
+    bool fastPath = true;  ///< also measure the fast path when it is built
+    unsigned threads = 0;  ///< 0: all cores
 };
 
 /// Run the measurement: random samples (docs/numerics.md gives the distribution) plus the edge cases.

@@ -24,13 +24,19 @@ int main(int argc, char** argv) {
             }
             return argv[++i];
         };
-        if (a == "--samples") config.samples = std::stoull(value());
-        else if (a == "--seed") config.seed = std::stoull(value());
-        else if (a == "--threads") config.threads = unsigned(std::stoul(value()));
-        else if (a == "--no-fast") config.fastPath = false;
-        else if (a == "--markdown") markdownFile = value();
+        if (a == "--samples")
+            config.samples = std::stoull(value());
+        else if (a == "--seed")
+            config.seed = std::stoull(value());
+        else if (a == "--threads")
+            config.threads = unsigned(std::stoul(value()));
+        else if (a == "--no-fast")
+            config.fastPath = false;
+        else if (a == "--markdown")
+            markdownFile = value();
         else {
-            std::cerr << "usage: lightlab_error_table [--samples N] [--seed S] [--threads T] [--no-fast] [--markdown FILE]\n";
+            std::cerr
+                << "usage: lightlab_error_table [--samples N] [--seed S] [--threads T] [--no-fast] [--markdown FILE]\n";
             return 2;
         }
     }
@@ -40,13 +46,14 @@ int main(int argc, char** argv) {
     std::cout << markdown;
     if (!markdownFile.empty()) std::ofstream(markdownFile) << markdown;
     // The worst inputs of each cell, for whoever wants to look at them.
-    auto worst = [](const char* path, const stress::ErrorStats (&cells)[stress::kTerms][stress::kExponentRanges]) {
+    auto worst = [](const char* path, const stress::ErrorStats(&cells)[stress::kTerms][stress::kExponentRanges]) {
         for (int t = 0; t < stress::kTerms; ++t)
             for (int r = 0; r < stress::kExponentRanges; ++r) {
                 const stress::ErrorStats& s = cells[t][r];
                 if (s.values == 0) continue;
-                std::cerr << path << " " << stress::termName(stress::Term(t)) << " (" << stress::exponentRangeName(stress::ExponentRange(r))
-                          << "):\n  worst ULP: " << s.worstUlp << "\n  worst ULP of the scale: " << s.worstScale << "\n";
+                std::cerr << path << " " << stress::termName(stress::Term(t)) << " ("
+                          << stress::exponentRangeName(stress::ExponentRange(r)) << "):\n  worst ULP: " << s.worstUlp
+                          << "\n  worst ULP of the scale: " << s.worstScale << "\n";
             }
     };
     worst("float", table.floatVsDouble);

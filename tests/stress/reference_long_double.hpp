@@ -13,7 +13,9 @@ namespace stress {
 
 using LD = long double;
 
-struct VL { LD x = 0, y = 0, z = 0; };
+struct VL {
+    LD x = 0, y = 0, z = 0;
+};
 inline VL vl(const lightlab::Vec3& v) { return {LD(v.x), LD(v.y), LD(v.z)}; }
 inline VL add(VL a, VL b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
 inline VL sub(VL a, VL b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
@@ -21,14 +23,16 @@ inline VL scale(VL a, LD s) { return {a.x * s, a.y * s, a.z * s}; }
 inline LD dotL(VL a, VL b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 inline VL unitL(VL a) { return scale(a, 1 / std::sqrt(dotL(a, a))); }
 
-struct ColorL { LD c[3] = {0, 0, 0}; };
+struct ColorL {
+    LD c[3] = {0, 0, 0};
+};
 inline ColorL cl(const lightlab::Color& c) { return {{LD(c.r), LD(c.g), LD(c.b)}}; }
 
 /// One light's terms and the total, as the lecture writes them.
 struct ReferenceTerms {
     ColorL diffuse, specular, total;
-    LD spot = 1;        ///< cos^n α inside the cone, 0 outside (1 for lights that are not spots)
-    LD nDotL = 0;       ///< for classifying decision boundaries
+    LD spot = 1;                    ///< cos^n α inside the cone, 0 outside (1 for lights that are not spots)
+    LD nDotL = 0;                   ///< for classifying decision boundaries
     LD cosAlpha = 1;                ///< spot only: cosine between the axis and −l
     LD cosAlphaMinusCosCutoff = 1;  ///< spot only: how far inside the cone (in cos α), negative outside
     LD specularCosine = 1;          ///< r·e (Phong) or n·h (Blinn-Phong)
@@ -67,12 +71,16 @@ inline ReferenceTerms referenceShade(const lightlab::Scene& scene, const lightla
         l = scale(toLight, 1 / dist);
         f = attenuate(s->attenuation, dist);
         const LD cosAlpha = dotL(unitL(vl(s->axis)), scale(l, -1));
-        const LD cosCutoff = s->cutoffDeg >= 180 ? LD(-1) : std::cos(LD(s->cutoffDeg) * 3.14159265358979323846264338327950288L / 180);
+        const LD cosCutoff =
+            s->cutoffDeg >= 180 ? LD(-1) : std::cos(LD(s->cutoffDeg) * 3.14159265358979323846264338327950288L / 180);
         out.cosAlpha = cosAlpha;
         out.cosAlphaMinusCosCutoff = cosAlpha - cosCutoff;
-        if (cosAlpha < cosCutoff) out.spot = 0;
-        else if (s->exponent == 0) out.spot = 1;
-        else out.spot = cosAlpha > 0 ? std::pow(cosAlpha, LD(s->exponent)) : LD(0);
+        if (cosAlpha < cosCutoff)
+            out.spot = 0;
+        else if (s->exponent == 0)
+            out.spot = 1;
+        else
+            out.spot = cosAlpha > 0 ? std::pow(cosAlpha, LD(s->exponent)) : LD(0);
         f *= out.spot;
         intensity = cl(s->intensity);
     } else {
@@ -89,8 +97,10 @@ inline ReferenceTerms referenceShade(const lightlab::Scene& scene, const lightla
         out.specularCosine = dotL(n, unitL(add(l, e)));
     }
     if (nl > 0 && scene.model != LightingModel::Lambert) {
-        if (m.shininess == 0) specular = 1;
-        else specular = out.specularCosine > 0 ? std::pow(out.specularCosine, LD(m.shininess)) : LD(0);
+        if (m.shininess == 0)
+            specular = 1;
+        else
+            specular = out.specularCosine > 0 ? std::pow(out.specularCosine, LD(m.shininess)) : LD(0);
     }
     const LD lambert = nl > 0 ? nl : LD(0);
     for (int c = 0; c < 3; ++c) {

@@ -65,9 +65,11 @@ template <class Real> std::string firstNonFinite(const ShadeResultT<Real>& r) {
         if (!vec(t.l) || !vec(t.r) || !vec(t.h)) return at + "l, r or h";
         // distance is ∞ for a directional light by definition (incident.hpp): the only allowed ∞.
         if (std::isnan(t.distance)) return at + "distance";
-        for (Real v : {t.nDotL, t.rDotE, t.nDotH, t.lambert, t.specularBase, t.specularFactor, t.attenuation, t.spot, t.cosAlpha})
+        for (Real v : {t.nDotL, t.rDotE, t.nDotH, t.lambert, t.specularBase, t.specularFactor, t.attenuation, t.spot,
+                       t.cosAlpha})
             if (!std::isfinite(v)) return at + "a scalar term";
-        if (!isFinite(t.delivered) || !isFinite(t.diffuse) || !isFinite(t.specular)) return at + "delivered, diffuse or specular";
+        if (!isFinite(t.delivered) || !isFinite(t.diffuse) || !isFinite(t.specular))
+            return at + "delivered, diffuse or specular";
     }
     return "";
 }

@@ -27,10 +27,10 @@ struct Bound {
 // {max error in ULPs of the scale, ULP p99.9} as docs/numerics.md gives them (10^7 samples, seed
 // 20240601), times the margin.
 constexpr Bound kFloatExplained[kTerms][kExponentRanges] = {
-    {{2 * 207, 2 * 128}, {2 * 327, 2 * 128}, {2 * 3420, 2 * 2048}},      // diffuse
-    {{2 * 502, 2 * 128}, {2 * 4080, 2 * 1024}, {2 * 84200, 2 * 8192}},   // specular
-    {{2 * 10.8, 2 * 32}, {2 * 50.4, 2 * 256}, {2 * 533, 2 * 2048}},      // spot
-    {{2 * 369, 2 * 32}, {2 * 2330, 2 * 128}, {2 * 84200, 2 * 2048}},     // total
+    {{2 * 207, 2 * 128}, {2 * 327, 2 * 128}, {2 * 3420, 2 * 2048}},     // diffuse
+    {{2 * 502, 2 * 128}, {2 * 4080, 2 * 1024}, {2 * 84200, 2 * 8192}},  // specular
+    {{2 * 10.8, 2 * 32}, {2 * 50.4, 2 * 256}, {2 * 533, 2 * 2048}},     // spot
+    {{2 * 369, 2 * 32}, {2 * 2330, 2 * 128}, {2 * 84200, 2 * 2048}},    // total
 };
 // The double reference against the independent long double evaluation, in ULPs of double.
 constexpr Bound kDoubleReference[kTerms][kExponentRanges] = {
@@ -63,8 +63,9 @@ void requireWithin(const ErrorStats (&cells)[kTerms][kExponentRanges], const Bou
         if (!withSpot && Term(t) == Term::Spot) continue;
         for (int r = 0; r < kExponentRanges; ++r) {
             const ErrorStats& s = cells[t][r];
-            INFO(path << " " << termName(Term(t)) << ", exponents " << exponentRangeName(ExponentRange(r)) << ": " << s.values
-                      << " values; worst in ULPs of the scale: " << s.worstScale << "; worst ULP: " << s.worstUlp);
+            INFO(path << " " << termName(Term(t)) << ", exponents " << exponentRangeName(ExponentRange(r)) << ": "
+                      << s.values << " values; worst in ULPs of the scale: " << s.worstScale
+                      << "; worst ULP: " << s.worstUlp);
             CHECK(s.values > 0);
             CHECK(s.maxScaleUlp <= bounds[t][r].scaleUlp);
             if (quantiles) CHECK(s.ulpQuantile(0.999) <= bounds[t][r].ulpP999);

@@ -30,8 +30,8 @@ std::string inputErrorField(const std::string& json) {
 }
 }  // namespace
 
-TEMPLATE_TEST_CASE("a light exactly on the shaded point (d = 0) delivers nothing and says why", "[stress][edge][d0]", float,
-                   double) {
+TEMPLATE_TEST_CASE("a light exactly on the shaded point (d = 0) delivers nothing and says why", "[stress][edge][d0]",
+                   float, double) {
     using Real = TestType;
     const Material m = material();
     for (const Light& light : {point({0, 0, 0}, {1, 1, 1}, {0, 0, 1}), spot({0, 0, 0}, {0, 0, -1}, 30, 2)}) {
@@ -51,7 +51,8 @@ TEMPLATE_TEST_CASE("a light exactly on the shaded point (d = 0) delivers nothing
     CHECK(r.lights[0].l == Vec3T<Real>(0, 0, 1));
 }
 
-TEMPLATE_TEST_CASE("a light very far away: finite distance, no NaN from the attenuation", "[stress][edge][far]", float, double) {
+TEMPLATE_TEST_CASE("a light very far away: finite distance, no NaN from the attenuation", "[stress][edge][far]", float,
+                   double) {
     using Real = TestType;
     // Beyond sqrt(max) the squared length overflows: 1.8e19 in float, 1.3e154 in double.
     const double far = std::is_same_v<Real, float> ? 1e20 : 1e200;
@@ -63,13 +64,14 @@ TEMPLATE_TEST_CASE("a light very far away: finite distance, no NaN from the atte
     CHECK(r.lights[0].attenuation == 1);  // [1, 0, 0]: 0 · ∞ must not make it NaN
     CHECK(r.lights[0].diffuse.r == Approx(0.7 * std::sqrt(0.5)).epsilon(1e-5));
     const Scene attenuated = sceneWith({point({far, 0, far}, {1, 1, 1}, {1, 0, 1})});
-    const auto ra = shadeExplainedWithEye(attenuated, SurfacePointT<Real>{{0, 0, 0}, {0, 0, 1}, m}, Vec3T<Real>(0, 0, 1));
+    const auto ra =
+        shadeExplainedWithEye(attenuated, SurfacePointT<Real>{{0, 0, 0}, {0, 0, 1}, m}, Vec3T<Real>(0, 0, 1));
     CHECK(firstNonFinite(ra) == "");
     CHECK(ra.lights[0].attenuation <= Real(1e-30));  // 1 / (1 + d²): 0 or a tiny number, never NaN
 }
 
-TEMPLATE_TEST_CASE("the spot's cone edge is resolved in float and double, even for a 0.01° cone", "[stress][edge][spot]",
-                   float, double) {
+TEMPLATE_TEST_CASE("the spot's cone edge is resolved in float and double, even for a 0.01° cone",
+                   "[stress][edge][spot]", float, double) {
     using Real = TestType;
     const Material m = material({1, 1, 1}, {0, 0, 0}, 1);
     // 1e-6 rad either side of Θ: float's directions carry about 6e-8 rad of rounding, so the side is
@@ -78,11 +80,12 @@ TEMPLATE_TEST_CASE("the spot's cone edge is resolved in float and double, even f
     for (double cutoffDeg : {0.01, 0.5, 1.0, 30.0, 89.99, 90.0, 135.0, 179.9}) {
         const double theta = cutoffDeg * std::numbers::pi / 180;
         for (double delta : {-1e-6, 1e-6}) {
-            const Scene scene = sceneWith({spot({0, 0, 0}, {0, 0, -1}, cutoffDeg, 2)}, LightingModel::Lambert, {0, 0, 0});
+            const Scene scene =
+                sceneWith({spot({0, 0, 0}, {0, 0, -1}, cutoffDeg, 2)}, LightingModel::Lambert, {0, 0, 0});
             const Vec3 x = pointAtConeAngle(theta + delta);
             const Vec3 n = -glm::normalize(x);  // facing the light
-            const auto r = shadeExplainedWithEye(scene, SurfacePointT<Real>{glm::vec<3, Real>(x), glm::vec<3, Real>(n), m},
-                                                 Vec3T<Real>(n));
+            const auto r = shadeExplainedWithEye(
+                scene, SurfacePointT<Real>{glm::vec<3, Real>(x), glm::vec<3, Real>(n), m}, Vec3T<Real>(n));
             INFO("cutoff " << cutoffDeg << "°, " << (delta < 0 ? "inside" : "outside") << " by 1e-6 rad");
             CHECK(firstNonFinite(r) == "");
             if (delta < 0) {
@@ -103,10 +106,12 @@ TEMPLATE_TEST_CASE("cutoff 0° (code only: files reject it), 90° and 180°", "[
     using Real = TestType;
     const Material m = material({1, 1, 1}, {0, 0, 0}, 1);
     auto spotAt = [&](double cutoffDeg, double exponent, double alpha) {
-        const Scene scene = sceneWith({spot({0, 0, 0}, {0, 0, -1}, cutoffDeg, exponent)}, LightingModel::Lambert, {0, 0, 0});
+        const Scene scene =
+            sceneWith({spot({0, 0, 0}, {0, 0, -1}, cutoffDeg, exponent)}, LightingModel::Lambert, {0, 0, 0});
         const Vec3 x = pointAtConeAngle(alpha);
         return shadeExplainedWithEye(scene, SurfacePointT<Real>{glm::vec<3, Real>(x), glm::vec<3, Real>(-x), m},
-                                     Vec3T<Real>(-x)).lights[0];
+                                     Vec3T<Real>(-x))
+            .lights[0];
     };
     // 0°: only the axis itself is lit (a set of measure zero: effectively off).
     CHECK(spotAt(0, 0, 0).spot == 1);
@@ -129,7 +134,8 @@ TEMPLATE_TEST_CASE("cutoff 0° (code only: files reject it), 90° and 180°", "[
     CHECK(inputErrorField(pre + "1e-9}]}") == "(accepted)");
 }
 
-TEMPLATE_TEST_CASE("exponents 0, 1e-6, 1, 1e4, 1e6 for p, q and the spot's n", "[stress][edge][exponent]", float, double) {
+TEMPLATE_TEST_CASE("exponents 0, 1e-6, 1, 1e4, 1e6 for p, q and the spot's n", "[stress][edge][exponent]", float,
+                   double) {
     using Real = TestType;
     const Vec3T<Real> n(0, 0, 1);
     const Vec3 l = glm::normalize(Vec3(1, 0, 1));
@@ -137,7 +143,9 @@ TEMPLATE_TEST_CASE("exponents 0, 1e-6, 1, 1e4, 1e6 for p, q and the spot's n", "
     auto specularFactorAt = [&](LightingModel model, double p, const Vec3& e) {
         const Scene scene = sceneWith({directional(l)}, model);
         return shadeExplainedWithEye(scene, SurfacePointT<Real>{{0, 0, 0}, n, material({1, 1, 1}, {1, 1, 1}, p)},
-                                     Vec3T<Real>(e)).lights[0].specularFactor;
+                                     Vec3T<Real>(e))
+            .lights[0]
+            .specularFactor;
     };
     const Vec3 awayFromMirror = glm::normalize(Vec3(1, 0, -0.2));  // r·e < 0
     for (LightingModel model : {LightingModel::Phong, LightingModel::BlinnPhong}) {
@@ -180,7 +188,8 @@ TEMPLATE_TEST_CASE("large exponents stay accurate near the peak: powers from cho
             // Inputs rounded to Real, then the reference in long double from the same rounded inputs.
             const Vec3T<Real> lr(l), er(e), nr(n);
             const Scene scene = sceneWith({directional(Vec3(lr))}, LightingModel::Phong);
-            const auto got = shadeExplainedWithEye(scene, SurfacePointT<Real>{{0, 0, 0}, nr, material({1, 1, 1}, {1, 1, 1}, p)}, er);
+            const auto got =
+                shadeExplainedWithEye(scene, SurfacePointT<Real>{{0, 0, 0}, nr, material({1, 1, 1}, {1, 1, 1}, p)}, er);
             using LD = long double;
             const LD lx = LD(lr.x), ly = LD(lr.y), lz = LD(lr.z), ll = std::sqrt(lx * lx + ly * ly + lz * lz);
             const LD ex = LD(er.x), ey = LD(er.y), ez = LD(er.z), el = std::sqrt(ex * ex + ey * ey + ez * ez);
@@ -198,7 +207,8 @@ TEMPLATE_TEST_CASE("large exponents stay accurate near the peak: powers from cho
     for (double exponent : {1e4, 1e6}) {
         for (int k = 0; k < 40; ++k) {
             const double alpha = 2 * u(rng) / std::sqrt(exponent);
-            const Vec3 x = 5.0 * Vec3(std::sin(alpha) * std::cos(7.0 * k), std::sin(alpha) * std::sin(7.0 * k), -std::cos(alpha));
+            const Vec3 x =
+                5.0 * Vec3(std::sin(alpha) * std::cos(7.0 * k), std::sin(alpha) * std::sin(7.0 * k), -std::cos(alpha));
             const Vec3T<Real> xr(x);
             const Scene scene = sceneWith({spot({0, 0, 0}, {0, 0, -1}, 10, exponent)}, LightingModel::Lambert);
             const auto got = shadeExplainedWithEye(scene, SurfacePointT<Real>{xr, -xr, material()}, Vec3T<Real>(-xr));
@@ -216,10 +226,12 @@ TEMPLATE_TEST_CASE("attenuation kc = kl = kq = 0 and negative coefficients (code
                    "[stress][edge][attenuation]", float, double) {
     using Real = TestType;
     // The limit of 1 / (kc + kl d + kq d²) as the denominator goes to 0 is +∞; core caps at 1e30.
-    for (const Attenuation& a : {Attenuation{0, 0, 0}, Attenuation{-1, 0, 0}, Attenuation{0, -1, 0}, Attenuation{0, 0, 1}}) {
+    for (const Attenuation& a :
+         {Attenuation{0, 0, 0}, Attenuation{-1, 0, 0}, Attenuation{0, -1, 0}, Attenuation{0, 0, 1}}) {
         CHECK(attenuationFactor<Real>(a, Real(0)) == Approx(1e30).epsilon(1e-7));
         const Scene scene = sceneWith({point({0, 0, 1}, {1, 1, 1}, a)});
-        const auto r = shadeExplainedWithEye(scene, SurfacePointT<Real>{{0, 0, 0}, {0, 0, 1}, material()}, Vec3T<Real>(0, 0, 1));
+        const auto r =
+            shadeExplainedWithEye(scene, SurfacePointT<Real>{{0, 0, 0}, {0, 0, 1}, material()}, Vec3T<Real>(0, 0, 1));
         CHECK(firstNonFinite(r) == "");
     }
     CHECK(attenuationFactor<Real>(Attenuation{0, 0, 1}, Real(1e-20)) == Approx(1e30).epsilon(1e-7));  // 1/d² capped
@@ -232,8 +244,8 @@ TEMPLATE_TEST_CASE("attenuation kc = kl = kq = 0 and negative coefficients (code
           "lights[0].attenuation");
 }
 
-TEMPLATE_TEST_CASE("intensities 0 and 1e30; overflow saturates instead of becoming ∞ or NaN", "[stress][edge][intensity]",
-                   float, double) {
+TEMPLATE_TEST_CASE("intensities 0 and 1e30; overflow saturates instead of becoming ∞ or NaN",
+                   "[stress][edge][intensity]", float, double) {
     using Real = TestType;
     const Material red = material({1, 0, 0}, {0.5, 0.5, 0.5}, 32);
     // 0: the light says why it adds nothing; the total is the ambient term.
@@ -250,20 +262,26 @@ TEMPLATE_TEST_CASE("intensities 0 and 1e30; overflow saturates instead of becomi
     CHECK(r1.total.g == Approx(0.5e30).epsilon(1e-6));
     // 1e30 with 1/d² at d = 1e-10 (kc = 0): 1e50 exceeds float; it saturates at 3.4e38, and the green
     // channel (r_d = 0) stays 0 instead of ∞ · 0 = NaN.
-    const Scene blinding = sceneWith({point({0, 0, 1e-10}, {1e30, 1e30, 1e30}, {0, 0, 1})}, LightingModel::BlinnPhong, {0, 0, 0});
-    const auto r2 = shadeExplainedWithEye(blinding, SurfacePointT<Real>{{0, 0, 0}, {0, 0, 1}, red}, Vec3T<Real>(0, 0, 1));
+    const Scene blinding =
+        sceneWith({point({0, 0, 1e-10}, {1e30, 1e30, 1e30}, {0, 0, 1})}, LightingModel::BlinnPhong, {0, 0, 0});
+    const auto r2 =
+        shadeExplainedWithEye(blinding, SurfacePointT<Real>{{0, 0, 0}, {0, 0, 1}, red}, Vec3T<Real>(0, 0, 1));
     CHECK(firstNonFinite(r2) == "");
     CHECK(r2.lights[0].diffuse.g == 0);
-    if constexpr (std::is_same_v<Real, float>) CHECK(r2.lights[0].diffuse.r == std::numeric_limits<float>::max());
-    else CHECK(r2.lights[0].diffuse.r == Approx(1e50).epsilon(1e-9));
+    if constexpr (std::is_same_v<Real, float>)
+        CHECK(r2.lights[0].diffuse.r == std::numeric_limits<float>::max());
+    else
+        CHECK(r2.lights[0].diffuse.r == Approx(1e50).epsilon(1e-9));
     // Values beyond any file (code only): 1e300 is ∞ as a float, and still nothing is NaN.
-    const Scene beyond = sceneWith({directional({0, 0, 1}, {1e300, 0, 1e300})}, LightingModel::Phong, {1e300, 1e300, 0});
-    const auto r3 = shadeExplainedWithEye(beyond, SurfacePointT<Real>{{0, 0, 0}, {0, 0, 1}, material({1e300, 0, 0}, {1, 1, 1}, 1)},
-                                          Vec3T<Real>(0, 0, 1));
+    const Scene beyond =
+        sceneWith({directional({0, 0, 1}, {1e300, 0, 1e300})}, LightingModel::Phong, {1e300, 1e300, 0});
+    const auto r3 = shadeExplainedWithEye(
+        beyond, SurfacePointT<Real>{{0, 0, 0}, {0, 0, 1}, material({1e300, 0, 0}, {1, 1, 1}, 1)}, Vec3T<Real>(0, 0, 1));
     CHECK(firstNonFinite(r3) == "");
     CHECK(r3.displayed == ColorT<Real>(1, 0, 1));
     // Scene files: colour channels up to 1e30.
-    CHECK(inputErrorField(R"({"lights": [{"type": "point", "position": [0, 0, 1], "intensity": [1e30, 0, 0]}]})") == "(accepted)");
+    CHECK(inputErrorField(R"({"lights": [{"type": "point", "position": [0, 0, 1], "intensity": [1e30, 0, 0]}]})") ==
+          "(accepted)");
     CHECK(inputErrorField(R"({"lights": [{"type": "point", "position": [0, 0, 1], "intensity": [1.5e30, 0, 0]}]})") ==
           "lights[0].intensity");
     CHECK(inputErrorField(R"({"ambient": [0, 2e30, 0]})") == "ambient");

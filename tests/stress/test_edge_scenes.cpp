@@ -34,7 +34,7 @@ void requireFiniteRender(const Scene& scene, int width, int height) {
     for (const PixelHit& px : hits.pixels) {
         if (!px.hit()) continue;
         const auto r = shadeExplained(scene, SurfacePointT<float>{glm::vec3(px.position), glm::vec3(px.normal),
-                                                                   scene.objects[std::size_t(px.object)].material});
+                                                                  scene.objects[std::size_t(px.object)].material});
         REQUIRE(firstNonFinite(r) == "");
     }
 }
@@ -69,7 +69,8 @@ TEST_CASE("10,000 lights: superposition holds and float's sum stays within its b
     const Vec3 x(0, 0, 1), n(0, 0, 1), e(0, 0, 1);
     const Material& m = scene.objects[0].material;
     const ShadeResult all = shadeExplainedWithEye(scene, SurfacePointT<double>{x, n, m}, e);
-    const ShadeResultF allF = shadeExplainedWithEye(scene, SurfacePointT<float>{glm::vec3(x), glm::vec3(n), m}, glm::vec3(e));
+    const ShadeResultF allF =
+        shadeExplainedWithEye(scene, SurfacePointT<float>{glm::vec3(x), glm::vec3(n), m}, glm::vec3(e));
     REQUIRE(firstNonFinite(all) == "");
     REQUIRE(firstNonFinite(allF) == "");
     // Superposition (E1: I = Σ_j I_j): the sum of the lights' terms, summed here in long double.
@@ -104,7 +105,8 @@ TEST_CASE("a camera inside a sphere sees the inner wall, lit by lights inside", 
     for (const PixelHit& px : hits.pixels) {
         // The normal faces the camera (the inner wall), so n·e > 0 everywhere.
         CHECK(glm::dot(px.normal, scene.camera.position - px.position) > 0);
-        const ShadeResult r = shadeExplained(scene, SurfacePointT<double>{px.position, px.normal, scene.objects[0].material});
+        const ShadeResult r =
+            shadeExplained(scene, SurfacePointT<double>{px.position, px.normal, scene.objects[0].material});
         REQUIRE(firstNonFinite(r) == "");
         if (maxChannel(r.lights[0].diffuse) > 0) ++litByInside;
         // The light outside the sphere is behind the wall as seen from inside: no light through the wall.
@@ -139,14 +141,16 @@ TEST_CASE("coordinates and colours at the limits a scene file accepts", "[stress
     CHECK(field(R"({"lights": [{"type": "point", "position": [1.0001e15, 0, 0]}]})") == "lights[0].position");
     CHECK(field(R"({"camera": {"position": [0, 0, -2e15]}})") == "camera.position");
     CHECK(field(R"({"objects": [{"shape": "box", "size": [1, 1e16, 1]}]})") == "objects[0].size");
-    CHECK(field(R"({"objects": [{"shape": "sphere", "material": {"diffuse": [1e31, 0, 0]}}]})") == "objects[0].material.diffuse");
+    CHECK(field(R"({"objects": [{"shape": "sphere", "material": {"diffuse": [1e31, 0, 0]}}]})") ==
+          "objects[0].material.diffuse");
     // The message names the file, the field and the value, and says what is allowed.
     try {
         parseScene(R"({"lights": [{"type": "directional", "direction": [0, 0, 3e20]}]})", "limits.json");
         FAIL("accepted a component beyond 1e15");
     } catch (const InputError& e) {
-        CHECK(std::string(e.what()) == "limits.json: lights[0].direction: [0, 0, 3e+20] has a component beyond 1e15, "
-                                       "expected components within [-1e15, 1e15]");
+        CHECK(std::string(e.what()) ==
+              "limits.json: lights[0].direction: [0, 0, 3e+20] has a component beyond 1e15, "
+              "expected components within [-1e15, 1e15]");
     }
 }
 

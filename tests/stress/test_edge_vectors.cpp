@@ -34,16 +34,19 @@ template <class Real> std::vector<Real> scales() {
 
 }  // namespace
 
-TEMPLATE_TEST_CASE("a normal of any non-zero length shades like the unit normal", "[stress][edge][normal]", float, double) {
+TEMPLATE_TEST_CASE("a normal of any non-zero length shades like the unit normal", "[stress][edge][normal]", float,
+                   double) {
     using Real = TestType;
     for (LightingModel model : {LightingModel::Phong, LightingModel::BlinnPhong}) {
         const Scene scene = standardScene(model);
         const Material m = material();
         const Vec3T<Real> unitN(0, 0, 1);
-        const auto reference = shadeExplainedWithEye(scene, SurfacePointT<Real>{{0, 0, 0}, unitN, m}, Vec3T<Real>(kEye));
+        const auto reference =
+            shadeExplainedWithEye(scene, SurfacePointT<Real>{{0, 0, 0}, unitN, m}, Vec3T<Real>(kEye));
         for (Real s : scales<Real>()) {
             INFO("model " << toString(model) << ", normal (0, 0, " << s << ")");
-            const auto r = shadeExplainedWithEye(scene, SurfacePointT<Real>{{0, 0, 0}, unitN * s, m}, Vec3T<Real>(kEye));
+            const auto r =
+                shadeExplainedWithEye(scene, SurfacePointT<Real>{{0, 0, 0}, unitN * s, m}, Vec3T<Real>(kEye));
             CHECK(firstNonFinite(r) == "");
             CHECK(r.n == unitN);  // an axis direction normalises exactly, whatever its length
             CHECK(r.total == reference.total);
@@ -57,14 +60,16 @@ TEMPLATE_TEST_CASE("a normal of any non-zero length shades like the unit normal"
                                                  Vec3T<Real>(kEye));
             CHECK(firstNonFinite(r) == "");
             // Subnormal components carry fewer digits: 1e3 · denorm_min has about 10 bits.
-            const double tolerance = s < std::numeric_limits<Real>::min() ? 1e-2 : 8 * std::numeric_limits<Real>::epsilon();
+            const double tolerance =
+                s < std::numeric_limits<Real>::min() ? 1e-2 : 8 * std::numeric_limits<Real>::epsilon();
             CHECK(glm::length(Vec3(r.n) - Vec3(dir)) < tolerance);
             for (int c = 0; c < 3; ++c) CHECK(relativeError(r.total[c], general.total[c]) < 20 * tolerance);
         }
     }
 }
 
-TEMPLATE_TEST_CASE("a normal without direction is refused, not shaded as NaN", "[stress][edge][normal]", float, double) {
+TEMPLATE_TEST_CASE("a normal without direction is refused, not shaded as NaN", "[stress][edge][normal]", float,
+                   double) {
     using Real = TestType;
     const Scene scene = standardScene(LightingModel::Phong);
     const Real nan = std::numeric_limits<Real>::quiet_NaN(), inf = std::numeric_limits<Real>::infinity();
@@ -85,10 +90,11 @@ TEMPLATE_TEST_CASE("tryNormalize: every finite non-zero vector has a unit direct
         const auto u = tryNormalize(Vec3T<Real>(3, -4, 12) * (s / 13));  // components within s
         REQUIRE(u);
         CHECK(std::abs(glm::length(*u) - Real(1)) <= 4 * std::numeric_limits<Real>::epsilon());
-        if (s >= std::numeric_limits<Real>::min()) CHECK(std::abs(u->z - Real(12.0 / 13.0)) <= 4 * std::numeric_limits<Real>::epsilon());
+        if (s >= std::numeric_limits<Real>::min())
+            CHECK(std::abs(u->z - Real(12.0 / 13.0)) <= 4 * std::numeric_limits<Real>::epsilon());
     }
     CHECK_FALSE(tryNormalize(Vec3T<Real>(0, 0, 0)));
-    CHECK_FALSE(tryNormalize(Vec3T<Real>(1, nan, 0)));   // a NaN that std::max would skip
+    CHECK_FALSE(tryNormalize(Vec3T<Real>(1, nan, 0)));  // a NaN that std::max would skip
     CHECK_FALSE(tryNormalize(Vec3T<Real>(0, 0, nan)));
     CHECK_FALSE(tryNormalize(Vec3T<Real>(std::numeric_limits<Real>::infinity(), 0, 0)));
     // scaledLength: glm::length squares and overflows (float: 2e19) or underflows (float: 1e-23).
@@ -99,13 +105,14 @@ TEMPLATE_TEST_CASE("tryNormalize: every finite non-zero vector has a unit direct
     CHECK(glm::length(anyPerpendicular(Vec3T<Real>(0, 0, 0))) == Approx(1.0));
 }
 
-TEMPLATE_TEST_CASE("light direction and eye of any length: directional light, explicit eye", "[stress][edge][direction]",
-                   float, double) {
+TEMPLATE_TEST_CASE("light direction and eye of any length: directional light, explicit eye",
+                   "[stress][edge][direction]", float, double) {
     using Real = TestType;
     const Material m = material();
     const Vec3 towardLight = glm::normalize(Vec3(1, 1, 2));
     const Scene unitScene = sceneWith({directional(towardLight)}, LightingModel::Phong);
-    const auto reference = shadeExplainedWithEye(unitScene, SurfacePointT<Real>{{0, 0, 0}, {0, 0, 1}, m}, Vec3T<Real>(kEye));
+    const auto reference =
+        shadeExplainedWithEye(unitScene, SurfacePointT<Real>{{0, 0, 0}, {0, 0, 1}, m}, Vec3T<Real>(kEye));
     for (double s : {7.0, 1e-20, 1e-30, 1e30, 1e-300, 1e300}) {
         INFO("direction scaled by " << s);
         // A light direction set in code (scene files store it unit) is normalised at the point of use.
@@ -117,14 +124,18 @@ TEMPLATE_TEST_CASE("light direction and eye of any length: directional light, ex
             continue;
         }
         CHECK(firstNonFinite(r) == "");
-        for (int c = 0; c < 3; ++c) CHECK(relativeError(r.total[c], reference.total[c]) < 1e3 * std::numeric_limits<Real>::epsilon());
+        for (int c = 0; c < 3; ++c)
+            CHECK(relativeError(r.total[c], reference.total[c]) < 1e3 * std::numeric_limits<Real>::epsilon());
         // The eye given as a vector of any length.
-        const auto re = shadeExplainedWithEye(unitScene, SurfacePointT<Real>{{0, 0, 0}, {0, 0, 1}, m}, Vec3T<Real>(Vec3(kEye) * s));
+        const auto re =
+            shadeExplainedWithEye(unitScene, SurfacePointT<Real>{{0, 0, 0}, {0, 0, 1}, m}, Vec3T<Real>(Vec3(kEye) * s));
         CHECK(firstNonFinite(re) == "");
-        for (int c = 0; c < 3; ++c) CHECK(relativeError(re.total[c], reference.total[c]) < 1e3 * std::numeric_limits<Real>::epsilon());
+        for (int c = 0; c < 3; ++c)
+            CHECK(relativeError(re.total[c], reference.total[c]) < 1e3 * std::numeric_limits<Real>::epsilon());
     }
     // A zero eye vector: e falls back to n (documented), and a zero light direction to +z.
-    const auto zeroEye = shadeExplainedWithEye(unitScene, SurfacePointT<Real>{{0, 0, 0}, {0, 0, 1}, m}, Vec3T<Real>(0, 0, 0));
+    const auto zeroEye =
+        shadeExplainedWithEye(unitScene, SurfacePointT<Real>{{0, 0, 0}, {0, 0, 1}, m}, Vec3T<Real>(0, 0, 0));
     CHECK(zeroEye.e == Vec3T<Real>(0, 0, 1));
     const Scene zeroLight = sceneWith({directional(Vec3(0, 0, 0))}, LightingModel::Phong);
     const auto zl = shadeExplainedWithEye(zeroLight, SurfacePointT<Real>{{0, 0, 0}, {0, 0, 1}, m}, Vec3T<Real>(kEye));
@@ -132,8 +143,8 @@ TEMPLATE_TEST_CASE("light direction and eye of any length: directional light, ex
     CHECK(firstNonFinite(zl) == "");
 }
 
-TEMPLATE_TEST_CASE("l exactly and nearly opposite e: the half vector takes its documented limit", "[stress][edge][half-vector]",
-                   float, double) {
+TEMPLATE_TEST_CASE("l exactly and nearly opposite e: the half vector takes its documented limit",
+                   "[stress][edge][half-vector]", float, double) {
     using Real = TestType;
     const Vec3T<Real> n(0, 0, 1);
     const Vec3T<Real> l = glm::normalize(Vec3T<Real>(1, 0, 1));
@@ -166,11 +177,13 @@ TEMPLATE_TEST_CASE("grazing light and view: n·l and r·e within 1e-7 of 0", "[s
         // l at angle asin(g) above the tangent plane (exactly representable g via the z component).
         const Vec3 l(std::sqrt(1 - g * g), 0, g);
         const Scene scene = sceneWith({directional(l)}, LightingModel::Phong, {0, 0, 0});
-        const auto r = shadeExplainedWithEye(scene, SurfacePointT<Real>{{0, 0, 0}, {0, 0, 1}, m}, Vec3T<Real>(-Vec3T<Real>(l.x, 0, -l.z)));
+        const auto r = shadeExplainedWithEye(scene, SurfacePointT<Real>{{0, 0, 0}, {0, 0, 1}, m},
+                                             Vec3T<Real>(-Vec3T<Real>(l.x, 0, -l.z)));
         INFO("n·l = " << g);
         CHECK(firstNonFinite(r) == "");
         // Diffuse is continuous at n·l = 0: never more than |n·l| plus rounding.
-        CHECK(r.lights[0].diffuse.r <= Real(std::max(0.0, g)) + 4 * std::numeric_limits<Real>::epsilon() * Real(1e-7) + Real(1e-14));
+        CHECK(r.lights[0].diffuse.r <=
+              Real(std::max(0.0, g)) + 4 * std::numeric_limits<Real>::epsilon() * Real(1e-7) + Real(1e-14));
         CHECK(r.lights[0].diffuse.r >= 0);
         // The specular gate [n·l > 0] is the model's one jump: behind (g ≤ 0), nothing at all.
         if (g <= 0) CHECK(r.lights[0].specular.r == 0);
@@ -196,8 +209,10 @@ TEMPLATE_TEST_CASE("the viewer behind the surface: n·e < 0 is reported, diffuse
     using Real = TestType;
     const Scene scene = sceneWith({directional(Vec3(0.3, 0, 1))}, LightingModel::Phong);
     const Material m = material();
-    const auto front = shadeExplainedWithEye(scene, SurfacePointT<Real>{{0, 0, 0}, {0, 0, 1}, m}, Vec3T<Real>(0.2, 0.1, 1));
-    const auto behind = shadeExplainedWithEye(scene, SurfacePointT<Real>{{0, 0, 0}, {0, 0, 1}, m}, Vec3T<Real>(0.2, 0.1, -1));
+    const auto front =
+        shadeExplainedWithEye(scene, SurfacePointT<Real>{{0, 0, 0}, {0, 0, 1}, m}, Vec3T<Real>(0.2, 0.1, 1));
+    const auto behind =
+        shadeExplainedWithEye(scene, SurfacePointT<Real>{{0, 0, 0}, {0, 0, 1}, m}, Vec3T<Real>(0.2, 0.1, -1));
     CHECK(behind.nDotE < 0);
     CHECK(firstNonFinite(behind) == "");
     CHECK(behind.lights[0].diffuse == front.lights[0].diffuse);
@@ -218,14 +233,16 @@ TEST_CASE("angles are measured with atan2, accurate near 0° and 180° where aco
     // The same through `lightlab shade`'s JSON: a light 1e-6° off the normal has φ = 1e-6°.
     const double phi = 1e-6 * std::numbers::pi / 180;
     const Scene scene = sceneWith({directional(Vec3(std::sin(phi), 0, std::cos(phi)))}, LightingModel::Phong);
-    const ShadeResult r = shadeExplainedWithEye(scene, SurfacePointT<double>{{0, 0, 0}, {0, 0, 1}, material()}, Vec3(0, 0, 1));
+    const ShadeResult r =
+        shadeExplainedWithEye(scene, SurfacePointT<double>{{0, 0, 0}, {0, 0, 1}, material()}, Vec3(0, 0, 1));
     const auto json = nlohmann::json::parse(shadeResultToJson(scene, r, ShadeOrigin{}));
     CHECK(json["lights"][0]["phi_deg"].get<double>() == Approx(1e-6).epsilon(1e-9));
     // and Θ, the angle between r and e: also 1e-6°
     CHECK(json["lights"][0]["theta_deg"].get<double>() == Approx(1e-6).epsilon(1e-6));
 }
 
-TEMPLATE_TEST_CASE("the camera exactly at the shaded point: e is the camera's backward axis", "[stress][edge][eye]", float, double) {
+TEMPLATE_TEST_CASE("the camera exactly at the shaded point: e is the camera's backward axis", "[stress][edge][eye]",
+                   float, double) {
     using Real = TestType;
     Camera camera;
     camera.position = {1, 2, 3};

@@ -23,20 +23,23 @@ bool fastAvailable() {
 
 /// Render the scene's hit buffer through the fast path, each term; every pixel finite and ≥ 0.
 /// Returns the largest 8-bit difference from the explained double path, over pixels not `excluded`.
-int renderFastAndCompare(const Scene& scene, const HitBuffer& hits, const std::function<bool(std::size_t)>& excluded = {}) {
+int renderFastAndCompare(const Scene& scene, const HitBuffer& hits,
+                         const std::function<bool(std::size_t)>& excluded = {}) {
     int worst = 0;
-    for (lightlab::Term term : {lightlab::Term::Ambient, lightlab::Term::Diffuse, lightlab::Term::Specular, lightlab::Term::Total}) {
+    for (lightlab::Term term :
+         {lightlab::Term::Ambient, lightlab::Term::Diffuse, lightlab::Term::Specular, lightlab::Term::Total}) {
         const RenderedImage fast = renderImage(scene, hits, term, ShadingImpl::Fast);
         const RenderedImage explained = renderImage(scene, hits, term, ShadingImpl::Explained);
         for (std::size_t i = 0; i < fast.linear.size(); ++i) {
-            INFO("pixel " << i << " of the " << toString(term) << " image: fast (" << fast.linear[i].r << ", " << fast.linear[i].g
-                          << ", " << fast.linear[i].b << "), explained (" << explained.linear[i].r << ", " << explained.linear[i].g
-                          << ", " << explained.linear[i].b << ")");
+            INFO("pixel " << i << " of the " << toString(term) << " image: fast (" << fast.linear[i].r << ", "
+                          << fast.linear[i].g << ", " << fast.linear[i].b << "), explained (" << explained.linear[i].r
+                          << ", " << explained.linear[i].g << ", " << explained.linear[i].b << ")");
             REQUIRE(isFinite(fast.linear[i]));
             REQUIRE(minChannel(fast.linear[i]) >= 0);
             if (excluded && excluded(i)) continue;
             for (int c = 0; c < 4; ++c)
-                worst = std::max(worst, std::abs(int(fast.rgba8[4 * i + std::size_t(c)]) - int(explained.rgba8[4 * i + std::size_t(c)])));
+                worst = std::max(worst, std::abs(int(fast.rgba8[4 * i + std::size_t(c)]) -
+                                                 int(explained.rgba8[4 * i + std::size_t(c)])));
         }
     }
     return worst;
@@ -54,14 +57,16 @@ TEST_CASE("fast path: the edge scenes render finite and agree with the explained
     for (double p : {0.0, 1e-6, 1.0, 1e4, 1e6}) {
         for (double cutoff : {1.0, 90.0, 180.0}) {
             for (const char* model : {"phong", "blinn-phong", "lambert"}) {
-                const std::string json = std::string(R"({"camera": {"position": [0, 0.5, 6], "target": [0, 0, 0]}, "model": ")") + model +
-                                         R"(", "ambient": [0.05, 0.05, 0.05], "lights": [
+                const std::string json =
+                    std::string(R"({"camera": {"position": [0, 0.5, 6], "target": [0, 0, 0]}, "model": ")") + model +
+                    R"(", "ambient": [0.05, 0.05, 0.05], "lights": [
                     {"type": "point", "position": [1.5, 1.5, 2], "intensity": [0.8, 0.8, 0.8], "attenuation": [1, 0.1, 0.01]},
                     {"type": "directional", "direction": [-1, 1, 1], "intensity": [0.3, 0.3, 0.3]},
-                    {"type": "spot", "position": [0, 3, 0], "axis": [0, -1, 0], "cutoff_deg": )" + std::to_string(cutoff) +
-                                         R"(, "exponent": )" + std::to_string(p) + R"(, "intensity": [0.6, 0.6, 0.6]}],
+                    {"type": "spot", "position": [0, 3, 0], "axis": [0, -1, 0], "cutoff_deg": )" +
+                    std::to_string(cutoff) + R"(, "exponent": )" + std::to_string(p) +
+                    R"(, "intensity": [0.6, 0.6, 0.6]}],
                     "objects": [{"shape": "sphere", "material": {"diffuse": [0.7, 0.5, 0.3], "specular": [0.5, 0.5, 0.5], "shininess": )" +
-                                         std::to_string(p) + R"(}},
+                    std::to_string(p) + R"(}},
                                 {"shape": "plane", "point": [0, -1, 0], "normal": [0, 1, 0]}]})";
                 const Scene scene = parseScene(json, "fast-edge.json");
                 const HitBuffer hits = traceHitBuffer(scene, 24, 24);
@@ -108,8 +113,10 @@ namespace {
 /// `lightPosition` near it is (almost) on the shaded point.
 Scene lightOnSurfaceScene(const std::string& lightPosition) {
     return parseScene(R"({"camera": {"position": [0, 0, 8], "target": [0, 0, 0]},
-        "lights": [{"type": "point", "position": )" + lightPosition + R"(, "intensity": [1, 1, 1], "attenuation": [1, 0, 1]},
-                   {"type": "spot", "position": )" + lightPosition + R"(, "axis": [0, 0, -1], "cutoff_deg": 180, "exponent": 0}],
+        "lights": [{"type": "point", "position": )" +
+                          lightPosition + R"(, "intensity": [1, 1, 1], "attenuation": [1, 0, 1]},
+                   {"type": "spot", "position": )" +
+                          lightPosition + R"(, "axis": [0, 0, -1], "cutoff_deg": 180, "exponent": 0}],
         "objects": [{"shape": "plane", "point": [0, 0, 0], "normal": [0, 0, 1], "material": {"specular": [0.5, 0.5, 0.5]}}]})",
                       "light-on-surface.json");
 }
@@ -127,7 +134,8 @@ void requireCentrePixelAgrees(const Scene& scene) {
 }
 }  // namespace
 
-TEST_CASE("fast path: a light exactly on a hit point delivers nothing there, like the explained path", "[stress][fast][d0]") {
+TEST_CASE("fast path: a light exactly on a hit point delivers nothing there, like the explained path",
+          "[stress][fast][d0]") {
     // Reachable from a file (d = 0 exactly); the explained path defines it as "the light delivers
     // nothing" (SkipReason::LightAtSurfacePoint, docs/numerics.md).
     if (!fastAvailable()) return;

@@ -19,9 +19,11 @@ TEMPLATE_TEST_CASE("goniometric light: I · attenuation · table value beyond th
     const std::string value = std::is_same_v<Real, float> ? "1e30" : "1e300";
     const Scene scene = parseScene(R"({"lights": [{"type": "goniometric", "position": [0, 0, 1e-15], "axis": [0, 0, -1],
         "intensity": [1, 0, 0], "attenuation": [0, 0, 1],
-        "table": {"theta_deg": [0, 90, 180], "phi_deg": [0], "values": [[)" + value + ", " + value + ", " + value + R"(]]}}],
+        "table": {"theta_deg": [0, 90, 180], "phi_deg": [0], "values": [[)" +
+                                       value + ", " + value + ", " + value + R"(]]}}],
         "objects": [{"shape": "sphere"}]})",
                                    "goniometric-overflow.json");
-    const auto r = shadeExplainedWithEye(scene, SurfacePointT<Real>{{0, 0, 0}, {0, 0, 1}, material({1, 1, 1})}, Vec3T<Real>(0, 0, 1));
+    const auto r = shadeExplainedWithEye(scene, SurfacePointT<Real>{{0, 0, 0}, {0, 0, 1}, material({1, 1, 1})},
+                                         Vec3T<Real>(0, 0, 1));
     CHECK(firstNonFinite(r) == "");
 }

@@ -7,7 +7,9 @@
 
 namespace independent {
 
-struct V { double x, y, z; };
+struct V {
+    double x, y, z;
+};
 inline V add(V a, V b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
 inline V sub(V a, V b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
 inline V mul(V a, double s) { return {a.x * s, a.y * s, a.z * s}; }
@@ -25,20 +27,34 @@ struct Light {
 };
 enum Model { Lambert, Phong, BlinnPhong };
 struct Input {
-    V x, n;                // n unit
-    V eye; bool infinite;  // eye position, or (infinite) the direction toward the viewer
-    V rd, rs; double shininess;
+    V x, n;  // n unit
+    V eye;
+    bool infinite;  // eye position, or (infinite) the direction toward the viewer
+    V rd, rs;
+    double shininess;
     V ambient;
     Model model;
     bool preserveHue;
     std::vector<Light> lights;
 };
-struct Output { V total, display; std::vector<V> diffuse, specular; };
+struct Output {
+    V total, display;
+    std::vector<V> diffuse, specular;
+};
 
 /// Deliberately wrong variants of the model: test_mutations.cpp checks that the comparison with
 /// core catches each one (so the agreement test above could fail).
-enum class Mutation { None, NoClampOfNdotL, ReflectionSignFlipped, HalfVectorNotNormalised, SpotWithoutCutoff,
-                      AttenuationWithoutSquare, SpecularFromBehind, AmbientWithoutRd, SwappedColors };
+enum class Mutation {
+    None,
+    NoClampOfNdotL,
+    ReflectionSignFlipped,
+    HalfVectorNotNormalised,
+    SpotWithoutCutoff,
+    AttenuationWithoutSquare,
+    SpecularFromBehind,
+    AmbientWithoutRd,
+    SwappedColors
+};
 
 inline Output shade(const Input& in, Mutation m = Mutation::None) {
     Output out;

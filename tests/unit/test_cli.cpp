@@ -1,12 +1,12 @@
 // The `lightlab` command as scripts use it (docs/design.md): exit codes, messages, shade's JSON.
 #include <catch2/catch.hpp>
 
+#include <sys/wait.h>
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sys/wait.h>
 
 #include "independent_model.hpp"
 
@@ -14,7 +14,10 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-struct Run { int exitCode; std::string output; };
+struct Run {
+    int exitCode;
+    std::string output;
+};
 
 /// Run lightlab with arguments; stdout and stderr together.
 Run runLightlab(const std::string& args) {
@@ -64,8 +67,8 @@ TEST_CASE("shade --at/--normal prints every term, matching an independent implem
     for (const char* key : {"x", "n", "e", "ambient", "total", "display", "lights"}) CHECK(j.contains(key));
     REQUIRE(j["lights"].size() == 7);
     for (const auto& l : j["lights"])
-        for (const char* key : {"name", "l", "r", "h", "n_dot_l", "r_dot_e", "n_dot_h", "attenuation", "spot", "diffuse",
-                                "specular", "skipped"})
+        for (const char* key : {"name", "l", "r", "h", "n_dot_l", "r_dot_e", "n_dot_h", "attenuation", "spot",
+                                "diffuse", "specular", "skipped"})
             CHECK(l.contains(key));
     CHECK(j["lights"][0]["name"] == "sun");
     CHECK(j["lights"][0]["skipped"].is_null());
@@ -82,19 +85,39 @@ TEST_CASE("shade --at/--normal prints every term, matching an independent implem
     in.ambient = {0.05, 0.05, 0.06};
     in.model = BlinnPhong;
     in.preserveHue = false;
-    auto point = [](V p, V I) { Light L{Point}; L.position = p; L.intensity = I; L.kc = 1; L.kl = 0.2; L.kq = 0.1; return L; };
-    auto spot = [&](V p, V axis, V I) { Light L = point(p, I); L.kind = Spot; L.direction = axis; L.cutoffDeg = 30; L.exponent = 20; return L; };
+    auto point = [](V p, V I) {
+        Light L{Point};
+        L.position = p;
+        L.intensity = I;
+        L.kc = 1;
+        L.kl = 0.2;
+        L.kq = 0.1;
+        return L;
+    };
+    auto spot = [&](V p, V axis, V I) {
+        Light L = point(p, I);
+        L.kind = Spot;
+        L.direction = axis;
+        L.cutoffDeg = 30;
+        L.exponent = 20;
+        return L;
+    };
     Light sun{Directional};
     sun.direction = {0.3, 0.5, 0.8};
     sun.intensity = {0.35, 0.35, 0.30};
-    in.lights = {sun, point({2, 1.5, 2}, {0.6, 0.2, 0.2}), point({-2, 1, 1.5}, {0.2, 0.6, 0.2}), point({0, -2, 2}, {0.2, 0.2, 0.6}),
-                 point({1.5, -1, -1}, {0.4, 0.4, 0.1}), spot({-1.5, 2, 3}, {0.6, -0.8, -3}, {0.9, 0.9, 0.8}),
+    in.lights = {sun,
+                 point({2, 1.5, 2}, {0.6, 0.2, 0.2}),
+                 point({-2, 1, 1.5}, {0.2, 0.6, 0.2}),
+                 point({0, -2, 2}, {0.2, 0.2, 0.6}),
+                 point({1.5, -1, -1}, {0.4, 0.4, 0.1}),
+                 spot({-1.5, 2, 3}, {0.6, -0.8, -3}, {0.9, 0.9, 0.8}),
                  spot({2.5, -1, 2.5}, {-1.25, 0.5, -2.5}, {0.8, 0.6, 0.9})};
     const Output want = shade(in);
     CHECK(j["total"][0].get<double>() == Approx(want.total.x).epsilon(2e-4));
     CHECK(j["total"][1].get<double>() == Approx(want.total.y).epsilon(2e-4));
     CHECK(j["total"][2].get<double>() == Approx(want.total.z).epsilon(2e-4));
-    for (std::size_t k = 0; k < 7; ++k) CHECK(j["lights"][k]["diffuse"][1].get<double>() == Approx(want.diffuse[k].y).epsilon(2e-4).margin(1e-12));
+    for (std::size_t k = 0; k < 7; ++k)
+        CHECK(j["lights"][k]["diffuse"][1].get<double>() == Approx(want.diffuse[k].y).epsilon(2e-4).margin(1e-12));
 }
 
 TEST_CASE("shade --pixel explains the pixel the render shows", "[cli][shade]") {
@@ -112,7 +135,8 @@ TEST_CASE("shade --pixel explains the pixel the render shows", "[cli][shade]") {
 
 TEST_CASE("check: valid scenes pass, bad ones exit 1 naming file, field and value", "[cli][check]") {
     CHECK(runLightlab("check " + kS1).exitCode == 0);
-    const std::string bad = tempFile("bad-cutoff.json", R"({"lights": [{"type": "spot", "position": [0,0,0], "axis": [0,0,-1],
+    const std::string bad =
+        tempFile("bad-cutoff.json", R"({"lights": [{"type": "spot", "position": [0,0,0], "axis": [0,0,-1],
         "cutoff_deg": 190}]})");
     const Run r = runLightlab("check " + bad);
     CHECK(r.exitCode == 1);
@@ -120,7 +144,8 @@ TEST_CASE("check: valid scenes pass, bad ones exit 1 naming file, field and valu
     const Run missing = runLightlab("check /no/such/scene.json");
     CHECK(missing.exitCode == 1);
     CHECK_THAT(missing.output, Contains("/no/such/scene.json") && Contains("no such file"));
-    const Run syntax = runLightlab("check " + tempFile("syntax.json", "{\n  \"model\": \"phong\"\n  \"display\": \"clamp\"\n}"));
+    const Run syntax =
+        runLightlab("check " + tempFile("syntax.json", "{\n  \"model\": \"phong\"\n  \"display\": \"clamp\"\n}"));
     CHECK(syntax.exitCode == 1);
     CHECK_THAT(syntax.output, Contains("line 3"));
 }
@@ -136,7 +161,8 @@ TEST_CASE("presets lists every preset with a description, in English and German"
 TEST_CASE("every preset renders through the command", "[cli][presets]") {
     for (const auto& entry : std::filesystem::directory_iterator(LIGHTLAB_SOURCE_DIR "/scenes")) {
         if (entry.path().extension() != ".json") continue;
-        const std::string out = (std::filesystem::temp_directory_path() / (entry.path().stem().string() + ".png")).string();
+        const std::string out =
+            (std::filesystem::temp_directory_path() / (entry.path().stem().string() + ".png")).string();
         const Run r = runLightlab("render " + entry.path().string() + " -o " + out + " --size 160x120");
         INFO(entry.path() << ": " << r.output);
         CHECK(r.exitCode == 0);

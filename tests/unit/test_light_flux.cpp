@@ -69,8 +69,11 @@ TEST_CASE("point light: Φ = 4π I, as its emission integrates", "[lights][flux]
 }
 
 TEST_CASE("spot light: Φ = 2π I (1 − cos^(n+1) Θ) / (n + 1), as its emission integrates", "[lights][flux]") {
-    struct Case { double cutoffDeg, exponent; };
-    for (const Case c : {Case{30, 20}, Case{60, 1}, Case{45, 0}, Case{120, 2}, Case{150, 0}, Case{180, 0}, Case{90, 7.5}}) {
+    struct Case {
+        double cutoffDeg, exponent;
+    };
+    for (const Case c :
+         {Case{30, 20}, Case{60, 1}, Case{45, 0}, Case{120, 2}, Case{150, 0}, Case{180, 0}, Case{90, 7.5}}) {
         CAPTURE(c.cutoffDeg, c.exponent);
         SpotLight s;
         s.position = {0.5, 0, 2};
@@ -98,8 +101,10 @@ TEST_CASE("goniometric light: Φ = intensity · ∫ table dω, as its emission i
     g.table.thetaDeg = {0, 30, 60, 90, 120, 180};
     g.table.phiDeg = {0, 90, 180, 270, 360};
     for (std::size_t p = 0; p < g.table.phiDeg.size(); ++p)
-        for (double t : {100.0, 90.0, 60.0, 20.0, 5.0, 0.0}) g.table.values.push_back(t * (p == 1 ? 1.5 : 1.0) + (p == 2 ? 10 : 0));
-    for (TableInterpolation interpolation : {TableInterpolation::Nearest, TableInterpolation::Bilinear, TableInterpolation::CatmullRom}) {
+        for (double t : {100.0, 90.0, 60.0, 20.0, 5.0, 0.0})
+            g.table.values.push_back(t * (p == 1 ? 1.5 : 1.0) + (p == 2 ? 10 : 0));
+    for (TableInterpolation interpolation :
+         {TableInterpolation::Nearest, TableInterpolation::Bilinear, TableInterpolation::CatmullRom}) {
         CAPTURE(toString(interpolation));
         g.table.interpolation = interpolation;
         // The table's kinks (bilinear) and steps (nearest) cross the grid: about 4e-5 at 800².

@@ -66,7 +66,7 @@ TEST_CASE("Blinn-Phong uses the half vector: (h·n)^q = cos^q of half the angle 
 
 TEST_CASE("no specular from a light behind the surface, whatever the eye sees", "[terms][behind]") {
     const Vec3 n(0, 0, 1);
-    const Vec3 l = inPlane(100);   // 10° below the horizon
+    const Vec3 l = inPlane(100);  // 10° below the horizon
     const Vec3 e = inPlane(-80);
     // r·e is positive here (r = (−sin 100°, 0, cos 100°)·(−1, 0, 0)-ish), yet the light is behind.
     const Vec3 r = reflectAboutNormal(n, l);
@@ -80,8 +80,8 @@ TEST_CASE("the half vector of opposite l and e takes the documented limit", "[te
     const Vec3 l = glm::normalize(Vec3(1, 0, 1)), e = -l;
     const Vec3 h = halfVector(l, e, n);
     CHECK(length(h) == Approx(1.0));
-    CHECK(dot(h, l) == Approx(0.0).margin(1e-12));      // perpendicular to l ...
-    CHECK(dot(h, n) > 0.7);                             // ... and the one closest to n
+    CHECK(dot(h, l) == Approx(0.0).margin(1e-12));  // perpendicular to l ...
+    CHECK(dot(h, n) > 0.7);                         // ... and the one closest to n
     CHECK(std::isfinite(h.x));
 }
 

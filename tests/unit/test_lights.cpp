@@ -77,31 +77,34 @@ TEST_CASE("a goniometric light with a constant table is a point light", "[lights
     point.position = gonio.position;
     point.intensity = gonio.intensity * 2.0;
     point.attenuation = gonio.attenuation;
-    for (auto interpolation : {TableInterpolation::Nearest, TableInterpolation::Bilinear, TableInterpolation::CatmullRom}) {
+    for (auto interpolation :
+         {TableInterpolation::Nearest, TableInterpolation::Bilinear, TableInterpolation::CatmullRom}) {
         gonio.table.interpolation = interpolation;
-        for (const Vec3& x : somePoints()) requireSameColor(incidentAt(gonio, x).delivered, incidentAt(point, x).delivered, 1e-12);
+        for (const Vec3& x : somePoints())
+            requireSameColor(incidentAt(gonio, x).delivered, incidentAt(point, x).delivered, 1e-12);
     }
 }
 
-TEST_CASE("a goniometric table is interpolated bilinearly between its entries and is 0 outside", "[lights][goniometric]") {
+TEST_CASE("a goniometric table is interpolated bilinearly between its entries and is 0 outside",
+          "[lights][goniometric]") {
     GoniometricTable t;
     t.thetaDeg = {0, 30, 60};
     t.phiDeg = {0};
     t.values = {1.0, 0.5, 0.0};
-    CHECK(t.sample(15, 123) == Approx(0.75));   // halfway between 1 and 0.5; one φ entry: symmetric
+    CHECK(t.sample(15, 123) == Approx(0.75));  // halfway between 1 and 0.5; one φ entry: symmetric
     CHECK(t.sample(45, 0) == Approx(0.25));
     CHECK(t.sample(60, 0) == Approx(0.0));
-    CHECK(t.sample(75, 0) == 0.0);              // outside the θ range
+    CHECK(t.sample(75, 0) == 0.0);  // outside the θ range
     CHECK_FALSE(t.contains(75, 0));
     GoniometricTable two;
     two.thetaDeg = {0, 90};
     two.phiDeg = {0, 90};
-    two.values = {0.0, 1.0,    // φ = 0:  θ 0 → 0, θ 90 → 1
-                  2.0, 3.0};   // φ = 90: θ 0 → 2, θ 90 → 3
-    CHECK(two.sample(45, 45) == Approx(1.5));   // mean of the four corners
+    two.values = {0.0, 1.0,                    // φ = 0:  θ 0 → 0, θ 90 → 1
+                  2.0, 3.0};                   // φ = 90: θ 0 → 2, θ 90 → 3
+    CHECK(two.sample(45, 45) == Approx(1.5));  // mean of the four corners
     CHECK(two.sample(45, 0) == Approx(0.5));
     CHECK(two.sample(0, 45) == Approx(1.0));
-    CHECK(two.sample(45, 120) == 0.0);          // φ beyond the table's (non-periodic) range
+    CHECK(two.sample(45, 120) == 0.0);  // φ beyond the table's (non-periodic) range
 }
 
 TEST_CASE("an area light shrunk to a tiny square approaches a point light of intensity L·A·cos θ'", "[lights][area]") {

@@ -32,7 +32,8 @@ int disagreements(independent::Mutation m, int cases) {
         s.lights = {directionalLight("d", unitVec(), {pos(rng), pos(rng), pos(rng)}),
                     pointLight("p", unitVec() * 3.0, {pos(rng), pos(rng), pos(rng)}, {1, 0.3, 0.2}),
                     spotLight("s", Vec3(0, 0, 3), Vec3(0, 0, -1) + unitVec() * 0.1, 4, 5, {2, 2, 2}, {1, 0, 0.1})};
-        SurfacePointT<double> p{unitVec() * 0.3, unitVec() + Vec3(0, 0, 0.5), material({0.9, 0.5, 0.2}, {0.3, 0.6, 0.9}, 1 + 40 * pos(rng))};
+        SurfacePointT<double> p{unitVec() * 0.3, unitVec() + Vec3(0, 0, 0.5),
+                                material({0.9, 0.5, 0.2}, {0.3, 0.6, 0.9}, 1 + 40 * pos(rng))};
         p.n = glm::normalize(p.n);
         independent::Input in;
         in.x = {p.x.x, p.x.y, p.x.z};
@@ -48,16 +49,26 @@ int disagreements(independent::Mutation m, int cases) {
         for (const Light& light : s.lights) {
             independent::Light L;
             if (auto* d = std::get_if<DirectionalLight>(&light.source)) {
-                L.kind = independent::Directional; L.direction = {d->direction.x, d->direction.y, d->direction.z};
+                L.kind = independent::Directional;
+                L.direction = {d->direction.x, d->direction.y, d->direction.z};
                 L.intensity = {d->intensity.r, d->intensity.g, d->intensity.b};
             } else if (auto* pt = std::get_if<PointLight>(&light.source)) {
-                L.kind = independent::Point; L.position = {pt->position.x, pt->position.y, pt->position.z};
+                L.kind = independent::Point;
+                L.position = {pt->position.x, pt->position.y, pt->position.z};
                 L.intensity = {pt->intensity.r, pt->intensity.g, pt->intensity.b};
-                L.kc = 1; L.kl = 0.3; L.kq = 0.2;
+                L.kc = 1;
+                L.kl = 0.3;
+                L.kq = 0.2;
             } else if (auto* sp = std::get_if<SpotLight>(&light.source)) {
-                L.kind = independent::Spot; L.position = {sp->position.x, sp->position.y, sp->position.z};
+                L.kind = independent::Spot;
+                L.position = {sp->position.x, sp->position.y, sp->position.z};
                 L.direction = {sp->axis.x, sp->axis.y, sp->axis.z};
-                L.intensity = {2, 2, 2}; L.kc = 1; L.kl = 0; L.kq = 0.1; L.cutoffDeg = 4; L.exponent = 5;
+                L.intensity = {2, 2, 2};
+                L.kc = 1;
+                L.kl = 0;
+                L.kq = 0.1;
+                L.cutoffDeg = 4;
+                L.exponent = 5;
             }
             in.lights.push_back(L);
         }

@@ -83,7 +83,8 @@ TEST_CASE("renderImage's pixels are the explained path's display values at each 
                 CHECK(image.rgba8[4 * i] == 0);
                 continue;
             }
-            const ShadeResult r = shadeExplained(s1, SurfacePointT<double>{h.position, h.normal, s1.objects[0].material});
+            const ShadeResult r =
+                shadeExplained(s1, SurfacePointT<double>{h.position, h.normal, s1.objects[0].material});
             CHECK(int(image.rgba8[4 * i + 1]) == int(toLevel8(r.displayed.g)));
         }
     }
@@ -92,6 +93,7 @@ TEST_CASE("renderImage's pixels are the explained path's display values at each 
 TEST_CASE("an implementation that is not built is a clear error, not a black image", "[render]") {
     Scene s;
     const HitBuffer hits = traceHitBuffer(s, 4, 4);
-    if (!hasPixelShader(ShadingImpl::Student)) CHECK_THROWS_WITH(renderImage(s, hits, Term::Total, ShadingImpl::Student),
-                                                                  Catch::Matchers::Contains("student"));
+    if (!hasPixelShader(ShadingImpl::Student))
+        CHECK_THROWS_WITH(renderImage(s, hits, Term::Total, ShadingImpl::Student),
+                          Catch::Matchers::Contains("student"));
 }

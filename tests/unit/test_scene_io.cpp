@@ -68,26 +68,32 @@ TEST_CASE("a scene survives writing and reading back", "[scene]") {
 }
 
 TEST_CASE("bad scenes: one clear message naming file, field and value", "[scene][errors]") {
-    struct Case { std::string text, mustContain1, mustContain2; };
+    struct Case {
+        std::string text, mustContain1, mustContain2;
+    };
     const std::vector<Case> cases = {
-        {withReplaced("\"model\": \"phong\",", "\"model\": \"phong\""), "line 4", "column"},                         // syntax: missing comma
+        {withReplaced("\"model\": \"phong\",", "\"model\": \"phong\""), "line 4", "column"},  // syntax: missing comma
         {withReplaced("\"cutoff_deg\": 30", "\"cutoff_deg\": 200"), "lights[2].cutoff_deg", "200"},
         {withReplaced("\"cutoff_deg\": 30", "\"cutoff_deg\": 0"), "lights[2].cutoff_deg", "(0, 180]"},
-        {withReplaced("\"cutoff_deg\": 30", "\"cutof_deg\": 30"), "lights[2].cutof_deg", "unknown field"},             // a typo
+        {withReplaced("\"cutoff_deg\": 30", "\"cutof_deg\": 30"), "lights[2].cutof_deg", "unknown field"},  // a typo
         {withReplaced("\"exponent\": 8", "\"exponent\": -1"), "lights[2].exponent", "-1"},
         {withReplaced("\"shininess\": 32", "\"shininess\": -2"), "objects[0].material.shininess", "-2"},
-        {withReplaced("\"shininess\": 32", "\"shininess\": \"high\""), "objects[0].material.shininess", "expected a number"},
+        {withReplaced("\"shininess\": 32", "\"shininess\": \"high\""), "objects[0].material.shininess",
+         "expected a number"},
         {withReplaced("\"direction\": [0, 0, 2]", "\"direction\": [0, 0, 0]"), "lights[0].direction", "no direction"},
         {withReplaced("\"axis\": [0, -1, 0]", "\"axis\": [0, 0]"), "lights[2].axis", "3 numbers"},
-        {withReplaced("\"intensity\": [0.5, 0.4, 0.3]", "\"intensity\": [0.5, -0.4, 0.3]"), "lights[1].intensity", "negative"},
+        {withReplaced("\"intensity\": [0.5, 0.4, 0.3]", "\"intensity\": [0.5, -0.4, 0.3]"), "lights[1].intensity",
+         "negative"},
         {withReplaced("\"intensity\": [0.5, 0.4, 0.3]", "\"intensity\": [0.5, 1e999, 0.3]"), "1e999", "finite"},
-        {withReplaced("\"radius\": 1", "\"radius\": NaN"), "bad.json", "syntax error"},                                 // NaN is not JSON
+        {withReplaced("\"radius\": 1", "\"radius\": NaN"), "bad.json", "syntax error"},  // NaN is not JSON
         {withReplaced("\"radius\": 1", "\"radius\": 0"), "objects[0].radius", "0"},
         {withReplaced("\"type\": \"spot\"", "\"type\": \"spto\""), "lights[2].type", "\"spto\""},
         {withReplaced("\"model\": \"phong\"", "\"model\": \"gouraud\""), "model", "\"gouraud\""},
         {withReplaced("\"display\": \"preserve-hue\"", "\"display\": \"tonemap\""), "display", "clamp"},
-        {withReplaced("\"attenuation\": [1, 0.2, 0.1]", "\"attenuation\": [0, 0, 0]"), "lights[1].attenuation", "divide by zero"},
-        {withReplaced("\"attenuation\": [1, 0.2, 0.1]", "\"attenuation\": [1, -0.2, 0.1]"), "lights[1].attenuation", "negative"},
+        {withReplaced("\"attenuation\": [1, 0.2, 0.1]", "\"attenuation\": [0, 0, 0]"), "lights[1].attenuation",
+         "divide by zero"},
+        {withReplaced("\"attenuation\": [1, 0.2, 0.1]", "\"attenuation\": [1, -0.2, 0.1]"), "lights[1].attenuation",
+         "negative"},
         {withReplaced("\"width\": 64", "\"width\": 0"), "image.width", "0"},
         {withReplaced("\"width\": 64", "\"width\": 6.5"), "image.width", "whole number"},
         {withReplaced("\"fov_deg\": 30", "\"fov_deg\": 30, \"zoom\": 2"), "camera.zoom", "unknown field"},
@@ -116,14 +122,16 @@ TEST_CASE("a missing scene file is an error naming it", "[scene][errors]") {
 }
 
 TEST_CASE("variants are whole scenes made by a merge patch", "[scene][variants]") {
-    const std::string text = withReplaced("\"model\": \"phong\",",
-                                          "\"model\": \"phong\", \"variants\": [{\"name\": \"blinn\", \"patch\": {\"model\": \"blinn-phong\"}}],");
+    const std::string text = withReplaced(
+        "\"model\": \"phong\",",
+        "\"model\": \"phong\", \"variants\": [{\"name\": \"blinn\", \"patch\": {\"model\": \"blinn-phong\"}}],");
     const Scene s = parseScene(text, "v.json");
     REQUIRE(s.variants.size() == 1);
     CHECK(s.variants[0].scene->model == LightingModel::BlinnPhong);
     CHECK(s.variants[0].scene->lights.size() == 3);
-    const std::string bad = withReplaced("\"model\": \"phong\",",
-                                         "\"model\": \"phong\", \"variants\": [{\"name\": \"x\", \"patch\": {\"ambient\": [1, 1]}}],");
+    const std::string bad =
+        withReplaced("\"model\": \"phong\",",
+                     "\"model\": \"phong\", \"variants\": [{\"name\": \"x\", \"patch\": {\"ambient\": [1, 1]}}],");
     CHECK_THAT(errorOf(bad), Contains("variants[0].patch.ambient"));
 }
 

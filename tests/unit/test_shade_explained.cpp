@@ -68,7 +68,8 @@ RandomCase randomCase(std::mt19937& rng) {
     t.shininess = c.point.material.shininess;
     t.ambient = iv(s.ambient);
     t.model = s.model == LightingModel::Lambert ? independent::Lambert
-              : s.model == LightingModel::Phong ? independent::Phong : independent::BlinnPhong;
+              : s.model == LightingModel::Phong ? independent::Phong
+                                                : independent::BlinnPhong;
     t.preserveHue = s.display == DisplayMode::PreserveHue;
     for (const Light& light : s.lights) {
         independent::Light L;
@@ -80,13 +81,17 @@ RandomCase randomCase(std::mt19937& rng) {
             L.kind = independent::Point;
             L.position = iv(p->position);
             L.intensity = iv(p->intensity);
-            L.kc = p->attenuation.constant; L.kl = p->attenuation.linear; L.kq = p->attenuation.quadratic;
+            L.kc = p->attenuation.constant;
+            L.kl = p->attenuation.linear;
+            L.kq = p->attenuation.quadratic;
         } else if (auto* sp = std::get_if<SpotLight>(&light.source)) {
             L.kind = independent::Spot;
             L.position = iv(sp->position);
             L.direction = iv(sp->axis);
             L.intensity = iv(sp->intensity);
-            L.kc = sp->attenuation.constant; L.kl = sp->attenuation.linear; L.kq = sp->attenuation.quadratic;
+            L.kc = sp->attenuation.constant;
+            L.kl = sp->attenuation.linear;
+            L.kq = sp->attenuation.quadratic;
             L.cutoffDeg = sp->cutoffDeg;
             L.exponent = sp->exponent;
         }
@@ -96,8 +101,8 @@ RandomCase randomCase(std::mt19937& rng) {
 }
 
 void requireClose(const Color& got, const independent::V& want, double relative, const char* what) {
-    INFO(what << ": got (" << got.r << ", " << got.g << ", " << got.b << "), want (" << want.x << ", " << want.y
-              << ", " << want.z << ")");
+    INFO(what << ": got (" << got.r << ", " << got.g << ", " << got.b << "), want (" << want.x << ", " << want.y << ", "
+              << want.z << ")");
     REQUIRE(got.r == Approx(want.x).epsilon(relative).margin(1e-12));
     REQUIRE(got.g == Approx(want.y).epsilon(relative).margin(1e-12));
     REQUIRE(got.b == Approx(want.z).epsilon(relative).margin(1e-12));
@@ -105,7 +110,8 @@ void requireClose(const Color& got, const independent::V& want, double relative,
 
 }  // namespace
 
-TEST_CASE("the explained double path agrees with an independent implementation on random scenes", "[shade][independent]") {
+TEST_CASE("the explained double path agrees with an independent implementation on random scenes",
+          "[shade][independent]") {
     std::mt19937 rng(20261214);
     int nonTrivial = 0;
     for (int i = 0; i < 3000; ++i) {
@@ -158,7 +164,8 @@ TEST_CASE("the float explained path stays within 1e-4 relative (or 1e-5 absolute
     }
 }
 
-TEST_CASE("the Phong table at the centre of the ball: diffuse r_d I cos φ, specular r_s I cos^p φ", "[shade][phong-table]") {
+TEST_CASE("the Phong table at the centre of the ball: diffuse r_d I cos φ, specular r_s I cos^p φ",
+          "[shade][phong-table]") {
     // Seed: the table's rows φ = 60°, 25°, 0°. At the ball's centre n = e (infinite viewer).
     for (double phi : {60.0, 25.0, 0.0}) {
         Scene s;
@@ -216,7 +223,7 @@ TEST_CASE("the display step: clamp per channel, or keep hue and saturation", "[d
     const Color kept = applyDisplay(DisplayMode::PreserveHue, over);
     CHECK(kept.r == Approx(1.0));
     CHECK(kept.g == Approx(0.5));
-    CHECK(kept.b == Approx(0.25));            // the ratios 4 : 2 : 1 survive
+    CHECK(kept.b == Approx(0.25));  // the ratios 4 : 2 : 1 survive
     CHECK(applyDisplay(DisplayMode::PreserveHue, Color{0.5, 0.2, 0.1}) == Color{0.5, 0.2, 0.1});  // ≤ 1: unchanged
     CHECK(applyDisplay(DisplayMode::PreserveHue, Color{-1.0, 3.0, 1.5}) == Color{0.0, 1.0, 0.5});
     CHECK(toLevel8(0.5) == 128);

@@ -19,12 +19,12 @@ struct Camera {
     Point3 position{0, 0, 8};
     Point3 target{0, 0, 0};
     Vec3 up{0, 1, 0};
-    double fovDeg = 30;          ///< vertical field of view (perspective)
-    double orthoHeight = 4;      ///< visible height in scene units (orthographic)
+    double fovDeg = 30;      ///< vertical field of view (perspective)
+    double orthoHeight = 4;  ///< visible height in scene units (orthographic)
     Projection projection = Projection::Perspective;
     ViewerMode viewer = ViewerMode::Local;
 
-    Vec3 forward() const;   ///< unit, from position toward target
+    Vec3 forward() const;                         ///< unit, from position toward target
     Vec3 backward() const { return -forward(); }  ///< e of an infinite viewer
     Ray rayThroughPixel(double px, double py, int width, int height) const;
     /// Where a world point lands on the image (pixel coordinates); false when behind the camera.

@@ -10,8 +10,7 @@
 
 namespace lightlab {
 
-template <class Real>
-struct ColorT {
+template <class Real> struct ColorT {
     Real r = 0, g = 0, b = 0;
 
     constexpr ColorT() = default;
@@ -25,7 +24,12 @@ struct ColorT {
     constexpr Real operator[](int i) const { return i == 0 ? r : (i == 1 ? g : b); }
     static constexpr int kChannels = 3;
 
-    constexpr ColorT& operator+=(const ColorT& o) { r += o.r; g += o.g; b += o.b; return *this; }
+    constexpr ColorT& operator+=(const ColorT& o) {
+        r += o.r;
+        g += o.g;
+        b += o.b;
+        return *this;
+    }
 };
 
 /// Sum of two colours (superposition, E1: I = Σ_j I_j).
@@ -37,9 +41,13 @@ template <class Real> constexpr ColorT<Real> operator-(const ColorT<Real>& a, co
 template <class Real> constexpr ColorT<Real> operator*(const ColorT<Real>& a, const ColorT<Real>& c) {
     return {a.r * c.r, a.g * c.g, a.b * c.b};
 }
-template <class Real> constexpr ColorT<Real> operator*(const ColorT<Real>& a, Real s) { return {a.r * s, a.g * s, a.b * s}; }
+template <class Real> constexpr ColorT<Real> operator*(const ColorT<Real>& a, Real s) {
+    return {a.r * s, a.g * s, a.b * s};
+}
 template <class Real> constexpr ColorT<Real> operator*(Real s, const ColorT<Real>& a) { return a * s; }
-template <class Real> constexpr ColorT<Real> operator/(const ColorT<Real>& a, Real s) { return {a.r / s, a.g / s, a.b / s}; }
+template <class Real> constexpr ColorT<Real> operator/(const ColorT<Real>& a, Real s) {
+    return {a.r / s, a.g / s, a.b / s};
+}
 template <class Real> constexpr bool operator==(const ColorT<Real>& a, const ColorT<Real>& c) {
     return a.r == c.r && a.g == c.g && a.b == c.b;
 }
@@ -69,7 +77,7 @@ template <class Real, class Other> ColorT<Real> saturatingConvert(const ColorT<O
     return saturateOverflow(ColorT<Real>(c));
 }
 
-using Color = ColorT<double>;   ///< the reference precision
-using ColorF = ColorT<float>;   ///< the float paths
+using Color = ColorT<double>;  ///< the reference precision
+using ColorF = ColorT<float>;  ///< the float paths
 
 }  // namespace lightlab

@@ -10,12 +10,22 @@
 
 namespace lightlab {
 
-struct Sphere { Point3 center{0, 0, 0}; double radius = 1; };
+struct Sphere {
+    Point3 center{0, 0, 0};
+    double radius = 1;
+};
 /// An infinite plane (or, with halfSize > 0, a square of side 2·halfSize around `point`).
 /// Two-sided: the normal returned faces the side the ray came from.
-struct Plane { Point3 point{0, 0, 0}; Vec3 normal{0, 1, 0}; double halfSize = 0; };
+struct Plane {
+    Point3 point{0, 0, 0};
+    Vec3 normal{0, 1, 0};
+    double halfSize = 0;
+};
 /// An axis-aligned box.
-struct Box { Point3 center{0, 0, 0}; Vec3 size{1, 1, 1}; };
+struct Box {
+    Point3 center{0, 0, 0};
+    Vec3 size{1, 1, 1};
+};
 
 using Shape = std::variant<Sphere, Plane, Box>;
 
@@ -28,10 +38,10 @@ struct SceneObject {
 std::string_view shapeName(const Shape&);
 
 struct Hit {
-    double t = 0;       ///< distance along the ray
-    Point3 position;    ///< x
-    Vec3 normal;        ///< n, unit: outward where the ray enters a solid, inward where it leaves it
-                        ///< (camera inside a sphere or box); for a plane toward the ray's side
+    double t = 0;     ///< distance along the ray
+    Point3 position;  ///< x
+    Vec3 normal;      ///< n, unit: outward where the ray enters a solid, inward where it leaves it
+                      ///< (camera inside a sphere or box); for a plane toward the ray's side
 };
 
 /// Closest hit with t > tMin, if any.

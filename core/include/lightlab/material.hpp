@@ -6,9 +6,9 @@ namespace lightlab {
 
 /// Surface reflectance of the lecture's model (E16: I = r_d ∘ I_a + Σ_j f_j ∘ (r_d max(0, n·l_j) + r_s S_j)).
 struct Material {
-    Color diffuse{0.8, 0.8, 0.8};   ///< r_d, the diffuse colour (also reflects the ambient light)
-    Color specular{0, 0, 0};        ///< r_s, the specular colour
-    double shininess = 32;          ///< p for Phong, q for Blinn-Phong ("Glanzzahl", no unit), ≥ 0
+    Color diffuse{0.8, 0.8, 0.8};  ///< r_d, the diffuse colour (also reflects the ambient light)
+    Color specular{0, 0, 0};       ///< r_s, the specular colour
+    double shininess = 32;         ///< p for Phong, q for Blinn-Phong ("Glanzzahl", no unit), ≥ 0
 };
 
 }  // namespace lightlab

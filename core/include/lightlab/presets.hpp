@@ -9,7 +9,7 @@
 namespace lightlab {
 
 struct PresetInfo {
-    std::string name;      ///< file stem, e.g. "phong-table"
+    std::string name;  ///< file stem, e.g. "phong-table"
     std::string path;
     LocalizedText title, description;
 };

@@ -23,8 +23,8 @@ std::optional<ShadingImpl> parseShadingImpl(std::string_view);
 /// The linear result of a render (before the display step), with its display step applied.
 struct RenderedImage {
     int width = 0, height = 0;
-    std::vector<Color> linear;          ///< per pixel, row-major; background pixels hold the background
-    std::vector<std::uint8_t> rgba8;    ///< after the display step, 8 bits per channel
+    std::vector<Color> linear;        ///< per pixel, row-major; background pixels hold the background
+    std::vector<std::uint8_t> rgba8;  ///< after the display step, 8 bits per channel
 };
 
 /// Shades the hit buffer's covered pixels with the given term; must fill out[i] for every covered

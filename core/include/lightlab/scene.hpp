@@ -36,12 +36,12 @@ struct Scene {
     int width = 512, height = 512;
     LightingModel model = LightingModel::BlinnPhong;
     DisplayMode display = DisplayMode::Clamp;
-    Color ambient{0, 0, 0};        ///< I_a
-    Color background{0, 0, 0};     ///< displayed where no object is hit
+    Color ambient{0, 0, 0};     ///< I_a
+    Color background{0, 0, 0};  ///< displayed where no object is hit
     std::vector<Light> lights;
     std::vector<SceneObject> objects;
     std::vector<SceneVariant> variants;
-    std::string sourceFile;        ///< where it was loaded from (for messages)
+    std::string sourceFile;  ///< where it was loaded from (for messages)
 
     /// The variant with this name, or nullptr.
     const SceneVariant* findVariant(std::string_view name) const;

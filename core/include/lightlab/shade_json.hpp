@@ -10,7 +10,7 @@ namespace lightlab {
 
 /// Extra facts about where the point came from (pixel, object), printed alongside.
 struct ShadeOrigin {
-    int pixelX = -1, pixelY = -1;   ///< -1 when shaded with --at/--normal
+    int pixelX = -1, pixelY = -1;  ///< -1 when shaded with --at/--normal
     int object = -1;
 };
 

@@ -30,8 +30,7 @@ template <class Real> bool isFinite(const Vec3T<Real>& v) {
 /// Unit vector along v, or nothing when v is too short (or not finite) to have a direction.
 /// Why not glm::normalize: it divides by zero and returns NaN silently.
 /// The length is computed with a scale first, so 1e-200 and 1e200 components still normalise.
-template <class Real>
-std::optional<Vec3T<Real>> tryNormalize(const Vec3T<Real>& v) {
+template <class Real> std::optional<Vec3T<Real>> tryNormalize(const Vec3T<Real>& v) {
     // Every component is checked: std::max skips a NaN that is not the first argument.
     if (!isFinite(v)) return std::nullopt;
     const Real scale = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
@@ -42,8 +41,7 @@ std::optional<Vec3T<Real>> tryNormalize(const Vec3T<Real>& v) {
 }
 
 /// Unit vector along v, or `fallback` when v has no direction.
-template <class Real>
-Vec3T<Real> normalizeOr(const Vec3T<Real>& v, const Vec3T<Real>& fallback) {
+template <class Real> Vec3T<Real> normalizeOr(const Vec3T<Real>& v, const Vec3T<Real>& fallback) {
     auto u = tryNormalize(v);
     return u ? *u : fallback;
 }
@@ -71,8 +69,7 @@ template <class Real> Real angleBetween(const Vec3T<Real>& a, const Vec3T<Real>&
 /// Any unit vector perpendicular to the unit vector a (used to build frames).
 /// For a unit a the cross product has length ≥ 0.43; a zero or non-finite a (not a direction) gets
 /// the z axis instead of glm::normalize's NaN (docs/numerics.md, "Lengths and directions").
-template <class Real>
-Vec3T<Real> anyPerpendicular(const Vec3T<Real>& a) {
+template <class Real> Vec3T<Real> anyPerpendicular(const Vec3T<Real>& a) {
     const Vec3T<Real> helper = std::abs(a.x) < Real(0.9) ? Vec3T<Real>(1, 0, 0) : Vec3T<Real>(0, 1, 0);
     return normalizeOr(glm::cross(a, helper), Vec3T<Real>(0, 0, 1));
 }

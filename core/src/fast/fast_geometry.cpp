@@ -48,16 +48,16 @@ struct SpanInfo {
 
 /// What pass 1 finds in one row of tiles.
 struct TileRow {
-    std::vector<SpanInfo> spans;           // tile by tile, objects in order of first appearance
+    std::vector<SpanInfo> spans;  // tile by tile, objects in order of first appearance
     std::vector<int> spansPerTile;
     std::vector<PixelRun> background;
-    std::string error;                     // the first bad pixel
+    std::string error;  // the first bad pixel
 };
 
 void badPixel(std::string& error, int x, int y, bool positionOk) {
     if (!error.empty()) return;
-    error = "fast path: hit buffer pixel (" + std::to_string(x) + ", " + std::to_string(y) + "): " +
-            (positionOk ? "the normal has no direction (zero or not finite)" : "the position is not finite");
+    error = "fast path: hit buffer pixel (" + std::to_string(x) + ", " + std::to_string(y) +
+            "): " + (positionOk ? "the normal has no direction (zero or not finite)" : "the position is not finite");
 }
 
 /// The index of `object`'s entry among this tile's spans (they start at `first`), added if new.
@@ -79,7 +79,8 @@ void countRow(const HitBuffer& hits, int tileSize, int ty, TileRow& row) {
         for (int x = 0; x < hits.width; ++x) {
             if (hits.pixels[rowStart + std::size_t(x)].hit()) continue;
             const auto index = std::uint32_t(rowStart + std::size_t(x));
-            if (!row.background.empty() && x > 0 && row.background.back().imageIndex + row.background.back().length == index)
+            if (!row.background.empty() && x > 0 &&
+                row.background.back().imageIndex + row.background.back().length == index)
                 ++row.background.back().length;
             else
                 row.background.push_back({index, 1});
@@ -150,8 +151,10 @@ void fillRow(const HitBuffer& hits, int tileSize, int ty, Span* spans, std::vect
                     g.nx[e] = float(n.x);
                     g.ny[e] = float(n.y);
                     g.nz[e] = float(n.z);
-                    if (e == s.begin || lastIndex[local] + 1 != index || x == x0) runs[run[local]++] = {index, 1};
-                    else ++runs[run[local] - 1].length;
+                    if (e == s.begin || lastIndex[local] + 1 != index || x == x0)
+                        runs[run[local]++] = {index, 1};
+                    else
+                        ++runs[run[local] - 1].length;
                     lastIndex[local] = index;
                 }
             }
@@ -180,7 +183,8 @@ void markWholeRowSpans(FastGeometry& g) {
     const int row = g.tileSize;
     if (row < kMaxLanes || (row & (row - 1)) != 0) return;
     for (Span& span : g.spans) {
-        bool whole = span.count > 0 && span.count == span.paddedCount && span.runCount * std::uint32_t(row) == span.count;
+        bool whole =
+            span.count > 0 && span.count == span.paddedCount && span.runCount * std::uint32_t(row) == span.count;
         for (std::uint32_t r = 0; whole && r < span.runCount; ++r) {
             const PixelRun& run = g.runs[span.firstRun + r];
             whole = run.length == std::uint32_t(row) &&

@@ -25,12 +25,9 @@ Approximations make(bool rsqrt, bool poly, bool schlick, bool constantEye) {
 }
 
 const NamedVariant kVariants[] = {
-    {"exact", make(false, false, false, false)},
-    {"rsqrt", make(true, false, false, false)},
-    {"fast-pow", make(false, true, false, false)},
-    {"schlick", make(false, false, true, false)},
-    {"constant-h", make(false, false, false, true)},
-    {"rsqrt+fast-pow", make(true, true, false, false)},
+    {"exact", make(false, false, false, false)},     {"rsqrt", make(true, false, false, false)},
+    {"fast-pow", make(false, true, false, false)},   {"schlick", make(false, false, true, false)},
+    {"constant-h", make(false, false, false, true)}, {"rsqrt+fast-pow", make(true, true, false, false)},
 };
 
 }  // namespace
@@ -73,8 +70,9 @@ FastOptions optionsFromEnvironment() {
                 if (!known.empty()) known += ", ";
                 known += n;
             }
-            throw InputError("environment", "LIGHTLAB_FAST_VARIANT",
-                             std::string("'").append(variant).append("' is not a variant, expected one of ").append(known));
+            throw InputError(
+                "environment", "LIGHTLAB_FAST_VARIANT",
+                std::string("'").append(variant).append("' is not a variant, expected one of ").append(known));
         }
         options.approx = *approx;
     }

@@ -32,8 +32,8 @@ struct Scratch {
     SpanWork work;
     AlignedFloats r, g, b;
     std::vector<std::uint32_t, CacheLineAllocator<std::uint32_t>> packed;
-    bool packedReady = false;   // the kernel wrote `packed` itself (else r, g, b hold the span)
-    bool packedInImage = false; // ... and straight into the image (nothing to copy)
+    bool packedReady = false;    // the kernel wrote `packed` itself (else r, g, b hold the span)
+    bool packedInImage = false;  // ... and straight into the image (nothing to copy)
     std::size_t shaded = 0, culled = 0, scalarPixelLights = 0;
 };
 
@@ -81,7 +81,8 @@ struct FastRenderer::Impl {
     /// `display` is given and nothing is to be added after the SIMD kernel, straight into its packed
     /// RGBA (s.packedReady); a whole tile inside an object then goes into `image` itself, when the
     /// frame has one (s.packedInImage: the copy, 4 MB a frame for S1, is spared).
-    void shadeSpan(const Scene& scene, const Span& span, Scratch& s, std::optional<DisplayMode> display, std::uint8_t* image) {
+    void shadeSpan(const Scene& scene, const Span& span, Scratch& s, std::optional<DisplayMode> display,
+                   std::uint8_t* image) {
         const std::size_t n = std::max<std::size_t>(span.paddedCount, 1);
         if (s.r.size() < n) {
             s.r.resize(n);
@@ -92,7 +93,8 @@ struct FastRenderer::Impl {
         s.packedReady = s.packedInImage = false;
         setupSpan(scene, plan, frameLights, span, s.work);
         if (s.work.scalarOnly) {
-            s.scalarPixelLights += shadeSpanScalar(scene, plan, *hitsInUse, geometry, span, s.r.data(), s.g.data(), s.b.data());
+            s.scalarPixelLights +=
+                shadeSpanScalar(scene, plan, *hitsInUse, geometry, span, s.r.data(), s.g.data(), s.b.data());
             return;
         }
         kernel::SpanJob& k = s.work.kernel;
@@ -118,23 +120,25 @@ struct FastRenderer::Impl {
         kernel::shadeSpan(target, k);
         s.shaded += s.work.lights.size();
         s.culled += std::size_t(s.work.culled);
-        s.scalarPixelLights +=
-            addScalarLights(scene, plan, *hitsInUse, geometry, span, s.work.scalarLights, s.r.data(), s.g.data(), s.b.data());
+        s.scalarPixelLights += addScalarLights(scene, plan, *hitsInUse, geometry, span, s.work.scalarLights, s.r.data(),
+                                               s.g.data(), s.b.data());
     }
 
     /// One frame: the plan, then on the workers `extraTasks` calls extra(t) (work that is not a span,
     /// such as writing the background) and every span, each followed by output(span, scratch).
     /// `image`: shadeRgba8's RGBA image, which whole tiles are written into directly (else nullptr).
     template <class Extra, class Output>
-    void frame(const Scene& scene, Term term, const FastOptions& options, FrameReport& stats, std::optional<DisplayMode> display,
-               std::uint8_t* image, std::size_t extraTasks, Extra&& extra, Output&& output) {
+    void frame(const Scene& scene, Term term, const FastOptions& options, FrameReport& stats,
+               std::optional<DisplayMode> display, std::uint8_t* image, std::size_t extraTasks, Extra&& extra,
+               Output&& output) {
         if (!hasGeometry) throw std::logic_error("FastRenderer: no geometry (call setGeometry first)");
         if (scene.objects.empty() && geometry.coveredPixels > 0)
             throw std::invalid_argument("fast path: the hit buffer covers objects the scene does not have");
         for (const Span& span : geometry.spans)
             if (std::size_t(span.object) >= scene.objects.size())
-                throw std::invalid_argument("fast path: the hit buffer refers to object " + std::to_string(span.object) +
-                                            ", the scene has " + std::to_string(scene.objects.size()));
+                throw std::invalid_argument("fast path: the hit buffer refers to object " +
+                                            std::to_string(span.object) + ", the scene has " +
+                                            std::to_string(scene.objects.size()));
         const auto t0 = std::chrono::steady_clock::now();
         plan = makeShadingPlan(scene, term, options);
         prepareFrameLights(scene, plan, frameLights);
@@ -189,13 +193,16 @@ void FastRenderer::shadeLinear(const Scene& scene, Term term, std::vector<Color>
     out.resize(std::size_t(g.width) * std::size_t(g.height));
     for (const PixelRun& run : g.backgroundRuns)
         std::fill_n(out.begin() + run.imageIndex, run.length, scene.background);
-    impl_->frame(scene, term, options_, stats_, std::nullopt, nullptr, 0, [](std::size_t) {}, [&](const Span& span, const Scratch& s) {
-        std::uint32_t k = 0;
-        for (std::uint32_t r = 0; r < span.runCount; ++r) {
-            const PixelRun& run = g.runs[span.firstRun + r];
-            for (std::uint32_t t = 0; t < run.length; ++t, ++k) out[run.imageIndex + t] = Color(s.r[k], s.g[k], s.b[k]);
-        }
-    });
+    impl_->frame(
+        scene, term, options_, stats_, std::nullopt, nullptr, 0, [](std::size_t) {},
+        [&](const Span& span, const Scratch& s) {
+            std::uint32_t k = 0;
+            for (std::uint32_t r = 0; r < span.runCount; ++r) {
+                const PixelRun& run = g.runs[span.firstRun + r];
+                for (std::uint32_t t = 0; t < run.length; ++t, ++k)
+                    out[run.imageIndex + t] = Color(s.r[k], s.g[k], s.b[k]);
+            }
+        });
 }
 
 void FastRenderer::shadeRgba8(const Scene& scene, Term term, std::vector<std::uint8_t>& rgba) {
@@ -210,7 +217,8 @@ void FastRenderer::shadeRgba8(const Scene& scene, Term term, std::vector<std::ui
     // Background runs are written from a row of background pixels (one memcpy per run), on the
     // workers with the spans, in chunks of runs.
     std::vector<std::uint32_t>& row = impl_->backgroundRow;
-    if (row.size() != std::size_t(g.width) || (!row.empty() && row[0] != bgPacked)) row.assign(std::size_t(g.width), bgPacked);
+    if (row.size() != std::size_t(g.width) || (!row.empty() && row[0] != bgPacked))
+        row.assign(std::size_t(g.width), bgPacked);
     constexpr std::size_t kRunsPerTask = 256;
     const std::size_t backgroundTasks = (g.backgroundRuns.size() + kRunsPerTask - 1) / kRunsPerTask;
     auto background = [&](std::size_t task) {
@@ -220,18 +228,19 @@ void FastRenderer::shadeRgba8(const Scene& scene, Term term, std::vector<std::ui
             std::memcpy(image + 4 * std::size_t(run.imageIndex), row.data(), std::size_t(run.length) * 4);
         }
     };
-    impl_->frame(scene, term, options_, stats_, scene.display, image, backgroundTasks, background, [&](const Span& span, Scratch& s) {
-        if (s.packedInImage) return;
-        if (!s.packedReady)
-            kernel::finishRgba8(impl_->target, s.r.data(), s.g.data(), s.b.data(), span.paddedCount, scene.display,
-                                s.packed.data());
-        std::uint32_t k = 0;
-        for (std::uint32_t r = 0; r < span.runCount; ++r) {
-            const PixelRun& run = g.runs[span.firstRun + r];
-            copyPixels(image + 4 * std::size_t(run.imageIndex), s.packed.data() + k, run.length);
-            k += run.length;
-        }
-    });
+    impl_->frame(scene, term, options_, stats_, scene.display, image, backgroundTasks, background,
+                 [&](const Span& span, Scratch& s) {
+                     if (s.packedInImage) return;
+                     if (!s.packedReady)
+                         kernel::finishRgba8(impl_->target, s.r.data(), s.g.data(), s.b.data(), span.paddedCount,
+                                             scene.display, s.packed.data());
+                     std::uint32_t k = 0;
+                     for (std::uint32_t r = 0; r < span.runCount; ++r) {
+                         const PixelRun& run = g.runs[span.firstRun + r];
+                         copyPixels(image + 4 * std::size_t(run.imageIndex), s.packed.data() + k, run.length);
+                         k += run.length;
+                     }
+                 });
 }
 
 void FastRenderer::shadeLinearOnce(const Scene& scene, const HitBuffer& hits, Term term, std::vector<Color>& out) {

@@ -47,7 +47,8 @@ HWY_INLINE void AmbientAndConstantHBlock(const SpanJob& span, VF nx, VF ny, VF n
             if constexpr (kSpecular == SpecularModel::BlinnPhong) {
                 base = ClampCosine(Dot3(nx, ny, nz, light.h));  // h once per frame (E25)
             } else {
-                base = ClampCosine(ReflectedDotEye<Rounding::Fused>(nl, ne, hn::Set(d, light.lDotE)));  // e is unit at infinity
+                base = ClampCosine(
+                    ReflectedDotEye<Rounding::Fused>(nl, ne, hn::Set(d, light.lDotE)));  // e is unit at infinity
             }
             const VF ws = hn::IfThenElseZero(lit, power(base));
             r = hn::MulAdd(hn::Set(d, light.specularColor[0]), ws, r);
@@ -111,7 +112,8 @@ HWY_INLINE void DirectionalLight(const SpanLight& light, const Power& power, con
     const DF d;
     const std::size_t N = hn::Lanes(d);
     const VF zero = hn::Zero(d);
-    const VF lx = hn::Set(d, light.direction[0]), ly = hn::Set(d, light.direction[1]), lz = hn::Set(d, light.direction[2]);
+    const VF lx = hn::Set(d, light.direction[0]), ly = hn::Set(d, light.direction[1]),
+             lz = hn::Set(d, light.direction[2]);
     for (std::size_t j = 0; j < px.count; j += N) {
         const VF nl = Dot3(hn::Load(d, px.nx + j), hn::Load(d, px.ny + j), hn::Load(d, px.nz + j), lx, ly, lz);
         const MF lit = FacesLight(nl);

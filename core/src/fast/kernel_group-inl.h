@@ -31,7 +31,7 @@ static_assert(kGroupPixels % 16 == 0, "a group is whole SIMD blocks of every tar
 struct Group {
     HWY_ALIGN float r[kGroupPixels], g[kGroupPixels], b[kGroupPixels];
     HWY_ALIGN float ex[kGroupPixels], ey[kGroupPixels], ez[kGroupPixels];  // e, unit, toward the eye
-    HWY_ALIGN float ne[kGroupPixels];  // n·e
+    HWY_ALIGN float ne[kGroupPixels];                                      // n·e
 };
 
 /// The group's pixel pointers (the span's arrays from the group's first pixel).
@@ -70,8 +70,7 @@ HWY_INLINE void EyeAt(const SpanJob& span, const Pixels& px, std::size_t j, VF& 
 /// One light's share of the sum (E1, E16) for the block at j: colours += (I ∘ r_d) w_d + (I ∘ r_s) w_s,
 /// with w_d = att · max(0, n·l) (E11) and w_s = att · S (E13 or E15), both 0 where the light does not
 /// reach (E2).
-template <bool kSpecular>
-HWY_INLINE void AddLight(Group& grp, std::size_t j, const SpanLight& light, VF wd, VF ws) {
+template <bool kSpecular> HWY_INLINE void AddLight(Group& grp, std::size_t j, const SpanLight& light, VF wd, VF ws) {
     const DF d;
     VF r = hn::MulAdd(hn::Set(d, light.diffuseColor[0]), wd, hn::Load(d, grp.r + j));
     VF g = hn::MulAdd(hn::Set(d, light.diffuseColor[1]), wd, hn::Load(d, grp.g + j));
@@ -87,8 +86,7 @@ HWY_INLINE void AddLight(Group& grp, std::size_t j, const SpanLight& light, VF w
 }
 
 /// e and n·e for the group (they do not depend on the light).
-template <bool kApproximate>
-HWY_INLINE void EyeVectors(const SpanJob& span, const Pixels& px, Group& grp) {
+template <bool kApproximate> HWY_INLINE void EyeVectors(const SpanJob& span, const Pixels& px, Group& grp) {
     const DF d;
     const std::size_t N = hn::Lanes(d);
     for (std::size_t j = 0; j < px.count; j += N) {
@@ -97,7 +95,8 @@ HWY_INLINE void EyeVectors(const SpanJob& span, const Pixels& px, Group& grp) {
         hn::Store(ex, d, grp.ex + j);
         hn::Store(ey, d, grp.ey + j);
         hn::Store(ez, d, grp.ez + j);
-        hn::Store(Dot3(hn::Load(d, px.nx + j), hn::Load(d, px.ny + j), hn::Load(d, px.nz + j), ex, ey, ez), d, grp.ne + j);
+        hn::Store(Dot3(hn::Load(d, px.nx + j), hn::Load(d, px.ny + j), hn::Load(d, px.nz + j), ex, ey, ez), d,
+                  grp.ne + j);
     }
 }
 

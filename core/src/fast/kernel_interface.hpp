@@ -17,9 +17,9 @@ enum class SpecularModel : std::uint8_t { None, Phong, BlinnPhong };
 /// A power x^p as the kernel raises it: the plan's method (PowerMethod) with its exponent in float.
 struct Power {
     PowerMethod method = PowerMethod::One;
-    std::uint32_t n = 0;     ///< Integer: the exponent
-    float p = 0;             ///< General, Polynomial: the exponent applied to the base as given
-    float schlickN = 0;      ///< Schlick: n
+    std::uint32_t n = 0;  ///< Integer: the exponent
+    float p = 0;          ///< General, Polynomial: the exponent applied to the base as given
+    float schlickN = 0;   ///< Schlick: n
     /// Integer, Schlick: the base given is a squared cosine, raise its square root (Blinn-Phong's
     /// (n·h)² with an odd q, or Schlick's x = n·h). General and Polynomial halve p instead, and an
     /// even q is raised as ((n·h)²)^(q/2).
@@ -28,19 +28,19 @@ struct Power {
 
 /// One light as one span sees it.
 struct SpanLight {
-    float direction[3] = {0, 0, 1};    ///< DirectionalConstH, Directional: unit l (E4)
-    float position[3] = {0, 0, 0};     ///< Point, Spot: p − span origin (E3)
-    float h[3] = {0, 0, 1};            ///< DirectionalConstH: unit h (E14, E25)
-    float lDotE = 0;                   ///< DirectionalConstH: l · e
-    float diffuseColor[3] = {0, 0, 0}; ///< I ∘ r_d (0 when the image shows no diffuse term)
-    float specularColor[3] = {0, 0, 0};///< I ∘ r_s
-    float kc = 1, kl = 0, kq = 0;      ///< attenuation 1 / (kc + kl d + kq d²) (E6)
-    bool attenuated = false;           ///< [kc, kl, kq] ≠ [1, 0, 0]
-    bool floorDenominator = false;     ///< kc < 1e-30: the denominator can approach 0, floor it (core caps at 1e30)
-    float axis[3] = {0, 0, -1};        ///< Spot: unit, the way it shines
-    bool coneTest = false;             ///< Spot: test cos α ≥ cos Θ (false: a cutoff ≥ 180°, every direction inside)
-    float cosCutoff = -1;              ///< Spot with coneTest: cos Θ (E7)
-    Power spotPower;                   ///< Spot: cos^n α (E7)
+    float direction[3] = {0, 0, 1};      ///< DirectionalConstH, Directional: unit l (E4)
+    float position[3] = {0, 0, 0};       ///< Point, Spot: p − span origin (E3)
+    float h[3] = {0, 0, 1};              ///< DirectionalConstH: unit h (E14, E25)
+    float lDotE = 0;                     ///< DirectionalConstH: l · e
+    float diffuseColor[3] = {0, 0, 0};   ///< I ∘ r_d (0 when the image shows no diffuse term)
+    float specularColor[3] = {0, 0, 0};  ///< I ∘ r_s
+    float kc = 1, kl = 0, kq = 0;        ///< attenuation 1 / (kc + kl d + kq d²) (E6)
+    bool attenuated = false;             ///< [kc, kl, kq] ≠ [1, 0, 0]
+    bool floorDenominator = false;       ///< kc < 1e-30: the denominator can approach 0, floor it (core caps at 1e30)
+    float axis[3] = {0, 0, -1};          ///< Spot: unit, the way it shines
+    bool coneTest = false;  ///< Spot: test cos α ≥ cos Θ (false: a cutoff ≥ 180°, every direction inside)
+    float cosCutoff = -1;   ///< Spot with coneTest: cos Θ (E7)
+    Power spotPower;        ///< Spot: cos^n α (E7)
 };
 
 /// One call of the kernel: the pixels of one object in one tile (a fast::Span), the lights that can
@@ -50,14 +50,14 @@ struct SpanJob {
     std::uint32_t count = 0;  ///< entries to shade, a multiple of kMaxLanes
     const float *x = nullptr, *y = nullptr, *z = nullptr;
     const float *nx = nullptr, *ny = nullptr, *nz = nullptr;
-    float eye[3] = {0, 0, 1};         ///< eye position − origin, or the unit e when eyeAtInfinity (E5)
-    float fallbackEye[3] = {0, 0, 1}; ///< e where a pixel coincides with the eye (camera's backward axis)
+    float eye[3] = {0, 0, 1};          ///< eye position − origin, or the unit e when eyeAtInfinity (E5)
+    float fallbackEye[3] = {0, 0, 1};  ///< e where a pixel coincides with the eye (camera's backward axis)
     bool eyeAtInfinity = false;
-    float ambient[3] = {0, 0, 0};     ///< r_d ∘ I_a (0 when the image shows no ambient term) (E10)
+    float ambient[3] = {0, 0, 0};  ///< r_d ∘ I_a (0 when the image shows no ambient term) (E10)
     SpecularModel specular = SpecularModel::None;
-    Power specularPowerOfCos;         ///< applied to n·h (constant h) or r·e
-    Power specularPowerOfSquare;      ///< applied to (n·h)² (Blinn-Phong with a per-pixel h)
-    bool rsqrtNewton = false;         ///< Approximations::rsqrtNewton
+    Power specularPowerOfCos;     ///< applied to n·h (constant h) or r·e
+    Power specularPowerOfSquare;  ///< applied to (n·h)² (Blinn-Phong with a per-pixel h)
+    bool rsqrtNewton = false;     ///< Approximations::rsqrtNewton
     const SpanLight* lights = nullptr;
     std::uint32_t lightCount[kKernelLightPaths] = {0, 0, 0, 0};  ///< per LightPath, in `lights` in that order
     /// Output, count entries: packed 8-bit RGBA after the display step when `packed` is set

@@ -46,8 +46,7 @@ HWY_INLINE VF ClampCosine(VF c) {
 /// 1/√x: exact (sqrt then div, which run beside the FMA units) or the hardware estimate refined by
 /// Newton steps y ← y (3 − x y²) / 2 (Approximations::rsqrtNewton). x86's estimates have 12 or 14
 /// bits, one step gives ~23; ARM's have 8, two steps give ~23.
-template <bool kApproximate>
-HWY_INLINE VF ReciprocalSqrt(VF x) {
+template <bool kApproximate> HWY_INLINE VF ReciprocalSqrt(VF x) {
     const DF d;
     if constexpr (!kApproximate) {
         return hn::Div(hn::Set(d, 1.0f), hn::Sqrt(x));
@@ -64,8 +63,7 @@ HWY_INLINE VF ReciprocalSqrt(VF x) {
 }
 
 /// 1/x: exact, or the estimate refined by Newton steps y ← y (2 − x y).
-template <bool kApproximate>
-HWY_INLINE VF Reciprocal(VF x) {
+template <bool kApproximate> HWY_INLINE VF Reciprocal(VF x) {
     const DF d;
     if constexpr (!kApproximate) {
         return hn::Div(hn::Set(d, 1.0f), x);
@@ -81,8 +79,7 @@ HWY_INLINE VF Reciprocal(VF x) {
 }
 
 /// √x: exact, or x · (1/√x) from the refined estimate (0 stays 0).
-template <bool kApproximate>
-HWY_INLINE VF SquareRoot(VF x) {
+template <bool kApproximate> HWY_INLINE VF SquareRoot(VF x) {
     if constexpr (!kApproximate) {
         return hn::Sqrt(x);
     } else {
@@ -92,8 +89,7 @@ HWY_INLINE VF SquareRoot(VF x) {
 }
 
 /// base^N by repeated squaring, unrolled at compile time.
-template <std::uint32_t N>
-HWY_INLINE VF PowConst(VF base) {
+template <std::uint32_t N> HWY_INLINE VF PowConst(VF base) {
     if constexpr (N == 1) {
         return base;
     } else if constexpr (N % 2 == 0) {
@@ -178,12 +174,10 @@ HWY_INLINE VF Exp2Polynomial(VF y) {
 }
 
 /// base^(power) for base in [0, 1] as the plan asks (PowerMethod; exponent 0 gives 1, E17).
-template <bool kApproximate>
-HWY_INLINE VF RaisePower(VF base, const Power& power) {
+template <bool kApproximate> HWY_INLINE VF RaisePower(VF base, const Power& power) {
     const DF d;
     switch (power.method) {
-        case PowerMethod::One:
-            return hn::Set(d, 1.0f);
+        case PowerMethod::One: return hn::Set(d, 1.0f);
         case PowerMethod::Integer:
             if (power.sqrtOfBase) return PowUint(SquareRoot<kApproximate>(base), power.n);
             return PowUint(base, power.n);
@@ -209,12 +203,10 @@ HWY_INLINE VF RaisePower(VF base, const Power& power) {
 }
 
 /// A power as a function object: base^K with straight-line squaring, or RaisePower for the rest.
-template <std::uint32_t K>
-struct PowConstOp {
+template <std::uint32_t K> struct PowConstOp {
     HWY_INLINE VF operator()(VF x) const { return PowConst<K>(x); }
 };
-template <bool kApproximate>
-struct RaisePowerOp {
+template <bool kApproximate> struct RaisePowerOp {
     Power power;
     HWY_INLINE VF operator()(VF x) const { return RaisePower<kApproximate>(x, power); }
 };
@@ -222,17 +214,17 @@ struct RaisePowerOp {
 /// Calls f(op) with the power as a function object. The choice among the ways to raise (and among
 /// the exponents with straight-line squaring) is made here, once for a loop, not once per SIMD block:
 /// the loop in f then has no branch but its own.
-template <bool kApproximate, class F>
-HWY_INLINE void WithPower(const Power& power, const F& f) {
+template <bool kApproximate, class F> HWY_INLINE void WithPower(const Power& power, const F& f) {
 #define LIGHTLAB_POW_CASE(K) \
     case K: return f(PowConstOp<K>());
     if (power.method == PowerMethod::Integer && !power.sqrtOfBase) {
         switch (power.n) {
-            LIGHTLAB_POW_CASE(1) LIGHTLAB_POW_CASE(2) LIGHTLAB_POW_CASE(3) LIGHTLAB_POW_CASE(4) LIGHTLAB_POW_CASE(5)
-            LIGHTLAB_POW_CASE(6) LIGHTLAB_POW_CASE(7) LIGHTLAB_POW_CASE(8) LIGHTLAB_POW_CASE(10) LIGHTLAB_POW_CASE(12)
-            LIGHTLAB_POW_CASE(16) LIGHTLAB_POW_CASE(20) LIGHTLAB_POW_CASE(24) LIGHTLAB_POW_CASE(25) LIGHTLAB_POW_CASE(32)
-            LIGHTLAB_POW_CASE(50) LIGHTLAB_POW_CASE(64) LIGHTLAB_POW_CASE(100) LIGHTLAB_POW_CASE(128)
-            default: break;
+            LIGHTLAB_POW_CASE(1)
+            LIGHTLAB_POW_CASE(2) LIGHTLAB_POW_CASE(3) LIGHTLAB_POW_CASE(4) LIGHTLAB_POW_CASE(5) LIGHTLAB_POW_CASE(6)
+                LIGHTLAB_POW_CASE(7) LIGHTLAB_POW_CASE(8) LIGHTLAB_POW_CASE(10) LIGHTLAB_POW_CASE(12)
+                    LIGHTLAB_POW_CASE(16) LIGHTLAB_POW_CASE(20) LIGHTLAB_POW_CASE(24) LIGHTLAB_POW_CASE(25)
+                        LIGHTLAB_POW_CASE(32) LIGHTLAB_POW_CASE(50) LIGHTLAB_POW_CASE(64) LIGHTLAB_POW_CASE(100)
+                            LIGHTLAB_POW_CASE(128) default : break;
         }
     }
 #undef LIGHTLAB_POW_CASE
@@ -250,7 +242,8 @@ HWY_INLINE void RaiseEach(float* HWY_RESTRICT v, const bool* HWY_RESTRICT active
 
 /// v[j] = power(v[j]) for every active block.
 template <bool kApproximate>
-HWY_NOINLINE void RaiseAll(const Power& power, float* HWY_RESTRICT v, const bool* HWY_RESTRICT active, std::size_t count) {
+HWY_NOINLINE void RaiseAll(const Power& power, float* HWY_RESTRICT v, const bool* HWY_RESTRICT active,
+                           std::size_t count) {
     WithPower<kApproximate>(power, [v, active, count](const auto& op) { RaiseEach(v, active, count, op); });
 }
 

@@ -58,8 +58,8 @@ HWY_INLINE void StoreBlock(const SpanJob& span, std::size_t i, VF r, VF g, VF b)
     if (span.packed != nullptr) {
         // A block never straddles two rows: a row is at least kMaxLanes pixels, a power of two.
         const std::size_t at = span.packedStride == 0 ? i
-                                                       : (i >> span.packedRowShift) * span.packedStride +
-                                                             (i & ((std::size_t(1) << span.packedRowShift) - 1));
+                                                      : (i >> span.packedRowShift) * span.packedStride +
+                                                            (i & ((std::size_t(1) << span.packedRowShift) - 1));
         hn::StoreU(PackRgba8(r, g, b, span.display), hn::RebindToUnsigned<DF>(), span.packed + at);
     } else {
         hn::StoreU(r, d, span.outR + i);

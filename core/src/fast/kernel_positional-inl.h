@@ -23,15 +23,16 @@ namespace HWY_NAMESPACE {
 
 /// What the phases of one positional light hand on, per pixel of the group.
 struct LightStage {
-    HWY_ALIGN float nL[kGroupPixels];          // n·L, 0 where the pixel is not lit
-    HWY_ALIGN float d2[kGroupPixels];          // |L|²
-    HWY_ALIGN float dist[kGroupPixels];        // d
-    HWY_ALIGN float Lx[kGroupPixels], Ly[kGroupPixels], Lz[kGroupPixels];  // L (handed on: a store is cheaper than a subtraction)
-    HWY_ALIGN float minusAxisL[kGroupPixels];  // spot: −axis·L = cos α · d
-    HWY_ALIGN float attOverDist[kGroupPixels]; // att / d
-    HWY_ALIGN float base[kGroupPixels];        // (n·h)² (Blinn-Phong) or r·e (Phong), clamped
-    HWY_ALIGN float cosAlpha[kGroupPixels];    // spot: cos α, clamped
-    bool active[kGroupPixels];                 // per block: some pixel is lit (else the block is skipped)
+    HWY_ALIGN float nL[kGroupPixels];    // n·L, 0 where the pixel is not lit
+    HWY_ALIGN float d2[kGroupPixels];    // |L|²
+    HWY_ALIGN float dist[kGroupPixels];  // d
+    HWY_ALIGN float Lx[kGroupPixels], Ly[kGroupPixels],
+        Lz[kGroupPixels];                       // L (handed on: a store is cheaper than a subtraction)
+    HWY_ALIGN float minusAxisL[kGroupPixels];   // spot: −axis·L = cos α · d
+    HWY_ALIGN float attOverDist[kGroupPixels];  // att / d
+    HWY_ALIGN float base[kGroupPixels];         // (n·h)² (Blinn-Phong) or r·e (Phong), clamped
+    HWY_ALIGN float cosAlpha[kGroupPixels];     // spot: cos α, clamped
+    bool active[kGroupPixels];                  // per block: some pixel is lit (else the block is skipped)
 };
 
 /// Phase 1 of a point or spot light: L = p − x and d = |L| (E3, l = L/d is never formed), n·L, the
@@ -108,8 +109,8 @@ HWY_INLINE void LightDenominators(const SpanLight& light, const Group& grp, cons
 /// The second half, given inv = 1/X: att / d, and what needs it: (n·h)² (E15) or r·e (E13), and
 /// cos α = −axis·L / d (E7), where 1/d = (att/d) · den.
 template <SpecularModel kSpecular, bool kSpot>
-HWY_INLINE void FinishLightTerms(const SpanLight& light, const Group& grp, LightStage& st, std::size_t j,
-                                 VF dist, VF den, VF A, VF B, VF inv) {
+HWY_INLINE void FinishLightTerms(const SpanLight& light, const Group& grp, LightStage& st, std::size_t j, VF dist,
+                                 VF den, VF A, VF B, VF inv) {
     const DF d;
     const VF nL = hn::Load(d, st.nL + j);  // = n·L where lit; where not, phase 3 masks the sums
     const bool attenuated = light.attenuated;
@@ -121,9 +122,10 @@ HWY_INLINE void FinishLightTerms(const SpanLight& light, const Group& grp, Light
     } else if constexpr (kSpecular == SpecularModel::Phong) {
         attOverDist = inv;
         const VF invDist = attenuated ? hn::Mul(attOverDist, den) : attOverDist;  // 1/d
-        const VF Le = Dot3(hn::Load(d, st.Lx + j), hn::Load(d, st.Ly + j), hn::Load(d, st.Lz + j), hn::Load(d, grp.ex + j),
-                           hn::Load(d, grp.ey + j), hn::Load(d, grp.ez + j));
-        const VF re = hn::Mul(ReflectedDotEye<Rounding::Separate>(nL, hn::Load(d, grp.ne + j), Le), invDist);  // (2 n·L n·e − L·e) / d
+        const VF Le = Dot3(hn::Load(d, st.Lx + j), hn::Load(d, st.Ly + j), hn::Load(d, st.Lz + j),
+                           hn::Load(d, grp.ex + j), hn::Load(d, grp.ey + j), hn::Load(d, grp.ez + j));
+        const VF re = hn::Mul(ReflectedDotEye<Rounding::Separate>(nL, hn::Load(d, grp.ne + j), Le),
+                              invDist);  // (2 n·L n·e − L·e) / d
         hn::Store(ClampCosine(re), d, st.base + j);
     } else {
         attOverDist = inv;
@@ -152,8 +154,8 @@ HWY_INLINE void LightTerms(const SpanLight& light, const Pixels& px, const Group
 /// 1/Xa = Xb / (Xa Xb) and 1/Xb = Xa / (Xa Xb) (two more roundings, ~1 ULP). Where the product
 /// leaves float's normal range (a light very near or very far), the block takes two divisions.
 template <SpecularModel kSpecular, bool kApproximate, bool kSpotA, bool kSpotB>
-HWY_INLINE void PairedLightTerms(const SpanLight& a, const SpanLight& b, const Pixels& px, const Group& grp, LightStage& sa,
-                                 LightStage& sb) {
+HWY_INLINE void PairedLightTerms(const SpanLight& a, const SpanLight& b, const Pixels& px, const Group& grp,
+                                 LightStage& sa, LightStage& sb) {
     const DF d;
     const std::size_t N = hn::Lanes(d);
     const VF lowest = hn::Set(d, 1e-36f), highest = hn::Set(d, 1e36f);
@@ -191,7 +193,8 @@ HWY_INLINE void PairedLightTerms(const SpanLight& a, const SpanLight& b, const P
 /// Phase 3 of a point or spot light: the spot factor cos^n α (E7), the specular power (E17), what the
 /// light delivers per unit of I, att · cos^n α (E9), and the sums (E11, E16).
 template <SpecularModel kSpecular, bool kApproximate, bool kSpot>
-HWY_INLINE void LightSums(const SpanLight& light, const Power& specularPower, const Pixels& px, Group& grp, LightStage& st) {
+HWY_INLINE void LightSums(const SpanLight& light, const Power& specularPower, const Pixels& px, Group& grp,
+                          LightStage& st) {
     const DF d;
     const std::size_t N = hn::Lanes(d);
     const VF zero = hn::Zero(d);
@@ -205,7 +208,8 @@ HWY_INLINE void LightSums(const SpanLight& light, const Power& specularPower, co
         if constexpr (kSpot) delivered = hn::Mul(delivered, hn::Load(d, st.cosAlpha + j));
         VF ws = zero;
         if constexpr (kSpecular != SpecularModel::None)
-            ws = hn::IfThenElseZero(lit, hn::Mul(hn::Load(d, st.base + j), hn::Mul(delivered, hn::Load(d, st.dist + j))));
+            ws = hn::IfThenElseZero(lit,
+                                    hn::Mul(hn::Load(d, st.base + j), hn::Mul(delivered, hn::Load(d, st.dist + j))));
         // Masked: where not lit, d may be 0 and the factors infinite.
         AddLight<kSpecular != SpecularModel::None>(grp, j, light, hn::IfThenElseZero(lit, hn::Mul(nL, delivered)), ws);
     }
@@ -223,8 +227,8 @@ HWY_INLINE void PositionalLight(const SpanLight& light, const Power& specularPow
 /// Two point or spot lights over the group: phase 1 of both, their divisions shared, phase 3 of
 /// both. The square roots cannot be shared; the division for two costs one and three products.
 template <SpecularModel kSpecular, bool kApproximate, bool kSpotA, bool kSpotB>
-HWY_INLINE void PositionalPair(const SpanLight& a, const SpanLight& b, const Power& specularPower, const Pixels& px, Group& grp,
-                               LightStage& sa, LightStage& sb) {
+HWY_INLINE void PositionalPair(const SpanLight& a, const SpanLight& b, const Power& specularPower, const Pixels& px,
+                               Group& grp, LightStage& sa, LightStage& sb) {
     const bool anyA = LightGeometry<kSpecular, kApproximate, kSpotA>(a, px, sa);
     const bool anyB = LightGeometry<kSpecular, kApproximate, kSpotB>(b, px, sb);
     if (!anyA && !anyB) return;
@@ -239,8 +243,8 @@ HWY_INLINE void PositionalPair(const SpanLight& a, const SpanLight& b, const Pow
 /// S1-matte, AVX-512: 7–10 % faster). With a specular term the multiply-adds bound every phase and
 /// the pairing's three products made S1 5 % slower, so each light divides on its own.
 template <SpecularModel kSpecular, bool kApproximate>
-HWY_INLINE void PositionalLights(const SpanLight* point, int points, const SpanLight* spot, int spots, const Power& power,
-                                 const Pixels& px, Group& grp, LightStage& sa, LightStage& sb) {
+HWY_INLINE void PositionalLights(const SpanLight* point, int points, const SpanLight* spot, int spots,
+                                 const Power& power, const Pixels& px, Group& grp, LightStage& sa, LightStage& sb) {
     if constexpr (kSpecular != SpecularModel::None) {
         for (int k = 0; k < points; ++k) PositionalLight<kSpecular, kApproximate, false>(point[k], power, px, grp, sa);
         for (int k = 0; k < spots; ++k) PositionalLight<kSpecular, kApproximate, true>(spot[k], power, px, grp, sa);

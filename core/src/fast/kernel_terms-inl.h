@@ -37,8 +37,7 @@ enum class Rounding { Fused, Separate };
 /// r·e = 2 (n·l)(n·e) − l·e (E12 in E13), before the clamp: with r = 2 (n·l) n − l (E12) for a unit
 /// n, r·e = 2 (n·l)(n·e) − l·e, so no reflection vector is formed. The form is linear in l, so the
 /// positional lights pass L = d l and divide the result by d afterwards.
-template <Rounding kRounding>
-HWY_INLINE VF ReflectedDotEye(VF nl, VF ne, VF le) {
+template <Rounding kRounding> HWY_INLINE VF ReflectedDotEye(VF nl, VF ne, VF le) {
     if constexpr (kRounding == Rounding::Fused) {
         return hn::MulSub(hn::Add(nl, nl), ne, le);
     } else {

@@ -21,18 +21,19 @@ struct SharedRenderer {
 
 void registerFastShader() {
     auto shared = std::make_shared<SharedRenderer>();
-    registerPixelShader(ShadingImpl::Fast, [shared](const Scene& scene, const HitBuffer& hits, Term term,
-                                                    std::vector<Color>& out) {
-        // Read at every call, not at registration: a bad $LIGHTLAB_FAST_VARIANT must fail the
-        // render that uses it, not every command of the program.
-        const FastOptions options = optionsFromEnvironment();
-        std::lock_guard lock(shared->mutex);
-        if (!shared->renderer) shared->renderer = std::make_unique<FastRenderer>(options);
-        else if (shared->renderer->options().approx != options.approx ||
-                 shared->renderer->options().simdTarget != options.simdTarget)
-            shared->renderer->setOptions(options);
-        shared->renderer->shadeLinearOnce(scene, hits, term, out);
-    });
+    registerPixelShader(ShadingImpl::Fast,
+                        [shared](const Scene& scene, const HitBuffer& hits, Term term, std::vector<Color>& out) {
+                            // Read at every call, not at registration: a bad $LIGHTLAB_FAST_VARIANT must fail the
+                            // render that uses it, not every command of the program.
+                            const FastOptions options = optionsFromEnvironment();
+                            std::lock_guard lock(shared->mutex);
+                            if (!shared->renderer)
+                                shared->renderer = std::make_unique<FastRenderer>(options);
+                            else if (shared->renderer->options().approx != options.approx ||
+                                     shared->renderer->options().simdTarget != options.simdTarget)
+                                shared->renderer->setOptions(options);
+                            shared->renderer->shadeLinearOnce(scene, hits, term, out);
+                        });
 }
 
 }  // namespace lightlab::fast

@@ -59,8 +59,13 @@ LIGHTLAB_NO_IVOPTS HWY_NOINLINE void ShadeSpanFor(const SpanJob& span) {
     Group grp;
     LightStage sa, sb;
     for (std::size_t g0 = 0; g0 < span.count; g0 += kGroupPixels) {
-        const Pixels px{span.x + g0,  span.y + g0,  span.z + g0,
-                        span.nx + g0, span.ny + g0, span.nz + g0, std::min<std::size_t>(kGroupPixels, span.count - g0)};
+        const Pixels px{span.x + g0,
+                        span.y + g0,
+                        span.z + g0,
+                        span.nx + g0,
+                        span.ny + g0,
+                        span.nz + g0,
+                        std::min<std::size_t>(kGroupPixels, span.count - g0)};
         if (directionals + points + spots == 0) {
             // Only directional lights with a constant h: one pass, written out at once.
             AmbientAndConstantH<kSpecular, kApproximate>(span, px, grp);
@@ -68,7 +73,8 @@ LIGHTLAB_NO_IVOPTS HWY_NOINLINE void ShadeSpanFor(const SpanJob& span) {
             continue;
         }
         StartGroup<kSpecular, kApproximate>(span, px, grp);
-        for (int k = 0; k < directionals; ++k) DirectionalLight<kSpecular, kApproximate>(directional[k], power, px, grp);
+        for (int k = 0; k < directionals; ++k)
+            DirectionalLight<kSpecular, kApproximate>(directional[k], power, px, grp);
         PositionalLights<kSpecular, kApproximate>(point, points, spot, spots, power, px, grp, sa, sb);
         StoreGroup(span, px, grp, g0);
     }
@@ -80,9 +86,11 @@ void ShadeSpan(const SpanJob& span) {
     const bool approximate = span.rsqrtNewton;
     switch (span.specular) {
         case SpecularModel::None:
-            return approximate ? ShadeSpanFor<SpecularModel::None, true>(span) : ShadeSpanFor<SpecularModel::None, false>(span);
+            return approximate ? ShadeSpanFor<SpecularModel::None, true>(span)
+                               : ShadeSpanFor<SpecularModel::None, false>(span);
         case SpecularModel::Phong:
-            return approximate ? ShadeSpanFor<SpecularModel::Phong, true>(span) : ShadeSpanFor<SpecularModel::Phong, false>(span);
+            return approximate ? ShadeSpanFor<SpecularModel::Phong, true>(span)
+                               : ShadeSpanFor<SpecularModel::Phong, false>(span);
         case SpecularModel::BlinnPhong:
             return approximate ? ShadeSpanFor<SpecularModel::BlinnPhong, true>(span)
                                : ShadeSpanFor<SpecularModel::BlinnPhong, false>(span);
@@ -190,8 +198,9 @@ Target chooseTarget(const std::string& capName) {
         if (!known.empty()) known += ", ";
         known += targetName(kEntries[i].target);
     }
-    throw InputError("options", "simd target",
-                     std::string("'").append(capName).append("' is not an instruction set, expected best or one of ").append(known));
+    throw InputError(
+        "options", "simd target",
+        std::string("'").append(capName).append("' is not an instruction set, expected best or one of ").append(known));
 }
 
 std::int64_t supportedTargetsMask() {

@@ -20,10 +20,14 @@ PowerPlan powerFor(double p, const FastOptions& options, bool specular) {
     PowerPlan plan;
     plan.exponent = p;
     if (!(p > 0)) return plan;  // One
-    if (specular && options.approx.schlickSpecular) plan.method = PowerMethod::Schlick;
-    else if (options.approx.polynomialPow) plan.method = PowerMethod::Polynomial;
-    else if (options.planSkips && isInteger(p)) plan.method = PowerMethod::Integer;  // repeated squaring
-    else plan.method = PowerMethod::General;
+    if (specular && options.approx.schlickSpecular)
+        plan.method = PowerMethod::Schlick;
+    else if (options.approx.polynomialPow)
+        plan.method = PowerMethod::Polynomial;
+    else if (options.planSkips && isInteger(p))
+        plan.method = PowerMethod::Integer;  // repeated squaring
+    else
+        plan.method = PowerMethod::General;
     return plan;
 }
 
@@ -102,7 +106,8 @@ ShadingPlan makeShadingPlan(const Scene& scene, Term term, const FastOptions& op
                            lp.path = LightPath::Spot;
                            lp.attenuated = !skips || !s.attenuation.isNone();
                            lp.spotPower = powerFor(s.exponent, options, false);
-                           if (s.cutoffDeg < kMinFloatCutoffDeg || s.exponent > kMaxFloatExponent) lp.path = LightPath::Scalar;
+                           if (s.cutoffDeg < kMinFloatCutoffDeg || s.exponent > kMaxFloatExponent)
+                               lp.path = LightPath::Scalar;
                        },
                        [&](const GoniometricLight&) { lp.path = LightPath::Scalar; },
                        [&](const AreaLight&) { lp.path = LightPath::Scalar; },
@@ -119,26 +124,29 @@ std::vector<std::string> ShadingPlan::describe(const Scene& scene) const {
     auto say = [&](const std::string& s) { lines.push_back(s); };
     say(std::string("term: ") + std::string(toString(term)) + ", model: " + std::string(toString(model)) +
         ", approximations: " + variantName(approx));
-    if (!ambient) say("ambient skipped: " + std::string(term == Term::Diffuse || term == Term::Specular
-                                                              ? "the image shows no ambient term"
-                                                              : "I_a = 0"));
+    if (!ambient)
+        say("ambient skipped: " + std::string(term == Term::Diffuse || term == Term::Specular
+                                                  ? "the image shows no ambient term"
+                                                  : "I_a = 0"));
     if (viewerAtInfinity)
-        say(std::string("e fixed for every pixel: ") +
-            (approx.constantEye && scene.camera.viewer == ViewerMode::Local ? "local viewer treated as infinite (approximation)"
-                                                                           : "infinite viewer"));
+        say(std::string("e fixed for every pixel: ") + (approx.constantEye && scene.camera.viewer == ViewerMode::Local
+                                                            ? "local viewer treated as infinite (approximation)"
+                                                            : "infinite viewer"));
     for (std::size_t i = 0; i < materials.size() && i < scene.objects.size(); ++i) {
         const MaterialPlan& m = materials[i];
         const std::string name = "'" + scene.objects[i].name + "'";
         if (!m.specular) {
             say("specular skipped for " + name + ": " +
-                (model == LightingModel::Lambert ? std::string("the model is Lambert")
+                (model == LightingModel::Lambert                  ? std::string("the model is Lambert")
                  : term == Term::Ambient || term == Term::Diffuse ? std::string("the image shows no specular term")
-                                                                   : std::string("r_s = 0")));
+                                                                  : std::string("r_s = 0")));
         } else if (m.scalarOnly) {
-            say("object " + name + " shaded by core's scalar code: exponent above " + std::to_string(int(kMaxFloatExponent)));
+            say("object " + name + " shaded by core's scalar code: exponent above " +
+                std::to_string(int(kMaxFloatExponent)));
         } else if (m.specularPower.method == PowerMethod::Integer) {
             std::ostringstream os;
-            os << "specular power of " << name << ": integer exponent " << m.specularPower.exponent << ", repeated squaring";
+            os << "specular power of " << name << ": integer exponent " << m.specularPower.exponent
+               << ", repeated squaring";
             say(os.str());
         }
     }

@@ -10,9 +10,7 @@ namespace lightlab::fast {
 namespace {
 
 std::string labelFor(const std::string& name, int lanes) {
-    std::string what = name == "avx3" || name == "avx3_dl" ? "AVX-512"
-                       : name == "emu128"                   ? "portable C++"
-                                                            : name;
+    std::string what = name == "avx3" || name == "avx3_dl" ? "AVX-512" : name == "emu128" ? "portable C++" : name;
     if (what == name)
         for (char& c : what) c = char(c >= 'a' && c <= 'z' ? c - 'a' + 'A' : c);
     return what + " (" + std::to_string(lanes) + (lanes == 1 ? " float)" : " floats)");

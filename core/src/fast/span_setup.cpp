@@ -114,17 +114,14 @@ kernel::Power kernelPower(const PowerPlan& plan, bool ofSquare) {
     k.method = plan.method;
     const double p = plan.exponent;
     switch (plan.method) {
-        case PowerMethod::One:
-            break;
+        case PowerMethod::One: break;
         case PowerMethod::Integer:
             // (n·h)^q = ((n·h)²)^(q/2) for an even q, (√(n·h)²)^q for an odd one (E17).
             k.n = ofSquare && std::uint32_t(p) % 2 == 0 ? std::uint32_t(p) / 2 : std::uint32_t(p);
             k.sqrtOfBase = ofSquare && std::uint32_t(p) % 2 != 0;
             break;
         case PowerMethod::General:
-        case PowerMethod::Polynomial:
-            k.p = toFloat(ofSquare ? p / 2 : p);
-            break;
+        case PowerMethod::Polynomial: k.p = toFloat(ofSquare ? p / 2 : p); break;
         case PowerMethod::Schlick:
             k.schlickN = toFloat(p);
             k.sqrtOfBase = ofSquare;
@@ -153,42 +150,43 @@ void prepareFrameLights(const Scene& scene, const ShadingPlan& plan, FrameLights
                 kl.kq = toFloat(attenuation.quadratic);
                 kl.floorDenominator = attenuation.constant < 1e-30;
             };
-            std::visit(Overloaded{
-                           [&](const DirectionalLight& d) {
-                               e.intensity = d.intensity;
-                               e.direction = d.direction;
-                               for (int c = 0; c < 3; ++c) {
-                                   kl.direction[c] = toFloat(d.direction[c]);
-                                   kl.h[c] = toFloat(lp.constantH[c]);
-                               }
-                               kl.lDotE = toFloat(glm::dot(d.direction, plan.fixedEye));
-                           },
-                           [&](const PointLight& p) {
-                               e.intensity = p.intensity;
-                               positional(p.position, p.attenuation);
-                               // The general plan shades a point light as a spot (LightPath::Spot)
-                               // whose cone every direction is in.
-                               if (plan.general) {
-                                   kl.coneTest = true;
-                                   kl.cosCutoff = kConeContainingEverything;
-                               }
-                           },
-                           [&](const SpotLight& s) {
-                               e.intensity = s.intensity;
-                               positional(s.position, s.attenuation);
-                               e.cone = s;
-                               const Vec3 axis = normalizeOr(s.axis, Vec3(0, 0, -1));
-                               for (int c = 0; c < 3; ++c) kl.axis[c] = toFloat(axis[c]);
-                               kl.coneTest = s.cutoffDeg < 180 || plan.general;
-                               kl.cosCutoff = s.cutoffDeg < 180 ? toFloat(std::cos(s.cutoffDeg * std::numbers::pi / 180.0))
-                                                                : kConeContainingEverything;
-                               kl.spotPower = kernelPower(lp.spotPower, false);
-                           },
-                           [&](const auto&) {
-                               throw std::logic_error("fast path: a goniometric or area light planned for the SIMD kernel");
-                           },
-                       },
-                       scene.lights[std::size_t(lp.lightIndex)].source);
+            std::visit(
+                Overloaded{
+                    [&](const DirectionalLight& d) {
+                        e.intensity = d.intensity;
+                        e.direction = d.direction;
+                        for (int c = 0; c < 3; ++c) {
+                            kl.direction[c] = toFloat(d.direction[c]);
+                            kl.h[c] = toFloat(lp.constantH[c]);
+                        }
+                        kl.lDotE = toFloat(glm::dot(d.direction, plan.fixedEye));
+                    },
+                    [&](const PointLight& p) {
+                        e.intensity = p.intensity;
+                        positional(p.position, p.attenuation);
+                        // The general plan shades a point light as a spot (LightPath::Spot)
+                        // whose cone every direction is in.
+                        if (plan.general) {
+                            kl.coneTest = true;
+                            kl.cosCutoff = kConeContainingEverything;
+                        }
+                    },
+                    [&](const SpotLight& s) {
+                        e.intensity = s.intensity;
+                        positional(s.position, s.attenuation);
+                        e.cone = s;
+                        const Vec3 axis = normalizeOr(s.axis, Vec3(0, 0, -1));
+                        for (int c = 0; c < 3; ++c) kl.axis[c] = toFloat(axis[c]);
+                        kl.coneTest = s.cutoffDeg < 180 || plan.general;
+                        kl.cosCutoff = s.cutoffDeg < 180 ? toFloat(std::cos(s.cutoffDeg * std::numbers::pi / 180.0))
+                                                         : kConeContainingEverything;
+                        kl.spotPower = kernelPower(lp.spotPower, false);
+                    },
+                    [&](const auto&) {
+                        throw std::logic_error("fast path: a goniometric or area light planned for the SIMD kernel");
+                    },
+                },
+                scene.lights[std::size_t(lp.lightIndex)].source);
             frame.lights.push_back(e);
         }
     }
@@ -196,7 +194,8 @@ void prepareFrameLights(const Scene& scene, const ShadingPlan& plan, FrameLights
         if (lp.path == LightPath::Scalar) frame.scalarLights.push_back(lp.lightIndex);
 }
 
-void setupSpan(const Scene& scene, const ShadingPlan& plan, const FrameLights& frame, const Span& span, SpanWork& work) {
+void setupSpan(const Scene& scene, const ShadingPlan& plan, const FrameLights& frame, const Span& span,
+               SpanWork& work) {
     work.lights.clear();
     work.scalarLights.clear();
     work.culled = 0;
@@ -226,7 +225,7 @@ void setupSpan(const Scene& scene, const ShadingPlan& plan, const FrameLights& f
         k.fallbackEye[c] = toFloat(backward[c]);
         k.ambient[c] = plan.ambient ? toFloat(material.diffuse[c] * scene.ambient[c]) : 0.0f;
     }
-    k.specular = !mp.specular                                  ? kernel::SpecularModel::None
+    k.specular = !mp.specular                         ? kernel::SpecularModel::None
                  : plan.model == LightingModel::Phong ? kernel::SpecularModel::Phong
                                                       : kernel::SpecularModel::BlinnPhong;
     k.specularPowerOfCos = kernelPower(mp.specularPower, false);
@@ -236,9 +235,11 @@ void setupSpan(const Scene& scene, const ShadingPlan& plan, const FrameLights& f
     // The largest value any pixel's sum could reach in float: ambient plus, per light, I · (r_d + r_s)
     // times its attenuation bound; and the largest light colour I ∘ r the kernels hold.
     double largestSum = 0, largestColours = 0;
-    for (int c = 0; c < 3; ++c) largestSum = std::max(largestSum, plan.ambient ? material.diffuse[c] * scene.ambient[c] : 0.0);
-    const double reflectance = std::max({material.diffuse.r + material.specular.r, material.diffuse.g + material.specular.g,
-                                         material.diffuse.b + material.specular.b});
+    for (int c = 0; c < 3; ++c)
+        largestSum = std::max(largestSum, plan.ambient ? material.diffuse[c] * scene.ambient[c] : 0.0);
+    const double reflectance =
+        std::max({material.diffuse.r + material.specular.r, material.diffuse.g + material.specular.g,
+                  material.diffuse.b + material.specular.b});
 
     for (const FrameLights::Entry& e : frame.lights) {
         const bool directional = isDirectional(e.path);
@@ -276,7 +277,8 @@ void setupSpan(const Scene& scene, const ShadingPlan& plan, const FrameLights& f
         }
         ++k.lightCount[int(e.path)];
     }
-    if (!(largestSum <= kMaxKernelSum && largestColours <= kMaxKernelSum)) {  // float could overflow: core's code, which saturates
+    if (!(largestSum <= kMaxKernelSum &&
+          largestColours <= kMaxKernelSum)) {  // float could overflow: core's code, which saturates
         work.lights.clear();
         work.scalarLights.clear();
         work.scalarOnly = true;

@@ -13,9 +13,9 @@ namespace lightlab::fast {
 struct SpanWork {
     kernel::SpanJob kernel;                 ///< ready for shadeSpan (pointers filled by the caller)
     std::vector<kernel::SpanLight> lights;  ///< kernel.lights points here
-    std::vector<int> scalarLights;       ///< scene light indices for core's scalar code
-    bool scalarOnly = false;             ///< the whole span goes to core's scalar code
-    int culled = 0;                      ///< lights skipped by tile culling
+    std::vector<int> scalarLights;          ///< scene light indices for core's scalar code
+    bool scalarOnly = false;                ///< the whole span goes to core's scalar code
+    int culled = 0;                         ///< lights skipped by tile culling
 };
 
 /// The plan's lights in the kernel's form, made once per frame: what does not depend on the span

@@ -19,8 +19,7 @@ namespace lightlab::fast {
 
 namespace {
 /// Spins until done() or kSpinSeconds pass; true when done() became true.
-template <class Done>
-bool spinUntil(Done&& done) {
+template <class Done> bool spinUntil(Done&& done) {
     const auto start = std::chrono::steady_clock::now();
     for (int k = 0;; ++k) {
         if (done()) return true;
@@ -66,7 +65,9 @@ void WorkerPool::participate(unsigned worker) {
 void WorkerPool::workerLoop(unsigned worker) {
     std::size_t seen = 0;
     for (;;) {
-        auto jobOrStop = [&] { return stopping_.load(std::memory_order_acquire) || generation_.load(std::memory_order_acquire) != seen; };
+        auto jobOrStop = [&] {
+            return stopping_.load(std::memory_order_acquire) || generation_.load(std::memory_order_acquire) != seen;
+        };
         if (!spinUntil(jobOrStop)) {
             std::unique_lock lock(mutex_);
             sleepers_.fetch_add(1);

@@ -75,8 +75,9 @@ std::vector<Point3> AreaLight::corners() const {
 void AreaLight::tangents(Vec3& first, Vec3& second) const {
     const Vec3 m = normal();
     first = shape == AreaShape::Rectangle ? normalizeOr(edgeU, anyPerpendicular(m))
-          : shape == AreaShape::Polygon && !polygonOffsets.empty() ? normalizeOr(polygonOffsets[0], anyPerpendicular(m))
-                                                                   : anyPerpendicular(m);
+            : shape == AreaShape::Polygon && !polygonOffsets.empty()
+                ? normalizeOr(polygonOffsets[0], anyPerpendicular(m))
+                : anyPerpendicular(m);
     first = normalizeOr(first - glm::dot(first, m) * m, anyPerpendicular(m));
     second = glm::cross(m, first);
 }
@@ -105,14 +106,14 @@ std::vector<IncidentT<Real>> sampleIncidents(const AreaLight& light, const Vec3T
         in.emission = Real(std::min(s.weight * s.distance * s.distance, double(top)));
         const double cosEmitter = glm::dot(light.normal(), -s.l);
         in.cosAlpha = Real(light.twoSided ? std::abs(cosEmitter) : cosEmitter);
-        in.delivered = saturateOverflow(saturatingConvert<Real>(light.radiance) * Real(std::min(s.weight, double(top))));
+        in.delivered =
+            saturateOverflow(saturatingConvert<Real>(light.radiance) * Real(std::min(s.weight, double(top))));
         incidents.push_back(in);
     }
     return incidents;
 }
 
-template <class Real>
-std::vector<IncidentT<Real>> sampleIncidents(const AreaLight& light, const Vec3T<Real>& x) {
+template <class Real> std::vector<IncidentT<Real>> sampleIncidents(const AreaLight& light, const Vec3T<Real>& x) {
     return sampleIncidents(light, x, samplingEstimatorOf(light));
 }
 
@@ -143,12 +144,14 @@ std::optional<AreaEstimator> parseEstimator(const std::string& s) {
 std::vector<Vec3> readVertices(FieldReader& r) {
     const Json& v = r.raw("vertices");
     if (!v.is_array() || v.size() < 3)
-        r.fail("vertices", describeValue(v) + " is not allowed, expected an array of at least 3 points [[x, y, z], ...]");
+        r.fail("vertices",
+               describeValue(v) + " is not allowed, expected an array of at least 3 points [[x, y, z], ...]");
     std::vector<Vec3> points;
     for (std::size_t i = 0; i < v.size(); ++i) {
         const std::string key = "vertices[" + std::to_string(i) + "]";
         const Json& p = v[i];
-        if (!p.is_array() || p.size() != 3) r.fail(key, describeValue(p) + " is not allowed, expected 3 numbers [x, y, z]");
+        if (!p.is_array() || p.size() != 3)
+            r.fail(key, describeValue(p) + " is not allowed, expected 3 numbers [x, y, z]");
         Vec3 q;
         for (int k = 0; k < 3; ++k) {
             const Json& c = p[std::size_t(k)];
@@ -175,11 +178,13 @@ std::vector<Vec3> readVertices(FieldReader& r) {
             r.fail(key, describeValue(v[i]) + " is off the plane of the others, expected a planar polygon");
         const Vec3 a = points[(i + 1) % points.size()] - points[i];
         const Vec3 b = points[(i + 2) % points.size()] - points[(i + 1) % points.size()];
-        if (glm::length(a) <= 1e-12 * size) r.fail(key, describeValue(v[i]) + " repeats the next vertex, expected distinct vertices");
+        if (glm::length(a) <= 1e-12 * size)
+            r.fail(key, describeValue(v[i]) + " repeats the next vertex, expected distinct vertices");
         if (glm::dot(glm::cross(a, b), m) < -1e-12 * size * size)
             r.fail("vertices[" + std::to_string((i + 1) % points.size()) + "]",
-                   describeValue(v[(i + 1) % points.size()]) + " makes the polygon non-convex, expected a convex polygon "
-                   "(vertices in order around it)");
+                   describeValue(v[(i + 1) % points.size()]) +
+                       " makes the polygon non-convex, expected a convex polygon "
+                       "(vertices in order around it)");
     }
     return points;
 }
@@ -202,7 +207,8 @@ AreaLight readAreaLight(FieldReader& r, std::string& finishFields) {
         a.center = r.vec3("center");
         a.diskNormal = r.direction("normal");
         a.radius = r.numberInRange("radius", a.radius, 0, 1e15, true, "(0, 1e15]");
-        if (!(a.radius > 1e-12)) r.fail("radius", describeValue(r.raw("radius")) + " is too small, expected a radius > 1e-12");
+        if (!(a.radius > 1e-12))
+            r.fail("radius", describeValue(r.raw("radius")) + " is too small, expected a radius > 1e-12");
         finishFields = common + "center, normal, radius";
     } else if (shape == "polygon") {
         a.shape = AreaShape::Polygon;
@@ -213,19 +219,25 @@ AreaLight readAreaLight(FieldReader& r, std::string& finishFields) {
         for (const Vec3& v : vertices) a.polygonOffsets.push_back(v - a.center);
         finishFields = common + "vertices";
     } else {
-        r.fail("shape", "\"" + shape + "\" is not an area-light shape, expected \"rectangle\", \"disk\" or \"polygon\"");
+        r.fail("shape",
+               "\"" + shape + "\" is not an area-light shape, expected \"rectangle\", \"disk\" or \"polygon\"");
     }
     a.radiance = r.color("radiance", a.radiance);
     a.samples = r.integer("samples", a.samples, 1, 65536);
     a.twoSided = r.boolean("two_sided", a.twoSided);
     const std::string estimator = r.string("estimator", std::string(toString(a.diffuseEstimator)));
-    if (auto e = parseEstimator(estimator)) a.diffuseEstimator = *e;
-    else r.fail("estimator", "\"" + estimator + "\" is not an estimator, expected \"closed-form\", \"stratified\", \"uniform\" or \"solid-angle\"");
+    if (auto e = parseEstimator(estimator))
+        a.diffuseEstimator = *e;
+    else
+        r.fail("estimator",
+               "\"" + estimator +
+                   "\" is not an estimator, expected \"closed-form\", \"stratified\", \"uniform\" or \"solid-angle\"");
     const std::string specular = r.string("specular_estimator", std::string(toString(a.specularEstimator)));
     auto e = parseEstimator(specular);
     if (!e || *e == AreaEstimator::ClosedForm)
-        r.fail("specular_estimator", "\"" + specular + "\" is not allowed, expected \"stratified\", \"uniform\" or \"solid-angle\" "
-                                     "(the specular term has no closed form)");
+        r.fail("specular_estimator", "\"" + specular +
+                                         "\" is not allowed, expected \"stratified\", \"uniform\" or \"solid-angle\" "
+                                         "(the specular term has no closed form)");
     a.specularEstimator = *e;
     return a;
 }

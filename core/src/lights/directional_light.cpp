@@ -7,8 +7,7 @@
 namespace lightlab {
 
 /// What the light delivers at x (E9): f = I from the fixed direction l (E4), with no attenuation.
-template <class Real>
-IncidentT<Real> incidentAt(const DirectionalLight& light, const Vec3T<Real>&) {
+template <class Real> IncidentT<Real> incidentAt(const DirectionalLight& light, const Vec3T<Real>&) {
     // Every point of space is lit from the same direction: l does not depend on x.
     IncidentT<Real> in;
     // Scene files store a unit direction; one set in code need not be (a zero one falls back to +z,

@@ -31,8 +31,7 @@ EmissionAngles emissionAngles(const GoniometricLight& light, const Vec3& l) {
 }
 
 /// What the light delivers at x (E9): its table read at the direction of emission (E8), attenuated (E6).
-template <class Real>
-IncidentT<Real> incidentAt(const GoniometricLight& light, const Vec3T<Real>& x) {
+template <class Real> IncidentT<Real> incidentAt(const GoniometricLight& light, const Vec3T<Real>& x) {
     IncidentT<Real> in = incidentTowardPosition(light.position, light.attenuation, x);
     if (in.skipped == SkipReason::LightAtSurfacePoint) return in;
 
@@ -83,23 +82,30 @@ TableInterpolation readInterpolation(FieldReader& r) {
 GoniometricTable readTable(FieldReader& r) {
     GoniometricTable t;
     const std::string system = r.string("system", "C");
-    if (system == "C") t.system = PhotometricSystem::TypeC;
-    else if (system == "B") t.system = PhotometricSystem::TypeB;
-    else if (system == "A") t.system = PhotometricSystem::TypeA;
-    else r.fail("system", "\"" + system + "\" is not a photometric system, expected \"C\", \"B\" or \"A\"");
+    if (system == "C")
+        t.system = PhotometricSystem::TypeC;
+    else if (system == "B")
+        t.system = PhotometricSystem::TypeB;
+    else if (system == "A")
+        t.system = PhotometricSystem::TypeA;
+    else
+        r.fail("system", "\"" + system + "\" is not a photometric system, expected \"C\", \"B\" or \"A\"");
     const bool typeC = t.system == PhotometricSystem::TypeC;
     auto readAngles = [&](const std::string& key, double lo, double hi, std::vector<double>& out) {
         const Json& v = r.raw(key);
-        if (!v.is_array() || v.empty()) r.fail(key, describeValue(v) + " is not allowed, expected a non-empty array of angles in degrees");
+        if (!v.is_array() || v.empty())
+            r.fail(key, describeValue(v) + " is not allowed, expected a non-empty array of angles in degrees");
         for (std::size_t i = 0; i < v.size(); ++i) {
             if (!v[i].is_number() || !std::isfinite(v[i].get<double>()))
                 r.fail(key + "[" + std::to_string(i) + "]", describeValue(v[i]) + " is not a finite number");
             const double a = v[i].get<double>();
             if (a < lo || a > hi)
                 r.fail(key + "[" + std::to_string(i) + "]", describeValue(v[i]) + " is out of range, expected [" +
-                                                                describeValue(Json(lo)) + ", " + describeValue(Json(hi)) + "]");
+                                                                describeValue(Json(lo)) + ", " +
+                                                                describeValue(Json(hi)) + "]");
             if (!out.empty() && !(a > out.back()))
-                r.fail(key + "[" + std::to_string(i) + "]", describeValue(v[i]) + " does not increase, expected strictly ascending angles");
+                r.fail(key + "[" + std::to_string(i) + "]",
+                       describeValue(v[i]) + " does not increase, expected strictly ascending angles");
             out.push_back(a);
         }
     };
@@ -117,7 +123,8 @@ GoniometricTable readTable(FieldReader& r) {
         for (std::size_t i = 0; i < rows[p].size(); ++i) {
             const Json& v = rows[p][i];
             const std::string cell = rowPath + "[" + std::to_string(i) + "]";
-            if (!v.is_number() || !std::isfinite(v.get<double>())) r.fail(cell, describeValue(v) + " is not a finite number");
+            if (!v.is_number() || !std::isfinite(v.get<double>()))
+                r.fail(cell, describeValue(v) + " is not a finite number");
             if (v.get<double>() < 0) r.fail(cell, describeValue(v) + " is negative, expected an intensity >= 0");
             t.values.push_back(v.get<double>());
         }
@@ -136,14 +143,16 @@ GoniometricLight readFieldsBeforeAttenuation(FieldReader& r, const std::string& 
     Vec3 phiZero = r.direction("phi_zero", anyPerpendicular(g.axis));
     phiZero -= glm::dot(phiZero, g.axis) * g.axis;  // make the frame orthonormal
     auto unit = tryNormalize(phiZero);
-    if (!unit || glm::length(phiZero) < 1e-9) r.fail("phi_zero", "is parallel to the axis, expected a vector perpendicular to it");
+    if (!unit || glm::length(phiZero) < 1e-9)
+        r.fail("phi_zero", "is parallel to the axis, expected a vector perpendicular to it");
     g.phiZero = *unit;
     g.intensity = r.color("intensity", g.intensity);
     finishFields = "position, axis, phi_zero, intensity, attenuation, ies, table, interpolation, tilt_deg";
 
     const bool hasIes = r.has("ies"), hasTable = r.has("table");
     if (hasIes && hasTable) r.fail("table", "is given together with \"ies\", expected one of them");
-    if (!hasIes && !hasTable) r.fail("table", "missing, expected \"ies\": \"FILE.ies\" or an inline table {theta_deg, phi_deg, values}");
+    if (!hasIes && !hasTable)
+        r.fail("table", "missing, expected \"ies\": \"FILE.ies\" or an inline table {theta_deg, phi_deg, values}");
     if (hasTable) {
         FieldReader t(r.raw("table"), r.file(), r.pathOf("table"));
         const bool tableHasInterpolation = t.has("interpolation");
@@ -202,7 +211,9 @@ const LightType kGoniometricLightType = {
             for (std::size_t t = 0; t < g.table.thetaDeg.size(); ++t) row.push_back(g.table.at(p, t));
             rows.push_back(row);
         }
-        j["table"] = OrderedJson{{"theta_deg", g.table.thetaDeg}, {"phi_deg", g.table.phiDeg}, {"values", rows},
+        j["table"] = OrderedJson{{"theta_deg", g.table.thetaDeg},
+                                 {"phi_deg", g.table.phiDeg},
+                                 {"values", rows},
                                  {"interpolation", std::string(toString(g.table.interpolation))}};
         if (g.table.system != PhotometricSystem::TypeC) j["table"]["system"] = std::string(toString(g.table.system));
     },

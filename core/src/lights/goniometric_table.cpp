@@ -83,7 +83,8 @@ void hermiteWeights(double tm, double t0, double t1, double t2, double s, double
 }  // namespace
 
 bool GoniometricTable::phiIsPeriodic() const {
-    return phiDeg.size() == 1 || (phiDeg.size() >= 2 && std::abs(phiDeg.back() - phiDeg.front() - 360.0) < kAngleTolerance);
+    return phiDeg.size() == 1 ||
+           (phiDeg.size() >= 2 && std::abs(phiDeg.back() - phiDeg.front() - 360.0) < kAngleTolerance);
 }
 
 double GoniometricTable::maxValue() const {
@@ -143,8 +144,7 @@ double GoniometricTable::sampleTableCoordinates(double theta, double phi) const 
     const std::size_t itNext = std::min(it + 1, nTheta - 1), ipNext = std::min(ip + 1, nPhi - 1);
 
     switch (interpolation) {
-        case TableInterpolation::Nearest:
-            return at(fp < 0.5 ? ip : ipNext, ft < 0.5 ? it : itNext);
+        case TableInterpolation::Nearest: return at(fp < 0.5 ? ip : ipNext, ft < 0.5 ? it : itNext);
         case TableInterpolation::Bilinear: {
             const double lowPhi = (1 - ft) * at(ip, it) + ft * at(ip, itNext);
             const double highPhi = (1 - ft) * at(ipNext, it) + ft * at(ipNext, itNext);
@@ -183,7 +183,8 @@ double GoniometricTable::sampleTableCoordinates(double theta, double phi) const 
                 return {nTheta - 2, 360.0 - thetaDeg[nTheta - 2], true, false};
             return {nTheta - 1, 2 * thetaDeg[nTheta - 1] - thetaDeg[nTheta - 2], false, true};
         };
-        const Neighbour n[4] = {neighbour(long(it) - 1), neighbour(long(it)), neighbour(long(it) + 1), neighbour(long(it) + 2)};
+        const Neighbour n[4] = {neighbour(long(it) - 1), neighbour(long(it)), neighbour(long(it) + 1),
+                                neighbour(long(it) + 2)};
         double w[4];
         hermiteWeights(n[0].knot, n[1].knot, n[2].knot, n[3].knot, ft, w);
         for (int k = 0; k < 4; ++k) {
@@ -212,7 +213,8 @@ double GoniometricTable::sampleTableCoordinates(double theta, double phi) const 
             if (k < 0) return {0, 2 * phiDeg[0] - phiDeg[1], false, true};
             return {nPhi - 1, 2 * phiDeg[nPhi - 1] - phiDeg[nPhi - 2], false, true};
         };
-        const Neighbour n[4] = {neighbour(long(ip) - 1), neighbour(long(ip)), neighbour(long(ip) + 1), neighbour(long(ip) + 2)};
+        const Neighbour n[4] = {neighbour(long(ip) - 1), neighbour(long(ip)), neighbour(long(ip) + 1),
+                                neighbour(long(ip) + 2)};
         double w[4];
         hermiteWeights(n[0].knot, n[1].knot, n[2].knot, n[3].knot, fp, w);
         for (int k = 0; k < 4; ++k) {

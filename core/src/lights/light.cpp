@@ -11,7 +11,8 @@ std::string_view lightTypeName(const Light& light) { return detail::lightTypeOf(
 
 std::string describe(const Light& light) {
     std::ostringstream out;
-    out << lightTypeName(light) << " '" << light.name << "' " << detail::lightTypeOf(light.source).describe(light.source);
+    out << lightTypeName(light) << " '" << light.name << "' "
+        << detail::lightTypeOf(light.source).describe(light.source);
     if (!light.enabled) out << " [off]";
     return out.str();
 }

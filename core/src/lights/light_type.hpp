@@ -48,7 +48,7 @@ Attenuation readAttenuation(FieldReader&);
 OrderedJson vecJson(const Vec3&);
 OrderedJson rgbJson(const Color&);
 OrderedJson attenuationJson(const Attenuation&);
-std::string vecText(const Vec3&);        ///< "(1, 2, 3)"
-std::string intensityText(const Color&); ///< "I = (1, 1, 1)"
+std::string vecText(const Vec3&);         ///< "(1, 2, 3)"
+std::string intensityText(const Color&);  ///< "I = (1, 1, 1)"
 
 }  // namespace lightlab::detail

@@ -9,8 +9,7 @@
 namespace lightlab {
 
 /// What the light delivers at x (E9): f = I · attenuation (E3, E6).
-template <class Real>
-IncidentT<Real> incidentAt(const PointLight& light, const Vec3T<Real>& x) {
+template <class Real> IncidentT<Real> incidentAt(const PointLight& light, const Vec3T<Real>& x) {
     IncidentT<Real> in = incidentTowardPosition(light.position, light.attenuation, x);
     if (in.skipped == SkipReason::LightAtSurfacePoint) return in;  // no direction to light from
     // Saturated: I · 1e30 (the attenuation cap) can exceed float's range (docs/numerics.md, "Overflow").

@@ -11,8 +11,7 @@
 namespace lightlab {
 
 /// What the light delivers at x (E9): f = I0 · attenuation (E6) · the spot falloff (E7).
-template <class Real>
-IncidentT<Real> incidentAt(const SpotLight& light, const Vec3T<Real>& x) {
+template <class Real> IncidentT<Real> incidentAt(const SpotLight& light, const Vec3T<Real>& x) {
     IncidentT<Real> in = incidentTowardPosition(light.position, light.attenuation, x);
     if (in.skipped == SkipReason::LightAtSurfacePoint) return in;
     // α is the angle between the cone axis and the ray from the light to x, i.e. −l. The cone test and
@@ -21,7 +20,7 @@ IncidentT<Real> incidentAt(const SpotLight& light, const Vec3T<Real>& x) {
     // Scene files store a unit axis; one set in code need not be (a zero axis falls back to the default).
     const Vec3T<Real> axis = normalizeOr(Vec3T<Real>(light.axis), Vec3T<Real>(0, 0, -1));
     in.cosAlpha = glm::dot(axis, -in.l);
-    in.emission = spotFactor(axis, in.l, light.cutoffDeg, Real(light.exponent));  // E7
+    in.emission = spotFactor(axis, in.l, light.cutoffDeg, Real(light.exponent));                                 // E7
     in.delivered = saturateOverflow(saturatingConvert<Real>(light.intensity) * (in.attenuation * in.emission));  // E9
     // A factor of 0 is either outside the cone or cos^n α underflowing inside it: only the first is a
     // cone skip (the cone test repeats only where the factor is 0).

@@ -58,7 +58,7 @@ AreaSample areaSample(const AreaLight& light, const Vec3& m, const Vec3& x, cons
 /// Arvo (1995), "Stratified sampling of spherical triangles": (u1, u2) ↦ a direction uniform over the
 /// spherical triangle ABC (unit vectors). What depends only on the triangle is computed once.
 struct SphericalTriangle {
-    Vec3 A, B, C, Cperp;   ///< Cperp: the unit part of C perpendicular to A
+    Vec3 A, B, C, Cperp;  ///< Cperp: the unit part of C perpendicular to A
     double alpha = 0, area = 0, cosAlpha = 1, sinAlpha = 0, cosC = 1;
 
     SphericalTriangle(const Vec3& a, const Vec3& b, const Vec3& c) : A(a), B(b), C(c) {
@@ -150,7 +150,8 @@ bool hitPlane(const AreaLight& light, const Vec3& m, const Vec3& x, const Vec3& 
     return true;
 }
 
-AreaSample directionSample(const AreaLight& light, const Vec3& m, const Vec3& x, const Vec3& omega, double weight, bool emits) {
+AreaSample directionSample(const AreaLight& light, const Vec3& m, const Vec3& x, const Vec3& omega, double weight,
+                           bool emits) {
     AreaSample s;
     s.l = omega;
     Point3 y;
@@ -274,7 +275,8 @@ std::vector<AreaSample> sampleAreaLight(const AreaLight& light, const Vec3& x, A
     return {};
 }
 
-std::vector<AreaSample> stratifiedSamples(const AreaLight& light, const Vec3& x, int k, const std::vector<double>& jitter) {
+std::vector<AreaSample> stratifiedSamples(const AreaLight& light, const Vec3& x, int k,
+                                          const std::vector<double>& jitter) {
     if (k < 1 || jitter.size() < 2 * std::size_t(k) * std::size_t(k)) return {};
     if (light.shape == AreaShape::Polygon && light.polygonOffsets.size() < 3) return {};
     std::size_t next = 0;

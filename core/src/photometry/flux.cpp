@@ -20,7 +20,7 @@ void hatWeights(double a, double b, bool typeC, double& left, double& right) {
     if (typeC) {  // ∫ (b − t) sin t dt = (b − a) cos a − (sin b − sin a);  ∫ (t − a) sin t dt = sin b − sin a − (b − a) cos b
         left = (h * std::cos(a) - (std::sin(b) - std::sin(a))) / h;
         right = (std::sin(b) - std::sin(a) - h * std::cos(b)) / h;
-    } else {      // ∫ (b − t) cos t dt = cos a − cos b − (b − a) sin a;  ∫ (t − a) cos t dt = (b − a) sin b + cos b − cos a
+    } else {  // ∫ (b − t) cos t dt = cos a − cos b − (b − a) sin a;  ∫ (t − a) cos t dt = (b − a) sin b + cos b − cos a
         left = (std::cos(a) - std::cos(b) - h * std::sin(a)) / h;
         right = (h * std::sin(b) + std::cos(b) - std::cos(a)) / h;
     }

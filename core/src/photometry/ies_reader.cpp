@@ -46,8 +46,8 @@ double IesFile::declaredLampLumens() const { return lumensPerLamp > 0 ? lampCoun
 double IesFile::candelaScale() const {
     // The third factor is the ballast-lamp photometric factor only up to LM-63-1995; LM-63-2002 calls it
     // "future use" (always 1) and LM-63-2019 the "file generation type" (1.00000, 1.00001, ...).
-    const bool thirdIsPhotometric = edition == IesEdition::LM63_1986 || edition == IesEdition::LM63_1991 ||
-                                    edition == IesEdition::LM63_1995;
+    const bool thirdIsPhotometric =
+        edition == IesEdition::LM63_1986 || edition == IesEdition::LM63_1991 || edition == IesEdition::LM63_1995;
     return candelaMultiplier * ballastFactor * (thirdIsPhotometric ? thirdFactor : 1.0);
 }
 
@@ -63,14 +63,23 @@ std::string IesFile::luminousOpening() const {
     char buf[160];
     auto same = [](double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)); };
     if (w == 0 && l == 0 && h == 0) return "a point (no luminous opening given)";
-    if (w > 0 && l > 0 && h == 0) std::snprintf(buf, sizeof buf, "a %.3g m x %.3g m rectangle", w, l);
-    else if (w > 0 && l > 0 && h > 0) std::snprintf(buf, sizeof buf, "a %.3g m x %.3g m x %.3g m box (luminous sides)", w, l, h);
-    else if (w < 0 && l == 0 && h == 0) std::snprintf(buf, sizeof buf, "a circle of %.3g m diameter (1995 encoding)", -w);
-    else if (w < 0 && l < 0 && same(w, l) && h == 0) std::snprintf(buf, sizeof buf, "a circle of %.3g m diameter", -w);
-    else if (w < 0 && l < 0 && h < 0 && same(w, l) && same(w, h)) std::snprintf(buf, sizeof buf, "a sphere of %.3g m diameter", -w);
-    else if (w < 0 && l < 0 && same(w, l) && h > 0) std::snprintf(buf, sizeof buf, "a vertical cylinder, %.3g m diameter, %.3g m tall", -w, h);
-    else if (w < 0 && l < 0 && h == 0) std::snprintf(buf, sizeof buf, "an ellipse of %.3g m x %.3g m", -w, -l);
-    else std::snprintf(buf, sizeof buf, "width %.3g m, length %.3g m, height %.3g m (shape code not recognised)", w, l, h);
+    if (w > 0 && l > 0 && h == 0)
+        std::snprintf(buf, sizeof buf, "a %.3g m x %.3g m rectangle", w, l);
+    else if (w > 0 && l > 0 && h > 0)
+        std::snprintf(buf, sizeof buf, "a %.3g m x %.3g m x %.3g m box (luminous sides)", w, l, h);
+    else if (w < 0 && l == 0 && h == 0)
+        std::snprintf(buf, sizeof buf, "a circle of %.3g m diameter (1995 encoding)", -w);
+    else if (w < 0 && l < 0 && same(w, l) && h == 0)
+        std::snprintf(buf, sizeof buf, "a circle of %.3g m diameter", -w);
+    else if (w < 0 && l < 0 && h < 0 && same(w, l) && same(w, h))
+        std::snprintf(buf, sizeof buf, "a sphere of %.3g m diameter", -w);
+    else if (w < 0 && l < 0 && same(w, l) && h > 0)
+        std::snprintf(buf, sizeof buf, "a vertical cylinder, %.3g m diameter, %.3g m tall", -w, h);
+    else if (w < 0 && l < 0 && h == 0)
+        std::snprintf(buf, sizeof buf, "an ellipse of %.3g m x %.3g m", -w, -l);
+    else
+        std::snprintf(buf, sizeof buf, "width %.3g m, length %.3g m, height %.3g m (shape code not recognised)", w, l,
+                      h);
     return buf;
 }
 
@@ -105,11 +114,16 @@ bool isValidUtf8(std::string_view s) {
     while (i < s.size()) {
         const unsigned char c = (unsigned char)s[i];
         std::size_t extra = 0;
-        if (c < 0x80) extra = 0;
-        else if ((c >> 5) == 0x6) extra = 1;
-        else if ((c >> 4) == 0xE) extra = 2;
-        else if ((c >> 3) == 0x1E) extra = 3;
-        else return false;
+        if (c < 0x80)
+            extra = 0;
+        else if ((c >> 5) == 0x6)
+            extra = 1;
+        else if ((c >> 4) == 0xE)
+            extra = 2;
+        else if ((c >> 3) == 0x1E)
+            extra = 3;
+        else
+            return false;
         if (i + extra >= s.size() && extra > 0) return false;
         for (std::size_t k = 1; k <= extra; ++k)
             if (((unsigned char)s[i + k] >> 6) != 0x2) return false;
@@ -221,8 +235,9 @@ public:
         if (v != std::floor(v))
             throw InputError(file_, lineField(at), number_(v) + " is not a whole number; expected " + what);
         if (v < lo || v > hi)
-            throw InputError(file_, lineField(at), number_(v) + " is out of range for " + what + ", expected " +
-                                                       std::to_string(lo) + " to " + std::to_string(hi));
+            throw InputError(file_, lineField(at),
+                             number_(v) + " is out of range for " + what + ", expected " + std::to_string(lo) + " to " +
+                                 std::to_string(hi));
         return int(v);
     }
 
@@ -289,16 +304,21 @@ void readTiltData(NumberStream& in, IesTilt& tilt, const std::string& file) {
     for (int i = 0; i < count; ++i) {
         const int at = in.line();
         const double a = in.number("tilt angle " + std::to_string(i + 1) + " of " + std::to_string(count));
-        if (a < 0 || a > 180) throw InputError(file, lineField(at), "tilt angle " + number(a) + " is out of range, expected 0 to 180 degrees");
+        if (a < 0 || a > 180)
+            throw InputError(file, lineField(at),
+                             "tilt angle " + number(a) + " is out of range, expected 0 to 180 degrees");
         if (!tilt.anglesDeg.empty() && !(a > tilt.anglesDeg.back()))
-            throw InputError(file, lineField(at), "tilt angle " + number(a) + " does not increase (after " +
-                                                      number(tilt.anglesDeg.back()) + "), expected ascending tilt angles");
+            throw InputError(file, lineField(at),
+                             "tilt angle " + number(a) + " does not increase (after " + number(tilt.anglesDeg.back()) +
+                                 "), expected ascending tilt angles");
         tilt.anglesDeg.push_back(a);
     }
     for (int i = 0; i < count; ++i) {
         const int at = in.line();
         const double f = in.number("tilt multiplying factor " + std::to_string(i + 1) + " of " + std::to_string(count));
-        if (f < 0) throw InputError(file, lineField(at), "tilt multiplying factor " + number(f) + " is negative, expected a factor >= 0");
+        if (f < 0)
+            throw InputError(file, lineField(at),
+                             "tilt multiplying factor " + number(f) + " is negative, expected a factor >= 0");
         tilt.factors.push_back(f);
     }
 }
@@ -317,14 +337,16 @@ std::string readFileBytes(const std::string& path, const std::string& what) {
 void readHeader(const std::vector<Line>& lines, std::size_t& i, IesFile& f, std::string& tiltValue) {
     // Keywords each edition requires (LM-63-1995 section 5.2, LM-63-2002 section 5.3).
     static const std::set<std::string> standardKeywords = {
-        "TEST", "TESTLAB", "TESTDATE", "NEARFIELD", "MANUFAC", "LUMCAT", "LUMINAIRE", "LAMPCAT", "LAMP",
-        "BALLAST", "BALLASTCAT", "MAINTCAT", "DISTRIBUTION", "FLASHAREA", "COLORCONSTANT", "LAMPPOSITION",
-        "ISSUEDATE", "OTHER", "SEARCH", "MORE", "BLOCK", "ENDBLOCK", "LUMINOUSGEOMETRY", "FILEGENINFO",
-        "TESTMETHOD", "PHOTOMETER", "PRODUCTINFO"};
+        "TEST",         "TESTLAB",    "TESTDATE",      "NEARFIELD",    "MANUFAC",          "LUMCAT",
+        "LUMINAIRE",    "LAMPCAT",    "LAMP",          "BALLAST",      "BALLASTCAT",       "MAINTCAT",
+        "DISTRIBUTION", "FLASHAREA",  "COLORCONSTANT", "LAMPPOSITION", "ISSUEDATE",        "OTHER",
+        "SEARCH",       "MORE",       "BLOCK",         "ENDBLOCK",     "LUMINOUSGEOMETRY", "FILEGENINFO",
+        "TESTMETHOD",   "PHOTOMETER", "PRODUCTINFO"};
     std::vector<std::string> unknown;
     std::size_t longLines = 0;
     int firstLongLine = 0;
-    const std::size_t maxLength = (f.edition == IesEdition::LM63_2002 || f.edition == IesEdition::LM63_2019) ? 256 : 132;
+    const std::size_t maxLength =
+        (f.edition == IesEdition::LM63_2002 || f.edition == IesEdition::LM63_2019) ? 256 : 132;
     for (const Line& l : lines)
         if (l.text.size() > maxLength && longLines++ == 0) firstLongLine = l.number;
     if (longLines > 0)
@@ -358,8 +380,8 @@ void readHeader(const std::vector<Line>& lines, std::size_t& i, IesFile& f, std:
             f.keywords.push_back({key, value, l.number});
         } else {
             if (f.edition != IesEdition::LM63_1986 && f.freeText.empty())
-                f.warnings.push_back("line " + std::to_string(l.number) + " of the header is not a [KEYWORD] line: " +
-                                     shortText(t));
+                f.warnings.push_back("line " + std::to_string(l.number) +
+                                     " of the header is not a [KEYWORD] line: " + shortText(t));
             f.freeText.push_back(toUtf8(t));
         }
     }
@@ -377,7 +399,8 @@ void warnAboutKeywords(IesFile& f) {
     for (const auto& k : required)
         if (!f.keyword(k)) missing += (missing.empty() ? "[" : ", [") + k + "]";
     if (!missing.empty())
-        f.warnings.push_back("keyword(s) " + missing + " required by " + std::string(toString(f.edition)) + " are missing");
+        f.warnings.push_back("keyword(s) " + missing + " required by " + std::string(toString(f.edition)) +
+                             " are missing");
 }
 
 /// LM-63's type C horizontal ranges: 0 (axial), 0–90 (quadrant), 0–180 and 90–270 (bilateral), 0–360.
@@ -386,7 +409,9 @@ void checkHorizontalRange(IesFile& f, int firstLine, int lastLine) {
     auto is = [](double a, double b) { return std::abs(a - b) < 1e-6; };
     if (f.photometricType == 1) {
         if (h.size() == 1) {
-            if (!is(h[0], 0)) f.warnings.push_back("the single horizontal angle is " + number(h[0]) + "°, expected 0° (read as rotationally symmetric)");
+            if (!is(h[0], 0))
+                f.warnings.push_back("the single horizontal angle is " + number(h[0]) +
+                                     "°, expected 0° (read as rotationally symmetric)");
             return;
         }
         const double first = h.front(), last = h.back();
@@ -394,7 +419,8 @@ void checkHorizontalRange(IesFile& f, int firstLine, int lastLine) {
         if (is(first, 90) && is(last, 270)) return;
         const double step = h[h.size() - 1] - h[h.size() - 2];
         if (is(first, 0) && is(last + step, 360)) {
-            f.warnings.push_back("the horizontal angles end at " + number(last) + "° without the 360° entry; it is taken equal to 0°");
+            f.warnings.push_back("the horizontal angles end at " + number(last) +
+                                 "° without the 360° entry; it is taken equal to 0°");
             return;
         }
         throw InputError(f.path, lineField(is(first, 0) || is(first, 90) ? lastLine : firstLine),
@@ -404,8 +430,8 @@ void checkHorizontalRange(IesFile& f, int firstLine, int lastLine) {
     }
     // Types A and B: −90…90, or 0…90 for a luminaire laterally symmetric about its vertical plane.
     const double first = h.front(), last = h.back();
-    if (h.size() >= 2 && ((is(first, -90) && is(last, 90)) || (is(first, 0) && is(last, 90)) ||
-                          (is(first, -180) && is(last, 180))))
+    if (h.size() >= 2 &&
+        ((is(first, -90) && is(last, 90)) || (is(first, 0) && is(last, 90)) || (is(first, -180) && is(last, 180))))
         return;
     throw InputError(f.path, lineField(firstLine),
                      "horizontal angles from " + number(first) + "° to " + number(last) + "° are not a type " +
@@ -420,12 +446,16 @@ void readAngles(NumberStream& in, IesFile& f, int count, const std::string& name
         const int at = in.line();
         const double a = in.number(name + " angle " + std::to_string(i + 1) + " of " + std::to_string(count));
         if (a < lo - 1e-9 || a > hi + 1e-9)
-            throw InputError(f.path, lineField(at), name + " angle " + number(a) + "° is out of range for photometric type " +
-                                                        std::string(f.photometricType == 1 ? "C" : f.photometricType == 2 ? "B" : "A") +
-                                                        ", expected " + number(lo) + "° to " + number(hi) + "°");
+            throw InputError(f.path, lineField(at),
+                             name + " angle " + number(a) + "° is out of range for photometric type " +
+                                 std::string(f.photometricType == 1   ? "C"
+                                             : f.photometricType == 2 ? "B"
+                                                                      : "A") +
+                                 ", expected " + number(lo) + "° to " + number(hi) + "°");
         if (!out.empty() && !(a > out.back()))
-            throw InputError(f.path, lineField(at), name + " angle " + number(a) + "° does not increase (it follows " +
-                                                        number(out.back()) + "°), expected strictly ascending angles");
+            throw InputError(f.path, lineField(at),
+                             name + " angle " + number(a) + "° does not increase (it follows " + number(out.back()) +
+                                 "°), expected strictly ascending angles");
         out.push_back(a);
         lastLine = at;
     }
@@ -458,15 +488,19 @@ IesFile parseIes(std::string_view bytes, const std::string& fileName) {
         f.tilt.kind = IesTilt::Kind::Include;
         readTiltData(in, f.tilt, fileName);
     } else if (tiltValue.empty()) {
-        throw InputError(fileName, lineField(tiltLine), "TILT= has no value, expected TILT=NONE, TILT=INCLUDE or TILT=<file>");
+        throw InputError(fileName, lineField(tiltLine),
+                         "TILT= has no value, expected TILT=NONE, TILT=INCLUDE or TILT=<file>");
     } else if (printable(tiltValue) != tiltValue) {
-        throw InputError(fileName, lineField(tiltLine), "TILT=" + printable(toUtf8(tiltValue)) +
-                                                            " names a file with a control character in its name, expected TILT=NONE, TILT=INCLUDE or TILT=<file>");
+        throw InputError(
+            fileName, lineField(tiltLine),
+            "TILT=" + printable(toUtf8(tiltValue)) +
+                " names a file with a control character in its name, expected TILT=NONE, TILT=INCLUDE or TILT=<file>");
     } else {
         f.tilt.kind = IesTilt::Kind::File;
         const std::filesystem::path tiltPath = std::filesystem::path(fileName).parent_path() / tiltValue;
         f.tilt.fileName = tiltPath.string();
-        const std::string tiltBytes = readFileBytes(f.tilt.fileName, "the TILT file named on line " + std::to_string(tiltLine) + " of " + fileName);
+        const std::string tiltBytes = readFileBytes(
+            f.tilt.fileName, "the TILT file named on line " + std::to_string(tiltLine) + " of " + fileName);
         const std::vector<Line> tiltLines = splitLines(tiltBytes);
         NumberStream tiltIn(tiltLines, 0, f.tilt.fileName);
         readTiltData(tiltIn, f.tilt, f.tilt.fileName);
@@ -478,21 +512,25 @@ IesFile parseIes(std::string_view bytes, const std::string& fileName) {
         const int at = in.line();
         f.lumensPerLamp = in.number("the lumens per lamp");
         if (f.lumensPerLamp < 0 && f.lumensPerLamp != -1)
-            throw InputError(fileName, lineField(at), "lumens per lamp " + number(f.lumensPerLamp) +
-                                                          " is negative, expected lumens > 0, or -1 for absolute photometry");
+            throw InputError(fileName, lineField(at),
+                             "lumens per lamp " + number(f.lumensPerLamp) +
+                                 " is negative, expected lumens > 0, or -1 for absolute photometry");
         if (f.lumensPerLamp == 0) f.warnings.push_back("the lumens per lamp are 0 (no lamp rating given)");
     }
     {
         const int at = in.line();
         f.candelaMultiplier = in.number("the candela multiplier");
         if (!(f.candelaMultiplier > 0))
-            throw InputError(fileName, lineField(at), "candela multiplier " + number(f.candelaMultiplier) + " is not positive, expected a factor > 0");
+            throw InputError(
+                fileName, lineField(at),
+                "candela multiplier " + number(f.candelaMultiplier) + " is not positive, expected a factor > 0");
     }
     const int nVertical = in.integer("the number of vertical angles", 2, 100000);
     const int nHorizontal = in.integer("the number of horizontal angles", 1, 100000);
     if (double(nVertical) * nHorizontal > 2e7)
-        throw InputError(fileName, lineField(in.line()), std::to_string(nVertical) + " x " + std::to_string(nHorizontal) +
-                                                             " candela values are too many (more than 2e7)");
+        throw InputError(fileName, lineField(in.line()),
+                         std::to_string(nVertical) + " x " + std::to_string(nHorizontal) +
+                             " candela values are too many (more than 2e7)");
     f.photometricType = in.integer("the photometric type (1 = C, 2 = B, 3 = A)", 1, 3);
     f.unitsType = in.integer("the units type (1 = feet, 2 = metres)", 1, 2);
     f.width = in.number("the width of the luminous opening");
@@ -502,23 +540,27 @@ IesFile parseIes(std::string_view bytes, const std::string& fileName) {
         const int at = in.line();
         f.ballastFactor = in.number("the ballast factor");
         if (!(f.ballastFactor > 0))
-            throw InputError(fileName, lineField(at), "ballast factor " + number(f.ballastFactor) + " is not positive, expected a factor > 0");
+            throw InputError(fileName, lineField(at),
+                             "ballast factor " + number(f.ballastFactor) + " is not positive, expected a factor > 0");
     }
     {
         const int at = in.line();
         const bool photometric = f.edition == IesEdition::LM63_1986 || f.edition == IesEdition::LM63_1991 ||
                                  f.edition == IesEdition::LM63_1995;
-        f.thirdFactor = in.number(photometric ? "the ballast-lamp photometric factor"
+        f.thirdFactor = in.number(photometric                          ? "the ballast-lamp photometric factor"
                                   : f.edition == IesEdition::LM63_2002 ? "the 'future use' value (1)"
-                                                                        : "the file generation type");
+                                                                       : "the file generation type");
         if (photometric && !(f.thirdFactor > 0))
-            throw InputError(fileName, lineField(at), "ballast-lamp photometric factor " + number(f.thirdFactor) +
-                                                          " is not positive, expected a factor > 0");
+            throw InputError(
+                fileName, lineField(at),
+                "ballast-lamp photometric factor " + number(f.thirdFactor) + " is not positive, expected a factor > 0");
     }
     {
         const int at = in.line();
         f.inputWatts = in.number("the input watts");
-        if (f.inputWatts < 0) throw InputError(fileName, lineField(at), "input watts " + number(f.inputWatts) + " is negative, expected watts >= 0");
+        if (f.inputWatts < 0)
+            throw InputError(fileName, lineField(at),
+                             "input watts " + number(f.inputWatts) + " is negative, expected watts >= 0");
     }
 
     const bool typeC = f.photometricType == 1;
@@ -536,9 +578,10 @@ IesFile parseIes(std::string_view bytes, const std::string& fileName) {
                                        " for horizontal angle " + number(f.horizontalDeg[std::size_t(h)]) + "° (row " +
                                        std::to_string(h + 1) + " of " + std::to_string(nHorizontal) + ")");
             if (c < 0)
-                throw InputError(fileName, lineField(at), "candela value " + number(c) + " (horizontal " +
-                                                              number(f.horizontalDeg[std::size_t(h)]) + "°, vertical " +
-                                                              number(f.verticalDeg[std::size_t(v)]) + "°) is negative, expected >= 0");
+                throw InputError(fileName, lineField(at),
+                                 "candela value " + number(c) + " (horizontal " +
+                                     number(f.horizontalDeg[std::size_t(h)]) + "°, vertical " +
+                                     number(f.verticalDeg[std::size_t(v)]) + "°) is negative, expected >= 0");
             f.candela.push_back(c);
         }
     }
@@ -547,7 +590,8 @@ IesFile parseIes(std::string_view bytes, const std::string& fileName) {
         if (upper(in.peek()) != "END")
             throw InputError(fileName, lineField(in.line()),
                              "unexpected " + shortText(in.peek()) + " after the last candela value (" +
-                                 std::to_string(in.remaining()) + " more value(s)); expected the end of the file or END");
+                                 std::to_string(in.remaining()) +
+                                 " more value(s)); expected the end of the file or END");
     }
     return f;
 }

@@ -54,19 +54,21 @@ std::vector<std::string> iesFacts(const IesFile& f) {
     lines.push_back("luminaire:        " + luminaire + (maker.empty() ? "" : " (" + maker + ")"));
 
     const GoniometricTable t = goniometricTableFromIes(f);
-    lines.push_back("symmetry:         " + describe(symmetryOf(f)) + ", unfolded to " + std::to_string(t.thetaDeg.size()) +
-                    " x " + std::to_string(t.phiDeg.size()));
+    lines.push_back("symmetry:         " + describe(symmetryOf(f)) + ", unfolded to " +
+                    std::to_string(t.thetaDeg.size()) + " x " + std::to_string(t.phiDeg.size()));
     lines.push_back(format("angles:           vertical %g° to %g°, ", f.verticalDeg.front(), f.verticalDeg.back()) +
                     format("horizontal %g° to %g°", f.horizontalDeg.front(), f.horizontalDeg.back()));
     if (f.absolutePhotometry())
         lines.push_back("lamps:            " + std::to_string(f.lampCount) +
                         " (absolute photometry: lumens per lamp -1, the candela values are the luminaire's own)");
     else if (f.lumensPerLamp == 0)
-        lines.push_back("lamps:            " + std::to_string(f.lampCount) + " (relative photometry, but 0 lumens per lamp: no lamp rating given)");
+        lines.push_back("lamps:            " + std::to_string(f.lampCount) +
+                        " (relative photometry, but 0 lumens per lamp: no lamp rating given)");
     else
-        lines.push_back("lamps:            " + std::to_string(f.lampCount) + format(" x %g lm = %g lm (relative photometry)",
-                                                                                    f.lumensPerLamp, f.declaredLampLumens()));
-    std::string multipliers = format("candela x %g (multiplier) x %g (ballast factor)", f.candelaMultiplier, f.ballastFactor);
+        lines.push_back("lamps:            " + std::to_string(f.lampCount) +
+                        format(" x %g lm = %g lm (relative photometry)", f.lumensPerLamp, f.declaredLampLumens()));
+    std::string multipliers =
+        format("candela x %g (multiplier) x %g (ballast factor)", f.candelaMultiplier, f.ballastFactor);
     if (f.edition == IesEdition::LM63_1986 || f.edition == IesEdition::LM63_1991 || f.edition == IesEdition::LM63_1995)
         multipliers += format(" x %g (ballast-lamp photometric factor)", f.thirdFactor);
     lines.push_back("multipliers:      " + multipliers + format(" = x %g", f.candelaScale()));
@@ -74,16 +76,20 @@ std::vector<std::string> iesFacts(const IesFile& f) {
     const IesFluxSummary flux = summarizeFlux(f);
     lines.push_back(format("peak intensity:   %.6g cd at vertical %g°, ", flux.peakCandela, flux.peakVerticalDeg) +
                     format("horizontal %g°", flux.peakHorizontalDeg));
-    std::string fluxLine = format("luminous flux:    %.1f lm integrated (bilinear table, exact)", flux.integratedLumens);
+    std::string fluxLine =
+        format("luminous flux:    %.1f lm integrated (bilinear table, exact)", flux.integratedLumens);
     if (flux.declaredLampLumens > 0)
         fluxLine += format(", %.1f %% of the %g lamp lumens declared", 100 * flux.ratio(), flux.declaredLampLumens);
     else
-        fluxLine += f.absolutePhotometry() ? "; no lamp lumens to compare (absolute photometry)" : "; the file declares no lamp lumens";
+        fluxLine += f.absolutePhotometry() ? "; no lamp lumens to compare (absolute photometry)"
+                                           : "; the file declares no lamp lumens";
     lines.push_back(fluxLine);
     const bool hasOpening = f.width != 0 || f.length != 0 || f.height != 0;
-    lines.push_back("luminous opening: " + f.luminousOpening() + (f.unitsType == 1 && hasOpening ? " (converted from feet)" : ""));
+    lines.push_back("luminous opening: " + f.luminousOpening() +
+                    (f.unitsType == 1 && hasOpening ? " (converted from feet)" : ""));
     if (f.inputWatts > 0)
-        lines.push_back(format("input power:      %g W (luminaire efficacy %.1f lm/W)", f.inputWatts, flux.integratedLumens / f.inputWatts));
+        lines.push_back(format("input power:      %g W (luminaire efficacy %.1f lm/W)", f.inputWatts,
+                               flux.integratedLumens / f.inputWatts));
     if (f.tilt.kind == IesTilt::Kind::None) {
         lines.push_back("tilt:             none (TILT=NONE)");
     } else {

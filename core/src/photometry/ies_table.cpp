@@ -38,9 +38,9 @@ std::string describe(IesSymmetry s) {
 GoniometricTable goniometricTableFromIes(const IesFile& f, double tiltDeg, TableInterpolation interpolation) {
     GoniometricTable t;
     t.interpolation = interpolation;
-    t.system = f.photometricType == 1 ? PhotometricSystem::TypeC
-             : f.photometricType == 2 ? PhotometricSystem::TypeB
-                                      : PhotometricSystem::TypeA;
+    t.system = f.photometricType == 1   ? PhotometricSystem::TypeC
+               : f.photometricType == 2 ? PhotometricSystem::TypeB
+                                        : PhotometricSystem::TypeA;
     t.thetaDeg = f.verticalDeg;
     const std::size_t nV = f.verticalDeg.size(), nH = f.horizontalDeg.size();
     const double scale = f.candelaScale() * f.tilt.factorAt(tiltDeg);

@@ -131,7 +131,8 @@ Color FieldReader::color(const std::string& key) {
     Color c;
     for (int i = 0; i < 3; ++i) {
         const Json& channel = v[std::size_t(i)];
-        if (!channel.is_number()) fail(key, describeValue(v) + " has a " + jsonTypeName(channel) + ", expected 3 numbers");
+        if (!channel.is_number())
+            fail(key, describeValue(v) + " has a " + jsonTypeName(channel) + ", expected 3 numbers");
         c[i] = channel.get<double>();
         if (!std::isfinite(c[i])) fail(key, describeValue(v) + " has a channel that is not a finite number");
         if (c[i] < 0) fail(key, describeValue(v) + " has a negative channel, expected values >= 0 (linear RGB)");

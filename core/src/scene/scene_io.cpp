@@ -40,12 +40,18 @@ Camera readCamera(FieldReader& r) {
     c.fovDeg = r.numberInRange("fov_deg", c.fovDeg, 0, 179, true, "(0, 179]");
     c.orthoHeight = r.numberInRange("ortho_height", c.orthoHeight, 0, 1e9, true, "(0, 1e9]");
     const std::string projection = r.string("projection", "perspective");
-    if (projection == "perspective") c.projection = Projection::Perspective;
-    else if (projection == "orthographic") c.projection = Projection::Orthographic;
-    else r.fail("projection", "\"" + projection + "\" is not a projection, expected \"perspective\" or \"orthographic\"");
+    if (projection == "perspective")
+        c.projection = Projection::Perspective;
+    else if (projection == "orthographic")
+        c.projection = Projection::Orthographic;
+    else
+        r.fail("projection",
+               "\"" + projection + "\" is not a projection, expected \"perspective\" or \"orthographic\"");
     const std::string viewer = r.string("viewer", "local");
-    if (auto v = parseViewerMode(viewer)) c.viewer = *v;
-    else r.fail("viewer", "\"" + viewer + "\" is not a viewer, expected \"local\" or \"infinite\"");
+    if (auto v = parseViewerMode(viewer))
+        c.viewer = *v;
+    else
+        r.fail("viewer", "\"" + viewer + "\" is not a viewer, expected \"local\" or \"infinite\"");
     if (!tryNormalize(c.target - c.position))
         r.fail("target", "equals the camera position, expected a target the camera can look at");
     if (glm::length(glm::cross(c.forward(), c.up)) < 1e-9)
@@ -112,7 +118,8 @@ SceneObject readObject(const Json& json, const std::string& file, const std::str
         b.center = r.vec3("center", b.center);
         b.size = r.vec3("size", b.size);
         if (!(b.size.x > 0 && b.size.y > 0 && b.size.z > 0))
-            r.fail("size", detail::describeValue(r.raw("size")) + " is not allowed, expected three positive edge lengths");
+            r.fail("size",
+                   detail::describeValue(r.raw("size")) + " is not allowed, expected three positive edge lengths");
         object.shape = b;
         fields += "center, size";
     } else {
@@ -126,11 +133,11 @@ SceneObject readObject(const Json& json, const std::string& file, const std::str
     return object;
 }
 
-template <class ReadOne>
-void readArray(FieldReader& r, const std::string& key, ReadOne readOne) {
+template <class ReadOne> void readArray(FieldReader& r, const std::string& key, ReadOne readOne) {
     if (!r.has(key)) return;
     const Json& v = r.raw(key);
-    if (!v.is_array()) r.fail(key, detail::describeValue(v) + " is a " + detail::jsonTypeName(v) + ", expected an array [...]");
+    if (!v.is_array())
+        r.fail(key, detail::describeValue(v) + " is a " + detail::jsonTypeName(v) + ", expected an array [...]");
     for (std::size_t i = 0; i < v.size(); ++i) readOne(v[i], r.pathOf(key) + "[" + std::to_string(i) + "]", int(i));
 }
 
@@ -151,15 +158,23 @@ Scene readScene(const Json& root, const std::string& file, const std::string& pa
         i.finish("width, height");
     }
     const std::string model = r.string("model", std::string(toString(scene.model)));
-    if (auto m = parseLightingModel(model)) scene.model = *m;
-    else r.fail("model", "\"" + model + "\" is not a model, expected \"lambert\", \"phong\" or \"blinn-phong\"");
+    if (auto m = parseLightingModel(model))
+        scene.model = *m;
+    else
+        r.fail("model", "\"" + model + "\" is not a model, expected \"lambert\", \"phong\" or \"blinn-phong\"");
     const std::string display = r.string("display", std::string(toString(scene.display)));
-    if (auto d = parseDisplayMode(display)) scene.display = *d;
-    else r.fail("display", "\"" + display + "\" is not a display step, expected \"clamp\" or \"preserve-hue\"");
+    if (auto d = parseDisplayMode(display))
+        scene.display = *d;
+    else
+        r.fail("display", "\"" + display + "\" is not a display step, expected \"clamp\" or \"preserve-hue\"");
     scene.ambient = r.color("ambient", scene.ambient);
     scene.background = r.color("background", scene.background);
-    readArray(r, "lights", [&](const Json& j, const std::string& path, int i) { scene.lights.push_back(readLight(j, file, path, i)); });
-    readArray(r, "objects", [&](const Json& j, const std::string& path, int i) { scene.objects.push_back(readObject(j, file, path, i)); });
+    readArray(r, "lights", [&](const Json& j, const std::string& path, int i) {
+        scene.lights.push_back(readLight(j, file, path, i));
+    });
+    readArray(r, "objects", [&](const Json& j, const std::string& path, int i) {
+        scene.objects.push_back(readObject(j, file, path, i));
+    });
     std::string fields = "title, description, camera, image, model, display, ambient, background, lights, objects";
     if (allowVariants) {
         fields += ", variants";
@@ -173,7 +188,9 @@ Scene readScene(const Json& root, const std::string& file, const std::string& pa
             if (variant.label.en.empty()) variant.label.en = variant.name;
             Json patched = base;
             const Json& patch = v.raw("patch");
-            if (!patch.is_object()) v.fail("patch", detail::describeValue(patch) + " is a " + detail::jsonTypeName(patch) + ", expected an object (a JSON merge patch)");
+            if (!patch.is_object())
+                v.fail("patch", detail::describeValue(patch) + " is a " + detail::jsonTypeName(patch) +
+                                    ", expected an object (a JSON merge patch)");
             patched.merge_patch(patch);
             variant.scene = std::make_shared<Scene>(readScene(patched, file, v.pathOf("patch"), false));
             v.finish("name, label, patch");
@@ -212,7 +229,8 @@ Scene parseScene(const std::string& text, const std::string& fileName) {
 Scene loadScene(const std::string& path) {
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) throw InputError(path, "", "no such file");
-    if (std::filesystem::is_directory(path, ec)) throw InputError(path, "", "is a folder, expected a scene file (.json)");
+    if (std::filesystem::is_directory(path, ec))
+        throw InputError(path, "", "is a folder, expected a scene file (.json)");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path, "", "cannot be opened for reading");
     std::ostringstream text;

@@ -35,12 +35,23 @@ Json objectJson(const SceneObject& o) {
     j["name"] = o.name;
     j["shape"] = std::string(shapeName(o.shape));
     std::visit(Overloaded{
-                   [&](const Sphere& s) { j["center"] = vec(s.center); j["radius"] = s.radius; },
-                   [&](const Plane& p) { j["point"] = vec(p.point); j["normal"] = vec(p.normal); j["half_size"] = p.halfSize; },
-                   [&](const Box& b) { j["center"] = vec(b.center); j["size"] = vec(b.size); },
+                   [&](const Sphere& s) {
+                       j["center"] = vec(s.center);
+                       j["radius"] = s.radius;
+                   },
+                   [&](const Plane& p) {
+                       j["point"] = vec(p.point);
+                       j["normal"] = vec(p.normal);
+                       j["half_size"] = p.halfSize;
+                   },
+                   [&](const Box& b) {
+                       j["center"] = vec(b.center);
+                       j["size"] = vec(b.size);
+                   },
                },
                o.shape);
-    j["material"] = Json{{"diffuse", rgb(o.material.diffuse)}, {"specular", rgb(o.material.specular)},
+    j["material"] = Json{{"diffuse", rgb(o.material.diffuse)},
+                         {"specular", rgb(o.material.specular)},
                          {"shininess", o.material.shininess}};
     return j;
 }
@@ -51,9 +62,13 @@ std::string sceneToJson(const Scene& scene) {
     if (!scene.title.en.empty()) j["title"] = text(scene.title);
     if (!scene.description.en.empty()) j["description"] = text(scene.description);
     const Camera& c = scene.camera;
-    j["camera"] = Json{{"position", vec(c.position)}, {"target", vec(c.target)}, {"up", vec(c.up)},
-                       {"fov_deg", c.fovDeg}, {"ortho_height", c.orthoHeight},
-                       {"projection", std::string(toString(c.projection))}, {"viewer", std::string(toString(c.viewer))}};
+    j["camera"] = Json{{"position", vec(c.position)},
+                       {"target", vec(c.target)},
+                       {"up", vec(c.up)},
+                       {"fov_deg", c.fovDeg},
+                       {"ortho_height", c.orthoHeight},
+                       {"projection", std::string(toString(c.projection))},
+                       {"viewer", std::string(toString(c.viewer))}};
     j["image"] = Json{{"width", scene.width}, {"height", scene.height}};
     j["model"] = std::string(toString(scene.model));
     j["display"] = std::string(toString(scene.display));

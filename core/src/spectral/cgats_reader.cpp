@@ -57,8 +57,8 @@ std::vector<Token> tokensOf(std::string_view text, int line, const std::string& 
         } else if (c == '"') {
             const std::size_t close = text.find('"', p + 1);
             if (close == std::string_view::npos)
-                throw InputError(file, lineField(line), "the quoted string " + shown(text.substr(p)) +
-                                                            " has no closing quote (\")");
+                throw InputError(file, lineField(line),
+                                 "the quoted string " + shown(text.substr(p)) + " has no closing quote (\")");
             out.push_back({std::string(text.substr(p + 1, close - p - 1)), line, true});
             p = close + 1;
         } else {
@@ -86,7 +86,8 @@ std::vector<Token> tokenize(std::string_view bytes, const std::string& file) {
         std::string_view text = bytes.substr(start, end - start);
         if (!text.empty() && text.back() == '\r') text.remove_suffix(1);
         auto lineTokens = tokensOf(text, line, file);
-        tokens.insert(tokens.end(), std::make_move_iterator(lineTokens.begin()), std::make_move_iterator(lineTokens.end()));
+        tokens.insert(tokens.end(), std::make_move_iterator(lineTokens.begin()),
+                      std::make_move_iterator(lineTokens.end()));
         start = end + 1;
         ++line;
     }
@@ -95,7 +96,9 @@ std::vector<Token> tokenize(std::string_view bytes, const std::string& file) {
 
 bool isKeywordName(const std::string& s) {
     if (s.empty() || !(std::isupper((unsigned char)s[0]) || s[0] == '_')) return false;
-    return std::all_of(s.begin(), s.end(), [](char c) { return std::isupper((unsigned char)c) || std::isdigit((unsigned char)c) || c == '_'; });
+    return std::all_of(s.begin(), s.end(), [](char c) {
+        return std::isupper((unsigned char)c) || std::isdigit((unsigned char)c) || c == '_';
+    });
 }
 
 /// A file identifier: printable, no quotes, not one of the block words (SPECT, CMF, CTI3, IT8.7/2 ...).
@@ -121,7 +124,8 @@ CgatsFile parseCgats(std::string_view bytes, const std::string& fileName) {
     CgatsFile f;
     f.path = fileName;
     const std::vector<Token> tokens = tokenize(bytes, fileName);
-    if (tokens.empty()) throw InputError(fileName, "", "is empty, expected a CGATS file (such as colord's .sp and .cmf files)");
+    if (tokens.empty())
+        throw InputError(fileName, "", "is empty, expected a CGATS file (such as colord's .sp and .cmf files)");
 
     std::size_t i = 0;
     // The identifier: the first word, alone on its line (SPECT, CMF, CTI1, ...).
@@ -130,8 +134,9 @@ CgatsFile parseCgats(std::string_view bytes, const std::string& fileName) {
         const bool alone = tokens.size() == 1 || tokens[1].line != t.line;
         if (t.quoted || !alone || !isIdentifier(t.text))
             throw InputError(fileName, lineField(t.line),
-                             shown(t.text) + " is not a CGATS file identifier; expected a first line with one word "
-                                             "such as SPECT or CMF (is this a CGATS file?)");
+                             shown(t.text) +
+                                 " is not a CGATS file identifier; expected a first line with one word "
+                                 "such as SPECT or CMF (is this a CGATS file?)");
         f.identifier = t.text;
         i = 1;
     }
@@ -141,11 +146,15 @@ CgatsFile parseCgats(std::string_view bytes, const std::string& fileName) {
     while (i < tokens.size() && tokens[i].text != "BEGIN_DATA_FORMAT") {
         const Token& t = tokens[i];
         if (t.quoted || !isKeywordName(t.text))
-            throw InputError(fileName, lineField(t.line), shown(t.text) + " is not a keyword; expected KEYWORD value lines, "
-                                                                          "then BEGIN_DATA_FORMAT");
+            throw InputError(fileName, lineField(t.line),
+                             shown(t.text) +
+                                 " is not a keyword; expected KEYWORD value lines, "
+                                 "then BEGIN_DATA_FORMAT");
         if (t.text == "BEGIN_DATA" || t.text == "END_DATA_FORMAT" || t.text == "END_DATA")
-            throw InputError(fileName, lineField(t.line), t.text + " comes before BEGIN_DATA_FORMAT; expected the field "
-                                                                   "list (BEGIN_DATA_FORMAT ... END_DATA_FORMAT) first");
+            throw InputError(fileName, lineField(t.line),
+                             t.text +
+                                 " comes before BEGIN_DATA_FORMAT; expected the field "
+                                 "list (BEGIN_DATA_FORMAT ... END_DATA_FORMAT) first");
         CgatsKeyword k{t.text, "", t.line};
         ++i;
         // The value: the rest of the keyword's line (one word or quoted string by the standard).
@@ -159,15 +168,17 @@ CgatsFile parseCgats(std::string_view bytes, const std::string& fileName) {
         f.keywords.push_back(std::move(k));
     }
     if (i >= tokens.size())
-        throw InputError(fileName, lineField(tokens.back().line), "the file ends without BEGIN_DATA_FORMAT; expected the "
-                                                                  "list of fields between BEGIN_DATA_FORMAT and END_DATA_FORMAT");
+        throw InputError(fileName, lineField(tokens.back().line),
+                         "the file ends without BEGIN_DATA_FORMAT; expected the "
+                         "list of fields between BEGIN_DATA_FORMAT and END_DATA_FORMAT");
     f.formatLine = tokens[i].line;
     ++i;
     std::set<std::string> seen;
     while (i < tokens.size() && tokens[i].text != "END_DATA_FORMAT") {
         const Token& t = tokens[i];
         if (t.text == "BEGIN_DATA" || t.text == "END_DATA" || t.text == "BEGIN_DATA_FORMAT")
-            throw InputError(fileName, lineField(t.line), t.text + " inside the field list; expected END_DATA_FORMAT first");
+            throw InputError(fileName, lineField(t.line),
+                             t.text + " inside the field list; expected END_DATA_FORMAT first");
         if (!seen.insert(t.text).second)
             throw InputError(fileName, lineField(t.line), "field " + shown(t.text) + " is listed twice");
         if (long(f.fields.size()) >= kMaxFields)
@@ -176,12 +187,15 @@ CgatsFile parseCgats(std::string_view bytes, const std::string& fileName) {
         ++i;
     }
     if (i >= tokens.size())
-        throw InputError(fileName, lineField(tokens.back().line), "the file ends without END_DATA_FORMAT (the field list "
-                                                                  "begun on line " + std::to_string(f.formatLine) + " is not closed)");
+        throw InputError(fileName, lineField(tokens.back().line),
+                         "the file ends without END_DATA_FORMAT (the field list "
+                         "begun on line " +
+                             std::to_string(f.formatLine) + " is not closed)");
     const int formatEnd = tokens[i].line;
     ++i;
     if (f.fields.empty())
-        throw InputError(fileName, lineField(formatEnd), "the field list is empty; expected field names such as SPEC_380");
+        throw InputError(fileName, lineField(formatEnd),
+                         "the field list is empty; expected field names such as SPEC_380");
     if (const CgatsKeyword* k = f.keyword("NUMBER_OF_FIELDS")) {
         const long n = countOf(*k, kMaxFields, fileName);
         if (n != long(f.fields.size()))
@@ -194,7 +208,8 @@ CgatsFile parseCgats(std::string_view bytes, const std::string& fileName) {
     while (i < tokens.size() && tokens[i].text != "BEGIN_DATA") {
         const Token& t = tokens[i];
         if (t.quoted || !isKeywordName(t.text) || t.text == "END_DATA")
-            throw InputError(fileName, lineField(t.line), "unexpected " + shown(t.text) + " after END_DATA_FORMAT; expected BEGIN_DATA");
+            throw InputError(fileName, lineField(t.line),
+                             "unexpected " + shown(t.text) + " after END_DATA_FORMAT; expected BEGIN_DATA");
         CgatsKeyword k{t.text, "", t.line};
         ++i;
         while (i < tokens.size() && tokens[i].line == t.line) {
@@ -204,8 +219,9 @@ CgatsFile parseCgats(std::string_view bytes, const std::string& fileName) {
         f.keywords.push_back(std::move(k));
     }
     if (i >= tokens.size())
-        throw InputError(fileName, lineField(tokens.back().line), "the file ends without BEGIN_DATA; expected the values "
-                                                                  "between BEGIN_DATA and END_DATA");
+        throw InputError(fileName, lineField(tokens.back().line),
+                         "the file ends without BEGIN_DATA; expected the values "
+                         "between BEGIN_DATA and END_DATA");
     f.dataLine = tokens[i].line;
     ++i;
     const std::size_t n = f.fields.size();
@@ -227,15 +243,17 @@ CgatsFile parseCgats(std::string_view bytes, const std::string& fileName) {
         }
     }
     if (!closed)
-        throw InputError(fileName, lineField(tokens.back().line), "the file ends without END_DATA (the data begun on line " +
-                                                                      std::to_string(f.dataLine) + " are not closed)");
+        throw InputError(fileName, lineField(tokens.back().line),
+                         "the file ends without END_DATA (the data begun on line " + std::to_string(f.dataLine) +
+                             " are not closed)");
     const int endLine = tokens[i - 1].line;
     if (!current.empty())
         throw InputError(fileName, lineField(endLine),
-                         "set " + std::to_string(f.sets.size() + 1) + " (from line " + std::to_string(current.front().line) +
-                             ") has " + std::to_string(current.size()) + " of " + std::to_string(n) +
-                             " values; expected one value per field");
-    if (f.sets.empty()) throw InputError(fileName, lineField(endLine), "the data block is empty; expected at least one set of values");
+                         "set " + std::to_string(f.sets.size() + 1) + " (from line " +
+                             std::to_string(current.front().line) + ") has " + std::to_string(current.size()) + " of " +
+                             std::to_string(n) + " values; expected one value per field");
+    if (f.sets.empty())
+        throw InputError(fileName, lineField(endLine), "the data block is empty; expected at least one set of values");
     if (const CgatsKeyword* k = f.keyword("NUMBER_OF_SETS")) {
         const long sets = countOf(*k, 1000000, fileName);
         if (sets != long(f.sets.size()))
@@ -244,15 +262,18 @@ CgatsFile parseCgats(std::string_view bytes, const std::string& fileName) {
                                  ") hold " + std::to_string(f.sets.size()));
     }
     if (i < tokens.size())
-        throw InputError(fileName, lineField(tokens[i].line), "unexpected " + shown(tokens[i].text) +
-                                                                  " after END_DATA; expected the end of the file (one table per file)");
+        throw InputError(fileName, lineField(tokens[i].line),
+                         "unexpected " + shown(tokens[i].text) +
+                             " after END_DATA; expected the end of the file (one table per file)");
     return f;
 }
 
 CgatsFile loadCgats(const std::string& path) {
     std::error_code ec;
-    if (!std::filesystem::exists(path, ec)) throw InputError(path, "", "no such file (a CGATS spectral file such as .sp)");
-    if (std::filesystem::is_directory(path, ec)) throw InputError(path, "", "is a folder, expected a CGATS spectral file (.sp)");
+    if (!std::filesystem::exists(path, ec))
+        throw InputError(path, "", "no such file (a CGATS spectral file such as .sp)");
+    if (std::filesystem::is_directory(path, ec))
+        throw InputError(path, "", "is a folder, expected a CGATS spectral file (.sp)");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path, "", "cannot be opened for reading");
     std::ostringstream bytes;

@@ -40,17 +40,22 @@ double deltaE2000(const Lab& p, const Lab& q) {
     double dh = 0;
     if (cp1 * cp2 != 0) {
         dh = h2 - h1;
-        if (dh > 180) dh -= 360;
-        else if (dh < -180) dh += 360;
+        if (dh > 180)
+            dh -= 360;
+        else if (dh < -180)
+            dh += 360;
     }
     const double dH = 2 * std::sqrt(cp1 * cp2) * std::sin(rad(dh / 2));
 
     const double lBar = (p.L + q.L) / 2, cpBar = (cp1 + cp2) / 2;
     double hBar = h1 + h2;
     if (cp1 * cp2 != 0) {
-        if (std::abs(h1 - h2) <= 180) hBar = (h1 + h2) / 2;
-        else if (h1 + h2 < 360) hBar = (h1 + h2 + 360) / 2;
-        else hBar = (h1 + h2 - 360) / 2;
+        if (std::abs(h1 - h2) <= 180)
+            hBar = (h1 + h2) / 2;
+        else if (h1 + h2 < 360)
+            hBar = (h1 + h2 + 360) / 2;
+        else
+            hBar = (h1 + h2 - 360) / 2;
     }
     const double t = 1 - 0.17 * std::cos(rad(hBar - 30)) + 0.24 * std::cos(rad(2 * hBar)) +
                      0.32 * std::cos(rad(3 * hBar + 6)) - 0.20 * std::cos(rad(4 * hBar - 63));
@@ -66,6 +71,8 @@ double deltaE2000(const Lab& p, const Lab& q) {
     return std::sqrt(x * x + y * y + z * z + rt * y * z);
 }
 
-double deltaE2000(const Xyz& a, const Xyz& b, const Xyz& white) { return deltaE2000(labFromXyz(a, white), labFromXyz(b, white)); }
+double deltaE2000(const Xyz& a, const Xyz& b, const Xyz& white) {
+    return deltaE2000(labFromXyz(a, white), labFromXyz(b, white));
+}
 
 }  // namespace lightlab

@@ -28,8 +28,9 @@ std::vector<NamedSpectrum> readTable(const std::filesystem::path& dir, const std
         throw InputError(path.string(), "", "no such file (" + what + " from colord-data); " + kInstallHint);
     std::vector<NamedSpectrum> sets = spectraFromCgats(loadCgats(path.string()), use);
     if (expectedSets != 0 && sets.size() != expectedSets)
-        throw InputError(path.string(), "", std::to_string(sets.size()) + " data set(s); expected " +
-                                                std::to_string(expectedSets) + " (" + what + ")");
+        throw InputError(
+            path.string(), "",
+            std::to_string(sets.size()) + " data set(s); expected " + std::to_string(expectedSets) + " (" + what + ")");
     return sets;
 }
 
@@ -41,13 +42,14 @@ std::filesystem::path colordDataDir() {
     const std::filesystem::path dir = fromEnv ? std::filesystem::path(env) : std::filesystem::path("/usr/share/colord");
     std::error_code ec;
     if (!std::filesystem::is_directory(dir, ec))
-        throw InputError(dir.string(), fromEnv ? "LIGHTLAB_COLORD_DIR" : "",
-                         std::string("the colord data folder does not exist (the CIE tables are read from it); ") + kInstallHint);
+        throw InputError(
+            dir.string(), fromEnv ? "LIGHTLAB_COLORD_DIR" : "",
+            std::string("the colord data folder does not exist (the CIE tables are read from it); ") + kInstallHint);
     return dir;
 }
 
 const std::vector<std::string>& cieIlluminantNames() {
-    static const std::vector<std::string> names = {"A",  "D50", "D65", "E",  "F1",  "F2",  "F3", "F4",
+    static const std::vector<std::string> names = {"A",  "D50", "D65", "E",  "F1", "F2",  "F3",  "F4",
                                                    "F5", "F6",  "F7",  "F8", "F9", "F10", "F11", "F12"};
     return names;
 }
@@ -76,7 +78,8 @@ ColordData ColordData::openAt(const std::filesystem::path& dir) {
     auto cmf = readTable(dir, "cmf/CIE1931-2deg-XYZ.cmf", SpectrumUse::ColourMatching, 3,
                          "the CIE 1931 2° colour-matching functions x̄, ȳ, z̄");
     d.cmf_ = {cmf[0].spectrum, cmf[1].spectrum, cmf[2].spectrum};
-    auto basis = readTable(dir, "ref/CIE-1986-daylight-SPD.cmf", SpectrumUse::Basis, 3, "the CIE daylight basis S0, S1, S2");
+    auto basis =
+        readTable(dir, "ref/CIE-1986-daylight-SPD.cmf", SpectrumUse::Basis, 3, "the CIE daylight basis S0, S1, S2");
     d.daylight_ = {basis[0].spectrum, basis[1].spectrum, basis[2].spectrum};
     const std::string tcsFile = (dir / "ref/CIE-TCS.sp").string();
     auto tcs = readTable(dir, "ref/CIE-TCS.sp", SpectrumUse::Reflectance, 0, "the CIE 13.3 test-colour samples");
@@ -98,7 +101,8 @@ Spectrum ColordData::illuminant(std::string_view name) const {
     if (!isCieIlluminantName(u)) {
         std::string known;
         for (const auto& n : cieIlluminantNames()) known += (known.empty() ? "" : ", ") + n;
-        throw InputError("", "illuminant", "'" + std::string(name) + "' is not a known CIE illuminant; expected one of " + known);
+        throw InputError("", "illuminant",
+                         "'" + std::string(name) + "' is not a known CIE illuminant; expected one of " + known);
     }
     auto sets = readTable(dir_, "illuminant/CIE-" + u + ".sp", SpectrumUse::Emission, 1, "CIE illuminant " + u);
     return sets[0].spectrum;
@@ -109,7 +113,8 @@ const Spectrum& ColordData::testColourSample(std::string_view name) const {
     if (u.size() == 4 && u.rfind("TCS", 0) == 0 && std::isdigit((unsigned char)u[3])) u = "TCS0" + u.substr(3);
     for (const auto& s : tcs_)
         if (s.name == u) return s.spectrum;
-    throw InputError("", "test-colour sample", "'" + std::string(name) + "' is not a CIE 13.3 test-colour sample; expected TCS01 ... TCS14");
+    throw InputError("", "test-colour sample",
+                     "'" + std::string(name) + "' is not a CIE 13.3 test-colour sample; expected TCS01 ... TCS14");
 }
 
 }  // namespace lightlab

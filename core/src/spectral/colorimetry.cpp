@@ -24,7 +24,8 @@ Mat3 operator*(const Mat3& a, const Mat3& b) {
 
 Mat3 inverse(const Mat3& a) {
     const auto& m = a.m;
-    const double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+    const double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+                       m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
                        m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
     if (det == 0 || !std::isfinite(det)) throw std::invalid_argument("inverse: singular matrix");
     Mat3 r;
@@ -86,7 +87,8 @@ Xyz SampledObserver::sums(const Spectrum& a, const Spectrum& b) const {
 }
 
 Xyz SampledObserver::sumsOfValues(const std::vector<double>& values) const {
-    if (values.size() != nm_.size()) throw std::invalid_argument("SampledObserver::sumsOfValues: one value per wavelength expected");
+    if (values.size() != nm_.size())
+        throw std::invalid_argument("SampledObserver::sumsOfValues: one value per wavelength expected");
     Xyz r;
     for (std::size_t i = 0; i < nm_.size(); ++i) {
         r.X += values[i] * x_[i];
@@ -98,15 +100,18 @@ Xyz SampledObserver::sumsOfValues(const std::vector<double>& values) const {
 
 Xyz lightXyz(const Spectrum& light, const SampledObserver& observer) {
     const Xyz s = observer.sums(light);
-    if (!(s.Y > 0) || !std::isfinite(s.Y)) throw std::invalid_argument("lightXyz: the light has no luminous power (Y = 0)");
-    if (!std::isfinite(s.X) || !std::isfinite(s.Z)) throw std::invalid_argument("lightXyz: the light's values overflow the sums");
+    if (!(s.Y > 0) || !std::isfinite(s.Y))
+        throw std::invalid_argument("lightXyz: the light has no luminous power (Y = 0)");
+    if (!std::isfinite(s.X) || !std::isfinite(s.Z))
+        throw std::invalid_argument("lightXyz: the light's values overflow the sums");
     const double k = 100.0 / s.Y;  // docs/spectral.md#normalisation
     return {k * s.X, 100.0, k * s.Z};
 }
 
 Xyz surfaceXyz(const Spectrum& reflectance, const Spectrum& light, const SampledObserver& observer) {
     const double white = observer.sums(light).Y;
-    if (!(white > 0) || !std::isfinite(white)) throw std::invalid_argument("surfaceXyz: the light has no luminous power (Y = 0)");
+    if (!(white > 0) || !std::isfinite(white))
+        throw std::invalid_argument("surfaceXyz: the light has no luminous power (Y = 0)");
     const double k = 100.0 / white;  // the perfect white under the light: Y = 100 (docs/spectral.md#normalisation)
     const Xyz s = observer.sums(reflectance, light);
     if (!std::isfinite(s.X) || !std::isfinite(s.Y) || !std::isfinite(s.Z))
@@ -171,7 +176,8 @@ Mat3 chromaticAdaptation(const Xyz& fromWhite, const Xyz& toWhite, WhiteBalance 
     static const Mat3 bradford{{{0.8951, 0.2664, -0.1614}, {-0.7502, 1.7135, 0.0367}, {0.0389, -0.0685, 1.0296}}};
     const Mat3& cone = method == WhiteBalance::VonKries ? hpe : bradford;
     const Xyz s = cone.apply(fromWhite), d = cone.apply(toWhite);
-    if (s.X == 0 || s.Y == 0 || s.Z == 0) throw std::invalid_argument("chromaticAdaptation: the source white has a zero cone response");
+    if (s.X == 0 || s.Y == 0 || s.Z == 0)
+        throw std::invalid_argument("chromaticAdaptation: the source white has a zero cone response");
     Mat3 gain;
     gain.m[0][0] = d.X / s.X;
     gain.m[1][1] = d.Y / s.Y;

@@ -32,12 +32,15 @@ ColourRendering colourRendering(const Spectrum& light, const ColordData& data, B
     ColourRendering r;
     const Uv uvk = uv1960(lightXyz(light, observer));
     r.cct = correlatedColourTemperature(uvk, observer);
-    if (!r.cct.inRange) throw std::invalid_argument("colourRendering: the light has no correlated colour temperature in 1000-100000 K");
+    if (!r.cct.inRange)
+        throw std::invalid_argument("colourRendering: the light has no correlated colour temperature in 1000-100000 K");
     // The reference: a blackbody below 5000 K, CIE daylight from 5000 K (CIE 13.3).
     r.daylightReference = r.cct.kelvin >= 5000;
     if (r.daylightReference && r.cct.kelvin > 25000)
-        throw std::invalid_argument("colourRendering: CIE daylight, the reference above 5000 K, is defined up to 25000 K");
-    const Spectrum reference = r.daylightReference ? daylightSpectrum(r.cct.kelvin, data.daylight()) : blackbodySpectrum(r.cct.kelvin);
+        throw std::invalid_argument(
+            "colourRendering: CIE daylight, the reference above 5000 K, is defined up to 25000 K");
+    const Spectrum reference =
+        r.daylightReference ? daylightSpectrum(r.cct.kelvin, data.daylight()) : blackbodySpectrum(r.cct.kelvin);
     const Uv uvr = uv1960(lightXyz(reference, observer));
     r.dc = std::hypot(uvk.u - uvr.u, uvk.v - uvr.v);
 

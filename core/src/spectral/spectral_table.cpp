@@ -70,28 +70,36 @@ template <class FieldOf>
 void checkSamples(const std::vector<double>& nm, const std::vector<double>& values, SpectrumUse use,
                   const std::string& file, FieldOf fieldOf, const std::string& whole) {
     if (nm.size() < 2)
-        throw InputError(file, whole, std::to_string(nm.size()) + " sample(s); expected at least two wavelengths "
-                                                                  "(a spectrum is read between its samples)");
+        throw InputError(file, whole,
+                         std::to_string(nm.size()) +
+                             " sample(s); expected at least two wavelengths "
+                             "(a spectrum is read between its samples)");
     for (std::size_t i = 0; i < nm.size(); ++i) {
         if (!std::isfinite(nm[i])) throw InputError(file, fieldOf(i), "wavelength " + number(nm[i]) + " is not finite");
         if (!std::isfinite(values[i]))
-            throw InputError(file, fieldOf(i), std::string(valueNoun(use)) + " " + number(values[i]) + " is not finite");
+            throw InputError(file, fieldOf(i),
+                             std::string(valueNoun(use)) + " " + number(values[i]) + " is not finite");
         if (i > 0 && !(nm[i] > nm[i - 1]))
-            throw InputError(file, fieldOf(i), "wavelength " + number(nm[i]) + " nm does not increase (it follows " +
-                                                   number(nm[i - 1]) + " nm); expected strictly increasing wavelengths");
+            throw InputError(file, fieldOf(i),
+                             "wavelength " + number(nm[i]) + " nm does not increase (it follows " + number(nm[i - 1]) +
+                                 " nm); expected strictly increasing wavelengths");
         if (use != SpectrumUse::Basis && values[i] < 0)
-            throw InputError(file, fieldOf(i), std::string(valueNoun(use)) + " " + number(values[i]) + " at " + number(nm[i]) +
-                                                   " nm is negative; expected a value >= 0");
+            throw InputError(file, fieldOf(i),
+                             std::string(valueNoun(use)) + " " + number(values[i]) + " at " + number(nm[i]) +
+                                 " nm is negative; expected a value >= 0");
     }
     if (nm.front() > kVisibleFirstNm || nm.back() < kVisibleLastNm)
-        throw InputError(file, whole, "covers " + number(nm.front()) + " to " + number(nm.back()) +
-                                          " nm; expected data from 380 nm or below to 780 nm or above (the range "
-                                          "LightLab integrates over, docs/spectral.md#range)");
+        throw InputError(file, whole,
+                         "covers " + number(nm.front()) + " to " + number(nm.back()) +
+                             " nm; expected data from 380 nm or below to 780 nm or above (the range "
+                             "LightLab integrates over, docs/spectral.md#range)");
     if (use == SpectrumUse::Emission) {
         const Spectrum s(nm, values);
         bool any = false;
         for (int l = int(kVisibleFirstNm); l <= int(kVisibleLastNm) && !any; ++l) any = s.at(l) > 0;
-        if (!any) throw InputError(file, whole, "has no power between 380 and 780 nm (every value there is 0); expected a light");
+        if (!any)
+            throw InputError(file, whole,
+                             "has no power between 380 and 780 nm (every value there is 0); expected a light");
     }
 }
 
@@ -119,7 +127,8 @@ Band bandOf(const CgatsFile& f) {
     }
     const std::string formatField = "line " + std::to_string(f.formatLine);
     if (b.columns.empty())
-        throw InputError(f.path, formatField, "no SPEC_<nm> field; expected spectral fields such as SPEC_380 ... SPEC_780");
+        throw InputError(f.path, formatField,
+                         "no SPEC_<nm> field; expected spectral fields such as SPEC_380 ... SPEC_780");
 
     const CgatsKeyword* start = f.keyword("SPECTRAL_START_NM");
     const CgatsKeyword* stop = f.keyword("SPECTRAL_END_NM");
@@ -129,19 +138,24 @@ Band bandOf(const CgatsFile& f) {
         return b;
     }
     auto need = [&](const CgatsKeyword* k, const char* name) -> double {
-        if (!k) throw InputError(f.path, "", std::string(name) + " is missing; SPECTRAL_START_NM, SPECTRAL_END_NM and "
-                                                                 "SPECTRAL_BANDS go together");
+        if (!k)
+            throw InputError(f.path, "",
+                             std::string(name) +
+                                 " is missing; SPECTRAL_START_NM, SPECTRAL_END_NM and "
+                                 "SPECTRAL_BANDS go together");
         const auto v = parseNumber(k->value);
         if (!v || !std::isfinite(*v))
-            throw InputError(f.path, "line " + std::to_string(k->line) + ", " + name, shown(k->value) + " is not a number");
+            throw InputError(f.path, "line " + std::to_string(k->line) + ", " + name,
+                             shown(k->value) + " is not a number");
         return *v;
     };
     const double first = need(start, "SPECTRAL_START_NM"), last = need(stop, "SPECTRAL_END_NM");
     const double count = need(bands, "SPECTRAL_BANDS");
     const std::string bandsField = "line " + std::to_string(bands->line) + ", SPECTRAL_BANDS";
     if (count != double(b.columns.size()))
-        throw InputError(f.path, bandsField, number(count) + " bands declared, but the field list has " +
-                                                 std::to_string(b.columns.size()) + " SPEC_ fields");
+        throw InputError(f.path, bandsField,
+                         number(count) + " bands declared, but the field list has " + std::to_string(b.columns.size()) +
+                             " SPEC_ fields");
     if (count < 2) throw InputError(f.path, bandsField, "1 band; expected at least two wavelengths");
     if (!(last > first))
         throw InputError(f.path, "line " + std::to_string(stop->line) + ", SPECTRAL_END_NM",
@@ -152,8 +166,9 @@ Band bandOf(const CgatsFile& f) {
         const double n = double(named[i]);
         if (std::abs(n - nm) > 0.5 && std::abs(n / 1000.0 - nm) > 0.0005)
             throw InputError(f.path, formatField + ", field " + f.fields[b.columns[i]],
-                             "names " + number(n) + " nm, but SPECTRAL_START_NM, SPECTRAL_END_NM and SPECTRAL_BANDS put " +
-                                 number(nm) + " nm there");
+                             "names " + number(n) +
+                                 " nm, but SPECTRAL_START_NM, SPECTRAL_END_NM and SPECTRAL_BANDS put " + number(nm) +
+                                 " nm there");
         b.nm.push_back(nm);
     }
     return b;
@@ -196,8 +211,9 @@ std::vector<NamedSpectrum> spectraFromCgats(const CgatsFile& f, SpectrumUse use)
 Spectrum checkedSpectrum(std::vector<double> wavelengthsNm, std::vector<double> values, SpectrumUse use,
                          const std::string& file, const std::string& field) {
     if (wavelengthsNm.size() != values.size())
-        throw InputError(file, field, std::to_string(wavelengthsNm.size()) + " wavelengths but " + std::to_string(values.size()) +
-                                          " values; expected one value per wavelength");
+        throw InputError(file, field,
+                         std::to_string(wavelengthsNm.size()) + " wavelengths but " + std::to_string(values.size()) +
+                             " values; expected one value per wavelength");
     auto fieldOf = [&](std::size_t i) { return field + "[" + std::to_string(i) + "]"; };
     checkSamples(wavelengthsNm, values, use, file, fieldOf, field);
     return Spectrum(std::move(wavelengthsNm), std::move(values));

@@ -12,7 +12,8 @@ Spectrum::Spectrum(std::vector<double> wavelengthsNm, std::vector<double> values
     if (nm_.size() != values_.size()) throw std::invalid_argument("Spectrum: as many wavelengths as values expected");
     if (nm_.size() < 2) throw std::invalid_argument("Spectrum: at least two samples expected");
     for (std::size_t i = 0; i < nm_.size(); ++i) {
-        if (!std::isfinite(nm_[i]) || !std::isfinite(values_[i])) throw std::invalid_argument("Spectrum: a sample is not finite");
+        if (!std::isfinite(nm_[i]) || !std::isfinite(values_[i]))
+            throw std::invalid_argument("Spectrum: a sample is not finite");
         if (i > 0 && !(nm_[i] > nm_[i - 1])) throw std::invalid_argument("Spectrum: wavelengths must increase");
     }
 }

@@ -28,7 +28,9 @@ std::string format(const char* f, double v) {
 }
 }  // namespace
 
-bool isSpectrumName(const std::string& argument) { return isCieIlluminantName(argument) || startsWithBlackbody(argument); }
+bool isSpectrumName(const std::string& argument) {
+    return isCieIlluminantName(argument) || startsWithBlackbody(argument);
+}
 
 Spectrum spectrumFromArgument(const std::string& argument, const ColordData& data) {
     if (isCieIlluminantName(argument)) return data.illuminant(argument);
@@ -37,8 +39,8 @@ Spectrum spectrumFromArgument(const std::string& argument, const ColordData& dat
         if (!t.empty() && (t.back() == 'K' || t.back() == 'k')) t.pop_back();
         double kelvin = 0;
         auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), kelvin);
-        if (t.empty() || ec != std::errc() || end != t.data() + t.size() || !std::isfinite(kelvin) || kelvin < 1000 || kelvin > 100000)
-        {
+        if (t.empty() || ec != std::errc() || end != t.data() + t.size() || !std::isfinite(kelvin) || kelvin < 1000 ||
+            kelvin > 100000) {
             std::string problem = "'";
             problem += argument.substr(kBlackbody.size());
             problem += "' is not a temperature from 1000 to 100000 K; expected blackbody:T such as blackbody:2856";
@@ -48,7 +50,8 @@ Spectrum spectrumFromArgument(const std::string& argument, const ColordData& dat
     }
     std::vector<NamedSpectrum> sets = spectraFromCgats(loadCgats(argument), SpectrumUse::Emission);
     if (sets.size() != 1)
-        throw InputError(argument, "NUMBER_OF_SETS", std::to_string(sets.size()) + " spectra in the file; expected one light");
+        throw InputError(argument, "NUMBER_OF_SETS",
+                         std::to_string(sets.size()) + " spectra in the file; expected one light");
     return sets[0].spectrum;
 }
 
@@ -70,12 +73,14 @@ std::vector<std::string> summaryLines(const SpectrumSummary& s) {
                     " at 5 nm; x " + format("%.5f", s.xy1.x) + ", y " + format("%.5f", s.xy1.y) + " at 1 nm");
     lines.push_back("correlated colour temperature: " + format("%.1f", s.cct1.kelvin) + " K at 1 nm (" +
                     format("%.1f", r.cct.kelvin) + " K at 5 nm), Duv " + format("%+.4f", s.cct1.duv));
-    lines.push_back(std::string("colour rendering (CIE 13.3, 5 nm): reference ") + (r.daylightReference ? "CIE daylight" : "blackbody") +
-                    ", DC " + format("%.4f", r.dc) + (r.dc < kCri133MaxDc ? " (below 0.0054)" : " (above 0.0054: Ra is not meaningful, CIE 13.3)"));
+    lines.push_back(std::string("colour rendering (CIE 13.3, 5 nm): reference ") +
+                    (r.daylightReference ? "CIE daylight" : "blackbody") + ", DC " + format("%.4f", r.dc) +
+                    (r.dc < kCri133MaxDc ? " (below 0.0054)" : " (above 0.0054: Ra is not meaningful, CIE 13.3)"));
     lines.push_back("Ra " + format("%.1f", r.ra));
     std::string ri;
     for (std::size_t i = 0; i < r.special.size(); ++i) {
-        ri += (i == 0 ? "" : (i == 7 ? "\n" : "  ")) + std::string("R") + std::to_string(i + 1) + " " + format("%.1f", r.special[i]);
+        ri += (i == 0 ? "" : (i == 7 ? "\n" : "  ")) + std::string("R") + std::to_string(i + 1) + " " +
+              format("%.1f", r.special[i]);
     }
     std::size_t nl = ri.find('\n');
     lines.push_back(ri.substr(0, nl));

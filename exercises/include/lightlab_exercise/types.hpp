@@ -20,8 +20,8 @@
 
 namespace lightlab::exercise {
 
-using Vec3 = glm::vec3;    ///< a direction or a position (x, y, z)
-using Color = glm::vec3;   ///< linear RGB (r, g, b): glm::vec3 names its channels r, g, b too
+using Vec3 = glm::vec3;   ///< a direction or a position (x, y, z)
+using Color = glm::vec3;  ///< linear RGB (r, g, b): glm::vec3 names its channels r, g, b too
 
 /// Thrown by every stub: the grader reports "not implemented yet", the lab falls back to core.
 class NotImplemented : public std::logic_error {
@@ -43,10 +43,10 @@ struct Attenuation {
 
 /// What a point light delivers at a surface point x (ex07).
 struct PointLightIncident {
-    Vec3 l{0, 0, 1};         ///< unit, from x toward the light
-    float distance = 0;      ///< |light position − x|
-    float attenuation = 1;   ///< 1 / (kc + kl·d + kq·d²)
-    Color delivered{0.0f};   ///< f = I · attenuation: what arrives at x
+    Vec3 l{0, 0, 1};        ///< unit, from x toward the light
+    float distance = 0;     ///< |light position − x|
+    float attenuation = 1;  ///< 1 / (kc + kl·d + kq·d²)
+    Color delivered{0.0f};  ///< f = I · attenuation: what arrives at x
 };
 
 /// A goniometric table I(θ, φ) of relative intensities (ex09). Angles in degrees.
@@ -62,9 +62,9 @@ struct IntensityTable {
 
 /// Surface reflectance of the lecture's model: I = r_d I_a + Σ (r_d cos φ + r_s cos^p Θ) I_j.
 struct Material {
-    Color diffuse{0.8f};     ///< r_d, the diffuse colour (it also reflects the ambient light)
-    Color specular{0.0f};    ///< r_s, the specular colour
-    float shininess = 32;    ///< p (Phong) or q (Blinn-Phong), ≥ 0
+    Color diffuse{0.8f};   ///< r_d, the diffuse colour (it also reflects the ambient light)
+    Color specular{0.0f};  ///< r_s, the specular colour
+    float shininess = 32;  ///< p (Phong) or q (Blinn-Phong), ≥ 0
 };
 
 /// Which specular term the model uses (ex10).
@@ -80,10 +80,10 @@ struct LightAtPoint {
 /// { center + s·edgeU + t·edgeV : s, t in [−1/2, 1/2] }; its front faces cross(edgeU, edgeV).
 struct RectangleLight {
     Vec3 center{0, 0, 0};
-    Vec3 edgeU{1, 0, 0};     ///< one full edge
-    Vec3 edgeV{0, 1, 0};     ///< the other full edge
-    Color radiance{1.0f};    ///< L, linear RGB
-    bool twoSided = false;   ///< true: both faces emit (use |cos θ'|)
+    Vec3 edgeU{1, 0, 0};    ///< one full edge
+    Vec3 edgeV{0, 1, 0};    ///< the other full edge
+    Color radiance{1.0f};   ///< L, linear RGB
+    bool twoSided = false;  ///< true: both faces emit (use |cos θ'|)
 };
 
 }  // namespace lightlab::exercise

@@ -64,8 +64,10 @@ std::string num(double v) {
     if (std::isnan(v)) return "NaN";
     const double a = std::abs(v);
     if (v == 0) return "0";
-    if (a >= 1e4 || a < 1e-3) std::snprintf(buf, sizeof buf, "%.3g", v);
-    else std::snprintf(buf, sizeof buf, "%.3f", v);
+    if (a >= 1e4 || a < 1e-3)
+        std::snprintf(buf, sizeof buf, "%.3g", v);
+    else
+        std::snprintf(buf, sizeof buf, "%.3f", v);
     return buf;
 }
 

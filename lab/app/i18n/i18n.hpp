@@ -14,8 +14,8 @@
 namespace lightlab::lab {
 
 enum class Lang { En, De };
-std::string_view langCode(Lang);                    ///< "en", "de"
-std::optional<Lang> parseLang(std::string_view);    ///< "en" / "de" (also "english", "deutsch")
+std::string_view langCode(Lang);                  ///< "en", "de"
+std::optional<Lang> parseLang(std::string_view);  ///< "en" / "de" (also "english", "deutsch")
 
 struct TranslationEntry {
     const char* key;

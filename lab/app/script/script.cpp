@@ -20,7 +20,9 @@ const std::vector<std::pair<std::string, std::string>>& scriptActions() {
         {"false_colour", "on: true|false"},
         {"presentation", "on: true|false"},
         {"main_view", "view: 3d|table|compare|student-difference"},
-        {"tab", "name: steps|values|pins|editor (inspector) or terms|table|compare|light (images); student, difference in student mode"},
+        {"tab",
+         "name: steps|values|pins|editor (inspector) or terms|table|compare|light (images); student, difference in "
+         "student mode"},
         {"compare", "a, b: variant names (or null for the edited scene)"},
         {"pin", "x, y (scene pixels), add: bool"},
         {"clear_pins", ""},
@@ -69,7 +71,9 @@ std::vector<ScriptAction> parseScript(const std::string& text, const std::string
             throw InputError(file, where, std::string("is not valid JSON (") + e.what() + ")");
         }
         if (!j.is_object() || !j.contains("action") || !j["action"].is_string())
-            throw InputError(file, where, "expected an object with an \"action\" string, e.g. {\"action\": \"pin\", \"x\": 10, \"y\": 20}");
+            throw InputError(
+                file, where,
+                "expected an object with an \"action\" string, e.g. {\"action\": \"pin\", \"x\": 10, \"y\": 20}");
         const std::string name = j["action"].get<std::string>();
         bool known = false;
         std::string list;
@@ -77,7 +81,8 @@ std::vector<ScriptAction> parseScript(const std::string& text, const std::string
             known |= a == name;
             list += (list.empty() ? "" : ", ") + a;
         }
-        if (!known) throw InputError(file, where + ".action", "\"" + name + "\" is not an action, expected one of: " + list);
+        if (!known)
+            throw InputError(file, where + ".action", "\"" + name + "\" is not an action, expected one of: " + list);
         actions.push_back({number, name, j});
     }
     return actions;

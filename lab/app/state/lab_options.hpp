@@ -11,15 +11,15 @@
 namespace lightlab::lab {
 
 struct LabOptions {
-    std::string preset;          ///< --preset NAME
-    std::string sceneFile;       ///< --scene FILE
-    Lang lang = Lang::En;        ///< --lang en|de
-    std::string screenshot;      ///< --screenshot FILE.png: save the window after the last frame, then exit
-    int frames = -1;             ///< --frames N: run N frames (then screenshot, if asked) and exit
-    std::string script;          ///< --script FILE
+    std::string preset;                     ///< --preset NAME
+    std::string sceneFile;                  ///< --scene FILE
+    Lang lang = Lang::En;                   ///< --lang en|de
+    std::string screenshot;                 ///< --screenshot FILE.png: save the window after the last frame, then exit
+    int frames = -1;                        ///< --frames N: run N frames (then screenshot, if asked) and exit
+    std::string script;                     ///< --script FILE
     int windowWidth = 0, windowHeight = 0;  ///< --window WxH (default: 1600x900, or the screen if smaller)
-    bool presentation = false;   ///< --presentation
-    bool student = false;        ///< --student: student mode (the student's exercise functions, docs/exercises.md)
+    bool presentation = false;              ///< --presentation
+    bool student = false;  ///< --student: student mode (the student's exercise functions, docs/exercises.md)
 };
 
 /// Throws InputError("command line", "--option", problem) for a bad or unknown option.

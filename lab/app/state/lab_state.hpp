@@ -28,7 +28,10 @@ struct Revisions {
     std::uint64_t lighting = 1;  ///< lights, material, model, display, ambient: re-shade
     std::uint64_t geometry = 1;  ///< camera or objects: trace the hit buffer again (and re-shade)
     void lightingChanged() { ++lighting; }
-    void geometryChanged() { ++geometry; ++lighting; }
+    void geometryChanged() {
+        ++geometry;
+        ++lighting;
+    }
 };
 
 enum class CrossSectionPlane { NormalEye, NormalLight };
@@ -41,31 +44,31 @@ struct CompareSelection {
 
 struct LabState {
     // The scene.
-    Scene scene;                 ///< what is shown and edited
-    Scene loaded;                ///< as loaded (Reset camera / Reset scene go back to it)
-    std::string presetName;      ///< "" when opened from a file
+    Scene scene;             ///< what is shown and edited
+    Scene loaded;            ///< as loaded (Reset camera / Reset scene go back to it)
+    std::string presetName;  ///< "" when opened from a file
     std::string scenePath;
-    int variant = -1;            ///< the variant shown in the 3D view (-1: the file's base scene)
+    int variant = -1;  ///< the variant shown in the 3D view (-1: the file's base scene)
     Revisions revisions;
 
     // Inspection.
     std::vector<Pin> pins;
     int selectedPin = -1;
-    std::optional<Pin> hover;    ///< the pixel under the mouse in the 3D view, if on a surface
-    int step = 0;                ///< index into the step-through of the selected pin
-    int selectedLight = 0;       ///< the scene editor's and the cross-section's light
+    std::optional<Pin> hover;  ///< the pixel under the mouse in the 3D view, if on a surface
+    int step = 0;              ///< index into the step-through of the selected pin
+    int selectedLight = 0;     ///< the scene editor's and the cross-section's light
 
     // View switches.
-    bool falseColour = false;    ///< mark channels above 1 before the display step
-    bool presentation = false;   ///< large fonts, panels hidden, arrow keys step through presets
-    bool showArrows = true;      ///< n, e, l, r, h at the hovered / pinned point
+    bool falseColour = false;   ///< mark channels above 1 before the display step
+    bool presentation = false;  ///< large fonts, panels hidden, arrow keys step through presets
+    bool showArrows = true;     ///< n, e, l, r, h at the hovered / pinned point
     CrossSectionPlane plane = CrossSectionPlane::NormalLight;  ///< n, l: l, r and the lobe's peak lie in it
     bool lobeAllLights = false;  ///< the polar plot sums every light instead of the selected one
     CompareSelection compare;
 
     // Messages.
-    std::string error;           ///< the last error (shown in a banner until dismissed)
-    std::string status;          ///< the last success message ("saved ...")
+    std::string error;   ///< the last error (shown in a banner until dismissed)
+    std::string status;  ///< the last success message ("saved ...")
 
     const Pin* selected() const {
         return selectedPin >= 0 && selectedPin < int(pins.size()) ? &pins[std::size_t(selectedPin)] : nullptr;

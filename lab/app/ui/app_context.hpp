@@ -9,15 +9,15 @@
 
 #include <imgui.h>
 
-#include "app/views/cross_section.hpp"
 #include "app/i18n/i18n.hpp"
-#include "app/ui/image_bank.hpp"
 #include "app/state/lab_state.hpp"
-#include "lightlab/presets.hpp"
+#include "app/ui/image_bank.hpp"
 #include "app/ui/photometry_view.hpp"
-#include "app/views/steps.hpp"
 #include "app/ui/student_session.hpp"
 #include "app/ui/style.hpp"
+#include "app/views/cross_section.hpp"
+#include "app/views/steps.hpp"
+#include "lightlab/presets.hpp"
 
 namespace lightlab::lab {
 
@@ -29,7 +29,9 @@ enum class SideTab { Steps, Values, Pins, Editor, Student };
 struct Rect {
     ImVec2 min{0, 0}, size{0, 0};
     ImVec2 max() const { return {min.x + size.x, min.y + size.y}; }
-    bool contains(ImVec2 p) const { return p.x >= min.x && p.y >= min.y && p.x < min.x + size.x && p.y < min.y + size.y; }
+    bool contains(ImVec2 p) const {
+        return p.x >= min.x && p.y >= min.y && p.x < min.x + size.x && p.y < min.y + size.y;
+    }
 };
 
 struct Layout {
@@ -55,18 +57,21 @@ struct ViewDrag {
 
 struct CrossSectionDrag {
     enum class Kind { None, Light, Eye } kind = Kind::None;
-    PlaneFrame frame;       // frozen while dragging, so the plane does not turn under the mouse
-    double out = 0;         // the dragged direction's out-of-plane component, kept
-    double distance = 0;    // the light's (or eye's) distance from x, kept
+    PlaneFrame frame;     // frozen while dragging, so the plane does not turn under the mouse
+    double out = 0;       // the dragged direction's out-of-plane component, kept
+    double distance = 0;  // the light's (or eye's) distance from x, kept
 };
 
 /// Frame times for the status line and the state dump.
 struct FrameStats {
-    std::deque<double> recentMs;  ///< the last 120 frames
-    std::vector<double> sessionMs; ///< since the last reset (script: reset_frame_stats)
+    std::deque<double> recentMs;    ///< the last 120 frames
+    std::vector<double> sessionMs;  ///< since the last reset (script: reset_frame_stats)
     /// Where the time of the session's frames went: building the UI, rendering images, drawing + swap.
     double sessionUiMs = 0, sessionImagesMs = 0, sessionDrawMs = 0;
-    void reset() { sessionMs.clear(); sessionUiMs = sessionImagesMs = sessionDrawMs = 0; }
+    void reset() {
+        sessionMs.clear();
+        sessionUiMs = sessionImagesMs = sessionDrawMs = 0;
+    }
     /// What a frame costs besides rendering images (UI, drawing, swap): a moving average.
     double overheadMs = 8;
     void learnOverhead(double ms) { overheadMs = 0.8 * overheadMs + 0.2 * ms; }
@@ -85,7 +90,7 @@ struct AppContext {
     ViewGeometry view;
     MainView mainView = MainView::Scene3D;
     BottomTab bottomTab = BottomTab::Terms;
-    bool bottomTabForced = false;   ///< select bottomTab in the tab bar on the next frame
+    bool bottomTabForced = false;  ///< select bottomTab in the tab bar on the next frame
     SideTab sideTab = SideTab::Steps;
     bool sideTabForced = false;
     ViewDrag drag;
@@ -97,22 +102,23 @@ struct AppContext {
     double lastChangeSeconds = -1;  ///< when the scene last changed (previews until still)
     std::uint64_t lastSeenLighting = 0, lastSeenGeometry = 0;
     std::uint64_t sceneGeneration = 1;  ///< +1 on every opened file (keys of variant images)
-    int stepScrolledTo = -1;        ///< the step list follows the current step
-    int addLightType = 0;           ///< the scene editor's "Add light" type
-    bool followMouse = true;        ///< the inspector shows the hovered pixel (else the pinned one)
+    int stepScrolledTo = -1;            ///< the step list follows the current step
+    int addLightType = 0;               ///< the scene editor's "Add light" type
+    bool followMouse = true;            ///< the inspector shows the hovered pixel (else the pinned one)
     bool requestQuit = false;
     bool showHelp = false;
     bool openFileDialog = false, saveFileDialog = false;
-    std::string filePath;           ///< the path field of the editor and the open/save dialogs
-    std::vector<PresetInfo> presets;  ///< `lightlab presets`, read once at start
-    std::string scriptMessage;      ///< the script runner's last error (also shown in the banner)
+    std::string filePath;                            ///< the path field of the editor and the open/save dialogs
+    std::vector<PresetInfo> presets;                 ///< `lightlab presets`, read once at start
+    std::string scriptMessage;                       ///< the script runner's last error (also shown in the banner)
     double compareMaxDiff = 0, compareMeanDiff = 0;  ///< |A − B| of the last comparison (linear, all channels)
     bool compareReady = false;
     ui::GpuTexture diffTexture;
     std::uint64_t diffVersionA = 0, diffVersionB = 0;
     float diffGain = 0;
-    PhotometryUi photometry;        ///< the Light tab and the 3D view's photometry overlays (docs/lab.md#goniometric-and-area-lights)
-    StudentSession student;         ///< student mode (docs/exercises.md): the student's functions against core
+    PhotometryUi
+        photometry;  ///< the Light tab and the 3D view's photometry overlays (docs/lab.md#goniometric-and-area-lights)
+    StudentSession student;  ///< student mode (docs/exercises.md): the student's functions against core
 
     bool interacting() const { return lastChangeSeconds >= 0 && timeSeconds - lastChangeSeconds < 0.25; }
     /// The pixel the inspector shows: the hovered one (when following the mouse), else the selected pin.

@@ -5,11 +5,11 @@
 #include <cmath>
 #include <numbers>
 
-#include "app/views/inspection.hpp"
-#include "app/ui/photometry_view.hpp"
 #include "app/ui/draw_helpers.hpp"
-#include "lightlab/photometry/polar_plot.hpp"
 #include "app/ui/photometry_panels.hpp"
+#include "app/ui/photometry_view.hpp"
+#include "app/views/inspection.hpp"
+#include "lightlab/photometry/polar_plot.hpp"
 
 namespace lightlab::lab::ui {
 
@@ -30,7 +30,8 @@ int drawSolidWireframe(ImDrawList* dl, const AppContext& ctx, const GoniometricL
     const double scale = worldSizeAt(camera, light.position, 0.22) / mesh.maxIntensity;
     std::vector<std::optional<ImVec2>> screen(mesh.points.size());
     for (std::size_t k = 0; k < mesh.points.size(); ++k)
-        screen[k] = projectToScreen(camera, light.position + lightFrameToWorld(light, mesh.points[k]) * scale, ctx.view);
+        screen[k] =
+            projectToScreen(camera, light.position + lightFrameToWorld(light, mesh.points[k]) * scale, ctx.view);
     int drawn = 0;
     auto segment = [&](int a, int b) {
         const auto& p = screen[std::size_t(a)];
@@ -58,8 +59,8 @@ void drawPhotometryOverlays(ImDrawList* dl, AppContext& ctx) {
     if (ui.solidInView && ctx.bottomTab == BottomTab::Light) {
         const int g = shownGoniometricLight(scene, ctx.state.selectedLight);
         if (g >= 0 && scene.lights[std::size_t(g)].enabled)
-            ui.solidLinesDrawn = drawSolidWireframe(dl, ctx, std::get<GoniometricLight>(scene.lights[std::size_t(g)].source),
-                                                    IM_COL32(255, 210, 120, 120));
+            ui.solidLinesDrawn = drawSolidWireframe(
+                dl, ctx, std::get<GoniometricLight>(scene.lights[std::size_t(g)].source), IM_COL32(255, 210, 120, 120));
     }
 
     // The selected pin's samples on every area light.
@@ -88,7 +89,8 @@ void drawPhotometryOverlays(ImDrawList* dl, AppContext& ctx) {
                 dl->AddLine(ImVec2(at->x - 3, at->y + 3), ImVec2(at->x + 3, at->y - 3), red, 1.5f);
                 continue;
             }
-            if (rays && x && c.samples.size() <= 256) dl->AddLine(*x, *at, IM_COL32(255, 200, 90, w > 0 ? 50 : 22), 1.0f);
+            if (rays && x && c.samples.size() <= 256)
+                dl->AddLine(*x, *at, IM_COL32(255, 200, 90, w > 0 ? 50 : 22), 1.0f);
             if (w > 0) {
                 // The disc's area grows with the sample's share w_k max(0, n·l_k) of the diffuse estimate.
                 const float r = 1.8f + 3.2f * float(std::sqrt(w / std::max(largest, 1e-300)));

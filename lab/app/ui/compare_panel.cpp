@@ -2,11 +2,11 @@
 // variants: point vs directional, Phong vs Blinn-Phong, ...) with the difference image |A − B|.
 #include <cmath>
 
-#include "app/views/image_ops.hpp"
-#include "app/views/inspection.hpp"
 #include "app/state/scene_session.hpp"
 #include "app/ui/draw_helpers.hpp"
 #include "app/ui/panels.hpp"
+#include "app/views/image_ops.hpp"
+#include "app/views/inspection.hpp"
 
 namespace lightlab::lab::ui {
 
@@ -50,7 +50,9 @@ void compareTooltip(AppContext& ctx, const Rect& drawn) {
         return r ? rgbText(r->total) : std::string(ctx.tr("inspector.no_object"));
     };
     ImGui::BeginTooltip();
-    ImGui::Text("%s", format(ctx.tr("compare.tooltip"), {std::to_string(p->first), std::to_string(p->second), value(a), value(b)}).c_str());
+    ImGui::Text("%s", format(ctx.tr("compare.tooltip"),
+                             {std::to_string(p->first), std::to_string(p->second), value(a), value(b)})
+                          .c_str());
     ImGui::EndTooltip();
 }
 }  // namespace
@@ -74,7 +76,8 @@ void drawComparison(AppContext& ctx, ImVec2 size) {
     const Scene& sceneA = compareScene(st, sel.a);
     const float spacing = ImGui::GetStyle().ItemSpacing.x;
     const float statsHeight = ImGui::GetTextLineHeightWithSpacing() * 2.2f;
-    const ImVec2 box(std::floor((size.x - 2 * spacing) / 3), std::max(16.0f, size.y - statsHeight - ImGui::GetFrameHeightWithSpacing()));
+    const ImVec2 box(std::floor((size.x - 2 * spacing) / 3),
+                     std::max(16.0f, size.y - statsHeight - ImGui::GetFrameHeightWithSpacing()));
     const Rect fitted = fitImage({{0, 0}, box}, sceneA.width, sceneA.height);
     const int w = int(fitted.size.x), h = int(fitted.size.y);
     ManagedImage& ma = ctx.images.request("compare.a", sideRequest(ctx, sel.a, w, h), 20);
@@ -119,7 +122,8 @@ void updateDifferenceImage(AppContext& ctx) {
                        ma->image.height() == mb->image.height();
     const float gain = ctx.state.compare.gain;
     if (!ctx.compareReady) return;
-    if (ma->image.version() == ctx.diffVersionA && mb->image.version() == ctx.diffVersionB && gain == ctx.diffGain && ctx.diffTexture.valid())
+    if (ma->image.version() == ctx.diffVersionA && mb->image.version() == ctx.diffVersionB && gain == ctx.diffGain &&
+        ctx.diffTexture.valid())
         return;
     const DifferenceImage d = differenceImage(ma->image.linear(), mb->image.linear(), gain);
     ctx.diffTexture.upload(ma->image.width(), ma->image.height(), d.rgba);

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "app/views/inspection.hpp"
 #include "app/ui/draw_helpers.hpp"
 #include "app/ui/panels.hpp"
+#include "app/views/inspection.hpp"
 
 namespace lightlab::lab::ui {
 
@@ -18,11 +18,14 @@ constexpr ImGuiWindowFlags kFixed = kFixedPanel;
 struct Canvas {
     ImVec2 origin;
     float scale;  // pixels per scene unit (unit vectors are `scale` long)
-    ImVec2 at(const glm::dvec2& p) const { return ImVec2(origin.x + float(p.x) * scale, origin.y - float(p.y) * scale); }
+    ImVec2 at(const glm::dvec2& p) const {
+        return ImVec2(origin.x + float(p.x) * scale, origin.y - float(p.y) * scale);
+    }
     glm::dvec2 from(ImVec2 s) const { return {(s.x - origin.x) / scale, -(s.y - origin.y) / scale}; }
 };
 
-void drawAngleArc(ImDrawList* dl, const Canvas& c, glm::dvec2 a, glm::dvec2 b, float radius, ImU32 col, const std::string& label) {
+void drawAngleArc(ImDrawList* dl, const Canvas& c, glm::dvec2 a, glm::dvec2 b, float radius, ImU32 col,
+                  const std::string& label) {
     if (glm::length(a) < 1e-6 || glm::length(b) < 1e-6) return;
     double t0 = std::atan2(a.y, a.x), t1 = std::atan2(b.y, b.x);
     double d = t1 - t0;
@@ -36,13 +39,18 @@ void drawAngleArc(ImDrawList* dl, const Canvas& c, glm::dvec2 a, glm::dvec2 b, f
     }
     dl->AddPolyline(pts, n + 1, col, 0, 1.5f);
     const double tm = t0 + d / 2;
-    drawLabel(dl, ImVec2(c.origin.x + (radius + 6) * float(std::cos(tm)) - 8, c.origin.y - (radius + 6) * float(std::sin(tm)) - 8), col, label);
+    drawLabel(dl,
+              ImVec2(c.origin.x + (radius + 6) * float(std::cos(tm)) - 8,
+                     c.origin.y - (radius + 6) * float(std::sin(tm)) - 8),
+              col, label);
 }
 
 /// Move light j so that, seen from x, it lies in direction `l` (its distance from x is kept).
 void placeLight(Light& light, const Point3& x, const Vec3& l, double distance) {
-    if (std::holds_alternative<DirectionalLight>(light.source)) setLightPositionOrDirection(light, l);
-    else setLightPositionOrDirection(light, x + l * distance);
+    if (std::holds_alternative<DirectionalLight>(light.source))
+        setLightPositionOrDirection(light, l);
+    else
+        setLightPositionOrDirection(light, x + l * distance);
 }
 }  // namespace
 
@@ -53,7 +61,8 @@ void drawCrossSection(AppContext& ctx) {
     Scene& scene = st.scene;
     ImGui::SetNextWindowPos(area.min);
     ImGui::SetNextWindowSize(area.size);
-    ImGui::Begin((std::string(ctx.tr("panel.cross_section")) + "###cross").c_str(), nullptr, kFixed | ImGuiWindowFlags_NoScrollbar);
+    ImGui::Begin((std::string(ctx.tr("panel.cross_section")) + "###cross").c_str(), nullptr,
+                 kFixed | ImGuiWindowFlags_NoScrollbar);
 
     ctx.crossLightHandle.reset();
     ctx.crossEyeHandle.reset();
@@ -78,7 +87,8 @@ void drawCrossSection(AppContext& ctx) {
         ImGui::SetNextItemWidth(150);
         if (ImGui::BeginCombo("##light", scene.lights[std::size_t(st.selectedLight)].name.c_str())) {
             for (int j = 0; j < int(scene.lights.size()); ++j)
-                if (ImGui::Selectable((scene.lights[std::size_t(j)].name + "##l" + std::to_string(j)).c_str(), j == st.selectedLight))
+                if (ImGui::Selectable((scene.lights[std::size_t(j)].name + "##l" + std::to_string(j)).c_str(),
+                                      j == st.selectedLight))
                     st.selectedLight = j;
             ImGui::EndCombo();
         }
@@ -97,13 +107,15 @@ void drawCrossSection(AppContext& ctx) {
 
     // The plane (frozen while a handle is dragged).
     const Vec3 along = st.plane == CrossSectionPlane::NormalEye ? r.e : t.l;
-    const PlaneFrame frame = ctx.crossDrag.kind != CrossSectionDrag::Kind::None ? ctx.crossDrag.frame : makePlaneFrame(r.x, r.n, along);
+    const PlaneFrame frame =
+        ctx.crossDrag.kind != CrossSectionDrag::Kind::None ? ctx.crossDrag.frame : makePlaneFrame(r.x, r.n, along);
 
     const ImVec2 avail(std::max(40.0f, ImGui::GetContentRegionAvail().x), ImGui::GetContentRegionAvail().y);
     const ImVec2 topLeft = ImGui::GetCursorScreenPos();
     const float legendHeight = ImGui::GetTextLineHeightWithSpacing() * 2;
     const float h = std::max(60.0f, avail.y - legendHeight);
-    Canvas c{ImVec2(std::floor(topLeft.x + avail.x * 0.5f), std::floor(topLeft.y + h * 0.70f)), std::min(avail.x * 0.30f, h * 0.46f)};
+    Canvas c{ImVec2(std::floor(topLeft.x + avail.x * 0.5f), std::floor(topLeft.y + h * 0.70f)),
+             std::min(avail.x * 0.30f, h * 0.46f)};
     ImDrawList* dl = ImGui::GetWindowDrawList();
     dl->PushClipRect(topLeft, ImVec2(topLeft.x + avail.x, topLeft.y + h), true);
     // The plot's many line segments without anti-aliasing fringes: a third of the triangles.
@@ -147,8 +159,8 @@ void drawCrossSection(AppContext& ctx) {
         if (std::abs(outOfPlane(frame, v)) > std::sin(3 * std::numbers::pi / 180)) {
             // Leaves the plane: dashed, with only the head solid.
             drawDashedLine(dl, c.origin, tip, vectorColor(tag), lit ? 4.0f : 2.0f);
-            drawArrow(dl, ImVec2(c.origin.x + (tip.x - c.origin.x) * 0.85f, c.origin.y + (tip.y - c.origin.y) * 0.85f), tip,
-                      vectorColor(tag), lit ? 4.0f : 2.0f);
+            drawArrow(dl, ImVec2(c.origin.x + (tip.x - c.origin.x) * 0.85f, c.origin.y + (tip.y - c.origin.y) * 0.85f),
+                      tip, vectorColor(tag), lit ? 4.0f : 2.0f);
         } else {
             drawArrow(dl, c.origin, tip, vectorColor(tag), lit ? 4.0f : 2.0f);
         }
@@ -180,7 +192,8 @@ void drawCrossSection(AppContext& ctx) {
     ctx.crossOrigin = c.origin;
     dl->AddCircleFilled(lightHandle, 9, lightGizmoColor(scene.lights[std::size_t(j)]));
     dl->AddCircle(lightHandle, 10, IM_COL32(0, 0, 0, 255), 0, 1.5f);
-    drawLabel(dl, ImVec2(lightHandle.x + 12, lightHandle.y - 8), IM_COL32(255, 255, 255, 255), scene.lights[std::size_t(j)].name);
+    drawLabel(dl, ImVec2(lightHandle.x + 12, lightHandle.y - 8), IM_COL32(255, 255, 255, 255),
+              scene.lights[std::size_t(j)].name);
     dl->AddCircleFilled(eyeHandle, 8, vectorColor(VectorTag::E));
     dl->AddCircleFilled(eyeHandle, 3, IM_COL32(0, 0, 0, 255));
     drawLabel(dl, ImVec2(eyeHandle.x + 12, eyeHandle.y - 8), IM_COL32(255, 255, 255, 255), ctx.tr("cross.eye"));
@@ -191,7 +204,8 @@ void drawCrossSection(AppContext& ctx) {
         const double out = std::abs(outOfPlane(frame, v));
         if (out <= std::sin(3 * std::numbers::pi / 180)) continue;
         drawLabel(dl, ImVec2(topLeft.x + 6, noteY), IM_COL32(220, 220, 220, 255),
-                  format(ctx.tr("cross.out_of_plane"), {name, degreesText(std::asin(std::min(out, 1.0)) * 180 / std::numbers::pi)}));
+                  format(ctx.tr("cross.out_of_plane"),
+                         {name, degreesText(std::asin(std::min(out, 1.0)) * 180 / std::numbers::pi)}));
         noteY += ImGui::GetTextLineHeight() + 2;
     }
     dl->Flags = savedFlags;
@@ -201,7 +215,9 @@ void drawCrossSection(AppContext& ctx) {
     ImGui::SetCursorScreenPos(topLeft);
     ImGui::InvisibleButton("##crosscanvas", ImVec2(avail.x, h));
     const ImVec2 mouse = ImGui::GetIO().MousePos;
-    auto near = [&](ImVec2 p) { return (p.x - mouse.x) * (p.x - mouse.x) + (p.y - mouse.y) * (p.y - mouse.y) < 14 * 14; };
+    auto near = [&](ImVec2 p) {
+        return (p.x - mouse.x) * (p.x - mouse.x) + (p.y - mouse.y) * (p.y - mouse.y) < 14 * 14;
+    };
     if (ImGui::IsItemActivated()) {
         ctx.crossDrag.frame = frame;
         if (near(lightHandle)) {

@@ -25,7 +25,8 @@ void drawDashedLine(ImDrawList* dl, ImVec2 a, ImVec2 b, ImU32 color, float thick
     if (len < 1) return;
     for (float s = 0; s < len; s += 2 * dash) {
         const float e = std::min(len, s + dash);
-        dl->AddLine(ImVec2(a.x + dx * s / len, a.y + dy * s / len), ImVec2(a.x + dx * e / len, a.y + dy * e / len), color, thickness);
+        dl->AddLine(ImVec2(a.x + dx * s / len, a.y + dy * s / len), ImVec2(a.x + dx * e / len, a.y + dy * e / len),
+                    color, thickness);
     }
 }
 
@@ -33,7 +34,8 @@ void drawLabel(ImDrawList* dl, ImVec2 at, ImU32 color, const std::string& text, 
     // A dark plate behind the text keeps it readable on any image (one quad, cheaper under llvmpipe
     // than an outline of shifted copies).
     const ImVec2 size = ImGui::CalcTextSize(text.c_str(), nullptr, false, wrapWidth > 0 ? wrapWidth : -1.0f);
-    dl->AddRectFilled(ImVec2(at.x - 2, at.y - 1), ImVec2(at.x + size.x + 2, at.y + size.y + 1), IM_COL32(0, 0, 0, 150), 2);
+    dl->AddRectFilled(ImVec2(at.x - 2, at.y - 1), ImVec2(at.x + size.x + 2, at.y + size.y + 1), IM_COL32(0, 0, 0, 150),
+                      2);
     dl->AddText(nullptr, 0, at, color, text.c_str(), nullptr, wrapWidth);
 }
 
@@ -73,8 +75,10 @@ Rect drawBankImage(ManagedImage& m, ImVec2 box, int sceneWidth, int sceneHeight)
     const ImVec2 cursor = ImGui::GetCursorScreenPos();
     const Rect fitted = fitImage({cursor, box}, sceneWidth, sceneHeight);
     ImDrawList* dl = ImGui::GetWindowDrawList();
-    if (m.texture.valid()) dl->AddImage(m.texture.id(), fitted.min, fitted.max());
-    else dl->AddRectFilled(fitted.min, fitted.max(), IM_COL32(30, 30, 34, 255));
+    if (m.texture.valid())
+        dl->AddImage(m.texture.id(), fitted.min, fitted.max());
+    else
+        dl->AddRectFilled(fitted.min, fitted.max(), IM_COL32(30, 30, 34, 255));
     ImGui::Dummy(box);
     return fitted;
 }
@@ -99,10 +103,14 @@ std::optional<Gizmo> gizmoOnScreen(const AppContext& ctx, int i) {
 
 ImU32 lightGizmoColor(const Light& light) {
     Color c{1, 1, 1};
-    std::visit([&](const auto& l) {
-        if constexpr (requires { l.intensity; }) c = l.intensity;
-        else if constexpr (requires { l.radiance; }) c = l.radiance;
-    }, light.source);
+    std::visit(
+        [&](const auto& l) {
+            if constexpr (requires { l.intensity; })
+                c = l.intensity;
+            else if constexpr (requires { l.radiance; })
+                c = l.radiance;
+        },
+        light.source);
     const double m = std::max({c.r, c.g, c.b, 1e-9});
     auto level = [&](double v) { return int(std::clamp(60.0 + 195.0 * v / m, 0.0, 255.0)); };
     return IM_COL32(level(c.r), level(c.g), level(c.b), 255);
@@ -114,8 +122,9 @@ void beginBannerWindow(const char* id, ImVec2 at, float width, ImVec4 background
     ImGui::PushStyleColor(ImGuiCol_WindowBg, background);
     ImGui::PushStyleColor(ImGuiCol_Border, border);
     ImGui::PushStyleVar(ImGuiStyleVar_WindowRounding, 4);
-    ImGui::Begin(id, nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoSavedSettings |
-                                  ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav);
+    ImGui::Begin(id, nullptr,
+                 ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoSavedSettings |
+                     ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav);
 }
 
 void endBannerWindow() {

@@ -14,9 +14,9 @@ namespace lightlab::lab::ui {
 /// The fixed panels: not movable, and without a background of their own -- the window is cleared to
 /// the panels' colour instead. Under llvmpipe every textured pixel costs (ImGui draws its rectangles
 /// through the font texture), so not filling the screen a second time is measurably faster.
-inline constexpr ImGuiWindowFlags kFixedPanel = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-                                                ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoSavedSettings |
-                                                ImGuiWindowFlags_NoBackground;
+inline constexpr ImGuiWindowFlags kFixedPanel = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                                                ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoBringToFrontOnFocus |
+                                                ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBackground;
 /// The colour the window is cleared to (= the panels' background).
 inline constexpr float kPanelBackground[3] = {0.09f, 0.09f, 0.10f};
 

@@ -26,7 +26,8 @@ void drawFormula(AppContext& ctx, const Formula& formula, const Step* highlight,
             const bool lit = highlight && isHighlighted(seg, *highlight);
             const ImVec2 p = ImGui::GetCursorScreenPos();
             if (lit) {
-                dl->AddRectFilled(ImVec2(p.x - 1, p.y - 1), ImVec2(p.x + size.x + 1, p.y + size.y + 1), IM_COL32(110, 80, 10, 255), 3);
+                dl->AddRectFilled(ImVec2(p.x - 1, p.y - 1), ImVec2(p.x + size.x + 1, p.y + size.y + 1),
+                                  IM_COL32(110, 80, 10, 255), 3);
                 ImGui::PushStyleColor(ImGuiCol_Text, ImGui::ColorConvertU32ToFloat4(highlightColor()));
             } else if (li == 0) {
                 ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.85f, 0.9f, 1.0f, 1));

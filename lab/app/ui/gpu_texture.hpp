@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <vector>
 
-#include <SFML/Graphics/Texture.hpp>
 #include <imgui.h>
+#include <SFML/Graphics/Texture.hpp>
 
 namespace lightlab::lab::ui {
 

@@ -31,7 +31,8 @@ void ImageBank::process(bool interacting, double budgetMs, bool complete) {
     std::stable_sort(order.begin(), order.end(), [](auto* a, auto* b) { return a->priority < b->priority; });
     const auto start = std::chrono::steady_clock::now();
     for (ManagedImage* m : order) {
-        const double spent = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        const double spent =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         bool changed = false;
         if (complete) {
             const bool before = m->image.matches(m->request) && m->image.refined();

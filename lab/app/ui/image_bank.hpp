@@ -7,8 +7,8 @@
 #include <map>
 #include <string>
 
-#include "app/views/progressive_image.hpp"
 #include "app/ui/gpu_texture.hpp"
+#include "app/views/progressive_image.hpp"
 
 namespace lightlab::lab {
 

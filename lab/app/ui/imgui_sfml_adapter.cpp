@@ -49,15 +49,13 @@ bool ImGuiSfmlAdapter::handleEvent(const sf::Event& event) {
             return true;
         }
         case sf::Event::MouseWheelScrolled:
-            if (event.mouseWheelScroll.wheel == sf::Mouse::VerticalWheel) wheel_ += event.mouseWheelScroll.delta;
-            else wheelH_ += event.mouseWheelScroll.delta;
+            if (event.mouseWheelScroll.wheel == sf::Mouse::VerticalWheel)
+                wheel_ += event.mouseWheelScroll.delta;
+            else
+                wheelH_ += event.mouseWheelScroll.delta;
             return true;
-        case sf::Event::MouseLeft:
-            mouseInside_ = false;
-            return true;
-        case sf::Event::MouseEntered:
-            mouseInside_ = true;
-            return true;
+        case sf::Event::MouseLeft: mouseInside_ = false; return true;
+        case sf::Event::MouseEntered: mouseInside_ = true; return true;
         case sf::Event::KeyPressed:
         case sf::Event::KeyReleased: {
             const int code = int(event.key.code);
@@ -87,8 +85,7 @@ bool ImGuiSfmlAdapter::handleEvent(const sf::Event& event) {
             mouseHeld_.fill(false);
             keyHeld_.fill(false);
             return false;
-        default:
-            return false;
+        default: return false;
     }
 }
 
@@ -96,8 +93,7 @@ void ImGuiSfmlAdapter::newFrame(sf::Vector2u windowSize, float deltaSeconds) {
     io_.DisplaySize = ImVec2(float(windowSize.x), float(windowSize.y));
     io_.DisplayFramebufferScale = ImVec2(1, 1);
     io_.DeltaTime = deltaSeconds > 0 ? deltaSeconds : 1e-4f;  // ImGui asserts DeltaTime > 0
-    io_.MousePos = mouseInside_ ? ImVec2(float(mousePosition_.x), float(mousePosition_.y))
-                                : ImVec2(-FLT_MAX, -FLT_MAX);
+    io_.MousePos = mouseInside_ ? ImVec2(float(mousePosition_.x), float(mousePosition_.y)) : ImVec2(-FLT_MAX, -FLT_MAX);
     for (int b = 0; b < kMouseButtons; ++b) {
         io_.MouseDown[b] = mouseHeld_[std::size_t(b)] || mouseLatched_[std::size_t(b)];
         mouseLatched_[std::size_t(b)] = false;

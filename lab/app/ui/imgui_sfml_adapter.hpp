@@ -32,8 +32,8 @@ private:
     static constexpr int kMouseButtons = 3;
     static constexpr int kKeys = sf::Keyboard::KeyCount;
     ImGuiIO& io_;
-    std::array<bool, kMouseButtons> mouseHeld_{};      // current physical state
-    std::array<bool, kMouseButtons> mouseLatched_{};   // pressed since the last frame
+    std::array<bool, kMouseButtons> mouseHeld_{};     // current physical state
+    std::array<bool, kMouseButtons> mouseLatched_{};  // pressed since the last frame
     std::array<bool, kKeys> keyHeld_{};
     std::array<bool, kKeys> keyLatched_{};
     sf::Vector2i mousePosition_{-1, -1};

@@ -2,11 +2,11 @@
 // the step-through, every value of ShadeResult, the pins side by side, the scene editor.
 #include <cstdio>
 
-#include "app/views/inspection.hpp"
-#include "app/ui/value_rows.hpp"
 #include "app/ui/draw_helpers.hpp"
 #include "app/ui/panels.hpp"
 #include "app/ui/student_panel.hpp"
+#include "app/ui/value_rows.hpp"
+#include "app/views/inspection.hpp"
 
 namespace lightlab::lab::ui {
 
@@ -17,19 +17,20 @@ void valueCell(const ValueRow& row) {
     char buf[160];
     switch (row.kind) {
         case ValueRow::Kind::Scalar:
-            if (row.values.size() == 2) std::snprintf(buf, sizeof buf, "%d, %d", int(row.values[0]), int(row.values[1]));
-            else std::snprintf(buf, sizeof buf, "%s", num(row.values[0]).c_str());
+            if (row.values.size() == 2)
+                std::snprintf(buf, sizeof buf, "%d, %d", int(row.values[0]), int(row.values[1]));
+            else
+                std::snprintf(buf, sizeof buf, "%s", num(row.values[0]).c_str());
             ImGui::TextUnformatted(buf);
             break;
-        case ValueRow::Kind::Angle:
-            ImGui::Text("%s°", num(row.values[0]).c_str());
-            break;
+        case ValueRow::Kind::Angle: ImGui::Text("%s°", num(row.values[0]).c_str()); break;
         case ValueRow::Kind::Vector:
         case ValueRow::Kind::Colour:
             ImGui::TextUnformatted(vec3Text(row.values[0], row.values[1], row.values[2]).c_str());
             if (row.kind == ValueRow::Kind::Colour && row.key.find("8bit") == std::string::npos) {
                 ImGui::SameLine();
-                const ImVec4 c(float(std::min(1.0, std::max(0.0, row.values[0]))), float(std::min(1.0, std::max(0.0, row.values[1]))),
+                const ImVec4 c(float(std::min(1.0, std::max(0.0, row.values[0]))),
+                               float(std::min(1.0, std::max(0.0, row.values[1]))),
                                float(std::min(1.0, std::max(0.0, row.values[2]))), 1);
                 ImGui::ColorButton(("##sw" + row.key).c_str(), c, ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));
                 if (row.values[0] > 1 || row.values[1] > 1 || row.values[2] > 1) {
@@ -48,13 +49,15 @@ void valueCell(const ValueRow& row) {
 void drawValueTable(AppContext& ctx, const std::vector<ValueRow>& rows, const std::vector<ValueRow>* second,
                     const char* secondTitle) {
     const int columns = second ? 3 : 2;
-    if (!ImGui::BeginTable("##values", columns, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
-                                                    ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_ScrollY))
+    if (!ImGui::BeginTable("##values", columns,
+                           ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingStretchProp |
+                               ImGuiTableFlags_ScrollY))
         return;
     ImGui::TableSetupScrollFreeze(0, 1);
     ImGui::TableSetupColumn(ctx.tr("values.quantity"), ImGuiTableColumnFlags_WidthStretch, 0.9f);
     // Next to the student's column (student mode) these are core's values: say so.
-    ImGui::TableSetupColumn(second ? ctx.tr("student.col_core") : ctx.tr("values.value"), ImGuiTableColumnFlags_WidthStretch, 1.6f);
+    ImGui::TableSetupColumn(second ? ctx.tr("student.col_core") : ctx.tr("values.value"),
+                            ImGuiTableColumnFlags_WidthStretch, 1.6f);
     if (second) ImGui::TableSetupColumn(secondTitle, ImGuiTableColumnFlags_WidthStretch, 1.6f);
     ImGui::TableHeadersRow();
     ImGui::PushFont(ctx.fonts.mono);
@@ -67,8 +70,10 @@ void drawValueTable(AppContext& ctx, const std::vector<ValueRow>& rows, const st
             ImGui::PushFont(ctx.fonts.mono);
             continue;
         }
-        if (row.vector != VectorTag::None) ImGui::TextColored(vectorColorVec4(row.vector), "%s", row.label.c_str());
-        else ImGui::TextUnformatted(row.label.c_str());
+        if (row.vector != VectorTag::None)
+            ImGui::TextColored(vectorColorVec4(row.vector), "%s", row.label.c_str());
+        else
+            ImGui::TextUnformatted(row.label.c_str());
         if (!row.tooltip.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", row.tooltip.c_str());
         ImGui::TableSetColumnIndex(1);
         valueCell(row);
@@ -79,17 +84,21 @@ void drawValueTable(AppContext& ctx, const std::vector<ValueRow>& rows, const st
                     // Student mode: the first difference stands out, later differences are orange,
                     // values still computed by core are grey.
                     using M = ValueRow::Mark;
-                    if (other.mark == M::FirstDifference) ImGui::TableSetBgColor(ImGuiTableBgTarget_CellBg, IM_COL32(110, 32, 28, 255));
-                    const bool tinted = other.mark == M::Differs || other.mark == M::FirstDifference || other.mark == M::Core;
+                    if (other.mark == M::FirstDifference)
+                        ImGui::TableSetBgColor(ImGuiTableBgTarget_CellBg, IM_COL32(110, 32, 28, 255));
+                    const bool tinted =
+                        other.mark == M::Differs || other.mark == M::FirstDifference || other.mark == M::Core;
                     if (tinted)
-                        ImGui::PushStyleColor(ImGuiCol_Text, other.mark == M::Core ? ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled)
+                        ImGui::PushStyleColor(ImGuiCol_Text, other.mark == M::Core
+                                                                 ? ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled)
                                                              : other.mark == M::Differs ? ImVec4(1.0f, 0.75f, 0.35f, 1)
                                                                                         : ImVec4(1.0f, 0.6f, 0.5f, 1));
                     valueCell(other);
                     if (other.mark == M::FirstDifference) ImGui::TextUnformatted(ctx.tr("student.first_marker"));
                     if (other.mark == M::Core) ImGui::TextUnformatted(ctx.tr("student.core_marker"));
                     if (tinted) ImGui::PopStyleColor();
-                    if (!other.tooltip.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", other.tooltip.c_str());
+                    if (!other.tooltip.empty() && ImGui::IsItemHovered())
+                        ImGui::SetTooltip("%s", other.tooltip.c_str());
                     break;
                 }
         }
@@ -106,7 +115,8 @@ void drawValuesTab(AppContext& ctx) {
     }
     const auto result = inspectPin(ctx.state.scene, *pin);
     if (!result) {
-        ImGui::TextWrapped("%s", format(ctx.tr("inspector.background"), {std::to_string(pin->px), std::to_string(pin->py)}).c_str());
+        ImGui::TextWrapped(
+            "%s", format(ctx.tr("inspector.background"), {std::to_string(pin->px), std::to_string(pin->py)}).c_str());
         return;
     }
     const auto rows = valueRows(ctx.state.scene, *pin, *result, ctx.tr);
@@ -145,16 +155,23 @@ void drawInspector(AppContext& ctx) {
     if (!pin) {
         ImGui::TextWrapped("%s", ctx.tr("inspector.nothing"));
     } else {
-        const std::string object = pin->hit.hit() ? st.scene.objects[std::size_t(pin->hit.object)].name : std::string(ctx.tr("inspector.no_object"));
+        const std::string object = pin->hit.hit() ? st.scene.objects[std::size_t(pin->hit.object)].name
+                                                  : std::string(ctx.tr("inspector.no_object"));
         const std::string which = hover ? std::string(ctx.tr("inspector.hovered"))
                                         : format(ctx.tr("inspector.pinned"), {std::to_string(st.selectedPin + 1)});
-        ImGui::Text("%s", format(ctx.tr("inspector.header"), {which, std::to_string(pin->px), std::to_string(pin->py),
-                                                              std::to_string(st.scene.width), std::to_string(st.scene.height), object}).c_str());
+        ImGui::Text("%s", format(ctx.tr("inspector.header"),
+                                 {which, std::to_string(pin->px), std::to_string(pin->py),
+                                  std::to_string(st.scene.width), std::to_string(st.scene.height), object})
+                              .c_str());
         if (auto r = inspectPin(st.scene, *pin)) {
             const auto steps = currentSteps(ctx);
             const Step* step = hover ? nullptr : currentStep(ctx, steps);
-            const Formula f = buildFormula(st.scene, st.scene.objects[std::size_t(pin->hit.object)].material, *r, ctx.tr);
-            ImGui::BeginChild("##formula", ImVec2(0, std::min(area.size.y * 0.36f, ImGui::GetTextLineHeightWithSpacing() * float(f.lines.size() + 3))), true);
+            const Formula f =
+                buildFormula(st.scene, st.scene.objects[std::size_t(pin->hit.object)].material, *r, ctx.tr);
+            ImGui::BeginChild("##formula",
+                              ImVec2(0, std::min(area.size.y * 0.36f,
+                                                 ImGui::GetTextLineHeightWithSpacing() * float(f.lines.size() + 3))),
+                              true);
             drawFormula(ctx, f, step, false);
             ImGui::EndChild();
         }
@@ -164,7 +181,8 @@ void drawInspector(AppContext& ctx) {
 
     if (ImGui::BeginTabBar("##sidetabs")) {
         auto tab = [&](SideTab which, const char* key, void (*draw)(AppContext&)) {
-            const ImGuiTabItemFlags flags = ctx.sideTabForced && ctx.sideTab == which ? ImGuiTabItemFlags_SetSelected : 0;
+            const ImGuiTabItemFlags flags =
+                ctx.sideTabForced && ctx.sideTab == which ? ImGuiTabItemFlags_SetSelected : 0;
             if (ImGui::BeginTabItem((std::string(ctx.tr(key)) + "###" + key).c_str(), nullptr, flags)) {
                 if (!ctx.sideTabForced) ctx.sideTab = which;
                 draw(ctx);

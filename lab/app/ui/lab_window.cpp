@@ -6,18 +6,18 @@
 #include <iostream>
 #include <thread>
 
-#include <SFML/Graphics/RenderWindow.hpp>
-#include <SFML/OpenGL.hpp>
-#include <SFML/Graphics/Texture.hpp>
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
+#include <SFML/Graphics/RenderWindow.hpp>
+#include <SFML/Graphics/Texture.hpp>
+#include <SFML/OpenGL.hpp>
 
 #include "app/ui/app_context.hpp"
+#include "app/ui/draw_helpers.hpp"
 #include "app/ui/imgui_sfml_adapter.hpp"
+#include "app/ui/panels.hpp"
 #include "app/ui/preset_actions.hpp"
 #include "app/ui/script_runner.hpp"
-#include "app/ui/draw_helpers.hpp"
-#include "app/ui/panels.hpp"
 #include "app/ui/student_panel.hpp"
 
 namespace lightlab::lab {
@@ -36,7 +36,8 @@ constexpr double kRefineBudgetMs = 16;
 /// When no preset can be found (no scenes/ folder): one ball and one light, so the lab still opens.
 Scene fallbackScene() {
     Scene s;
-    s.title = {"Built-in scene (no presets found; set $LIGHTLAB_SCENES)", "Eingebaute Szene (keine Presets gefunden; $LIGHTLAB_SCENES setzen)"};
+    s.title = {"Built-in scene (no presets found; set $LIGHTLAB_SCENES)",
+               "Eingebaute Szene (keine Presets gefunden; $LIGHTLAB_SCENES setzen)"};
     s.width = 640;
     s.height = 480;
     s.camera.position = {0, 0, 6};
@@ -62,8 +63,10 @@ void openInitialScene(AppContext& ctx, const LabOptions& opt) {
         std::cerr << "warning: " << e.what() << "\n";
     }
     bool ok = false;
-    if (!opt.sceneFile.empty()) ok = openFile(ctx, opt.sceneFile);
-    else if (!opt.preset.empty()) ok = openPresetNamed(ctx, opt.preset);
+    if (!opt.sceneFile.empty())
+        ok = openFile(ctx, opt.sceneFile);
+    else if (!opt.preset.empty())
+        ok = openPresetNamed(ctx, opt.preset);
     if (!ok) {
         const std::string error = ctx.state.error;
         if (!error.empty()) std::cerr << "error: " << error << "\n";
@@ -144,7 +147,8 @@ int runLabWindow(const LabOptions& opt, std::vector<ScriptAction> script) {
         std::cerr << "warning: --student: this lightlab was built without the student library (exercises/)\n";
 
     const bool scripted = !script.empty();
-    ScriptRunner runner(std::move(script), opt.script, [&window](const std::string& path) { return saveWindow(window, path); });
+    ScriptRunner runner(std::move(script), opt.script,
+                        [&window](const std::string& path) { return saveWindow(window, path); });
     const bool headless = scripted || opt.frames > 0;
     int exitCode = 0;
     auto last = Clock::now();
@@ -185,7 +189,8 @@ int runLabWindow(const LabOptions& opt, std::vector<ScriptAction> script) {
             const auto imagesStart = Clock::now();
             uiTime = imagesStart - uiStart;
             ctx.frames.sessionUiMs += std::chrono::duration<double, std::milli>(imagesStart - uiStart).count();
-            if (ctx.state.revisions.lighting != ctx.lastSeenLighting || ctx.state.revisions.geometry != ctx.lastSeenGeometry) {
+            if (ctx.state.revisions.lighting != ctx.lastSeenLighting ||
+                ctx.state.revisions.geometry != ctx.lastSeenGeometry) {
                 ctx.lastChangeSeconds = ctx.timeSeconds;
                 ctx.lastSeenLighting = ctx.state.revisions.lighting;
                 ctx.lastSeenGeometry = ctx.state.revisions.geometry;

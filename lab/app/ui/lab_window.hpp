@@ -4,8 +4,8 @@
 /// core renders what the panels asked for within the frame budget -> draw -> screenshot / dump.
 #include <memory>
 
-#include "app/state/lab_options.hpp"
 #include "app/script/script.hpp"
+#include "app/state/lab_options.hpp"
 
 namespace lightlab::lab {
 

@@ -16,8 +16,9 @@ void drawMainArea(AppContext& ctx) {
     ImGui::SetNextWindowPos(area.min);
     ImGui::SetNextWindowSize(area.size);
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
-    ImGui::Begin("##main", nullptr, kFixed | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar |
-                                        ImGuiWindowFlags_NoScrollWithMouse);
+    ImGui::Begin(
+        "##main", nullptr,
+        kFixed | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
     const ImVec2 inner = ImGui::GetContentRegionAvail();
     const Rect content{ImGui::GetCursorScreenPos(), inner};
     switch (ctx.mainView) {
@@ -27,13 +28,17 @@ void drawMainArea(AppContext& ctx) {
         case MainView::StudentDifference: {
             // The big versions of the image panels, with the usual padding.
             ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(10, 10));
-            ImGui::BeginChild("##mainpanel", inner, false, ImGuiWindowFlags_AlwaysUseWindowPadding | ImGuiWindowFlags_NoScrollbar);
+            ImGui::BeginChild("##mainpanel", inner, false,
+                              ImGuiWindowFlags_AlwaysUseWindowPadding | ImGuiWindowFlags_NoScrollbar);
             const ImVec2 avail = ImGui::GetContentRegionAvail();
             if (ctx.state.presentation) ImGui::Dummy(ImVec2(1, 90));  // below the presentation title
             const ImVec2 rest = ImGui::GetContentRegionAvail();
-            if (ctx.mainView == MainView::TermTable) drawTermTable(ctx, ctx.state.presentation ? rest : avail);
-            else if (ctx.mainView == MainView::StudentDifference) drawStudentDifference(ctx, ctx.state.presentation ? rest : avail);
-            else drawComparison(ctx, ctx.state.presentation ? rest : avail);
+            if (ctx.mainView == MainView::TermTable)
+                drawTermTable(ctx, ctx.state.presentation ? rest : avail);
+            else if (ctx.mainView == MainView::StudentDifference)
+                drawStudentDifference(ctx, ctx.state.presentation ? rest : avail);
+            else
+                drawComparison(ctx, ctx.state.presentation ? rest : avail);
             ImGui::EndChild();
             ImGui::PopStyleVar();
             break;
@@ -44,7 +49,8 @@ void drawMainArea(AppContext& ctx) {
     ImGui::PopStyleVar();
     // Student mode's banner first; the error banner (when there is one) goes below it.
     const float studentBanner = drawStudentBanner(ctx, content);
-    drawErrorBanner(ctx, {{content.min.x, content.min.y + studentBanner}, {content.size.x, content.size.y - studentBanner}});
+    drawErrorBanner(ctx,
+                    {{content.min.x, content.min.y + studentBanner}, {content.size.x, content.size.y - studentBanner}});
 }
 
 void drawBottomPanel(AppContext& ctx) {
@@ -55,21 +61,29 @@ void drawBottomPanel(AppContext& ctx) {
     ImGui::Begin((std::string(ctx.tr("panel.images")) + "###bottom").c_str(), nullptr, kFixed);
     if (ImGui::BeginTabBar("##bottomtabs")) {
         auto tab = [&](BottomTab which, const char* key) {
-            const ImGuiTabItemFlags flags = ctx.bottomTabForced && ctx.bottomTab == which ? ImGuiTabItemFlags_SetSelected : 0;
+            const ImGuiTabItemFlags flags =
+                ctx.bottomTabForced && ctx.bottomTab == which ? ImGuiTabItemFlags_SetSelected : 0;
             const bool open = ImGui::BeginTabItem((std::string(ctx.tr(key)) + "###" + key).c_str(), nullptr, flags);
             if (open) {
                 if (!ctx.bottomTabForced) ctx.bottomTab = which;
                 const ImVec2 avail = ImGui::GetContentRegionAvail();
                 // A view already filling the big area above is not rendered a second time down here.
-                const bool above = (which == BottomTab::Table && ctx.mainView == MainView::TermTable) ||
-                                   (which == BottomTab::Compare && ctx.mainView == MainView::Compare) ||
-                                   (which == BottomTab::StudentDifference && ctx.mainView == MainView::StudentDifference);
-                if (above) ImGui::TextDisabled("%s", ctx.tr("panel.shown_above"));
-                else if (which == BottomTab::Terms) drawTermImages(ctx, avail);
-                else if (which == BottomTab::Table) drawTermTable(ctx, avail);
-                else if (which == BottomTab::StudentDifference) drawStudentDifference(ctx, avail);
-                else if (which == BottomTab::Light) drawLightTab(ctx, avail);
-                else drawComparison(ctx, avail);
+                const bool above =
+                    (which == BottomTab::Table && ctx.mainView == MainView::TermTable) ||
+                    (which == BottomTab::Compare && ctx.mainView == MainView::Compare) ||
+                    (which == BottomTab::StudentDifference && ctx.mainView == MainView::StudentDifference);
+                if (above)
+                    ImGui::TextDisabled("%s", ctx.tr("panel.shown_above"));
+                else if (which == BottomTab::Terms)
+                    drawTermImages(ctx, avail);
+                else if (which == BottomTab::Table)
+                    drawTermTable(ctx, avail);
+                else if (which == BottomTab::StudentDifference)
+                    drawStudentDifference(ctx, avail);
+                else if (which == BottomTab::Light)
+                    drawLightTab(ctx, avail);
+                else
+                    drawComparison(ctx, avail);
                 ImGui::EndTabItem();
             }
         };

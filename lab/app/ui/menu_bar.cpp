@@ -2,12 +2,12 @@
 // right the frame time, the render resolution and which core path shades the images.
 #include <cstdio>
 
-#include "app/ui/preset_actions.hpp"
-#include "app/views/progressive_image.hpp"
 #include "app/state/scene_session.hpp"
 #include "app/ui/draw_helpers.hpp"
 #include "app/ui/panels.hpp"
+#include "app/ui/preset_actions.hpp"
 #include "app/ui/student_panel.hpp"
+#include "app/views/progressive_image.hpp"
 
 namespace lightlab::lab::ui {
 
@@ -23,7 +23,8 @@ void presetMenu(AppContext& ctx) {
     const std::string lang(langCode(ctx.tr.lang()));
     for (int i = 0; i < int(ctx.presets.size()); ++i) {
         const PresetInfo& p = ctx.presets[std::size_t(i)];
-        if (ImGui::MenuItem(p.title.get(lang).c_str(), presetKey(i).c_str(), p.name == ctx.state.presetName)) openPresetAt(ctx, i);
+        if (ImGui::MenuItem(p.title.get(lang).c_str(), presetKey(i).c_str(), p.name == ctx.state.presetName))
+            openPresetAt(ctx, i);
         if (ImGui::IsItemHovered() && !p.description.get(lang).empty()) {
             ImGui::BeginTooltip();
             ImGui::PushTextWrapPos(ImGui::GetFontSize() * 30);
@@ -56,12 +57,18 @@ void drawMenuBar(AppContext& ctx) {
     }
     if (ImGui::BeginMenu((std::string(tr("menu.view")) + "###view").c_str())) {
         if (ImGui::MenuItem(tr("menu.presentation"), "P / F11", st.presentation)) st.presentation = !st.presentation;
-        if (ImGui::MenuItem(tr("menu.false_colour"), "F", st.falseColour)) { st.falseColour = !st.falseColour; st.revisions.lightingChanged(); }
+        if (ImGui::MenuItem(tr("menu.false_colour"), "F", st.falseColour)) {
+            st.falseColour = !st.falseColour;
+            st.revisions.lightingChanged();
+        }
         if (ImGui::MenuItem(tr("menu.arrows"), "A", st.showArrows)) st.showArrows = !st.showArrows;
         ImGui::Separator();
-        if (ImGui::MenuItem(tr("menu.main_3d"), "V", ctx.mainView == MainView::Scene3D)) ctx.mainView = MainView::Scene3D;
-        if (ImGui::MenuItem(tr("menu.main_table"), "T", ctx.mainView == MainView::TermTable)) ctx.mainView = MainView::TermTable;
-        if (ImGui::MenuItem(tr("menu.main_compare"), "C", ctx.mainView == MainView::Compare)) ctx.mainView = MainView::Compare;
+        if (ImGui::MenuItem(tr("menu.main_3d"), "V", ctx.mainView == MainView::Scene3D))
+            ctx.mainView = MainView::Scene3D;
+        if (ImGui::MenuItem(tr("menu.main_table"), "T", ctx.mainView == MainView::TermTable))
+            ctx.mainView = MainView::TermTable;
+        if (ImGui::MenuItem(tr("menu.main_compare"), "C", ctx.mainView == MainView::Compare))
+            ctx.mainView = MainView::Compare;
         ImGui::Separator();
         drawStudentMenuItems(ctx);
         ImGui::Separator();
@@ -88,7 +95,8 @@ void drawMenuBar(AppContext& ctx) {
         if (current) ImGui::PushStyleColor(ImGuiCol_Button, ImVec4(0.75f, 0.55f, 0.10f, 1));
         if (ImGui::SmallButton((std::to_string(i + 1) + "##preset").c_str())) openPresetAt(ctx, i);
         if (current) ImGui::PopStyleColor();
-        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s  [%s]", ctx.presets[std::size_t(i)].title.get(lang).c_str(), presetKey(i).c_str());
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("%s  [%s]", ctx.presets[std::size_t(i)].title.get(lang).c_str(), presetKey(i).c_str());
     }
     ImGui::TextUnformatted(st.scene.title.get(lang).c_str());
 
@@ -116,8 +124,10 @@ void drawMenuBar(AppContext& ctx) {
 void drawHelpWindow(AppContext& ctx) {
     if (!ctx.showHelp) return;
     ImGui::SetNextWindowSize(ImVec2(560, 0), ImGuiCond_Appearing);
-    ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x * 0.5f, ImGui::GetIO().DisplaySize.y * 0.5f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
-    if (ImGui::Begin((std::string(ctx.tr("help.title")) + "###help").c_str(), &ctx.showHelp, ImGuiWindowFlags_NoSavedSettings)) {
+    ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x * 0.5f, ImGui::GetIO().DisplaySize.y * 0.5f),
+                            ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+    if (ImGui::Begin((std::string(ctx.tr("help.title")) + "###help").c_str(), &ctx.showHelp,
+                     ImGuiWindowFlags_NoSavedSettings)) {
         ImGui::PushTextWrapPos(0);
         ImGui::TextUnformatted(ctx.tr("help.keys"));
         ImGui::Separator();

@@ -2,35 +2,36 @@
 /// \file panels.hpp
 /// One function per panel or view (the ImGui way: the UI is a reflection of LabState, docs/design.md#lab).
 #include "app/ui/app_context.hpp"
+#include "app/ui/value_rows.hpp"
 #include "app/views/formula.hpp"
 #include "app/views/steps.hpp"
-#include "app/ui/value_rows.hpp"
 
 namespace lightlab::lab::ui {
 
-void drawMenuBar(AppContext&);          ///< menu_bar.cpp: File, Presets, View, Language, Help, frame time
-void drawMainArea(AppContext&);         ///< main_area.cpp: 3D view, term table or comparison
-void drawView3D(AppContext&, const Rect& area);      ///< view3d.cpp
-void drawTermImages(AppContext&, ImVec2 size);       ///< term_images_panel.cpp
-void drawTermTable(AppContext&, ImVec2 size);        ///< term_images_panel.cpp (the Phong table)
-void drawComparison(AppContext&, ImVec2 size);       ///< compare_panel.cpp
+void drawMenuBar(AppContext&);                   ///< menu_bar.cpp: File, Presets, View, Language, Help, frame time
+void drawMainArea(AppContext&);                  ///< main_area.cpp: 3D view, term table or comparison
+void drawView3D(AppContext&, const Rect& area);  ///< view3d.cpp
+void drawTermImages(AppContext&, ImVec2 size);   ///< term_images_panel.cpp
+void drawTermTable(AppContext&, ImVec2 size);    ///< term_images_panel.cpp (the Phong table)
+void drawComparison(AppContext&, ImVec2 size);   ///< compare_panel.cpp
 /// After the frame's renders: |A − B| of the comparison, once both sides are at full resolution.
 void updateDifferenceImage(AppContext&);
-void drawBottomPanel(AppContext&);      ///< main_area.cpp: tabs Terms | Table | Compare
-void drawInspector(AppContext&);        ///< inspector_panel.cpp: formula + tabs
+void drawBottomPanel(AppContext&);  ///< main_area.cpp: tabs Terms | Table | Compare
+void drawInspector(AppContext&);    ///< inspector_panel.cpp: formula + tabs
 void drawFormula(AppContext&, const Formula&, const Step* highlight, bool large);  ///< formula_view.cpp
-void drawStepsTab(AppContext&);         ///< steps_panel.cpp
-void drawValuesTab(AppContext&);        ///< inspector_panel.cpp
+void drawStepsTab(AppContext&);                                                    ///< steps_panel.cpp
+void drawValuesTab(AppContext&);                                                   ///< inspector_panel.cpp
 /// The inspector's value table. `second`: a second column matched by row key (student mode, docs/exercises.md).
-void drawValueTable(AppContext&, const std::vector<ValueRow>& rows, const std::vector<ValueRow>* second, const char* secondTitle);
-void drawPinsTab(AppContext&);          ///< steps_panel.cpp
-void drawSceneEditor(AppContext&);      ///< scene_editor_panel.cpp
-void drawCrossSection(AppContext&);     ///< cross_section_panel.cpp
-void drawPresentationOverlay(AppContext&);  ///< presentation.cpp: title, formula, key hints
+void drawValueTable(AppContext&, const std::vector<ValueRow>& rows, const std::vector<ValueRow>* second,
+                    const char* secondTitle);
+void drawPinsTab(AppContext&);                        ///< steps_panel.cpp
+void drawSceneEditor(AppContext&);                    ///< scene_editor_panel.cpp
+void drawCrossSection(AppContext&);                   ///< cross_section_panel.cpp
+void drawPresentationOverlay(AppContext&);            ///< presentation.cpp: title, formula, key hints
 void drawErrorBanner(AppContext&, const Rect& area);  ///< main_area.cpp
-void drawFileDialogs(AppContext&);      ///< file_dialogs.cpp
-void drawHelpWindow(AppContext&);       ///< menu_bar.cpp
-void handleShortcuts(AppContext&);      ///< shortcuts.cpp: preset keys, steps, presentation
+void drawFileDialogs(AppContext&);                    ///< file_dialogs.cpp
+void drawHelpWindow(AppContext&);                     ///< menu_bar.cpp
+void handleShortcuts(AppContext&);                    ///< shortcuts.cpp: preset keys, steps, presentation
 
 /// The steps of the selected pin (rebuilt each frame; cheap).
 std::vector<Step> currentSteps(const AppContext&);

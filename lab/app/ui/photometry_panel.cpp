@@ -11,11 +11,11 @@
 
 #include <imgui.h>
 
-#include "app/views/inspection.hpp"
-#include "app/ui/photometry_view.hpp"
 #include "app/ui/draw_helpers.hpp"
-#include "lightlab/photometry/polar_plot.hpp"
 #include "app/ui/photometry_panels.hpp"
+#include "app/ui/photometry_view.hpp"
+#include "app/views/inspection.hpp"
+#include "lightlab/photometry/polar_plot.hpp"
 
 namespace lightlab::lab::ui {
 
@@ -47,9 +47,12 @@ double ringStep(double peak) {
 
 std::string candela(double v) {
     char buf[32];
-    if (v >= 1000) std::snprintf(buf, sizeof buf, "%.0f", v);
-    else if (v >= 10) std::snprintf(buf, sizeof buf, "%.0f", v);
-    else std::snprintf(buf, sizeof buf, "%.3g", v);
+    if (v >= 1000)
+        std::snprintf(buf, sizeof buf, "%.0f", v);
+    else if (v >= 10)
+        std::snprintf(buf, sizeof buf, "%.0f", v);
+    else
+        std::snprintf(buf, sizeof buf, "%.3g", v);
     return buf;
 }
 
@@ -86,8 +89,10 @@ void drawPolar(AppContext& ctx, const GoniometricLight& light, ImVec2 origin, fl
             char buf[16];
             std::snprintf(buf, sizeof buf, "%d°", label);
             const float w = ImGui::CalcTextSize(buf).x;
-            const ImVec2 at = deg == 0 ? ImVec2(tip.x - w - 3, tip.y - 2) : deg == 180 ? ImVec2(tip.x + 3, tip.y - 12)
-                              : deg == 90 ? ImVec2(tip.x - w, tip.y - 16) : ImVec2(tip.x, tip.y - 16);
+            const ImVec2 at = deg == 0     ? ImVec2(tip.x - w - 3, tip.y - 2)
+                              : deg == 180 ? ImVec2(tip.x + 3, tip.y - 12)
+                              : deg == 90  ? ImVec2(tip.x - w, tip.y - 16)
+                                           : ImVec2(tip.x, tip.y - 16);
             dl->AddText(at, kGridText, buf);
         }
     }
@@ -158,13 +163,18 @@ void drawSolid(AppContext& ctx, const GoniometricLight& light, ImVec2 origin, fl
     }
     const double extent = std::max({x1 - x0, y1 - y0, 1e-12}) / 2;
     const float scale = float((side / 2 - 16) / extent);
-    const ImVec2 c(origin.x + side / 2 - float((x0 + x1) / 2) * scale, origin.y + side / 2 + float((y0 + y1) / 2) * scale);
+    const ImVec2 c(origin.x + side / 2 - float((x0 + x1) / 2) * scale,
+                   origin.y + side / 2 + float((y0 + y1) / 2) * scale);
     dl->AddRectFilled(origin, ImVec2(origin.x + side, origin.y + side), IM_COL32(16, 16, 20, 255), 4);
-    struct P { ImVec2 s; double depth; };
+    struct P {
+        ImVec2 s;
+        double depth;
+    };
     std::vector<P> pts(mesh.points.size());
     for (std::size_t k = 0; k < mesh.points.size(); ++k) {
         const Vec3 w = lightFrameToWorld(light, mesh.points[k]);
-        pts[k] = {ImVec2(c.x + float(glm::dot(w, right)) * scale, c.y - float(glm::dot(w, up)) * scale), glm::dot(w, forward) / peak};
+        pts[k] = {ImVec2(c.x + float(glm::dot(w, right)) * scale, c.y - float(glm::dot(w, up)) * scale),
+                  glm::dot(w, forward) / peak};
     }
     auto segment = [&](int i0, int i1) {
         const double I = 0.5 * (mesh.intensity[std::size_t(i0)] + mesh.intensity[std::size_t(i1)]) / peak;
@@ -217,11 +227,15 @@ void goniometricPart(AppContext& ctx, int index, ImVec2 size) {
     if (ImGui::BeginCombo(tr("photometry.light"), light.name.c_str())) {
         for (int j = 0; j < int(st.scene.lights.size()); ++j)
             if (std::holds_alternative<GoniometricLight>(st.scene.lights[std::size_t(j)].source) &&
-                ImGui::Selectable((st.scene.lights[std::size_t(j)].name + "##pl" + std::to_string(j)).c_str(), j == index))
+                ImGui::Selectable((st.scene.lights[std::size_t(j)].name + "##pl" + std::to_string(j)).c_str(),
+                                  j == index))
                 st.selectedLight = j;
         for (int j = 0; j < int(st.scene.lights.size()); ++j)
             if (std::holds_alternative<AreaLight>(st.scene.lights[std::size_t(j)].source) &&
-                ImGui::Selectable((st.scene.lights[std::size_t(j)].name + " (" + tr("light.area") + ")##pa" + std::to_string(j)).c_str(), false))
+                ImGui::Selectable(
+                    (st.scene.lights[std::size_t(j)].name + " (" + tr("light.area") + ")##pa" + std::to_string(j))
+                        .c_str(),
+                    false))
                 st.selectedLight = j;
         ImGui::EndCombo();
     }
@@ -235,21 +249,25 @@ void goniometricPart(AppContext& ctx, int index, ImVec2 size) {
     helpMarker(tr("photometry.interpolation_tip"));
     double plane = ctx.photometry.planeDeg;
     const double lo = 0, hi = 180;
-    if (ImGui::SliderScalar(tr("photometry.plane"), ImGuiDataType_Double, &plane, &lo, &hi, "C%.0f°")) ctx.photometry.planeDeg = std::clamp(plane, lo, hi);
+    if (ImGui::SliderScalar(tr("photometry.plane"), ImGuiDataType_Double, &plane, &lo, &hi, "C%.0f°"))
+        ctx.photometry.planeDeg = std::clamp(plane, lo, hi);
     helpMarker(tr("photometry.plane_tip"));
     ImGui::Checkbox(tr("photometry.solid_in_view"), &ctx.photometry.solidInView);
     ImGui::PopItemWidth();
 
     const FluxFacts& f = fluxFacts(ctx.photometry, st.scene, index);
     ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + std::max(120.0f, size.x - 2 * side - 24));
-    if (!f.file.empty()) ImGui::TextWrapped("%s", format(tr("photometry.file"), {f.file}).c_str());
-    else ImGui::TextWrapped("%s", tr("photometry.inline_table"));
+    if (!f.file.empty())
+        ImGui::TextWrapped("%s", format(tr("photometry.file"), {f.file}).c_str());
+    else
+        ImGui::TextWrapped("%s", tr("photometry.inline_table"));
     if (!f.headline.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", f.headline.c_str());
     char buf[64];
     // An IES table holds candela, so its integral is in lumen; an inline table has units of its own.
     const bool candela = !g.sourceFile.empty();
     std::snprintf(buf, sizeof buf, candela ? "%.1f lm" : "%.4g", f.integratedLumens);
-    ImGui::TextWrapped("%s", format(tr("photometry.integrated"), {buf, std::string(toString(g.table.interpolation))}).c_str());
+    ImGui::TextWrapped(
+        "%s", format(tr("photometry.integrated"), {buf, std::string(toString(g.table.interpolation))}).c_str());
     if (f.declaredLumens > 0) {
         char d[64], r[32];
         std::snprintf(d, sizeof d, "%.1f lm", f.declaredLumens);
@@ -272,8 +290,10 @@ void areaPart(AppContext& ctx, int index) {
     const auto& tr = ctx.tr;
     const Light& light = st.scene.lights[std::size_t(index)];
     const auto& a = std::get<AreaLight>(light.source);
-    ImGui::Text("%s", format(tr("photometry.area_heading"), {light.name, std::string(toString(a.shape)), std::string(toString(a.diffuseEstimator)),
-                                                             std::to_string(a.samples)}).c_str());
+    ImGui::Text("%s", format(tr("photometry.area_heading"),
+                             {light.name, std::string(toString(a.shape)), std::string(toString(a.diffuseEstimator)),
+                              std::to_string(a.samples)})
+                          .c_str());
     const Pin* pin = st.selected();
     if (!pin || !pin->hit.hit()) {
         ImGui::TextWrapped("%s", tr("photometry.area_pin"));
@@ -286,10 +306,12 @@ void areaPart(AppContext& ctx, int index) {
         ImGui::TextWrapped("%s", tr("photometry.area_off"));
         return;
     }
-    ImGui::TextWrapped("%s", format(tr("photometry.area_samples"), {std::to_string(pin->px), std::to_string(pin->py),
-                                                                    std::to_string(c->samples.size()), std::string(toString(c->estimator)),
-                                                                    std::to_string(c->emitting), std::to_string(c->belowHorizon),
-                                                                    std::to_string(c->backOfLight + c->missed)}).c_str());
+    ImGui::TextWrapped(
+        "%s", format(tr("photometry.area_samples"),
+                     {std::to_string(pin->px), std::to_string(pin->py), std::to_string(c->samples.size()),
+                      std::string(toString(c->estimator)), std::to_string(c->emitting), std::to_string(c->belowHorizon),
+                      std::to_string(c->backOfLight + c->missed)})
+                  .c_str());
     if (ImGui::BeginTable("##areacheck", 2, ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingStretchProp)) {
         auto row = [&](const char* label, const Color& v) {
             ImGui::TableNextRow();
@@ -323,9 +345,12 @@ void drawLightTab(AppContext& ctx, ImVec2 size) {
                               std::holds_alternative<AreaLight>(scene.lights[std::size_t(selected)].source);
     const int g = shownGoniometricLight(scene, selected);
     const int a = shownAreaLight(scene, selected);
-    if (!areaSelected && g >= 0) goniometricPart(ctx, g, size);
-    else if (a >= 0) areaPart(ctx, a);
-    else ImGui::TextWrapped("%s", ctx.tr("photometry.none"));
+    if (!areaSelected && g >= 0)
+        goniometricPart(ctx, g, size);
+    else if (a >= 0)
+        areaPart(ctx, a);
+    else
+        ImGui::TextWrapped("%s", ctx.tr("photometry.none"));
 }
 
 }  // namespace lightlab::lab::ui

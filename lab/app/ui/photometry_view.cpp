@@ -6,13 +6,13 @@
 #include <stdexcept>
 
 #include "app/ui/app_context.hpp"
+#include "app/ui/draw_helpers.hpp"
+#include "app/ui/value_rows.hpp"
 #include "app/views/inspection.hpp"
 #include "lightlab/photometry/area_irradiance.hpp"
 #include "lightlab/photometry/flux.hpp"
 #include "lightlab/photometry/ies_summary.hpp"
 #include "lightlab/photometry/polar_plot.hpp"
-#include "app/ui/draw_helpers.hpp"
-#include "app/ui/value_rows.hpp"
 
 namespace lightlab::lab {
 
@@ -24,9 +24,9 @@ Json vec(const Vec3& v) { return Json::array({v.x, v.y, v.z}); }
 Json rgb(const Color& c) { return Json::array({c.r, c.g, c.b}); }
 Json point2(const std::optional<ImVec2>& p) { return p ? Json::array({p->x, p->y}) : Json(nullptr); }
 
-template <class T>
-int shownLightOf(const Scene& scene, int selected) {
-    if (selected >= 0 && selected < int(scene.lights.size()) && std::holds_alternative<T>(scene.lights[std::size_t(selected)].source))
+template <class T> int shownLightOf(const Scene& scene, int selected) {
+    if (selected >= 0 && selected < int(scene.lights.size()) &&
+        std::holds_alternative<T>(scene.lights[std::size_t(selected)].source))
         return selected;
     for (int i = 0; i < int(scene.lights.size()); ++i)
         if (std::holds_alternative<T>(scene.lights[std::size_t(i)].source)) return i;
@@ -120,7 +120,8 @@ void scaleAreaLight(AreaLight& a, double factor) {
     for (Vec3& v : a.polygonOffsets) v *= factor;
 }
 
-std::optional<AreaSampleCheck> areaSampleCheck(const Scene& scene, int index, const SurfacePointT<double>& p, const Vec3& e) {
+std::optional<AreaSampleCheck> areaSampleCheck(const Scene& scene, int index, const SurfacePointT<double>& p,
+                                               const Vec3& e) {
     const Light& light = scene.lights[std::size_t(index)];
     const auto* area = std::get_if<AreaLight>(&light.source);
     if (!area || !light.enabled) return std::nullopt;
@@ -130,10 +131,14 @@ std::optional<AreaSampleCheck> areaSampleCheck(const Scene& scene, int index, co
     c.samples = areaLightSamplePoints(*area, p.x);
     const Vec3 n = normalizeOr(p.n, Vec3(0, 0, 1));
     for (const auto& s : c.samples) {
-        if (s.status == AreaSampleStatus::BackOfLight) ++c.backOfLight;
-        else if (s.status == AreaSampleStatus::MissedLight) ++c.missed;
-        else if (s.diffuseWeight(n) > 0) ++c.emitting;
-        else ++c.belowHorizon;
+        if (s.status == AreaSampleStatus::BackOfLight)
+            ++c.backOfLight;
+        else if (s.status == AreaSampleStatus::MissedLight)
+            ++c.missed;
+        else if (s.diffuseWeight(n) > 0)
+            ++c.emitting;
+        else
+            ++c.belowHorizon;
     }
     // Core's diffuse term three ways: as the scene says, with the closed form, and from the samples
     // drawn (the same light with its sampling estimator). A copy of the scene, so nothing the user
@@ -167,7 +172,8 @@ void appendAreaLightRows(std::vector<ValueRow>& rows, const Scene& scene, const 
     const auto c = areaSampleCheck(scene, j, *p, r.e);
     if (!c) return;
     const std::string k = "lights[" + std::to_string(j) + "].";
-    auto add = [&](const std::string& key, const char* label, ValueRow::Kind kind, std::vector<double> values, const char* tip) {
+    auto add = [&](const std::string& key, const char* label, ValueRow::Kind kind, std::vector<double> values,
+                   const char* tip) {
         ValueRow v;
         v.key = k + key;
         v.label = tr(label);
@@ -187,8 +193,9 @@ void appendAreaLightRows(std::vector<ValueRow>& rows, const Scene& scene, const 
     est.key = k + "sample_estimator";
     est.label = tr("values.sample_estimator");
     est.kind = ValueRow::Kind::Text;
-    est.text = format(tr("values.sample_estimator_text"), {std::string(toString(c->estimator)), std::to_string(c->samples.size()),
-                                                           std::to_string(c->emitting)});
+    est.text =
+        format(tr("values.sample_estimator_text"),
+               {std::string(toString(c->estimator)), std::to_string(c->samples.size()), std::to_string(c->emitting)});
     est.light = j;
     est.tooltip = tr("tip.sample_estimator");
     rows.push_back(std::move(est));
@@ -230,8 +237,11 @@ nlohmann::ordered_json photometryDump(const AppContext& ctx) {
             Json pts = Json::array();
             for (std::size_t k = 0; k < s.points.size(); k += 10)
                 pts.push_back({{"angle_deg", s.points[k].angleDeg}, {"cd", s.points[k].intensity}});
-            sections.push_back({{"c_deg", std::fmod(c, 360.0)}, {"opposite_c_deg", std::fmod(c + 180, 360.0)}, {"phi_deg", phi},
-                                {"max_cd", s.maxIntensity}, {"points", pts}});
+            sections.push_back({{"c_deg", std::fmod(c, 360.0)},
+                                {"opposite_c_deg", std::fmod(c + 180, 360.0)},
+                                {"phi_deg", phi},
+                                {"max_cd", s.maxIntensity},
+                                {"points", pts}});
         }
         gj["sections"] = sections;
         const DistributionMesh mesh = distributionMesh(light.table, 24, 48);
@@ -246,7 +256,10 @@ nlohmann::ordered_json photometryDump(const AppContext& ctx) {
         for (const auto& c : areaSampleChecks(scene, *pin)) {
             Json pts = Json::array();
             for (const auto& s : c.samples)
-                pts.push_back({{"y", vec(s.y)}, {"l", vec(s.l)}, {"weight", s.weight}, {"status", statusName(s.status)},
+                pts.push_back({{"y", vec(s.y)},
+                               {"l", vec(s.l)},
+                               {"weight", s.weight},
+                               {"status", statusName(s.status)},
                                {"screen", point2(ui::projectToScreen(scene.camera, s.y, ctx.view))}});
             areas.push_back({{"light", c.light},
                              {"name", scene.lights[std::size_t(c.light)].name},
@@ -273,11 +286,13 @@ void photometryAction(AppContext& ctx, const nlohmann::json& args) {
     if (args.contains("light")) {
         const auto& l = args["light"];
         int index = -1;
-        if (l.is_number_integer()) index = l.get<int>();
+        if (l.is_number_integer())
+            index = l.get<int>();
         else if (l.is_string())
             for (int i = 0; i < int(st.scene.lights.size()); ++i)
                 if (st.scene.lights[std::size_t(i)].name == l.get<std::string>()) index = i;
-        if (index < 0 || index >= int(st.scene.lights.size())) throw std::invalid_argument("no light " + l.dump() + " in this scene");
+        if (index < 0 || index >= int(st.scene.lights.size()))
+            throw std::invalid_argument("no light " + l.dump() + " in this scene");
         st.selectedLight = index;
     }
     if (args.contains("plane_deg")) {
@@ -299,8 +314,10 @@ void photometryAction(AppContext& ctx, const nlohmann::json& args) {
     }
     if (args.contains("area_shape") || args.contains("area_scale")) {
         const int index = st.selectedLight;
-        if (index < 0 || index >= int(st.scene.lights.size()) || !std::holds_alternative<AreaLight>(st.scene.lights[std::size_t(index)].source))
-            throw std::invalid_argument("\"area_shape\" and \"area_scale\" edit the selected light, which is not an area light");
+        if (index < 0 || index >= int(st.scene.lights.size()) ||
+            !std::holds_alternative<AreaLight>(st.scene.lights[std::size_t(index)].source))
+            throw std::invalid_argument(
+                "\"area_shape\" and \"area_scale\" edit the selected light, which is not an area light");
         auto& a = std::get<AreaLight>(st.scene.lights[std::size_t(index)].source);
         if (args.contains("area_shape")) {
             const std::string name = args["area_shape"].is_string() ? args["area_shape"].get<std::string>() : "";
@@ -323,7 +340,8 @@ void photometryAction(AppContext& ctx, const nlohmann::json& args) {
         const int g = shownGoniometricLight(st.scene, st.selectedLight);
         if (g < 0) throw std::invalid_argument("\"interpolation\": the scene has no goniometric light");
         const std::string name = args["interpolation"].is_string() ? args["interpolation"].get<std::string>() : "";
-        const TableInterpolation modes[] = {TableInterpolation::Nearest, TableInterpolation::Bilinear, TableInterpolation::CatmullRom};
+        const TableInterpolation modes[] = {TableInterpolation::Nearest, TableInterpolation::Bilinear,
+                                            TableInterpolation::CatmullRom};
         bool found = false;
         for (auto m : modes)
             if (toString(m) == name) {

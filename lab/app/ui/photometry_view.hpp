@@ -25,27 +25,27 @@ struct ValueRow;
 
 /// Luminous flux of a goniometric light's table, cached per file and interpolation.
 struct FluxFacts {
-    std::string file;              ///< the IES file (as the scene names it), "" for an inline table
-    std::string headline;          ///< iesHeadline of the file ("IES LM-63-2002, photometric type C, …")
-    double declaredLumens = 0;     ///< lamps × lumens per lamp; 0: absolute photometry or none given
-    double integratedLumens = 0;   ///< ∫ I dω of the table as the scene interpolates it (core's luminousFlux)
-    double integratedBilinear = 0; ///< the same, bilinear: what `lightlab check FILE.ies` prints
+    std::string file;               ///< the IES file (as the scene names it), "" for an inline table
+    std::string headline;           ///< iesHeadline of the file ("IES LM-63-2002, photometric type C, …")
+    double declaredLumens = 0;      ///< lamps × lumens per lamp; 0: absolute photometry or none given
+    double integratedLumens = 0;    ///< ∫ I dω of the table as the scene interpolates it (core's luminousFlux)
+    double integratedBilinear = 0;  ///< the same, bilinear: what `lightlab check FILE.ies` prints
     double peakCandela = 0;
-    std::string error;             ///< why the file could not be summarised (it loaded once, so rare)
+    std::string error;  ///< why the file could not be summarised (it loaded once, so rare)
 };
 
 /// The Light tab's switches and what it drew this frame (window coordinates, for scripts and the dump).
 struct PhotometryUi {
-    double planeDeg = 0;        ///< C of the first C-plane pair C / C + 180°; the second is C + 90° / C + 270°
-    bool solidInView = true;    ///< draw the photometric solid as a wireframe around the light in the 3D view
-                                ///< (while the Light tab is open)
-    double yawDeg = 0, pitchDeg = 0;   ///< the solid's own view, relative to the 3D view's camera
+    double planeDeg = 0;              ///< C of the first C-plane pair C / C + 180°; the second is C + 90° / C + 270°
+    bool solidInView = true;          ///< draw the photometric solid as a wireframe around the light in the 3D view
+                                      ///< (while the Light tab is open)
+    double yawDeg = 0, pitchDeg = 0;  ///< the solid's own view, relative to the 3D view's camera
     bool dragging = false;
-    std::optional<ImVec2> polarCentre;   ///< where the polar plot's origin (the light) was drawn
-    float polarRadius = 0;               ///< pixels of maxIntensity
+    std::optional<ImVec2> polarCentre;  ///< where the polar plot's origin (the light) was drawn
+    float polarRadius = 0;              ///< pixels of maxIntensity
     std::optional<ImVec2> solidCentre;
-    int solidLinesDrawn = 0;             ///< line segments of the wireframe in the 3D view this frame
-    int samplePointsDrawn = 0;           ///< area-light sample points drawn in the 3D view this frame
+    int solidLinesDrawn = 0;    ///< line segments of the wireframe in the 3D view this frame
+    int samplePointsDrawn = 0;  ///< area-light sample points drawn in the 3D view this frame
     // Cache of the flux (integrating an IES table takes a few milliseconds).
     std::string cacheKey;
     FluxFacts cached;
@@ -67,11 +67,11 @@ const FluxFacts& fluxFacts(PhotometryUi&, const Scene&, int index);
 struct AreaSampleCheck {
     int light = -1;
     AreaEstimator estimator = AreaEstimator::Stratified;  ///< what the samples were drawn with
-    std::vector<AreaSample> samples;   ///< exactly those of the explained path at x
+    std::vector<AreaSample> samples;                      ///< exactly those of the explained path at x
     int emitting = 0, belowHorizon = 0, backOfLight = 0, missed = 0;
-    Color diffuseShown;     ///< the diffuse term as the scene computes it (its estimator)
-    Color diffuseClosed;    ///< core's diffuse term with the closed form (exact)
-    Color diffuseSampled;   ///< core's diffuse term from these samples
+    Color diffuseShown;        ///< the diffuse term as the scene computes it (its estimator)
+    Color diffuseClosed;       ///< core's diffuse term with the closed form (exact)
+    Color diffuseSampled;      ///< core's diffuse term from these samples
     double relativeError = 0;  ///< |sampled − closed| / closed, of the Rec. 709 luminance (0 if closed is 0)
 };
 /// For each enabled area light of the scene, at the pin's surface point (empty for the background).

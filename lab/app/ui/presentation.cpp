@@ -1,9 +1,9 @@
 // Presentation mode: the main view fills the window; large title and description of the preset; the
 // formula of the hovered or pinned pixel in large type at the bottom; key hints.
-#include "app/views/inspection.hpp"
-#include "app/ui/preset_actions.hpp"
 #include "app/ui/draw_helpers.hpp"
 #include "app/ui/panels.hpp"
+#include "app/ui/preset_actions.hpp"
+#include "app/views/inspection.hpp"
 
 namespace lightlab::lab::ui {
 
@@ -27,8 +27,8 @@ void drawPresentationOverlay(AppContext& ctx) {
         const float wrap = display.x * 0.55f;
         const ImVec2 size = ImGui::CalcTextSize(description.c_str(), nullptr, false, wrap);
         dl->AddRectFilled(ImVec2(14, 56), ImVec2(26 + size.x, 62 + size.y), IM_COL32(0, 0, 0, 150), 4);
-        dl->AddText(ctx.fonts.medium, ctx.fonts.medium->FontSize, ImVec2(20, 59), IM_COL32(235, 235, 235, 255), description.c_str(),
-                    nullptr, wrap);
+        dl->AddText(ctx.fonts.medium, ctx.fonts.medium->FontSize, ImVec2(20, 59), IM_COL32(235, 235, 235, 255),
+                    description.c_str(), nullptr, wrap);
         ImGui::PopFont();
     }
 
@@ -39,13 +39,15 @@ void drawPresentationOverlay(AppContext& ctx) {
         ImGui::SetNextWindowPos(ImVec2(10, display.y - 10), ImGuiCond_Always, ImVec2(0, 1));
         ImGui::SetNextWindowBgAlpha(0.72f);
         ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(display.x - 20, display.y * 0.45f));
-        ImGui::Begin("##presentation_formula", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
-                                                             ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
-                                                             ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoInputs);
+        ImGui::Begin("##presentation_formula", nullptr,
+                     ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                         ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
+                         ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoInputs);
         if (result) {
             const auto steps = currentSteps(ctx);
             const Step* step = ctx.inspectingHover() ? nullptr : currentStep(ctx, steps);
-            const Formula f = buildFormula(st.scene, st.scene.objects[std::size_t(pin->hit.object)].material, *result, ctx.tr);
+            const Formula f =
+                buildFormula(st.scene, st.scene.objects[std::size_t(pin->hit.object)].material, *result, ctx.tr);
             drawFormula(ctx, f, step, true);
             if (step) {
                 ImGui::PushFont(ctx.fonts.large);

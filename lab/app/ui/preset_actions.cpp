@@ -16,8 +16,10 @@ void afterOpen(AppContext& ctx) {
         ctx.bottomTab = BottomTab::Table;
         ctx.bottomTabForced = true;
     }
-    if (ctx.state.presentation) ctx.mainView = table ? MainView::TermTable : MainView::Scene3D;
-    else if (ctx.mainView != MainView::Scene3D && ctx.state.loaded.variants.empty()) ctx.mainView = MainView::Scene3D;
+    if (ctx.state.presentation)
+        ctx.mainView = table ? MainView::TermTable : MainView::Scene3D;
+    else if (ctx.mainView != MainView::Scene3D && ctx.state.loaded.variants.empty())
+        ctx.mainView = MainView::Scene3D;
 }
 }  // namespace
 
@@ -32,7 +34,8 @@ bool openPresetNamed(AppContext& ctx, const std::string& name) {
 
 bool openPresetAt(AppContext& ctx, int index) {
     if (index < 0 || index >= int(ctx.presets.size())) return false;
-    if (!openSceneFile(ctx.state, ctx.presets[std::size_t(index)].path, ctx.presets[std::size_t(index)].name)) return false;
+    if (!openSceneFile(ctx.state, ctx.presets[std::size_t(index)].path, ctx.presets[std::size_t(index)].name))
+        return false;
     afterOpen(ctx);
     return true;
 }

@@ -7,12 +7,12 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
-#include "app/ui/photometry_view.hpp"
-#include "app/ui/preset_actions.hpp"
 #include "app/state/scene_edits.hpp"
 #include "app/state/scene_session.hpp"
 #include "app/ui/draw_helpers.hpp"
 #include "app/ui/panels.hpp"
+#include "app/ui/photometry_view.hpp"
+#include "app/ui/preset_actions.hpp"
 
 namespace lightlab::lab::ui {
 
@@ -47,7 +47,8 @@ bool editColor(const char* label, Color& c) {
     return true;
 }
 
-bool editDouble(const char* label, double& v, double lo, double hi, const char* fmt = "%.3f", bool logarithmic = false) {
+bool editDouble(const char* label, double& v, double lo, double hi, const char* fmt = "%.3f",
+                bool logarithmic = false) {
     double tmp = v;
     if (!ImGui::SliderScalar(label, ImGuiDataType_Double, &tmp, &lo, &hi, fmt,
                              logarithmic ? ImGuiSliderFlags_Logarithmic : ImGuiSliderFlags_None))
@@ -60,7 +61,8 @@ bool editDouble(const char* label, double& v, double lo, double hi, const char* 
 bool editAttenuation(const AppContext& ctx, Attenuation& a) {
     double k[3] = {a.constant, a.linear, a.quadratic};
     const double zero = 0, big = 100;
-    if (!ImGui::DragScalarN(ctx.tr("editor.attenuation"), ImGuiDataType_Double, k, 3, 0.01f, &zero, &big, "%.3f")) return false;
+    if (!ImGui::DragScalarN(ctx.tr("editor.attenuation"), ImGuiDataType_Double, k, 3, 0.01f, &zero, &big, "%.3f"))
+        return false;
     for (double& x : k) {
         if (!std::isfinite(x)) return false;
         x = std::clamp(x, 0.0, 100.0);
@@ -74,83 +76,100 @@ bool editAttenuation(const AppContext& ctx, Attenuation& a) {
 
 void lightEditor(AppContext& ctx, Light& light, bool& changed) {
     const auto& tr = ctx.tr;
-    std::visit([&](auto& l) {
-        using T = std::decay_t<decltype(l)>;
-        if constexpr (std::is_same_v<T, PointLight>) {
-            changed |= editVec3(tr("editor.position"), l.position);
-            changed |= editColor(tr("editor.intensity"), l.intensity);
-            changed |= editAttenuation(ctx, l.attenuation);
-        } else if constexpr (std::is_same_v<T, DirectionalLight>) {
-            changed |= editDirection(tr("editor.direction"), l.direction);
-            helpMarker(tr("editor.direction_tip"));
-            changed |= editColor(tr("editor.intensity"), l.intensity);
-        } else if constexpr (std::is_same_v<T, SpotLight>) {
-            changed |= editVec3(tr("editor.position"), l.position);
-            changed |= editDirection(tr("editor.axis"), l.axis);
-            changed |= editDouble(tr("editor.cutoff"), l.cutoffDeg, 0.5, 180, "%.1f°");
-            changed |= editDouble(tr("editor.exponent"), l.exponent, 0, 500, "%.1f", true);
-            helpMarker(tr("editor.spot_tip"));
-            changed |= editColor(tr("editor.intensity"), l.intensity);
-            changed |= editAttenuation(ctx, l.attenuation);
-        } else if constexpr (std::is_same_v<T, GoniometricLight>) {
-            changed |= editVec3(tr("editor.position"), l.position);
-            if (editDirection(tr("editor.axis"), l.axis)) {
-                // Keep φ = 0 perpendicular to the axis.
-                l.phiZero = normalizeOr(l.phiZero - glm::dot(l.phiZero, l.axis) * l.axis, anyPerpendicular(l.axis));
-                changed = true;
-            }
-            changed |= editColor(tr("editor.intensity"), l.intensity);
-            changed |= editAttenuation(ctx, l.attenuation);
-            int interp = int(l.table.interpolation);
-            const char* names[] = {"nearest", "bilinear", "catmull-rom"};
-            if (ImGui::Combo(tr("editor.interpolation"), &interp, names, 3)) {
-                l.table.interpolation = TableInterpolation(interp);
-                changed = true;
-            }
-            ImGui::TextDisabled("%s", format(tr("editor.table_info"), {std::to_string(l.table.thetaDeg.size()), std::to_string(l.table.phiDeg.size()),
-                                                                      l.sourceFile.empty() ? std::string("—") : l.sourceFile}).c_str());
-        } else if constexpr (std::is_same_v<T, AreaLight>) {
-            int shape = int(l.shape);
-            const char* shapes[] = {tr("editor.shape_rectangle"), tr("editor.shape_disk"), tr("editor.shape_polygon")};
-            // Switching keeps the centre, the front side and the area (a new polygon is a regular hexagon).
-            if (ImGui::Combo(tr("editor.shape"), &shape, shapes, 3)) changed |= setAreaShape(l, AreaShape(shape));
-            changed |= editVec3(tr("editor.center"), l.center);
-            if (l.shape == AreaShape::Rectangle) {
-                Vec3 u = l.edgeU, v = l.edgeV;
-                if (editVec3(tr("editor.edge_u"), u) && glm::length(glm::cross(u, l.edgeV)) > 1e-6) { l.edgeU = u; changed = true; }
-                if (editVec3(tr("editor.edge_v"), v) && glm::length(glm::cross(l.edgeU, v)) > 1e-6) { l.edgeV = v; changed = true; }
-            } else if (l.shape == AreaShape::Disk) {
-                changed |= editDirection(tr("editor.disk_normal"), l.diskNormal);
-                changed |= editDouble(tr("editor.radius"), l.radius, 0.01, 20, "%.3f", true);
-            } else {
-                ImGui::TextDisabled("%s", format(tr("editor.polygon_info"), {std::to_string(l.polygonOffsets.size())}).c_str());
-                // The vertices are edited as a whole: scaled about the centre (they stay convex and planar).
-                float factor = 1;
-                if (ImGui::DragFloat(tr("editor.polygon_scale"), &factor, 0.005f, 0.5f, 2.0f, "× %.3f") && factor > 0 && factor != 1) {
-                    scaleAreaLight(l, factor);
+    std::visit(
+        [&](auto& l) {
+            using T = std::decay_t<decltype(l)>;
+            if constexpr (std::is_same_v<T, PointLight>) {
+                changed |= editVec3(tr("editor.position"), l.position);
+                changed |= editColor(tr("editor.intensity"), l.intensity);
+                changed |= editAttenuation(ctx, l.attenuation);
+            } else if constexpr (std::is_same_v<T, DirectionalLight>) {
+                changed |= editDirection(tr("editor.direction"), l.direction);
+                helpMarker(tr("editor.direction_tip"));
+                changed |= editColor(tr("editor.intensity"), l.intensity);
+            } else if constexpr (std::is_same_v<T, SpotLight>) {
+                changed |= editVec3(tr("editor.position"), l.position);
+                changed |= editDirection(tr("editor.axis"), l.axis);
+                changed |= editDouble(tr("editor.cutoff"), l.cutoffDeg, 0.5, 180, "%.1f°");
+                changed |= editDouble(tr("editor.exponent"), l.exponent, 0, 500, "%.1f", true);
+                helpMarker(tr("editor.spot_tip"));
+                changed |= editColor(tr("editor.intensity"), l.intensity);
+                changed |= editAttenuation(ctx, l.attenuation);
+            } else if constexpr (std::is_same_v<T, GoniometricLight>) {
+                changed |= editVec3(tr("editor.position"), l.position);
+                if (editDirection(tr("editor.axis"), l.axis)) {
+                    // Keep φ = 0 perpendicular to the axis.
+                    l.phiZero = normalizeOr(l.phiZero - glm::dot(l.phiZero, l.axis) * l.axis, anyPerpendicular(l.axis));
                     changed = true;
                 }
-                helpMarker(tr("editor.polygon_scale_tip"));
+                changed |= editColor(tr("editor.intensity"), l.intensity);
+                changed |= editAttenuation(ctx, l.attenuation);
+                int interp = int(l.table.interpolation);
+                const char* names[] = {"nearest", "bilinear", "catmull-rom"};
+                if (ImGui::Combo(tr("editor.interpolation"), &interp, names, 3)) {
+                    l.table.interpolation = TableInterpolation(interp);
+                    changed = true;
+                }
+                ImGui::TextDisabled(
+                    "%s", format(tr("editor.table_info"),
+                                 {std::to_string(l.table.thetaDeg.size()), std::to_string(l.table.phiDeg.size()),
+                                  l.sourceFile.empty() ? std::string("—") : l.sourceFile})
+                              .c_str());
+            } else if constexpr (std::is_same_v<T, AreaLight>) {
+                int shape = int(l.shape);
+                const char* shapes[] = {tr("editor.shape_rectangle"), tr("editor.shape_disk"),
+                                        tr("editor.shape_polygon")};
+                // Switching keeps the centre, the front side and the area (a new polygon is a regular hexagon).
+                if (ImGui::Combo(tr("editor.shape"), &shape, shapes, 3)) changed |= setAreaShape(l, AreaShape(shape));
+                changed |= editVec3(tr("editor.center"), l.center);
+                if (l.shape == AreaShape::Rectangle) {
+                    Vec3 u = l.edgeU, v = l.edgeV;
+                    if (editVec3(tr("editor.edge_u"), u) && glm::length(glm::cross(u, l.edgeV)) > 1e-6) {
+                        l.edgeU = u;
+                        changed = true;
+                    }
+                    if (editVec3(tr("editor.edge_v"), v) && glm::length(glm::cross(l.edgeU, v)) > 1e-6) {
+                        l.edgeV = v;
+                        changed = true;
+                    }
+                } else if (l.shape == AreaShape::Disk) {
+                    changed |= editDirection(tr("editor.disk_normal"), l.diskNormal);
+                    changed |= editDouble(tr("editor.radius"), l.radius, 0.01, 20, "%.3f", true);
+                } else {
+                    ImGui::TextDisabled(
+                        "%s", format(tr("editor.polygon_info"), {std::to_string(l.polygonOffsets.size())}).c_str());
+                    // The vertices are edited as a whole: scaled about the centre (they stay convex and planar).
+                    float factor = 1;
+                    if (ImGui::DragFloat(tr("editor.polygon_scale"), &factor, 0.005f, 0.5f, 2.0f, "× %.3f") &&
+                        factor > 0 && factor != 1) {
+                        scaleAreaLight(l, factor);
+                        changed = true;
+                    }
+                    helpMarker(tr("editor.polygon_scale_tip"));
+                }
+                changed |= editColor(tr("editor.radiance"), l.radiance);
+                int samples = l.samples;
+                if (ImGui::SliderInt(tr("editor.samples"), &samples, 1, 256)) {
+                    l.samples = std::clamp(samples, 1, 256);
+                    changed = true;
+                }
+                // Diffuse may use the closed form; specular is always sampled.
+                const char* estimators[] = {"closed-form", "stratified", "uniform", "solid-angle"};
+                int diffuse = int(l.diffuseEstimator);
+                if (ImGui::Combo(tr("editor.diffuse_estimator"), &diffuse, estimators, 4)) {
+                    l.diffuseEstimator = AreaEstimator(diffuse);
+                    changed = true;
+                }
+                int specular = int(l.specularEstimator) - 1;
+                if (ImGui::Combo(tr("editor.specular_estimator"), &specular, estimators + 1, 3)) {
+                    l.specularEstimator = AreaEstimator(specular + 1);
+                    changed = true;
+                }
+                helpMarker(tr("editor.estimator_tip"));
+                changed |= ImGui::Checkbox(tr("editor.two_sided"), &l.twoSided);
             }
-            changed |= editColor(tr("editor.radiance"), l.radiance);
-            int samples = l.samples;
-            if (ImGui::SliderInt(tr("editor.samples"), &samples, 1, 256)) { l.samples = std::clamp(samples, 1, 256); changed = true; }
-            // Diffuse may use the closed form; specular is always sampled.
-            const char* estimators[] = {"closed-form", "stratified", "uniform", "solid-angle"};
-            int diffuse = int(l.diffuseEstimator);
-            if (ImGui::Combo(tr("editor.diffuse_estimator"), &diffuse, estimators, 4)) {
-                l.diffuseEstimator = AreaEstimator(diffuse);
-                changed = true;
-            }
-            int specular = int(l.specularEstimator) - 1;
-            if (ImGui::Combo(tr("editor.specular_estimator"), &specular, estimators + 1, 3)) {
-                l.specularEstimator = AreaEstimator(specular + 1);
-                changed = true;
-            }
-            helpMarker(tr("editor.estimator_tip"));
-            changed |= ImGui::Checkbox(tr("editor.two_sided"), &l.twoSided);
-        }
-    }, light.source);
+        },
+        light.source);
 }
 
 }  // namespace
@@ -177,13 +196,16 @@ void drawSceneEditor(AppContext& ctx) {
             selectVariant(st, st.variant);
         }
         helpMarker(tr("editor.save_tip"));
-        if (!st.status.empty()) ImGui::TextColored(ImVec4(0.5f, 1, 0.5f, 1), "%s", format(tr("editor.saved"), {st.status}).c_str());
+        if (!st.status.empty())
+            ImGui::TextColored(ImVec4(0.5f, 1, 0.5f, 1), "%s", format(tr("editor.saved"), {st.status}).c_str());
         if (!st.loaded.variants.empty()) {
             const std::string current = variantLabel(st, st.variant, tr);
             if (ImGui::BeginCombo(tr("editor.variant"), st.variant < 0 ? tr("editor.base_scene") : current.c_str())) {
                 if (ImGui::Selectable(tr("editor.base_scene"), st.variant < 0)) selectVariant(st, -1);
                 for (int k = 0; k < int(st.loaded.variants.size()); ++k)
-                    if (ImGui::Selectable((variantLabel(st, k, tr) + "##v" + std::to_string(k)).c_str(), k == st.variant)) selectVariant(st, k);
+                    if (ImGui::Selectable((variantLabel(st, k, tr) + "##v" + std::to_string(k)).c_str(),
+                                          k == st.variant))
+                        selectVariant(st, k);
                 ImGui::EndCombo();
             }
         }
@@ -193,15 +215,24 @@ void drawSceneEditor(AppContext& ctx) {
     if (ImGui::CollapsingHeader(tr("editor.model_section"), ImGuiTreeNodeFlags_DefaultOpen)) {
         int model = int(scene.model);
         const char* models[] = {tr("model.lambert"), tr("model.phong"), tr("model.blinn_phong")};
-        if (ImGui::Combo(tr("editor.model"), &model, models, 3)) { scene.model = LightingModel(model); lighting = true; }
+        if (ImGui::Combo(tr("editor.model"), &model, models, 3)) {
+            scene.model = LightingModel(model);
+            lighting = true;
+        }
         helpMarker(tr("editor.model_tip"));
         int viewer = int(scene.camera.viewer);
         const char* viewers[] = {tr("viewer.local"), tr("viewer.infinite")};
-        if (ImGui::Combo(tr("editor.viewer"), &viewer, viewers, 2)) { scene.camera.viewer = ViewerMode(viewer); lighting = true; }
+        if (ImGui::Combo(tr("editor.viewer"), &viewer, viewers, 2)) {
+            scene.camera.viewer = ViewerMode(viewer);
+            lighting = true;
+        }
         helpMarker(tr("editor.viewer_tip"));
         int display = int(scene.display);
         const char* displays[] = {tr("display.clamp"), tr("display.preserve_hue")};
-        if (ImGui::Combo(tr("editor.display"), &display, displays, 2)) { scene.display = DisplayMode(display); lighting = true; }
+        if (ImGui::Combo(tr("editor.display"), &display, displays, 2)) {
+            scene.display = DisplayMode(display);
+            lighting = true;
+        }
         helpMarker(tr("editor.display_tip"));
         if (ImGui::Checkbox(tr("editor.false_colour"), &st.falseColour)) lighting = true;
         helpMarker(tr("editor.false_colour_tip"));
@@ -215,11 +246,13 @@ void drawSceneEditor(AppContext& ctx) {
         for (int i = 0; i < int(scene.objects.size()); ++i) {
             SceneObject& object = scene.objects[std::size_t(i)];
             ImGui::PushID(i);
-            ImGui::TextColored(ImVec4(1, 0.85f, 0.4f, 1), "%s (%s)", object.name.c_str(), std::string(shapeName(object.shape)).c_str());
+            ImGui::TextColored(ImVec4(1, 0.85f, 0.4f, 1), "%s (%s)", object.name.c_str(),
+                               std::string(shapeName(object.shape)).c_str());
             lighting |= editColor(tr("editor.r_d"), object.material.diffuse);
             lighting |= editColor(tr("editor.r_s"), object.material.specular);
-            lighting |= editDouble(scene.model == LightingModel::BlinnPhong ? tr("editor.shininess_q") : tr("editor.shininess_p"),
-                                   object.material.shininess, 0, 2048, "%.1f", true);
+            lighting |= editDouble(
+                scene.model == LightingModel::BlinnPhong ? tr("editor.shininess_q") : tr("editor.shininess_p"),
+                object.material.shininess, 0, 2048, "%.1f", true);
             ImGui::PopID();
         }
     }
@@ -227,7 +260,8 @@ void drawSceneEditor(AppContext& ctx) {
     // Lights.
     if (ImGui::CollapsingHeader(tr("editor.lights"), ImGuiTreeNodeFlags_DefaultOpen)) {
         int& addType = ctx.addLightType;
-        const char* types[] = {tr("light.point"), tr("light.directional"), tr("light.spot"), tr("light.goniometric"), tr("light.area")};
+        const char* types[] = {tr("light.point"), tr("light.directional"), tr("light.spot"), tr("light.goniometric"),
+                               tr("light.area")};
         ImGui::SetNextItemWidth(140);
         ImGui::Combo("##addtype", &addType, types, 5);
         ImGui::SameLine();
@@ -242,8 +276,10 @@ void drawSceneEditor(AppContext& ctx) {
             ImGui::PushID(1000 + j);
             lighting |= ImGui::Checkbox("##on", &light.enabled);
             ImGui::SameLine();
-            const std::string header = std::to_string(j + 1) + ". " + light.name + "  (" + tr(std::string("light.") + std::string(lightTypeName(light))) + ")###light";
-            const bool open = ImGui::TreeNodeEx(header.c_str(), j == st.selectedLight ? ImGuiTreeNodeFlags_DefaultOpen : 0);
+            const std::string header = std::to_string(j + 1) + ". " + light.name + "  (" +
+                                       tr(std::string("light.") + std::string(lightTypeName(light))) + ")###light";
+            const bool open =
+                ImGui::TreeNodeEx(header.c_str(), j == st.selectedLight ? ImGuiTreeNodeFlags_DefaultOpen : 0);
             if (ImGui::IsItemClicked()) st.selectedLight = j;
             if (open) {
                 std::string name = light.name;
@@ -275,7 +311,8 @@ void drawSceneEditor(AppContext& ctx) {
     ImGui::EndChild();
     if (geometry) {
         // A target at the camera's position would leave no viewing direction.
-        if (!tryNormalize(scene.camera.target - scene.camera.position)) scene.camera.target = scene.camera.position + Vec3(0, 0, -1);
+        if (!tryNormalize(scene.camera.target - scene.camera.position))
+            scene.camera.target = scene.camera.position + Vec3(0, 0, -1);
         st.revisions.geometryChanged();
     } else if (lighting) {
         st.revisions.lightingChanged();

@@ -4,12 +4,12 @@
 #include <iostream>
 #include <map>
 
-#include "app/ui/photometry_view.hpp"
-#include "app/ui/preset_actions.hpp"
 #include "app/state/scene_edits.hpp"
 #include "app/state/scene_session.hpp"
-#include "app/ui/state_dump.hpp"
 #include "app/ui/draw_helpers.hpp"
+#include "app/ui/photometry_view.hpp"
+#include "app/ui/preset_actions.hpp"
+#include "app/ui/state_dump.hpp"
 #include "app/ui/student_panel.hpp"
 #include "app/views/view_camera.hpp"
 
@@ -47,9 +47,10 @@ sf::Event keyEvent(bool down, sf::Keyboard::Key code, bool shift) {
 std::optional<sf::Keyboard::Key> keyNamed(const std::string& name) {
     using K = sf::Keyboard;
     static const std::map<std::string, K::Key> named = {
-        {"Left", K::Left}, {"Right", K::Right}, {"Up", K::Up}, {"Down", K::Down}, {"PageUp", K::PageUp},
-        {"PageDown", K::PageDown}, {"Space", K::Space}, {"Escape", K::Escape}, {"Backspace", K::BackSpace},
-        {"F1", K::F1}, {"F11", K::F11}, {"Enter", K::Return}};
+        {"Left", K::Left},   {"Right", K::Right},   {"Up", K::Up},
+        {"Down", K::Down},   {"PageUp", K::PageUp}, {"PageDown", K::PageDown},
+        {"Space", K::Space}, {"Escape", K::Escape}, {"Backspace", K::BackSpace},
+        {"F1", K::F1},       {"F11", K::F11},       {"Enter", K::Return}};
     if (auto it = named.find(name); it != named.end()) return it->second;
     if (name.size() == 1 && name[0] >= 'A' && name[0] <= 'Z') return K::Key(K::A + (name[0] - 'A'));
     if (name.size() == 1 && name[0] >= 'a' && name[0] <= 'z') return K::Key(K::A + (name[0] - 'a'));
@@ -58,11 +59,13 @@ std::optional<sf::Keyboard::Key> keyNamed(const std::string& name) {
 }
 
 double number(const Json& args, const char* key) {
-    if (!args.contains(key) || !args[key].is_number()) throw std::invalid_argument(std::string("needs a number \"") + key + "\"");
+    if (!args.contains(key) || !args[key].is_number())
+        throw std::invalid_argument(std::string("needs a number \"") + key + "\"");
     return args[key].get<double>();
 }
 std::string text(const Json& args, const char* key) {
-    if (!args.contains(key) || !args[key].is_string()) throw std::invalid_argument(std::string("needs a string \"") + key + "\"");
+    if (!args.contains(key) || !args[key].is_string())
+        throw std::invalid_argument(std::string("needs a string \"") + key + "\"");
     return args[key].get<std::string>();
 }
 Vec3 triple(const Json& args, const char* key) {
@@ -83,7 +86,8 @@ int lightIndex(const Scene& scene, const Json& args) {
     const Json& l = args["light"];
     if (l.is_number_integer()) {
         const int i = l.get<int>();
-        if (i < 0 || i >= int(scene.lights.size())) throw std::invalid_argument("light index " + std::to_string(i) + " is out of range");
+        if (i < 0 || i >= int(scene.lights.size()))
+            throw std::invalid_argument("light index " + std::to_string(i) + " is out of range");
         return i;
     }
     if (l.is_string())
@@ -101,7 +105,8 @@ int variantIndex(const LabState& st, const Json& v) {
 }
 }  // namespace
 
-ScriptRunner::ScriptRunner(std::vector<ScriptAction> actions, std::string file, std::function<bool(const std::string&)> capture)
+ScriptRunner::ScriptRunner(std::vector<ScriptAction> actions, std::string file,
+                           std::function<bool(const std::string&)> capture)
     : actions_(std::move(actions)), file_(std::move(file)), capture_(std::move(capture)) {}
 
 void ScriptRunner::fail(AppContext& ctx, const ScriptAction& a, const std::string& problem) {
@@ -196,18 +201,27 @@ void ScriptRunner::run(const ScriptAction& a, AppContext& ctx, FramePlan& plan) 
         if (!st.presentation && ctx.mainView == MainView::TermTable) ctx.mainView = MainView::Scene3D;
     } else if (name == "main_view") {
         const std::string v = text(j, "view");
-        if (v == "3d") ctx.mainView = MainView::Scene3D;
-        else if (v == "table") ctx.mainView = MainView::TermTable;
-        else if (v == "compare") ctx.mainView = MainView::Compare;
-        else if (v == "student-difference") ctx.mainView = MainView::StudentDifference;
-        else throw std::invalid_argument("\"view\" must be 3d, table, compare or student-difference");
+        if (v == "3d")
+            ctx.mainView = MainView::Scene3D;
+        else if (v == "table")
+            ctx.mainView = MainView::TermTable;
+        else if (v == "compare")
+            ctx.mainView = MainView::Compare;
+        else if (v == "student-difference")
+            ctx.mainView = MainView::StudentDifference;
+        else
+            throw std::invalid_argument("\"view\" must be 3d, table, compare or student-difference");
     } else if (name == "tab") {
         const std::string t = text(j, "name");
-        static const std::map<std::string, SideTab> side = {{"steps", SideTab::Steps}, {"values", SideTab::Values},
-                                                            {"pins", SideTab::Pins}, {"editor", SideTab::Editor},
+        static const std::map<std::string, SideTab> side = {{"steps", SideTab::Steps},
+                                                            {"values", SideTab::Values},
+                                                            {"pins", SideTab::Pins},
+                                                            {"editor", SideTab::Editor},
                                                             {"student", SideTab::Student}};
-        static const std::map<std::string, BottomTab> bottom = {{"terms", BottomTab::Terms}, {"table", BottomTab::Table},
-                                                                {"compare", BottomTab::Compare}, {"light", BottomTab::Light},
+        static const std::map<std::string, BottomTab> bottom = {{"terms", BottomTab::Terms},
+                                                                {"table", BottomTab::Table},
+                                                                {"compare", BottomTab::Compare},
+                                                                {"light", BottomTab::Light},
                                                                 {"difference", BottomTab::StudentDifference}};
         if (auto it = side.find(t); it != side.end()) {
             ctx.sideTab = it->second;
@@ -216,7 +230,8 @@ void ScriptRunner::run(const ScriptAction& a, AppContext& ctx, FramePlan& plan) 
             ctx.bottomTab = b->second;
             ctx.bottomTabForced = true;
         } else {
-            throw std::invalid_argument("\"name\" must be steps, values, pins, editor, student, terms, table, compare, light or difference");
+            throw std::invalid_argument(
+                "\"name\" must be steps, values, pins, editor, student, terms, table, compare, light or difference");
         }
     } else if (name == "compare") {
         if (j.contains("a")) st.compare.a = variantIndex(st, j["a"]);
@@ -227,8 +242,9 @@ void ScriptRunner::run(const ScriptAction& a, AppContext& ctx, FramePlan& plan) 
     } else if (name == "pin") {
         const int x = int(number(j, "x")), y = int(number(j, "y"));
         if (!pinPixel(st, x, y, j.value("add", false)))
-            throw std::invalid_argument("pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") lies outside the " +
-                                        std::to_string(st.scene.width) + "x" + std::to_string(st.scene.height) + " image");
+            throw std::invalid_argument("pixel (" + std::to_string(x) + ", " + std::to_string(y) +
+                                        ") lies outside the " + std::to_string(st.scene.width) + "x" +
+                                        std::to_string(st.scene.height) + " image");
         ctx.followMouse = j.value("follow_mouse", ctx.followMouse);
     } else if (name == "clear_pins") {
         st.pins.clear();
@@ -279,12 +295,14 @@ void ScriptRunner::run(const ScriptAction& a, AppContext& ctx, FramePlan& plan) 
         st.revisions.geometryChanged();
     } else if (name == "hover") {
         if (!ctx.view.valid()) throw std::invalid_argument("the 3D view is not shown");
-        plan.events.push_back(mouseMove(ui::screenOfScenePixel(st.scene, ctx.view.image, number(j, "x"), number(j, "y"))));
+        plan.events.push_back(
+            mouseMove(ui::screenOfScenePixel(st.scene, ctx.view.image, number(j, "x"), number(j, "y"))));
     } else if (name == "click") {
         queueClick(ImVec2(float(number(j, "x")), float(number(j, "y"))), j.value("shift", false));
     } else if (name == "click_pixel") {
         if (!ctx.view.valid()) throw std::invalid_argument("the 3D view is not shown");
-        queueClick(ui::screenOfScenePixel(st.scene, ctx.view.image, number(j, "x"), number(j, "y")), j.value("shift", false));
+        queueClick(ui::screenOfScenePixel(st.scene, ctx.view.image, number(j, "x"), number(j, "y")),
+                   j.value("shift", false));
     } else if (name == "drag_gizmo") {
         if (!ctx.view.valid()) throw std::invalid_argument("the 3D view is not shown");
         const int i = lightIndex(st.scene, j);
@@ -292,7 +310,8 @@ void ScriptRunner::run(const ScriptAction& a, AppContext& ctx, FramePlan& plan) 
         if (!gizmo) throw std::invalid_argument("the light's gizmo is behind the camera");
         const std::optional<ImVec2> from = gizmo->at;
         const auto [tx, ty] = pair2(j, "to_pixel");
-        queueDrag(*from, ui::screenOfScenePixel(st.scene, ctx.view.image, tx, ty), std::max(1, int(j.value("frames", 10))));
+        queueDrag(*from, ui::screenOfScenePixel(st.scene, ctx.view.image, tx, ty),
+                  std::max(1, int(j.value("frames", 10))));
     } else if (name == "drag") {
         const auto [fx, fy] = pair2(j, "from");
         const auto [tx, ty] = pair2(j, "to");
@@ -301,15 +320,18 @@ void ScriptRunner::run(const ScriptAction& a, AppContext& ctx, FramePlan& plan) 
         photometryAction(ctx, j);
     } else if (name == "cross_plane") {
         const std::string plane = text(j, "plane");
-        if (plane == "n-l") st.plane = CrossSectionPlane::NormalLight;
-        else if (plane == "n-e") st.plane = CrossSectionPlane::NormalEye;
-        else throw std::invalid_argument("\"plane\" must be n-l or n-e");
+        if (plane == "n-l")
+            st.plane = CrossSectionPlane::NormalLight;
+        else if (plane == "n-e")
+            st.plane = CrossSectionPlane::NormalEye;
+        else
+            throw std::invalid_argument("\"plane\" must be n-l or n-e");
     } else if (name == "drag_pixel") {
         if (!ctx.view.valid()) throw std::invalid_argument("the 3D view is not shown");
         const auto [fx, fy] = pair2(j, "from");
         const auto [tx, ty] = pair2(j, "to");
-        queueDrag(ui::screenOfScenePixel(st.scene, ctx.view.image, fx, fy), ui::screenOfScenePixel(st.scene, ctx.view.image, tx, ty),
-                  std::max(1, int(j.value("frames", 10))));
+        queueDrag(ui::screenOfScenePixel(st.scene, ctx.view.image, fx, fy),
+                  ui::screenOfScenePixel(st.scene, ctx.view.image, tx, ty), std::max(1, int(j.value("frames", 10))));
     } else if (name == "key") {
         const auto key = keyNamed(text(j, "key"));
         if (!key) throw std::invalid_argument("unknown key \"" + text(j, "key") + "\"");
@@ -341,7 +363,8 @@ void ScriptRunner::run(const ScriptAction& a, AppContext& ctx, FramePlan& plan) 
             if (!capture_(file)) fail(ctx, a, "cannot write " + file);
         });
     } else if (name == "student_mode") {
-        if (!ui::setStudentMode(ctx, j.value("on", true))) throw std::invalid_argument("this lightlab has no student library");
+        if (!ui::setStudentMode(ctx, j.value("on", true)))
+            throw std::invalid_argument("this lightlab has no student library");
         if (j.contains("term")) {
             const auto term = parseTerm(text(j, "term"));
             if (!term) throw std::invalid_argument("\"term\" must be ambient, diffuse, specular or total");

@@ -11,16 +11,16 @@
 
 #include <SFML/Window/Event.hpp>
 
-#include "app/ui/app_context.hpp"
 #include "app/script/script.hpp"
+#include "app/ui/app_context.hpp"
 
 namespace lightlab::lab {
 
 /// What the runner asks of the current frame.
 struct FramePlan {
-    std::vector<sf::Event> events;                  ///< injected before ImGui's frame starts
-    bool complete = false;                          ///< finish every image at full resolution
-    std::vector<std::function<void()>> afterRender; ///< after drawing, before the frame is shown
+    std::vector<sf::Event> events;                   ///< injected before ImGui's frame starts
+    bool complete = false;                           ///< finish every image at full resolution
+    std::vector<std::function<void()>> afterRender;  ///< after drawing, before the frame is shown
 };
 
 class ScriptRunner {

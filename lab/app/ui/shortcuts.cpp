@@ -2,8 +2,8 @@
 // mode and steps otherwise). Ignored while a text field has the keyboard.
 #include <SFML/Window/Keyboard.hpp>
 
-#include "app/ui/preset_actions.hpp"
 #include "app/ui/panels.hpp"
+#include "app/ui/preset_actions.hpp"
 #include "app/ui/student_panel.hpp"
 
 namespace lightlab::lab::ui {
@@ -35,7 +35,10 @@ void handleShortcuts(AppContext& ctx) {
     }
     if (pressed(K::Escape) && st.presentation) st.presentation = false;
     if (pressed(K::F1)) ctx.showHelp = !ctx.showHelp;
-    if (pressed(K::F)) { st.falseColour = !st.falseColour; st.revisions.lightingChanged(); }
+    if (pressed(K::F)) {
+        st.falseColour = !st.falseColour;
+        st.revisions.lightingChanged();
+    }
     if (pressed(K::A)) st.showArrows = !st.showArrows;
     if (pressed(K::S)) setStudentMode(ctx, !ctx.student.on());
     if (pressed(K::L)) ctx.tr.setLang(ctx.tr.lang() == Lang::En ? Lang::De : Lang::En);

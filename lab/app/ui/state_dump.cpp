@@ -4,15 +4,15 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "app/state/scene_session.hpp"
+#include "app/ui/panels.hpp"
+#include "app/ui/photometry_view.hpp"
+#include "app/ui/preset_actions.hpp"
+#include "app/ui/student_dump.hpp"
+#include "app/ui/value_rows.hpp"
 #include "app/views/cross_section.hpp"
 #include "app/views/formula.hpp"
 #include "app/views/inspection.hpp"
-#include "app/ui/photometry_view.hpp"
-#include "app/ui/preset_actions.hpp"
-#include "app/state/scene_session.hpp"
-#include "app/ui/student_dump.hpp"
-#include "app/ui/panels.hpp"
-#include "app/ui/value_rows.hpp"
 
 namespace lightlab::lab {
 
@@ -26,9 +26,12 @@ Json rowsJson(const std::vector<ValueRow>& rows) {
     Json j = Json::object();
     for (const auto& r : rows) {
         if (r.kind == ValueRow::Kind::Heading || r.key.empty()) continue;
-        if (r.kind == ValueRow::Kind::Text) j[r.key] = r.text;
-        else if (r.values.size() == 1) j[r.key] = r.values[0];
-        else j[r.key] = r.values;
+        if (r.kind == ValueRow::Kind::Text)
+            j[r.key] = r.text;
+        else if (r.values.size() == 1)
+            j[r.key] = r.values[0];
+        else
+            j[r.key] = r.values;
     }
     return j;
 }
@@ -101,7 +104,8 @@ nlohmann::ordered_json stateDump(const AppContext& ctx) {
     j["camera"] = {{"position", vec(scene.camera.position)}, {"target", vec(scene.camera.target)}};
 
     Json view;
-    view["image_rect"] = Json::array({ctx.view.image.min.x, ctx.view.image.min.y, ctx.view.image.size.x, ctx.view.image.size.y});
+    view["image_rect"] =
+        Json::array({ctx.view.image.min.x, ctx.view.image.min.y, ctx.view.image.size.x, ctx.view.image.size.y});
     view["render_size"] = Json::array({ctx.view.renderWidth, ctx.view.renderHeight});
     j["view"] = view;
     if (const ManagedImage* main = ctx.images.find("main")) {
@@ -147,7 +151,11 @@ nlohmann::ordered_json stateDump(const AppContext& ctx) {
     for (const auto& s : steps) {
         Json terms = Json::array();
         for (TermTag t : s.terms) terms.push_back(std::string(termName(t)));
-        all.push_back({{"id", s.id}, {"light", s.light}, {"vector", std::string(vectorName(s.vector))}, {"terms", terms}, {"sentence", s.sentence}});
+        all.push_back({{"id", s.id},
+                       {"light", s.light},
+                       {"vector", std::string(vectorName(s.vector))},
+                       {"terms", terms},
+                       {"sentence", s.sentence}});
     }
     sj["current"] = step ? all[std::size_t(sj["index"].get<int>())] : Json(nullptr);
     sj["all"] = all;
@@ -166,14 +174,19 @@ nlohmann::ordered_json stateDump(const AppContext& ctx) {
             if (!scene.lights.empty()) {
                 const int light = std::clamp(st.selectedLight, 0, int(scene.lights.size()) - 1);
                 const auto& t = r->lights[std::size_t(light)];
-                const PlaneFrame frame = makePlaneFrame(r->x, r->n, st.plane == CrossSectionPlane::NormalEye ? r->e : t.l);
+                const PlaneFrame frame =
+                    makePlaneFrame(r->x, r->n, st.plane == CrossSectionPlane::NormalEye ? r->e : t.l);
                 const auto point = surfacePointOf(scene, *pin);
                 const auto lobe = sampleLobe(scene, *point, frame, st.lobeAllLights ? -1 : light, 91);
                 Json lj = Json::array();
                 for (std::size_t k = 0; k < lobe.size(); k += 10)
-                    lj.push_back({{"angle_deg", lobe[k].angleDeg}, {"direction", vec(lobe[k].direction)},
-                                  {"diffuse", lobe[k].diffuse}, {"specular", lobe[k].specular}});
-                auto point2 = [](const std::optional<ImVec2>& p) { return p ? Json::array({p->x, p->y}) : Json(nullptr); };
+                    lj.push_back({{"angle_deg", lobe[k].angleDeg},
+                                  {"direction", vec(lobe[k].direction)},
+                                  {"diffuse", lobe[k].diffuse},
+                                  {"specular", lobe[k].specular}});
+                auto point2 = [](const std::optional<ImVec2>& p) {
+                    return p ? Json::array({p->x, p->y}) : Json(nullptr);
+                };
                 j["cross_section"] = {{"plane", st.plane == CrossSectionPlane::NormalEye ? "n-e" : "n-l"},
                                       {"origin", point2(ctx.crossOrigin)},
                                       {"light_handle", point2(ctx.crossLightHandle)},

@@ -1,9 +1,9 @@
 // The step-through of the selected pin: Next / Previous, the current step's sentence, and the whole
 // list (click a step to jump there). The step's vector and terms are highlighted in the 3D view,
 // the cross-section and the formula.
-#include "app/views/inspection.hpp"
 #include "app/ui/draw_helpers.hpp"
 #include "app/ui/panels.hpp"
+#include "app/views/inspection.hpp"
 
 namespace lightlab::lab::ui {
 
@@ -19,7 +19,8 @@ void drawStepsTab(AppContext& ctx) {
     ImGui::SameLine();
     if (ImGui::Button((std::string(ctx.tr("steps.next")) + " ▶").c_str()) && st.step + 1 < int(steps.size())) ++st.step;
     ImGui::SameLine();
-    ImGui::Text("%s", format(ctx.tr("steps.counter"), {std::to_string(st.step + 1), std::to_string(steps.size())}).c_str());
+    ImGui::Text("%s",
+                format(ctx.tr("steps.counter"), {std::to_string(st.step + 1), std::to_string(steps.size())}).c_str());
     helpMarker(ctx.tr("steps.keys"));
 
     const Step& step = steps[std::size_t(st.step)];
@@ -75,8 +76,9 @@ void drawPinsTab(AppContext& ctx) {
     ImGui::TextDisabled("%s", ctx.tr("pins.hint"));
     // One column per pin: the numbers that explain a colour, side by side.
     const int n = int(st.pins.size());
-    if (!ImGui::BeginTable("##pins", n + 1, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_ScrollX |
-                                                ImGuiTableFlags_ScrollY | ImGuiTableFlags_SizingFixedFit))
+    if (!ImGui::BeginTable("##pins", n + 1,
+                           ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_ScrollX |
+                               ImGuiTableFlags_ScrollY | ImGuiTableFlags_SizingFixedFit))
         return;
     ImGui::TableSetupScrollFreeze(1, 1);
     ImGui::TableSetupColumn(ctx.tr("values.quantity"));
@@ -94,7 +96,9 @@ void drawPinsTab(AppContext& ctx) {
     for (int i = 0; i < n; ++i) {
         ImGui::TableSetColumnIndex(i + 1);
         const Pin& p = st.pins[std::size_t(i)];
-        if (ImGui::Selectable((std::to_string(p.px) + ", " + std::to_string(p.py) + "##sel" + std::to_string(i)).c_str(), i == st.selectedPin)) {
+        if (ImGui::Selectable(
+                (std::to_string(p.px) + ", " + std::to_string(p.py) + "##sel" + std::to_string(i)).c_str(),
+                i == st.selectedPin)) {
             st.selectedPin = i;
             st.step = 0;
         }
@@ -104,8 +108,10 @@ void drawPinsTab(AppContext& ctx) {
         rowLabel(ctx.tr(key));
         for (int i = 0; i < n; ++i) {
             ImGui::TableSetColumnIndex(i + 1);
-            if (results[std::size_t(i)]) ImGui::TextUnformatted(rgbText(get(*results[std::size_t(i)])).c_str());
-            else ImGui::TextDisabled("%s", ctx.tr("inspector.no_object"));
+            if (results[std::size_t(i)])
+                ImGui::TextUnformatted(rgbText(get(*results[std::size_t(i)])).c_str());
+            else
+                ImGui::TextDisabled("%s", ctx.tr("inspector.no_object"));
         }
     };
     colourRow("values.ambient", [](const ShadeResult& r) { return r.ambient; });
@@ -117,12 +123,16 @@ void drawPinsTab(AppContext& ctx) {
         rowLabel(format(ctx.tr("pins.phi_of"), {st.scene.lights[j].name}));
         for (int i = 0; i < n; ++i) {
             ImGui::TableSetColumnIndex(i + 1);
-            if (results[std::size_t(i)]) ImGui::Text("%s°", num(phiDegrees(*results[std::size_t(i)], results[std::size_t(i)]->lights[j])).c_str());
+            if (results[std::size_t(i)])
+                ImGui::Text("%s°",
+                            num(phiDegrees(*results[std::size_t(i)], results[std::size_t(i)]->lights[j])).c_str());
         }
         rowLabel(format(ctx.tr("pins.theta_of"), {st.scene.lights[j].name}));
         for (int i = 0; i < n; ++i) {
             ImGui::TableSetColumnIndex(i + 1);
-            if (results[std::size_t(i)]) ImGui::Text("%s°", num(thetaDegrees(*results[std::size_t(i)], results[std::size_t(i)]->lights[j])).c_str());
+            if (results[std::size_t(i)])
+                ImGui::Text("%s°",
+                            num(thetaDegrees(*results[std::size_t(i)], results[std::size_t(i)]->lights[j])).c_str());
         }
     }
     ImGui::PopFont();

@@ -1,7 +1,7 @@
 #include "app/ui/student_dump.hpp"
 
-#include "lightlab/render.hpp"
 #include "app/ui/student_panel.hpp"
+#include "lightlab/render.hpp"
 
 namespace lightlab::lab {
 
@@ -23,7 +23,10 @@ Json comparisonAt(const AppContext& ctx, const Pin& pin) {
     const Json full = Json::parse(student::comparisonJson(*c));
     if (c->firstDifference >= 0) {
         const auto& v = c->values[std::size_t(c->firstDifference)];
-        j["first_difference"] = {{"index", c->firstDifference}, {"label", v.label}, {"quantity", v.quantity}, {"exercise", v.exercise},
+        j["first_difference"] = {{"index", c->firstDifference},
+                                 {"label", v.label},
+                                 {"quantity", v.quantity},
+                                 {"exercise", v.exercise},
                                  {"light", v.lightIndex >= 0 ? Json(v.lightIndex) : Json(nullptr)}};
     } else {
         j["first_difference"] = nullptr;
@@ -55,7 +58,9 @@ nlohmann::ordered_json studentDump(const AppContext& ctx) {
     for (const auto& line : ui::studentBannerLines(ctx)) banner.push_back(line.text);
     j["banner"] = banner;
     j["banner_collapsed"] = s.bannerCollapsed;
-    auto rect = [](const std::array<float, 4>& r) { return r[2] > 0 ? Json::array({r[0], r[1], r[2], r[3]}) : Json(nullptr); };
+    auto rect = [](const std::array<float, 4>& r) {
+        return r[2] > 0 ? Json::array({r[0], r[1], r[2], r[3]}) : Json(nullptr);
+    };
     j["banner_rect"] = rect(s.bannerRect);
     j["heat_map_rect"] = rect(s.heatRect);
     j["heat_term"] = std::string(toString(s.heatTerm));

@@ -5,10 +5,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "app/views/inspection.hpp"
 #include "app/state/scene_session.hpp"
 #include "app/ui/draw_helpers.hpp"
 #include "app/ui/panels.hpp"
+#include "app/views/inspection.hpp"
 
 namespace lightlab::lab::ui {
 
@@ -54,9 +54,12 @@ bool setStudentMode(AppContext& ctx, bool on) {
 
 void drawStudentMenuItems(AppContext& ctx) {
     const bool available = StudentSession::available();
-    if (ImGui::MenuItem(ctx.tr("menu.student"), "S", ctx.student.on(), available)) setStudentMode(ctx, !ctx.student.on());
-    if (!available && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s", ctx.tr("menu.student_unavailable"));
-    if (ImGui::MenuItem(ctx.tr("menu.main_student_diff"), nullptr, ctx.mainView == MainView::StudentDifference, available)) {
+    if (ImGui::MenuItem(ctx.tr("menu.student"), "S", ctx.student.on(), available))
+        setStudentMode(ctx, !ctx.student.on());
+    if (!available && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+        ImGui::SetTooltip("%s", ctx.tr("menu.student_unavailable"));
+    if (ImGui::MenuItem(ctx.tr("menu.main_student_diff"), nullptr, ctx.mainView == MainView::StudentDifference,
+                        available)) {
         ctx.mainView = ctx.mainView == MainView::StudentDifference ? MainView::Scene3D : MainView::StudentDifference;
         if (ctx.mainView == MainView::StudentDifference) setStudentMode(ctx, true);
     }
@@ -89,7 +92,8 @@ std::string quantityLabel(const AppContext& ctx, const student::ComparedValue& v
 std::string fullLabel(const AppContext& ctx, const student::ComparedValue& v) {
     std::string label = quantityLabel(ctx, v);
     if (v.lightIndex >= 0 && v.lightIndex < int(ctx.state.scene.lights.size()))
-        label = format(ctx.tr("student.light_heading"), {std::to_string(v.lightIndex + 1), ctx.state.scene.lights[std::size_t(v.lightIndex)].name}) +
+        label = format(ctx.tr("student.light_heading"),
+                       {std::to_string(v.lightIndex + 1), ctx.state.scene.lights[std::size_t(v.lightIndex)].name}) +
                 ": " + label;
     return label;
 }
@@ -100,9 +104,11 @@ void drawFirstDifference(AppContext& ctx, const student::PointComparison& c) {
     ImGui::PushTextWrapPos(0);
     ImGui::TextColored(kFirstColour, "%s", format(ctx.tr("student.first_difference"), {fullLabel(ctx, v)}).c_str());
     if (const StudentExercise* e = ctx.student.find(v.exercise))
-        ImGui::TextUnformatted(format(ctx.tr("student.computed_by"), {e->id, e->title, "exercises/" + e->file}).c_str());
+        ImGui::TextUnformatted(
+            format(ctx.tr("student.computed_by"), {e->id, e->title, "exercises/" + e->file}).c_str());
     ImGui::PushFont(ctx.fonts.mono);
-    ImGui::TextUnformatted(format(ctx.tr("student.yours_core"), {valueText(v, v.student), valueText(v, v.reference)}).c_str());
+    ImGui::TextUnformatted(
+        format(ctx.tr("student.yours_core"), {valueText(v, v.student), valueText(v, v.reference)}).c_str());
     ImGui::PopFont();
     if (!v.note.empty()) ImGui::TextColored(kIssueColour, "%s", v.note.c_str());
     ImGui::TextUnformatted(format(ctx.tr("student.hint"), {ctx.tr("student.hint." + v.quantity)}).c_str());
@@ -111,12 +117,14 @@ void drawFirstDifference(AppContext& ctx, const student::PointComparison& c) {
 }
 
 void drawComparisonTable(AppContext& ctx, const student::PointComparison& c) {
-    if (!ImGui::BeginTable("##student", 4, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingStretchProp |
-                                               ImGuiTableFlags_ScrollY))
+    if (!ImGui::BeginTable("##student", 4,
+                           ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingStretchProp |
+                               ImGuiTableFlags_ScrollY))
         return;
     ImGui::TableSetupScrollFreeze(0, 1);
     ImGui::TableSetupColumn(ctx.tr("student.col_quantity"), ImGuiTableColumnFlags_WidthStretch, 1.0f);
-    ImGui::TableSetupColumn(ctx.tr("student.col_exercise"), ImGuiTableColumnFlags_WidthFixed, ImGui::CalcTextSize("ex00 core ").x);
+    ImGui::TableSetupColumn(ctx.tr("student.col_exercise"), ImGuiTableColumnFlags_WidthFixed,
+                            ImGui::CalcTextSize("ex00 core ").x);
     ImGui::TableSetupColumn(ctx.tr("student.col_yours"), ImGuiTableColumnFlags_WidthStretch, 1.4f);
     ImGui::TableSetupColumn(ctx.tr("student.col_core"), ImGuiTableColumnFlags_WidthStretch, 1.4f);
     ImGui::TableHeadersRow();
@@ -128,16 +136,20 @@ void drawComparisonTable(AppContext& ctx, const student::PointComparison& c) {
             light = v.lightIndex;
             ImGui::TableNextRow();
             ImGui::TableSetColumnIndex(0);
-            const std::string heading = light >= 0 && light < int(ctx.state.scene.lights.size())
-                                            ? format(ctx.tr("student.light_heading"), {std::to_string(light + 1), ctx.state.scene.lights[std::size_t(light)].name})
-                                            : std::string(ctx.tr("student.point_heading"));
+            const std::string heading =
+                light >= 0 && light < int(ctx.state.scene.lights.size())
+                    ? format(ctx.tr("student.light_heading"),
+                             {std::to_string(light + 1), ctx.state.scene.lights[std::size_t(light)].name})
+                    : std::string(ctx.tr("student.point_heading"));
             ImGui::TextColored(ImVec4(1, 0.85f, 0.4f, 1), "%s", heading.c_str());
         }
         const bool first = int(i) == c.firstDifference;
         ImGui::TableNextRow();
         if (first) ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg1, IM_COL32(110, 32, 28, 255));
-        const ImVec4 colour = first ? kFirstColour : v.differs ? kDiffersColour : !v.implemented ? ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled)
-                                                                                                  : ImGui::GetStyleColorVec4(ImGuiCol_Text);
+        const ImVec4 colour = first            ? kFirstColour
+                              : v.differs      ? kDiffersColour
+                              : !v.implemented ? ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled)
+                                               : ImGui::GetStyleColorVec4(ImGuiCol_Text);
         ImGui::TableSetColumnIndex(0);
         ImGui::TextColored(colour, "%s", quantityLabel(ctx, v).c_str());
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", ctx.tr("student.hint." + v.quantity));
@@ -154,8 +166,10 @@ void drawComparisonTable(AppContext& ctx, const student::PointComparison& c) {
         ImGui::TextColored(colour, "%s", valueText(v, v.student).c_str());
         ImGui::PopFont();
         if (!v.note.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", v.note.c_str());
-        if (first) ImGui::TextColored(kFirstColour, "%s", ctx.tr("student.first_marker"));
-        else if (v.implemented && !v.note.empty()) ImGui::TextColored(kIssueColour, "%s", v.note.c_str());  // NaN
+        if (first)
+            ImGui::TextColored(kFirstColour, "%s", ctx.tr("student.first_marker"));
+        else if (v.implemented && !v.note.empty())
+            ImGui::TextColored(kIssueColour, "%s", v.note.c_str());  // NaN
         ImGui::TableSetColumnIndex(3);
         ImGui::PushFont(ctx.fonts.mono);
         ImGui::TextUnformatted(valueText(v, v.reference).c_str());
@@ -187,12 +201,16 @@ std::vector<StudentBannerLine> studentBannerLines(const AppContext& ctx) {
         lines.push_back({K::Plain, format(ctx.tr("student.banner_missing"), {ids}), names});
     }
     // Finite differences here; NaN pixels get their own line below, with the problems.
-    if (!check.ready) lines.push_back({K::Disabled, ctx.tr("student.banner_checking"), ""});
+    if (!check.ready)
+        lines.push_back({K::Disabled, ctx.tr("student.banner_checking"), ""});
     else if (check.differingPixels + check.nonFinitePixels == 0)
         lines.push_back({K::Good, format(ctx.tr("student.banner_same"), {ctx.tr(termKey(check.term))}), ""});
     else if (check.differingPixels > 0)
-        lines.push_back({K::Warn, format(ctx.tr("student.banner_differs"), {std::to_string(check.differingPixels), ctx.tr(termKey(check.term)),
-                                                                            num(check.maxDifference)}), ""});
+        lines.push_back(
+            {K::Warn,
+             format(ctx.tr("student.banner_differs"),
+                    {std::to_string(check.differingPixels), ctx.tr(termKey(check.term)), num(check.maxDifference)}),
+             ""});
     if (check.ready && !check.issues.empty()) {
         lines.push_back({K::Warn, ctx.tr("student.banner_issues"), ""});
         for (const auto& line : check.issues) lines.push_back({K::Bullet, line, ""});
@@ -211,17 +229,21 @@ float drawStudentBanner(AppContext& ctx, const Rect& area) {
     bool& collapsed = ctx.student.bannerCollapsed;
     const bool oneLine = collapsed || presentation;
     const StudentCheck& check = ctx.student.check();
-    beginBannerWindow("##studentbanner", ImVec2(area.min.x + 8, area.min.y + (presentation ? 110 : 8)), area.size.x - 16,
-                      ImVec4(0.08f, 0.17f, 0.32f, 0.92f), ImVec4(0.45f, 0.65f, 1.0f, 1));
+    beginBannerWindow("##studentbanner", ImVec2(area.min.x + 8, area.min.y + (presentation ? 110 : 8)),
+                      area.size.x - 16, ImVec4(0.08f, 0.17f, 0.32f, 0.92f), ImVec4(0.45f, 0.65f, 1.0f, 1));
     ImGui::PushTextWrapPos(ImGui::GetWindowContentRegionMax().x - 70);
     const ImVec4 title(0.75f, 0.85f, 1, 1);
     if (oneLine) {
         const std::size_t differing = check.differingPixels + check.nonFinitePixels;
         const std::string pixels = !check.ready ? std::string(ctx.tr("student.diff_checking"))
-                                   : differing == 0 ? std::string(ctx.tr("student.short_same"))
-                                                    : format(ctx.tr("student.short_differs"), {std::to_string(differing)});
-        ImGui::TextColored(title, "%s", format(ctx.tr("student.banner_short"), {std::to_string(ctx.student.missing().size()),
-                                                                                std::to_string(ctx.student.exercises().size()), pixels}).c_str());
+                                   : differing == 0
+                                       ? std::string(ctx.tr("student.short_same"))
+                                       : format(ctx.tr("student.short_differs"), {std::to_string(differing)});
+        ImGui::TextColored(
+            title, "%s",
+            format(ctx.tr("student.banner_short"), {std::to_string(ctx.student.missing().size()),
+                                                    std::to_string(ctx.student.exercises().size()), pixels})
+                .c_str());
     } else {
         for (const auto& line : studentBannerLines(ctx)) {
             switch (line.kind) {
@@ -239,7 +261,8 @@ float drawStudentBanner(AppContext& ctx, const Rect& area) {
     if (!presentation) {
         ImGui::SameLine(ImGui::GetWindowContentRegionMax().x - 60);
         ImGui::SetCursorPosY(ImGui::GetStyle().WindowPadding.y);
-        if (ImGui::SmallButton((std::string(ctx.tr(collapsed ? "student.expand" : "student.collapse")) + "##studentbanner").c_str()))
+        if (ImGui::SmallButton(
+                (std::string(ctx.tr(collapsed ? "student.expand" : "student.collapse")) + "##studentbanner").c_str()))
             collapsed = !collapsed;
     }
     const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
@@ -260,7 +283,8 @@ void drawStudentTab(AppContext& ctx) {
     }
     const auto comparison = ctx.student.compare(ctx.state.scene, *pin);
     if (!comparison) {
-        ImGui::TextWrapped("%s", format(ctx.tr("inspector.background"), {std::to_string(pin->px), std::to_string(pin->py)}).c_str());
+        ImGui::TextWrapped(
+            "%s", format(ctx.tr("inspector.background"), {std::to_string(pin->px), std::to_string(pin->py)}).c_str());
         return;
     }
     const auto& c = *comparison;
@@ -268,8 +292,10 @@ void drawStudentTab(AppContext& ctx) {
         drawFirstDifference(ctx, c);
     } else {
         const bool anyMine = std::any_of(c.values.begin(), c.values.end(), [](const auto& v) { return v.implemented; });
-        if (anyMine) ImGui::TextColored(kSameColour, "%s", ctx.tr("student.all_same"));
-        else ImGui::TextDisabled("%s", ctx.tr("student.all_core"));
+        if (anyMine)
+            ImGui::TextColored(kSameColour, "%s", ctx.tr("student.all_same"));
+        else
+            ImGui::TextDisabled("%s", ctx.tr("student.all_core"));
     }
     if (!c.issues.lines.empty()) {
         ImGui::TextColored(kIssueColour, "%s", ctx.tr("student.issues"));
@@ -306,8 +332,11 @@ void drawStudentDifference(AppContext& ctx, ImVec2 size) {
     // Wide and low (the Images panel): the legend and the numbers beside the image; else below it.
     const bool beside = avail.x > 2.2f * avail.y;
     const float legendBlock = lineHeight * 5.5f;
-    const ImVec2 box = beside ? ImVec2(std::min(avail.x * 0.55f, avail.y * float(st.scene.width) / float(std::max(1, st.scene.height))), avail.y)
-                              : ImVec2(avail.x, std::max(16.0f, avail.y - legendBlock));
+    const ImVec2 box =
+        beside
+            ? ImVec2(std::min(avail.x * 0.55f, avail.y * float(st.scene.width) / float(std::max(1, st.scene.height))),
+                     avail.y)
+            : ImVec2(avail.x, std::max(16.0f, avail.y - legendBlock));
     const ImVec2 cursor = ImGui::GetCursorScreenPos();
     const Rect drawn = fitImage({cursor, box}, st.scene.width, st.scene.height);
     ImDrawList* dl = ImGui::GetWindowDrawList();
@@ -317,27 +346,36 @@ void drawStudentDifference(AppContext& ctx, ImVec2 size) {
     session.heatRect = {drawn.min.x, drawn.min.y, drawn.size.x, drawn.size.y};
     if (session.heatTexture().valid()) {
         dl->AddImage(session.heatTexture().id(), drawn.min, drawn.max());
-        if (!check.ready) dl->AddRectFilled(drawn.min, drawn.max(), IM_COL32(0, 0, 0, 120));  // stale: dimmed until checked again
+        if (!check.ready)
+            dl->AddRectFilled(drawn.min, drawn.max(), IM_COL32(0, 0, 0, 120));  // stale: dimmed until checked again
     } else {
         dl->AddRectFilled(drawn.min, drawn.max(), IM_COL32(30, 30, 34, 255));
     }
-    if (!check.ready) drawLabel(dl, ImVec2(drawn.min.x + 6, drawn.min.y + 6), IM_COL32(255, 230, 150, 255), ctx.tr("student.diff_checking"));
+    if (!check.ready)
+        drawLabel(dl, ImVec2(drawn.min.x + 6, drawn.min.y + 6), IM_COL32(255, 230, 150, 255),
+                  ctx.tr("student.diff_checking"));
 
     // Hover inspects the pixel (the inspector follows), a click pins it: as in the 3D view.
     if (hovered) {
         if (auto p = scenePixelAt(st.scene, drawn, ImGui::GetIO().MousePos)) {
-            const Pin hover{p->first, p->second, tracePixel(st.scene, p->first, p->second, st.scene.width, st.scene.height)};
+            const Pin hover{p->first, p->second,
+                            tracePixel(st.scene, p->first, p->second, st.scene.width, st.scene.height)};
             if (hover.hit.hit()) st.hover = hover;
             ImGui::BeginTooltip();
             if (check.ready && p->first < check.width && p->second < check.height) {
-                const float d = check.difference[std::size_t(p->second) * std::size_t(check.width) + std::size_t(p->first)];
-                ImGui::Text("%s", format(ctx.tr("student.diff_tooltip"), {std::to_string(p->first), std::to_string(p->second),
-                                                                         std::isfinite(d) ? num(d) : std::string("NaN")}).c_str());
+                const float d =
+                    check.difference[std::size_t(p->second) * std::size_t(check.width) + std::size_t(p->first)];
+                ImGui::Text("%s",
+                            format(ctx.tr("student.diff_tooltip"), {std::to_string(p->first), std::to_string(p->second),
+                                                                    std::isfinite(d) ? num(d) : std::string("NaN")})
+                                .c_str());
             }
             if (hover.hit.hit())
                 if (const auto c = session.compare(st.scene, hover); c && c->firstDifference >= 0) {
                     const auto& v = c->values[std::size_t(c->firstDifference)];
-                    ImGui::TextColored(kFirstColour, "%s", format(ctx.tr("student.diff_tooltip_first"), {fullLabel(ctx, v), v.exercise}).c_str());
+                    ImGui::TextColored(
+                        kFirstColour, "%s",
+                        format(ctx.tr("student.diff_tooltip_first"), {fullLabel(ctx, v), v.exercise}).c_str());
                 }
             ImGui::TextDisabled("%s", ctx.tr("student.diff_hint"));
             ImGui::EndTooltip();
@@ -367,14 +405,16 @@ void drawStudentDifference(AppContext& ctx, ImVec2 size) {
     for (int k = 0; k < kSteps; ++k) {
         const double d = std::pow(10.0, -5.0 + 5.0 * (k + 0.5) / kSteps);
         const auto c = student::heatColor(d);
-        dl->AddRectFilled(ImVec2(at.x + barWidth * float(k) / kSteps, at.y), ImVec2(at.x + barWidth * float(k + 1) / kSteps + 0.5f, at.y + barHeight),
+        dl->AddRectFilled(ImVec2(at.x + barWidth * float(k) / kSteps, at.y),
+                          ImVec2(at.x + barWidth * float(k + 1) / kSteps + 0.5f, at.y + barHeight),
                           IM_COL32(c[0], c[1], c[2], 255));
     }
     const char* decades[6] = {"1e-5", "1e-4", "1e-3", "1e-2", "1e-1", "≥1"};
     for (int k = 0; k <= 5; ++k) {
         const float x = at.x + barWidth * float(k) / 5;
         const float w = ImGui::CalcTextSize(decades[k]).x;
-        dl->AddText(ImVec2(std::clamp(x - w / 2, at.x, at.x + barWidth - w), at.y + barHeight + 1), ImGui::GetColorU32(ImGuiCol_Text), decades[k]);
+        dl->AddText(ImVec2(std::clamp(x - w / 2, at.x, at.x + barWidth - w), at.y + barHeight + 1),
+                    ImGui::GetColorU32(ImGuiCol_Text), decades[k]);
     }
     ImGui::Dummy(ImVec2(barWidth, barHeight + lineHeight));
     auto swatch = [&](std::array<std::uint8_t, 3> c, const char* label) {
@@ -389,8 +429,10 @@ void drawStudentDifference(AppContext& ctx, ImVec2 size) {
     ImGui::SameLine(0, 16);
     swatch({40, 40, 40}, ctx.tr("student.legend_background"));
     if (check.ready)
-        ImGui::TextWrapped("%s", format(ctx.tr("student.diff_stats"), {num(check.maxDifference), std::to_string(check.differingPixels),
-                                                                       std::to_string(check.coveredPixels), std::to_string(check.nonFinitePixels)}).c_str());
+        ImGui::TextWrapped("%s", format(ctx.tr("student.diff_stats"),
+                                        {num(check.maxDifference), std::to_string(check.differingPixels),
+                                         std::to_string(check.coveredPixels), std::to_string(check.nonFinitePixels)})
+                                     .c_str());
     else
         ImGui::TextDisabled("%s", ctx.tr("student.diff_checking"));
     ImGui::TextDisabled("%s", ctx.tr("student.diff_hint"));
@@ -406,10 +448,19 @@ std::vector<ValueRow> studentValueRows(const AppContext& ctx, const Pin& pin) {
     for (std::size_t i = 0; i < c->values.size(); ++i) {
         const auto& v = c->values[i];
         // The key of the same number in valueRows() (the keys of `lightlab shade`).
-        static const std::pair<const char*, const char*> keys[] = {
-            {"l", "l"}, {"r", "r"}, {"h", "h"}, {"distance", "distance"}, {"attenuation", "attenuation"}, {"spot", "spot"},
-            {"table", "spot"}, {"delivered", "delivered"}, {"diffuse", "diffuse"}, {"specular", "specular"},
-            {"ambient", "ambient"}, {"total", "total"}, {"displayed", "display"}};
+        static const std::pair<const char*, const char*> keys[] = {{"l", "l"},
+                                                                   {"r", "r"},
+                                                                   {"h", "h"},
+                                                                   {"distance", "distance"},
+                                                                   {"attenuation", "attenuation"},
+                                                                   {"spot", "spot"},
+                                                                   {"table", "spot"},
+                                                                   {"delivered", "delivered"},
+                                                                   {"diffuse", "diffuse"},
+                                                                   {"specular", "specular"},
+                                                                   {"ambient", "ambient"},
+                                                                   {"total", "total"},
+                                                                   {"displayed", "display"}};
         const char* key = nullptr;
         for (const auto& [quantity, k] : keys)
             if (v.quantity == quantity) key = k;
@@ -418,7 +469,9 @@ std::vector<ValueRow> studentValueRows(const AppContext& ctx, const Pin& pin) {
         row.key = v.lightIndex >= 0 ? "lights[" + std::to_string(v.lightIndex) + "]." + key : std::string(key);
         row.label = quantityLabel(ctx, v);
         const bool vector = v.quantity == "l" || v.quantity == "r" || v.quantity == "h";
-        row.kind = v.components == 1 ? ValueRow::Kind::Scalar : vector ? ValueRow::Kind::Vector : ValueRow::Kind::Colour;
+        row.kind = v.components == 1 ? ValueRow::Kind::Scalar
+                   : vector          ? ValueRow::Kind::Vector
+                                     : ValueRow::Kind::Colour;
         row.values.assign(v.student.begin(), v.student.begin() + v.components);
         row.light = v.lightIndex;
         row.text = v.exercise;

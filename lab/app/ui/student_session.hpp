@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "app/state/lab_state.hpp"
-#include "lightlab/render.hpp"
 #include "app/ui/gpu_texture.hpp"
+#include "lightlab/render.hpp"
 
 #ifdef LIGHTLAB_HAVE_STUDENT
 #include "lightlab_student/student_mode.hpp"
@@ -32,7 +32,7 @@ struct StudentExercise {
 /// The last check of a whole image at the scene's resolution (scene.width × scene.height, as
 /// `lightlab render`), so its numbers do not depend on the window's size.
 struct StudentCheck {
-    bool ready = false;              ///< done for the scene as it is now
+    bool ready = false;  ///< done for the scene as it is now
     Term term = Term::Total;
     int width = 0, height = 0;
     std::vector<std::uint8_t> rgba;  ///< the heat map

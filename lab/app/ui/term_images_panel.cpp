@@ -11,7 +11,8 @@ namespace lightlab::lab::ui {
 namespace {
 const Term kTerms[4] = {Term::Ambient, Term::Diffuse, Term::Specular, Term::Total};
 const char* kTermKeys[4] = {"term.ambient", "term.diffuse", "term.specular", "term.total"};
-const char* kTermFormulaKeys[4] = {"term.ambient_formula", "term.diffuse_formula", "term.specular_formula", "term.total_formula"};
+const char* kTermFormulaKeys[4] = {"term.ambient_formula", "term.diffuse_formula", "term.specular_formula",
+                                   "term.total_formula"};
 
 /// Hovering a term image inspects that pixel, as in the 3D view.
 void hoverToInspect(AppContext& ctx, const Rect& drawn) {
@@ -36,8 +37,9 @@ void drawTermImages(AppContext& ctx, ImVec2 size) {
         ImGui::BeginGroup();
         ImGui::TextUnformatted(ctx.tr(kTermKeys[k]));
         ImGui::TextDisabled("%s", ctx.tr(kTermFormulaKeys[k]));
-        ManagedImage& m = ctx.images.request(std::string("term.") + std::string(toString(kTerms[k])),
-                                             sceneRequest(ctx, int(fitted.size.x), int(fitted.size.y), kTerms[k]), 10 + k);
+        ManagedImage& m =
+            ctx.images.request(std::string("term.") + std::string(toString(kTerms[k])),
+                               sceneRequest(ctx, int(fitted.size.x), int(fitted.size.y), kTerms[k]), 10 + k);
         const Rect drawn = drawBankImage(m, box, scene.width, scene.height);
         hoverToInspect(ctx, drawn);
         ImGui::EndGroup();
@@ -61,7 +63,8 @@ void drawTermTable(AppContext& ctx, ImVec2 size) {
     const float headerHeight = ImGui::GetTextLineHeightWithSpacing() * 2;
     const int rows = int(variants.size());
     const float cellWidth = std::floor((size.x - rowLabelWidth - 4 * spacing) / 4);
-    const float cellHeight = std::floor((size.y - headerHeight - float(rows) * ImGui::GetStyle().ItemSpacing.y) / float(rows));
+    const float cellHeight =
+        std::floor((size.y - headerHeight - float(rows) * ImGui::GetStyle().ItemSpacing.y) / float(rows));
     const ImVec2 box(cellWidth, std::max(16.0f, cellHeight));
     // Column headings (the lecture's ρ_ambient, ρ_diffuse, ρ_specular, ρ_total), then one row per variant.
     const ImVec2 origin = ImGui::GetCursorScreenPos();
@@ -81,8 +84,9 @@ void drawTermTable(AppContext& ctx, ImVec2 size) {
         ImGui::PopTextWrapPos();
         for (int k = 0; k < 4; ++k) {
             ImGui::SetCursorScreenPos(ImVec2(cellX(k), y));
-            ManagedImage& m = ctx.images.request("table." + std::to_string(v) + "." + std::string(toString(kTerms[k])),
-                                                 variantRequest(ctx, variant, int(fitted.size.x), int(fitted.size.y), kTerms[k]), 30 + 4 * v + k);
+            ManagedImage& m = ctx.images.request(
+                "table." + std::to_string(v) + "." + std::string(toString(kTerms[k])),
+                variantRequest(ctx, variant, int(fitted.size.x), int(fitted.size.y), kTerms[k]), 30 + 4 * v + k);
             drawBankImage(m, box, variant.width, variant.height);
         }
         y += box.y + ImGui::GetStyle().ItemSpacing.y;

@@ -1,9 +1,9 @@
 #include "app/ui/value_rows.hpp"
 
-#include "app/views/inspection.hpp"
-#include "lightlab/display.hpp"
 #include "app/ui/photometry_view.hpp"
+#include "app/views/inspection.hpp"
 #include "app/views/steps.hpp"
+#include "lightlab/display.hpp"
 
 namespace lightlab::lab {
 
@@ -15,8 +15,8 @@ std::vector<double> rgb(const Color& c) { return {c.r, c.g, c.b}; }
 std::vector<ValueRow> valueRows(const Scene& scene, const Pin& pin, const ShadeResult& r, const Translator& tr) {
     using K = ValueRow::Kind;
     std::vector<ValueRow> rows;
-    auto row = [&](std::string key, const char* labelKey, K kind, std::vector<double> values, VectorTag vec = VectorTag::None,
-                   int light = -1, const char* tipKey = nullptr) {
+    auto row = [&](std::string key, const char* labelKey, K kind, std::vector<double> values,
+                   VectorTag vec = VectorTag::None, int light = -1, const char* tipKey = nullptr) {
         ValueRow v;
         v.key = std::move(key);
         v.label = tr(labelKey);
@@ -56,7 +56,9 @@ std::vector<ValueRow> valueRows(const Scene& scene, const Pin& pin, const ShadeR
         const int j = t.lightIndex;
         const Light& light = scene.lights[std::size_t(j)];
         const std::string p = "lights[" + std::to_string(j) + "].";
-        heading(format(tr("values.light_heading"), {std::to_string(j + 1), light.name, tr(std::string("light.") + std::string(lightTypeName(light)))}), j);
+        heading(format(tr("values.light_heading"), {std::to_string(j + 1), light.name,
+                                                    tr(std::string("light.") + std::string(lightTypeName(light)))}),
+                j);
         row(p + "l", "values.l", K::Vector, v3(t.l), VectorTag::L, j, "tip.l");
         row(p + "r", "values.r", K::Vector, v3(t.r), VectorTag::R, j, "tip.r");
         row(p + "h", "values.h", K::Vector, v3(t.h), VectorTag::H, j, "tip.h");
@@ -69,7 +71,8 @@ std::vector<ValueRow> valueRows(const Scene& scene, const Pin& pin, const ShadeR
         row(p + "theta_deg", r.model == LightingModel::BlinnPhong ? "values.theta_blinn" : "values.theta", K::Angle,
             {thetaDegrees(r, t)}, VectorTag::None, j, "tip.theta");
         row(p + "specular_base", "values.specular_base", K::Scalar, {t.specularBase}, VectorTag::None, j);
-        row(p + "specular_factor", "values.specular_factor", K::Scalar, {t.specularFactor}, VectorTag::None, j, "tip.specular_factor");
+        row(p + "specular_factor", "values.specular_factor", K::Scalar, {t.specularFactor}, VectorTag::None, j,
+            "tip.specular_factor");
         row(p + "attenuation", "values.attenuation", K::Scalar, {t.attenuation}, VectorTag::None, j, "tip.attenuation");
         row(p + "spot", "values.spot", K::Scalar, {t.spot}, VectorTag::None, j, "tip.spot");
         row(p + "cos_alpha", "values.cos_alpha", K::Scalar, {t.cosAlpha}, VectorTag::None, j);

@@ -8,23 +8,23 @@
 #include <string>
 #include <vector>
 
-#include "app/views/explain_tags.hpp"
 #include "app/i18n/i18n.hpp"
 #include "app/state/lab_state.hpp"
+#include "app/views/explain_tags.hpp"
 #include "lightlab/shade_result.hpp"
 
 namespace lightlab::lab {
 
 struct ValueRow {
     enum class Kind { Scalar, Angle, Vector, Colour, Text, Heading };
-    std::string key;                ///< `lightlab shade` JSON key, "lights[j].name" for light fields
-    std::string label;              ///< translated
+    std::string key;    ///< `lightlab shade` JSON key, "lights[j].name" for light fields
+    std::string label;  ///< translated
     Kind kind = Kind::Scalar;
-    std::vector<double> values;     ///< 1 (scalar, angle) or 3 (vector, colour)
-    std::string text;               ///< Text rows (skip reasons), or a note
+    std::vector<double> values;  ///< 1 (scalar, angle) or 3 (vector, colour)
+    std::string text;            ///< Text rows (skip reasons), or a note
     VectorTag vector = VectorTag::None;
     int light = -1;
-    std::string tooltip;            ///< the formula of the row (translated)
+    std::string tooltip;  ///< the formula of the row (translated)
     /// Student mode's second column (student_panel.cpp): how this value compares with core's.
     enum class Mark { None, Same, Differs, FirstDifference, Core } mark = Mark::None;
 };

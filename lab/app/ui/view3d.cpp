@@ -4,12 +4,12 @@
 #include <cmath>
 #include <numbers>
 
-#include "app/views/inspection.hpp"
 #include "app/state/scene_session.hpp"
-#include "app/views/view_camera.hpp"
 #include "app/ui/draw_helpers.hpp"
 #include "app/ui/panels.hpp"
 #include "app/ui/photometry_panels.hpp"
+#include "app/views/inspection.hpp"
+#include "app/views/view_camera.hpp"
 
 namespace lightlab::lab::ui {
 
@@ -50,13 +50,16 @@ void drawGizmos(ImDrawList* dl, const AppContext& ctx, const std::vector<Gizmo>&
     for (const auto& g : gizmos) {
         const Light& light = scene.lights[std::size_t(g.light)];
         const ImU32 col = light.enabled ? lightGizmoColor(light) : IM_COL32(90, 90, 90, 255);
-        const bool selected = g.light == ctx.state.selectedLight || (ctx.drag.kind == ViewDrag::Kind::Light && ctx.drag.light == g.light);
+        const bool selected =
+            g.light == ctx.state.selectedLight || (ctx.drag.kind == ViewDrag::Kind::Light && ctx.drag.light == g.light);
         if (g.offscreen) {
             const ImVec2 o = g.outward, side(-o.y, o.x);
-            dl->AddTriangleFilled(ImVec2(g.at.x + o.x * 10, g.at.y + o.y * 10), ImVec2(g.at.x + side.x * 7, g.at.y + side.y * 7),
+            dl->AddTriangleFilled(ImVec2(g.at.x + o.x * 10, g.at.y + o.y * 10),
+                                  ImVec2(g.at.x + side.x * 7, g.at.y + side.y * 7),
                                   ImVec2(g.at.x - side.x * 7, g.at.y - side.y * 7), col);
             dl->AddCircle(g.at, 6, selected ? highlightColor() : IM_COL32(0, 0, 0, 255), 0, 1.5f);
-            drawLabel(dl, ImVec2(g.at.x - o.x * 30 - 10, g.at.y - o.y * 22 - 8), IM_COL32(235, 235, 235, 255), light.name);
+            drawLabel(dl, ImVec2(g.at.x - o.x * 30 - 10, g.at.y - o.y * 22 - 8), IM_COL32(235, 235, 235, 255),
+                      light.name);
             continue;
         }
         if (auto* d = std::get_if<DirectionalLight>(&light.source)) {
@@ -67,14 +70,17 @@ void drawGizmos(ImDrawList* dl, const AppContext& ctx, const std::vector<Gizmo>&
                             ImVec2(g.at.x + 14 * std::cos(a), g.at.y + 14 * std::sin(a)), col, 2);
             }
             const Point3 anchor = gizmoAnchor(scene.camera, light);
-            if (auto tip = projectToScreen(scene.camera, anchor - d->direction * (0.5 * glm::length(anchor - scene.camera.target)), ctx.view))
+            if (auto tip = projectToScreen(
+                    scene.camera, anchor - d->direction * (0.5 * glm::length(anchor - scene.camera.target)), ctx.view))
                 drawArrow(dl, g.at, *tip, col, 1.5f);
         } else if (auto* s = std::get_if<SpotLight>(&light.source)) {
             const double len = arrowWorldLength(scene.camera, s->position) * 1.5;
-            if (auto tip = projectToScreen(scene.camera, s->position + s->axis * len, ctx.view)) drawArrow(dl, g.at, *tip, col, 1.5f);
+            if (auto tip = projectToScreen(scene.camera, s->position + s->axis * len, ctx.view))
+                drawArrow(dl, g.at, *tip, col, 1.5f);
         } else if (auto* gl = std::get_if<GoniometricLight>(&light.source)) {
             const double len = arrowWorldLength(scene.camera, gl->position) * 1.2;
-            if (auto tip = projectToScreen(scene.camera, gl->position + gl->axis * len, ctx.view)) drawArrow(dl, g.at, *tip, col, 1.5f);
+            if (auto tip = projectToScreen(scene.camera, gl->position + gl->axis * len, ctx.view))
+                drawArrow(dl, g.at, *tip, col, 1.5f);
         } else if (auto* a = std::get_if<AreaLight>(&light.source)) {
             // The light's outline: its corners, or for a disk a polygon of 32 points on its rim.
             std::vector<Point3> outline = a->corners();
@@ -89,13 +95,16 @@ void drawGizmos(ImDrawList* dl, const AppContext& ctx, const std::vector<Gizmo>&
             std::vector<ImVec2> pts;
             for (const auto& corner : outline)
                 if (auto p = projectToScreen(scene.camera, corner, ctx.view)) pts.push_back(*p);
-            if (pts.size() == outline.size() && pts.size() >= 3) dl->AddPolyline(pts.data(), int(pts.size()), col, ImDrawFlags_Closed, 2);
+            if (pts.size() == outline.size() && pts.size() >= 3)
+                dl->AddPolyline(pts.data(), int(pts.size()), col, ImDrawFlags_Closed, 2);
             // The front side's normal.
             const double len = arrowWorldLength(scene.camera, a->center);
-            if (auto tip = projectToScreen(scene.camera, a->center + a->normal() * len, ctx.view)) drawArrow(dl, g.at, *tip, col, 1.5f);
+            if (auto tip = projectToScreen(scene.camera, a->center + a->normal() * len, ctx.view))
+                drawArrow(dl, g.at, *tip, col, 1.5f);
         }
         dl->AddCircleFilled(g.at, 7, col);
-        dl->AddCircle(g.at, selected ? 10.0f : 8.0f, selected ? highlightColor() : IM_COL32(0, 0, 0, 255), 0, selected ? 2.5f : 1.5f);
+        dl->AddCircle(g.at, selected ? 10.0f : 8.0f, selected ? highlightColor() : IM_COL32(0, 0, 0, 255), 0,
+                      selected ? 2.5f : 1.5f);
         drawLabel(dl, ImVec2(g.at.x + 12, g.at.y - 18), IM_COL32(235, 235, 235, 255), light.name);
     }
 }
@@ -125,7 +134,8 @@ void drawPointArrows(ImDrawList* dl, const AppContext& ctx, const ShadeResult& r
         if (many && j != ctx.state.selectedLight && !(step && step->light == j)) continue;
         if (r.model != LightingModel::Lambert) {
             arrow(t.r, VectorTag::R, j, "r" + suffix, front ? (r.model == LightingModel::Phong ? 1.0f : 0.55f) : 0.3f);
-            arrow(t.h, VectorTag::H, j, "h" + suffix, front ? (r.model == LightingModel::BlinnPhong ? 1.0f : 0.55f) : 0.3f);
+            arrow(t.h, VectorTag::H, j, "h" + suffix,
+                  front ? (r.model == LightingModel::BlinnPhong ? 1.0f : 0.55f) : 0.3f);
         }
     }
     arrow(r.e, VectorTag::E, -1, "e", 1.0f);
@@ -143,12 +153,14 @@ void drawPins(ImDrawList* dl, const AppContext& ctx) {
     const Scene& scene = ctx.state.scene;
     for (int i = 0; i < int(ctx.state.pins.size()); ++i) {
         const Pin& pin = ctx.state.pins[std::size_t(i)];
-        std::optional<ImVec2> at = pin.hit.hit() ? projectToScreen(scene.camera, pin.hit.position, ctx.view)
-                                                 : std::optional<ImVec2>(screenOfScenePixel(scene, ctx.view.image, pin.px, pin.py));
+        std::optional<ImVec2> at =
+            pin.hit.hit() ? projectToScreen(scene.camera, pin.hit.position, ctx.view)
+                          : std::optional<ImVec2>(screenOfScenePixel(scene, ctx.view.image, pin.px, pin.py));
         if (!at) continue;
         const bool selected = i == ctx.state.selectedPin;
         dl->AddCircle(*at, selected ? 9.0f : 7.0f, selected ? highlightColor() : IM_COL32(255, 255, 255, 230), 0, 2.0f);
-        drawLabel(dl, ImVec2(at->x + 8, at->y + 2), selected ? highlightColor() : IM_COL32(255, 255, 255, 230), pinLabel(i));
+        drawLabel(dl, ImVec2(at->x + 8, at->y + 2), selected ? highlightColor() : IM_COL32(255, 255, 255, 230),
+                  pinLabel(i));
     }
 }
 
@@ -184,7 +196,8 @@ void handleMouse(AppContext& ctx, const Rect& img, const std::vector<Gizmo>& giz
             const auto [fx, fy] = renderCoords(mouse);
             dragLightToPixel(scene, ctx.drag.light, fx, fy, ctx.view.renderWidth, ctx.view.renderHeight);
             st.revisions.lightingChanged();
-        } else if (ctx.drag.kind == ViewDrag::Kind::Orbit && (mouse.x != ctx.drag.last.x || mouse.y != ctx.drag.last.y)) {
+        } else if (ctx.drag.kind == ViewDrag::Kind::Orbit &&
+                   (mouse.x != ctx.drag.last.x || mouse.y != ctx.drag.last.y)) {
             orbitCamera(scene.camera, 0.4 * (mouse.x - ctx.drag.last.x), 0.4 * (mouse.y - ctx.drag.last.y));
             st.revisions.geometryChanged();
         }
@@ -206,7 +219,10 @@ void handleMouse(AppContext& ctx, const Rect& img, const std::vector<Gizmo>& giz
                                     : std::optional<ImVec2>(screenOfScenePixel(scene, img, pin.px, pin.py));
             if (!at) continue;
             const float d = (at->x - mouse.x) * (at->x - mouse.x) + (at->y - mouse.y) * (at->y - mouse.y);
-            if (d < bestD) { bestD = d; best = i; }
+            if (d < bestD) {
+                bestD = d;
+                best = i;
+            }
         }
         if (best >= 0) {
             st.pins.erase(st.pins.begin() + best);
@@ -222,8 +238,10 @@ void handleMouse(AppContext& ctx, const Rect& img, const std::vector<Gizmo>& giz
 
 void drawLegend(AppContext& ctx) {
     const auto& tr = ctx.tr;
-    const std::pair<VectorTag, const char*> items[] = {{VectorTag::N, "legend.n"}, {VectorTag::E, "legend.e"},
-                                                       {VectorTag::L, "legend.l"}, {VectorTag::R, "legend.r"},
+    const std::pair<VectorTag, const char*> items[] = {{VectorTag::N, "legend.n"},
+                                                       {VectorTag::E, "legend.e"},
+                                                       {VectorTag::L, "legend.l"},
+                                                       {VectorTag::R, "legend.r"},
                                                        {VectorTag::H, "legend.h"}};
     ImDrawList* dl = ImGui::GetWindowDrawList();
     for (const auto& [tag, key] : items) {
@@ -250,10 +268,13 @@ void drawView3D(AppContext& ctx, const Rect& area) {
     const Rect img = fitImage(imageArea, scene.width, scene.height);
     ctx.view = {img, int(img.size.x), int(img.size.y)};
 
-    ManagedImage& m = ctx.images.request("main", sceneRequest(ctx, ctx.view.renderWidth, ctx.view.renderHeight, Term::Total, true), 0);
+    ManagedImage& m = ctx.images.request(
+        "main", sceneRequest(ctx, ctx.view.renderWidth, ctx.view.renderHeight, Term::Total, true), 0);
     ImDrawList* dl = ImGui::GetWindowDrawList();
-    if (m.texture.valid()) dl->AddImage(m.texture.id(), img.min, img.max());
-    else dl->AddRectFilled(img.min, img.max(), IM_COL32(20, 20, 24, 255));
+    if (m.texture.valid())
+        dl->AddImage(m.texture.id(), img.min, img.max());
+    else
+        dl->AddRectFilled(img.min, img.max(), IM_COL32(20, 20, 24, 255));
 
     ImGui::SetCursorScreenPos(img.min);
     ImGui::InvisibleButton("##view3d", img.size, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
@@ -267,7 +288,8 @@ void drawView3D(AppContext& ctx, const Rect& area) {
     const Step* step = currentStep(ctx, steps);
     if (st.showArrows) {
         if (const Pin* pin = st.selected()) {
-            if (auto r = inspectPin(scene, *pin)) drawPointArrows(dl, ctx, *r, step, ctx.inspectingHover() ? 0.6f : 1.0f);
+            if (auto r = inspectPin(scene, *pin))
+                drawPointArrows(dl, ctx, *r, step, ctx.inspectingHover() ? 0.6f : 1.0f);
         }
         if (st.hover && ctx.followMouse) {
             if (auto r = inspectPin(scene, *st.hover)) drawPointArrows(dl, ctx, *r, nullptr, 1.0f);
@@ -278,12 +300,14 @@ void drawView3D(AppContext& ctx, const Rect& area) {
     drawGizmos(dl, ctx, gizmos);
     // What the image is right now: a preview while moving, refining when still.
     if (!m.image.refined() && m.image.width() > 0) {
-        const std::string note = format(ctx.tr("view3d.preview"), {std::to_string(m.image.previewScale()),
-                                                                   std::to_string(100 * m.image.refinedRows() / std::max(1, m.image.height()))});
+        const std::string note = format(ctx.tr("view3d.preview"),
+                                        {std::to_string(m.image.previewScale()),
+                                         std::to_string(100 * m.image.refinedRows() / std::max(1, m.image.height()))});
         drawLabel(dl, ImVec2(img.min.x + 6, img.max().y - 22), IM_COL32(255, 230, 150, 255), note);
     }
     if (st.falseColour)
-        drawLabel(dl, ImVec2(img.min.x + 6, img.min.y + 6), IM_COL32(255, 150, 150, 255), ctx.tr("view3d.false_colour_legend"), img.size.x - 12);
+        drawLabel(dl, ImVec2(img.min.x + 6, img.min.y + 6), IM_COL32(255, 150, 150, 255),
+                  ctx.tr("view3d.false_colour_legend"), img.size.x - 12);
     dl->PopClipRect();
 
     if (!presentation) {

@@ -35,8 +35,10 @@ glm::dvec2 pointToPlane(const PlaneFrame& f, const Point3& p) { return toPlane(f
 std::vector<std::vector<glm::dvec2>> clipToDisc(const std::vector<glm::dvec2>& points, double extent) {
     std::vector<std::vector<glm::dvec2>> runs(1);
     for (const auto& p : points) {
-        if (glm::dot(p, p) <= extent * extent) runs.back().push_back(p);
-        else if (!runs.back().empty()) runs.emplace_back();
+        if (glm::dot(p, p) <= extent * extent)
+            runs.back().push_back(p);
+        else if (!runs.back().empty())
+            runs.emplace_back();
     }
     runs.erase(std::remove_if(runs.begin(), runs.end(), [](const auto& r) { return r.size() < 2; }), runs.end());
     return runs;
@@ -68,7 +70,8 @@ std::vector<glm::dvec2> planeCut(const Plane& p, const PlaneFrame& f, double ext
         const Point3 q = onPlane + dir * (extent * i / 64.0);
         const Vec3 local = q - p.point;
         // The square's axes as core's intersection uses them (geometry.cpp).
-        if (p.halfSize > 0 && (std::abs(glm::dot(local, a)) > p.halfSize || std::abs(glm::dot(local, bb)) > p.halfSize)) continue;
+        if (p.halfSize > 0 && (std::abs(glm::dot(local, a)) > p.halfSize || std::abs(glm::dot(local, bb)) > p.halfSize))
+            continue;
         pts.push_back(pointToPlane(f, q));
     }
     return pts;
@@ -78,7 +81,9 @@ std::vector<glm::dvec2> boxCut(const Box& box, const PlaneFrame& f) {
     // Where the plane crosses the box's 12 edges, sorted by angle around their centroid.
     const Vec3 h = box.size * 0.5;
     std::vector<glm::dvec2> pts;
-    auto corner = [&](int i) { return box.center + Vec3((i & 1) ? h.x : -h.x, (i & 2) ? h.y : -h.y, (i & 4) ? h.z : -h.z); };
+    auto corner = [&](int i) {
+        return box.center + Vec3((i & 1) ? h.x : -h.x, (i & 2) ? h.y : -h.y, (i & 4) ? h.z : -h.z);
+    };
     for (int i = 0; i < 8; ++i)
         for (int bit : {1, 2, 4}) {
             if (i & bit) continue;
@@ -108,9 +113,12 @@ std::vector<glm::dvec2> boxCut(const Box& box, const PlaneFrame& f) {
 
 std::vector<std::vector<glm::dvec2>> surfaceCurve(const Shape& shape, const PlaneFrame& f, double extent) {
     std::vector<glm::dvec2> pts;
-    if (auto* s = std::get_if<Sphere>(&shape)) pts = sphereCut(*s, f);
-    else if (auto* p = std::get_if<Plane>(&shape)) pts = planeCut(*p, f, extent);
-    else if (auto* b = std::get_if<Box>(&shape)) pts = boxCut(*b, f);
+    if (auto* s = std::get_if<Sphere>(&shape))
+        pts = sphereCut(*s, f);
+    else if (auto* p = std::get_if<Plane>(&shape))
+        pts = planeCut(*p, f, extent);
+    else if (auto* b = std::get_if<Box>(&shape))
+        pts = boxCut(*b, f);
     return clipToDisc(pts, extent);
 }
 

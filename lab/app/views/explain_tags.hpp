@@ -27,6 +27,6 @@ enum class TermTag {
     Sum,            ///< I before the display step
     Display,        ///< the display step
 };
-std::string_view termName(TermTag);      ///< stable ids for the dump: "ambient", "n_dot_l", ...
+std::string_view termName(TermTag);  ///< stable ids for the dump: "ambient", "n_dot_l", ...
 
 }  // namespace lightlab::lab

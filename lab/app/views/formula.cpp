@@ -23,7 +23,9 @@ std::string Formula::text() const {
 
 FormulaLine symbolicFormula(LightingModel model) {
     FormulaLine line;
-    auto add = [&](std::string text, TermTag term = TermTag::None) { line.segments.push_back({std::move(text), term, -1}); };
+    auto add = [&](std::string text, TermTag term = TermTag::None) {
+        line.segments.push_back({std::move(text), term, -1});
+    };
     add("I = ");
     add("r_d∘I_a", TermTag::Ambient);
     add(" + Σ_j ");
@@ -55,20 +57,24 @@ Formula buildFormula(const Scene& scene, const Material& material, const ShadeRe
 
     FormulaLine ambient;
     ambient.segments = {{"r_d∘I_a = ", TermTag::Ambient, -1},
-                        {rgbText(material.diffuse) + "∘" + rgbText(scene.ambient) + " = " + rgbText(result.ambient), TermTag::Ambient, -1}};
+                        {rgbText(material.diffuse) + "∘" + rgbText(scene.ambient) + " = " + rgbText(result.ambient),
+                         TermTag::Ambient, -1}};
     f.lines.push_back(ambient);
 
     for (const auto& t : result.lights) {
         const int j = t.lightIndex;
         const Light& light = scene.lights[std::size_t(j)];
         FormulaLine line;
-        auto add = [&](std::string text, TermTag term = TermTag::None) { line.segments.push_back({std::move(text), term, j}); };
+        auto add = [&](std::string text, TermTag term = TermTag::None) {
+            line.segments.push_back({std::move(text), term, j});
+        };
         add("j=" + std::to_string(j + 1) + " '" + light.name + "': ");
         const SkipReason skip = t.skippedDiffuse;
         if (skip == SkipReason::LightDisabled || skip == SkipReason::OutsideSpotCone ||
             skip == SkipReason::OutsideGoniometricTable || skip == SkipReason::LightAtSurfacePoint ||
             skip == SkipReason::AreaLightFacingAway) {
-            add("0  (" + skipText(skip, tr) + ")", skip == SkipReason::OutsideSpotCone ? TermTag::Spot : TermTag::Intensity);
+            add("0  (" + skipText(skip, tr) + ")",
+                skip == SkipReason::OutsideSpotCone ? TermTag::Spot : TermTag::Intensity);
             f.lines.push_back(line);
             continue;
         }
@@ -91,9 +97,11 @@ Formula buildFormula(const Scene& scene, const Material& material, const ShadeRe
             f.lines.push_back(line);
             continue;
         }
-        std::visit([&](const auto& l) {
-            if constexpr (requires { l.intensity; }) add(rgbText(l.intensity), TermTag::Intensity);
-        }, light.source);
+        std::visit(
+            [&](const auto& l) {
+                if constexpr (requires { l.intensity; }) add(rgbText(l.intensity), TermTag::Intensity);
+            },
+            light.source);
         add("·");
         add(num(t.attenuation), TermTag::Attenuation);
         add("·");
@@ -120,13 +128,16 @@ Formula buildFormula(const Scene& scene, const Material& material, const ShadeRe
 
     // The total, in pieces so that a narrow panel can wrap it.
     FormulaLine total;
-    total.segments = {{"I = ", TermTag::Sum, -1},
-                      {rgbText(result.ambient), TermTag::Sum, -1},
-                      {" + " + rgbText(result.diffuseSum), TermTag::Sum, -1},
-                      {" + " + rgbText(result.specularSum), TermTag::Sum, -1},
-                      {" = " + rgbText(result.total), TermTag::Sum, -1},
-                      {"  →  " + std::string(tr(result.displayMode == DisplayMode::Clamp ? "formula.clamp" : "formula.preserve_hue")) +
-                           ": " + rgbText(result.displayed), TermTag::Display, -1}};
+    total.segments = {
+        {"I = ", TermTag::Sum, -1},
+        {rgbText(result.ambient), TermTag::Sum, -1},
+        {" + " + rgbText(result.diffuseSum), TermTag::Sum, -1},
+        {" + " + rgbText(result.specularSum), TermTag::Sum, -1},
+        {" = " + rgbText(result.total), TermTag::Sum, -1},
+        {"  →  " +
+             std::string(tr(result.displayMode == DisplayMode::Clamp ? "formula.clamp" : "formula.preserve_hue")) +
+             ": " + rgbText(result.displayed),
+         TermTag::Display, -1}};
     f.lines.push_back(total);
     return f;
 }

@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "app/views/explain_tags.hpp"
 #include "app/i18n/i18n.hpp"
+#include "app/views/explain_tags.hpp"
+#include "app/views/steps.hpp"
 #include "lightlab/scene.hpp"
 #include "lightlab/shade_result.hpp"
-#include "app/views/steps.hpp"
 
 namespace lightlab::lab {
 

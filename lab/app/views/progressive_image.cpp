@@ -79,8 +79,10 @@ void ProgressiveImage::store(const RenderedImage& image, const HitBuffer& hits, 
         for (int x = 0; x < image.width; ++x) {
             linear_[dst + std::size_t(x)] = image.linear[src + std::size_t(x)];
             std::uint8_t* out = &rgba_[4 * (dst + std::size_t(x))];
-            if (falseColour) falseColourPixel(image.linear[src + std::size_t(x)], hits.pixels[src + std::size_t(x)].hit(), out);
-            else std::copy_n(&image.rgba8[4 * (src + std::size_t(x))], 4, out);
+            if (falseColour)
+                falseColourPixel(image.linear[src + std::size_t(x)], hits.pixels[src + std::size_t(x)].hit(), out);
+            else
+                std::copy_n(&image.rgba8[4 * (src + std::size_t(x))], 4, out);
         }
     }
 }
@@ -97,8 +99,8 @@ void ProgressiveImage::renderPreview(const RenderRequest& req, int scale) {
         hits.pixels.resize(std::size_t(pw) * std::size_t(ph));
         for (int y = 0; y < ph; ++y)
             for (int x = 0; x < pw; ++x)
-                hits.pixels[std::size_t(y) * std::size_t(pw) + std::size_t(x)] =
-                    fullHits_.at(std::min(req.width - 1, x * scale + scale / 2), std::min(req.height - 1, y * scale + scale / 2));
+                hits.pixels[std::size_t(y) * std::size_t(pw) + std::size_t(x)] = fullHits_.at(
+                    std::min(req.width - 1, x * scale + scale / 2), std::min(req.height - 1, y * scale + scale / 2));
     } else {
         hits = traceHitBuffer(*req.scene, pw, ph);
         learn(traceNsPerPixel_, millisecondsSince(start) * 1e6 / (double(pw) * ph));
@@ -111,8 +113,10 @@ void ProgressiveImage::renderPreview(const RenderRequest& req, int scale) {
     previewHeight_ = ph;
     previewRgba_.resize(std::size_t(pw) * std::size_t(ph) * 4);
     for (std::size_t i = 0; i < hits.pixels.size(); ++i) {
-        if (req.falseColour) falseColourPixel(image.linear[i], hits.pixels[i].hit(), &previewRgba_[4 * i]);
-        else std::copy_n(&image.rgba8[4 * i], 4, &previewRgba_[4 * i]);
+        if (req.falseColour)
+            falseColourPixel(image.linear[i], hits.pixels[i].hit(), &previewRgba_[4 * i]);
+        else
+            std::copy_n(&image.rgba8[4 * i], 4, &previewRgba_[4 * i]);
     }
     previewing_ = true;
     previewScale_ = scale;
@@ -133,8 +137,10 @@ void ProgressiveImage::upscalePreview() {
 
 void ProgressiveImage::refineRows(const RenderRequest& req, int rows) {
     if (previewing_) {
-        if (nextRow_ == 0 && rows >= req.height) previewing_ = false;  // every row is new: nothing to keep
-        else upscalePreview();
+        if (nextRow_ == 0 && rows >= req.height)
+            previewing_ = false;  // every row is new: nothing to keep
+        else
+            upscalePreview();
     }
     const Keys keys = keysOf(req);
     if (!fullHitsValidFor(keys)) {

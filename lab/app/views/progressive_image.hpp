@@ -23,11 +23,11 @@ ShadingImpl preferredShadingImpl();
 
 struct RenderRequest {
     const Scene* scene = nullptr;
-    int width = 0, height = 0;        ///< full resolution
+    int width = 0, height = 0;  ///< full resolution
     Term term = Term::Total;
-    std::uint64_t geometryKey = 0;    ///< changes when camera or objects change (re-trace)
-    std::uint64_t lightingKey = 0;    ///< changes when anything that affects shading changes
-    bool falseColour = false;         ///< mark channels above 1 instead of showing the display step
+    std::uint64_t geometryKey = 0;  ///< changes when camera or objects change (re-trace)
+    std::uint64_t lightingKey = 0;  ///< changes when anything that affects shading changes
+    bool falseColour = false;       ///< mark channels above 1 instead of showing the display step
     /// Who shades: nothing = preferredShadingImpl(); ShadingImpl::Student in student mode (docs/exercises.md).
     std::optional<ShadingImpl> impl;
 };
@@ -81,15 +81,15 @@ private:
     int width_ = 0, height_ = 0;
     std::vector<std::uint8_t> rgba_;
     std::vector<Color> linear_;
-    Keys shown_{};                 // what the pixels show (maybe as a preview)
+    Keys shown_{};  // what the pixels show (maybe as a preview)
     bool refined_ = false;
     bool hasContent_ = false;
     int previewScale_ = 1;
-    bool previewing_ = false;      // the shown pixels are previewRgba_
+    bool previewing_ = false;  // the shown pixels are previewRgba_
     int previewWidth_ = 0, previewHeight_ = 0;
     std::vector<std::uint8_t> previewRgba_;
-    int nextRow_ = 0;              // refinement progress of shown_
-    HitBuffer fullHits_;           // full-resolution hits of hitsKeys_, rows [0, tracedRows_)
+    int nextRow_ = 0;     // refinement progress of shown_
+    HitBuffer fullHits_;  // full-resolution hits of hitsKeys_, rows [0, tracedRows_)
     Keys hitsKeys_{};
     int tracedRows_ = 0;
     ShadingImpl impl_ = ShadingImpl::Explained;

@@ -8,20 +8,20 @@
 #include <string>
 #include <vector>
 
-#include "app/views/explain_tags.hpp"
 #include "app/i18n/i18n.hpp"
 #include "app/state/lab_state.hpp"
+#include "app/views/explain_tags.hpp"
 #include "lightlab/shade_result.hpp"
 
 namespace lightlab::lab {
 
 struct Step {
-    std::string id;               ///< "hit", "eye", "ambient", "light", "attenuation", "spot", "n_dot_l",
-                                  ///< "diffuse", "reflect", "half", "specular_power", "specular", "sum", "display"
-    int light = -1;               ///< the light the step is about (index into Scene::lights), -1: none
+    std::string id;  ///< "hit", "eye", "ambient", "light", "attenuation", "spot", "n_dot_l",
+                     ///< "diffuse", "reflect", "half", "specular_power", "specular", "sum", "display"
+    int light = -1;  ///< the light the step is about (index into Scene::lights), -1: none
     VectorTag vector = VectorTag::None;
-    std::vector<TermTag> terms;   ///< formula terms to highlight
-    std::string sentence;         ///< one sentence, in the translator's language
+    std::vector<TermTag> terms;  ///< formula terms to highlight
+    std::string sentence;        ///< one sentence, in the translator's language
 };
 
 /// The steps for a pin. `result` is nullptr for a background pixel (one step then).

@@ -54,7 +54,8 @@ Point3 gizmoAnchor(const Camera& camera, const Light& light) {
     return lightPositionOrDirection(light);
 }
 
-Point3 pointUnderPixelAtDepthOf(const Camera& camera, double px, double py, int width, int height, const Point3& reference) {
+Point3 pointUnderPixelAtDepthOf(const Camera& camera, double px, double py, int width, int height,
+                                const Point3& reference) {
     const Ray ray = camera.rayThroughPixel(px, py, width, height);
     const Vec3 forward = camera.forward();
     const double depth = glm::dot(reference - ray.origin, forward);

@@ -48,9 +48,12 @@ bool readInputs(const char* path, Inputs& inputs, std::string& error) {
         const auto fields = proto::splitFields(line);
         if (fields.empty()) continue;
         if (fields[0] == proto::kInputsMagic) continue;
-        if (fields[0] == "exercise" && fields.size() == 2) inputs.exercise = fields[1];
-        else if (fields[0] == "nonce" && fields.size() == 2) inputs.nonce = fields[1];
-        else if (fields[0] == "cases" && fields.size() == 2) expected = std::stoul(fields[1]);
+        if (fields[0] == "exercise" && fields.size() == 2)
+            inputs.exercise = fields[1];
+        else if (fields[0] == "nonce" && fields.size() == 2)
+            inputs.nonce = fields[1];
+        else if (fields[0] == "cases" && fields.size() == 2)
+            expected = std::stoul(fields[1]);
         else if (fields[0] == "c" && fields.size() >= 3) {
             InputCase c;
             c.id = std::stol(fields[1]);

@@ -38,17 +38,19 @@ void expectEqual(const std::string& what, const std::string& got, const std::str
 const std::string R = "\xEF\xBF\xBD";  // U+FFFD
 
 /// The hostile text a submission may print: every kind of ill-formed or XML-illegal sequence.
-const std::string kHostile = std::string("surrogate \xED\xA0\x80 low \xED\xBF\xBF, U+FFFF \xEF\xBF\xBF, U+FFFE \xEF\xBF\xBE, ") +
-                             "overlong \xC0\xAF \xE0\x80\xAF \xF0\x80\x80\xAF, F5 \xF5\x80\x80\x80, FF \xFF, " +
-                             "above U+10FFFF \xF4\x90\x80\x80, stray \x80, cut \xE2\x82, NUL " + std::string(1, '\0') +
-                             " BEL \x07 ESC \x1B[31m, DEL \x7F, markup </failure>]]><!-- & \"' " +
-                             "and fine: \xC3\xA9 \xE2\x82\xAC \xF0\x9D\x84\x9E \xEF\xBF\xBD\n";
+const std::string kHostile =
+    std::string("surrogate \xED\xA0\x80 low \xED\xBF\xBF, U+FFFF \xEF\xBF\xBF, U+FFFE \xEF\xBF\xBE, ") +
+    "overlong \xC0\xAF \xE0\x80\xAF \xF0\x80\x80\xAF, F5 \xF5\x80\x80\x80, FF \xFF, " +
+    "above U+10FFFF \xF4\x90\x80\x80, stray \x80, cut \xE2\x82, NUL " + std::string(1, '\0') +
+    " BEL \x07 ESC \x1B[31m, DEL \x7F, markup </failure>]]><!-- & \"' " +
+    "and fine: \xC3\xA9 \xE2\x82\xAC \xF0\x9D\x84\x9E \xEF\xBF\xBD\n";
 
 void utf8Table() {
     // Well-formed text stays byte for byte (the edges of each row of Unicode's table).
-    for (const std::string& ok : {std::string("plain"), std::string("\xC2\x80"), std::string("\xDF\xBF"), std::string("\xE0\xA0\x80"),
-                                  std::string("\xED\x9F\xBF"), std::string("\xEE\x80\x80"), std::string("\xEF\xBF\xBF"),
-                                  std::string("\xF0\x90\x80\x80"), std::string("\xF4\x8F\xBF\xBF")})
+    for (const std::string& ok :
+         {std::string("plain"), std::string("\xC2\x80"), std::string("\xDF\xBF"), std::string("\xE0\xA0\x80"),
+          std::string("\xED\x9F\xBF"), std::string("\xEE\x80\x80"), std::string("\xEF\xBF\xBF"),
+          std::string("\xF0\x90\x80\x80"), std::string("\xF4\x8F\xBF\xBF")})
         expectEqual("validUtf8 keeps " + hex(ok), validUtf8(ok), ok);
     // Ill-formed: one U+FFFD per maximal ill-formed subpart.
     expectEqual("surrogate ED A0 80", validUtf8("a\xED\xA0\x80z"), "a" + R + R + R + "z");
@@ -88,16 +90,28 @@ GradeReport hostileReport() {
     wrong.info = info;
     wrong.source = "ex01_lambert.cpp";
     wrong.buildSeconds = 1.25e-07;
-    CheckResult edge{CheckKind::EdgeCases, "edge cases", 0, 1, false, true, "1 of 9 cases wrong: " + kHostile, kHostile, 9, 1, 3.1e-06};
+    CheckResult edge{CheckKind::EdgeCases,
+                     "edge cases",
+                     0,
+                     1,
+                     false,
+                     true,
+                     "1 of 9 cases wrong: " + kHostile,
+                     kHostile,
+                     9,
+                     1,
+                     3.1e-06};
     CheckResult random{CheckKind::RandomInputs, "random inputs", 1, 1, true, true, "all right", "", 100, 0, 1e-3};
-    CheckResult hidden{CheckKind::Hidden, "hidden checks", 0, 1, false, false, "not in this copy " + kHostile, "", 0, 0, 0};
+    CheckResult hidden{
+        CheckKind::Hidden, "hidden checks", 0, 1, false, false, "not in this copy " + kHostile, "", 0, 0, 0};
     wrong.checks = {edge, random, hidden};
     wrong.compilerWarnings = kHostile;
     ExerciseResult crashed;
     crashed.info = {"ex02", "ex02_ambient_diffuse.cpp", "ambientDiffuse", "Ambient and diffuse", {1, 1, 0}};
     crashed.problem = "does not compile \x1B[1m\xED\xA0\x80";
     crashed.problemDetails = kHostile;
-    crashed.checks = {CheckResult{CheckKind::EdgeCases, "edge cases", 0, 1, false, true, "crashed (SIGSEGV)", kHostile, 1, 0, 5e-9}};
+    crashed.checks = {
+        CheckResult{CheckKind::EdgeCases, "edge cases", 0, 1, false, true, "crashed (SIGSEGV)", kHostile, 1, 0, 5e-9}};
     report.exercises = {wrong, crashed};
     return report;
 }

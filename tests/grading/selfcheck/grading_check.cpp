@@ -65,24 +65,31 @@ int checkFiles(const std::string& jsonPath, const std::string& junitPath, double
             if (!t.contains(key)) return failWith(std::string(jsonPath) + ": a test without \"" + key + "\"", nullptr);
         sum += t["score"].get<double>();
         const std::string visibility = t["visibility"];
-        if (visibility != "visible" && visibility != "after_due_date") return failWith("unexpected visibility " + visibility, nullptr);
+        if (visibility != "visible" && visibility != "after_due_date")
+            return failWith("unexpected visibility " + visibility, nullptr);
         if (visibility == "after_due_date") hidden = true;
     }
     if (!hidden) return failWith(jsonPath + ": no test is marked after_due_date (the hidden checks)", nullptr);
-    if (results.contains("score")) return failWith(jsonPath + ": a top-level score would reveal the hidden checks", nullptr);
+    if (results.contains("score"))
+        return failWith(jsonPath + ": a top-level score would reveal the hidden checks", nullptr);
     if (expectTotal >= 0 && std::abs(sum - expectTotal) > 1e-9)
-        return failWith(jsonPath + ": the tests' scores sum to " + std::to_string(sum) + ", expected " + std::to_string(expectTotal), nullptr);
+        return failWith(jsonPath + ": the tests' scores sum to " + std::to_string(sum) + ", expected " +
+                            std::to_string(expectTotal),
+                        nullptr);
     std::ifstream x(junitPath);
     if (!x) return failWith("no JUnit file " + junitPath, nullptr);
     std::stringstream text;
     text << x.rdbuf();
     const std::string xml = text.str();
-    if (xml.rfind("<?xml", 0) != 0 || xml.find("<testsuites") == std::string::npos || xml.find("</testsuites>") == std::string::npos)
+    if (xml.rfind("<?xml", 0) != 0 || xml.find("<testsuites") == std::string::npos ||
+        xml.find("</testsuites>") == std::string::npos)
         return failWith(junitPath + " is not a JUnit document", nullptr);
     std::size_t count = 0;
     for (std::size_t at = xml.find("<testcase "); at != std::string::npos; at = xml.find("<testcase ", at + 1)) ++count;
-    if (count != results["tests"].size()) return failWith(junitPath + ": " + std::to_string(count) + " test cases, results.json has " +
-                                                          std::to_string(results["tests"].size()), nullptr);
+    if (count != results["tests"].size())
+        return failWith(junitPath + ": " + std::to_string(count) + " test cases, results.json has " +
+                            std::to_string(results["tests"].size()),
+                        nullptr);
     std::cout << "results.json and JUnit XML are well-formed; score " << sum << "\n";
     return 0;
 }
@@ -97,12 +104,14 @@ std::string visibleText(const nlohmann::json& results) {
 
 /// --secret FILE: no line of FILE (trimmed, 20 characters or more) may appear in the visible text;
 /// --expect-visible TEXT: each must appear there (so that the check above reads the right text).
-int checkVisible(const std::string& jsonPath, const std::vector<std::string>& secrets, const std::vector<std::string>& expected) {
+int checkVisible(const std::string& jsonPath, const std::vector<std::string>& secrets,
+                 const std::vector<std::string>& expected) {
     std::ifstream in(jsonPath);
     if (!in) return failWith("no results file " + jsonPath, nullptr);
     const std::string visible = visibleText(nlohmann::json::parse(in));
     for (const std::string& text : expected)
-        if (visible.find(text) == std::string::npos) return failWith(jsonPath + ": the visible output does not say \"" + text + "\"", nullptr);
+        if (visible.find(text) == std::string::npos)
+            return failWith(jsonPath + ": the visible output does not say \"" + text + "\"", nullptr);
     for (const std::string& secret : secrets) {
         std::ifstream file(secret);
         if (!file) return failWith("cannot read " + secret, nullptr);
@@ -149,7 +158,8 @@ int compareDocs(const Manifest& manifest, const std::string& stubs, const std::s
         t2 << s2.rdbuf();
         if (t1.str().find("throw NotImplemented(\"" + e.id + "\"") == std::string::npos)
             return failWith(stub + " does not throw NotImplemented(\"" + e.id + "\", ...)", nullptr);
-        if (t2.str().find("NotImplemented") != std::string::npos) return failWith(solution + " still throws NotImplemented", nullptr);
+        if (t2.str().find("NotImplemented") != std::string::npos)
+            return failWith(solution + " still throws NotImplemented", nullptr);
     }
     std::cout << manifest.exercises.size() << " stubs and solutions share their doc comments\n";
     return 0;
@@ -165,7 +175,8 @@ int checkClassroom(const Manifest& manifest, const std::string& path) {
     while (std::getline(in, line)) {
         ++lineNumber;
         // A step's failure must show: `|| true` would hide a grader that did not build (exit 3).
-        if (line.find("run:") != std::string::npos && (line.find("|| true") != std::string::npos || line.find("|| :") != std::string::npos))
+        if (line.find("run:") != std::string::npos &&
+            (line.find("|| true") != std::string::npos || line.find("|| :") != std::string::npos))
             return failWith(path + ": line " + std::to_string(lineNumber) + " hides a failed step: " + line, nullptr);
         const std::size_t only = line.find("--only ");
         if (only != std::string::npos) current = line.substr(only + 7, 4);
@@ -176,10 +187,12 @@ int checkClassroom(const Manifest& manifest, const std::string& path) {
         const double visible = e.points.edge + e.points.random;
         if (!points.count(e.id)) return failWith(path + " has no step for " + e.id, nullptr);
         if (points[e.id] != visible)
-            return failWith(path + ": " + e.id + " max-score " + std::to_string(points[e.id]) + ", the manifest's visible points are " +
-                                std::to_string(visible), nullptr);
+            return failWith(path + ": " + e.id + " max-score " + std::to_string(points[e.id]) +
+                                ", the manifest's visible points are " + std::to_string(visible),
+                            nullptr);
     }
-    if (points.size() != manifest.exercises.size()) return failWith(path + " has steps for exercises not in the manifest", nullptr);
+    if (points.size() != manifest.exercises.size())
+        return failWith(path + " has steps for exercises not in the manifest", nullptr);
     std::cout << path << " matches the manifest\n";
     return 0;
 }
@@ -201,26 +214,38 @@ int main(int argc, char** argv) {
             }
             return args[++i];
         };
-        if (a == "--config") config = value();
-        else if (a == "--cache") options.cacheDir = value();
-        else if (a == "--replace") options.replacements.push_back(value());
-        else if (a == "--time-limit") options.timeLimitSeconds = std::atof(value().c_str());
-        else if (a == "--expect-total") expectTotal = std::atof(value().c_str());
-        else if (a == "--expect-full" || a == "--expect-all-zero") expect = a;
+        if (a == "--config")
+            config = value();
+        else if (a == "--cache")
+            options.cacheDir = value();
+        else if (a == "--replace")
+            options.replacements.push_back(value());
+        else if (a == "--time-limit")
+            options.timeLimitSeconds = std::atof(value().c_str());
+        else if (a == "--expect-total")
+            expectTotal = std::atof(value().c_str());
+        else if (a == "--expect-full" || a == "--expect-all-zero")
+            expect = a;
         else if (a == "--expect-loses" || a == "--expect-zero") {
             expect = a;
             expectId = value();
-        } else if (a == "--expect-message") message = lower(value());
-        else if (a == "--check-json") jsonPath = value();
-        else if (a == "--check-junit") junitPath = value();
-        else if (a == "--check-classroom") classroom = value();
-        else if (a == "--secret") secrets.push_back(value());
-        else if (a == "--expect-visible") expectVisible.push_back(value());
+        } else if (a == "--expect-message")
+            message = lower(value());
+        else if (a == "--check-json")
+            jsonPath = value();
+        else if (a == "--check-junit")
+            junitPath = value();
+        else if (a == "--check-classroom")
+            classroom = value();
+        else if (a == "--secret")
+            secrets.push_back(value());
+        else if (a == "--expect-visible")
+            expectVisible.push_back(value());
         else if (a == "--compare-docs") {
             docsStubs = value();
             docsSolutions = value();
-        }
-        else if (!a.empty() && a[0] != '-') options.studentDir = a;
+        } else if (!a.empty() && a[0] != '-')
+            options.studentDir = a;
         else {
             std::cerr << "unknown option " << a << "\n";
             return 2;
@@ -241,7 +266,8 @@ int main(int argc, char** argv) {
     std::cout << ": " << report.score() << " / " << report.maxScore() << " in " << report.seconds << " s\n";
 
     if (expectTotal >= 0 && std::abs(report.score() - expectTotal) > 1e-9)
-        return failWith("total " + std::to_string(report.score()) + ", expected " + std::to_string(expectTotal), &report);
+        return failWith("total " + std::to_string(report.score()) + ", expected " + std::to_string(expectTotal),
+                        &report);
     for (const ExerciseResult& e : report.exercises) {
         const bool target = e.info.id == expectId;
         if (expect == "--expect-full" && !full(e)) return failWith(e.info.id + " did not get all its points", &report);
@@ -253,8 +279,10 @@ int main(int argc, char** argv) {
         if ((expect == "--expect-loses" || expect == "--expect-zero") && !target && !full(e))
             return failWith(e.info.id + " lost points, but only " + expectId + " should", &report);
         if (target) {
-            if (expect == "--expect-loses" && full(e)) return failWith(expectId + " got all its points but should lose some", &report);
-            if (expect == "--expect-zero" && e.score() != 0) return failWith(expectId + " scored " + std::to_string(e.score()) + ", expected 0", &report);
+            if (expect == "--expect-loses" && full(e))
+                return failWith(expectId + " got all its points but should lose some", &report);
+            if (expect == "--expect-zero" && e.score() != 0)
+                return failWith(expectId + " scored " + std::to_string(e.score()) + ", expected 0", &report);
             if (!message.empty() && lower(allText(e)).find(message) == std::string::npos)
                 return failWith(expectId + "'s messages do not contain \"" + message + "\":\n" + allText(e), &report);
         }

@@ -107,7 +107,8 @@ int main() {
         std::printf("%s: %s\n", ok ? "ok  " : "FAIL", what);
         failures += ok ? 0 : 1;
     };
-    check(methodCloses(CloseMethod::CloseRange, true, false), "the seccomp filter makes close_range fail (as before Linux 5.9)");
+    check(methodCloses(CloseMethod::CloseRange, true, false),
+          "the seccomp filter makes close_range fail (as before Linux 5.9)");
     check(methodCloses(CloseMethod::ProcFs, false, true), "/proc/self/fd closes every descriptor");
     check(methodCloses(CloseMethod::UpToLimit, false, true), "closing up to RLIMIT_NOFILE closes every descriptor");
     check(methodCloses(CloseMethod::Best, true, true), "without close_range the fall-back closes every descriptor");

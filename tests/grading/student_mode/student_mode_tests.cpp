@@ -57,8 +57,9 @@ TEST_CASE("student mode agrees with core value by value at every pixel", "[stude
                 INFO(p.name << " pixel " << x << "," << y);
                 if (c->firstDifference >= 0) {
                     const student::ComparedValue& v = c->values[std::size_t(c->firstDifference)];
-                    INFO(v.label << ": student (" << v.student[0] << ", " << v.student[1] << ", " << v.student[2] << "), core ("
-                                 << v.reference[0] << ", " << v.reference[1] << ", " << v.reference[2] << ") " << v.note);
+                    INFO(v.label << ": student (" << v.student[0] << ", " << v.student[1] << ", " << v.student[2]
+                                 << "), core (" << v.reference[0] << ", " << v.reference[1] << ", " << v.reference[2]
+                                 << ") " << v.note);
                     CHECK(c->firstDifference == -1);
                 }
                 CHECK(c->issues.lines.empty());
@@ -80,7 +81,7 @@ TEST_CASE("the difference image of student mode", "[student]") {
         CHECK(map.width == p.hits.width);
         CHECK(map.rgba8.size() == p.hits.pixels.size() * 4);
         CHECK(map.nonFinitePixels == 0);
-        if (kSet == "stubs") CHECK(map.maxDifference < 1e-12);  // core's values, summed in another order
+        if (kSet == "stubs") CHECK(map.maxDifference < 1e-12);     // core's values, summed in another order
         if (kSet == "solutions") CHECK(map.maxDifference < 1e-3);  // float against double
     }
 }

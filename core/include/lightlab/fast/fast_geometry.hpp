@@ -15,8 +15,7 @@
 namespace lightlab::fast {
 
 /// std::allocator with 64-byte alignment: a SIMD load of a span's data never straddles a cache line.
-template <class T>
-struct CacheLineAllocator {
+template <class T> struct CacheLineAllocator {
     using value_type = T;
     static constexpr std::align_val_t kAlignment{64};
     CacheLineAllocator() = default;
@@ -35,12 +34,12 @@ struct PixelRun {
 
 /// The covered pixels of one object inside one tile.
 struct Span {
-    int object = 0;                ///< index into Scene::objects
-    std::uint32_t begin = 0;       ///< first entry in the SoA arrays (a multiple of kMaxLanes)
-    std::uint32_t count = 0;       ///< covered pixels
-    std::uint32_t paddedCount = 0; ///< count rounded up to a multiple of kMaxLanes (padding repeats the last pixel)
+    int object = 0;                 ///< index into Scene::objects
+    std::uint32_t begin = 0;        ///< first entry in the SoA arrays (a multiple of kMaxLanes)
+    std::uint32_t count = 0;        ///< covered pixels
+    std::uint32_t paddedCount = 0;  ///< count rounded up to a multiple of kMaxLanes (padding repeats the last pixel)
     std::uint32_t firstRun = 0, runCount = 0;
-    Point3 origin{0, 0, 0};        ///< positions are stored relative to it (float keeps the digits that matter)
+    Point3 origin{0, 0, 0};  ///< positions are stored relative to it (float keeps the digits that matter)
     Point3 boundsMin{0, 0, 0}, boundsMax{0, 0, 0};  ///< of the hit positions (double, absolute)
     Vec3 normalMin{0, 0, 0}, normalMax{0, 0, 0};    ///< component-wise bounds of the unit normals
     /// Its runs are whole rows of the tile, one image row below the other (a tile inside an object),

@@ -23,8 +23,8 @@ namespace lightlab::fast {
 
 /// What the last frame did (for the benchmark and the lab's status line).
 struct FrameReport {
-    double planSeconds = 0;      ///< making the shading plan
-    double shadeSeconds = 0;     ///< everything after the plan: culling, SIMD shading, display step, output
+    double planSeconds = 0;   ///< making the shading plan
+    double shadeSeconds = 0;  ///< everything after the plan: culling, SIMD shading, display step, output
     std::size_t spans = 0;
     std::size_t lightSpansShaded = 0;   ///< (span, light) pairs shaded by SIMD code
     std::size_t lightSpansCulled = 0;   ///< (span, light) pairs skipped by tile culling

@@ -24,16 +24,16 @@ struct PowerPlan {
 struct LightPlan {
     int lightIndex = 0;
     LightPath path = LightPath::Skipped;
-    PowerPlan spotPower;            ///< Spot only
-    bool attenuated = false;        ///< attenuation other than [1, 0, 0]
-    Vec3 constantH{0, 0, 1};        ///< DirectionalConstH: h = (l + e) / |l + e|
+    PowerPlan spotPower;      ///< Spot only
+    bool attenuated = false;  ///< attenuation other than [1, 0, 0]
+    Vec3 constantH{0, 0, 1};  ///< DirectionalConstH: h = (l + e) / |l + e|
 };
 
 /// What one object (material) needs.
 struct MaterialPlan {
-    bool specular = false;          ///< false when r_s = 0, the model is Lambert, or the term shown has none
-    PowerPlan specularPower;        ///< for Blinn-Phong: of (n·h)² with exponent q/2 (see shading_plan.cpp)
-    bool scalarOnly = false;        ///< an exponent too large for float (> kMaxFloatExponent): core's scalar code
+    bool specular = false;    ///< false when r_s = 0, the model is Lambert, or the term shown has none
+    PowerPlan specularPower;  ///< for Blinn-Phong: of (n·h)² with exponent q/2 (see shading_plan.cpp)
+    bool scalarOnly = false;  ///< an exponent too large for float (> kMaxFloatExponent): core's scalar code
 };
 
 /// Exponents above this go to core's scalar code: float's 24 bits give x^p a relative error of about
@@ -46,14 +46,14 @@ struct ShadingPlan {
     Term term = Term::Total;
     LightingModel model = LightingModel::BlinnPhong;
     Approximations approx;
-    bool ambient = false;           ///< false when I_a = 0 or the term shown has none
-    bool diffuse = true;            ///< false for the ambient and specular term images
+    bool ambient = false;  ///< false when I_a = 0 or the term shown has none
+    bool diffuse = true;   ///< false for the ambient and specular term images
     bool anySpecular = false;
     bool viewerAtInfinity = false;  ///< e fixed (infinite viewer, or Approximations::constantEye)
     Vec3 fixedEye{0, 0, 1};         ///< e when viewerAtInfinity
     bool cullTiles = true;
-    bool general = false;           ///< made with options.planSkips = false (no skips at all)
-    std::vector<LightPlan> lights;  ///< one per scene light, in file order
+    bool general = false;                 ///< made with options.planSkips = false (no skips at all)
+    std::vector<LightPlan> lights;        ///< one per scene light, in file order
     std::vector<MaterialPlan> materials;  ///< one per scene object
 
     int count(LightPath) const;

@@ -9,9 +9,9 @@
 namespace lightlab::fast {
 
 struct SimdTargetInfo {
-    std::string name;       ///< lower case: "avx3" (AVX-512), "avx2", "sse4", "neon", "sve", "emu128", ...
-    std::string label;      ///< for people: "AVX-512 (16 floats)"
-    int floatLanes = 1;     ///< floats per vector on this machine (capped at 16, see kMaxLanes)
+    std::string name;    ///< lower case: "avx3" (AVX-512), "avx2", "sse4", "neon", "sve", "emu128", ...
+    std::string label;   ///< for people: "AVX-512 (16 floats)"
+    int floatLanes = 1;  ///< floats per vector on this machine (capped at 16, see kMaxLanes)
 };
 
 /// The most floats one SIMD step of the fast path processes (a span's data is padded to it).

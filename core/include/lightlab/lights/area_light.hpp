@@ -21,8 +21,8 @@ std::string_view toString(AreaShape);
 
 /// How a term of an area light is computed (docs/photometry.md, "Estimators").
 enum class AreaEstimator {
-    ClosedForm,   ///< the exact projected solid angle (diffuse only): Lambert's polygon formula, the disk's arc integral
-    Stratified,   ///< k × k jittered strata over the light's area (k = ⌈√N⌉)
+    ClosedForm,  ///< the exact projected solid angle (diffuse only): Lambert's polygon formula, the disk's arc integral
+    Stratified,  ///< k × k jittered strata over the light's area (k = ⌈√N⌉)
     UniformArea,  ///< N independent points, uniform over the area: weight A cos θ' / (N d²)
     SolidAngle,   ///< N independent directions, uniform over the solid angle the light subtends: weight Ω / N
 };
@@ -31,19 +31,20 @@ std::string_view toString(AreaEstimator);
 
 struct AreaLight {
     AreaShape shape = AreaShape::Rectangle;
-    Point3 center{0, 0, 0};     ///< rectangle, disk: the centre; polygon: the vertices' mean (what dragging moves)
-    Vec3 edgeU{1, 0, 0};        ///< rectangle: one full edge
-    Vec3 edgeV{0, 1, 0};        ///< rectangle: the other full edge; the front faces cross(edgeU, edgeV)
-    Vec3 diskNormal{0, 0, 1};   ///< disk: unit, the front side
-    double radius = 0.5;        ///< disk
-    std::vector<Vec3> polygonOffsets;  ///< polygon: vertices − center, convex, planar, counter-clockwise seen from the front
-    Color radiance{1, 1, 1};    ///< L, linear RGB
-    int samples = 16;           ///< N for the sampled terms (stratified: rounded up to k × k)
+    Point3 center{0, 0, 0};    ///< rectangle, disk: the centre; polygon: the vertices' mean (what dragging moves)
+    Vec3 edgeU{1, 0, 0};       ///< rectangle: one full edge
+    Vec3 edgeV{0, 1, 0};       ///< rectangle: the other full edge; the front faces cross(edgeU, edgeV)
+    Vec3 diskNormal{0, 0, 1};  ///< disk: unit, the front side
+    double radius = 0.5;       ///< disk
+    std::vector<Vec3>
+        polygonOffsets;       ///< polygon: vertices − center, convex, planar, counter-clockwise seen from the front
+    Color radiance{1, 1, 1};  ///< L, linear RGB
+    int samples = 16;         ///< N for the sampled terms (stratified: rounded up to k × k)
     bool twoSided = false;
     AreaEstimator diffuseEstimator = AreaEstimator::Stratified;
     AreaEstimator specularEstimator = AreaEstimator::Stratified;  ///< never ClosedForm
 
-    Vec3 normal() const;        ///< unit, the front side
+    Vec3 normal() const;  ///< unit, the front side
     double area() const;
     /// The corners (rectangle: center ± edgeU/2 ± edgeV/2, counter-clockwise seen from the front;
     /// polygon: its vertices); empty for a disk.

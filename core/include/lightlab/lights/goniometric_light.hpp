@@ -16,14 +16,14 @@ namespace lightlab {
 /// (docs/photometry.md, "Units").
 struct GoniometricLight {
     Point3 position{0, 0, 0};
-    Vec3 axis{0, -1, 0};        ///< unit, θ = 0
-    Vec3 phiZero{1, 0, 0};      ///< unit, perpendicular to axis, φ = 0
-    Color intensity{1, 1, 1};   ///< colour and scale: I(θ, φ) = intensity · table(θ, φ)
+    Vec3 axis{0, -1, 0};       ///< unit, θ = 0
+    Vec3 phiZero{1, 0, 0};     ///< unit, perpendicular to axis, φ = 0
+    Color intensity{1, 1, 1};  ///< colour and scale: I(θ, φ) = intensity · table(θ, φ)
     Attenuation attenuation;
     GoniometricTable table;
-    std::string sourceFile;     ///< the IES file it was read from (resolved path), if any
-    std::string iesPath;        ///< that file as the scene names it (relative to the scene file); "" for an inline table
-    double tiltDeg = 0;         ///< the luminaire's tilt for an IES file's TILT data (0: as measured)
+    std::string sourceFile;  ///< the IES file it was read from (resolved path), if any
+    std::string iesPath;     ///< that file as the scene names it (relative to the scene file); "" for an inline table
+    double tiltDeg = 0;      ///< the luminaire's tilt for an IES file's TILT data (0: as measured)
 };
 
 /// The direction of emission −l (l unit, from the lit point toward the light) in the light's frame

@@ -11,14 +11,13 @@
 
 namespace lightlab {
 
-template <class Real>
-struct IncidentT {
-    Vec3T<Real> l{0, 0, 1};     ///< unit, from x toward the light
+template <class Real> struct IncidentT {
+    Vec3T<Real> l{0, 0, 1};                                 ///< unit, from x toward the light
     Real distance = std::numeric_limits<Real>::infinity();  ///< from x to the light; ∞ for a directional light
-    Real attenuation = 1;       ///< 1 / (kc + kl d + kq d²); 1 for lights without attenuation
-    Real emission = 1;          ///< the light's directional factor: spot cos^n α, goniometric table value; 1 otherwise
-    Real cosAlpha = 1;          ///< spot and goniometric: cosine between the light's axis and −l
-    ColorT<Real> delivered;     ///< f_j = I · attenuation · emission
+    Real attenuation = 1;    ///< 1 / (kc + kl d + kq d²); 1 for lights without attenuation
+    Real emission = 1;       ///< the light's directional factor: spot cos^n α, goniometric table value; 1 otherwise
+    Real cosAlpha = 1;       ///< spot and goniometric: cosine between the light's axis and −l
+    ColorT<Real> delivered;  ///< f_j = I · attenuation · emission
     SkipReason skipped = SkipReason::None;  ///< set when the light delivers nothing here, and why
 };
 

@@ -21,7 +21,7 @@ using LightSource = std::variant<PointLight, DirectionalLight, SpotLight, Goniom
 
 struct Light {
     std::string name;
-    LightSource source;  ///< the light itself: its type and parameters
+    LightSource source;   ///< the light itself: its type and parameters
     bool enabled = true;  ///< the lab can switch a light off without removing it
 };
 

@@ -8,8 +8,8 @@ namespace lightlab {
 /// Point light (E3): emits the same intensity I in every direction from its position.
 struct PointLight {
     Point3 position{0, 0, 0};
-    Color intensity{1, 1, 1};   ///< I, linear RGB
-    Attenuation attenuation;    ///< [kc, kl, kq]; default [1, 0, 0]: no falloff
+    Color intensity{1, 1, 1};  ///< I, linear RGB
+    Attenuation attenuation;   ///< [kc, kl, kq]; default [1, 0, 0]: no falloff
 };
 
 /// What the light delivers at x (E9).

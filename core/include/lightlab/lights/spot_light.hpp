@@ -9,11 +9,11 @@ namespace lightlab {
 /// α the angle between the cone axis and the direction from the light to the point.
 struct SpotLight {
     Point3 position{0, 0, 0};
-    Vec3 axis{0, 0, -1};        ///< unit, the direction the light shines
-    double cutoffDeg = 30;      ///< Θ in (0°, 180°]; 180° lights every direction
-    double exponent = 1;        ///< n ≥ 0; 0 gives a hard-edged cone of constant intensity
-    Color intensity{1, 1, 1};   ///< I0, linear RGB
-    Attenuation attenuation;    ///< [kc, kl, kq]
+    Vec3 axis{0, 0, -1};       ///< unit, the direction the light shines
+    double cutoffDeg = 30;     ///< Θ in (0°, 180°]; 180° lights every direction
+    double exponent = 1;       ///< n ≥ 0; 0 gives a hard-edged cone of constant intensity
+    Color intensity{1, 1, 1};  ///< I0, linear RGB
+    Attenuation attenuation;   ///< [kc, kl, kq]
 };
 
 /// What the light delivers at x (E9).

@@ -13,16 +13,16 @@ namespace lightlab {
 
 /// Why a sample adds nothing.
 enum class AreaSampleStatus {
-    Emits,          ///< x sees the emitting side at y: w > 0
-    BackOfLight,    ///< x sees the back of a one-sided light: w = 0
-    MissedLight,    ///< a direction of the disk's bounding cone that misses the disk: w = 0
+    Emits,        ///< x sees the emitting side at y: w > 0
+    BackOfLight,  ///< x sees the back of a one-sided light: w = 0
+    MissedLight,  ///< a direction of the disk's bounding cone that misses the disk: w = 0
 };
 
 struct AreaSample {
-    Point3 y;                  ///< the point on the light
-    Vec3 l{0, 0, 1};           ///< unit, from x toward y
-    double distance = 0;       ///< |y − x|
-    double weight = 0;         ///< w_k (per unit radiance): f_k = L · w_k is what the sample delivers
+    Point3 y;             ///< the point on the light
+    Vec3 l{0, 0, 1};      ///< unit, from x toward y
+    double distance = 0;  ///< |y − x|
+    double weight = 0;    ///< w_k (per unit radiance): f_k = L · w_k is what the sample delivers
     AreaSampleStatus status = AreaSampleStatus::Emits;
     /// This sample's share of the diffuse estimate: w_k · max(0, n·l_k) (0 below the horizon).
     double diffuseWeight(const Vec3& n) const;

@@ -38,26 +38,28 @@ struct IesTilt {
 };
 
 struct IesFile {
-    std::string path;                 ///< for messages
+    std::string path;  ///< for messages
     IesEdition edition = IesEdition::LM63_1986;
-    std::string versionLine;          ///< the first line as written ("" for 1986 files)
+    std::string versionLine;  ///< the first line as written ("" for 1986 files)
     std::vector<IesKeyword> keywords;
     std::vector<std::string> freeText;  ///< header lines without a keyword (the 1986 label lines)
     IesTilt tilt;
 
     int lampCount = 1;
-    double lumensPerLamp = 0;         ///< −1: absolute photometry (the candela values are the luminaire's own)
+    double lumensPerLamp = 0;  ///< −1: absolute photometry (the candela values are the luminaire's own)
     double candelaMultiplier = 1;
-    int photometricType = 1;          ///< 1 = type C, 2 = type B, 3 = type A
-    int unitsType = 2;                ///< 1 = feet, 2 = metres (of the luminous opening)
+    int photometricType = 1;                   ///< 1 = type C, 2 = type B, 3 = type A
+    int unitsType = 2;                         ///< 1 = feet, 2 = metres (of the luminous opening)
     double width = 0, length = 0, height = 0;  ///< luminous opening, in the file's units (signs encode shapes)
     double ballastFactor = 1;
-    double thirdFactor = 1;           ///< 1986–1995: ballast-lamp photometric factor; 2002: "future use"; 2019: file generation type
+    double thirdFactor =
+        1;  ///< 1986–1995: ballast-lamp photometric factor; 2002: "future use"; 2019: file generation type
     double inputWatts = 0;
 
     std::vector<double> verticalDeg;    ///< as in the file
     std::vector<double> horizontalDeg;  ///< as in the file
-    std::vector<double> candela;        ///< [iHorizontal * verticalDeg.size() + iVertical], as in the file (before multipliers)
+    std::vector<double>
+        candela;  ///< [iHorizontal * verticalDeg.size() + iVertical], as in the file (before multipliers)
 
     std::vector<std::string> warnings;  ///< deviations from the standard that were tolerated
 

@@ -10,9 +10,9 @@
 namespace lightlab {
 
 struct IesFluxSummary {
-    double integratedLumens = 0;   ///< Φ = ∫ I dω of the table (bilinear, exact; multipliers applied)
-    double declaredLampLumens = 0; ///< lamps × lumens per lamp (0: absolute photometry or not given)
-    double peakCandela = 0;        ///< the largest table value (multipliers applied)
+    double integratedLumens = 0;    ///< Φ = ∫ I dω of the table (bilinear, exact; multipliers applied)
+    double declaredLampLumens = 0;  ///< lamps × lumens per lamp (0: absolute photometry or not given)
+    double peakCandela = 0;         ///< the largest table value (multipliers applied)
     double peakVerticalDeg = 0, peakHorizontalDeg = 0;  ///< where it is, in the file's angles
     /// integratedLumens / declaredLampLumens (the luminaire's light output ratio), 0 if not declared.
     double ratio() const { return declaredLampLumens > 0 ? integratedLumens / declaredLampLumens : 0.0; }

@@ -11,12 +11,12 @@ namespace lightlab {
 
 /// What the file's horizontal angles say about the luminaire's symmetry.
 enum class IesSymmetry {
-    Axial,            ///< type C, one horizontal angle: the same in every C-plane
-    Quadrant,         ///< type C, 0–90°: symmetric about the C0–C180 and the C90–C270 planes
-    BilateralC0,      ///< type C, 0–180°: symmetric about the C0–C180 plane
-    BilateralC90,     ///< type C, 90–270°: symmetric about the C90–C270 plane
-    None,             ///< type C 0–360°, or types A/B −90…90°: the data cover the whole range
-    LateralAB,        ///< types A/B, 0–90°: symmetric about the vertical plane H = 0
+    Axial,         ///< type C, one horizontal angle: the same in every C-plane
+    Quadrant,      ///< type C, 0–90°: symmetric about the C0–C180 and the C90–C270 planes
+    BilateralC0,   ///< type C, 0–180°: symmetric about the C0–C180 plane
+    BilateralC90,  ///< type C, 90–270°: symmetric about the C90–C270 plane
+    None,          ///< type C 0–360°, or types A/B −90…90°: the data cover the whole range
+    LateralAB,     ///< types A/B, 0–90°: symmetric about the vertical plane H = 0
 };
 IesSymmetry symmetryOf(const IesFile&);
 /// "axially symmetric", "quadrant symmetric (0-90°)", ...

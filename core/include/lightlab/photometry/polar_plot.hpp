@@ -11,7 +11,7 @@
 namespace lightlab {
 
 struct PolarPoint {
-    double angleDeg = 0;   ///< signed angle from the axis in the section plane: θ on the φ side, −θ on the φ + 180° side
+    double angleDeg = 0;  ///< signed angle from the axis in the section plane: θ on the φ side, −θ on the φ + 180° side
     double intensity = 0;  ///< I in the table's units (cd for an IES file), before the light's colour/scale
     /// The point of the polar diagram, axis pointing down the page as on data sheets:
     /// x = I sin(angle) (right: the φ side), y = −I cos(angle).
@@ -20,9 +20,9 @@ struct PolarPoint {
 };
 
 struct PolarSection {
-    double phiDeg = 0;                ///< the C-plane on the right-hand side
-    std::vector<PolarPoint> points;   ///< angle from −180° to 180° in equal steps (a closed curve)
-    double maxIntensity = 0;          ///< for the diagram's scale rings
+    double phiDeg = 0;               ///< the C-plane on the right-hand side
+    std::vector<PolarPoint> points;  ///< angle from −180° to 180° in equal steps (a closed curve)
+    double maxIntensity = 0;         ///< for the diagram's scale rings
 };
 
 /// The vertical section through the light's axis containing the planes φ and φ + 180° (light-frame φ),
@@ -30,10 +30,10 @@ struct PolarSection {
 PolarSection polarSection(const GoniometricTable&, double phiDeg, int steps = 360);
 
 struct DistributionMesh {
-    int thetaSteps = 0, phiSteps = 0;   ///< vertices: (thetaSteps + 1) × (phiSteps + 1), θ-major
-    std::vector<Vec3> directions;       ///< unit, in the light's frame (x = phi_zero, y = axis × phi_zero, z = axis)
-    std::vector<double> intensity;      ///< I at each direction
-    std::vector<Vec3> points;           ///< I · direction (the photometric solid), in the light's frame
+    int thetaSteps = 0, phiSteps = 0;  ///< vertices: (thetaSteps + 1) × (phiSteps + 1), θ-major
+    std::vector<Vec3> directions;      ///< unit, in the light's frame (x = phi_zero, y = axis × phi_zero, z = axis)
+    std::vector<double> intensity;     ///< I at each direction
+    std::vector<Vec3> points;          ///< I · direction (the photometric solid), in the light's frame
     double maxIntensity = 0;
     /// Vertex index of (iTheta, iPhi).
     int index(int iTheta, int iPhi) const { return iTheta * (phiSteps + 1) + iPhi; }

@@ -31,9 +31,9 @@ struct CgatsFile {
     std::string path;        ///< the name used in messages
     std::string identifier;  ///< the first line's word: SPECT, CMF, CTI1, ...
     std::vector<CgatsKeyword> keywords;
-    std::vector<std::string> fields;  ///< the names between BEGIN_DATA_FORMAT and END_DATA_FORMAT
-    int formatLine = 0;               ///< the line of BEGIN_DATA_FORMAT
-    int dataLine = 0;                 ///< the line of BEGIN_DATA
+    std::vector<std::string> fields;           ///< the names between BEGIN_DATA_FORMAT and END_DATA_FORMAT
+    int formatLine = 0;                        ///< the line of BEGIN_DATA_FORMAT
+    int dataLine = 0;                          ///< the line of BEGIN_DATA
     std::vector<std::vector<CgatsCell>> sets;  ///< each has fields.size() cells
 
     const CgatsKeyword* keyword(std::string_view name) const;

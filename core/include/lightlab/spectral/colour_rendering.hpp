@@ -11,7 +11,7 @@
 namespace lightlab {
 
 struct ColourRendering {
-    CctResult cct;                 ///< of the test source
+    CctResult cct;                   ///< of the test source
     bool daylightReference = false;  ///< the reference: CIE daylight (CCT >= 5000 K) or a blackbody
     /// Distance of the test source from its reference in uv; CIE 13.3 calls Ra meaningful below 5.4e-3.
     double dc = 0;

@@ -17,8 +17,8 @@ Spectrum spectrumFromArgument(const std::string& argument, const ColordData& dat
 bool isSpectrumName(const std::string& argument);
 
 struct SpectrumSummary {
-    Chromaticity xy5, xy1;  ///< at 5 nm (the step of CIE's tables) and at the 1 nm reference
-    CctResult cct1;         ///< at the 1 nm reference
+    Chromaticity xy5, xy1;      ///< at 5 nm (the step of CIE's tables) and at the 1 nm reference
+    CctResult cct1;             ///< at the 1 nm reference
     ColourRendering rendering;  ///< at 5 nm (CIE 13.3), with its own CCT
 };
 /// x, y at 5 and 1 nm, the CCT at 1 nm, the colour rendering at 5 nm (CIE 13.3).

@@ -21,10 +21,10 @@ namespace lightlab::student {
 
 /// One exercise as the lab sees it.
 struct ExerciseStatus {
-    std::string id;           ///< "ex04"
-    std::string title;        ///< "Phong specular"
-    std::string file;         ///< "ex04_phong_specular.cpp"
-    bool implemented = false; ///< false while its stub throws NotImplemented: core is used instead
+    std::string id;            ///< "ex04"
+    std::string title;         ///< "Phong specular"
+    std::string file;          ///< "ex04_phong_specular.cpp"
+    bool implemented = false;  ///< false while its stub throws NotImplemented: core is used instead
 };
 
 /// Every exercise, in the lecture's order. Each is probed once (called on a simple input); the
@@ -44,7 +44,7 @@ void registerStudentShader(bool printSummary = true);
 /// What the student's functions did during one render or one comparison.
 struct StudentIssues {
     std::vector<std::string> lines;  ///< "ex07 threw std::runtime_error: ... (at 1204 points; core's value used there)"
-    std::size_t nonFinitePixels = 0; ///< pixels whose student colour is NaN or infinite (shown magenta)
+    std::size_t nonFinitePixels = 0;  ///< pixels whose student colour is NaN or infinite (shown magenta)
 };
 
 /// The student's colours of one point, term by term (what `--impl student` shows).
@@ -65,12 +65,12 @@ StudentRender renderWithStudent(const Scene&, const HitBuffer&, Term = Term::Tot
 
 /// One quantity of the model at a point: the student's value next to core's.
 struct ComparedValue {
-    std::string label;         ///< "lights[1] 'key': r", "ambient", "total", "displayed"
-    std::string quantity;      ///< "l", "distance", "attenuation", "spot", "table", "delivered", "r", "h",
-                               ///< "diffuse", "specular", "ambient", "total", "displayed"
-    std::string exercise;      ///< the exercise that computes it, e.g. "ex03"; empty: core computes it
-    int lightIndex = -1;       ///< index into Scene::lights, or -1
-    int components = 3;        ///< 1: a scalar (in [0]); 3: a vector or a colour
+    std::string label;     ///< "lights[1] 'key': r", "ambient", "total", "displayed"
+    std::string quantity;  ///< "l", "distance", "attenuation", "spot", "table", "delivered", "r", "h",
+                           ///< "diffuse", "specular", "ambient", "total", "displayed"
+    std::string exercise;  ///< the exercise that computes it, e.g. "ex03"; empty: core computes it
+    int lightIndex = -1;   ///< index into Scene::lights, or -1
+    int components = 3;    ///< 1: a scalar (in [0]); 3: a vector or a colour
     std::array<double, 3> student{}, reference{};
     bool implemented = false;  ///< false: the exercise is missing (or failed here): `student` is core's value
     bool differs = false;      ///< beyond float precision (2e-4 relative + 1e-5)
@@ -85,7 +85,7 @@ struct PointComparison {
     int firstDifference = -1;  ///< index into values of the first value that differs, or -1
     std::vector<std::string> missingExercises;
     StudentIssues issues;
-    ShadeResult reference;     ///< core's explained result at the point
+    ShadeResult reference;  ///< core's explained result at the point
 };
 PointComparison compareAtPoint(const Scene&, const SurfacePointT<double>&);
 /// The same for one pixel of a hit buffer; nothing for a background pixel.
@@ -99,12 +99,12 @@ std::string comparisonJson(const PointComparison&);
 /// before the display step), on a logarithmic colour scale.
 struct HeatMap {
     int width = 0, height = 0;
-    std::vector<std::uint8_t> rgba8;   ///< row-major RGBA
-    std::vector<float> difference;     ///< per pixel the value mapped (0 for the background, NaN where non-finite)
-    double maxDifference = 0;          ///< over covered, finite pixels
-    std::size_t differingPixels = 0;   ///< with a difference above `threshold`
-    std::size_t nonFinitePixels = 0;   ///< the student's colour is NaN or Inf: magenta
-    double threshold = 1.0 / 255;      ///< what counts as a visible difference
+    std::vector<std::uint8_t> rgba8;  ///< row-major RGBA
+    std::vector<float> difference;    ///< per pixel the value mapped (0 for the background, NaN where non-finite)
+    double maxDifference = 0;         ///< over covered, finite pixels
+    std::size_t differingPixels = 0;  ///< with a difference above `threshold`
+    std::size_t nonFinitePixels = 0;  ///< the student's colour is NaN or Inf: magenta
+    double threshold = 1.0 / 255;     ///< what counts as a visible difference
 };
 /// black: below 1e-5; then dark blue → purple → orange → yellow at 1e-1 → white at ≥ 1 (one decade
 /// per fifth of the scale); NaN magenta; background pixels dark grey.

@@ -15,14 +15,19 @@ struct Input {
     dvec3 n, l, rd, Ia, I;
     explicit Input(const Case& c) {
         Unpack u(c.in);
-        n = u.vec3(); l = u.vec3(); rd = u.vec3(); Ia = u.vec3(); I = u.vec3();
+        n = u.vec3();
+        l = u.vec3();
+        rd = u.vec3();
+        Ia = u.vec3();
+        I = u.vec3();
     }
 };
 
 lightlab::Color color(const dvec3& v) { return {v.x, v.y, v.z}; }
 
 dvec3 reference(const Input& in) {
-    const lightlab::Color c = color(in.rd) * color(in.Ia) + color(in.rd) * color(in.I) * lightlab::lambertFactor(glm::dot(in.n, in.l));
+    const lightlab::Color c =
+        color(in.rd) * color(in.Ia) + color(in.rd) * color(in.I) * lightlab::lambertFactor(glm::dot(in.n, in.l));
     return {c.r, c.g, c.b};
 }
 
@@ -57,26 +62,32 @@ public:
         std::vector<double> exp, tol;
         push(exp, expected);
         for (int i = 0; i < 3; ++i) tol.push_back(floatTolerance(expected[i], scale));
-        return compareOutputs(exp, tol, got, [&] {
-            const double nDotL = glm::dot(in.n, in.l), lambert = std::max(0.0, nDotL);
-            const dvec3 ambient = in.rd * in.Ia, diffuse = in.rd * in.I * lambert;
-            std::vector<Misconception> m;
-            auto add = [&](std::string hint, dvec3 v) { m.push_back({std::move(hint), {v.x, v.y, v.z}}); };
-            add("the ambient term is r_d ∘ I_a: multiply Ia by the diffuse colour rd", in.Ia + diffuse);
-            add("the ambient term does not depend on the light: keep rd * Ia also when the light is behind the surface",
-                nDotL > 0 ? ambient + diffuse : dvec3(0));
-            add("you left out the ambient term rd * Ia", diffuse);
-            add("you did not clamp n·l: a light behind the surface adds nothing (max(0, n·l)), it does not darken",
-                ambient + in.rd * in.I * nDotL);
-            add("the ambient term is not scaled by n·l: only the diffuse term is", (in.Ia + in.I) * in.rd * lambert);
-            return m;
-        }, c.hint.empty() ? generalHint() : c.hint);
+        return compareOutputs(
+            exp, tol, got,
+            [&] {
+                const double nDotL = glm::dot(in.n, in.l), lambert = std::max(0.0, nDotL);
+                const dvec3 ambient = in.rd * in.Ia, diffuse = in.rd * in.I * lambert;
+                std::vector<Misconception> m;
+                auto add = [&](std::string hint, dvec3 v) { m.push_back({std::move(hint), {v.x, v.y, v.z}}); };
+                add("the ambient term is r_d ∘ I_a: multiply Ia by the diffuse colour rd", in.Ia + diffuse);
+                add("the ambient term does not depend on the light: keep rd * Ia also when the light is behind the "
+                    "surface",
+                    nDotL > 0 ? ambient + diffuse : dvec3(0));
+                add("you left out the ambient term rd * Ia", diffuse);
+                add("you did not clamp n·l: a light behind the surface adds nothing (max(0, n·l)), it does not darken",
+                    ambient + in.rd * in.I * nDotL);
+                add("the ambient term is not scaled by n·l: only the diffuse term is",
+                    (in.Ia + in.I) * in.rd * lambert);
+                return m;
+            },
+            c.hint.empty() ? generalHint() : c.hint);
     }
 
     std::string describeInput(const Case& c) const override {
         const Input in(c);
-        return "n = " + formatVec(in.n) + ", l = " + formatVec(in.l) + ", rd = " + formatVec(in.rd) + ", Ia = " +
-               formatVec(in.Ia) + ", I = " + formatVec(in.I) + "  (n·l = " + formatScalar(glm::dot(in.n, in.l)) + ")";
+        return "n = " + formatVec(in.n) + ", l = " + formatVec(in.l) + ", rd = " + formatVec(in.rd) +
+               ", Ia = " + formatVec(in.Ia) + ", I = " + formatVec(in.I) +
+               "  (n·l = " + formatScalar(glm::dot(in.n, in.l)) + ")";
     }
 };
 

@@ -13,7 +13,8 @@ struct Input {
     dvec3 n, l;
     explicit Input(const Case& c) {
         Unpack u(c.in);
-        n = u.vec3(); l = u.vec3();
+        n = u.vec3();
+        l = u.vec3();
     }
 };
 
@@ -44,24 +45,29 @@ public:
         std::vector<double> exp, tol;
         push(exp, expected);
         for (int i = 0; i < 3; ++i) tol.push_back(floatTolerance(expected[i], 1));
-        return compareOutputs(exp, tol, got, [&] {
-            const double nDotL = glm::dot(in.n, in.l);
-            std::vector<Misconception> m;
-            auto add = [&](std::string hint, dvec3 v) { m.push_back({std::move(hint), {v.x, v.y, v.z}}); };
-            add("your r points the wrong way (you get -r): glm::reflect(I, N) expects the incoming direction "
-                "I pointing TOWARD the surface, our l points away from it. Use glm::reflect(-l, n) or 2 (n·l) n − l",
-                in.l - 2.0 * nDotL * in.n);
-            add("the factor 2 is missing: r = 2 (n·l) n − l", nDotL * in.n - in.l);
-            add("r uses the raw n·l: clamping with max(0, ·) belongs to the lighting terms, not to r",
-                2.0 * std::max(0.0, nDotL) * in.n - in.l);
-            add("the sign of l is wrong: r = 2 (n·l) n − l", 2.0 * nDotL * in.n + in.l);
-            return m;
-        }, c.hint.empty() ? generalHint() : c.hint);
+        return compareOutputs(
+            exp, tol, got,
+            [&] {
+                const double nDotL = glm::dot(in.n, in.l);
+                std::vector<Misconception> m;
+                auto add = [&](std::string hint, dvec3 v) { m.push_back({std::move(hint), {v.x, v.y, v.z}}); };
+                add("your r points the wrong way (you get -r): glm::reflect(I, N) expects the incoming direction "
+                    "I pointing TOWARD the surface, our l points away from it. Use glm::reflect(-l, n) or 2 (n·l) n − "
+                    "l",
+                    in.l - 2.0 * nDotL * in.n);
+                add("the factor 2 is missing: r = 2 (n·l) n − l", nDotL * in.n - in.l);
+                add("r uses the raw n·l: clamping with max(0, ·) belongs to the lighting terms, not to r",
+                    2.0 * std::max(0.0, nDotL) * in.n - in.l);
+                add("the sign of l is wrong: r = 2 (n·l) n − l", 2.0 * nDotL * in.n + in.l);
+                return m;
+            },
+            c.hint.empty() ? generalHint() : c.hint);
     }
 
     std::string describeInput(const Case& c) const override {
         const Input in(c);
-        return "n = " + formatVec(in.n) + ", l = " + formatVec(in.l) + "  (n·l = " + formatScalar(glm::dot(in.n, in.l)) + ")";
+        return "n = " + formatVec(in.n) + ", l = " + formatVec(in.l) +
+               "  (n·l = " + formatScalar(glm::dot(in.n, in.l)) + ")";
     }
 };
 

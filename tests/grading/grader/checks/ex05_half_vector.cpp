@@ -15,7 +15,9 @@ struct Input {
     dvec3 l, e, n;
     explicit Input(const Case& c) {
         Unpack u(c.in);
-        l = u.vec3(); e = u.vec3(); n = u.vec3();
+        l = u.vec3();
+        e = u.vec3();
+        n = u.vec3();
     }
     bool opposite() const { return glm::dot(l + e, l + e) <= 1e-12; }
     /// l = −e and n ∥ l: every perpendicular of l is a limit.
@@ -35,8 +37,10 @@ public:
         return {
             cases::halfVector("light and eye mirror images about n: h = n", fromZenith(35), fromZenith(-35), up),
             cases::halfVector("l = e: h = l", fromZenith(50), fromZenith(50), up),
-            cases::halfVector("general directions", glm::normalize(dvec3(0.3, 0.5, 0.8)), glm::normalize(dvec3(-0.7, 0.1, 0.7)), up),
-            cases::halfVector("nearly opposite (|l + e| = 0.02)", fromZenith(60), rotate(-fromZenith(60), {0, 1, 0}, 1.146), up,
+            cases::halfVector("general directions", glm::normalize(dvec3(0.3, 0.5, 0.8)),
+                              glm::normalize(dvec3(-0.7, 0.1, 0.7)), up),
+            cases::halfVector("nearly opposite (|l + e| = 0.02)", fromZenith(60),
+                              rotate(-fromZenith(60), {0, 1, 0}, 1.146), up,
                               "nearly opposite vectors still have a well-defined sum: normalize it"),
             cases::halfVectorOpposite("light and eye exactly opposite (l = -e), n 60° from l", fromZenith(60), up,
                                       "l = −e: |l + e| = 0, return the limit (n − (n·l) l) / |n − (n·l) l|"),
@@ -67,29 +71,34 @@ public:
             const dvec3 h(got[0], got[1], got[2]);
             Verdict v;
             v.expected = exp;
-            if (std::isfinite(glm::length(h)) && std::abs(glm::length(h) - 1) < 1e-4 && std::abs(glm::dot(h, in.l)) < 1e-4) {
+            if (std::isfinite(glm::length(h)) && std::abs(glm::length(h) - 1) < 1e-4 &&
+                std::abs(glm::dot(h, in.l)) < 1e-4) {
                 v.pass = true;
             } else {
-                v.hint = "any unit vector perpendicular to l is right here (the expected value is one of them); yours is " +
-                         std::string(std::isfinite(glm::length(h)) ? "not unit length or not perpendicular to l"
-                                                                  : "NaN: normalize(l + e) divides by zero when l = -e");
+                v.hint =
+                    "any unit vector perpendicular to l is right here (the expected value is one of them); yours is " +
+                    std::string(std::isfinite(glm::length(h)) ? "not unit length or not perpendicular to l"
+                                                              : "NaN: normalize(l + e) divides by zero when l = -e");
             }
             return v;
         }
         for (int i = 0; i < 3; ++i) tol.push_back(floatTolerance(expected[i], 1));
-        return compareOutputs(exp, tol, got, [&] {
-            std::vector<Misconception> m;
-            auto add = [&](std::string hint, dvec3 v) { m.push_back({std::move(hint), {v.x, v.y, v.z}}); };
-            add("h must be unit length: divide l + e by its length |l + e|", in.l + in.e);
-            add("h must be unit length: (l + e) / 2 is not", (in.l + in.e) / 2.0);
-            add("h bisects l and e: use l + e, not l - e", lightlab::normalizeOr(dvec3(in.l - in.e), dvec3(0)));
-            if (in.opposite()) {
-                add("the limit for l = -e is perpendicular to l (toward n), not n itself", in.n);
-                add("for l = -e return the limit (n − (n·l) l) / |n − (n·l) l|, not a zero vector", dvec3(0));
-                add("your limit points away from n: use n − (n·l) l, not its negative", -expected);
-            }
-            return m;
-        }, c.hint.empty() ? generalHint() : c.hint);
+        return compareOutputs(
+            exp, tol, got,
+            [&] {
+                std::vector<Misconception> m;
+                auto add = [&](std::string hint, dvec3 v) { m.push_back({std::move(hint), {v.x, v.y, v.z}}); };
+                add("h must be unit length: divide l + e by its length |l + e|", in.l + in.e);
+                add("h must be unit length: (l + e) / 2 is not", (in.l + in.e) / 2.0);
+                add("h bisects l and e: use l + e, not l - e", lightlab::normalizeOr(dvec3(in.l - in.e), dvec3(0)));
+                if (in.opposite()) {
+                    add("the limit for l = -e is perpendicular to l (toward n), not n itself", in.n);
+                    add("for l = -e return the limit (n − (n·l) l) / |n − (n·l) l|, not a zero vector", dvec3(0));
+                    add("your limit points away from n: use n − (n·l) l, not its negative", -expected);
+                }
+                return m;
+            },
+            c.hint.empty() ? generalHint() : c.hint);
     }
 
     std::string describeInput(const Case& c) const override {

@@ -21,7 +21,8 @@ public:
         const dvec3 up(0, 0, 1), rs(0.9, 0.8, 0.7), I(1, 1, 1), y(0, 1, 0);
         const dvec3 l = fromZenith(40), r = fromZenith(-40);
         return {
-            cases::blinnPhong("eye along the mirror direction (h = n)", up, l, r, rs, I, 64, "with h = n the result is rs * I"),
+            cases::blinnPhong("eye along the mirror direction (h = n)", up, l, r, rs, I, 64,
+                              "with h = n the result is rs * I"),
             cases::blinnPhong("eye 20° away from the mirror direction, q = 40", up, l, rotate(r, y, 20), rs, I, 40),
             cases::blinnPhong("coloured, q = 5", up, l, rotate(r, y, -30), {1, 0.5, 0.2}, {0.5, 1, 2}, 5,
                               "the product is per channel: rs * I"),
@@ -29,8 +30,8 @@ public:
                               "no specular from a light behind the surface: black when n·l <= 0"),
             cases::blinnPhong("grazing light (n·l = 0)", up, {1, 0, 0}, fromZenith(-30), rs, I, 4,
                               "n·l = 0: the light does not reach the front, black"),
-            cases::blinnPhong("eye below the surface, h below it too, odd q = 3", up, fromZenith(70), {0, 0, -1}, rs, I, 3,
-                              "n·h < 0 gives 0: clamp n·h with max(0, ·) before the power"),
+            cases::blinnPhong("eye below the surface, h below it too, odd q = 3", up, fromZenith(70), {0, 0, -1}, rs, I,
+                              3, "n·h < 0 gives 0: clamp n·h with max(0, ·) before the power"),
             cases::blinnPhong("q = 0: pow(0, 0) = 1", up, fromZenith(70), {0, 0, -1}, rs, I, 0,
                               "with q = 0 every light in front gives rs * I (pow(0, 0) = 1)"),
             cases::blinnPhong("large q = 800 near the peak", up, l, rotate(r, y, 2), rs, I, 800,
@@ -44,7 +45,9 @@ public:
         return judgeSpecular(c, got, SpecularModel::BlinnPhong, c.hint.empty() ? generalHint() : c.hint);
     }
 
-    std::string describeInput(const Case& c) const override { return describeSpecularInput(c, SpecularModel::BlinnPhong); }
+    std::string describeInput(const Case& c) const override {
+        return describeSpecularInput(c, SpecularModel::BlinnPhong);
+    }
 };
 
 }  // namespace

@@ -53,11 +53,12 @@ public:
         const std::vector<double> thetas{0, 30, 60, 90}, onePhi{0}, falloff{1, 0.8, 0.5, 0.4};
         const std::vector<double> t3{0, 45, 90}, phi5{0, 90, 180, 270, 360};
         // φ-major: five columns of three θ entries; the column at 360 repeats the one at 0.
-        const std::vector<double> grid{1.0, 0.6, 0.2,   2.0, 1.2, 0.4,   0.5, 0.5, 0.5,   3.0, 1.0, 0.0,   1.0, 0.6, 0.2};
+        const std::vector<double> grid{1.0, 0.6, 0.2, 2.0, 1.2, 0.4, 0.5, 0.5, 0.5, 3.0, 1.0, 0.0, 1.0, 0.6, 0.2};
         return {
             cases::table("θ exactly on an entry (one φ: symmetric lamp)", thetas, onePhi, falloff, 30, 0,
                          "on an entry the result is that entry"),
-            cases::table("θ between two entries", thetas, onePhi, falloff, 45, 0, "halfway between 0.8 and 0.5 is 0.65"),
+            cases::table("θ between two entries", thetas, onePhi, falloff, 45, 0,
+                         "halfway between 0.8 and 0.5 is 0.65"),
             cases::table("θ at the last entry", thetas, onePhi, falloff, 90, 0, "θ = θ_last is inside the table"),
             cases::table("θ beyond the table's range", thetas, onePhi, falloff, 100, 0,
                          "outside [θ_first, θ_last] the lamp emits nothing: return 0 (do not clamp to the last entry)"),
@@ -80,7 +81,8 @@ public:
         thetas.push_back(first);
         for (int i = 1; i < nTheta - 1; ++i) thetas.push_back(0);
         thetas.push_back(last);
-        for (int i = 1; i < nTheta - 1; ++i) thetas[std::size_t(i)] = first + (last - first) * (i + random.uniform(-0.3, 0.3)) / (nTheta - 1);
+        for (int i = 1; i < nTheta - 1; ++i)
+            thetas[std::size_t(i)] = first + (last - first) * (i + random.uniform(-0.3, 0.3)) / (nTheta - 1);
         for (double& t : thetas) t = std::round(t * 4) / 4;  // quarter degrees: exact in float
         std::sort(thetas.begin(), thetas.end());
         thetas.erase(std::unique(thetas.begin(), thetas.end()), thetas.end());
@@ -109,42 +111,51 @@ public:
         const Input in(c);
         const double expected = in.table(lightlab::TableInterpolation::Bilinear).sample(in.theta, in.phi);
         const double maxValue = *std::max_element(in.values.begin(), in.values.end());
-        return compareOutputs({expected}, {floatTolerance(expected, maxValue)}, got, [&] {
-            const bool inside = in.theta >= in.thetas.front() && in.theta <= in.thetas.back();
-            const double clampedTheta = std::clamp(in.theta, in.thetas.front(), in.thetas.back());
-            const auto [it, ft] = locate(in.thetas, clampedTheta);
-            std::size_t ip = 0, ipNext = 0;
-            double fp = 0;
-            if (in.phis.size() > 1) {
-                const auto located = locate(in.phis, in.phi);
-                ip = located.first;
-                fp = located.second;
-                ipNext = ip + 1;
-            }
-            const double lowPhi = (1 - ft) * in.at(ip, it) + ft * in.at(ip, it + 1);
-            const double highPhi = (1 - ft) * in.at(ipNext, it) + ft * in.at(ipNext, it + 1);
-            const double bilinearClamped = (1 - fp) * lowPhi + fp * highPhi;
-            std::vector<Misconception> m;
-            m.push_back({"you returned the nearest entry: interpolate linearly in θ and in φ",
-                         {inside ? in.table(lightlab::TableInterpolation::Nearest).sample(in.theta, in.phi) : 0.0}});
-            m.push_back({"you interpolated in θ only: with several φ columns interpolate between them too", {inside ? lowPhi : 0.0}});
-            m.push_back({"outside [θ_first, θ_last] the lamp emits nothing: return 0 instead of the nearest end value",
-                         {bilinearClamped}});
-            m.push_back({"you took the entry below instead of interpolating: blend it with the next one",
-                         {inside ? in.at(fp < 1 ? ip : ipNext, ft < 1 ? it : it + 1) : 0.0}});
-            if (in.phis.size() > 1 && inside) {
-                // Storage read θ-major (values[iTheta * nPhi + iPhi]) instead of φ-major.
-                auto swapped = [&](std::size_t iPhi, std::size_t iTheta) { return in.values[iTheta * in.phis.size() + iPhi]; };
-                const double low = (1 - ft) * swapped(ip, it) + ft * swapped(ip, it + 1);
-                const double high = (1 - ft) * swapped(ipNext, it) + ft * swapped(ipNext, it + 1);
-                m.push_back({"values are stored φ-major: T(j, i) = values[j * thetaDeg.size() + i] (use table.at(j, i))",
-                             {(1 - fp) * low + fp * high}});
-                m.push_back({"you swapped the two fractions: s belongs to θ, t to φ",
-                             {(1 - ft) * ((1 - fp) * in.at(ip, it) + fp * in.at(ip, it + 1)) +
-                              ft * ((1 - fp) * in.at(ipNext, it) + fp * in.at(ipNext, it + 1))}});
-            }
-            return m;
-        }, c.hint.empty() ? generalHint() : c.hint);
+        return compareOutputs(
+            {expected}, {floatTolerance(expected, maxValue)}, got,
+            [&] {
+                const bool inside = in.theta >= in.thetas.front() && in.theta <= in.thetas.back();
+                const double clampedTheta = std::clamp(in.theta, in.thetas.front(), in.thetas.back());
+                const auto [it, ft] = locate(in.thetas, clampedTheta);
+                std::size_t ip = 0, ipNext = 0;
+                double fp = 0;
+                if (in.phis.size() > 1) {
+                    const auto located = locate(in.phis, in.phi);
+                    ip = located.first;
+                    fp = located.second;
+                    ipNext = ip + 1;
+                }
+                const double lowPhi = (1 - ft) * in.at(ip, it) + ft * in.at(ip, it + 1);
+                const double highPhi = (1 - ft) * in.at(ipNext, it) + ft * in.at(ipNext, it + 1);
+                const double bilinearClamped = (1 - fp) * lowPhi + fp * highPhi;
+                std::vector<Misconception> m;
+                m.push_back(
+                    {"you returned the nearest entry: interpolate linearly in θ and in φ",
+                     {inside ? in.table(lightlab::TableInterpolation::Nearest).sample(in.theta, in.phi) : 0.0}});
+                m.push_back({"you interpolated in θ only: with several φ columns interpolate between them too",
+                             {inside ? lowPhi : 0.0}});
+                m.push_back(
+                    {"outside [θ_first, θ_last] the lamp emits nothing: return 0 instead of the nearest end value",
+                     {bilinearClamped}});
+                m.push_back({"you took the entry below instead of interpolating: blend it with the next one",
+                             {inside ? in.at(fp < 1 ? ip : ipNext, ft < 1 ? it : it + 1) : 0.0}});
+                if (in.phis.size() > 1 && inside) {
+                    // Storage read θ-major (values[iTheta * nPhi + iPhi]) instead of φ-major.
+                    auto swapped = [&](std::size_t iPhi, std::size_t iTheta) {
+                        return in.values[iTheta * in.phis.size() + iPhi];
+                    };
+                    const double low = (1 - ft) * swapped(ip, it) + ft * swapped(ip, it + 1);
+                    const double high = (1 - ft) * swapped(ipNext, it) + ft * swapped(ipNext, it + 1);
+                    m.push_back(
+                        {"values are stored φ-major: T(j, i) = values[j * thetaDeg.size() + i] (use table.at(j, i))",
+                         {(1 - fp) * low + fp * high}});
+                    m.push_back({"you swapped the two fractions: s belongs to θ, t to φ",
+                                 {(1 - ft) * ((1 - fp) * in.at(ip, it) + fp * in.at(ip, it + 1)) +
+                                  ft * ((1 - fp) * in.at(ipNext, it) + fp * in.at(ipNext, it + 1))}});
+                }
+                return m;
+            },
+            c.hint.empty() ? generalHint() : c.hint);
     }
 
     std::string describeInput(const Case& c) const override {

@@ -24,7 +24,12 @@ struct Input {
     std::vector<LightInput> lights;
     explicit Input(const Case& c) {
         Unpack u(c.in);
-        n = u.vec3(); e = u.vec3(); rd = u.vec3(); rs = u.vec3(); shininess = u.scalar(); model = u.integer();
+        n = u.vec3();
+        e = u.vec3();
+        rd = u.vec3();
+        rs = u.vec3();
+        shininess = u.scalar();
+        model = u.integer();
         Ia = u.vec3();
         lights.resize(std::size_t(u.integer()));
         for (LightInput& light : lights) {
@@ -41,8 +46,9 @@ const char* modelName(int model) { return model == 0 ? "Lambert" : (model == 1 ?
 
 dvec3 reference(const Input& in) {
     lightlab::Scene scene;
-    scene.model = in.model == 0 ? lightlab::LightingModel::Lambert
-                                : (in.model == 1 ? lightlab::LightingModel::Phong : lightlab::LightingModel::BlinnPhong);
+    scene.model = in.model == 0
+                      ? lightlab::LightingModel::Lambert
+                      : (in.model == 1 ? lightlab::LightingModel::Phong : lightlab::LightingModel::BlinnPhong);
     scene.ambient = color(in.Ia);
     for (std::size_t j = 0; j < in.lights.size(); ++j) {
         lightlab::DirectionalLight directional;
@@ -98,24 +104,29 @@ public:
 
     std::vector<Case> edgeCases() const override {
         const dvec3 up(0, 0, 1), rd(0.6, 0.4, 0.3), rs(0.5, 0.5, 0.5), Ia(0.1, 0.1, 0.12), e = fromZenith(-30);
-        const std::vector<std::pair<dvec3, dvec3>> two{{fromZenith(30), {0.8, 0.8, 0.7}}, {fromZenith(-60), {0.3, 0.2, 0.6}}};
+        const std::vector<std::pair<dvec3, dvec3>> two{{fromZenith(30), {0.8, 0.8, 0.7}},
+                                                       {fromZenith(-60), {0.3, 0.2, 0.6}}};
         const std::vector<std::pair<dvec3, dvec3>> three{{fromZenith(20), {0.5, 0.5, 0.5}},
-                                                          {fromZenith(120), {2, 2, 2}},
-                                                          {glm::normalize(dvec3(0, 0.5, 1)), {0.2, 0.4, 0.1}}};
+                                                         {fromZenith(120), {2, 2, 2}},
+                                                         {glm::normalize(dvec3(0, 0.5, 1)), {0.2, 0.4, 0.1}}};
         return {
-            cases::fullModel("no lights: only the ambient term", up, e, rd, rs, 16, 2, Ia, {}, "no lights: the result is rd * Ia"),
+            cases::fullModel("no lights: only the ambient term", up, e, rd, rs, 16, 2, Ia, {},
+                             "no lights: the result is rd * Ia"),
             cases::fullModel("one light, Lambert model", up, e, rd, rs, 16, 0, Ia, {{fromZenith(30), {1, 1, 1}}},
                              "the Lambert model has no specular term"),
-            cases::fullModel("two lights, Phong", up, e, rd, rs, 16, 1, Ia, two, "the ambient term is added once, the lights' terms summed"),
+            cases::fullModel("two lights, Phong", up, e, rd, rs, 16, 1, Ia, two,
+                             "the ambient term is added once, the lights' terms summed"),
             cases::fullModel("two lights, Blinn-Phong", up, e, rd, rs, 16, 2, Ia, two),
-            cases::fullModel("three lights, one behind the surface, Phong", up, fromZenith(-10), rd, rs, 8, 1, Ia, three,
-                             "a light behind the surface adds neither diffuse nor specular"),
-            cases::fullModel("three lights, one behind the surface, Blinn-Phong", up, fromZenith(-10), rd, rs, 8, 2, Ia, three,
-                             "a light behind the surface adds neither diffuse nor specular"),
+            cases::fullModel("three lights, one behind the surface, Phong", up, fromZenith(-10), rd, rs, 8, 1, Ia,
+                             three, "a light behind the surface adds neither diffuse nor specular"),
+            cases::fullModel("three lights, one behind the surface, Blinn-Phong", up, fromZenith(-10), rd, rs, 8, 2, Ia,
+                             three, "a light behind the surface adds neither diffuse nor specular"),
             cases::fullModel("shininess 0", up, e, rd, rs, 0, 1, Ia, two, "p = 0: S_j = 1 for every light in front"),
             cases::fullModel("coloured lights and coloured specular", glm::normalize(dvec3(0.2, -0.3, 1)),
-                             glm::normalize(dvec3(-0.4, 0.1, 1)), {0.9, 0.2, 0.1}, {0.2, 0.6, 1.0}, 40, 2, {0.05, 0.02, 0.1},
-                             {{glm::normalize(dvec3(0.5, 0.2, 1)), {1.5, 0.3, 0.2}}, {glm::normalize(dvec3(-0.2, 0.6, 1)), {0.1, 0.9, 1.4}}}),
+                             glm::normalize(dvec3(-0.4, 0.1, 1)), {0.9, 0.2, 0.1}, {0.2, 0.6, 1.0}, 40, 2,
+                             {0.05, 0.02, 0.1},
+                             {{glm::normalize(dvec3(0.5, 0.2, 1)), {1.5, 0.3, 0.2}},
+                              {glm::normalize(dvec3(-0.2, 0.6, 1)), {0.1, 0.9, 1.4}}}),
         };
     }
 
@@ -130,8 +141,9 @@ public:
             if (std::abs(glm::dot(n, l)) < 1e-3 || glm::length(l + e) < 0.05) continue;
             lights.push_back({l, random.color(0, 2)});
         }
-        const double shininess = random.chance(0.5) ? double(std::vector<int>{0, 1, 4, 16, 64}[std::size_t(random.integer(0, 4))])
-                                                    : random.uniform(0.5, 120);
+        const double shininess = random.chance(0.5)
+                                     ? double(std::vector<int>{0, 1, 4, 16, 64}[std::size_t(random.integer(0, 4))])
+                                     : random.uniform(0.5, 120);
         return cases::fullModel("random", n, e, random.color(0, 1), random.color(0, 1), shininess, random.integer(0, 2),
                                 random.color(0, 0.3), lights);
     }
@@ -153,49 +165,55 @@ public:
             }
             tol.push_back(floatTolerance(expected[i], scale) + powerTol);
         }
-        return compareOutputs(exp, tol, got, [&] {
-            std::vector<Misconception> m;
-            auto add = [&](std::string hint, const Variant& v) {
-                const dvec3 value = evaluate(in, v);
-                m.push_back({std::move(hint), {value.x, value.y, value.z}});
-            };
-            Variant v;
-            v.ambientPerLight = true;
-            add("add the ambient term rd * Ia once, not once per light", v);
-            v = {};
-            v.specularFromBehind = true;
-            add("specular from a light behind the surface: skip every light with n·l <= 0", v);
-            v = {};
-            v.specularWithoutF = true;
-            add("the specular term is multiplied by what the light delivers too: f_j * rs * S_j", v);
-            v = {};
-            v.swapModels = true;
-            add(std::string("the model is ") + modelName(in.model) + ": you used the other specular factor "
-                "(Phong: max(0, r·e)^p, Blinn-Phong: max(0, n·h)^p)", v);
-            v = {};
-            v.specularInLambert = true;
-            add("the Lambert model has no specular term: ambient + diffuse only", v);
-            v = {};
-            v.ambientWithoutRd = true;
-            add("the ambient term is rd * Ia (the surface reflects the ambient light with its diffuse colour)", v);
-            v = {};
-            v.noAmbient = true;
-            add("you left out the ambient term rd * Ia", v);
-            v = {};
-            v.diffuseUnclamped = true;
-            add("a light behind the surface must not darken it: max(0, n·l), and no term at all for n·l <= 0", v);
-            return m;
-        }, c.hint.empty() ? generalHint() : c.hint);
+        return compareOutputs(
+            exp, tol, got,
+            [&] {
+                std::vector<Misconception> m;
+                auto add = [&](std::string hint, const Variant& v) {
+                    const dvec3 value = evaluate(in, v);
+                    m.push_back({std::move(hint), {value.x, value.y, value.z}});
+                };
+                Variant v;
+                v.ambientPerLight = true;
+                add("add the ambient term rd * Ia once, not once per light", v);
+                v = {};
+                v.specularFromBehind = true;
+                add("specular from a light behind the surface: skip every light with n·l <= 0", v);
+                v = {};
+                v.specularWithoutF = true;
+                add("the specular term is multiplied by what the light delivers too: f_j * rs * S_j", v);
+                v = {};
+                v.swapModels = true;
+                add(std::string("the model is ") + modelName(in.model) +
+                        ": you used the other specular factor "
+                        "(Phong: max(0, r·e)^p, Blinn-Phong: max(0, n·h)^p)",
+                    v);
+                v = {};
+                v.specularInLambert = true;
+                add("the Lambert model has no specular term: ambient + diffuse only", v);
+                v = {};
+                v.ambientWithoutRd = true;
+                add("the ambient term is rd * Ia (the surface reflects the ambient light with its diffuse colour)", v);
+                v = {};
+                v.noAmbient = true;
+                add("you left out the ambient term rd * Ia", v);
+                v = {};
+                v.diffuseUnclamped = true;
+                add("a light behind the surface must not darken it: max(0, n·l), and no term at all for n·l <= 0", v);
+                return m;
+            },
+            c.hint.empty() ? generalHint() : c.hint);
     }
 
     std::string describeInput(const Case& c) const override {
         const Input in(c);
-        std::string s = std::string("model ") + modelName(in.model) + ", n = " + formatVec(in.n) + ", e = " + formatVec(in.e) +
-                        ", rd = " + formatVec(in.rd) + ", rs = " + formatVec(in.rs) + ", p = " + formatScalar(in.shininess) +
-                        ", Ia = " + formatVec(in.Ia) + ", " + std::to_string(in.lights.size()) + " light(s)";
+        std::string s = std::string("model ") + modelName(in.model) + ", n = " + formatVec(in.n) +
+                        ", e = " + formatVec(in.e) + ", rd = " + formatVec(in.rd) + ", rs = " + formatVec(in.rs) +
+                        ", p = " + formatScalar(in.shininess) + ", Ia = " + formatVec(in.Ia) + ", " +
+                        std::to_string(in.lights.size()) + " light(s)";
         for (std::size_t j = 0; j < in.lights.size(); ++j)
-            s += "; light " + std::to_string(j) + ": l = " + formatVec(in.lights[j].l) + ", f = " + formatVec(in.lights[j].f) +
-                 " (n·l = " + formatScalar(glm::dot(in.n, in.lights[j].l)) + ")";
+            s += "; light " + std::to_string(j) + ": l = " + formatVec(in.lights[j].l) +
+                 ", f = " + formatVec(in.lights[j].f) + " (n·l = " + formatScalar(glm::dot(in.n, in.lights[j].l)) + ")";
         return s;
     }
 };

@@ -33,7 +33,8 @@ public:
             cases::display("a negative channel", {1.5, -0.5, 0.75}, "negative channels become 0 first"),
             cases::display("largest channel exactly 1", {1, 0.5, 0.25}),
             cases::display("all channels negative", {-0.3, -1, -0.1}, "negative channels become 0"),
-            cases::display("dark colour: not brightened", {0.1, 0.05, 0}, "only a colour whose largest channel exceeds 1 is scaled"),
+            cases::display("dark colour: not brightened", {0.1, 0.05, 0},
+                           "only a colour whose largest channel exceeds 1 is scaled"),
             cases::display("very bright white", {10, 10, 10}),
             cases::display("negative and dark", {-0.2, 0.3, 0.6}),
         };
@@ -50,27 +51,34 @@ public:
 
     Verdict judge(const Case& c, const std::vector<double>& got) const override {
         const dvec3 in = input(c);
-        const lightlab::Color shown = lightlab::applyDisplay(lightlab::DisplayMode::PreserveHue, lightlab::Color(in.x, in.y, in.z));
+        const lightlab::Color shown =
+            lightlab::applyDisplay(lightlab::DisplayMode::PreserveHue, lightlab::Color(in.x, in.y, in.z));
         const dvec3 expected(shown.r, shown.g, shown.b);
         std::vector<double> exp, tol;
         push(exp, expected);
         for (int i = 0; i < 3; ++i) tol.push_back(floatTolerance(expected[i], 1));
-        return compareOutputs(exp, tol, got, [&] {
-            const dvec3 positive = glm::max(in, dvec3(0));
-            const double largest = std::max({positive.x, positive.y, positive.z});
-            const double largestRaw = std::max({in.x, in.y, in.z});
-            std::vector<Misconception> m;
-            auto add = [&](std::string hint, dvec3 v) { m.push_back({std::move(hint), {v.x, v.y, v.z}}); };
-            add("clamping each channel changes the hue (the seed's 'Abhilfe: Clamping'): divide all channels by the "
-                "largest one instead", glm::clamp(in, dvec3(0), dvec3(1)));
-            add("only scale when the largest channel exceeds 1: darker colours stay as they are",
-                largest > 0 ? positive / largest : positive);
-            add("set negative channels to 0 first, then scale", largestRaw > 1 ? in / largestRaw : in);
-            add("negative channels become 0 (max(c, 0) per channel)", largest > 1 ? in / largest : in);
-            const double sum = positive.x + positive.y + positive.z;
-            add("divide by the largest channel, not by the sum of the channels", sum > 1 ? positive / sum : positive);
-            return m;
-        }, c.hint.empty() ? generalHint() : c.hint);
+        return compareOutputs(
+            exp, tol, got,
+            [&] {
+                const dvec3 positive = glm::max(in, dvec3(0));
+                const double largest = std::max({positive.x, positive.y, positive.z});
+                const double largestRaw = std::max({in.x, in.y, in.z});
+                std::vector<Misconception> m;
+                auto add = [&](std::string hint, dvec3 v) { m.push_back({std::move(hint), {v.x, v.y, v.z}}); };
+                add("clamping each channel changes the hue (the seed's 'Abhilfe: Clamping'): divide all channels by "
+                    "the "
+                    "largest one instead",
+                    glm::clamp(in, dvec3(0), dvec3(1)));
+                add("only scale when the largest channel exceeds 1: darker colours stay as they are",
+                    largest > 0 ? positive / largest : positive);
+                add("set negative channels to 0 first, then scale", largestRaw > 1 ? in / largestRaw : in);
+                add("negative channels become 0 (max(c, 0) per channel)", largest > 1 ? in / largest : in);
+                const double sum = positive.x + positive.y + positive.z;
+                add("divide by the largest channel, not by the sum of the channels",
+                    sum > 1 ? positive / sum : positive);
+                return m;
+            },
+            c.hint.empty() ? generalHint() : c.hint);
     }
 
     std::string describeInput(const Case& c) const override { return "c = " + formatVec(input(c)); }

@@ -56,7 +56,8 @@ public:
 
     std::vector<Case> edgeCases() const override {
         return {
-            cases::matchExponent("p = 1 (a broad highlight: q ≈ 4.82, not 4)", 1, "for a broad highlight q is not 4p: match at half maximum"),
+            cases::matchExponent("p = 1 (a broad highlight: q ≈ 4.82, not 4)", 1,
+                                 "for a broad highlight q is not 4p: match at half maximum"),
             cases::matchExponent("p = 10", 10),
             cases::matchExponent("p = 100 (narrow: close to, but not exactly, 4p)", 100),
             cases::matchExponent("p = 0.5", 0.5),
@@ -75,15 +76,22 @@ public:
         // A float computation of ln(cos(δ½/2)) near 1 loses digits for large p: 1e-3 relative covers
         // p ≤ 300 with float inside (tested with such a solution), while 4p is 2 % off at p = 10.
         const double tol = 1e-3 * std::abs(expected) + 1e-6;
-        return compareOutputs({expected}, {tol}, got, [&] {
-            return std::vector<Misconception>{
-                {"4p is only the limit for a very narrow highlight (small angles): match the half-maximum width exactly", {4 * p}},
-                {"the angle between n and h is half the angle between r and e, but cos(δ/2) falls slower than cos δ by "
-                 "more than a factor 2 in the exponent: q ≈ 4p for large p", {2 * p}},
-                {"the exponents differ: Blinn-Phong needs a larger q than Phong's p for the same highlight", {p}},
-                {"you inverted the ratio: q is about 4 times p, not p / 4", {p / 4}},
-            };
-        }, c.hint.empty() ? generalHint() : c.hint);
+        return compareOutputs(
+            {expected}, {tol}, got,
+            [&] {
+                return std::vector<Misconception>{
+                    {"4p is only the limit for a very narrow highlight (small angles): match the half-maximum width "
+                     "exactly",
+                     {4 * p}},
+                    {"the angle between n and h is half the angle between r and e, but cos(δ/2) falls slower than cos "
+                     "δ by "
+                     "more than a factor 2 in the exponent: q ≈ 4p for large p",
+                     {2 * p}},
+                    {"the exponents differ: Blinn-Phong needs a larger q than Phong's p for the same highlight", {p}},
+                    {"you inverted the ratio: q is about 4 times p, not p / 4", {p / 4}},
+                };
+            },
+            c.hint.empty() ? generalHint() : c.hint);
     }
 
     std::string describeInput(const Case& c) const override { return "p = " + formatScalar(input(c)); }

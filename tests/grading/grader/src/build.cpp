@@ -77,8 +77,15 @@ std::vector<std::string> parseDepFile(const std::string& text) {
     std::string current;
     for (std::size_t i = colon == std::string::npos ? 0 : colon + 2; i < text.size(); ++i) {
         const char c = text[i];
-        if (c == '\\' && i + 1 < text.size() && text[i + 1] == '\n') { ++i; continue; }
-        if (c == '\\' && i + 1 < text.size() && text[i + 1] == ' ') { current += ' '; ++i; continue; }
+        if (c == '\\' && i + 1 < text.size() && text[i + 1] == '\n') {
+            ++i;
+            continue;
+        }
+        if (c == '\\' && i + 1 < text.size() && text[i + 1] == ' ') {
+            current += ' ';
+            ++i;
+            continue;
+        }
         if (c == ' ' || c == '\n' || c == '\t') {
             if (!current.empty()) files.push_back(current);
             current.clear();
@@ -148,7 +155,8 @@ BuildOutcome inspectSymbols(const std::vector<Symbol>& symbols, const Manifest& 
     bool definesFunction = false;
     const std::string own = "lightlab::exercise::" + info.function + "(";
     for (Symbol s : symbols) {
-        for (const char* prefix : {"vtable for ", "typeinfo for ", "typeinfo name for ", "VTT for ", "guard variable for "})
+        for (const char* prefix :
+             {"vtable for ", "typeinfo for ", "typeinfo name for ", "VTT for ", "guard variable for "})
             if (s.name.rfind(prefix, 0) == 0) s.name = s.name.substr(std::string(prefix).size());
         if (s.type != 'U') {
             if (s.name.rfind(own, 0) == 0) definesFunction = true;
@@ -159,10 +167,12 @@ BuildOutcome inspectSymbols(const std::vector<Symbol>& symbols, const Manifest& 
                 if (other.id == info.id) continue;
                 if (s.name.rfind("lightlab::exercise::" + other.function + "(", 0) == 0) {
                     outcome.stage = BuildStage::CallsOtherExercise;
-                    outcome.message = "your " + info.id + " calls " + other.function + "(), the function of " + other.id +
-                                      " (" + other.file + "). Each exercise is built and graded on its own, so it cannot "
+                    outcome.message = "your " + info.id + " calls " + other.function + "(), the function of " +
+                                      other.id + " (" + other.file +
+                                      "). Each exercise is built and graded on its own, so it cannot "
                                       "call another file's function: copy what you need into the unnamed namespace at "
-                                      "the top of " + info.file + ".";
+                                      "the top of " +
+                                      info.file + ".";
                     return outcome;
                 }
             }
@@ -206,7 +216,8 @@ constexpr uid_t kNobody = 65534;
 /// Makes `dir` nobody's (the compiler writes its object there), readable by all.
 void giveToNobody(const fs::path& dir) {
     chmod(dir.c_str(), 0755);
-    if (chown(dir.c_str(), kNobody, kNobody) != 0) throw std::runtime_error("cannot hand " + dir.string() + " to nobody");
+    if (chown(dir.c_str(), kNobody, kNobody) != 0)
+        throw std::runtime_error("cannot hand " + dir.string() + " to nobody");
 }
 
 /// Copies the regular files directly in `from` (a submission's folder: its exercise files and the
@@ -217,7 +228,8 @@ void copySubmissionFiles(const fs::path& from, const fs::path& to) {
     int count = 0;
     for (const auto& entry : fs::directory_iterator(from)) {
         // A link is not followed: root would read what it points to on the student's behalf.
-        if (entry.is_symlink() || !entry.is_regular_file() || entry.file_size() > kMaxFileBytes || ++count > kMaxFiles) continue;
+        if (entry.is_symlink() || !entry.is_regular_file() || entry.file_size() > kMaxFileBytes || ++count > kMaxFiles)
+            continue;
         const fs::path target = to / entry.path().filename();
         fs::copy_file(entry.path(), target, fs::copy_options::overwrite_existing);
         chmod(target.c_str(), 0644);
@@ -226,14 +238,16 @@ void copySubmissionFiles(const fs::path& from, const fs::path& to) {
 
 }  // namespace
 
-std::optional<CompileSandbox> prepareCompileSandbox(const GraderConfig& config, const std::string& workDir, bool dropPrivileges) {
+std::optional<CompileSandbox> prepareCompileSandbox(const GraderConfig& config, const std::string& workDir,
+                                                    bool dropPrivileges) {
     if (geteuid() != 0 || !dropPrivileges) return std::nullopt;
     CompileSandbox sandbox;
     sandbox.root = (fs::path(workDir) / "compile").string();
     sandbox.includeDir = (fs::path(workDir) / "compile-include").string();
     fs::create_directories(sandbox.root);
     chmod(sandbox.root.c_str(), 0755);
-    fs::copy(config.exerciseIncludeDir, sandbox.includeDir, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+    fs::copy(config.exerciseIncludeDir, sandbox.includeDir,
+             fs::copy_options::recursive | fs::copy_options::overwrite_existing);
     for (const auto& entry : fs::recursive_directory_iterator(sandbox.includeDir))
         chmod(entry.path().c_str(), entry.is_directory() ? 0755 : 0644);
     chmod(sandbox.includeDir.c_str(), 0755);
@@ -318,13 +332,14 @@ BuildOutcome buildExercise(const GraderConfig& config, const Manifest& manifest,
             if (!sandbox) return path;
             const fs::path p = fs::weakly_canonical(path);
             if (isUnder(p, compileDir)) return sourceDir / fs::relative(p, fs::weakly_canonical(compileDir));
-            if (isUnder(p, includeDir)) return fs::path(config.exerciseIncludeDir) / fs::relative(p, fs::weakly_canonical(includeDir));
+            if (isUnder(p, includeDir))
+                return fs::path(config.exerciseIncludeDir) / fs::relative(p, fs::weakly_canonical(includeDir));
             return path;
         };
         std::vector<std::string> command{config.compiler};
         command.insert(command.end(), config.compileFlags.begin(), config.compileFlags.end());
-        command.insert(command.end(), {"-I" + includeDir.string(), "-MD", "-MF", compileDeps.string(), "-c", compileSource.string(),
-                                       "-o", compileObject.string()});
+        command.insert(command.end(), {"-I" + includeDir.string(), "-MD", "-MF", compileDeps.string(), "-c",
+                                       compileSource.string(), "-o", compileObject.string()});
         ProcessLimits limits;
         limits.wallSeconds = kCompileSeconds;
         limits.outputKeepBytes = 256 * 1024;
@@ -341,8 +356,9 @@ BuildOutcome buildExercise(const GraderConfig& config, const Manifest& manifest,
             fs::remove(tmpObject, ignored);
             fs::remove(depFile, ignored);
             outcome.stage = BuildStage::CompileError;
-            outcome.message = r.timedOut ? info.file + " did not compile within " + std::to_string(int(kCompileSeconds)) + " s"
-                                         : info.file + " does not compile:\n" + firstLines(r.output, 40);
+            outcome.message = r.timedOut
+                                  ? info.file + " did not compile within " + std::to_string(int(kCompileSeconds)) + " s"
+                                  : info.file + " does not compile:\n" + firstLines(r.output, 40);
             return finish(outcome);
         }
         if (sandbox) fs::copy_file(compileObject, tmpObject, fs::copy_options::overwrite_existing);
@@ -410,7 +426,8 @@ BuildOutcome buildExercise(const GraderConfig& config, const Manifest& manifest,
             outcome.stage = BuildStage::LinkError;
             outcome.message = info.file + " does not link:\n" + firstLines(r.output, 30);
             if (r.output.find("undefined reference to `lightlab::exercise::" + info.function) != std::string::npos)
-                outcome.message += "Your " + info.function + " exists but its parameters differ from the stub's: keep "
+                outcome.message += "Your " + info.function +
+                                   " exists but its parameters differ from the stub's: keep "
                                    "the signature exactly as in lightlab_exercise/exercises.hpp.\n";
             return finish(outcome);
         }

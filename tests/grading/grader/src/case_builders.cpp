@@ -13,39 +13,55 @@ Case start(std::string name, std::string hint) {
 
 Case lambert(std::string name, dvec3 n, dvec3 l, dvec3 rd, dvec3 I, std::string hint) {
     Case c = start(std::move(name), std::move(hint));
-    push(c.in, unitF32(n)); push(c.in, unitF32(l)); push(c.in, f32(rd)); push(c.in, f32(I));
+    push(c.in, unitF32(n));
+    push(c.in, unitF32(l));
+    push(c.in, f32(rd));
+    push(c.in, f32(I));
     return c;
 }
 
 Case ambientDiffuse(std::string name, dvec3 n, dvec3 l, dvec3 rd, dvec3 Ia, dvec3 I, std::string hint) {
     Case c = start(std::move(name), std::move(hint));
-    push(c.in, unitF32(n)); push(c.in, unitF32(l)); push(c.in, f32(rd)); push(c.in, f32(Ia)); push(c.in, f32(I));
+    push(c.in, unitF32(n));
+    push(c.in, unitF32(l));
+    push(c.in, f32(rd));
+    push(c.in, f32(Ia));
+    push(c.in, f32(I));
     return c;
 }
 
 Case reflection(std::string name, dvec3 n, dvec3 l, std::string hint) {
     Case c = start(std::move(name), std::move(hint));
-    push(c.in, unitF32(n)); push(c.in, unitF32(l));
+    push(c.in, unitF32(n));
+    push(c.in, unitF32(l));
     return c;
 }
 
 Case phong(std::string name, dvec3 n, dvec3 l, dvec3 e, dvec3 rs, dvec3 I, double p, std::string hint) {
     Case c = start(std::move(name), std::move(hint));
-    push(c.in, unitF32(n)); push(c.in, unitF32(l)); push(c.in, unitF32(e));
-    push(c.in, f32(rs)); push(c.in, f32(I)); push(c.in, f32(p));
+    push(c.in, unitF32(n));
+    push(c.in, unitF32(l));
+    push(c.in, unitF32(e));
+    push(c.in, f32(rs));
+    push(c.in, f32(I));
+    push(c.in, f32(p));
     return c;
 }
 
 Case halfVector(std::string name, dvec3 l, dvec3 e, dvec3 n, std::string hint) {
     Case c = start(std::move(name), std::move(hint));
-    push(c.in, unitF32(l)); push(c.in, unitF32(e)); push(c.in, unitF32(n));
+    push(c.in, unitF32(l));
+    push(c.in, unitF32(e));
+    push(c.in, unitF32(n));
     return c;
 }
 
 Case halfVectorOpposite(std::string name, dvec3 l, dvec3 n, std::string hint) {
     Case c = start(std::move(name), std::move(hint));
     const dvec3 lf = unitF32(l);
-    push(c.in, lf); push(c.in, -lf); push(c.in, unitF32(n));
+    push(c.in, lf);
+    push(c.in, -lf);
+    push(c.in, unitF32(n));
     return c;
 }
 
@@ -56,13 +72,19 @@ Case blinnPhong(std::string name, dvec3 n, dvec3 l, dvec3 e, dvec3 rs, dvec3 I, 
 
 Case pointLight(std::string name, dvec3 position, dvec3 I, dvec3 attenuation, dvec3 x, std::string hint) {
     Case c = start(std::move(name), std::move(hint));
-    push(c.in, f32(position)); push(c.in, f32(I)); push(c.in, f32(attenuation)); push(c.in, f32(x));
+    push(c.in, f32(position));
+    push(c.in, f32(I));
+    push(c.in, f32(attenuation));
+    push(c.in, f32(x));
     return c;
 }
 
 Case spot(std::string name, dvec3 axis, dvec3 l, double cutoffDeg, double exponent, std::string hint) {
     Case c = start(std::move(name), std::move(hint));
-    push(c.in, unitF32(axis)); push(c.in, unitF32(l)); push(c.in, f32(cutoffDeg)); push(c.in, f32(exponent));
+    push(c.in, unitF32(axis));
+    push(c.in, unitF32(l));
+    push(c.in, f32(cutoffDeg));
+    push(c.in, f32(exponent));
     return c;
 }
 
@@ -82,8 +104,14 @@ Case table(std::string name, std::vector<double> thetas, std::vector<double> phi
 Case fullModel(std::string name, dvec3 n, dvec3 e, dvec3 rd, dvec3 rs, double shininess, int model, dvec3 Ia,
                std::vector<std::pair<dvec3, dvec3>> lights, std::string hint) {
     Case c = start(std::move(name), std::move(hint));
-    push(c.in, unitF32(n)); push(c.in, unitF32(e)); push(c.in, f32(rd)); push(c.in, f32(rs));
-    push(c.in, f32(shininess)); push(c.in, double(model)); push(c.in, f32(Ia)); push(c.in, double(lights.size()));
+    push(c.in, unitF32(n));
+    push(c.in, unitF32(e));
+    push(c.in, f32(rd));
+    push(c.in, f32(rs));
+    push(c.in, f32(shininess));
+    push(c.in, double(model));
+    push(c.in, f32(Ia));
+    push(c.in, double(lights.size()));
     for (const auto& [l, f] : lights) {
         push(c.in, unitF32(l));
         push(c.in, f32(f));
@@ -106,11 +134,17 @@ Case matchExponent(std::string name, double p, std::string hint) {
 Case areaLight(std::string name, dvec3 center, dvec3 edgeU, dvec3 edgeV, dvec3 radiance, bool twoSided, int k,
                std::vector<double> jitter, dvec3 x, dvec3 n, dvec3 rd, std::string hint) {
     Case c = start(std::move(name), std::move(hint));
-    push(c.in, f32(center)); push(c.in, f32(edgeU)); push(c.in, f32(edgeV)); push(c.in, f32(radiance));
-    push(c.in, twoSided ? 1.0 : 0.0); push(c.in, double(k));
+    push(c.in, f32(center));
+    push(c.in, f32(edgeU));
+    push(c.in, f32(edgeV));
+    push(c.in, f32(radiance));
+    push(c.in, twoSided ? 1.0 : 0.0);
+    push(c.in, double(k));
     jitter.resize(2 * std::size_t(k) * std::size_t(k), 0.5);
     for (double j : jitter) push(c.in, f32(j));
-    push(c.in, f32(x)); push(c.in, unitF32(n)); push(c.in, f32(rd));
+    push(c.in, f32(x));
+    push(c.in, unitF32(n));
+    push(c.in, f32(rd));
     return c;
 }
 

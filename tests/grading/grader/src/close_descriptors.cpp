@@ -54,8 +54,10 @@ bool viaProcFs(int first) {
                 int fd = 0;
                 bool number = entry->name[0] != '\0';
                 for (const char* c = entry->name; *c; ++c) {
-                    if (*c < '0' || *c > '9') number = false;
-                    else fd = fd * 10 + (*c - '0');
+                    if (*c < '0' || *c > '9')
+                        number = false;
+                    else
+                        fd = fd * 10 + (*c - '0');
                 }
                 if (!number || fd < first || fd == dir) continue;
                 if (close(fd) != 0 && errno != EBADF && errno != EINTR) ok = false;
@@ -77,8 +79,9 @@ bool upToLimit(int first, rlim_t limit) {
 }  // namespace
 
 rlim_t noFileLimit() {
-    struct rlimit l{};
-    if (getrlimit(RLIMIT_NOFILE, &l) != 0 || l.rlim_cur == RLIM_INFINITY || l.rlim_cur > (rlim_t(1) << 20)) return rlim_t(1) << 20;
+    struct rlimit l {};
+    if (getrlimit(RLIMIT_NOFILE, &l) != 0 || l.rlim_cur == RLIM_INFINITY || l.rlim_cur > (rlim_t(1) << 20))
+        return rlim_t(1) << 20;
     return l.rlim_cur;
 }
 

@@ -8,7 +8,9 @@ namespace lightlab::grading {
 
 GraderConfig loadConfig(const std::string& path) {
     std::ifstream in(path);
-    if (!in) throw std::runtime_error(path + ": cannot read the grader configuration (build the grader first: tests/grade does)");
+    if (!in)
+        throw std::runtime_error(path +
+                                 ": cannot read the grader configuration (build the grader first: tests/grade does)");
     nlohmann::json j;
     try {
         j = nlohmann::json::parse(in);

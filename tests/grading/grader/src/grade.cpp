@@ -81,7 +81,8 @@ struct Report {
     std::string error;
 };
 
-Report parseReport(const std::string& path, const std::string& exerciseId, const std::string& nonce, std::size_t count) {
+Report parseReport(const std::string& path, const std::string& exerciseId, const std::string& nonce,
+                   std::size_t count) {
     Report report;
     std::ifstream in(path);
     std::string line;
@@ -123,8 +124,8 @@ std::string indent(const std::string& text, const std::string& prefix) {
 }
 
 /// The failure message of one case: input, expected, got, hint.
-std::string describeFailure(const ExerciseChecks& checks, const Case& c, const std::string& got, const std::string& expected,
-                            const std::string& hint) {
+std::string describeFailure(const ExerciseChecks& checks, const Case& c, const std::string& got,
+                            const std::string& expected, const std::string& hint) {
     std::string s = "  case \"" + c.name + "\"\n";
     s += "    input:    " + checks.describeInput(c) + "\n";
     s += "    expected: " + expected + "\n";
@@ -143,23 +144,27 @@ struct RunSetup {
 };
 
 /// Run one check (a set of cases) in a fresh process and judge it.
-CheckResult runCheck(const RunSetup& setup, const ExerciseInfo& info, const ExerciseChecks& checks, const std::string& program,
-                     CheckKind kind, const std::vector<Case>& cases, double points) {
+CheckResult runCheck(const RunSetup& setup, const ExerciseInfo& info, const ExerciseChecks& checks,
+                     const std::string& program, CheckKind kind, const std::vector<Case>& cases, double points) {
     CheckResult result;
     result.kind = kind;
-    result.name = kind == CheckKind::EdgeCases ? "edge cases" : (kind == CheckKind::RandomInputs ? "random inputs" : "hidden checks");
+    result.name = kind == CheckKind::EdgeCases ? "edge cases"
+                                               : (kind == CheckKind::RandomInputs ? "random inputs" : "hidden checks");
     result.maxScore = points;
     result.ran = true;
     result.cases = int(cases.size());
     const auto start = std::chrono::steady_clock::now();
 
-    const fs::path dir = setup.workDir / (info.id + "-" + (kind == CheckKind::EdgeCases ? "edge" : kind == CheckKind::RandomInputs ? "random" : "hidden"));
+    const fs::path dir = setup.workDir / (info.id + "-" +
+                                          (kind == CheckKind::EdgeCases      ? "edge"
+                                           : kind == CheckKind::RandomInputs ? "random"
+                                                                             : "hidden"));
     fs::create_directories(dir);
     const std::string nonce = makeNonce();
     {
         std::ofstream inputs(dir / "inputs.txt");
-        inputs << proto::kInputsMagic << " " << proto::kVersion << "\nexercise " << info.id << "\nnonce " << nonce << "\ncases "
-               << cases.size() << "\n";
+        inputs << proto::kInputsMagic << " " << proto::kVersion << "\nexercise " << info.id << "\nnonce " << nonce
+               << "\ncases " << cases.size() << "\n";
         for (std::size_t i = 0; i < cases.size(); ++i) {
             inputs << "c " << i << " " << cases[i].in.size();
             for (double v : cases[i].in) inputs << " " << proto::formatNumber(v);
@@ -174,7 +179,8 @@ CheckResult runCheck(const RunSetup& setup, const ExerciseInfo& info, const Exer
         executable = dir / "exercise-program";
         copyProgram(program, executable.string());
         chmod(dir.c_str(), 0755);
-        if (chown(dir.c_str(), 65534, 65534) != 0) { /* then it runs as root in a root-owned folder */ }
+        if (chown(dir.c_str(), 65534, 65534) != 0) { /* then it runs as root in a root-owned folder */
+        }
     }
     const fs::path reportPath = dir / "report.txt";
 
@@ -186,18 +192,23 @@ CheckResult runCheck(const RunSetup& setup, const ExerciseInfo& info, const Exer
     limits.outputLimitBytes = kOutputLimit;
     limits.outputKeepBytes = 8 * 1024;
     limits.dropPrivileges = asNobody;
-    const ProcessResult run = runProcess({executable.string(), (dir / "inputs.txt").string(), reportPath.string()}, dir.string(), limits);
+    const ProcessResult run =
+        runProcess({executable.string(), (dir / "inputs.txt").string(), reportPath.string()}, dir.string(), limits);
     const Report report = parseReport(reportPath.string(), info.id, nonce, cases.size());
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     auto caseName = [&](long index) -> std::string {
         if (index < 0 || index >= long(cases.size())) return "";
-        return "case \"" + cases[std::size_t(index)].name + "\" (input: " + checks.describeInput(cases[std::size_t(index)]) + ")";
+        return "case \"" + cases[std::size_t(index)].name +
+               "\" (input: " + checks.describeInput(cases[std::size_t(index)]) + ")";
     };
-    const std::string printed = run.output.empty() ? "" : "What it printed (first " + std::to_string(run.output.size()) + " bytes):\n" +
-                                                               indent(proto::oneLine(run.output, 2000), "    ");
+    const std::string printed = run.output.empty()
+                                    ? ""
+                                    : "What it printed (first " + std::to_string(run.output.size()) + " bytes):\n" +
+                                          indent(proto::oneLine(run.output, 2000), "    ");
     if (!run.started || !run.startError.empty()) {
-        result.summary = "the grader could not start the exercise program (a grader error, not yours): " + run.startError;
+        result.summary =
+            "the grader could not start the exercise program (a grader error, not yours): " + run.startError;
         return result;
     }
     if (run.timedOut) {
@@ -206,7 +217,8 @@ CheckResult runCheck(const RunSetup& setup, const ExerciseInfo& info, const Exer
         return result;
     }
     if (run.outputExceeded) {
-        result.summary = "printed more than " + std::to_string(kOutputLimit / (1024 * 1024)) + " MiB and was stopped: "
+        result.summary = "printed more than " + std::to_string(kOutputLimit / (1024 * 1024)) +
+                         " MiB and was stopped: "
                          "remove debug output from your function";
         result.details = printed;
         return result;
@@ -214,8 +226,10 @@ CheckResult runCheck(const RunSetup& setup, const ExerciseInfo& info, const Exer
     if (!report.complete) {
         if (run.signal != 0) {
             result.summary = "crashed with " + describeSignal(run.signal);
-            result.details = report.lastBegun >= 0 ? "It was computing " + caseName(report.lastBegun) + ".\n"
-                                                   : "It crashed before the first case (in a global or static variable's initialisation?).\n";
+            result.details =
+                report.lastBegun >= 0
+                    ? "It was computing " + caseName(report.lastBegun) + ".\n"
+                    : "It crashed before the first case (in a global or static variable's initialisation?).\n";
         } else {
             result.summary = "stopped before its report was complete (exit status " + std::to_string(run.exitCode) +
                              "): std::exit, std::quick_exit or std::abort inside your code ends the whole program";
@@ -243,7 +257,7 @@ CheckResult runCheck(const RunSetup& setup, const ExerciseInfo& info, const Exer
             wrong = true;
             if (found->second.exceptionKind == proto::kNotImplemented) ++notImplemented;
             got = found->second.exceptionKind == proto::kNotImplemented ? "threw NotImplemented"
-                                                                         : "threw " + found->second.exceptionMessage;
+                                                                        : "threw " + found->second.exceptionMessage;
             hint = found->second.exceptionKind == proto::kNotImplemented
                        ? "the stub still throws NotImplemented: replace the throw with your implementation"
                        : "your function must not throw: handle this input (see the edge cases in its doc comment)";
@@ -319,7 +333,8 @@ ExerciseResult gradeExercise(const RunSetup& setup, const ExerciseInfo& info) {
     auto addCheck = [&](CheckKind kind, double points, bool ran) {
         CheckResult c;
         c.kind = kind;
-        c.name = kind == CheckKind::EdgeCases ? "edge cases" : (kind == CheckKind::RandomInputs ? "random inputs" : "hidden checks");
+        c.name = kind == CheckKind::EdgeCases ? "edge cases"
+                                              : (kind == CheckKind::RandomInputs ? "random inputs" : "hidden checks");
         c.maxScore = points;
         c.ran = ran;
         result.checks.push_back(c);
@@ -332,7 +347,9 @@ ExerciseResult gradeExercise(const RunSetup& setup, const ExerciseInfo& info) {
         addCheck(CheckKind::Hidden, info.points.hidden, runHidden);
         for (CheckResult& c : result.checks) c.summary = c.ran ? problem : "not run";
         if (!runHidden)
-            result.checks.back().summary = hiddenChecksAvailable() ? "not run (--visible-only)" : "not in this copy (run by the course's autograder)";
+            result.checks.back().summary = hiddenChecksAvailable()
+                                               ? "not run (--visible-only)"
+                                               : "not in this copy (run by the course's autograder)";
     };
 
     const ExerciseChecks* checks = checksFor(info.id);
@@ -340,7 +357,8 @@ ExerciseResult gradeExercise(const RunSetup& setup, const ExerciseInfo& info) {
         failAll("the grader has no checks for " + info.id + " (a grader error: please report it)", "");
         return result;
     }
-    const BuildOutcome build = buildExercise(*setup.config, *setup.manifest, info, result.source, options.cacheDir, setup.sandbox);
+    const BuildOutcome build =
+        buildExercise(*setup.config, *setup.manifest, info, result.source, options.cacheDir, setup.sandbox);
     result.buildSeconds = build.seconds;
     result.objectFromCache = build.objectFromCache;
     if (build.stage != BuildStage::Ok) {
@@ -355,7 +373,8 @@ ExerciseResult gradeExercise(const RunSetup& setup, const ExerciseInfo& info) {
     }
     if (!build.compilerOutput.empty()) result.compilerWarnings = build.compilerOutput;
 
-    result.checks.push_back(runCheck(setup, info, *checks, build.executable, CheckKind::EdgeCases, checks->edgeCases(), info.points.edge));
+    result.checks.push_back(
+        runCheck(setup, info, *checks, build.executable, CheckKind::EdgeCases, checks->edgeCases(), info.points.edge));
     result.checks.push_back(runCheck(setup, info, *checks, build.executable, CheckKind::RandomInputs,
                                      randomCases(*checks, kVisibleSeed, kVisibleRandomCases), info.points.random));
     if (runHidden) {
@@ -364,10 +383,12 @@ ExerciseResult gradeExercise(const RunSetup& setup, const ExerciseInfo& info) {
             std::vector<Case> more = randomCases(*checks, seed, kHiddenRandomCasesPerSeed);
             hidden.insert(hidden.end(), more.begin(), more.end());
         }
-        result.checks.push_back(runCheck(setup, info, *checks, build.executable, CheckKind::Hidden, hidden, info.points.hidden));
+        result.checks.push_back(
+            runCheck(setup, info, *checks, build.executable, CheckKind::Hidden, hidden, info.points.hidden));
     } else {
         addCheck(CheckKind::Hidden, info.points.hidden, false);
-        result.checks.back().summary = hiddenChecksAvailable() ? "not run (--visible-only)" : "not in this copy (run by the course's autograder)";
+        result.checks.back().summary =
+            hiddenChecksAvailable() ? "not run (--visible-only)" : "not in this copy (run by the course's autograder)";
     }
     bool allNotImplemented = true;
     for (const CheckResult& c : result.checks)
@@ -405,12 +426,18 @@ GradeReport gradeSubmission(const GraderConfig& config, const Manifest& manifest
     }
     if (geteuid() == 0) chmod(workDir.c_str(), 0755);  // nobody must reach its run folders
 
-    const std::optional<CompileSandbox> sandbox = prepareCompileSandbox(config, workDir.string(), options.dropPrivileges);
-    RunSetup setup{&config, &manifest, &options, workDir, options.timeLimitSeconds > 0 ? options.timeLimitSeconds : manifest.timeLimitSeconds,
+    const std::optional<CompileSandbox> sandbox =
+        prepareCompileSandbox(config, workDir.string(), options.dropPrivileges);
+    RunSetup setup{&config,
+                   &manifest,
+                   &options,
+                   workDir,
+                   options.timeLimitSeconds > 0 ? options.timeLimitSeconds : manifest.timeLimitSeconds,
                    sandbox ? &*sandbox : nullptr};
     std::vector<const ExerciseInfo*> todo;
     for (const ExerciseInfo& info : manifest.exercises) {
-        if (!options.only.empty() && std::find(options.only.begin(), options.only.end(), info.id) == options.only.end()) continue;
+        if (!options.only.empty() && std::find(options.only.begin(), options.only.end(), info.id) == options.only.end())
+            continue;
         todo.push_back(&info);
     }
     std::vector<ExerciseResult> results(todo.size());

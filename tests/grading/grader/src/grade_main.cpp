@@ -9,8 +9,8 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <iostream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -44,7 +44,8 @@ int wholeNumber(const std::string& option, const std::string& text, int lo, int 
     int v = 0;
     const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
     if (ec != std::errc() || end != text.data() + text.size() || v < lo || v > hi)
-        usageError(option + " '" + text + "': expected a whole number from " + std::to_string(lo) + " to " + std::to_string(hi));
+        usageError(option + " '" + text + "': expected a whole number from " + std::to_string(lo) + " to " +
+                   std::to_string(hi));
     return v;
 }
 
@@ -72,24 +73,42 @@ int main(int argc, char** argv) {
             if (i + 1 >= args.size() || args[i + 1].rfind("--", 0) == 0) usageError(a + " needs a value");
             return args[++i];
         };
-        if (a == "--config") configPath = value();
-        else if (a == "--cache") options.cacheDir = value();
-        else if (a == "--json") jsonPath = value();
-        else if (a == "--junit") junitPath = value();
-        else if (a == "--replace") options.replacements.push_back(value());
-        else if (a == "--only") options.only.push_back(value());
-        else if (a == "--visible-only") options.visibleOnly = true;
-        else if (a == "--time-limit") options.timeLimitSeconds = seconds(a, value());
-        else if (a == "--jobs") jobs = wholeNumber(a, value(), 1, 256);
-        else if (a == "--work") options.workDir = value();
-        else if (a == "--keep-work") options.keepWorkDir = true;
-        else if (a == "--no-details") table.details = false;
-        else if (a == "--warnings") table.warnings = true;
-        else if (a == "--quiet") quiet = true;
-        else if (a == "--require-full") requireFull = value();
-        else if (a == "--no-privilege-drop") options.dropPrivileges = false;
-        else if (a == "--note") notePath = value();
-        else if (a == "--platform") platform = value();
+        if (a == "--config")
+            configPath = value();
+        else if (a == "--cache")
+            options.cacheDir = value();
+        else if (a == "--json")
+            jsonPath = value();
+        else if (a == "--junit")
+            junitPath = value();
+        else if (a == "--replace")
+            options.replacements.push_back(value());
+        else if (a == "--only")
+            options.only.push_back(value());
+        else if (a == "--visible-only")
+            options.visibleOnly = true;
+        else if (a == "--time-limit")
+            options.timeLimitSeconds = seconds(a, value());
+        else if (a == "--jobs")
+            jobs = wholeNumber(a, value(), 1, 256);
+        else if (a == "--work")
+            options.workDir = value();
+        else if (a == "--keep-work")
+            options.keepWorkDir = true;
+        else if (a == "--no-details")
+            table.details = false;
+        else if (a == "--warnings")
+            table.warnings = true;
+        else if (a == "--quiet")
+            quiet = true;
+        else if (a == "--require-full")
+            requireFull = value();
+        else if (a == "--no-privilege-drop")
+            options.dropPrivileges = false;
+        else if (a == "--note")
+            notePath = value();
+        else if (a == "--platform")
+            platform = value();
         else if (a == "-h" || a == "--help") {
             usage(std::cout);
             return 0;
@@ -105,7 +124,8 @@ int main(int argc, char** argv) {
     if (options.cacheDir.empty()) usageError("--cache DIR is missing");
     try {
         const GraderConfig config = loadConfig(configPath);
-        const std::string limitsFile = (std::filesystem::path(config.repoRoot) / "tests/grading/platforms/limits.json").string();
+        const std::string limitsFile =
+            (std::filesystem::path(config.repoRoot) / "tests/grading/platforms/limits.json").string();
         PlatformLimits limits;
         try {
             limits = loadPlatformLimits(limitsFile, platform);
@@ -116,9 +136,11 @@ int main(int argc, char** argv) {
         options.checkAddressSpaceBytes = limits.checkAddressSpaceBytes;
         options.checkFileSizeBytes = limits.checkFileSizeBytes;
         const Manifest manifest = loadManifest(config.manifest);
-        if (options.studentDir.empty()) options.studentDir = (std::filesystem::path(config.repoRoot) / "exercises").string();
+        if (options.studentDir.empty())
+            options.studentDir = (std::filesystem::path(config.repoRoot) / "exercises").string();
         if (!std::filesystem::is_directory(options.studentDir)) {
-            std::cerr << "lightlab_grade: " << options.studentDir << " is not a folder (expected the one holding ex01_*.cpp ...)\n";
+            std::cerr << "lightlab_grade: " << options.studentDir
+                      << " is not a folder (expected the one holding ex01_*.cpp ...)\n";
             return 1;
         }
         for (const std::string& id : options.only)
@@ -137,7 +159,8 @@ int main(int argc, char** argv) {
                 return 2;
             }
         for (const ExerciseInfo& e : manifest.exercises)
-            if (!checksFor(e.id)) throw std::runtime_error(config.manifest + ": " + e.id + " has no checks in this grader");
+            if (!checksFor(e.id))
+                throw std::runtime_error(config.manifest + ": " + e.id + " has no checks in this grader");
 
         GradeReport report = gradeSubmission(config, manifest, options);
         if (!notePath.empty()) {

@@ -19,8 +19,10 @@ void ContentHash::add(std::string_view bytes) {
 
 void ContentHash::addFile(const std::string& path) {
     std::string contents;
-    if (readWholeFile(path, contents)) add(contents);
-    else add("<unreadable:" + path + ">");
+    if (readWholeFile(path, contents))
+        add(contents);
+    else
+        add("<unreadable:" + path + ">");
 }
 
 std::string ContentHash::hex() const {

@@ -54,7 +54,12 @@ std::string formatScalar(double v) {
 std::string formatVec(const dvec3& v) {
     // Appended piece by piece: GCC 12 warns falsely (-Wrestrict, its bug 105651) on "(" + a + ...
     std::string s("(");
-    s.append(formatScalar(v.x)).append(", ").append(formatScalar(v.y)).append(", ").append(formatScalar(v.z)).append(")");
+    s.append(formatScalar(v.x))
+        .append(", ")
+        .append(formatScalar(v.y))
+        .append(", ")
+        .append(formatScalar(v.z))
+        .append(")");
     return s;
 }
 
@@ -89,14 +94,17 @@ bool within(const std::vector<double>& a, const std::vector<double>& b, const st
 
 /// A misconception's value that is NaN exactly where the student's is, and close elsewhere: that
 /// misconception explains the NaN (e.g. std::pow of an unclamped negative base).
-bool sameNonFinitePattern(const std::vector<double>& a, const std::vector<double>& b, const std::vector<double>& tolerance) {
+bool sameNonFinitePattern(const std::vector<double>& a, const std::vector<double>& b,
+                          const std::vector<double>& tolerance) {
     if (a.size() != b.size()) return false;
     bool anyNonFinite = false;
     for (std::size_t i = 0; i < a.size(); ++i) {
         const bool fa = std::isfinite(a[i]), fb = std::isfinite(b[i]);
         if (fa != fb) return false;
-        if (!fa) anyNonFinite = true;
-        else if (std::abs(a[i] - b[i]) > tolerance[i]) return false;
+        if (!fa)
+            anyNonFinite = true;
+        else if (std::abs(a[i] - b[i]) > tolerance[i])
+            return false;
     }
     return anyNonFinite;
 }
@@ -120,9 +128,10 @@ Verdict compareOutputs(const std::vector<double>& expected, const std::vector<do
                 verdict.hint = m.hint + " (that gives NaN here)";
                 return verdict;
             }
-        verdict.hint = "your result is NaN or infinite. Usual causes: normalizing a zero vector, dividing by a "
-                       "length or distance of 0, std::pow of a negative base with a fractional exponent, or a "
-                       "variable that was never initialised";
+        verdict.hint =
+            "your result is NaN or infinite. Usual causes: normalizing a zero vector, dividing by a "
+            "length or distance of 0, std::pow of a negative base with a fractional exponent, or a "
+            "variable that was never initialised";
         return verdict;
     }
     if (within(expected, got, tolerance)) {
@@ -165,6 +174,8 @@ glm::dvec3 Random::inHemisphere(const glm::dvec3& n) {
 }
 
 glm::dvec3 Random::color(double lo, double hi) { return {uniform(lo, hi), uniform(lo, hi), uniform(lo, hi)}; }
-glm::dvec3 Random::point(double extent) { return {uniform(-extent, extent), uniform(-extent, extent), uniform(-extent, extent)}; }
+glm::dvec3 Random::point(double extent) {
+    return {uniform(-extent, extent), uniform(-extent, extent), uniform(-extent, extent)};
+}
 
 }  // namespace lightlab::grading

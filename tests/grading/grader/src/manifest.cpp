@@ -82,7 +82,8 @@ Manifest loadManifest(const std::string& path) {
         m.exercises.push_back(e);
     }
     if (std::abs(sum - m.totalPoints) > 1e-9)
-        fail(path, "total_points", std::to_string(m.totalPoints) + " but the exercises' points sum to " + std::to_string(sum));
+        fail(path, "total_points",
+             std::to_string(m.totalPoints) + " but the exercises' points sum to " + std::to_string(sum));
     return m;
 }
 

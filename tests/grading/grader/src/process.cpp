@@ -27,7 +27,8 @@ namespace {
 /// may not raise it).
 bool setLimit(int resource, rlim_t value) {
     struct rlimit limit;
-    if (getrlimit(resource, &limit) == 0 && limit.rlim_max != RLIM_INFINITY && limit.rlim_max < value) value = limit.rlim_max;
+    if (getrlimit(resource, &limit) == 0 && limit.rlim_max != RLIM_INFINITY && limit.rlim_max < value)
+        value = limit.rlim_max;
     limit.rlim_cur = value;
     limit.rlim_max = value;
     return setrlimit(resource, &limit) == 0;
@@ -38,7 +39,8 @@ constexpr char kSandboxFailed[] = "lightlab sandbox: could not set up the progra
 /// In the child, after fork: says which step failed (on the captured output) and ends the child
 /// without running the program.
 [[noreturn]] void sandboxFailed(const char* step, std::size_t length) {
-    if (write(1, kSandboxFailed, sizeof kSandboxFailed - 1) >= 0 && write(1, step, length) >= 0) {}
+    if (write(1, kSandboxFailed, sizeof kSandboxFailed - 1) >= 0 && write(1, step, length) >= 0) {
+    }
     _exit(125);
 }
 #define LIGHTLAB_SANDBOX_FAILED(step) sandboxFailed(step "\n", sizeof(step))
@@ -78,8 +80,11 @@ void copyProgram(const std::string& from, const std::string& to) {
 
 std::string describeSignal(int signal) {
     switch (signal) {
-        case SIGSEGV: return "SIGSEGV (segmentation fault: an invalid memory access, e.g. a null pointer or an index out of range)";
-        case SIGABRT: return "SIGABRT (abort: std::abort, a failed assert, or an exception that left a noexcept function)";
+        case SIGSEGV:
+            return "SIGSEGV (segmentation fault: an invalid memory access, e.g. a null pointer or an index out of "
+                   "range)";
+        case SIGABRT:
+            return "SIGABRT (abort: std::abort, a failed assert, or an exception that left a noexcept function)";
         case SIGFPE: return "SIGFPE (arithmetic error, e.g. an integer division by zero)";
         case SIGBUS: return "SIGBUS (bus error: a misaligned or unmapped memory access)";
         case SIGILL: return "SIGILL (illegal instruction, e.g. a function that returns nothing although it should)";
@@ -91,7 +96,8 @@ std::string describeSignal(int signal) {
     }
 }
 
-ProcessResult runProcess(const std::vector<std::string>& argv, const std::string& workDir, const ProcessLimits& limits) {
+ProcessResult runProcess(const std::vector<std::string>& argv, const std::string& workDir,
+                         const ProcessLimits& limits) {
     ProcessResult result;
     // Everything the child needs is prepared before fork: after fork only async-signal-safe calls.
     std::vector<char*> args;
@@ -132,7 +138,8 @@ ProcessResult runProcess(const std::vector<std::string>& argv, const std::string
             // Under a root autograder (Gradescope) the student's code runs as nobody: it cannot
             // write the results file, the grader, or anything else outside its own folder.
             if (!setLimit(RLIMIT_NPROC, 64)) LIGHTLAB_SANDBOX_FAILED("setrlimit RLIMIT_NPROC");
-            if (setgroups(0, nullptr) != 0 || setgid(65534) != 0 || setuid(65534) != 0) LIGHTLAB_SANDBOX_FAILED("becoming nobody");
+            if (setgroups(0, nullptr) != 0 || setgid(65534) != 0 || setuid(65534) != 0)
+                LIGHTLAB_SANDBOX_FAILED("becoming nobody");
         }
         execve(args[0], args.data(), const_cast<char* const*>(env));
         _exit(127);
@@ -146,19 +153,26 @@ ProcessResult runProcess(const std::vector<std::string>& argv, const std::string
     int status = 0;
     char buffer[65536];
     auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
-    auto killGroup = [&] { kill(-pid, SIGKILL); kill(pid, SIGKILL); };
+    auto killGroup = [&] {
+        kill(-pid, SIGKILL);
+        kill(pid, SIGKILL);
+    };
     bool pipeOpen = true;
     while (!childDone) {
         if (pipeOpen) {
-            struct pollfd p{pipeFds[0], POLLIN, 0};
+            struct pollfd p {
+                pipeFds[0], POLLIN, 0
+            };
             const int ready = poll(&p, 1, 20);
             if (ready > 0) {
                 const ssize_t n = read(pipeFds[0], buffer, sizeof buffer);
                 if (n > 0) {
                     result.outputBytes += std::size_t(n);
                     if (result.output.size() < limits.outputKeepBytes)
-                        result.output.append(buffer, std::min<std::size_t>(std::size_t(n), limits.outputKeepBytes - result.output.size()));
-                    if (limits.outputLimitBytes > 0 && result.outputBytes > limits.outputLimitBytes && !result.outputExceeded) {
+                        result.output.append(buffer, std::min<std::size_t>(std::size_t(n), limits.outputKeepBytes -
+                                                                                               result.output.size()));
+                    if (limits.outputLimitBytes > 0 && result.outputBytes > limits.outputLimitBytes &&
+                        !result.outputExceeded) {
                         result.outputExceeded = true;
                         killGroup();
                     }
@@ -182,13 +196,16 @@ ProcessResult runProcess(const std::vector<std::string>& argv, const std::string
     if (pipeOpen) {
         const auto drainUntil = elapsed() + 0.2;
         while (elapsed() < drainUntil) {
-            struct pollfd p{pipeFds[0], POLLIN, 0};
+            struct pollfd p {
+                pipeFds[0], POLLIN, 0
+            };
             if (poll(&p, 1, 10) <= 0) continue;
             const ssize_t n = read(pipeFds[0], buffer, sizeof buffer);
             if (n <= 0) break;
             result.outputBytes += std::size_t(n);
             if (result.output.size() < limits.outputKeepBytes)
-                result.output.append(buffer, std::min<std::size_t>(std::size_t(n), limits.outputKeepBytes - result.output.size()));
+                result.output.append(
+                    buffer, std::min<std::size_t>(std::size_t(n), limits.outputKeepBytes - result.output.size()));
         }
     }
     close(pipeFds[0]);
@@ -199,7 +216,8 @@ ProcessResult runProcess(const std::vector<std::string>& argv, const std::string
     } else if (WIFSIGNALED(status)) {
         result.signal = WTERMSIG(status);
     }
-    if (result.exited && result.exitCode == 127 && result.outputBytes == 0) result.startError = "could not execute " + argv[0];
+    if (result.exited && result.exitCode == 127 && result.outputBytes == 0)
+        result.startError = "could not execute " + argv[0];
     if (result.exited && result.exitCode == 125 && result.output.rfind(kSandboxFailed, 0) == 0)
         result.startError = result.output.substr(0, result.output.find('\n'));
     return result;

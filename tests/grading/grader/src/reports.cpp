@@ -1,13 +1,13 @@
 #include "lightlab_grading/reports.hpp"
 
+#include <unistd.h>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <unistd.h>
-#include <ctime>
 
 #include "lightlab_grading/xml_text.hpp"
 
@@ -17,8 +17,10 @@ namespace {
 
 std::string points(double v) {
     char buffer[32];
-    if (std::abs(v - std::round(v)) < 1e-9) std::snprintf(buffer, sizeof buffer, "%d", int(std::round(v)));
-    else std::snprintf(buffer, sizeof buffer, "%.2f", v);
+    if (std::abs(v - std::round(v)) < 1e-9)
+        std::snprintf(buffer, sizeof buffer, "%d", int(std::round(v)));
+    else
+        std::snprintf(buffer, sizeof buffer, "%.2f", v);
     return buffer;
 }
 
@@ -79,11 +81,14 @@ std::string hostName() {
 
 void printScoreTable(std::ostream& out, const GradeReport& report, const TableOptions& options) {
     out << "LightLab grading of " << report.studentDir << "  ("
-        << (report.hiddenIncluded ? "visible and hidden checks"
-                                  : report.hiddenAvailable ? "visible checks only" : "visible checks; the hidden ones are not in this copy")
+        << (report.hiddenIncluded    ? "visible and hidden checks"
+            : report.hiddenAvailable ? "visible checks only"
+                                     : "visible checks; the hidden ones are not in this copy")
         << ")\n\n";
-    if (!report.submissionNote.empty()) out << report.submissionNote << (report.submissionNote.back() == '\n' ? "\n" : "\n\n");
-    out << "  " << pad("exercise", 40) << pad("edge", 8) << pad("random", 8) << pad("hidden", 8) << pad("points", 10) << "\n";
+    if (!report.submissionNote.empty())
+        out << report.submissionNote << (report.submissionNote.back() == '\n' ? "\n" : "\n\n");
+    out << "  " << pad("exercise", 40) << pad("edge", 8) << pad("random", 8) << pad("hidden", 8) << pad("points", 10)
+        << "\n";
     for (const ExerciseResult& e : report.exercises) {
         std::string note = e.problem;
         if (note.empty()) {
@@ -176,7 +181,8 @@ std::string gradescopeJson(const GradeReport& report) {
 std::string gradescopeErrorJson(const std::string& message) {
     nlohmann::json root = {
         {"score", 0},
-        {"output", "The autograder itself failed (this is not about your code; please tell the course staff): " + message},
+        {"output",
+         "The autograder itself failed (this is not about your code; please tell the course staff): " + message},
         {"visibility", "visible"},
         {"tests", nlohmann::json::array()},
     };
@@ -196,30 +202,33 @@ std::string junitXml(const GradeReport& report) {
         for (const CheckResult& c : e.checks) {
             seconds += c.seconds;
             cases << "    <testcase classname=\"" << xmlEscape(e.info.id + "_" + e.info.function) << "\" name=\""
-                  << xmlEscape(c.name + " (" + points(c.maxScore) + " points)") << "\" time=\"" << decimalSeconds(c.seconds) << "\">\n";
+                  << xmlEscape(c.name + " (" + points(c.maxScore) + " points)") << "\" time=\""
+                  << decimalSeconds(c.seconds) << "\">\n";
             if (!c.ran) {
                 ++suiteSkipped;
                 cases << "      <skipped message=\"" << xmlEscape(c.summary) << "\"/>\n";
             } else if (!c.passed) {
                 ++suiteFailures;
-                cases << "      <failure message=\"" << xmlEscape(c.summary) << "\" type=\"" << xmlEscape(failureType(e, c)) << "\">"
-                      << xmlEscape(checkText(e, c)) << "</failure>\n";
+                cases << "      <failure message=\"" << xmlEscape(c.summary) << "\" type=\""
+                      << xmlEscape(failureType(e, c)) << "\">" << xmlEscape(checkText(e, c)) << "</failure>\n";
             }
             cases << "    </testcase>\n";
         }
         tests += int(e.checks.size());
         failures += suiteFailures;
         skipped += suiteSkipped;
-        suites << "  <testsuite name=\"" << xmlEscape(e.info.id + " " + e.info.title) << "\" package=\"lightlab\" id=\"" << id++
-               << "\" timestamp=\"" << timestamp << "\" hostname=\"" << host << "\" tests=\"" << e.checks.size()
+        suites << "  <testsuite name=\"" << xmlEscape(e.info.id + " " + e.info.title) << "\" package=\"lightlab\" id=\""
+               << id++ << "\" timestamp=\"" << timestamp << "\" hostname=\"" << host << "\" tests=\"" << e.checks.size()
                << "\" failures=\"" << suiteFailures << "\" errors=\"0\" skipped=\"" << suiteSkipped << "\" time=\""
-               << decimalSeconds(seconds) << "\">\n    <properties>\n      <property name=\"score\" value=\"" << points(e.score())
-               << "\"/>\n      <property name=\"max_score\" value=\"" << points(e.maxScore()) << "\"/>\n    </properties>\n"
+               << decimalSeconds(seconds) << "\">\n    <properties>\n      <property name=\"score\" value=\""
+               << points(e.score()) << "\"/>\n      <property name=\"max_score\" value=\"" << points(e.maxScore())
+               << "\"/>\n    </properties>\n"
                << cases.str() << "    <system-out/>\n    <system-err/>\n  </testsuite>\n";
     }
     std::ostringstream out;
-    out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"LightLab grading\" tests=\"" << tests << "\" failures=\""
-        << failures << "\" errors=\"0\" skipped=\"" << skipped << "\" time=\"" << decimalSeconds(report.seconds) << "\">\n"
+    out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"LightLab grading\" tests=\"" << tests
+        << "\" failures=\"" << failures << "\" errors=\"0\" skipped=\"" << skipped << "\" time=\""
+        << decimalSeconds(report.seconds) << "\">\n"
         << suites.str() << "</testsuites>\n";
     return out.str();
 }

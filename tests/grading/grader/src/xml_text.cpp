@@ -41,7 +41,8 @@ std::size_t decode(const std::string& s, std::size_t i, char32_t& c, std::size_t
     }
     std::size_t length = 0;
     unsigned char lo = 0x80, hi = 0xBF;  // the range of the second byte
-    if (b0 >= 0xC2 && b0 <= 0xDF) length = 2;
+    if (b0 >= 0xC2 && b0 <= 0xDF)
+        length = 2;
     else if (b0 >= 0xE0 && b0 <= 0xEF) {
         length = 3;
         if (b0 == 0xE0) lo = 0xA0;
@@ -107,8 +108,10 @@ std::string xmlText(const std::string& bytes) {
             case '"': out += "&quot;"; break;
             case '\'': out += "&apos;"; break;
             default:
-                if (length == 0 || !isXmlChar(c)) out += kReplacement;
-                else appendUtf8(out, c);
+                if (length == 0 || !isXmlChar(c))
+                    out += kReplacement;
+                else
+                    appendUtf8(out, c);
         }
     }
     return out;

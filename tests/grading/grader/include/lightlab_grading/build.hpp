@@ -14,8 +14,8 @@ namespace lightlab::grading {
 
 enum class BuildStage {
     Ok,
-    MissingFile,    ///< the exercise's file is not in the submission
-    UsesCore,       ///< includes core's headers or calls core's functions: 0 points
+    MissingFile,         ///< the exercise's file is not in the submission
+    UsesCore,            ///< includes core's headers or calls core's functions: 0 points
     CallsOtherExercise,  ///< calls another exercise's function (each is graded alone)
     CompileError,
     LinkError,
@@ -24,9 +24,9 @@ enum class BuildStage {
 
 struct BuildOutcome {
     BuildStage stage = BuildStage::InternalError;
-    std::string message;          ///< what went wrong, for the student (empty when Ok)
-    std::string compilerOutput;   ///< warnings or errors, as the compiler printed them
-    std::string executable;       ///< the exercise program (Ok only)
+    std::string message;         ///< what went wrong, for the student (empty when Ok)
+    std::string compilerOutput;  ///< warnings or errors, as the compiler printed them
+    std::string executable;      ///< the exercise program (Ok only)
     bool objectFromCache = false;
     double seconds = 0;
 };
@@ -42,7 +42,8 @@ struct CompileSandbox {
 
 /// The sandbox under `workDir` when this process is root and privileges are dropped; empty
 /// otherwise (the compiler then runs as the grader's user, on the files in place).
-std::optional<CompileSandbox> prepareCompileSandbox(const GraderConfig&, const std::string& workDir, bool dropPrivileges);
+std::optional<CompileSandbox> prepareCompileSandbox(const GraderConfig&, const std::string& workDir,
+                                                    bool dropPrivileges);
 
 /// Build the program of one exercise from `source`. `cacheDir` holds objects and programs across
 /// runs (safe to share between concurrent graders: files appear by atomic rename).

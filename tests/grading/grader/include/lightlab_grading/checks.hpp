@@ -15,9 +15,9 @@ namespace lightlab::grading {
 /// (harness/adapters/exNN.cpp). Every number is exactly representable as a float, so the student's
 /// function and the reference see the same input.
 struct Case {
-    std::string name;          ///< "light behind the surface", "random #12"
+    std::string name;  ///< "light behind the surface", "random #12"
     std::vector<double> in;
-    std::string hint;          ///< edge cases: what the case is about, shown when it fails
+    std::string hint;  ///< edge cases: what the case is about, shown when it fails
 };
 
 /// The judgement of one output.
@@ -32,15 +32,15 @@ struct Verdict {
 class Random {
 public:
     explicit Random(std::uint64_t seed) : state_(seed) {}
-    std::uint64_t next();                       ///< splitmix64
-    double uniform();                           ///< [0, 1)
-    double uniform(double lo, double hi);       ///< [lo, hi)
-    int integer(int lo, int hi);                ///< lo..hi inclusive
+    std::uint64_t next();                  ///< splitmix64
+    double uniform();                      ///< [0, 1)
+    double uniform(double lo, double hi);  ///< [lo, hi)
+    int integer(int lo, int hi);           ///< lo..hi inclusive
     bool chance(double probability);
-    glm::dvec3 unitVector();                    ///< uniform on the sphere
+    glm::dvec3 unitVector();                       ///< uniform on the sphere
     glm::dvec3 inHemisphere(const glm::dvec3& n);  ///< uniform unit vector with n·v > 0
-    glm::dvec3 color(double lo, double hi);     ///< each channel uniform in [lo, hi)
-    glm::dvec3 point(double extent);            ///< each coordinate uniform in [−extent, extent)
+    glm::dvec3 color(double lo, double hi);        ///< each channel uniform in [lo, hi)
+    glm::dvec3 point(double extent);               ///< each coordinate uniform in [−extent, extent)
 
 private:
     std::uint64_t state_;

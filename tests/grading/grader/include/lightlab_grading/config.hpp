@@ -10,15 +10,15 @@ namespace lightlab::grading {
 
 struct GraderConfig {
     std::string configFile;
-    std::string repoRoot;              ///< the course repository (core/ lives under it)
-    std::string manifest;              ///< exercises/manifest.json
-    std::string exerciseIncludeDir;    ///< exercises/include: the only project headers a submission sees
-    std::string compiler;              ///< the C++ compiler CMake found
+    std::string repoRoot;            ///< the course repository (core/ lives under it)
+    std::string manifest;            ///< exercises/manifest.json
+    std::string exerciseIncludeDir;  ///< exercises/include: the only project headers a submission sees
+    std::string compiler;            ///< the C++ compiler CMake found
     std::vector<std::string> compileFlags;
     std::vector<std::string> linkFlags;
-    std::string harnessLibrary;        ///< the harness's main loop (no core)
+    std::string harnessLibrary;                          ///< the harness's main loop (no core)
     std::map<std::string, std::string> harnessAdapters;  ///< per exercise id: its adapter library
-    std::string nm;                    ///< binutils nm, to list what an object file calls
+    std::string nm;                                      ///< binutils nm, to list what an object file calls
 };
 
 /// Throws std::runtime_error naming the file and the field.

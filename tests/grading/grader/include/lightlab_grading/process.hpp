@@ -21,13 +21,13 @@ struct ProcessLimits {
 
 struct ProcessResult {
     bool started = false;
-    std::string startError;   ///< why it could not start (fork/exec failed)
-    bool exited = false;      ///< ended by exit (exitCode valid) rather than by a signal
+    std::string startError;  ///< why it could not start (fork/exec failed)
+    bool exited = false;     ///< ended by exit (exitCode valid) rather than by a signal
     int exitCode = -1;
-    int signal = 0;           ///< the signal that ended it, if any
-    bool timedOut = false;    ///< killed by the wall-clock limit
+    int signal = 0;               ///< the signal that ended it, if any
+    bool timedOut = false;        ///< killed by the wall-clock limit
     bool outputExceeded = false;  ///< killed for printing more than outputLimitBytes
-    std::string output;       ///< the first outputKeepBytes of stdout and stderr, interleaved
+    std::string output;           ///< the first outputKeepBytes of stdout and stderr, interleaved
     std::size_t outputBytes = 0;  ///< how much it printed in all
     double seconds = 0;
 };

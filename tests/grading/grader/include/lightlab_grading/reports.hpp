@@ -10,8 +10,8 @@
 namespace lightlab::grading {
 
 struct TableOptions {
-    bool details = true;   ///< the failing cases, input, expected, got, hint
-    bool warnings = false; ///< the compiler's warnings of exercises that passed
+    bool details = true;    ///< the failing cases, input, expected, got, hint
+    bool warnings = false;  ///< the compiler's warnings of exercises that passed
 };
 
 void printScoreTable(std::ostream&, const GradeReport&, const TableOptions& = {});
