@@ -31,8 +31,8 @@ TEST_CASE("the frame's lights are listed by path in the kernel's order, each wit
     // Spots first in the file, the directional light last: the kernel's order is not the file's.
     std::rotate(scene.lights.begin(), scene.lights.begin() + 5, scene.lights.end());
     std::rotate(scene.lights.begin() + 2, scene.lights.begin() + 3, scene.lights.end());
-    REQUIRE(std::holds_alternative<SpotLight>(scene.lights.front().kind));
-    REQUIRE(std::holds_alternative<DirectionalLight>(scene.lights.back().kind));
+    REQUIRE(std::holds_alternative<SpotLight>(scene.lights.front().source));
+    REQUIRE(std::holds_alternative<DirectionalLight>(scene.lights.back().source));
     const ShadingPlan plan = makeShadingPlan(scene, Term::Total, {});
     FrameLights frame;
     prepareFrameLights(scene, plan, frame);
@@ -47,16 +47,16 @@ TEST_CASE("the frame's lights are listed by path in the kernel's order, each wit
         const Light& light = scene.lights[std::size_t(e.lightIndex)];
         INFO("light " << light.name);
         CHECK(isKernelPath(e.path));
-        if (const auto* d = std::get_if<DirectionalLight>(&light.kind)) {
+        if (const auto* d = std::get_if<DirectionalLight>(&light.source)) {
             CHECK(isDirectional(e.path));
             for (int c = 0; c < 3; ++c) CHECK(e.kernel.direction[c] == float(d->direction[c]));
-        } else if (const auto* s = std::get_if<SpotLight>(&light.kind)) {
+        } else if (const auto* s = std::get_if<SpotLight>(&light.source)) {
             CHECK(e.path == LightPath::Spot);
             CHECK(e.cone.has_value());
             CHECK(e.kernel.coneTest == (s->cutoffDeg < 180));
             if (s->cutoffDeg < 180) CHECK(e.kernel.cosCutoff == float(std::cos(s->cutoffDeg * std::numbers::pi / 180)));
         } else {
-            CHECK(std::holds_alternative<PointLight>(light.kind));
+            CHECK(std::holds_alternative<PointLight>(light.source));
             CHECK(e.path == LightPath::Point);
             CHECK(!e.cone.has_value());
             CHECK(!e.kernel.coneTest);
@@ -73,7 +73,7 @@ TEST_CASE("the general plan shades a point light as a spot whose cone holds ever
     prepareFrameLights(scene, plan, frame);
     int points = 0;
     for (const FrameLights::Entry& e : frame.lights) {
-        if (!std::holds_alternative<PointLight>(scene.lights[std::size_t(e.lightIndex)].kind)) continue;
+        if (!std::holds_alternative<PointLight>(scene.lights[std::size_t(e.lightIndex)].source)) continue;
         ++points;
         CHECK(e.path == LightPath::Spot);
         CHECK(e.kernel.coneTest);

@@ -1,6 +1,6 @@
 # lightlab_fast: core's fast path (docs/performance.md). Its SIMD kernels are compiled once per
 # instruction set by Google Highway (foreach_target) and chosen at run time, so a release build needs
-# no -march flag and runs on any x86-64 or ARM64 (docs/performance.md, "Why Highway").
+# no -march flag and runs on any x86-64 or ARM64 (docs/performance.md, "Why Google Highway, and why no `-march=native`").
 # Global: lightlab_fast is static, so whoever links it (lab/, bench/, tests/) links libhwy too.
 find_package(hwy CONFIG QUIET)
 if(TARGET hwy::hwy)
