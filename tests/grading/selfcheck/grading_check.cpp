@@ -156,7 +156,10 @@ int compareDocs(const Manifest& manifest, const std::string& stubs, const std::s
         std::stringstream t1, t2;
         t1 << s1.rdbuf();
         t2 << s2.rdbuf();
-        if (t1.str().find("throw NotImplemented(\"" + e.id + "\"") == std::string::npos)
+        // The call may be broken across lines (clang-format): blanks between "(" and the id do not count.
+        std::string stubText = t1.str();
+        std::erase_if(stubText, [](char c) { return c == ' ' || c == '\n' || c == '\t'; });
+        if (stubText.find("throwNotImplemented(\"" + e.id + "\"") == std::string::npos)
             return failWith(stub + " does not throw NotImplemented(\"" + e.id + "\", ...)", nullptr);
         if (t2.str().find("NotImplemented") != std::string::npos)
             return failWith(solution + " still throws NotImplemented", nullptr);
