@@ -51,19 +51,26 @@ for option in --scene --window --presentation --preset --lang --screenshot --fra
     grep -q -- "$option" usage.txt || fail "the usage does not list $option"
 done
 expect 2 usage "$lightlab" frobnicate
-expect 2 usage "$lightlab" --frobnicate
-expect 2 usage "$lightlab" --preset
-expect 2 usage "$lightlab" --lang fr
-expect 2 usage "$lightlab" --frames abc
-expect 2 usage "$lightlab" --window 800
-# A scene that does not exist or is invalid fails before any window opens, and writes no screenshot.
-run_lab() { if command -v xvfb-run > /dev/null; then xvfb-run -a -s "-screen 0 1600x900x24" "$@"; else "$@"; fi; }
-expect 1 input run_lab "$lightlab" --preset nope --frames 2 --screenshot "$scratch/nope.png"
-[ ! -e "$scratch/nope.png" ] || fail "--preset nope wrote a screenshot"
-expect 1 input run_lab "$lightlab" --scene "$bad" --frames 2 --screenshot "$scratch/bad.png"
-[ ! -e "$scratch/bad.png" ] || fail "an invalid --scene wrote a screenshot"
-expect 1 input run_lab "$lightlab" --scene "$scratch/no-such.json" --screenshot "$scratch/missing.png"
-[ ! -e "$scratch/missing.png" ] || fail "a missing --scene wrote a screenshot"
+# A lightlab built with -DLIGHTLAB_BUILD_LAB=OFF has no window: whatever asks for the lab exits 2 and
+# names the build option (README.md, "Build options"; docs/design.md#layering); the lab's own option and scene checks need the lab.
+if "$lightlab" --frames 1 2>&1 </dev/null | grep -q 'LIGHTLAB_BUILD_LAB=OFF'; then
+    expect 2 "" "$lightlab" --preset phong-table
+    grep -q 'LIGHTLAB_BUILD_LAB=OFF' err.txt || fail "asking a no-lab build for the lab does not name LIGHTLAB_BUILD_LAB=OFF"
+else
+    expect 2 usage "$lightlab" --frobnicate
+    expect 2 usage "$lightlab" --preset
+    expect 2 usage "$lightlab" --lang fr
+    expect 2 usage "$lightlab" --frames abc
+    expect 2 usage "$lightlab" --window 800
+    # A scene that does not exist or is invalid fails before any window opens, and writes no screenshot.
+    run_lab() { if command -v xvfb-run > /dev/null; then xvfb-run -a -s "-screen 0 1600x900x24" "$@"; else "$@"; fi; }
+    expect 1 input run_lab "$lightlab" --preset nope --frames 2 --screenshot "$scratch/nope.png"
+    [ ! -e "$scratch/nope.png" ] || fail "--preset nope wrote a screenshot"
+    expect 1 input run_lab "$lightlab" --scene "$bad" --frames 2 --screenshot "$scratch/bad.png"
+    [ ! -e "$scratch/bad.png" ] || fail "an invalid --scene wrote a screenshot"
+    expect 1 input run_lab "$lightlab" --scene "$scratch/no-such.json" --screenshot "$scratch/missing.png"
+    [ ! -e "$scratch/missing.png" ] || fail "a missing --scene wrote a screenshot"
+fi
 
 # --- render ---
 expect 0 help  "$lightlab" render --help

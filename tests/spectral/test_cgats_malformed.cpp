@@ -124,7 +124,7 @@ TEST_CASE("malformed spectral files are rejected with the line and the field and
          "SPECT\nSPECTRAL_START_NM 380\nSPECTRAL_BANDS 3\nBEGIN_DATA_FORMAT\n" + f3 +
              "\nEND_DATA_FORMAT\nBEGIN_DATA\n1 1 1\nEND_DATA\n",
          SpectrumUse::Emission,
-         {"SPECTRAL_END_NM is missing"}},
+         {"SPECTRAL_END_NM: missing"}},
         {"end below start",
          "SPECT\nSPECTRAL_START_NM 780\nSPECTRAL_END_NM 380\nSPECTRAL_BANDS 3\nBEGIN_DATA_FORMAT\n" + f3 +
              "\nEND_DATA_FORMAT\nBEGIN_DATA\n1 1 1\nEND_DATA\n",

@@ -218,14 +218,17 @@ template <bool kApproximate, class F> HWY_INLINE void WithPower(const Power& pow
 #define LIGHTLAB_POW_CASE(K) \
     case K: return f(PowConstOp<K>());
     if (power.method == PowerMethod::Integer && !power.sqrtOfBase) {
+        // clang-format cannot lay out a run of macro calls the same way twice.
+        // clang-format off
         switch (power.n) {
-            LIGHTLAB_POW_CASE(1)
-            LIGHTLAB_POW_CASE(2) LIGHTLAB_POW_CASE(3) LIGHTLAB_POW_CASE(4) LIGHTLAB_POW_CASE(5) LIGHTLAB_POW_CASE(6)
-                LIGHTLAB_POW_CASE(7) LIGHTLAB_POW_CASE(8) LIGHTLAB_POW_CASE(10) LIGHTLAB_POW_CASE(12)
-                    LIGHTLAB_POW_CASE(16) LIGHTLAB_POW_CASE(20) LIGHTLAB_POW_CASE(24) LIGHTLAB_POW_CASE(25)
-                        LIGHTLAB_POW_CASE(32) LIGHTLAB_POW_CASE(50) LIGHTLAB_POW_CASE(64) LIGHTLAB_POW_CASE(100)
-                            LIGHTLAB_POW_CASE(128) default : break;
+            LIGHTLAB_POW_CASE(1) LIGHTLAB_POW_CASE(2) LIGHTLAB_POW_CASE(3) LIGHTLAB_POW_CASE(4)
+            LIGHTLAB_POW_CASE(5) LIGHTLAB_POW_CASE(6) LIGHTLAB_POW_CASE(7) LIGHTLAB_POW_CASE(8)
+            LIGHTLAB_POW_CASE(10) LIGHTLAB_POW_CASE(12) LIGHTLAB_POW_CASE(16) LIGHTLAB_POW_CASE(20)
+            LIGHTLAB_POW_CASE(24) LIGHTLAB_POW_CASE(25) LIGHTLAB_POW_CASE(32) LIGHTLAB_POW_CASE(50)
+            LIGHTLAB_POW_CASE(64) LIGHTLAB_POW_CASE(100) LIGHTLAB_POW_CASE(128)
+            default: break;
         }
+        // clang-format on
     }
 #undef LIGHTLAB_POW_CASE
     f(RaisePowerOp<kApproximate>{power});

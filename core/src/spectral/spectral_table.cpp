@@ -139,10 +139,9 @@ Band bandOf(const CgatsFile& f) {
     }
     auto need = [&](const CgatsKeyword* k, const char* name) -> double {
         if (!k)
-            throw InputError(f.path, "",
-                             std::string(name) +
-                                 " is missing; SPECTRAL_START_NM, SPECTRAL_END_NM and "
-                                 "SPECTRAL_BANDS go together");
+            throw InputError(f.path, name,
+                             "missing: the keywords SPECTRAL_START_NM, SPECTRAL_END_NM and SPECTRAL_BANDS "
+                             "go together");
         const auto v = parseNumber(k->value);
         if (!v || !std::isfinite(*v))
             throw InputError(f.path, "line " + std::to_string(k->line) + ", " + name,
