@@ -53,7 +53,9 @@ done
 expect 2 usage "$lightlab" frobnicate
 # A lightlab built with -DLIGHTLAB_BUILD_LAB=OFF has no window: whatever asks for the lab exits 2 and
 # names the build option (README.md, "Build options"; docs/design.md#layering); the lab's own option and scene checks need the lab.
-if "$lightlab" --frames 1 2>&1 </dev/null | grep -q 'LIGHTLAB_BUILD_LAB=OFF'; then
+# (--lang fr: a usage error that the lab reports before it would open a window; exit 2 either way)
+no_lab_reply=$("$lightlab" --lang fr 2>&1 </dev/null)
+if grep -q 'LIGHTLAB_BUILD_LAB=OFF' <<<"$no_lab_reply"; then
     expect 2 "" "$lightlab" --preset phong-table
     grep -q 'LIGHTLAB_BUILD_LAB=OFF' err.txt || fail "asking a no-lab build for the lab does not name LIGHTLAB_BUILD_LAB=OFF"
 else
