@@ -3,7 +3,7 @@
 # the program end to end under xvfb-run (one lab start per test case, RESOURCE_LOCK xvfb).
 add_executable(lightlab_lab_tests
   test_adapter.cpp test_i18n_script_options.cpp test_explain.cpp test_geometry_views.cpp test_images_session.cpp
-  test_photometry_view.cpp)
+  test_photometry_view.cpp test_keys_words.cpp)
 target_link_libraries(lightlab_lab_tests PRIVATE lightlab_app lightlab::core lightlab_catch_main)
 if(TARGET lightlab_student)
   target_link_libraries(lightlab_lab_tests PRIVATE lightlab_student)  # lightlab_app calls into student mode

@@ -75,6 +75,7 @@ const std::vector<TranslationEntry>& translationTable() {
         {"inspector.header", "{0}: pixel ({1}, {2}) of {3}×{4}, object '{5}'",
          "{0}: Pixel ({1}, {2}) von {3}×{4}, Objekt '{5}'"},
         {"inspector.hovered", "Under the mouse", "Unter der Maus"},
+        {"inspector.caption", "{0}: pixel ({1}, {2})", "{0}: Pixel ({1}, {2})"},
         {"inspector.pinned", "Pin #{0}", "Pin #{0}"},
         {"inspector.no_object", "background", "Hintergrund"},
         {"inspector.background", "Pixel ({0}, {1}) shows the background: no surface, nothing to light.",
@@ -177,6 +178,7 @@ const std::vector<TranslationEntry>& translationTable() {
         {"step.title.light", "Direction to the light", "Richtung zum Licht"},
         {"step.title.attenuation", "Attenuation", "Abschwächung"},
         {"step.title.spot", "Spot factor", "Spot-Faktor"},
+        {"step.title.table", "Table look-up I(θ, φ)", "Tabellenwert I(θ, φ)"},
         {"step.title.n_dot_l", "n·l and its clamp", "n·l und seine Begrenzung"},
         {"step.title.diffuse", "Diffuse term", "Diffuser Term"},
         {"step.title.reflect", "Reflection vector r", "Reflexionsvektor r"},
@@ -452,10 +454,14 @@ const std::vector<TranslationEntry>& translationTable() {
         {"editor.diffuse_estimator", "diffuse: estimator", "diffus: Schätzer"},
         {"editor.specular_estimator", "specular: estimator", "spekulär: Schätzer"},
         {"editor.estimator_tip",
-         "closed-form: the exact projected solid angle (diffuse only). stratified / uniform / solid-angle: sums over "
-         "the light's samples (docs/photometry.md).",
-         "closed-form: der exakte projizierte Raumwinkel (nur diffus). stratified / uniform / solid-angle: Summen über "
-         "die Stichproben des Lichts (docs/photometry.md)."},
+         "closed form: the exact projected solid angle (diffuse only). stratified / uniform (area) / uniform (solid "
+         "angle): sums over the light's samples (docs/photometry.md).",
+         "geschlossene Form: der exakte projizierte Raumwinkel (nur diffus). geschichtet / gleichverteilt (Fläche) / "
+         "gleichverteilt (Raumwinkel): Summen über die Stichproben des Lichts (docs/photometry.md)."},
+        {"estimator.closed_form", "closed form", "geschlossene Form"},
+        {"estimator.stratified", "stratified", "geschichtet"},
+        {"estimator.uniform", "uniform (area)", "gleichverteilt (Fläche)"},
+        {"estimator.solid_angle", "uniform (solid angle)", "gleichverteilt (Raumwinkel)"},
         {"editor.camera", "Camera", "Kamera"},
         {"editor.camera_position", "position", "Position"},
         {"editor.camera_target", "target", "Ziel"},
@@ -608,18 +614,36 @@ const std::vector<TranslationEntry>& translationTable() {
          "Negative channels become 0; when the largest channel is above 1, divide all three by it.",
          "Negative Kanäle werden 0; ist der größte Kanal über 1, alle drei durch ihn teilen."},
 
+        // The exercises' titles (exercises/manifest.json names them in English).
+        {"exercise.ex01", "Lambert diffuse", "Lambert: diffuser Term"},
+        {"exercise.ex02", "Ambient + diffuse", "Ambienter + diffuser Term"},
+        {"exercise.ex03", "Reflection vector r", "Reflexionsvektor r"},
+        {"exercise.ex04", "Phong specular", "Phong: spekulärer Term"},
+        {"exercise.ex05", "Half vector h", "Winkelhalbierende h"},
+        {"exercise.ex06", "Blinn-Phong specular", "Blinn-Phong: spekulärer Term"},
+        {"exercise.ex07", "Point light: l and attenuation", "Punktlichtquelle: l und Abschwächung"},
+        {"exercise.ex08", "Spot factor", "Spot-Faktor"},
+        {"exercise.ex09", "Goniometric table lookup", "Nachschlagen in der goniometrischen Tabelle"},
+        {"exercise.ex10", "Full model, several lights", "Vollständiges Modell, mehrere Lichtquellen"},
+        {"exercise.ex11", "Hue-preserving display", "Anzeige mit erhaltenem Farbton"},
+        {"exercise.ex12", "Match Blinn-Phong q to Phong p", "Blinn-Phong-q an Phong-p anpassen"},
+        {"exercise.ex13", "Area light: stratified diffuse", "Flächenlichtquelle: diffus, geschichtet"},
+
         {"help.title", "Keys and mouse", "Tasten und Maus"},
+        {"help.preset_keys", "{0}: presets {1} to {2}", "{0}: Presets {1} bis {2}"},
+        {"key.shift", "Shift", "Umschalt"},
         {"help.keys",
-         "1 … 9, 0: presets 1 to 10 (Shift+1, Shift+2: 11, 12)   PageDown / PageUp: next / previous preset\n"
+         "{0}\nPageDown / PageUp: next / previous preset   "
          "↓ / ↑: next / previous variant   → / ←: next / previous step (presentation mode: next / previous preset; N / "
          "B: steps)\n"
-         "P or F11: presentation mode (Esc leaves)   T: term table   C: comparison   V: 3D view\n"
+         "P or F11: presentation mode (Esc leaves presentation mode)   T: term table   C: comparison   V: 3D view\n"
          "F: false colour   A: vectors on/off   S: student mode   L: English / Deutsch   Ctrl+O / Ctrl+S: open / save  "
          " F1: this help",
-         "1 … 9, 0: Presets 1 bis 10 (Umschalt+1, Umschalt+2: 11, 12)   Bild↓ / Bild↑: nächstes / voriges Preset\n"
+         "{0}\nBild↓ / Bild↑: nächstes / voriges Preset   "
          "↓ / ↑: nächste / vorige Variante   → / ←: nächster / voriger Schritt (Präsentationsmodus: nächstes / voriges "
          "Preset; N / B: Schritte)\n"
-         "P oder F11: Präsentationsmodus (Esc beendet)   T: Term-Tabelle   C: Vergleich   V: 3D-Ansicht\n"
+         "P oder F11: Präsentationsmodus (Esc beendet den Präsentationsmodus)   T: Term-Tabelle   C: Vergleich   V: "
+         "3D-Ansicht\n"
          "F: Falschfarben   A: Vektoren an/aus   S: Studierendenmodus   L: English / Deutsch   Strg+O / Strg+S: öffnen "
          "/ speichern   F1: diese Hilfe"},
         {"help.mouse",
@@ -629,9 +653,10 @@ const std::vector<TranslationEntry>& translationTable() {
          "einen Pin, Ziehen dreht die Kamera, das Rad zoomt, Ziehen eines Lichtsymbols verschiebt das Licht. "
          "2D-Querschnitt: Licht oder Auge ziehen."},
         {"presentation.keys",
-         "→ / ←: next / previous preset   ↓ / ↑: variant   N / B: next / previous step   T: table   Esc: leave",
+         "→ / ←: next / previous preset   ↓ / ↑: variant   N / B: next / previous step   T: table   Esc: leave "
+         "presentation mode",
          "→ / ←: nächstes / voriges Preset   ↓ / ↑: Variante   N / B: nächster / voriger Schritt   T: Tabelle   Esc: "
-         "beenden"},
+         "Präsentationsmodus beenden"},
 
         // Goniometric and area lights (docs/lab.md#goniometric-and-area-lights): the Light tab, the 3D view's samples, the area rows.
         {"tab.light", "Light distribution", "Lichtverteilung"},
@@ -664,7 +689,7 @@ const std::vector<TranslationEntry>& translationTable() {
          "(bernstein) sowie φ + 90° und φ + 270° (blau), wie im Datenblatt: der Winkel zur Achse, 0° dort, wohin die "
          "Leuchte zeigt (unten)."},
         {"photometry.solid_in_view", "Solid around the light in the 3D view",
-         "Verteilungskörper an der Leuchte in der 3D-Ansicht"},
+         "Lichtstärkekörper an der Leuchte in der 3D-Ansicht"},
         {"photometry.file", "IES file: {0}", "IES-Datei: {0}"},
         {"photometry.inline_table", "Table written in the scene file", "Tabelle aus der Szenendatei"},
         {"photometry.integrated", "Integrated: Φ = ∫ I dω = {0} ({1})", "Integriert: Φ = ∫ I dω = {0} ({1})"},
@@ -678,7 +703,7 @@ const std::vector<TranslationEntry>& translationTable() {
         {"photometry.peak_table", "Peak {0} (the table's units), times the light's intensity {1} in the scene",
          "Maximum {0} (Einheiten der Tabelle), in der Szene mal der Intensität {1}"},
         {"photometry.area_heading", "Area light '{0}': {1}, diffuse by {2}, {3} samples",
-         "Flächenlicht '{0}': {1}, diffus per {2}, {3} Stichproben"},
+         "Flächenlichtquelle '{0}': {1}, diffus per {2}, {3} Stichproben"},
         {"photometry.area_pin",
          "Pin a pixel: the 3D view then shows the sample points on the light, and here the closed form stands next to "
          "the estimate.",
@@ -696,7 +721,8 @@ const std::vector<TranslationEntry>& translationTable() {
         {"photometry.none",
          "The scene has no goniometric or area light. Add one in the scene editor (tab Scene), or open the preset "
          "ies-profiles or area-vs-point.",
-         "Die Szene hat keine goniometrische Lichtquelle und kein Flächenlicht. Im Szeneneditor (Reiter Szene) eine "
+         "Die Szene hat keine goniometrische Lichtquelle und keine Flächenlichtquelle. Im Szeneneditor (Reiter Szene) "
+         "eine "
          "hinzufügen oder das Preset ies-profiles oder area-vs-point öffnen."},
         {"values.diffuse_closed_form", "diffuse, closed form", "diffus, geschlossene Form"},
         {"values.diffuse_sampled", "diffuse from the samples", "diffus aus den Stichproben"},

@@ -1,5 +1,7 @@
 // The formula of the current model with the pixel's numbers, segment by segment, so the
 // step-through can highlight its term (formula.hpp builds the segments from core's ShadeResult).
+#include <algorithm>
+
 #include "app/ui/panels.hpp"
 
 namespace lightlab::lab::ui {
@@ -11,18 +13,21 @@ void drawFormula(AppContext& ctx, const Formula& formula, const Step* highlight,
     for (std::size_t li = 0; li < formula.lines.size(); ++li) {
         const FormulaLine& line = formula.lines[li];
         const float lineStart = ImGui::GetCursorScreenPos().x;
-        bool first = true;
-        for (const auto& seg : line.segments) {
+        constexpr float kIndent = 24;  // continuation lines
+        std::vector<float> widths;
+        for (const auto& seg : line.segments) widths.push_back(ImGui::CalcTextSize(seg.text.c_str()).x);
+        // Wrap before a segment that would run past the panel's edge, never inside a number.
+        const auto breaks = wrapBefore(line, widths, right - lineStart, kIndent);
+        for (std::size_t si = 0; si < line.segments.size(); ++si) {
+            const FormulaSegment& seg = line.segments[si];
             const ImVec2 size = ImGui::CalcTextSize(seg.text.c_str());
-            if (!first) {
+            if (si > 0) {
                 ImGui::SameLine(0, 0);
-                // Wrap before a segment that would run past the panel's edge.
-                if (ImGui::GetCursorScreenPos().x + size.x > right && ImGui::GetCursorScreenPos().x > lineStart + 40) {
+                if (std::find(breaks.begin(), breaks.end(), si) != breaks.end()) {
                     ImGui::NewLine();
-                    ImGui::SetCursorScreenPos(ImVec2(lineStart + 24, ImGui::GetCursorScreenPos().y));
+                    ImGui::SetCursorScreenPos(ImVec2(lineStart + kIndent, ImGui::GetCursorScreenPos().y));
                 }
             }
-            first = false;
             const bool lit = highlight && isHighlighted(seg, *highlight);
             const ImVec2 p = ImGui::GetCursorScreenPos();
             if (lit) {

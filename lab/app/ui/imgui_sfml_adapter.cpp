@@ -4,6 +4,14 @@
 
 namespace lightlab::lab {
 
+namespace {
+bool isModifier(sf::Keyboard::Key k) {
+    using K = sf::Keyboard;
+    return k == K::LShift || k == K::RShift || k == K::LControl || k == K::RControl || k == K::LAlt || k == K::RAlt ||
+           k == K::LSystem || k == K::RSystem;
+}
+}  // namespace
+
 ImGuiSfmlAdapter::ImGuiSfmlAdapter(ImGuiIO& io) : io_(io) {
     io_.BackendPlatformName = "lightlab_sfml_adapter";
     using K = sf::Keyboard;
@@ -64,10 +72,8 @@ bool ImGuiSfmlAdapter::handleEvent(const sf::Event& event) {
                 keyHeld_[std::size_t(code)] = down;
                 if (down) keyLatched_[std::size_t(code)] = true;
             }
-            io_.KeyCtrl = event.key.control;
-            io_.KeyShift = event.key.shift;
-            io_.KeyAlt = event.key.alt;
-            io_.KeySuper = event.key.system;
+            held_ = {event.key.control, event.key.shift, event.key.alt, event.key.system};
+            if (down && !isModifier(event.key.code)) pressedWith_ = held_;
             return true;
         }
         case sf::Event::TextEntered:
@@ -84,6 +90,7 @@ bool ImGuiSfmlAdapter::handleEvent(const sf::Event& event) {
             // A button held while focus left would otherwise stay down forever.
             mouseHeld_.fill(false);
             keyHeld_.fill(false);
+            held_ = {};
             return false;
         default: return false;
     }
@@ -102,6 +109,14 @@ void ImGuiSfmlAdapter::newFrame(sf::Vector2u windowSize, float deltaSeconds) {
         io_.KeysDown[k] = keyHeld_[std::size_t(k)] || keyLatched_[std::size_t(k)];
         keyLatched_[std::size_t(k)] = false;
     }
+    // A key latched this frame comes with the modifiers it was pressed with; the held state after the
+    // frame's last event would lose a Shift released before the frame began.
+    const Modifiers m = pressedWith_.value_or(held_);
+    pressedWith_.reset();
+    io_.KeyCtrl = m.ctrl;
+    io_.KeyShift = m.shift;
+    io_.KeyAlt = m.alt;
+    io_.KeySuper = m.super;
     io_.MouseWheel = wheel_;
     io_.MouseWheelH = wheelH_;
     wheel_ = wheelH_ = 0;

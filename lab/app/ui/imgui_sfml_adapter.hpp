@@ -3,8 +3,11 @@
 /// SFML 2.5 window events -> Dear ImGui 1.86 input (there is no ImGui-SFML package in Debian).
 /// ImGui 1.86 has the old input API (io.KeysDown, io.MouseDown) and no event queue, so a button that
 /// is pressed and released within one frame would be lost; the adapter latches such presses until the
-/// next newFrame() so ImGui sees them down for exactly one frame (unit-tested in tests/lab).
+/// next newFrame() so ImGui sees them down for exactly one frame (unit-tested in tests/lab). The
+/// modifiers ImGui sees with a latched key are the ones held when that key went down: Shift+3 pressed
+/// and released within one frame is Shift+3, not 3 (the shortcuts open preset 13 on it).
 #include <array>
+#include <optional>
 
 #include <SFML/System/Vector2.hpp>
 #include <SFML/Window/Event.hpp>
@@ -36,6 +39,11 @@ private:
     std::array<bool, kMouseButtons> mouseLatched_{};  // pressed since the last frame
     std::array<bool, kKeys> keyHeld_{};
     std::array<bool, kKeys> keyLatched_{};
+    struct Modifiers {
+        bool ctrl = false, shift = false, alt = false, super = false;
+    };
+    Modifiers held_;                        // as of the last key event
+    std::optional<Modifiers> pressedWith_;  // at the last non-modifier key press since the last frame
     sf::Vector2i mousePosition_{-1, -1};
     bool mouseInside_ = true;
     float wheel_ = 0, wheelH_ = 0;

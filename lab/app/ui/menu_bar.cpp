@@ -2,6 +2,7 @@
 // right the frame time, the render resolution and which core path shades the images.
 #include <cstdio>
 
+#include "app/state/preset_keys.hpp"
 #include "app/state/scene_session.hpp"
 #include "app/ui/draw_helpers.hpp"
 #include "app/ui/panels.hpp"
@@ -12,18 +13,12 @@
 namespace lightlab::lab::ui {
 
 namespace {
-std::string presetKey(int index) {
-    // Keys 1..9, 0 for the first ten presets, Shift+1.. for the next ones.
-    if (index < 9) return std::to_string(index + 1);
-    if (index == 9) return "0";
-    return "Shift+" + std::to_string(index - 9);
-}
-
 void presetMenu(AppContext& ctx) {
     const std::string lang(langCode(ctx.tr.lang()));
     for (int i = 0; i < int(ctx.presets.size()); ++i) {
         const PresetInfo& p = ctx.presets[std::size_t(i)];
-        if (ImGui::MenuItem(p.title.get(lang).c_str(), presetKey(i).c_str(), p.name == ctx.state.presetName))
+        if (ImGui::MenuItem(p.title.get(lang).c_str(), presetKeyName(i, ctx.tr).c_str(),
+                            p.name == ctx.state.presetName))
             openPresetAt(ctx, i);
         if (ImGui::IsItemHovered() && !p.description.get(lang).empty()) {
             ImGui::BeginTooltip();
@@ -96,7 +91,8 @@ void drawMenuBar(AppContext& ctx) {
         if (ImGui::SmallButton((std::to_string(i + 1) + "##preset").c_str())) openPresetAt(ctx, i);
         if (current) ImGui::PopStyleColor();
         if (ImGui::IsItemHovered())
-            ImGui::SetTooltip("%s  [%s]", ctx.presets[std::size_t(i)].title.get(lang).c_str(), presetKey(i).c_str());
+            ImGui::SetTooltip("%s  [%s]", ctx.presets[std::size_t(i)].title.get(lang).c_str(),
+                              presetKeyName(i, ctx.tr).c_str());
     }
     ImGui::TextUnformatted(st.scene.title.get(lang).c_str());
 
@@ -129,7 +125,7 @@ void drawHelpWindow(AppContext& ctx) {
     if (ImGui::Begin((std::string(ctx.tr("help.title")) + "###help").c_str(), &ctx.showHelp,
                      ImGuiWindowFlags_NoSavedSettings)) {
         ImGui::PushTextWrapPos(0);
-        ImGui::TextUnformatted(ctx.tr("help.keys"));
+        ImGui::TextUnformatted(format(ctx.tr("help.keys"), {presetKeysHelp(int(ctx.presets.size()), ctx.tr)}).c_str());
         ImGui::Separator();
         ImGui::TextUnformatted(ctx.tr("help.mouse"));
         ImGui::PopTextWrapPos();

@@ -11,6 +11,7 @@
 
 #include <imgui.h>
 
+#include "app/i18n/labels.hpp"
 #include "app/ui/draw_helpers.hpp"
 #include "app/ui/photometry_panels.hpp"
 #include "app/ui/photometry_view.hpp"
@@ -266,8 +267,7 @@ void goniometricPart(AppContext& ctx, int index, ImVec2 size) {
     // An IES table holds candela, so its integral is in lumen; an inline table has units of its own.
     const bool candela = !g.sourceFile.empty();
     std::snprintf(buf, sizeof buf, candela ? "%.1f lm" : "%.4g", f.integratedLumens);
-    ImGui::TextWrapped(
-        "%s", format(tr("photometry.integrated"), {buf, std::string(toString(g.table.interpolation))}).c_str());
+    ImGui::TextWrapped("%s", format(tr("photometry.integrated"), {buf, lab::label(g.table.interpolation, tr)}).c_str());
     if (f.declaredLumens > 0) {
         char d[64], r[32];
         std::snprintf(d, sizeof d, "%.1f lm", f.declaredLumens);
@@ -290,10 +290,10 @@ void areaPart(AppContext& ctx, int index) {
     const auto& tr = ctx.tr;
     const Light& light = st.scene.lights[std::size_t(index)];
     const auto& a = std::get<AreaLight>(light.source);
-    ImGui::Text("%s", format(tr("photometry.area_heading"),
-                             {light.name, std::string(toString(a.shape)), std::string(toString(a.diffuseEstimator)),
-                              std::to_string(a.samples)})
-                          .c_str());
+    ImGui::Text("%s",
+                format(tr("photometry.area_heading"), {light.name, lab::label(a.shape, tr),
+                                                       lab::label(a.diffuseEstimator, tr), std::to_string(a.samples)})
+                    .c_str());
     const Pin* pin = st.selected();
     if (!pin || !pin->hit.hit()) {
         ImGui::TextWrapped("%s", tr("photometry.area_pin"));
@@ -309,7 +309,7 @@ void areaPart(AppContext& ctx, int index) {
     ImGui::TextWrapped(
         "%s", format(tr("photometry.area_samples"),
                      {std::to_string(pin->px), std::to_string(pin->py), std::to_string(c->samples.size()),
-                      std::string(toString(c->estimator)), std::to_string(c->emitting), std::to_string(c->belowHorizon),
+                      lab::label(c->estimator, tr), std::to_string(c->emitting), std::to_string(c->belowHorizon),
                       std::to_string(c->backOfLight + c->missed)})
                   .c_str());
     if (ImGui::BeginTable("##areacheck", 2, ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingStretchProp)) {

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "app/i18n/labels.hpp"
 #include "app/ui/app_context.hpp"
 #include "app/ui/draw_helpers.hpp"
 #include "app/ui/value_rows.hpp"
@@ -193,9 +194,8 @@ void appendAreaLightRows(std::vector<ValueRow>& rows, const Scene& scene, const 
     est.key = k + "sample_estimator";
     est.label = tr("values.sample_estimator");
     est.kind = ValueRow::Kind::Text;
-    est.text =
-        format(tr("values.sample_estimator_text"),
-               {std::string(toString(c->estimator)), std::to_string(c->samples.size()), std::to_string(c->emitting)});
+    est.text = format(tr("values.sample_estimator_text"),
+                      {lab::label(c->estimator, tr), std::to_string(c->samples.size()), std::to_string(c->emitting)});
     est.light = j;
     est.tooltip = tr("tip.sample_estimator");
     rows.push_back(std::move(est));

@@ -2,6 +2,7 @@
 // mode and steps otherwise). Ignored while a text field has the keyboard.
 #include <SFML/Window/Keyboard.hpp>
 
+#include "app/state/preset_keys.hpp"
 #include "app/ui/panels.hpp"
 #include "app/ui/preset_actions.hpp"
 #include "app/ui/student_panel.hpp"
@@ -18,11 +19,10 @@ void handleShortcuts(AppContext& ctx) {
     if (io.WantTextInput) return;
     LabState& st = ctx.state;
     using K = sf::Keyboard;
-    // Presets: 1..9, 0; Shift+1.. for the eleventh and later.
+    // Presets: 1..9, 0; Shift+1.. for the eleventh and later (preset_keys.hpp).
     for (int d = 0; d <= 9; ++d) {
         if (!pressed(K::Key(K::Num0 + d))) continue;
-        const int index = d == 0 ? 9 : d - 1;
-        openPresetAt(ctx, io.KeyShift ? 9 + d : index);
+        if (const int index = presetIndexForKey(d, io.KeyShift); index >= 0) openPresetAt(ctx, index);
     }
     if (io.KeyCtrl && pressed(K::O)) ctx.openFileDialog = true;
     if (io.KeyCtrl && pressed(K::S)) ctx.saveFileDialog = true;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "app/i18n/labels.hpp"
 #include "app/state/scene_session.hpp"
 #include "app/ui/draw_helpers.hpp"
 #include "app/ui/panels.hpp"
@@ -35,9 +36,10 @@ void offMessage(AppContext& ctx) {
     ImGui::PopTextWrapPos();
 }
 
-std::string exerciseList(const std::vector<const StudentExercise*>& list) {
+std::string exerciseList(const std::vector<const StudentExercise*>& list, const Translator& tr) {
     std::string s;
-    for (const StudentExercise* e : list) s += (s.empty() ? "" : ", ") + e->id + " " + e->title;
+    for (const StudentExercise* e : list)
+        s += (s.empty() ? "" : ", ") + e->id + " " + exerciseTitle(e->id, e->title, tr);
     return s;
 }
 
@@ -104,8 +106,9 @@ void drawFirstDifference(AppContext& ctx, const student::PointComparison& c) {
     ImGui::PushTextWrapPos(0);
     ImGui::TextColored(kFirstColour, "%s", format(ctx.tr("student.first_difference"), {fullLabel(ctx, v)}).c_str());
     if (const StudentExercise* e = ctx.student.find(v.exercise))
-        ImGui::TextUnformatted(
-            format(ctx.tr("student.computed_by"), {e->id, e->title, "exercises/" + e->file}).c_str());
+        ImGui::TextUnformatted(format(ctx.tr("student.computed_by"),
+                                      {e->id, exerciseTitle(e->id, e->title, ctx.tr), "exercises/" + e->file})
+                                   .c_str());
     ImGui::PushFont(ctx.fonts.mono);
     ImGui::TextUnformatted(
         format(ctx.tr("student.yours_core"), {valueText(v, v.student), valueText(v, v.reference)}).c_str());
@@ -190,13 +193,13 @@ std::vector<StudentBannerLine> studentBannerLines(const AppContext& ctx) {
     if (missing.empty()) {
         lines.push_back({K::Plain, ctx.tr("student.banner_all"), ""});
     } else if (missing.size() <= 4) {
-        lines.push_back({K::Plain, format(ctx.tr("student.banner_missing"), {exerciseList(missing)}), ""});
+        lines.push_back({K::Plain, format(ctx.tr("student.banner_missing"), {exerciseList(missing, ctx.tr)}), ""});
     } else {
         // Many still missing (the stubs): the ids keep the banner to one line; their names on hover.
         std::string ids, names;
         for (const StudentExercise* e : missing) {
             ids += (ids.empty() ? "" : ", ") + e->id;
-            names += e->id + "  " + e->title + "  (exercises/" + e->file + ")\n";
+            names += e->id + "  " + exerciseTitle(e->id, e->title, ctx.tr) + "  (exercises/" + e->file + ")\n";
         }
         lines.push_back({K::Plain, format(ctx.tr("student.banner_missing"), {ids}), names});
     }

@@ -24,7 +24,8 @@ std::string Formula::text() const {
 FormulaLine symbolicFormula(LightingModel model) {
     FormulaLine line;
     auto add = [&](std::string text, TermTag term = TermTag::None) {
-        line.segments.push_back({std::move(text), term, -1});
+        const bool exponent = text.starts_with('^');
+        line.segments.push_back({std::move(text), term, -1, exponent});
     };
     add("I = ");
     add("r_d∘I_a", TermTag::Ambient);
@@ -66,7 +67,8 @@ Formula buildFormula(const Scene& scene, const Material& material, const ShadeRe
         const Light& light = scene.lights[std::size_t(j)];
         FormulaLine line;
         auto add = [&](std::string text, TermTag term = TermTag::None) {
-            line.segments.push_back({std::move(text), term, j});
+            const bool exponent = text.starts_with('^');
+            line.segments.push_back({std::move(text), term, j, exponent});
         };
         add("j=" + std::to_string(j + 1) + " '" + light.name + "': ");
         const SkipReason skip = t.skippedDiffuse;
@@ -140,6 +142,29 @@ Formula buildFormula(const Scene& scene, const Material& material, const ShadeRe
          TermTag::Display, -1}};
     f.lines.push_back(total);
     return f;
+}
+
+std::vector<std::size_t> wrapBefore(const FormulaLine& line, const std::vector<float>& widths, float available,
+                                    float indent) {
+    std::vector<std::size_t> breaks;
+    const std::size_t n = std::min(line.segments.size(), widths.size());
+    float x = 0;  // the width used on the current line
+    for (std::size_t i = 0; i < n; ++i) {
+        if (line.segments[i].glued || i == 0) {
+            x += widths[i];
+            continue;
+        }
+        // The segment and the ones glued to it move together.
+        float group = widths[i];
+        for (std::size_t k = i + 1; k < n && line.segments[k].glued; ++k) group += widths[k];
+        const float start = breaks.empty() ? 0 : indent;
+        if (x + group > available && x > start) {
+            breaks.push_back(i);
+            x = indent;
+        }
+        x += widths[i];
+    }
+    return breaks;
 }
 
 bool isHighlighted(const FormulaSegment& segment, const Step& step) {

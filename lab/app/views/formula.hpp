@@ -19,6 +19,9 @@ struct FormulaSegment {
     std::string text;
     TermTag term = TermTag::None;
     int light = -1;  ///< the light a numeric segment belongs to; -1 for the symbolic line and the totals
+    /// Kept on the line of the segment before it when the formula wraps: an exponent ("^64") stays
+    /// with its base ("0.916"), so no number is broken across lines.
+    bool glued = false;
 };
 
 struct FormulaLine {
@@ -35,6 +38,12 @@ struct Formula {
 FormulaLine symbolicFormula(LightingModel);
 /// The formula with the numbers of one shaded point.
 Formula buildFormula(const Scene&, const Material&, const ShadeResult&, const Translator&);
+
+/// Where the segments of a line go when they are laid out in `available` width (`widths[i]` the width
+/// of segment i; a continuation line starts `indent` further right): the indices of the segments that
+/// begin a new line. A glued segment never begins one; a segment wider than the line still gets one.
+std::vector<std::size_t> wrapBefore(const FormulaLine&, const std::vector<float>& widths, float available,
+                                    float indent);
 
 /// Whether a segment belongs to what the step is about.
 bool isHighlighted(const FormulaSegment&, const Step&);
