@@ -20,7 +20,7 @@ catch_discover_tests(lightlab_lab_tests TEST_PREFIX "lab: "
 find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN)
   pkg_check_modules(LAB_TEST_STB REQUIRED IMPORTED_TARGET stb)
-  add_executable(lightlab_lab_xvfb_tests test_lab_xvfb.cpp test_photometry_xvfb.cpp lab_process.cpp)
+  add_executable(lightlab_lab_xvfb_tests test_lab_xvfb.cpp test_photometry_xvfb.cpp test_one_pixel_xvfb.cpp lab_process.cpp)
   target_link_libraries(lightlab_lab_xvfb_tests PRIVATE lightlab::core lightlab_catch_main nlohmann_json::nlohmann_json
                                                         PkgConfig::LAB_TEST_STB)
   target_compile_definitions(lightlab_lab_xvfb_tests PRIVATE LIGHTLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

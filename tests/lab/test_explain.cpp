@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include "app/state/scene_session.hpp"
 #include "app/ui/value_rows.hpp"
 #include "app/views/formula.hpp"
 #include "app/views/inspection.hpp"
@@ -134,4 +135,25 @@ TEST_CASE("the value rows use `lightlab shade`'s keys and hold core's numbers an
     CHECK(value("total").values[0] == Approx(0.08 + 0.4 + 0.5 * std::pow(0.5, 10)));
     CHECK(value("e").vector == VectorTag::E);
     CHECK(value("lights[0].skipped_diffuse").text == "—");
+}
+
+TEST_CASE("a goniometric light's step is the table look-up, not a spot factor", "[lab][steps]") {
+    LabState state;
+    REQUIRE(openSceneFile(state, std::string(LIGHTLAB_SOURCE_DIR) + "/scenes/07-goniometric.json", "goniometric"));
+    REQUIRE(pinPixel(state, 320, 300, false));  // on the floor, lit by the table (as the xvfb test)
+    const Pin& pin = *state.selected();
+    REQUIRE(pin.hit.hit());
+    const auto r = inspectPin(state.scene, pin);
+    REQUIRE(r);
+    for (Lang lang : {Lang::En, Lang::De}) {
+        const Translator tr(lang);
+        const auto steps = buildSteps(state.scene, pin, &*r, tr);
+        const auto ids_ = ids(steps);
+        CHECK(std::count(ids_.begin(), ids_.end(), "table") == 1);
+        CHECK(std::count(ids_.begin(), ids_.end(), "spot") == 0);
+        const std::string title = tr("step.title.table");
+        CHECK(title == (lang == Lang::En ? "Table look-up I(θ, φ)" : "Tabellenwert I(θ, φ)"));
+        CHECK(contains(stepWithId(steps, "table").sentence, lang == Lang::En ? "Table value" : "Tabellenwert"));
+        CHECK(tr.missing().empty());
+    }
 }

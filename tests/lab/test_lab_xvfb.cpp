@@ -164,11 +164,14 @@ TEST_CASE("pinning a pixel and stepping shows exactly the numbers of `lightlab s
         CHECK(pin["object"] == shade["object"]);
         CHECK(compareWithShade(pin["values"], shade) >= 10 + 18);
         // The step-through went 5 steps on: hit, eye, ambient, light, attenuation, then the spot factor
-        // (an area light has none: its n·l toward the centre comes next).
+        // (a goniometric light's table look-up in its place; an area light has none: its n·l toward
+        // the centre comes next).
         CHECK(dump["steps"]["index"] == 5);
         CHECK(dump["steps"]["all"][0]["id"] == "hit");
         CHECK(dump["steps"]["current"]["id"] == dump["steps"]["all"][5]["id"]);
-        CHECK(dump["steps"]["current"]["id"] == (cases[i].preset == "area-light" ? "n_dot_l" : "spot"));
+        CHECK(dump["steps"]["current"]["id"] == (cases[i].preset == "area-light"    ? "n_dot_l"
+                                                 : cases[i].preset == "goniometric" ? "table"
+                                                                                    : "spot"));
         CHECK(dump["steps"]["all"].back()["id"] == "display");
         CHECK(dump["formula"]["highlighted"].size() >= 1);
         CHECK(dump["cross_section"]["lobe"].size() == 10);

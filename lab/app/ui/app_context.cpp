@@ -50,4 +50,13 @@ const Pin* AppContext::inspected() const {
     return state.selected();
 }
 
+std::string AppContext::inspectedCaption() const {
+    const Pin* pin = inspected();
+    if (!pin) return "";
+    const std::string which = inspectingHover()
+                                  ? std::string(tr("inspector.hovered"))
+                                  : format(tr("inspector.pinned"), {std::to_string(state.selectedPin + 1)});
+    return format(tr("inspector.caption"), {which, std::to_string(pin->px), std::to_string(pin->py)});
+}
+
 }  // namespace lightlab::lab

@@ -104,7 +104,7 @@ struct AppContext {
     std::uint64_t sceneGeneration = 1;  ///< +1 on every opened file (keys of variant images)
     int stepScrolledTo = -1;            ///< the step list follows the current step
     int addLightType = 0;               ///< the scene editor's "Add light" type
-    bool followMouse = true;            ///< the inspector shows the hovered pixel (else the pinned one)
+    bool followMouse = true;            ///< every panel shows the hovered pixel (else the pinned one)
     bool requestQuit = false;
     bool showHelp = false;
     bool openFileDialog = false, saveFileDialog = false;
@@ -121,9 +121,12 @@ struct AppContext {
     StudentSession student;  ///< student mode (docs/exercises.md): the student's functions against core
 
     bool interacting() const { return lastChangeSeconds >= 0 && timeSeconds - lastChangeSeconds < 0.25; }
-    /// The pixel the inspector shows: the hovered one (when following the mouse), else the selected pin.
+    /// The pixel every panel shows (formula, steps, values, cross-section, presentation, state dump):
+    /// the hovered one (when following the mouse), else the selected pin.
     const Pin* inspected() const;
     bool inspectingHover() const;
+    /// Which pixel that is, in words: "Under the mouse: pixel (12, 34)" / "Pin #1: pixel (12, 34)".
+    std::string inspectedCaption() const;
 };
 
 }  // namespace lightlab::lab

@@ -113,6 +113,7 @@ void drawValuesTab(AppContext& ctx) {
         ImGui::TextWrapped("%s", ctx.tr("inspector.nothing"));
         return;
     }
+    ImGui::TextDisabled("%s", ctx.inspectedCaption().c_str());  // the pixel of the formula and the steps
     const auto result = inspectPin(ctx.state.scene, *pin);
     if (!result) {
         ImGui::TextWrapped(
@@ -130,7 +131,7 @@ void drawValuesTab(AppContext& ctx) {
 }
 
 std::vector<Step> currentSteps(const AppContext& ctx) {
-    const Pin* pin = ctx.state.selected();
+    const Pin* pin = ctx.inspected();
     if (!pin) return {};
     const auto result = inspectPin(ctx.state.scene, *pin);
     return buildSteps(ctx.state.scene, *pin, result ? &*result : nullptr, ctx.tr);

@@ -93,9 +93,12 @@ void buildUi(AppContext& ctx) {
     }
     ui::drawFileDialogs(ctx);
     ui::drawHelpWindow(ctx);
-    // The step index stays within the selected pin's steps.
-    const auto steps = ui::currentSteps(ctx);
-    ctx.state.step = steps.empty() ? 0 : std::clamp(ctx.state.step, 0, int(steps.size()) - 1);
+    // The step index stays within the selected pin's steps (a pixel passed over by the mouse may
+    // have fewer; currentStep() clamps for it without losing the pin's place).
+    if (!ctx.inspectingHover()) {
+        const auto steps = ui::currentSteps(ctx);
+        ctx.state.step = steps.empty() ? 0 : std::clamp(ctx.state.step, 0, int(steps.size()) - 1);
+    }
 }
 
 /// ImGui samples its font atlas for every rectangle and glyph; glyphs are drawn 1:1 on whole pixels,

@@ -33,9 +33,9 @@ void drawFileDialogs(AppContext&);                    ///< file_dialogs.cpp
 void drawHelpWindow(AppContext&);                     ///< menu_bar.cpp
 void handleShortcuts(AppContext&);                    ///< shortcuts.cpp: preset keys, steps, presentation
 
-/// The steps of the selected pin (rebuilt each frame; cheap).
+/// The steps of the pixel every panel shows (AppContext::inspected(); rebuilt each frame, cheap).
 std::vector<Step> currentSteps(const AppContext&);
-/// The step the step-through is at, or nullptr when nothing is pinned.
+/// The step the step-through is at, or nullptr when no pixel is shown.
 const Step* currentStep(const AppContext&, const std::vector<Step>&);
 
 }  // namespace lightlab::lab::ui

@@ -141,7 +141,10 @@ nlohmann::ordered_json stateDump(const AppContext& ctx) {
         j["inspector"] = nullptr;
     }
 
-    // The step-through of the selected pin, and the formula with its highlight.
+    // The step-through, the formula with its highlight and the cross-section, all of the pixel the
+    // panels show (AppContext::inspected()); each names it, so a test can see that they agree.
+    const Pin* shown = ctx.inspected();
+    const Json shownPixel = shown ? Json::array({shown->px, shown->py}) : Json(nullptr);
     const auto steps = ui::currentSteps(ctx);
     const Step* step = ui::currentStep(ctx, steps);
     Json sj;
@@ -159,8 +162,9 @@ nlohmann::ordered_json stateDump(const AppContext& ctx) {
     }
     sj["current"] = step ? all[std::size_t(sj["index"].get<int>())] : Json(nullptr);
     sj["all"] = all;
+    sj["pixel"] = shownPixel;
     j["steps"] = sj;
-    if (const Pin* pin = st.selected()) {
+    if (const Pin* pin = shown) {
         if (auto r = inspectPin(scene, *pin)) {
             const Formula f = buildFormula(scene, scene.objects[std::size_t(pin->hit.object)].material, *r, ctx.tr);
             Json lit = Json::array();
@@ -168,7 +172,7 @@ nlohmann::ordered_json stateDump(const AppContext& ctx) {
                 for (const auto& line : f.lines)
                     for (const auto& seg : line.segments)
                         if (isHighlighted(seg, *step)) lit.push_back(seg.text);
-            j["formula"] = {{"text", f.text()}, {"highlighted", lit}};
+            j["formula"] = {{"text", f.text()}, {"highlighted", lit}, {"pixel", shownPixel}};
 
             // The cross-section at the selected pin: plane, angles and the lobe (every 10th sample).
             if (!scene.lights.empty()) {
@@ -187,7 +191,8 @@ nlohmann::ordered_json stateDump(const AppContext& ctx) {
                 auto point2 = [](const std::optional<ImVec2>& p) {
                     return p ? Json::array({p->x, p->y}) : Json(nullptr);
                 };
-                j["cross_section"] = {{"plane", st.plane == CrossSectionPlane::NormalEye ? "n-e" : "n-l"},
+                j["cross_section"] = {{"pixel", shownPixel},
+                                      {"plane", st.plane == CrossSectionPlane::NormalEye ? "n-e" : "n-l"},
                                       {"origin", point2(ctx.crossOrigin)},
                                       {"light_handle", point2(ctx.crossLightHandle)},
                                       {"eye_handle", point2(ctx.crossEyeHandle)},

@@ -1,5 +1,5 @@
-// The step-through of the selected pin: Next / Previous, the current step's sentence, and the whole
-// list (click a step to jump there). The step's vector and terms are highlighted in the 3D view,
+// The step-through of the shown pixel (the hovered one or the selected pin, as in every panel):
+// Next / Previous, the current step's sentence, and the whole list (click a step to jump there). The step's vector and terms are highlighted in the 3D view,
 // the cross-section and the formula.
 #include "app/ui/draw_helpers.hpp"
 #include "app/ui/panels.hpp"
@@ -14,16 +14,19 @@ void drawStepsTab(AppContext& ctx) {
         ImGui::TextWrapped("%s", ctx.tr("steps.nothing"));
         return;
     }
-    st.step = std::clamp(st.step, 0, int(steps.size()) - 1);
-    if (ImGui::Button((std::string("◀ ") + ctx.tr("steps.previous")).c_str()) && st.step > 0) --st.step;
+    // The same pixel as the formula and the cross-section, named; the index is clamped for it here
+    // (the pin keeps its own place while the mouse passes over other pixels).
+    ImGui::TextDisabled("%s", ctx.inspectedCaption().c_str());
+    const int at = std::clamp(st.step, 0, int(steps.size()) - 1);
+    if (ImGui::Button((std::string("◀ ") + ctx.tr("steps.previous")).c_str()) && at > 0) st.step = at - 1;
     ImGui::SameLine();
-    if (ImGui::Button((std::string(ctx.tr("steps.next")) + " ▶").c_str()) && st.step + 1 < int(steps.size())) ++st.step;
+    if (ImGui::Button((std::string(ctx.tr("steps.next")) + " ▶").c_str()) && at + 1 < int(steps.size()))
+        st.step = at + 1;
     ImGui::SameLine();
-    ImGui::Text("%s",
-                format(ctx.tr("steps.counter"), {std::to_string(st.step + 1), std::to_string(steps.size())}).c_str());
+    ImGui::Text("%s", format(ctx.tr("steps.counter"), {std::to_string(at + 1), std::to_string(steps.size())}).c_str());
     helpMarker(ctx.tr("steps.keys"));
 
-    const Step& step = steps[std::size_t(st.step)];
+    const Step& step = steps[std::size_t(at)];
     ImGui::BeginChild("##current", ImVec2(0, ImGui::GetTextLineHeightWithSpacing() * 4.2f), true);
     ImGui::PushTextWrapPos(0);
     ImGui::TextColored(ImVec4(1, 0.85f, 0.35f, 1), "%s", ctx.tr("step.title." + step.id));
@@ -44,7 +47,7 @@ void drawStepsTab(AppContext& ctx) {
             ImGui::TextDisabled("·");
             ImGui::SameLine();
         }
-        if (ImGui::Selectable((label + "##step" + std::to_string(i)).c_str(), i == st.step)) st.step = i;
+        if (ImGui::Selectable((label + "##step" + std::to_string(i)).c_str(), i == at)) st.step = i;
         if (ImGui::IsItemHovered()) {
             ImGui::BeginTooltip();
             ImGui::PushTextWrapPos(ImGui::GetFontSize() * 30);
@@ -52,9 +55,9 @@ void drawStepsTab(AppContext& ctx) {
             ImGui::PopTextWrapPos();
             ImGui::EndTooltip();
         }
-        if (i == st.step && (ImGui::IsWindowAppearing() || ctx.stepScrolledTo != st.step)) {
+        if (i == at && (ImGui::IsWindowAppearing() || ctx.stepScrolledTo != at)) {
             ImGui::SetScrollHereY();
-            ctx.stepScrolledTo = st.step;
+            ctx.stepScrolledTo = at;
         }
     }
     ImGui::EndChild();

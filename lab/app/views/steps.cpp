@@ -92,12 +92,14 @@ void lightSteps(const Scene& scene, const ShadeResult& result, const LightTerms&
             format(tr("step.spot.inside"),
                    {num(t.cosAlpha), num(cosCutoff), numShort(spot->exponent), num(t.spot), rgbText(t.delivered)}));
     } else if (std::holds_alternative<GoniometricLight>(light.source)) {
+        // A goniometric light has no spot factor: its step is the table look-up I(θ, φ) (E8), in the
+        // place of the spot factor and with its term tag (the formula's factor is the same slot).
         if (t.skipped() == SkipReason::OutsideGoniometricTable) {
-            add("spot", VectorTag::L, {TermTag::Spot},
+            add("table", VectorTag::L, {TermTag::Spot},
                 format(tr("step.spot.gonio.outside"), {num(degreesFromCosine(t.cosAlpha))}));
             return;
         }
-        add("spot", VectorTag::L, {TermTag::Spot, TermTag::Intensity},
+        add("table", VectorTag::L, {TermTag::Spot, TermTag::Intensity},
             format(tr("step.spot.gonio"), {num(t.spot), num(degreesFromCosine(t.cosAlpha)), rgbText(t.delivered)}));
     } else {
         add("spot", VectorTag::None, {TermTag::Spot, TermTag::Intensity},
