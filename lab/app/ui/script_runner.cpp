@@ -103,6 +103,31 @@ int variantIndex(const LabState& st, const Json& v) {
             if (st.loaded.variants[std::size_t(k)].name == v.get<std::string>()) return k;
     throw std::invalid_argument("no variant " + v.dump() + " in this scene");
 }
+
+/// The side tab or the bottom tab named `t` is selected on the next frame.
+void selectTab(AppContext& ctx, const std::string& t) {
+    static const std::map<std::string, SideTab> side = {{"steps", SideTab::Steps},
+                                                        {"values", SideTab::Values},
+                                                        {"pins", SideTab::Pins},
+                                                        {"editor", SideTab::Editor},
+                                                        {"student", SideTab::Student}};
+    static const std::map<std::string, BottomTab> bottom = {{"terms", BottomTab::Terms},
+                                                            {"table", BottomTab::Table},
+                                                            {"compare", BottomTab::Compare},
+                                                            {"light", BottomTab::Light},
+                                                            {"difference", BottomTab::StudentDifference}};
+    if (auto it = side.find(t); it != side.end()) {
+        ctx.sideTab = it->second;
+        ctx.sideTabForced = true;
+    } else if (auto b = bottom.find(t); b != bottom.end()) {
+        ctx.bottomTab = b->second;
+        ctx.bottomTabForced = true;
+    } else {
+        throw std::invalid_argument(
+            "\"name\" must be steps, values, pins, editor, student, terms, table, compare, light or difference");
+    }
+}
+
 }  // namespace
 
 ScriptRunner::ScriptRunner(std::vector<ScriptAction> actions, std::string file,
@@ -162,6 +187,17 @@ void ScriptRunner::beginFrame(AppContext& ctx, FramePlan& plan) {
 }
 
 void ScriptRunner::run(const ScriptAction& a, AppContext& ctx, FramePlan& plan) {
+    // One family of actions per function; the parser (script.cpp) has checked that the name is known.
+    using Family = bool (ScriptRunner::*)(const ScriptAction&, AppContext&, FramePlan&);
+    static constexpr Family families[] = {&ScriptRunner::runDocumentAction,   &ScriptRunner::runViewAction,
+                                          &ScriptRunner::runInspectionAction, &ScriptRunner::runEditAction,
+                                          &ScriptRunner::runInputAction,      &ScriptRunner::runControlAction};
+    for (Family family : families)
+        if ((this->*family)(a, ctx, plan)) return;
+}
+
+// The scene: presets, files, variants, language, model, display, viewer.
+bool ScriptRunner::runDocumentAction(const ScriptAction& a, AppContext& ctx, FramePlan&) {
     LabState& st = ctx.state;
     const Json& j = a.args;
     const std::string& name = a.action;
@@ -192,7 +228,18 @@ void ScriptRunner::run(const ScriptAction& a, AppContext& ctx, FramePlan& plan) 
         if (!v) throw std::invalid_argument("\"viewer\" must be local or infinite");
         st.scene.camera.viewer = *v;
         st.revisions.lightingChanged();
-    } else if (name == "false_colour") {
+    } else {
+        return false;
+    }
+    return true;
+}
+
+// What is shown: false colour, presentation mode, the main view, tabs, the comparison, the cross-section's plane.
+bool ScriptRunner::runViewAction(const ScriptAction& a, AppContext& ctx, FramePlan&) {
+    LabState& st = ctx.state;
+    const Json& j = a.args;
+    const std::string& name = a.action;
+    if (name == "false_colour") {
         st.falseColour = j.value("on", true);
         st.revisions.lightingChanged();
     } else if (name == "presentation") {
@@ -212,34 +259,33 @@ void ScriptRunner::run(const ScriptAction& a, AppContext& ctx, FramePlan& plan) 
         else
             throw std::invalid_argument("\"view\" must be 3d, table, compare or student-difference");
     } else if (name == "tab") {
-        const std::string t = text(j, "name");
-        static const std::map<std::string, SideTab> side = {{"steps", SideTab::Steps},
-                                                            {"values", SideTab::Values},
-                                                            {"pins", SideTab::Pins},
-                                                            {"editor", SideTab::Editor},
-                                                            {"student", SideTab::Student}};
-        static const std::map<std::string, BottomTab> bottom = {{"terms", BottomTab::Terms},
-                                                                {"table", BottomTab::Table},
-                                                                {"compare", BottomTab::Compare},
-                                                                {"light", BottomTab::Light},
-                                                                {"difference", BottomTab::StudentDifference}};
-        if (auto it = side.find(t); it != side.end()) {
-            ctx.sideTab = it->second;
-            ctx.sideTabForced = true;
-        } else if (auto b = bottom.find(t); b != bottom.end()) {
-            ctx.bottomTab = b->second;
-            ctx.bottomTabForced = true;
-        } else {
-            throw std::invalid_argument(
-                "\"name\" must be steps, values, pins, editor, student, terms, table, compare, light or difference");
-        }
+        selectTab(ctx, text(j, "name"));
     } else if (name == "compare") {
         if (j.contains("a")) st.compare.a = variantIndex(st, j["a"]);
         if (j.contains("b")) st.compare.b = variantIndex(st, j["b"]);
         if (j.contains("gain")) st.compare.gain = float(number(j, "gain"));
         ctx.bottomTab = BottomTab::Compare;
         ctx.bottomTabForced = true;
-    } else if (name == "pin") {
+    } else if (name == "cross_plane") {
+        const std::string plane = text(j, "plane");
+        if (plane == "n-l")
+            st.plane = CrossSectionPlane::NormalLight;
+        else if (plane == "n-e")
+            st.plane = CrossSectionPlane::NormalEye;
+        else
+            throw std::invalid_argument("\"plane\" must be n-l or n-e");
+    } else {
+        return false;
+    }
+    return true;
+}
+
+// Pins and the step-through.
+bool ScriptRunner::runInspectionAction(const ScriptAction& a, AppContext& ctx, FramePlan&) {
+    LabState& st = ctx.state;
+    const Json& j = a.args;
+    const std::string& name = a.action;
+    if (name == "pin") {
         const int x = int(number(j, "x")), y = int(number(j, "y"));
         if (!pinPixel(st, x, y, j.value("add", false)))
             throw std::invalid_argument("pixel (" + std::to_string(x) + ", " + std::to_string(y) +
@@ -259,7 +305,18 @@ void ScriptRunner::run(const ScriptAction& a, AppContext& ctx, FramePlan& plan) 
         st.step = std::max(0, st.step + int(j.value("n", 1)));
     } else if (name == "step_to") {
         st.step = std::max(0, int(number(j, "index")));
-    } else if (name == "select_light") {
+    } else {
+        return false;
+    }
+    return true;
+}
+
+// Scene edits: lights, the camera, the photometry tab.
+bool ScriptRunner::runEditAction(const ScriptAction& a, AppContext& ctx, FramePlan&) {
+    LabState& st = ctx.state;
+    const Json& j = a.args;
+    const std::string& name = a.action;
+    if (name == "select_light") {
         st.selectedLight = lightIndex(st.scene, j);
     } else if (name == "add_light") {
         const auto type = parseLightType(text(j, "type"));
@@ -293,7 +350,20 @@ void ScriptRunner::run(const ScriptAction& a, AppContext& ctx, FramePlan& plan) 
     } else if (name == "zoom") {
         zoomCamera(st.scene.camera, number(j, "factor"));
         st.revisions.geometryChanged();
-    } else if (name == "hover") {
+    } else if (name == "photometry") {
+        photometryAction(ctx, j);
+    } else {
+        return false;
+    }
+    return true;
+}
+
+// Mouse and keys, as SFML events through the input adapter.
+bool ScriptRunner::runInputAction(const ScriptAction& a, AppContext& ctx, FramePlan& plan) {
+    LabState& st = ctx.state;
+    const Json& j = a.args;
+    const std::string& name = a.action;
+    if (name == "hover") {
         if (!ctx.view.valid()) throw std::invalid_argument("the 3D view is not shown");
         plan.events.push_back(
             mouseMove(ui::screenOfScenePixel(st.scene, ctx.view.image, number(j, "x"), number(j, "y"))));
@@ -316,16 +386,6 @@ void ScriptRunner::run(const ScriptAction& a, AppContext& ctx, FramePlan& plan) 
         const auto [fx, fy] = pair2(j, "from");
         const auto [tx, ty] = pair2(j, "to");
         queueDrag(ImVec2(float(fx), float(fy)), ImVec2(float(tx), float(ty)), std::max(1, int(j.value("frames", 10))));
-    } else if (name == "photometry") {
-        photometryAction(ctx, j);
-    } else if (name == "cross_plane") {
-        const std::string plane = text(j, "plane");
-        if (plane == "n-l")
-            st.plane = CrossSectionPlane::NormalLight;
-        else if (plane == "n-e")
-            st.plane = CrossSectionPlane::NormalEye;
-        else
-            throw std::invalid_argument("\"plane\" must be n-l or n-e");
     } else if (name == "drag_pixel") {
         if (!ctx.view.valid()) throw std::invalid_argument("the 3D view is not shown");
         const auto [fx, fy] = pair2(j, "from");
@@ -342,7 +402,17 @@ void ScriptRunner::run(const ScriptAction& a, AppContext& ctx, FramePlan& plan) 
         if (shift) plan.events.push_back(keyEvent(false, sf::Keyboard::LShift, false));
         // ImGui 1.86 sees a key pressed again only after a frame with it up.
         pending_.push_back([](AppContext&, FramePlan&) {});
-    } else if (name == "wait_frames") {
+    } else {
+        return false;
+    }
+    return true;
+}
+
+// The run itself: waiting, frame statistics, dumps and screenshots, student mode, quitting.
+bool ScriptRunner::runControlAction(const ScriptAction& a, AppContext& ctx, FramePlan& plan) {
+    const Json& j = a.args;
+    const std::string& name = a.action;
+    if (name == "wait_frames") {
         wait_ = std::max(0, int(number(j, "n")));
     } else if (name == "reset_frame_stats") {
         ctx.frames.reset();
@@ -372,7 +442,10 @@ void ScriptRunner::run(const ScriptAction& a, AppContext& ctx, FramePlan& plan) 
         }
     } else if (name == "quit") {
         ctx.requestQuit = true;
+    } else {
+        return false;
     }
+    return true;
 }
 
 }  // namespace lightlab::lab

@@ -34,6 +34,14 @@ public:
 private:
     using MicroStep = std::function<void(AppContext&, FramePlan&)>;
     void run(const ScriptAction&, AppContext&, FramePlan&);
+    // One function per family of actions (docs/lab.md#scripts---script-file); each returns whether
+    // the action was one of its own.
+    bool runDocumentAction(const ScriptAction&, AppContext&, FramePlan&);
+    bool runViewAction(const ScriptAction&, AppContext&, FramePlan&);
+    bool runInspectionAction(const ScriptAction&, AppContext&, FramePlan&);
+    bool runEditAction(const ScriptAction&, AppContext&, FramePlan&);
+    bool runInputAction(const ScriptAction&, AppContext&, FramePlan&);
+    bool runControlAction(const ScriptAction&, AppContext&, FramePlan&);
     void fail(AppContext&, const ScriptAction&, const std::string& problem);
     void queueClick(ImVec2 at, bool shift);
     void queueDrag(ImVec2 from, ImVec2 to, int frames);
