@@ -43,17 +43,19 @@ double FrameStats::medianMs() const {
     return v[v.size() / 2];
 }
 
-bool AppContext::inspectingHover() const { return followMouse && state.hover.has_value(); }
+bool inspectingHover(const LabState& state, const ViewState& view) {
+    return view.followMouse && state.hover.has_value();
+}
 
-const Pin* AppContext::inspected() const {
-    if (inspectingHover()) return &*state.hover;
+const Pin* inspectedPin(const LabState& state, const ViewState& view) {
+    if (inspectingHover(state, view)) return &*state.hover;
     return state.selected();
 }
 
-std::string AppContext::inspectedCaption() const {
-    const Pin* pin = inspected();
+std::string inspectedCaption(const LabState& state, const ViewState& view, const Translator& tr) {
+    const Pin* pin = inspectedPin(state, view);
     if (!pin) return "";
-    const std::string which = inspectingHover()
+    const std::string which = inspectingHover(state, view)
                                   ? std::string(tr("inspector.hovered"))
                                   : format(tr("inspector.pinned"), {std::to_string(state.selectedPin + 1)});
     return format(tr("inspector.caption"), {which, std::to_string(pin->px), std::to_string(pin->py)});

@@ -1,7 +1,7 @@
 #pragma once
 /// \file app_context.hpp
-/// What the panels share during a frame: the state, the translator, fonts, images, the layout, and
-/// the transient interaction state (drags). One per lab window.
+/// What the panels share during a frame, split by lifetime: the document (LabState), the services,
+/// the view choices, the interaction of this frame and gesture, the images derived from the document.
 #include <deque>
 #include <optional>
 #include <string>
@@ -81,52 +81,81 @@ struct FrameStats {
     double lastMs() const { return recentMs.empty() ? 0 : recentMs.back(); }
 };
 
-struct AppContext {
-    LabState state;
+// What the panels share, split by how long it lives (docs/design.md#lab). A panel takes the parts
+// it uses: the document (LabState) and one or more of these.
+
+/// Made once when the lab starts and independent of the scene: the translator, fonts, the preset
+/// list, the student library's session, the frame statistics, the script runner's last message.
+struct Services {
     Translator tr;
     ui::Fonts fonts;
-    ImageBank images;
-    Layout layout;
-    ViewGeometry view;
+    std::vector<PresetInfo> presets;  ///< `lightlab presets`, read once at start
+    StudentSession student;           ///< student mode (docs/exercises.md): the student's functions against core
+    FrameStats frames;
+    std::string scriptMessage;  ///< the script runner's last error (also shown in the banner)
+};
+
+/// What the user chose to see, for as long as the window is open: the main view, the tabs, the
+/// inspector's follow-the-mouse switch, the dialogs, the Light tab's settings.
+struct ViewState {
     MainView mainView = MainView::Scene3D;
     BottomTab bottomTab = BottomTab::Terms;
     bool bottomTabForced = false;  ///< select bottomTab in the tab bar on the next frame
     SideTab sideTab = SideTab::Steps;
     bool sideTabForced = false;
+    bool followMouse = true;  ///< every panel shows the hovered pixel (else the pinned one)
+    bool showHelp = false;
+    bool openFileDialog = false, saveFileDialog = false;
+    std::string filePath;  ///< the path field of the editor and the open/save dialogs
+    int addLightType = 0;  ///< the scene editor's "Add light" type
+    int stepScrolledTo = -1;  ///< the step list follows the current step
+    PhotometryUi
+        photometry;  ///< the Light tab and the 3D view's photometry overlays (docs/lab.md#goniometric-and-area-lights)
+};
+
+/// This frame's and this gesture's: the layout, where the 3D view and the cross-section's handles
+/// were drawn, the drags under way, the clock that tells a still scene from one being changed.
+struct Interaction {
+    Layout layout;
+    ViewGeometry view;
     ViewDrag drag;
     CrossSectionDrag crossDrag;
     /// Where the cross-section drew its handles this frame (window coordinates; for scripts and the dump).
     std::optional<ImVec2> crossLightHandle, crossEyeHandle, crossOrigin;
-    FrameStats frames;
     double timeSeconds = 0;
     double lastChangeSeconds = -1;  ///< when the scene last changed (previews until still)
     std::uint64_t lastSeenLighting = 0, lastSeenGeometry = 0;
-    std::uint64_t sceneGeneration = 1;  ///< +1 on every opened file (keys of variant images)
-    int stepScrolledTo = -1;            ///< the step list follows the current step
-    int addLightType = 0;               ///< the scene editor's "Add light" type
-    bool followMouse = true;            ///< every panel shows the hovered pixel (else the pinned one)
     bool requestQuit = false;
-    bool showHelp = false;
-    bool openFileDialog = false, saveFileDialog = false;
-    std::string filePath;                            ///< the path field of the editor and the open/save dialogs
-    std::vector<PresetInfo> presets;                 ///< `lightlab presets`, read once at start
-    std::string scriptMessage;                       ///< the script runner's last error (also shown in the banner)
+    bool interacting() const { return lastChangeSeconds >= 0 && timeSeconds - lastChangeSeconds < 0.25; }
+};
+
+/// Made from the document and made again when it changes: the images and the comparison's
+/// difference image with its figures.
+struct DerivedImages {
+    ImageBank images;
+    std::uint64_t sceneGeneration = 1;               ///< +1 on every opened file (keys of variant images)
     double compareMaxDiff = 0, compareMeanDiff = 0;  ///< |A − B| of the last comparison (linear, all channels)
     bool compareReady = false;
     ui::GpuTexture diffTexture;
     std::uint64_t diffVersionA = 0, diffVersionB = 0;
     float diffGain = 0;
-    PhotometryUi
-        photometry;  ///< the Light tab and the 3D view's photometry overlays (docs/lab.md#goniometric-and-area-lights)
-    StudentSession student;  ///< student mode (docs/exercises.md): the student's functions against core
+};
 
-    bool interacting() const { return lastChangeSeconds >= 0 && timeSeconds - lastChangeSeconds < 0.25; }
-    /// The pixel every panel shows (formula, steps, values, cross-section, presentation, state dump):
-    /// the hovered one (when following the mouse), else the selected pin.
-    const Pin* inspected() const;
-    bool inspectingHover() const;
-    /// Which pixel that is, in words: "Under the mouse: pixel (12, 34)" / "Pin #1: pixel (12, 34)".
-    std::string inspectedCaption() const;
+/// The pixel every panel shows (formula, steps, values, cross-section, presentation, state dump):
+/// the hovered one (when following the mouse), else the selected pin.
+const Pin* inspectedPin(const LabState&, const ViewState&);
+bool inspectingHover(const LabState&, const ViewState&);
+/// Which pixel that is, in words: "Under the mouse: pixel (12, 34)" / "Pin #1: pixel (12, 34)".
+std::string inspectedCaption(const LabState&, const ViewState&, const Translator&);
+
+/// One per lab window: the document and the four parts above. Its parts are bases, so a panel that
+/// takes `ViewState&` or `const Services&` is called with the context itself.
+struct AppContext : Services, ViewState, Interaction, DerivedImages {
+    LabState state;  ///< the document: the scene, pins, step, switches (lab_state.hpp)
+
+    const Pin* inspected() const { return inspectedPin(state, *this); }
+    bool inspectingHover() const { return lab::inspectingHover(state, *this); }
+    std::string inspectedCaption() const { return lab::inspectedCaption(state, *this, tr); }
 };
 
 }  // namespace lightlab::lab

@@ -6,8 +6,8 @@
 
 namespace lightlab::lab::ui {
 
-void drawFormula(AppContext& ctx, const Formula& formula, const Step* highlight, bool large) {
-    ImGui::PushFont(large ? ctx.fonts.largeMono : ctx.fonts.mono);
+void drawFormula(const Services& services, const Formula& formula, const Step* highlight, bool large) {
+    ImGui::PushFont(large ? services.fonts.largeMono : services.fonts.mono);
     const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
     ImDrawList* dl = ImGui::GetWindowDrawList();
     for (std::size_t li = 0; li < formula.lines.size(); ++li) {

@@ -46,7 +46,7 @@ void valueCell(const ValueRow& row) {
 }  // namespace
 
 /// The value table; `second` (student mode, later) adds a column matched by key.
-void drawValueTable(AppContext& ctx, const std::vector<ValueRow>& rows, const std::vector<ValueRow>* second,
+void drawValueTable(const Services& ctx, const std::vector<ValueRow>& rows, const std::vector<ValueRow>* second,
                     const char* secondTitle) {
     const int columns = second ? 3 : 2;
     if (!ImGui::BeginTable("##values", columns,
@@ -107,7 +107,7 @@ void drawValueTable(AppContext& ctx, const std::vector<ValueRow>& rows, const st
     ImGui::EndTable();
 }
 
-void drawValuesTab(AppContext& ctx) {
+void drawValuesTab(const AppContext& ctx) {
     const Pin* pin = ctx.inspected();
     if (!pin) {
         ImGui::TextWrapped("%s", ctx.tr("inspector.nothing"));
@@ -130,17 +130,21 @@ void drawValuesTab(AppContext& ctx) {
     }
 }
 
-std::vector<Step> currentSteps(const AppContext& ctx) {
-    const Pin* pin = ctx.inspected();
+std::vector<Step> currentSteps(const LabState& st, const ViewState& view, const Translator& tr) {
+    const Pin* pin = inspectedPin(st, view);
     if (!pin) return {};
-    const auto result = inspectPin(ctx.state.scene, *pin);
-    return buildSteps(ctx.state.scene, *pin, result ? &*result : nullptr, ctx.tr);
+    const auto result = inspectPin(st.scene, *pin);
+    return buildSteps(st.scene, *pin, result ? &*result : nullptr, tr);
 }
 
-const Step* currentStep(const AppContext& ctx, const std::vector<Step>& steps) {
+std::vector<Step> currentSteps(const AppContext& ctx) { return currentSteps(ctx.state, ctx, ctx.tr); }
+
+const Step* currentStep(const LabState& st, const std::vector<Step>& steps) {
     if (steps.empty()) return nullptr;
-    return &steps[std::size_t(std::clamp(ctx.state.step, 0, int(steps.size()) - 1))];
+    return &steps[std::size_t(std::clamp(st.step, 0, int(steps.size()) - 1))];
 }
+
+const Step* currentStep(const AppContext& ctx, const std::vector<Step>& steps) { return currentStep(ctx.state, steps); }
 
 void drawInspector(AppContext& ctx) {
     const Rect& area = ctx.layout.inspector;
@@ -190,9 +194,10 @@ void drawInspector(AppContext& ctx) {
                 ImGui::EndTabItem();
             }
         };
-        tab(SideTab::Steps, "tab.steps", drawStepsTab);
-        tab(SideTab::Values, "tab.values", drawValuesTab);
-        tab(SideTab::Pins, "tab.pins", drawPinsTab);
+        // Each tab gets the parts of the context it uses.
+        tab(SideTab::Steps, "tab.steps", [](AppContext& c) { drawStepsTab(c.state, c, c); });
+        tab(SideTab::Values, "tab.values", [](AppContext& c) { drawValuesTab(c); });
+        tab(SideTab::Pins, "tab.pins", [](AppContext& c) { drawPinsTab(c.state, c); });
         tab(SideTab::Editor, "tab.editor", drawSceneEditor);
         if (StudentSession::available()) tab(SideTab::Student, "tab.student", drawStudentTab);
         ctx.sideTabForced = false;

@@ -18,13 +18,15 @@ void drawComparison(AppContext&, ImVec2 size);   ///< compare_panel.cpp
 void updateDifferenceImage(AppContext&);
 void drawBottomPanel(AppContext&);  ///< main_area.cpp: tabs Terms | Table | Compare
 void drawInspector(AppContext&);    ///< inspector_panel.cpp: formula + tabs
-void drawFormula(AppContext&, const Formula&, const Step* highlight, bool large);  ///< formula_view.cpp
-void drawStepsTab(AppContext&);                                                    ///< steps_panel.cpp
-void drawValuesTab(AppContext&);                                                   ///< inspector_panel.cpp
+/// formula_view.cpp (fonts only).
+void drawFormula(const Services&, const Formula&, const Step* highlight, bool large);
+/// steps_panel.cpp: the step-through of the shown pixel; moves the document's step.
+void drawStepsTab(LabState&, ViewState&, const Services&);
+void drawValuesTab(const AppContext&);  ///< inspector_panel.cpp (student mode adds its column)
 /// The inspector's value table. `second`: a second column matched by row key (student mode, docs/exercises.md).
-void drawValueTable(AppContext&, const std::vector<ValueRow>& rows, const std::vector<ValueRow>* second,
+void drawValueTable(const Services&, const std::vector<ValueRow>& rows, const std::vector<ValueRow>* second,
                     const char* secondTitle);
-void drawPinsTab(AppContext&);                        ///< steps_panel.cpp
+void drawPinsTab(LabState&, const Services&);         ///< steps_panel.cpp
 void drawSceneEditor(AppContext&);                    ///< scene_editor_panel.cpp
 void drawCrossSection(AppContext&);                   ///< cross_section_panel.cpp
 void drawPresentationOverlay(AppContext&);            ///< presentation.cpp: title, formula, key hints
@@ -33,9 +35,11 @@ void drawFileDialogs(AppContext&);                    ///< file_dialogs.cpp
 void drawHelpWindow(AppContext&);                     ///< menu_bar.cpp
 void handleShortcuts(AppContext&);                    ///< shortcuts.cpp: preset keys, steps, presentation
 
-/// The steps of the pixel every panel shows (AppContext::inspected(); rebuilt each frame, cheap).
+/// The steps of the pixel every panel shows (inspectedPin(); rebuilt each frame, cheap).
+std::vector<Step> currentSteps(const LabState&, const ViewState&, const Translator&);
 std::vector<Step> currentSteps(const AppContext&);
 /// The step the step-through is at, or nullptr when no pixel is shown.
+const Step* currentStep(const LabState&, const std::vector<Step>&);
 const Step* currentStep(const AppContext&, const std::vector<Step>&);
 
 }  // namespace lightlab::lab::ui

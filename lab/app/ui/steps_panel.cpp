@@ -7,16 +7,15 @@
 
 namespace lightlab::lab::ui {
 
-void drawStepsTab(AppContext& ctx) {
-    LabState& st = ctx.state;
-    const auto steps = currentSteps(ctx);
+void drawStepsTab(LabState& st, ViewState& view, const Services& ctx) {
+    const auto steps = currentSteps(st, view, ctx.tr);
     if (steps.empty()) {
         ImGui::TextWrapped("%s", ctx.tr("steps.nothing"));
         return;
     }
     // The same pixel as the formula and the cross-section, named; the index is clamped for it here
     // (the pin keeps its own place while the mouse passes over other pixels).
-    ImGui::TextDisabled("%s", ctx.inspectedCaption().c_str());
+    ImGui::TextDisabled("%s", inspectedCaption(st, view, ctx.tr).c_str());
     const int at = std::clamp(st.step, 0, int(steps.size()) - 1);
     if (ImGui::Button((std::string("◀ ") + ctx.tr("steps.previous")).c_str()) && at > 0) st.step = at - 1;
     ImGui::SameLine();
@@ -55,16 +54,15 @@ void drawStepsTab(AppContext& ctx) {
             ImGui::PopTextWrapPos();
             ImGui::EndTooltip();
         }
-        if (i == at && (ImGui::IsWindowAppearing() || ctx.stepScrolledTo != at)) {
+        if (i == at && (ImGui::IsWindowAppearing() || view.stepScrolledTo != at)) {
             ImGui::SetScrollHereY();
-            ctx.stepScrolledTo = at;
+            view.stepScrolledTo = at;
         }
     }
     ImGui::EndChild();
 }
 
-void drawPinsTab(AppContext& ctx) {
-    LabState& st = ctx.state;
+void drawPinsTab(LabState& st, const Services& ctx) {
     if (st.pins.empty()) {
         ImGui::TextWrapped("%s", ctx.tr("pins.none"));
         return;
