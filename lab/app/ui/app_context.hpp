@@ -106,8 +106,8 @@ struct ViewState {
     bool followMouse = true;  ///< every panel shows the hovered pixel (else the pinned one)
     bool showHelp = false;
     bool openFileDialog = false, saveFileDialog = false;
-    std::string filePath;  ///< the path field of the editor and the open/save dialogs
-    int addLightType = 0;  ///< the scene editor's "Add light" type
+    std::string filePath;     ///< the path field of the editor and the open/save dialogs
+    int addLightType = 0;     ///< the scene editor's "Add light" type
     int stepScrolledTo = -1;  ///< the step list follows the current step
     PhotometryUi
         photometry;  ///< the Light tab and the 3D view's photometry overlays (docs/lab.md#goniometric-and-area-lights)
