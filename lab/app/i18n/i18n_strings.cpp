@@ -401,8 +401,8 @@ const std::vector<TranslationEntry>& translationTable() {
         {"editor.viewer_tip",
          "local: e from each point to the camera. infinite: one e for all points (then h is constant for a directional "
          "light).",
-         "lokal: e von jedem Punkt zur Kamera. unendlich: ein e für alle Punkte (dann ist h bei Richtungslicht "
-         "konstant)."},
+         "lokal: e von jedem Punkt zur Kamera. unendlich: ein e für alle Punkte (dann ist h bei einer "
+         "Richtungslichtquelle konstant)."},
         {"editor.display", "display step", "Anzeigeschritt"},
         {"editor.display_tip",
          "clamp: each channel to [0, 1] (bright colours drift to yellow and white). keep hue: divide by the largest "
