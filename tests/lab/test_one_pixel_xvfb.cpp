@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "lab_process.hpp"
 #include "lightlab/presets.hpp"
@@ -44,26 +45,31 @@ TEST_CASE("with Follow the mouse on every panel shows the hovered pixel, and the
           "[lab][xvfb][pixel]") {
     // shininess-sweep: 1400 × 320, orthographic, 0.01125 units per pixel; the pin on the middle ball
     // (p = 32, centre pixel 700, 160), the mouse on the fourth (p = 128, centre x = 3 → pixel 967).
-    const Json pin = Json::array({700, 160}), hover = Json::array({967, 130});
+    const Json pin = Json::array({700, 160});
     const std::vector<Json> script = {
         act("set_preset", {{"name", "shininess-sweep"}}),
         act("pin", {{"x", 700}, {"y", 160}, {"follow_mouse", true}}),
         act("step_to", {{"index", 9}}),
-        act("hover", {{"x", 967}, {"y", 130}}),
+        act("hover", {{"x", 967.5}, {"y", 130.5}}),  // the pixel's centre
         act("dump_state", {{"file", tempPath("pixel_follow.json")}}),
         act("pin", {{"x", 700}, {"y", 160}, {"follow_mouse", false}}),
-        act("hover", {{"x", 967}, {"y", 130}}),
+        act("hover", {{"x", 967.5}, {"y", 130.5}}),
         act("dump_state", {{"file", tempPath("pixel_pinned.json")}}),
         act("quit"),
     };
     REQUIRE(runActions("pixel", script) == 0);
-    for (const auto& [file, expected, source] :
-         {std::tuple{"pixel_follow.json", hover, "hover"}, std::tuple{"pixel_pinned.json", pin, "pin"}}) {
+    for (const auto& [file, source] :
+         {std::pair{"pixel_follow.json", "hover"}, std::pair{"pixel_pinned.json", "pin"}}) {
         INFO(file);
         const Json dump = readJson(tempPath(file));
         REQUIRE(dump["pins"].size() == 1);
         CHECK(dump["pins"][0]["pixel"] == pin);
         CHECK(dump["inspector"]["source"] == source);
+        // The mouse lands on the scene pixel under the screen pixel nearest the centre asked for (the
+        // 3D view shows the 1400 × 320 image scaled): within a pixel of it.
+        const Json expected = source == std::string("hover") ? dump["inspector"]["pixel"] : pin;
+        CHECK(std::abs(expected[0].get<int>() - (source == std::string("hover") ? 967 : 700)) <= 1);
+        CHECK(std::abs(expected[1].get<int>() - (source == std::string("hover") ? 130 : 160)) <= 1);
         CHECK(dump["inspector"]["pixel"] == expected);
         CHECK(dump["steps"]["pixel"] == expected);
         CHECK(dump["formula"]["pixel"] == expected);

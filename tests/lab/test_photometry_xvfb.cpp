@@ -5,6 +5,8 @@
 // the inspector's closed form and sampled diffuse terms are `lightlab shade`'s numbers.
 #include <catch2/catch.hpp>
 
+#include <map>
+
 #include <cmath>
 #include <cstdio>
 
@@ -271,7 +273,11 @@ TEST_CASE(
                       Approx(shade["lights"][j]["diffuse"][c].get<double>()).epsilon(1e-12));
             }
             CHECK(values[key + "sampled_relative_error"].get<double>() > 0);  // four samples are never exact here
-            CHECK(values[key + "sample_estimator"].get<std::string>().find(estimator) != std::string::npos);
+            // The inspector names the estimator in words (the scene file's "solid-angle" is "uniform (solid angle)").
+            const std::map<std::string, std::string> words = {
+                {"stratified", "stratified"}, {"uniform", "uniform (area)"}, {"solid-angle", "uniform (solid angle)"}};
+            REQUIRE(words.count(estimator) == 1);
+            CHECK(values[key + "sample_estimator"].get<std::string>().find(words.at(estimator)) != std::string::npos);
             // The samples: exactly core's for this light at the pinned point.
             const Json& a = areas[std::size_t(j)];
             CHECK(a["estimator"] == estimator);
