@@ -268,3 +268,23 @@ TEST_CASE("a formula wraps between numbers: an exponent stays with its base", "[
             for (std::size_t b : wrapBefore(l, ws, w, 5)) CHECK_FALSE(l.segments[b].text.starts_with('^'));
         }
 }
+
+TEST_CASE("a step's sentence wraps at spaces only, so no number is broken across lines", "[lab][steps]") {
+    // Width = bytes: a line of at most 20. ImGui's wrapping would break after "0." of "0.916^64".
+    const auto bytes = [](std::string_view s) { return float(s.size()); };
+    const std::string sentence = "max(0, r·e)^p = 0.916^64 = 0.0036, so the highlight is small.\nSecond line.";
+    const auto lines = wrapAtSpaces(sentence, 20, bytes);
+    std::string joined;
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+        INFO(lines[i]);
+        CHECK((bytes(lines[i]) <= 20 || lines[i].find(' ') == std::string::npos));
+        CHECK_FALSE(lines[i].starts_with(' '));
+        joined += (i == 0 ? "" : " ") + lines[i];
+    }
+    // The words in order, each whole on one line; the explicit newline ends a line.
+    CHECK(joined == "max(0, r·e)^p = 0.916^64 = 0.0036, so the highlight is small. Second line.");
+    CHECK(std::any_of(lines.begin(), lines.end(),
+                      [](const std::string& l) { return l.find("0.916^64") != std::string::npos; }));
+    CHECK(lines.back() == "Second line.");
+    CHECK(wrapAtSpaces("", 20, bytes) == std::vector<std::string>{""});
+}

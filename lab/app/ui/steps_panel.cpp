@@ -7,6 +7,14 @@
 
 namespace lightlab::lab::ui {
 
+namespace {
+/// A sentence wrapped at spaces only, so no number is broken across lines (wrapAtSpaces).
+void textWrappedAtSpaces(const std::string& text, float width) {
+    const auto measure = [](std::string_view s) { return ImGui::CalcTextSize(s.data(), s.data() + s.size()).x; };
+    for (const auto& line : wrapAtSpaces(text, width, measure)) ImGui::TextUnformatted(line.c_str());
+}
+}  // namespace
+
 void drawStepsTab(LabState& st, ViewState& view, const Services& ctx) {
     const auto steps = currentSteps(st, view, ctx.tr);
     if (steps.empty()) {
@@ -29,8 +37,8 @@ void drawStepsTab(LabState& st, ViewState& view, const Services& ctx) {
     ImGui::BeginChild("##current", ImVec2(0, ImGui::GetTextLineHeightWithSpacing() * 4.2f), true);
     ImGui::PushTextWrapPos(0);
     ImGui::TextColored(ImVec4(1, 0.85f, 0.35f, 1), "%s", ctx.tr("step.title." + step.id));
-    ImGui::TextUnformatted(step.sentence.c_str());
     ImGui::PopTextWrapPos();
+    textWrappedAtSpaces(step.sentence, ImGui::GetContentRegionAvail().x);
     ImGui::EndChild();
 
     ImGui::BeginChild("##list");
@@ -49,9 +57,7 @@ void drawStepsTab(LabState& st, ViewState& view, const Services& ctx) {
         if (ImGui::Selectable((label + "##step" + std::to_string(i)).c_str(), i == at)) st.step = i;
         if (ImGui::IsItemHovered()) {
             ImGui::BeginTooltip();
-            ImGui::PushTextWrapPos(ImGui::GetFontSize() * 30);
-            ImGui::TextUnformatted(s.sentence.c_str());
-            ImGui::PopTextWrapPos();
+            textWrappedAtSpaces(s.sentence, ImGui::GetFontSize() * 30);
             ImGui::EndTooltip();
         }
         if (i == at && (ImGui::IsWindowAppearing() || view.stepScrolledTo != at)) {

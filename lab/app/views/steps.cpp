@@ -1,5 +1,6 @@
 #include "app/views/steps.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -207,6 +208,33 @@ std::vector<Step> buildSteps(const Scene& scene, const Pin& pin, const ShadeResu
                          format(tr("step.display.hue"), {num(maxChannel(result->total)), rgbText(result->total),
                                                          rgbText(result->displayed), level8Text(result->displayed)})});
     return steps;
+}
+
+std::vector<std::string> wrapAtSpaces(const std::string& text, float width,
+                                      const std::function<float(std::string_view)>& measure) {
+    std::vector<std::string> lines;
+    std::size_t paragraph = 0;
+    while (paragraph <= text.size()) {
+        const std::size_t end = std::min(text.find('\n', paragraph), text.size());
+        const std::string_view para(text.data() + paragraph, end - paragraph);
+        std::string line;
+        std::size_t word = 0;
+        while (word <= para.size()) {
+            const std::size_t space = std::min(para.find(' ', word), para.size());
+            const std::string_view w = para.substr(word, space - word);
+            const std::string candidate = line.empty() ? std::string(w) : line + " " + std::string(w);
+            if (!line.empty() && measure(candidate) > width) {
+                lines.push_back(line);
+                line = std::string(w);
+            } else {
+                line = candidate;
+            }
+            word = space + 1;
+        }
+        lines.push_back(line);
+        paragraph = end + 1;
+    }
+    return lines;
 }
 
 }  // namespace lightlab::lab

@@ -5,7 +5,9 @@
 /// diffuse, r or h, the specular power, specular; the sum; the display step). Each step names the
 /// vector and the formula terms it is about and says in one sentence, with the pixel's numbers,
 /// what happens. The numbers are core's (ShadeResult); nothing is recomputed here.
+#include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "app/i18n/i18n.hpp"
@@ -32,5 +34,11 @@ std::string rgbText(const Color&);
 std::string vecText(const Vec3&);
 /// A skip reason in the translator's language ("the light is behind the surface (n·l ≤ 0)").
 std::string skipText(SkipReason, const Translator&);
+
+/// A sentence broken into lines of at most `width` (as `measure` measures text), at spaces only:
+/// ImGui's own wrapping also breaks after '.' and ',', which splits a number ("0." / "916^64"). A
+/// word wider than the line gets a line of its own. Explicit newlines are kept.
+std::vector<std::string> wrapAtSpaces(const std::string& text, float width,
+                                      const std::function<float(std::string_view)>& measure);
 
 }  // namespace lightlab::lab
