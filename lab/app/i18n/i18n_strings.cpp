@@ -58,6 +58,29 @@ const std::vector<TranslationEntry>& translationTable() {
         {"legend.l", "l to the light", "l zum Licht"},
         {"legend.r", "r reflection of l", "r Reflexion von l"},
         {"legend.h", "h half vector", "h Winkelhalbierende"},
+        {"view3d.vector_field", "vector field", "Vektorfeld"},
+        {"view3d.vector_field_tip",
+         "l, e and h of the selected light on a grid of surface points: l converges toward a point light and is "
+         "parallel for a directional one; e converges toward a local viewer; h is the same everywhere when light and "
+         "eye are both at infinity.",
+         "l, e und h der gewählten Lichtquelle auf einem Raster von Flächenpunkten: l läuft auf eine "
+         "Punktlichtquelle zu und ist bei einer Richtungslichtquelle parallel; e läuft auf einen lokalen Betrachter "
+         "zu; h ist überall gleich, wenn Licht und Auge beide im Unendlichen liegen."},
+        {"view3d.inset", "side view", "Seitenansicht"},
+        {"view3d.inset_caption", "pin from the side · drag", "Pin von der Seite · ziehen"},
+        {"view3d.inset_tip",
+         "The pinned point's vectors seen from the side: e, which points at a local viewer and so is a dot in the "
+         "3D view, has its length here. Drag to turn this view only.",
+         "Die Vektoren des gepinnten Punkts von der Seite: e zeigt auf einen lokalen Betrachter und ist in der "
+         "3D-Ansicht deshalb ein Punkt, hier hat es seine Länge. Ziehen dreht nur diese Ansicht."},
+        {"view3d.arrow_length", "arrow length", "Pfeillänge"},
+        {"view3d.local_model",
+         "The local model: only light that comes straight from a source counts. No secondary effects: no shadows "
+         "(the floor is lit under the ball), no light reflected from other surfaces. The ambient term stands in for "
+         "all that indirect light, as one constant.",
+         "Das lokale Modell: Es zählt nur Licht, das direkt von einer Quelle kommt. Keine Sekundäreffekte: keine "
+         "Schatten (der Boden ist auch unter der Kugel beleuchtet), kein von anderen Flächen reflektiertes Licht. "
+         "Der ambiente Term steht als eine Konstante für all dieses indirekte Licht."},
         {"view3d.hints",
          "hover: inspect · click: pin (Shift: one more) · right click: unpin · drag: orbit · wheel: zoom · drag a "
          "light: move it",
@@ -344,6 +367,14 @@ const std::vector<TranslationEntry>& translationTable() {
          "diffus (ein Kreis: in jede Richtung gleich)"},
         {"cross.lobe_specular", "specular lobe", "spekuläre Keule"},
         {"cross.lobe_total", "sum", "Summe"},
+        {"cross.compare_lobes", "Phong vs Blinn-Phong", "Phong vs. Blinn-Phong"},
+        {"cross.lobe_phong", "Phong (r·e)^p, p = {0}", "Phong (r·e)^p, p = {0}"},
+        {"cross.lobe_blinn_phong", "Blinn-Phong (n·h)^q, q = {0}", "Blinn-Phong (n·h)^q, q = {0}"},
+        {"cross.compare_note",
+         "Same model? Almost: with q = 4p the specular lobes agree near the mirror direction; at grazing light the "
+         "Blinn-Phong lobe is stretched.",
+         "Dasselbe Modell? Fast: mit q = 4p stimmen die spekulären Keulen nahe der Spiegelrichtung überein; bei "
+         "flachem Lichteinfall ist die Blinn-Phong-Keule gestreckt."},
         {"cross.lobe_note", "Polar plot: distance from x = what the surface sends that way (luminance, no ambient).",
          "Polardiagramm: Abstand von x = was die Fläche dorthin abgibt (Leuchtdichte, ohne ambient)."},
 
@@ -369,9 +400,25 @@ const std::vector<TranslationEntry>& translationTable() {
         {"compare.b", "B:", "B:"},
         {"compare.gain", "gain", "Verstärkung"},
         {"compare.current", "the scene as edited", "die bearbeitete Szene"},
-        {"compare.difference", "|A − B| × {0}", "|A − B| × {0}"},
-        {"compare.stats", "|A − B| before the display step: largest {0}, mean {1} (over pixels and channels)",
-         "|A − B| vor dem Anzeigeschritt: größter Wert {0}, Mittel {1} (über Pixel und Kanäle)"},
+        {"compare.difference_displayed", "|A − B| after the display step × {0}", "|A − B| nach dem Anzeigeschritt × {0}"},
+        {"compare.difference_linear", "|A − B| of the linear values × {0}", "|A − B| der linearen Werte × {0}"},
+        {"compare.stats_displayed",
+         "|A − B| after the display step (displayed values 0…1): largest {0}, mean {1} (over pixels and channels)",
+         "|A − B| nach dem Anzeigeschritt (angezeigte Werte 0…1): größter Wert {0}, Mittel {1} (über Pixel und "
+         "Kanäle)"},
+        {"compare.stats_linear", "|A − B| of the linear values, before the display step: largest {0}, mean {1} (over "
+                                 "pixels and channels)",
+         "|A − B| der linearen Werte, vor dem Anzeigeschritt: größter Wert {0}, Mittel {1} (über Pixel und Kanäle)"},
+        {"compare.stage_auto", "difference: automatic", "Differenz: automatisch"},
+        {"compare.stage_displayed", "after the display step", "nach dem Anzeigeschritt"},
+        {"compare.stage_linear", "linear values", "lineare Werte"},
+        {"compare.stage_tip",
+         "Which |A − B| is shown: after the display step (what the screen shows, E18/E19) or of the linear values "
+         "before it. Automatic: after the display step where A and B differ only in that step (clamp vs preserve "
+         "hue), else the linear values.",
+         "Welches |A − B| gezeigt wird: nach dem Anzeigeschritt (was der Bildschirm zeigt, E18/E19) oder das der "
+         "linearen Werte davor. Automatisch: nach dem Anzeigeschritt, wo sich A und B nur darin unterscheiden "
+         "(Clamping vs. Farbton erhalten), sonst die linearen Werte."},
         {"compare.rendering", "rendering both sides at full resolution…",
          "beide Seiten werden in voller Auflösung berechnet…"},
         {"compare.tooltip", "pixel ({0}, {1})\nA: I = {2}\nB: I = {3}", "Pixel ({0}, {1})\nA: I = {2}\nB: I = {3}"},
@@ -693,6 +740,12 @@ const std::vector<TranslationEntry>& translationTable() {
         {"photometry.diffuse_shown", "diffuse, as the scene computes it", "diffus, wie die Szene rechnet"},
         {"photometry.area_error", "Relative error of the samples against the closed form: {0}",
          "Relativer Fehler der Stichproben gegenüber der geschlossenen Form: {0}"},
+        {"spot.heading", "Spot light {0}: falloff cos^n α, n = {1}, cutoff Θ = {2}",
+         "Strahler {0}: Abfall cos^n α, n = {1}, Grenzwinkel Θ = {2}"},
+        {"spot.pin", "pin: α = {0}, factor {1}", "Pin: α = {0}, Faktor {1}"},
+        {"spot.note", "α: angle between the spot's axis and the direction to the point; beyond Θ the factor is 0 (E7).",
+         "α: Winkel zwischen der Achse des Strahlers und der Richtung zum Punkt; jenseits von Θ ist der Faktor 0 (E7)."},
+        {"spot.no_pin", "Pin a point to see its α on the curve.", "Einen Punkt pinnen, um sein α auf der Kurve zu sehen."},
         {"photometry.none",
          "The scene has no goniometric or area light. Add one in the scene editor (tab Scene), or open the preset "
          "ies-profiles or area-vs-point.",

@@ -17,6 +17,7 @@
 #include "app/ui/style.hpp"
 #include "app/views/cross_section.hpp"
 #include "app/views/steps.hpp"
+#include "app/views/view_overlays.hpp"
 #include "lightlab/presets.hpp"
 
 namespace lightlab::lab {
@@ -119,6 +120,7 @@ struct AppContext {
     PhotometryUi
         photometry;  ///< the Light tab and the 3D view's photometry overlays (docs/lab.md#goniometric-and-area-lights)
     StudentSession student;  ///< student mode (docs/exercises.md): the student's functions against core
+    ViewOverlays overlays;   ///< vector fields, the side inset, arrow length, lobe comparison, difference stage
 
     bool interacting() const { return lastChangeSeconds >= 0 && timeSeconds - lastChangeSeconds < 0.25; }
     /// The pixel the inspector shows: the hovered one (when following the mouse), else the selected pin.

@@ -55,6 +55,24 @@ void compareTooltip(AppContext& ctx, const Rect& drawn) {
                           .c_str());
     ImGui::EndTooltip();
 }
+/// Which difference: after the display step, of the linear values, or the first where A and B differ
+/// only in the display step (app/views/image_ops.hpp).
+void differenceStageCombo(AppContext& ctx, float width) {
+    const char* names[] = {ctx.tr("compare.stage_auto"), ctx.tr("compare.stage_displayed"),
+                           ctx.tr("compare.stage_linear")};
+    int stage = int(ctx.overlays.difference);
+    ImGui::SetNextItemWidth(width);
+    if (ImGui::Combo("##stage", &stage, names, 3)) ctx.overlays.difference = DifferenceStage(stage);
+    helpMarker(ctx.tr("compare.stage_tip"));
+}
+
+/// The stage the difference image shows for the chosen setting.
+DifferenceStage stageToShow(const AppContext& ctx) {
+    if (ctx.overlays.difference != DifferenceStage::Auto) return ctx.overlays.difference;
+    const Scene& a = compareScene(ctx.state, ctx.state.compare.a);
+    const Scene& b = compareScene(ctx.state, ctx.state.compare.b);
+    return differOnlyInDisplay(a, b) ? DifferenceStage::Displayed : DifferenceStage::Linear;
+}
 }  // namespace
 
 void drawComparison(AppContext& ctx, ImVec2 size) {
@@ -72,6 +90,8 @@ void drawComparison(AppContext& ctx, ImVec2 size) {
     ImGui::SameLine();
     ImGui::SetNextItemWidth(std::min(160.0f, size.x * 0.18f));
     ImGui::SliderFloat(ctx.tr("compare.gain"), &sel.gain, 1, 64, "×%.0f", ImGuiSliderFlags_Logarithmic);
+    ImGui::SameLine();
+    differenceStageCombo(ctx, std::min(200.0f, size.x * 0.2f));
 
     const Scene& sceneA = compareScene(st, sel.a);
     const float spacing = ImGui::GetStyle().ItemSpacing.x;
@@ -105,10 +125,16 @@ void drawComparison(AppContext& ctx, ImVec2 size) {
     ImGui::SameLine();
     labelled(&mb, "B: " + variantLabel(st, sel.b, ctx.tr), false);
     ImGui::SameLine();
-    labelled(nullptr, format(ctx.tr("compare.difference"), {numShort(sel.gain)}), true);
+    const bool displayed = ctx.overlays.differenceShown == DifferenceStage::Displayed;
+    labelled(nullptr,
+             format(ctx.tr(displayed ? "compare.difference_displayed" : "compare.difference_linear"),
+                    {numShort(sel.gain)}),
+             true);
 
     if (ctx.compareReady)
-        ImGui::Text("%s", format(ctx.tr("compare.stats"), {num(ctx.compareMaxDiff), num(ctx.compareMeanDiff)}).c_str());
+        ImGui::Text("%s", format(ctx.tr(displayed ? "compare.stats_displayed" : "compare.stats_linear"),
+                                 {num(ctx.compareMaxDiff), num(ctx.compareMeanDiff)})
+                              .c_str());
     else
         ImGui::TextDisabled("%s", ctx.tr("compare.rendering"));
 }
@@ -122,10 +148,17 @@ void updateDifferenceImage(AppContext& ctx) {
                        ma->image.height() == mb->image.height();
     const float gain = ctx.state.compare.gain;
     if (!ctx.compareReady) return;
+    ViewOverlays& ov = ctx.overlays;
     if (ma->image.version() == ctx.diffVersionA && mb->image.version() == ctx.diffVersionB && gain == ctx.diffGain &&
-        ctx.diffTexture.valid())
+        ov.difference == ov.differenceChoiceUsed && ctx.diffTexture.valid())
         return;
-    const DifferenceImage d = differenceImage(ma->image.linear(), mb->image.linear(), gain);
+    ov.differenceShown = stageToShow(ctx);
+    ov.differenceChoiceUsed = ov.difference;
+    const DifferenceImage d =
+        ov.differenceShown == DifferenceStage::Displayed
+            ? displayedDifferenceImage(ma->image.linear(), compareScene(ctx.state, ctx.state.compare.a).display,
+                                       mb->image.linear(), compareScene(ctx.state, ctx.state.compare.b).display, gain)
+            : differenceImage(ma->image.linear(), mb->image.linear(), gain);
     ctx.diffTexture.upload(ma->image.width(), ma->image.height(), d.rgba);
     ctx.compareMaxDiff = d.maxDifference;
     ctx.compareMeanDiff = d.meanDifference;

@@ -54,29 +54,26 @@ void placeLight(Light& light, const Point3& x, const Vec3& l, double distance) {
 }
 }  // namespace
 
-void drawCrossSection(AppContext& ctx) {
-    const Rect& area = ctx.layout.crossSection;
-    if (area.size.x <= 0) return;
+namespace {
+// The compared lobes: apart from the lobe's own colours (diffuse blue, specular pink, total yellow).
+constexpr ImU32 kPhongLobe = IM_COL32(255, 140, 60, 255);
+constexpr ImU32 kBlinnPhongLobe = IM_COL32(80, 230, 210, 255);
+
+/// What every section of the cross-section needs this frame.
+struct CrossPlot {
+    const Pin* pin = nullptr;
+    SurfacePointT<double> point;
+    ShadeResult r;
+    int light = 0;
+    PlaneFrame frame;
+    Canvas c;
+    ImVec2 topLeft, size;
+};
+
+/// The plane and light selectors. Returns false when there is no light to show.
+bool drawControls(AppContext& ctx) {
     LabState& st = ctx.state;
-    Scene& scene = st.scene;
-    ImGui::SetNextWindowPos(area.min);
-    ImGui::SetNextWindowSize(area.size);
-    ImGui::Begin((std::string(ctx.tr("panel.cross_section")) + "###cross").c_str(), nullptr,
-                 kFixed | ImGuiWindowFlags_NoScrollbar);
-
-    ctx.crossLightHandle.reset();
-    ctx.crossEyeHandle.reset();
-    ctx.crossOrigin.reset();
-    const Pin* pin = ctx.crossDrag.kind != CrossSectionDrag::Kind::None ? st.selected() : ctx.inspected();
-    const auto point = pin ? surfacePointOf(scene, *pin) : std::nullopt;
-    if (!point) {
-        ImGui::TextWrapped("%s", ctx.tr("cross.nothing"));
-        ImGui::End();
-        return;
-    }
-    const ShadeResult r = shadeExplained(scene, *point);
-
-    // Controls.
+    const Scene& scene = st.scene;
     int plane = int(st.plane);
     ImGui::SetNextItemWidth(110);
     const char* planes[] = {ctx.tr("cross.plane_ne"), ctx.tr("cross.plane_nl")};
@@ -94,69 +91,80 @@ void drawCrossSection(AppContext& ctx) {
         }
         ImGui::SameLine();
         ImGui::Checkbox(ctx.tr("cross.all_lights"), &st.lobeAllLights);
+        if (scene.model != LightingModel::Lambert) {
+            ImGui::SameLine();
+            ImGui::Checkbox(ctx.tr("cross.compare_lobes"), &ctx.overlays.lobeComparison);
+        }
     }
     ImGui::SameLine();
     helpMarker(ctx.tr("cross.help"));
     if (scene.lights.empty()) {
         ImGui::TextWrapped("%s", ctx.tr("cross.no_lights"));
-        ImGui::End();
-        return;
+        return false;
     }
-    const int j = st.selectedLight;
-    const LightTermsT<double>& t = r.lights[std::size_t(j)];
+    return true;
+}
 
-    // The plane (frozen while a handle is dragged).
-    const Vec3 along = st.plane == CrossSectionPlane::NormalEye ? r.e : t.l;
-    const PlaneFrame frame =
-        ctx.crossDrag.kind != CrossSectionDrag::Kind::None ? ctx.crossDrag.frame : makePlaneFrame(r.x, r.n, along);
-
-    const ImVec2 avail(std::max(40.0f, ImGui::GetContentRegionAvail().x), ImGui::GetContentRegionAvail().y);
-    const ImVec2 topLeft = ImGui::GetCursorScreenPos();
-    const float legendHeight = ImGui::GetTextLineHeightWithSpacing() * 2;
-    const float h = std::max(60.0f, avail.y - legendHeight);
-    Canvas c{ImVec2(std::floor(topLeft.x + avail.x * 0.5f), std::floor(topLeft.y + h * 0.70f)),
-             std::min(avail.x * 0.30f, h * 0.46f)};
-    ImDrawList* dl = ImGui::GetWindowDrawList();
-    dl->PushClipRect(topLeft, ImVec2(topLeft.x + avail.x, topLeft.y + h), true);
-    // The plot's many line segments without anti-aliasing fringes: a third of the triangles.
-    const ImDrawListFlags savedFlags = dl->Flags;
-    dl->Flags &= ~ImDrawListFlags_AntiAliasedLines;
-    dl->AddRect(topLeft, ImVec2(topLeft.x + avail.x, topLeft.y + h), IM_COL32(45, 45, 52, 255));
-
-    // The surface's curve in this plane.
-    const Shape& shape = scene.objects[std::size_t(pin->hit.object)].shape;
-    for (const auto& run : surfaceCurve(shape, frame, 2.2)) {
+void drawSurface(ImDrawList* dl, const AppContext& ctx, const CrossPlot& p) {
+    const Shape& shape = ctx.state.scene.objects[std::size_t(p.pin->hit.object)].shape;
+    for (const auto& run : surfaceCurve(shape, p.frame, 2.2)) {
         std::vector<ImVec2> pts;
-        for (const auto& p : run) pts.push_back(c.at(p));
+        for (const auto& q : run) pts.push_back(p.c.at(q));
         dl->AddPolyline(pts.data(), int(pts.size()), IM_COL32(170, 170, 170, 255), 0, 2.0f);
     }
+}
 
-    // The reflection lobe (polar plot): distance from x = what the surface sends in that direction.
-    // 2° steps: smooth enough for exponents into the hundreds, and few enough lines for llvmpipe.
-    const auto lobe = sampleLobe(scene, *point, frame, st.lobeAllLights ? -1 : j, 91);
+/// The reflection lobe (polar plot): distance from x = what the surface sends in that direction.
+/// 2° steps: smooth enough for exponents into the hundreds, and few enough lines for llvmpipe.
+void drawLobe(ImDrawList* dl, const AppContext& ctx, const CrossPlot& p) {
+    const LabState& st = ctx.state;
+    const auto lobe = sampleLobe(st.scene, p.point, p.frame, st.lobeAllLights ? -1 : p.light, 91);
     double peak = 0;
     for (const auto& s : lobe) peak = std::max(peak, s.total());
-    if (peak > 0) {
-        const double k = 0.95 / peak;
-        auto curve = [&](auto value, ImU32 col, float thickness) {
-            std::vector<ImVec2> pts;
-            for (const auto& s : lobe) pts.push_back(c.at(toPlane(frame, s.direction) * (k * value(s))));
-            dl->AddPolyline(pts.data(), int(pts.size()), col, 0, thickness);
-        };
-        curve([](const LobeSample& s) { return s.diffuse; }, diffuseLobeColor(), 1.5f);
-        curve([](const LobeSample& s) { return s.specular; }, specularLobeColor(), 1.5f);
-        curve([](const LobeSample& s) { return s.total(); }, totalLobeColor(), 2.5f);
-    }
+    if (peak <= 0) return;
+    const double k = 0.95 / peak;
+    auto curve = [&](auto value, ImU32 col, float thickness) {
+        std::vector<ImVec2> pts;
+        for (const auto& s : lobe) pts.push_back(p.c.at(toPlane(p.frame, s.direction) * (k * value(s))));
+        dl->AddPolyline(pts.data(), int(pts.size()), col, 0, thickness);
+    };
+    curve([](const LobeSample& s) { return s.diffuse; }, diffuseLobeColor(), 1.5f);
+    curve([](const LobeSample& s) { return s.specular; }, specularLobeColor(), 1.5f);
+    curve([](const LobeSample& s) { return s.total(); }, totalLobeColor(), 2.5f);
+}
 
-    // Vectors (in-plane parts; dashed when they leave the plane by more than 3°).
+/// Phong's (r·e)^p and Blinn-Phong's (n·h)^q, q = 4p, specular lobes on one common scale: where they
+/// agree and where (grazing light) the Blinn-Phong lobe is stretched.
+void drawLobeComparison(ImDrawList* dl, const AppContext& ctx, const CrossPlot& p) {
+    const LabState& st = ctx.state;
+    const LobeComparison cmp = compareLobes(st.scene, p.point, p.frame, st.lobeAllLights ? -1 : p.light, 91);
+    double peak = 0;
+    for (const auto* lobe : {&cmp.phong, &cmp.blinnPhong})
+        for (const auto& s : *lobe) peak = std::max(peak, s.specular);
+    if (peak <= 0) return;
+    const double k = 0.95 / peak;
+    auto curve = [&](const std::vector<LobeSample>& lobe, ImU32 col) {
+        std::vector<ImVec2> pts;
+        for (const auto& s : lobe) pts.push_back(p.c.at(toPlane(p.frame, s.direction) * (k * s.specular)));
+        dl->AddPolyline(pts.data(), int(pts.size()), col, 0, 2.0f);
+    };
+    curve(cmp.phong, kPhongLobe);
+    curve(cmp.blinnPhong, kBlinnPhongLobe);
+}
+
+/// Vectors (in-plane parts; dashed when they leave the plane by more than 3°) and the angles φ and Θ.
+void drawVectorsAndAngles(ImDrawList* dl, const AppContext& ctx, const CrossPlot& p) {
+    const auto& r = p.r;
+    const LightTermsT<double>& t = r.lights[std::size_t(p.light)];
     const auto steps = currentSteps(ctx);
     const Step* step = ctx.inspectingHover() ? nullptr : currentStep(ctx, steps);
+    const Canvas& c = p.c;
     auto vector = [&](const Vec3& v, VectorTag tag, const std::string& label, bool forLight) {
-        const glm::dvec2 p = toPlane(frame, v);
-        const bool lit = step && step->vector == tag && (!forLight || step->light < 0 || step->light == j);
-        const ImVec2 tip = c.at(p);
+        const glm::dvec2 q = toPlane(p.frame, v);
+        const bool lit = step && step->vector == tag && (!forLight || step->light < 0 || step->light == p.light);
+        const ImVec2 tip = c.at(q);
         if (lit) dl->AddLine(c.origin, tip, IM_COL32(255, 255, 255, 70), 9);
-        if (std::abs(outOfPlane(frame, v)) > std::sin(3 * std::numbers::pi / 180)) {
+        if (std::abs(outOfPlane(p.frame, v)) > std::sin(3 * std::numbers::pi / 180)) {
             // Leaves the plane: dashed, with only the head solid.
             drawDashedLine(dl, c.origin, tip, vectorColor(tag), lit ? 4.0f : 2.0f);
             drawArrow(dl, ImVec2(c.origin.x + (tip.x - c.origin.x) * 0.85f, c.origin.y + (tip.y - c.origin.y) * 0.85f),
@@ -175,93 +183,174 @@ void drawCrossSection(AppContext& ctx) {
         vector(t.h, VectorTag::H, "h", true);
     }
     // Angles, from core's vectors.
-    drawAngleArc(dl, c, toPlane(frame, r.n), toPlane(frame, t.l), c.scale * 0.28f, vectorColor(VectorTag::L),
+    drawAngleArc(dl, c, toPlane(p.frame, r.n), toPlane(p.frame, t.l), c.scale * 0.28f, vectorColor(VectorTag::L),
                  "φ=" + degreesText(phiDegrees(r, t)));
     if (front && r.model == LightingModel::Phong)
-        drawAngleArc(dl, c, toPlane(frame, t.r), toPlane(frame, r.e), c.scale * 0.42f, vectorColor(VectorTag::R),
+        drawAngleArc(dl, c, toPlane(p.frame, t.r), toPlane(p.frame, r.e), c.scale * 0.42f, vectorColor(VectorTag::R),
                      "Θ=" + degreesText(thetaDegrees(r, t)));
     else if (front && r.model == LightingModel::BlinnPhong)
-        drawAngleArc(dl, c, toPlane(frame, r.n), toPlane(frame, t.h), c.scale * 0.42f, vectorColor(VectorTag::H),
+        drawAngleArc(dl, c, toPlane(p.frame, r.n), toPlane(p.frame, t.h), c.scale * 0.42f, vectorColor(VectorTag::H),
                      "θ/2=" + degreesText(thetaDegrees(r, t)));
+}
 
-    // Handles: the light and the eye, at 1.25 units along l and e.
-    const ImVec2 lightHandle = c.at(glm::normalize(toPlane(frame, t.l) + glm::dvec2(1e-12)) * 1.25);
-    const ImVec2 eyeHandle = c.at(glm::normalize(toPlane(frame, r.e) + glm::dvec2(1e-12)) * 1.25);
+/// Handles: the light and the eye, at 1.25 units along l and e.
+void drawHandles(ImDrawList* dl, AppContext& ctx, const CrossPlot& p) {
+    const Scene& scene = ctx.state.scene;
+    const LightTermsT<double>& t = p.r.lights[std::size_t(p.light)];
+    const ImVec2 lightHandle = p.c.at(glm::normalize(toPlane(p.frame, t.l) + glm::dvec2(1e-12)) * 1.25);
+    const ImVec2 eyeHandle = p.c.at(glm::normalize(toPlane(p.frame, p.r.e) + glm::dvec2(1e-12)) * 1.25);
     ctx.crossLightHandle = lightHandle;
     ctx.crossEyeHandle = eyeHandle;
-    ctx.crossOrigin = c.origin;
-    dl->AddCircleFilled(lightHandle, 9, lightGizmoColor(scene.lights[std::size_t(j)]));
+    ctx.crossOrigin = p.c.origin;
+    dl->AddCircleFilled(lightHandle, 9, lightGizmoColor(scene.lights[std::size_t(p.light)]));
     dl->AddCircle(lightHandle, 10, IM_COL32(0, 0, 0, 255), 0, 1.5f);
     drawLabel(dl, ImVec2(lightHandle.x + 12, lightHandle.y - 8), IM_COL32(255, 255, 255, 255),
-              scene.lights[std::size_t(j)].name);
+              scene.lights[std::size_t(p.light)].name);
     dl->AddCircleFilled(eyeHandle, 8, vectorColor(VectorTag::E));
     dl->AddCircleFilled(eyeHandle, 3, IM_COL32(0, 0, 0, 255));
     drawLabel(dl, ImVec2(eyeHandle.x + 12, eyeHandle.y - 8), IM_COL32(255, 255, 255, 255), ctx.tr("cross.eye"));
-    dl->AddCircleFilled(c.origin, 3.5f, IM_COL32(255, 255, 255, 255));
-    // Say which vector leaves the plane (e in the n-l plane, l in the n-e plane) and by how much.
-    float noteY = topLeft.y + 4;
-    for (const auto& [v, name] : {std::pair<Vec3, const char*>{t.l, "l"}, std::pair<Vec3, const char*>{r.e, "e"}}) {
-        const double out = std::abs(outOfPlane(frame, v));
+    dl->AddCircleFilled(p.c.origin, 3.5f, IM_COL32(255, 255, 255, 255));
+}
+
+/// Say which vector leaves the plane (e in the n-l plane, l in the n-e plane) and by how much.
+void drawOutOfPlaneNotes(ImDrawList* dl, const AppContext& ctx, const CrossPlot& p) {
+    const LightTermsT<double>& t = p.r.lights[std::size_t(p.light)];
+    float noteY = p.topLeft.y + 4;
+    for (const auto& [v, name] : {std::pair<Vec3, const char*>{t.l, "l"}, std::pair<Vec3, const char*>{p.r.e, "e"}}) {
+        const double out = std::abs(outOfPlane(p.frame, v));
         if (out <= std::sin(3 * std::numbers::pi / 180)) continue;
-        drawLabel(dl, ImVec2(topLeft.x + 6, noteY), IM_COL32(220, 220, 220, 255),
+        drawLabel(dl, ImVec2(p.topLeft.x + 6, noteY), IM_COL32(220, 220, 220, 255),
                   format(ctx.tr("cross.out_of_plane"),
                          {name, degreesText(std::asin(std::min(out, 1.0)) * 180 / std::numbers::pi)}));
         noteY += ImGui::GetTextLineHeight() + 2;
     }
-    dl->Flags = savedFlags;
-    dl->PopClipRect();
+}
 
-    // Dragging the handles.
-    ImGui::SetCursorScreenPos(topLeft);
-    ImGui::InvisibleButton("##crosscanvas", ImVec2(avail.x, h));
+/// Dragging the handles moves the light or the camera in the scene.
+void handleDrag(AppContext& ctx, const CrossPlot& p) {
+    LabState& st = ctx.state;
+    Scene& scene = st.scene;
+    const LightTermsT<double>& t = p.r.lights[std::size_t(p.light)];
+    ImGui::SetCursorScreenPos(p.topLeft);
+    ImGui::InvisibleButton("##crosscanvas", p.size);
     const ImVec2 mouse = ImGui::GetIO().MousePos;
-    auto near = [&](ImVec2 p) {
-        return (p.x - mouse.x) * (p.x - mouse.x) + (p.y - mouse.y) * (p.y - mouse.y) < 14 * 14;
+    auto near = [&](const std::optional<ImVec2>& q) {
+        return q && (q->x - mouse.x) * (q->x - mouse.x) + (q->y - mouse.y) * (q->y - mouse.y) < 14 * 14;
     };
     if (ImGui::IsItemActivated()) {
-        ctx.crossDrag.frame = frame;
-        if (near(lightHandle)) {
+        ctx.crossDrag.frame = p.frame;
+        if (near(ctx.crossLightHandle)) {
             ctx.crossDrag.kind = CrossSectionDrag::Kind::Light;
-            ctx.crossDrag.out = outOfPlane(frame, t.l);
+            ctx.crossDrag.out = outOfPlane(p.frame, t.l);
             ctx.crossDrag.distance = std::isfinite(t.distance) ? t.distance : 1.0;
-        } else if (near(eyeHandle)) {
+        } else if (near(ctx.crossEyeHandle)) {
             ctx.crossDrag.kind = CrossSectionDrag::Kind::Eye;
-            ctx.crossDrag.out = outOfPlane(frame, r.e);
-            const Point3 anchor = scene.camera.viewer == ViewerMode::Infinite ? scene.camera.target : r.x;
+            ctx.crossDrag.out = outOfPlane(p.frame, p.r.e);
+            const Point3 anchor = scene.camera.viewer == ViewerMode::Infinite ? scene.camera.target : p.r.x;
             ctx.crossDrag.distance = glm::length(scene.camera.position - anchor);
         }
     }
     if (ImGui::IsItemActive() && ctx.crossDrag.kind != CrossSectionDrag::Kind::None) {
-        const glm::dvec2 d = c.from(mouse);
+        const glm::dvec2 d = p.c.from(mouse);
         if (glm::length(d) > 0.05) {
             const Vec3 dir = fromPlane(ctx.crossDrag.frame, d, ctx.crossDrag.out);
             if (ctx.crossDrag.kind == CrossSectionDrag::Kind::Light) {
-                placeLight(scene.lights[std::size_t(j)], r.x, dir, ctx.crossDrag.distance);
+                placeLight(scene.lights[std::size_t(p.light)], p.r.x, dir, ctx.crossDrag.distance);
                 st.revisions.lightingChanged();
             } else {
-                const Point3 anchor = scene.camera.viewer == ViewerMode::Infinite ? scene.camera.target : r.x;
+                const Point3 anchor = scene.camera.viewer == ViewerMode::Infinite ? scene.camera.target : p.r.x;
                 scene.camera.position = anchor + dir * ctx.crossDrag.distance;
                 st.revisions.geometryChanged();
             }
         }
     }
     if (ImGui::IsItemDeactivated()) ctx.crossDrag.kind = CrossSectionDrag::Kind::None;
+}
 
-    // Legend of the lobe.
-    auto swatch = [&](ImU32 col, const char* key) {
-        const ImVec2 p = ImGui::GetCursorScreenPos();
+/// Legend of the lobe (and of the two compared lobes with their exponents).
+void drawLegend(ImDrawList* dl, const AppContext& ctx, const CrossPlot& p, bool comparing) {
+    auto swatch = [&](ImU32 col, const std::string& text) {
+        const ImVec2 q = ImGui::GetCursorScreenPos();
         const float lh = ImGui::GetTextLineHeight();
-        dl->AddRectFilled(ImVec2(p.x, p.y + lh * 0.5f - 1.5f), ImVec2(p.x + 16, p.y + lh * 0.5f + 1.5f), col);
+        dl->AddRectFilled(ImVec2(q.x, q.y + lh * 0.5f - 1.5f), ImVec2(q.x + 16, q.y + lh * 0.5f + 1.5f), col);
         ImGui::Dummy(ImVec2(18, lh));
         ImGui::SameLine(0, 2);
-        ImGui::TextUnformatted(ctx.tr(key));
+        ImGui::TextUnformatted(text.c_str());
         ImGui::SameLine(0, 12);
     };
-    swatch(diffuseLobeColor(), "cross.lobe_diffuse");
-    swatch(specularLobeColor(), "cross.lobe_specular");
-    swatch(totalLobeColor(), "cross.lobe_total");
+    swatch(diffuseLobeColor(), ctx.tr("cross.lobe_diffuse"));
+    swatch(specularLobeColor(), ctx.tr("cross.lobe_specular"));
+    swatch(totalLobeColor(), ctx.tr("cross.lobe_total"));
+    if (comparing) {
+        const double shininess = p.point.material.shininess;
+        const double pExp = ctx.state.scene.model == LightingModel::BlinnPhong ? shininess / 4 : shininess;
+        swatch(kPhongLobe, format(ctx.tr("cross.lobe_phong"), {numShort(pExp)}));
+        swatch(kBlinnPhongLobe, format(ctx.tr("cross.lobe_blinn_phong"), {numShort(4 * pExp)}));
+    }
     ImGui::NewLine();
-    ImGui::TextDisabled("%s", ctx.tr("cross.lobe_note"));
+    ImGui::TextDisabled("%s", ctx.tr(comparing ? "cross.compare_note" : "cross.lobe_note"));
+}
+}  // namespace
+
+void drawCrossSection(AppContext& ctx) {
+    const Rect& area = ctx.layout.crossSection;
+    if (area.size.x <= 0) return;
+    LabState& st = ctx.state;
+    const Scene& scene = st.scene;
+    ImGui::SetNextWindowPos(area.min);
+    ImGui::SetNextWindowSize(area.size);
+    ImGui::Begin((std::string(ctx.tr("panel.cross_section")) + "###cross").c_str(), nullptr,
+                 kFixed | ImGuiWindowFlags_NoScrollbar);
+
+    ctx.crossLightHandle.reset();
+    ctx.crossEyeHandle.reset();
+    ctx.crossOrigin.reset();
+    CrossPlot p;
+    p.pin = ctx.crossDrag.kind != CrossSectionDrag::Kind::None ? st.selected() : ctx.inspected();
+    const auto point = p.pin ? surfacePointOf(scene, *p.pin) : std::nullopt;
+    if (!point) {
+        ImGui::TextWrapped("%s", ctx.tr("cross.nothing"));
+        ImGui::End();
+        return;
+    }
+    p.point = *point;
+    p.r = shadeExplained(scene, *point);
+    if (!drawControls(ctx)) {
+        ImGui::End();
+        return;
+    }
+    p.light = st.selectedLight;
+    const LightTermsT<double>& t = p.r.lights[std::size_t(p.light)];
+
+    // The plane (frozen while a handle is dragged).
+    const Vec3 along = st.plane == CrossSectionPlane::NormalEye ? p.r.e : t.l;
+    p.frame = ctx.crossDrag.kind != CrossSectionDrag::Kind::None ? ctx.crossDrag.frame
+                                                                  : makePlaneFrame(p.r.x, p.r.n, along);
+    const ImVec2 avail(std::max(40.0f, ImGui::GetContentRegionAvail().x), ImGui::GetContentRegionAvail().y);
+    p.topLeft = ImGui::GetCursorScreenPos();
+    const float legendHeight = ImGui::GetTextLineHeightWithSpacing() * 2;
+    p.size = ImVec2(avail.x, std::max(60.0f, avail.y - legendHeight));
+    p.c = Canvas{ImVec2(std::floor(p.topLeft.x + avail.x * 0.5f), std::floor(p.topLeft.y + p.size.y * 0.70f)),
+                 std::min(avail.x * 0.30f, p.size.y * 0.46f)};
+    const bool comparing = ctx.overlays.lobeComparison && scene.model != LightingModel::Lambert;
+
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    dl->PushClipRect(p.topLeft, ImVec2(p.topLeft.x + p.size.x, p.topLeft.y + p.size.y), true);
+    // The plot's many line segments without anti-aliasing fringes: a third of the triangles.
+    const ImDrawListFlags savedFlags = dl->Flags;
+    dl->Flags &= ~ImDrawListFlags_AntiAliasedLines;
+    dl->AddRect(p.topLeft, ImVec2(p.topLeft.x + p.size.x, p.topLeft.y + p.size.y), IM_COL32(45, 45, 52, 255));
+    drawSurface(dl, ctx, p);
+    drawLobe(dl, ctx, p);
+    if (comparing) drawLobeComparison(dl, ctx, p);
+    drawVectorsAndAngles(dl, ctx, p);
+    drawHandles(dl, ctx, p);
+    drawOutOfPlaneNotes(dl, ctx, p);
+    dl->Flags = savedFlags;
+    dl->PopClipRect();
+
+    handleDrag(ctx, p);
+    drawLegend(dl, ctx, p, comparing);
     ImGui::End();
 }
 

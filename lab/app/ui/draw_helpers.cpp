@@ -39,6 +39,15 @@ void drawLabel(ImDrawList* dl, ImVec2 at, ImU32 color, const std::string& text, 
     dl->AddText(nullptr, 0, at, color, text.c_str(), nullptr, wrapWidth);
 }
 
+void drawOutlinedLabel(ImDrawList* dl, ImVec2 at, ImU32 color, const std::string& text) {
+    const ImU32 outline = IM_COL32(0, 0, 0, 255);
+    const ImU32 opaque = color | IM_COL32_A_MASK;
+    for (const ImVec2 d : {ImVec2(-1, 0), ImVec2(1, 0), ImVec2(0, -1), ImVec2(0, 1), ImVec2(-1, -1), ImVec2(1, 1),
+                           ImVec2(-1, 1), ImVec2(1, -1)})
+        dl->AddText(ImVec2(at.x + d.x, at.y + d.y), outline, text.c_str());
+    dl->AddText(at, opaque, text.c_str());
+}
+
 std::optional<ImVec2> projectToScreen(const Camera& camera, const Point3& p, const ViewGeometry& view) {
     double px = 0, py = 0;
     if (!view.valid() || !camera.projectToPixel(p, view.renderWidth, view.renderHeight, px, py)) return std::nullopt;

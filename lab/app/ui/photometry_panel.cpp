@@ -16,6 +16,8 @@
 #include "app/ui/photometry_view.hpp"
 #include "app/views/inspection.hpp"
 #include "lightlab/photometry/polar_plot.hpp"
+#include "app/ui/spot_plot.hpp"
+#include "app/views/light_plots.hpp"
 
 namespace lightlab::lab::ui {
 
@@ -60,6 +62,22 @@ std::string planeName(double phi) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "C%g–C%g", std::fmod(phi, 360.0), std::fmod(phi + 180, 360.0));
     return buf;
+}
+
+/// The table's own directions on a section: filled where the section is one of the table's planes
+/// (the mark is a table entry), hollow where the renderer interpolates between planes.
+void drawTableMarks(ImDrawList* dl, AppContext& ctx, const GoniometricTable& table, double cPlaneDeg, ImVec2 c,
+                    float scale, ImU32 colour) {
+    for (const TableMark& m : tableMarks(table, lightFramePhiOfCPlane(cPlaneDeg))) {
+        const PolarPoint p{m.angleDeg, m.intensity};
+        const ImVec2 at(c.x + float(p.x()) * scale, c.y - float(p.y()) * scale);
+        if (m.onTablePlane)
+            dl->AddCircleFilled(at, 3.5f, colour, 8);
+        else
+            dl->AddCircle(at, 3.5f, colour, 8, 1.5f);
+        dl->AddCircle(at, 4.5f, IM_COL32(0, 0, 0, 200), 8, 1.0f);
+        ++ctx.overlays.tableMarksDrawn;
+    }
 }
 
 /// The polar diagram: rings of equal intensity, spokes every 30° from the axis (0° points down),
@@ -112,6 +130,8 @@ void drawPolar(AppContext& ctx, const GoniometricLight& light, ImVec2 origin, fl
     };
     curve(b, kPlaneColour[1]);
     curve(a, kPlaneColour[0]);
+    ctx.overlays.tableMarksDrawn = 0;
+    for (int i = 1; i >= 0; --i) drawTableMarks(dl, ctx, light.table, ctx.photometry.planeDeg + 90 * i, c, scale, kPlaneColour[i]);
     dl->AddCircleFilled(c, 3, IM_COL32(255, 255, 255, 255));
     // Legend: which curve is which plane pair.
     for (int i = 0; i < 2; ++i) {
@@ -345,7 +365,12 @@ void drawLightTab(AppContext& ctx, ImVec2 size) {
                               std::holds_alternative<AreaLight>(scene.lights[std::size_t(selected)].source);
     const int g = shownGoniometricLight(scene, selected);
     const int a = shownAreaLight(scene, selected);
-    if (!areaSelected && g >= 0)
+    const int spot = shownSpotLight(scene, selected);
+    const bool spotSelected = spot >= 0 && spot == selected;
+    ctx.overlays.spotPlot = SpotPlotDrawn{};
+    if (spotSelected || (spot >= 0 && g < 0 && a < 0))
+        drawSpotPart(ctx, spot, size);
+    else if (!areaSelected && g >= 0)
         goniometricPart(ctx, g, size);
     else if (a >= 0)
         areaPart(ctx, a);

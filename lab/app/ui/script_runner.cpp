@@ -8,6 +8,7 @@
 #include "app/state/scene_session.hpp"
 #include "app/ui/draw_helpers.hpp"
 #include "app/ui/photometry_view.hpp"
+#include "app/ui/views_dump.hpp"
 #include "app/ui/preset_actions.hpp"
 #include "app/ui/state_dump.hpp"
 #include "app/ui/student_panel.hpp"
@@ -318,6 +319,8 @@ void ScriptRunner::run(const ScriptAction& a, AppContext& ctx, FramePlan& plan) 
         queueDrag(ImVec2(float(fx), float(fy)), ImVec2(float(tx), float(ty)), std::max(1, int(j.value("frames", 10))));
     } else if (name == "photometry") {
         photometryAction(ctx, j);
+    } else if (name == "views") {
+        viewsAction(ctx, j);
     } else if (name == "cross_plane") {
         const std::string plane = text(j, "plane");
         if (plane == "n-l")

@@ -10,6 +10,7 @@
 #include "app/ui/preset_actions.hpp"
 #include "app/ui/student_dump.hpp"
 #include "app/ui/value_rows.hpp"
+#include "app/ui/views_dump.hpp"
 #include "app/views/cross_section.hpp"
 #include "app/views/formula.hpp"
 #include "app/views/inspection.hpp"
@@ -202,6 +203,7 @@ nlohmann::ordered_json stateDump(const AppContext& ctx) {
 
     j["photometry"] = photometryDump(ctx);
     j["student"] = studentDump(ctx);
+    j["views"] = viewsDump(ctx);
     j["compare"] = {{"a", variantLabel(st, st.compare.a, ctx.tr)},
                     {"b", variantLabel(st, st.compare.b, ctx.tr)},
                     {"ready", ctx.compareReady},

@@ -36,6 +36,10 @@ void drawTermImages(AppContext& ctx, ImVec2 size) {
         if (k) ImGui::SameLine();
         ImGui::BeginGroup();
         ImGui::TextUnformatted(ctx.tr(kTermKeys[k]));
+        if (kTerms[k] == Term::Ambient) {  // why the ambient term exists: what the local model leaves out
+            ImGui::SameLine();
+            helpMarker(ctx.tr("view3d.local_model"));
+        }
         ImGui::TextDisabled("%s", ctx.tr(kTermFormulaKeys[k]));
         ManagedImage& m =
             ctx.images.request(std::string("term.") + std::string(toString(kTerms[k])),

@@ -8,6 +8,8 @@
 #include "app/ui/draw_helpers.hpp"
 #include "app/ui/panels.hpp"
 #include "app/ui/photometry_panels.hpp"
+#include "app/ui/view3d_overlays.hpp"
+#include "app/views/arrow_layout.hpp"
 #include "app/views/inspection.hpp"
 #include "app/views/view_camera.hpp"
 
@@ -17,13 +19,6 @@ namespace {
 
 constexpr float kGizmoPickRadius = 12.0f;
 constexpr float kClickSlop = 4.0f;
-
-/// World length of the arrows at x: a fixed share of the visible height there.
-double arrowWorldLength(const Camera& camera, const Point3& x) {
-    if (camera.projection == Projection::Orthographic) return 0.16 * camera.orthoHeight;
-    const double depth = std::max(1e-3, glm::dot(x - camera.position, camera.forward()));
-    return 0.16 * 2.0 * depth * std::tan(camera.fovDeg * std::numbers::pi / 360.0);
-}
 
 std::vector<Gizmo> gizmoPositions(const AppContext& ctx) {
     std::vector<Gizmo> g;
@@ -109,21 +104,30 @@ void drawGizmos(ImDrawList* dl, const AppContext& ctx, const std::vector<Gizmo>&
     }
 }
 
-/// n, e and per light l, r, h at a shaded point; the step's vector thicker.
-void drawPointArrows(ImDrawList* dl, const AppContext& ctx, const ShadeResult& r, const Step* step, float alpha) {
+/// n, e and per light l, r, h at a shaded point; the step's vector thicker. Every label beside its
+/// arrowhead and drawn after all arrows, so no head covers a label (app/views/arrow_layout.hpp).
+/// `drawn`: where the labels went, or nullptr.
+void drawPointArrows(ImDrawList* dl, const AppContext& ctx, const ShadeResult& r, const Step* step, float alpha,
+                     std::vector<DrawnLabel>* drawn) {
     const Scene& scene = ctx.state.scene;
     const auto origin = projectToScreen(scene.camera, r.x, ctx.view);
     if (!origin) return;
-    const double len = arrowWorldLength(scene.camera, r.x);
-    auto arrow = [&](const Vec3& v, VectorTag tag, int light, const std::string& label, float a) {
-        const auto tip = projectToScreen(scene.camera, r.x + v * len, ctx.view);
-        if (!tip) return;
-        const bool lit = step && step->vector == tag && (step->light < 0 || light < 0 || step->light == light);
-        float thickness = lit ? 4.0f : 2.0f;
-        if (lit) dl->AddLine(*origin, *tip, IM_COL32(255, 255, 255, 70), 9.0f);
-        drawArrow(dl, *origin, *tip, vectorColor(tag, a * alpha), thickness);
-        drawLabel(dl, ImVec2(tip->x + 3, tip->y - 8), vectorColor(tag, a * alpha), label);
+    const double len = arrowWorldLength(scene.camera, r.x) * double(ctx.overlays.arrowScale);
+    struct Item {
+        ImVec2 tip;
+        VectorTag tag;
+        int light;
+        std::string label;
+        float a;
     };
+    std::vector<Item> items;
+    auto arrow = [&](const Vec3& v, VectorTag tag, int light, const std::string& label, float a) {
+        if (const auto tip = projectToScreen(scene.camera, r.x + v * len, ctx.view))
+            items.push_back({*tip, tag, light, label, a});
+    };
+    // The order is the priority: of two nearly parallel arrows the later one is drawn shorter.
+    arrow(r.n, VectorTag::N, -1, "n", 1.0f);
+    arrow(r.e, VectorTag::E, -1, "e", 1.0f);
     const bool many = r.lights.size() > 3;
     for (const auto& t : r.lights) {
         const int j = t.lightIndex;
@@ -138,9 +142,25 @@ void drawPointArrows(ImDrawList* dl, const AppContext& ctx, const ShadeResult& r
                   front ? (r.model == LightingModel::BlinnPhong ? 1.0f : 0.55f) : 0.3f);
         }
     }
-    arrow(r.e, VectorTag::E, -1, "e", 1.0f);
-    arrow(r.n, VectorTag::N, -1, "n", 1.0f);
+    std::vector<ScreenArrow> screen;
+    for (const auto& it : items) {
+        const ImVec2 size = ImGui::CalcTextSize(it.label.c_str());
+        screen.push_back({{origin->x, origin->y}, {it.tip.x, it.tip.y}, {size.x, size.y}});
+    }
+    const auto placed = layoutArrows(screen);
+    for (std::size_t k = items.size(); k-- > 0;) {  // the first (n) on top
+        const Item& it = items[k];
+        const ImVec2 tip(placed[k].tip.x, placed[k].tip.y);
+        const bool lit = step && step->vector == it.tag && (step->light < 0 || it.light < 0 || step->light == it.light);
+        if (lit) dl->AddLine(*origin, tip, IM_COL32(255, 255, 255, 70), 9.0f);
+        drawArrow(dl, *origin, tip, vectorColor(it.tag, it.a * alpha), lit ? 4.0f : 2.0f);
+    }
     dl->AddCircleFilled(*origin, 3.5f, IM_COL32(255, 255, 255, int(255 * alpha)));
+    for (std::size_t k = 0; k < items.size(); ++k) {
+        drawOutlinedLabel(dl, ImVec2(placed[k].labelMin.x, placed[k].labelMin.y), vectorColor(items[k].tag),
+                          items[k].label);
+        if (drawn) drawn->push_back({items[k].label, placed[k].tip, placed[k].labelMin, placed[k].labelMax});
+    }
 }
 
 std::string pinLabel(int index) {
@@ -253,6 +273,7 @@ void drawLegend(AppContext& ctx) {
         ImGui::TextUnformatted(tr(key));
         ImGui::SameLine(0, 14);
     }
+    drawOverlaySwitches(ctx);
     ImGui::NewLine();
     ImGui::TextDisabled("%s", tr("view3d.hints"));
 }
@@ -286,18 +307,24 @@ void drawView3D(AppContext& ctx, const Rect& area) {
     dl->PushClipRect(img.min, img.max(), true);
     const auto steps = currentSteps(ctx);
     const Step* step = currentStep(ctx, steps);
+    ctx.overlays.pinLabels.clear();
+    ctx.overlays.fieldArrowsDrawn = 0;
+    ctx.overlays.insetDrawn = false;
+    if (ctx.overlays.vectorField) drawVectorField(dl, ctx);
+    std::optional<ShadeResult> pinned;
+    if (const Pin* pin = st.selected()) pinned = inspectPin(scene, *pin);
     if (st.showArrows) {
-        if (const Pin* pin = st.selected()) {
-            if (auto r = inspectPin(scene, *pin))
-                drawPointArrows(dl, ctx, *r, step, ctx.inspectingHover() ? 0.6f : 1.0f);
-        }
+        if (pinned)
+            drawPointArrows(dl, ctx, *pinned, step, ctx.inspectingHover() ? 0.6f : 1.0f, &ctx.overlays.pinLabels);
         if (st.hover && ctx.followMouse) {
-            if (auto r = inspectPin(scene, *st.hover)) drawPointArrows(dl, ctx, *r, nullptr, 1.0f);
+            if (auto r = inspectPin(scene, *st.hover)) drawPointArrows(dl, ctx, *r, nullptr, 1.0f, nullptr);
         }
     }
     drawPhotometryOverlays(dl, ctx);  // area-light samples of the pin, the goniometric solid
     drawPins(dl, ctx);
     drawGizmos(dl, ctx, gizmos);
+    if (ctx.overlays.inset && pinned) drawPinInset(dl, ctx, *pinned, img);
+    drawLocalModelNote(dl, ctx, step, img);
     // What the image is right now: a preview while moving, refining when still.
     if (!m.image.refined() && m.image.width() > 0) {
         const std::string note = format(ctx.tr("view3d.preview"),

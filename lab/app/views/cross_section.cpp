@@ -147,4 +147,22 @@ std::vector<LobeSample> sampleLobe(const Scene& scene, const SurfacePointT<doubl
     return lobe;
 }
 
+LobeComparison compareLobes(const Scene& scene, const SurfacePointT<double>& point, const PlaneFrame& f, int light,
+                            int count) {
+    LobeComparison c;
+    if (scene.model == LightingModel::Lambert) return c;
+    const double shininess = point.material.shininess;
+    c.p = scene.model == LightingModel::BlinnPhong ? shininess / 4 : shininess;
+    c.q = 4 * c.p;
+    Scene as = scene;
+    SurfacePointT<double> at = point;
+    as.model = LightingModel::Phong;
+    at.material.shininess = c.p;
+    c.phong = sampleLobe(as, at, f, light, count);
+    as.model = LightingModel::BlinnPhong;
+    at.material.shininess = c.q;
+    c.blinnPhong = sampleLobe(as, at, f, light, count);
+    return c;
+}
+
 }  // namespace lightlab::lab

@@ -49,4 +49,14 @@ struct LobeSample {
 /// does not depend on direction.
 std::vector<LobeSample> sampleLobe(const Scene&, const SurfacePointT<double>&, const PlaneFrame&, int light, int count);
 
+/// The lecture's "same model? almost": the Phong lobe (r·e)^p and the Blinn-Phong lobe (n·h)^q with
+/// q = 4p (E14/E15) at the same point, in the same plane, through the same sampleLobe. p is the
+/// material's exponent when the scene uses Phong, a quarter of it when the scene uses Blinn-Phong.
+struct LobeComparison {
+    double p = 0, q = 0;
+    std::vector<LobeSample> phong, blinnPhong;
+};
+/// Empty lobes for the Lambert model (it has no specular lobe).
+LobeComparison compareLobes(const Scene&, const SurfacePointT<double>&, const PlaneFrame&, int light, int count);
+
 }  // namespace lightlab::lab

@@ -1,0 +1,88 @@
+// The spot light's falloff plot (docs/lab.md#the-spot-lights-falloff): the curve and the numbers are
+// core's (light_plots.cpp: spotFalloff); this file draws them.
+#include "app/ui/spot_plot.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "app/ui/draw_helpers.hpp"
+#include "app/views/inspection.hpp"
+#include "app/views/light_plots.hpp"
+
+namespace lightlab::lab::ui {
+
+namespace {
+const ImU32 kFrame = IM_COL32(90, 90, 100, 255);
+const ImU32 kText = IM_COL32(170, 170, 180, 255);
+const ImU32 kCurve = IM_COL32(255, 200, 90, 255);
+const ImU32 kCutoff = IM_COL32(255, 110, 110, 255);
+const ImU32 kPin = IM_COL32(120, 220, 255, 255);
+
+struct Axes {
+    ImVec2 min, max;
+    double alphaMax;
+    ImVec2 at(double alphaDeg, double factor) const {
+        return ImVec2(min.x + float(alphaDeg / alphaMax) * (max.x - min.x),
+                      max.y - float(std::clamp(factor, 0.0, 1.0)) * (max.y - min.y));
+    }
+};
+
+void drawAxes(ImDrawList* dl, const Axes& ax) {
+    dl->AddRect(ax.min, ax.max, kFrame);
+    for (double f : {0.25, 0.5, 0.75}) dl->AddLine(ax.at(0, f), ax.at(ax.alphaMax, f), IM_COL32(50, 50, 58, 255));
+    dl->AddText(ImVec2(ax.min.x - 14, ax.min.y - 6), kText, "1");
+    dl->AddText(ImVec2(ax.min.x - 14, ax.max.y - 8), kText, "0");
+    for (int deg = 0; deg <= int(ax.alphaMax); deg += ax.alphaMax > 60 ? 30 : 10) {
+        const ImVec2 p = ax.at(deg, 0);
+        dl->AddLine(p, ImVec2(p.x, p.y + 4), kFrame);
+        char buf[16];
+        std::snprintf(buf, sizeof buf, "%d°", deg);
+        dl->AddText(ImVec2(p.x - 8, p.y + 5), kText, buf);
+    }
+}
+}  // namespace
+
+void drawSpotPart(AppContext& ctx, int light, ImVec2 size) {
+    const Scene& scene = ctx.state.scene;
+    const Pin* pin = ctx.state.selected();
+    const auto pinned = pin ? inspectPin(scene, *pin) : std::nullopt;
+    const SpotFalloff f = spotFalloff(scene, light, pinned ? &*pinned : nullptr, 181);
+    if (f.light < 0) return;
+    ImGui::Text("%s", format(ctx.tr("spot.heading"), {scene.lights[std::size_t(light)].name, numShort(f.exponent),
+                                                     degreesText(f.cutoffDeg)})
+                          .c_str());
+    const ImVec2 start = ImGui::GetCursorScreenPos();
+    const float h = std::max(80.0f, size.y - ImGui::GetTextLineHeightWithSpacing() * 3.2f);
+    const float w = std::max(160.0f, std::min(size.x * 0.55f, h * 2.4f));
+    const Axes ax{ImVec2(start.x + 24, start.y + 8), ImVec2(start.x + 24 + w, start.y + 8 + h), f.alphaMaxDeg};
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    dl->AddRectFilled(ImVec2(start.x, start.y), ImVec2(ax.max.x + 8, ax.max.y + 22), IM_COL32(16, 16, 20, 255), 4);
+    drawAxes(dl, ax);
+    std::vector<ImVec2> pts;
+    for (const auto& s : f.samples) pts.push_back(ax.at(s.alphaDeg, s.factor));
+    dl->AddPolyline(pts.data(), int(pts.size()), kCurve, 0, 2.0f);
+    // The cutoff Θ: beyond it the spot gives nothing.
+    const ImVec2 cut = ax.at(f.cutoffDeg, 1);
+    drawDashedLine(dl, cut, ImVec2(cut.x, ax.max.y), kCutoff, 1.5f);
+    drawLabel(dl, ImVec2(cut.x + 3, ax.min.y + 2), kCutoff, "Θ=" + degreesText(f.cutoffDeg));
+    SpotPlotDrawn& drawn = ctx.overlays.spotPlot;
+    drawn.light = light;
+    drawn.cutoffX = cut.x;
+    drawn.min = {ax.min.x, ax.min.y};
+    drawn.max = {ax.max.x, ax.max.y};
+    if (f.pinAlphaDeg && f.pinFactor) {
+        const double a = std::min(*f.pinAlphaDeg, f.alphaMaxDeg);
+        const ImVec2 p = ax.at(a, *f.pinFactor);
+        dl->AddLine(ImVec2(p.x, ax.max.y), p, kPin, 1.5f);
+        dl->AddCircleFilled(p, 4.5f, kPin);
+        drawLabel(dl, ImVec2(p.x + 6, p.y - 18), kPin,
+                  format(ctx.tr("spot.pin"), {degreesText(*f.pinAlphaDeg), num(*f.pinFactor)}));
+        drawn.pinX = p.x;
+        drawn.pinMarked = true;
+    }
+    ImGui::Dummy(ImVec2(w + 32, h + 24));
+    ImGui::TextDisabled("%s", ctx.tr(pinned ? "spot.note" : "spot.no_pin"));
+}
+
+}  // namespace lightlab::lab::ui

@@ -1,0 +1,157 @@
+// The 3D view's vector field and side inset (docs/lab.md#vector-fields-and-the-side-inset). The
+// vectors are core's (vector_field.cpp, the pin's ShadeResult); this file only projects and draws.
+#include "app/ui/view3d_overlays.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "app/ui/draw_helpers.hpp"
+#include "app/views/arrow_layout.hpp"
+#include "app/views/inset_view.hpp"
+#include "app/views/vector_field.hpp"
+
+namespace lightlab::lab::ui {
+
+double arrowWorldLength(const Camera& camera, const Point3& x) {
+    if (camera.projection == Projection::Orthographic) return 0.16 * camera.orthoHeight;
+    const double depth = std::max(1e-3, glm::dot(x - camera.position, camera.forward()));
+    return 0.16 * 2.0 * depth * std::tan(camera.fovDeg * std::numbers::pi / 360.0);
+}
+
+void drawVectorField(ImDrawList* dl, AppContext& ctx) {
+    const Scene& scene = ctx.state.scene;
+    if (scene.lights.empty()) return;
+    const int light = std::clamp(ctx.state.selectedLight, 0, int(scene.lights.size()) - 1);
+    const VectorField field =
+        sampleVectorField(scene, light, ctx.overlays.fieldColumns, ctx.overlays.fieldRows);
+    // Shorter than the pin's arrows, so that neighbouring points' arrows do not cross.
+    const double share = 0.4 * double(ctx.overlays.arrowScale);
+    int drawn = 0;
+    for (const FieldPoint& p : field.points) {
+        const auto origin = projectToScreen(scene.camera, p.x, ctx.view);
+        if (!origin) continue;
+        const double len = arrowWorldLength(scene.camera, p.x) * share;
+        auto arrow = [&](const Vec3& v, VectorTag tag, float alpha) {
+            if (const auto tip = projectToScreen(scene.camera, p.x + v * len, ctx.view)) {
+                drawArrow(dl, *origin, *tip, vectorColor(tag, alpha), 1.5f);
+                ++drawn;
+            }
+        };
+        const float a = p.front ? 1.0f : 0.4f;
+        arrow(p.l, VectorTag::L, a);
+        arrow(p.e, VectorTag::E, 1.0f);
+        if (scene.model != LightingModel::Lambert) arrow(p.h, VectorTag::H, a);
+        if (ctx.overlays.fieldShowsR && scene.model != LightingModel::Lambert) arrow(p.r, VectorTag::R, a);
+        dl->AddCircleFilled(*origin, 2.0f, IM_COL32(255, 255, 255, 220));
+    }
+    ctx.overlays.fieldArrowsDrawn = drawn;
+}
+
+namespace {
+/// The tangent plane's disc around x as an ellipse, so the side view shows where the surface is.
+void drawTangentDisc(ImDrawList* dl, const InsetView& view, const Vec3& n, ImVec2 c, float scale) {
+    const Vec3 t1 = anyPerpendicular(n), t2 = glm::cross(n, t1);
+    ImVec2 pts[33];
+    for (int k = 0; k <= 32; ++k) {
+        const double phi = 2 * std::numbers::pi * k / 32;
+        const glm::dvec2 p = projectInset(view, (t1 * std::cos(phi) + t2 * std::sin(phi)) * 0.8);
+        pts[k] = ImVec2(c.x + float(p.x) * scale, c.y - float(p.y) * scale);
+    }
+    dl->AddConvexPolyFilled(pts, 32, IM_COL32(150, 150, 150, 60));
+    dl->AddPolyline(pts, 33, IM_COL32(170, 170, 170, 200), 0, 1.5f);
+}
+}  // namespace
+
+void drawPinInset(ImDrawList* dl, AppContext& ctx, const ShadeResult& r, const Rect& image) {
+    ViewOverlays& ov = ctx.overlays;
+    const float side = std::floor(std::min(image.size.x, image.size.y) * 0.3f);
+    if (side < 60) return;
+    const ImVec2 min(image.max().x - side - 8, image.min.y + 8), max(image.max().x - 8, image.min.y + 8 + side);
+    dl->AddRectFilled(min, max, IM_COL32(12, 12, 16, 225), 4);
+    dl->AddRect(min, max, IM_COL32(120, 120, 130, 255), 4);
+    const InsetView view = insetView(ctx.state.scene.camera, ov.insetYawDeg, ov.insetPitchDeg);
+    const ImVec2 c(std::floor((min.x + max.x) / 2), std::floor((min.y + max.y) / 2 + side * 0.04f));
+    const float scale = side * 0.36f;
+    drawTangentDisc(dl, view, r.n, c, scale);
+
+    struct Item {
+        Vec3 v;
+        VectorTag tag;
+        std::string label;
+    };
+    std::vector<Item> items = {{r.n, VectorTag::N, "n"}, {r.e, VectorTag::E, "e"}};
+    const int light = r.lights.empty() ? -1 : std::clamp(ctx.state.selectedLight, 0, int(r.lights.size()) - 1);
+    if (light >= 0) {
+        const auto& t = r.lights[std::size_t(light)];
+        items.push_back({t.l, VectorTag::L, "l"});
+        if (r.model != LightingModel::Lambert) {
+            items.push_back({t.r, VectorTag::R, "r"});
+            items.push_back({t.h, VectorTag::H, "h"});
+        }
+    }
+    std::vector<ScreenArrow> screen;
+    for (const auto& it : items) {
+        const glm::dvec2 p = projectInset(view, it.v);
+        const ImVec2 size = ImGui::CalcTextSize(it.label.c_str());
+        screen.push_back({{c.x, c.y}, {c.x + float(p.x) * scale, c.y - float(p.y) * scale}, {size.x, size.y}});
+    }
+    ArrowLayoutRules rules;
+    rules.ringRadius = 6;
+    const auto placed = layoutArrows(screen, rules);
+    dl->PushClipRect(min, max, true);
+    for (std::size_t k = items.size(); k-- > 0;) {
+        // Away from the inset's viewer: fainter, so the picture reads in depth.
+        const bool away = glm::dot(items[k].v, view.forward) > 0.2;
+        drawArrow(dl, c, ImVec2(placed[k].tip.x, placed[k].tip.y), vectorColor(items[k].tag, away ? 0.6f : 1.0f), 2.0f);
+    }
+    dl->AddCircleFilled(c, 3, IM_COL32(255, 255, 255, 255));
+    for (std::size_t k = 0; k < items.size(); ++k)
+        drawOutlinedLabel(dl, ImVec2(placed[k].labelMin.x, placed[k].labelMin.y), vectorColor(items[k].tag),
+                          items[k].label);
+    drawLabel(dl, ImVec2(min.x + 5, max.y - ImGui::GetTextLineHeight() - 4), IM_COL32(200, 200, 200, 255),
+              ctx.tr("view3d.inset_caption"), side - 10);
+    dl->PopClipRect();
+
+    // Its own orbit: dragging inside turns the inset's view only.
+    const ImVec2 cursor = ImGui::GetCursorScreenPos();
+    ImGui::SetCursorScreenPos(min);
+    ImGui::InvisibleButton("##inset", ImVec2(side, side));
+    if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0.0f)) {
+        const ImVec2 d = ImGui::GetIO().MouseDelta;
+        ov.insetYawDeg = std::remainder(ov.insetYawDeg + 0.5 * d.x, 360.0);
+        ov.insetPitchDeg = std::clamp(ov.insetPitchDeg + 0.5 * d.y, -85.0, 85.0);
+    }
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", ctx.tr("view3d.inset_tip"));
+    ImGui::SetCursorScreenPos(cursor);
+    ov.insetDrawn = true;
+    ov.insetMin = {min.x, min.y};
+    ov.insetMax = {max.x, max.y};
+}
+
+void drawLocalModelNote(ImDrawList* dl, AppContext& ctx, const Step* step, const Rect& image) {
+    const Scene& scene = ctx.state.scene;
+    const Pin* pin = ctx.state.selected();
+    const bool onPlane = pin && pin->hit.hit() && pin->hit.object < int(scene.objects.size()) &&
+                         std::holds_alternative<Plane>(scene.objects[std::size_t(pin->hit.object)].shape);
+    ctx.overlays.localModelNote = (step && step->id == "ambient") || onPlane;
+    if (!ctx.overlays.localModelNote) return;
+    const float width = std::min(image.size.x - 12, 560.0f);
+    const char* text = ctx.tr("view3d.local_model");
+    const float height = ImGui::CalcTextSize(text, nullptr, false, width).y;
+    drawLabel(dl, ImVec2(image.min.x + 6, image.max().y - height - 28), IM_COL32(235, 235, 200, 255), text, width);
+}
+
+void drawOverlaySwitches(AppContext& ctx) {
+    ViewOverlays& ov = ctx.overlays;
+    ImGui::Checkbox(ctx.tr("view3d.vector_field"), &ov.vectorField);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", ctx.tr("view3d.vector_field_tip"));
+    ImGui::SameLine(0, 10);
+    ImGui::Checkbox(ctx.tr("view3d.inset"), &ov.inset);
+    ImGui::SameLine(0, 10);
+    ImGui::SetNextItemWidth(90);
+    ImGui::SliderFloat(ctx.tr("view3d.arrow_length"), &ov.arrowScale, 0.4f, 3.0f, "×%.1f");
+    ImGui::SameLine(0, 14);
+}
+
+}  // namespace lightlab::lab::ui

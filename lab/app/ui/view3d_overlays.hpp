@@ -1,0 +1,26 @@
+#pragma once
+/// \file view3d_overlays.hpp
+/// What the 3D view draws besides the pinned point's arrows: the vector field of l, e, h (and r) on a
+/// grid of surface points (app/views/vector_field.hpp), the pinned point seen from the side in an
+/// inset of its own (app/views/inset_view.hpp), and the switches of both.
+#include "app/ui/app_context.hpp"
+#include "app/views/steps.hpp"
+#include "lightlab/shade_result.hpp"
+
+namespace lightlab::lab::ui {
+
+/// World length of the arrows at x: a fixed share (16 %) of the visible height there.
+double arrowWorldLength(const Camera&, const Point3& x);
+
+/// l, e, h (r if switched on) of the selected light at every grid point; thin, without labels.
+void drawVectorField(ImDrawList*, AppContext&);
+/// The inset in the image's top-right corner: n, e, l, r, h of the pinned point seen from the side;
+/// dragging inside it turns its view (not the scene's camera).
+void drawPinInset(ImDrawList*, AppContext&, const ShadeResult&, const Rect& image);
+/// What the local model leaves out and why the ambient term exists, at the image's bottom: while the
+/// step-through is at the ambient step, and while the pin lies on a plane (a floor lit without a shadow).
+void drawLocalModelNote(ImDrawList*, AppContext&, const Step*, const Rect& image);
+/// The switches under the 3D view: vector field, inset, arrow length.
+void drawOverlaySwitches(AppContext&);
+
+}  // namespace lightlab::lab::ui

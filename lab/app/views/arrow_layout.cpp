@@ -1,0 +1,73 @@
+#include "app/views/arrow_layout.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
+namespace lightlab::lab {
+
+namespace {
+/// The label's rectangle with its near side `gap` beyond `tip` in the direction `dir` (unit).
+void besideTip(glm::vec2 tip, glm::vec2 dir, glm::vec2 size, float gap, glm::vec2& min, glm::vec2& max) {
+    // The rectangle's centre moves out along dir until its edge, not its centre, is `gap` away.
+    const float reach = 0.5f * (std::abs(dir.x) * size.x + std::abs(dir.y) * size.y) + gap;
+    const glm::vec2 centre = tip + dir * reach;
+    min = centre - 0.5f * size;
+    max = centre + 0.5f * size;
+}
+
+bool overlapsAny(const std::vector<PlacedArrow>& placed, glm::vec2 min, glm::vec2 max) {
+    for (const auto& p : placed)
+        if (rectanglesOverlap(min, max, p.labelMin, p.labelMax)) return true;
+    return false;
+}
+
+/// Whether the rectangle comes within `radius` of `c`.
+bool touchesCircle(glm::vec2 min, glm::vec2 max, glm::vec2 c, float radius) {
+    const glm::vec2 nearest = glm::clamp(c, min, max);
+    return glm::length(nearest - c) < radius;
+}
+}  // namespace
+
+bool rectanglesOverlap(glm::vec2 aMin, glm::vec2 aMax, glm::vec2 bMin, glm::vec2 bMax) {
+    return aMin.x < bMax.x && bMin.x < aMax.x && aMin.y < bMax.y && bMin.y < aMax.y;
+}
+
+std::vector<PlacedArrow> layoutArrows(const std::vector<ScreenArrow>& arrows, const ArrowLayoutRules& rules) {
+    std::vector<PlacedArrow> placed;
+    const float cosParallel = std::cos(rules.parallelDeg * std::numbers::pi_v<float> / 180.0f);
+    for (std::size_t i = 0; i < arrows.size(); ++i) {
+        const ScreenArrow& a = arrows[i];
+        glm::vec2 v = a.to - a.from;
+        const float len = glm::length(v);
+        // An arrow seen nearly end-on (e toward a local viewer) has no direction on the screen: its
+        // label goes up and to the right, outside the pin's ring.
+        const glm::vec2 dir = len > 1e-3f ? v / len : glm::normalize(glm::vec2(1, -1));
+        for (std::size_t k = 0; k < i && len > rules.ringRadius; ++k) {
+            const glm::vec2 w = arrows[k].to - arrows[k].from;
+            const float wl = glm::length(w);
+            if (wl > 1e-3f && glm::dot(v, w) / (len * wl) > cosParallel) v *= rules.shorten;
+        }
+        PlacedArrow p;
+        p.tip = a.from + v;
+        const glm::vec2 anchor = len > rules.ringRadius ? p.tip : a.from + dir * rules.ringRadius;
+        besideTip(anchor, dir, a.labelSize, rules.gap, p.labelMin, p.labelMax);
+        // Push the label along the arrow's perpendicular, alternately to either side, until it is
+        // clear of the labels placed so far and of the pin's ring.
+        const glm::vec2 side(-dir.y, dir.x);
+        const glm::vec2 min0 = p.labelMin, max0 = p.labelMax;
+        for (int step = 1; step <= 12 && (overlapsAny(placed, p.labelMin, p.labelMax) ||
+                                          touchesCircle(p.labelMin, p.labelMax, a.from, rules.ringRadius));
+             ++step) {
+            const float shift = float((step + 1) / 2) * 0.6f * a.labelSize.y * (step % 2 ? 1.0f : -1.0f);
+            p.labelMin = min0 + side * shift;
+            p.labelMax = max0 + side * shift;
+        }
+        placed.push_back(p);
+    }
+    return placed;
+}
+
+}  // namespace lightlab::lab
