@@ -76,7 +76,9 @@ TEST_CASE("the vector field shows h constant for a directional light and an infi
     CHECK(fp["rows"] == 6);
     REQUIRE(fp["points"].size() >= 12);  // ball and floor fill most of the picture
     REQUIRE(fd["points"].size() >= 12);
-    CHECK(fp["arrows_drawn"].get<int>() >= 3 * int(fp["points"].size()) - 3);
+    // l and e at every point, h too unless the model is Lambert's (no specular term).
+    const int perPoint = point["model"] == "lambert" ? 2 : 3;
+    CHECK(fp["arrows_drawn"].get<int>() == perPoint * int(fp["points"].size()));
 
     // The grid: centres of 8 × 6 equal cells (80 × 80 pixels) of the 640 × 480 scene image.
     for (const auto& p : fp["points"]) {
@@ -176,7 +178,7 @@ TEST_CASE("the cross-section compares the Phong lobe (r·e)^p with the Blinn-Pho
           "[lab][xvfb][views]") {
     const std::vector<Json> script = {
         act("set_preset", {{"name", "phong-vs-blinn-phong"}}),
-        act("pin", {{"x", 300}, {"y", 220}}),
+        act("pin", {{"x", 450}, {"y", 400}}),  // the floor's highlight, seen at a grazing angle
         act("wait_frames", {{"n", 1}}),
         act("dump_state", {{"file", tempPath("lobes.json")}}),
         act("quit"),

@@ -273,8 +273,8 @@ void drawLegend(AppContext& ctx) {
         ImGui::TextUnformatted(tr(key));
         ImGui::SameLine(0, 14);
     }
-    drawOverlaySwitches(ctx);
     ImGui::NewLine();
+    drawOverlaySwitches(ctx);
     ImGui::TextDisabled("%s", tr("view3d.hints"));
 }
 
@@ -284,7 +284,9 @@ void drawView3D(AppContext& ctx, const Rect& area) {
     LabState& st = ctx.state;
     Scene& scene = st.scene;
     const bool presentation = st.presentation;
-    const float legendHeight = presentation ? 0.0f : ImGui::GetTextLineHeightWithSpacing() * 2.2f;
+    // The legend's line, and the overlay switches with the hints.
+    const float legendHeight =
+        presentation ? 0.0f : ImGui::GetTextLineHeightWithSpacing() * 1.2f + ImGui::GetFrameHeightWithSpacing();
     const Rect imageArea{area.min, {area.size.x, std::max(16.0f, area.size.y - legendHeight)}};
     const Rect img = fitImage(imageArea, scene.width, scene.height);
     ctx.view = {img, int(img.size.x), int(img.size.y)};
@@ -321,9 +323,9 @@ void drawView3D(AppContext& ctx, const Rect& area) {
         }
     }
     drawPhotometryOverlays(dl, ctx);  // area-light samples of the pin, the goniometric solid
-    drawPins(dl, ctx);
-    drawGizmos(dl, ctx, gizmos);
     if (ctx.overlays.inset && pinned) drawPinInset(dl, ctx, *pinned, img);
+    drawPins(dl, ctx);
+    drawGizmos(dl, ctx, gizmos);  // above the inset: a light there can still be grabbed
     drawLocalModelNote(dl, ctx, step, img);
     // What the image is right now: a preview while moving, refining when still.
     if (!m.image.refined() && m.image.width() > 0) {
