@@ -14,14 +14,12 @@
 using namespace lightlab;
 using namespace lightlab::lab;
 
-TEST_CASE("arrow layout: labels lie beyond their heads, clear of each other and of the pin's ring",
-          "[lab][views]") {
+TEST_CASE("arrow layout: labels lie beyond their heads, clear of each other and of the pin's ring", "[lab][views]") {
     // n up, l nearly along n (5° apart on the screen), e end-on (a dot at the origin).
     const glm::vec2 o(200, 200), size(12, 16);
     const float a = 5 * std::numbers::pi_v<float> / 180;
-    const std::vector<ScreenArrow> arrows = {{o, o + glm::vec2(0, -80), size},
-                                             {o, o + 80.0f * glm::vec2(std::sin(a), -std::cos(a)), size},
-                                             {o, o, size}};
+    const std::vector<ScreenArrow> arrows = {
+        {o, o + glm::vec2(0, -80), size}, {o, o + 80.0f * glm::vec2(std::sin(a), -std::cos(a)), size}, {o, o, size}};
     const auto placed = layoutArrows(arrows);
     REQUIRE(placed.size() == 3);
     // n keeps its length; l, nearly parallel to it, is drawn 0.72 as long.
@@ -29,8 +27,9 @@ TEST_CASE("arrow layout: labels lie beyond their heads, clear of each other and 
     CHECK(glm::length(placed[1].tip - o) == Approx(80 * 0.72));
     for (std::size_t i = 0; i < 3; ++i) {
         for (std::size_t k = 0; k < 3; ++k) {
-            if (i != k) CHECK_FALSE(rectanglesOverlap(placed[i].labelMin, placed[i].labelMax, placed[k].labelMin,
-                                                      placed[k].labelMax));
+            if (i != k)
+                CHECK_FALSE(
+                    rectanglesOverlap(placed[i].labelMin, placed[i].labelMax, placed[k].labelMin, placed[k].labelMax));
             // No head inside a label.
             const glm::vec2 t = placed[k].tip;
             if (glm::length(t - o) > 1)

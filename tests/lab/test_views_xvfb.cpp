@@ -52,9 +52,10 @@ lightlab::Scene sceneFile(const std::string& file) {
 
 }  // namespace
 
-TEST_CASE("the vector field shows h constant for a directional light and an infinite viewer, and "
-          "converging l and e for a point light and a local viewer",
-          "[lab][xvfb][views]") {
+TEST_CASE(
+    "the vector field shows h constant for a directional light and an infinite viewer, and "
+    "converging l and e for a point light and a local viewer",
+    "[lab][xvfb][views]") {
     const std::vector<Json> script = {
         act("set_preset", {{"name", "point-vs-directional"}}),
         act("views", {{"vector_field", true}, {"field_grid", Json::array({8, 6})}}),
@@ -110,9 +111,10 @@ TEST_CASE("the vector field shows h constant for a directional light and an infi
     CHECK(fd["h_spread_deg"].get<double>() < 1e-9);
 }
 
-TEST_CASE("the side inset shows e at its length where the 3D view shows a dot, turns on its own, and "
-          "the arrow labels sit beside their heads without overlapping",
-          "[lab][xvfb][views]") {
+TEST_CASE(
+    "the side inset shows e at its length where the 3D view shows a dot, turns on its own, and "
+    "the arrow labels sit beside their heads without overlapping",
+    "[lab][xvfb][views]") {
     const std::vector<Json> script = {
         act("set_preset", {{"name", "phong-vs-blinn-phong"}}),
         act("pin", {{"x", 320}, {"y", 240}}),
@@ -137,8 +139,7 @@ TEST_CASE("the side inset shows e at its length where the 3D view shows a dot, t
     // picture's centre) has nearly its full length: |e − (e·d) d| = √(1 − (e·d)²).
     const glm::dvec3 e = v3(side["pins"][0]["values"]["e"]);
     const glm::dvec3 d = v3(inset["forward"]);
-    const glm::dvec3 camForward =
-        glm::normalize(v3(side["camera"]["target"]) - v3(side["camera"]["position"]));
+    const glm::dvec3 camForward = glm::normalize(v3(side["camera"]["target"]) - v3(side["camera"]["position"]));
     CHECK(std::abs(glm::dot(d, camForward)) < 1e-9);
     const double expected = std::sqrt(1 - glm::dot(e, d) * glm::dot(e, d));
     const double shown = std::hypot(inset["vectors"]["e"][0].get<double>(), inset["vectors"]["e"][1].get<double>());
@@ -213,8 +214,7 @@ TEST_CASE("the cross-section compares the Phong lobe (r·e)^p with the Blinn-Pho
     CHECK(phong[0] == Approx(blinn[0]).epsilon(1e-9));  // the same light and material
 }
 
-TEST_CASE("the Light tab plots a spot's falloff cos^n α with its cutoff and marks the pin's α",
-          "[lab][xvfb][views]") {
+TEST_CASE("the Light tab plots a spot's falloff cos^n α with its cutoff and marks the pin's α", "[lab][xvfb][views]") {
     const std::vector<Json> script = {
         act("set_preset", {{"name", "spot-light"}}),
         act("set_variant", {{"name", "n10"}}),
@@ -288,9 +288,10 @@ TEST_CASE("the polar diagram marks the goniometric table's own directions with t
     }
 }
 
-TEST_CASE("clamp against preserve-hue differs after the display step, and the dump says which "
-          "difference is shown",
-          "[lab][xvfb][views]") {
+TEST_CASE(
+    "clamp against preserve-hue differs after the display step, and the dump says which "
+    "difference is shown",
+    "[lab][xvfb][views]") {
     const std::vector<Json> script = {
         act("set_preset", {{"name", "clamp-vs-preserve-hue"}}),
         act("main_view", {{"view", "compare"}}),

@@ -67,7 +67,7 @@ const std::vector<TranslationEntry>& translationTable() {
          "Punktlichtquelle zu und ist bei einer Richtungslichtquelle parallel; e läuft auf einen lokalen Betrachter "
          "zu; h ist überall gleich, wenn Licht und Auge beide im Unendlichen liegen."},
         {"view3d.inset", "side view", "Seitenansicht"},
-        {"view3d.inset_caption", "pin from the side · drag", "Pin von der Seite · ziehen"},
+        {"view3d.inset_caption", "side view · drag", "Seitenansicht · ziehen"},
         {"view3d.inset_tip",
          "The pinned point's vectors seen from the side: e, which points at a local viewer and so is a dot in the "
          "3D view, has its length here. Drag to turn this view only.",
@@ -400,14 +400,16 @@ const std::vector<TranslationEntry>& translationTable() {
         {"compare.b", "B:", "B:"},
         {"compare.gain", "gain", "Verstärkung"},
         {"compare.current", "the scene as edited", "die bearbeitete Szene"},
-        {"compare.difference_displayed", "|A − B| after the display step × {0}", "|A − B| nach dem Anzeigeschritt × {0}"},
+        {"compare.difference_displayed", "|A − B| after the display step × {0}",
+         "|A − B| nach dem Anzeigeschritt × {0}"},
         {"compare.difference_linear", "|A − B| of the linear values × {0}", "|A − B| der linearen Werte × {0}"},
         {"compare.stats_displayed",
          "|A − B| after the display step (displayed values 0…1): largest {0}, mean {1} (over pixels and channels)",
          "|A − B| nach dem Anzeigeschritt (angezeigte Werte 0…1): größter Wert {0}, Mittel {1} (über Pixel und "
          "Kanäle)"},
-        {"compare.stats_linear", "|A − B| of the linear values, before the display step: largest {0}, mean {1} (over "
-                                 "pixels and channels)",
+        {"compare.stats_linear",
+         "|A − B| of the linear values, before the display step: largest {0}, mean {1} (over "
+         "pixels and channels)",
          "|A − B| der linearen Werte, vor dem Anzeigeschritt: größter Wert {0}, Mittel {1} (über Pixel und Kanäle)"},
         {"compare.stage_auto", "difference: automatic", "Differenz: automatisch"},
         {"compare.stage_displayed", "after the display step", "nach dem Anzeigeschritt"},
@@ -744,8 +746,10 @@ const std::vector<TranslationEntry>& translationTable() {
          "Strahler {0}: Abfall cos^n α, n = {1}, Grenzwinkel Θ = {2}"},
         {"spot.pin", "pin: α = {0}, factor {1}", "Pin: α = {0}, Faktor {1}"},
         {"spot.note", "α: angle between the spot's axis and the direction to the point; beyond Θ the factor is 0 (E7).",
-         "α: Winkel zwischen der Achse des Strahlers und der Richtung zum Punkt; jenseits von Θ ist der Faktor 0 (E7)."},
-        {"spot.no_pin", "Pin a point to see its α on the curve.", "Einen Punkt pinnen, um sein α auf der Kurve zu sehen."},
+         "α: Winkel zwischen der Achse des Strahlers und der Richtung zum Punkt; jenseits von Θ ist der Faktor 0 "
+         "(E7)."},
+        {"spot.no_pin", "Pin a point to see its α on the curve.",
+         "Einen Punkt pinnen, um sein α auf der Kurve zu sehen."},
         {"photometry.none",
          "The scene has no goniometric or area light. Add one in the scene editor (tab Scene), or open the preset "
          "ies-profiles or area-vs-point.",

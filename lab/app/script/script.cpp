@@ -42,8 +42,9 @@ const std::vector<std::pair<std::string, std::string>>& scriptActions() {
         {"drag", "from [x, y], to [x, y] (window pixels), frames: a mouse drag anywhere"},
         {"cross_plane", "plane: n-l|n-e (the cross-section's plane)"},
         {"photometry", "light, plane_deg, solid_in_view, interpolation, orbit [yaw, pitch]: the Light tab"},
-        {"views", "vector_field, field_grid [c, r], field_r, arrow_scale, inset, inset_orbit [yaw, pitch], "
-                  "lobe_comparison, difference: auto|displayed|linear"},
+        {"views",
+         "vector_field, field_grid [c, r], field_r, arrow_scale, inset, inset_orbit [yaw, pitch], "
+         "lobe_comparison, difference: auto|displayed|linear"},
         {"drag_pixel", "from [x, y], to [x, y] (scene pixels), frames: a mouse drag over the 3D view (orbits)"},
         {"key", "key: Left|Right|Up|Down|PageUp|PageDown|Space|Escape|F1|F11|A-Z|0-9, shift: bool"},
         {"wait_frames", "n"},

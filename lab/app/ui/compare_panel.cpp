@@ -80,18 +80,18 @@ void drawComparison(AppContext& ctx, ImVec2 size) {
     CompareSelection& sel = st.compare;
     ImGui::TextUnformatted(ctx.tr("compare.a"));
     ImGui::SameLine();
-    ImGui::SetNextItemWidth(std::min(220.0f, size.x * 0.25f));
+    ImGui::SetNextItemWidth(std::min(220.0f, size.x * 0.2f));
     sideCombo(ctx, "##a", sel.a);
     ImGui::SameLine();
     ImGui::TextUnformatted(ctx.tr("compare.b"));
     ImGui::SameLine();
-    ImGui::SetNextItemWidth(std::min(220.0f, size.x * 0.25f));
+    ImGui::SetNextItemWidth(std::min(220.0f, size.x * 0.2f));
     sideCombo(ctx, "##b", sel.b);
     ImGui::SameLine();
-    ImGui::SetNextItemWidth(std::min(160.0f, size.x * 0.18f));
+    ImGui::SetNextItemWidth(std::min(160.0f, size.x * 0.14f));
     ImGui::SliderFloat(ctx.tr("compare.gain"), &sel.gain, 1, 64, "×%.0f", ImGuiSliderFlags_Logarithmic);
     ImGui::SameLine();
-    differenceStageCombo(ctx, std::min(200.0f, size.x * 0.2f));
+    differenceStageCombo(ctx, std::min(220.0f, size.x * 0.22f));
 
     const Scene& sceneA = compareScene(st, sel.a);
     const float spacing = ImGui::GetStyle().ItemSpacing.x;
@@ -126,10 +126,10 @@ void drawComparison(AppContext& ctx, ImVec2 size) {
     labelled(&mb, "B: " + variantLabel(st, sel.b, ctx.tr), false);
     ImGui::SameLine();
     const bool displayed = ctx.overlays.differenceShown == DifferenceStage::Displayed;
-    labelled(nullptr,
-             format(ctx.tr(displayed ? "compare.difference_displayed" : "compare.difference_linear"),
-                    {numShort(sel.gain)}),
-             true);
+    labelled(
+        nullptr,
+        format(ctx.tr(displayed ? "compare.difference_displayed" : "compare.difference_linear"), {numShort(sel.gain)}),
+        true);
 
     if (ctx.compareReady)
         ImGui::Text("%s", format(ctx.tr(displayed ? "compare.stats_displayed" : "compare.stats_linear"),

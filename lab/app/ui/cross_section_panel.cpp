@@ -150,6 +150,18 @@ void drawLobeComparison(ImDrawList* dl, const AppContext& ctx, const CrossPlot& 
     };
     curve(cmp.phong, kPhongLobe);
     curve(cmp.blinnPhong, kBlinnPhongLobe);
+    // Their names and exponents in the plot's top-right corner (the legend line below has no room).
+    float y = p.topLeft.y + 4;
+    for (const auto& [colour, text] :
+         {std::pair<ImU32, std::string>{kPhongLobe, format(ctx.tr("cross.lobe_phong"), {numShort(cmp.p)})},
+          std::pair<ImU32, std::string>{kBlinnPhongLobe,
+                                        format(ctx.tr("cross.lobe_blinn_phong"), {numShort(cmp.q)})}}) {
+        const float w = ImGui::CalcTextSize(text.c_str()).x;
+        const float x = p.topLeft.x + p.size.x - w - 8;
+        dl->AddLine(ImVec2(x - 20, y + 8), ImVec2(x - 4, y + 8), colour, 3.0f);
+        drawLabel(dl, ImVec2(x, y), colour, text);
+        y += ImGui::GetTextLineHeight() + 3;
+    }
 }
 
 /// Vectors (in-plane parts; dashed when they leave the plane by more than 3°) and the angles φ and Θ.
@@ -268,7 +280,7 @@ void handleDrag(AppContext& ctx, const CrossPlot& p) {
 }
 
 /// Legend of the lobe (and of the two compared lobes with their exponents).
-void drawLegend(ImDrawList* dl, const AppContext& ctx, const CrossPlot& p, bool comparing) {
+void drawLegend(ImDrawList* dl, const AppContext& ctx, bool comparing) {
     auto swatch = [&](ImU32 col, const std::string& text) {
         const ImVec2 q = ImGui::GetCursorScreenPos();
         const float lh = ImGui::GetTextLineHeight();
@@ -281,12 +293,6 @@ void drawLegend(ImDrawList* dl, const AppContext& ctx, const CrossPlot& p, bool 
     swatch(diffuseLobeColor(), ctx.tr("cross.lobe_diffuse"));
     swatch(specularLobeColor(), ctx.tr("cross.lobe_specular"));
     swatch(totalLobeColor(), ctx.tr("cross.lobe_total"));
-    if (comparing) {
-        const double shininess = p.point.material.shininess;
-        const double pExp = ctx.state.scene.model == LightingModel::BlinnPhong ? shininess / 4 : shininess;
-        swatch(kPhongLobe, format(ctx.tr("cross.lobe_phong"), {numShort(pExp)}));
-        swatch(kBlinnPhongLobe, format(ctx.tr("cross.lobe_blinn_phong"), {numShort(4 * pExp)}));
-    }
     ImGui::NewLine();
     ImGui::TextDisabled("%s", ctx.tr(comparing ? "cross.compare_note" : "cross.lobe_note"));
 }
@@ -324,8 +330,8 @@ void drawCrossSection(AppContext& ctx) {
 
     // The plane (frozen while a handle is dragged).
     const Vec3 along = st.plane == CrossSectionPlane::NormalEye ? p.r.e : t.l;
-    p.frame = ctx.crossDrag.kind != CrossSectionDrag::Kind::None ? ctx.crossDrag.frame
-                                                                  : makePlaneFrame(p.r.x, p.r.n, along);
+    p.frame =
+        ctx.crossDrag.kind != CrossSectionDrag::Kind::None ? ctx.crossDrag.frame : makePlaneFrame(p.r.x, p.r.n, along);
     const ImVec2 avail(std::max(40.0f, ImGui::GetContentRegionAvail().x), ImGui::GetContentRegionAvail().y);
     p.topLeft = ImGui::GetCursorScreenPos();
     const float legendHeight = ImGui::GetTextLineHeightWithSpacing() * 2;
@@ -350,7 +356,7 @@ void drawCrossSection(AppContext& ctx) {
     dl->PopClipRect();
 
     handleDrag(ctx, p);
-    drawLegend(dl, ctx, p, comparing);
+    drawLegend(dl, ctx, comparing);
     ImGui::End();
 }
 

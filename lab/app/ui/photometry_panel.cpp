@@ -14,10 +14,10 @@
 #include "app/ui/draw_helpers.hpp"
 #include "app/ui/photometry_panels.hpp"
 #include "app/ui/photometry_view.hpp"
-#include "app/views/inspection.hpp"
-#include "lightlab/photometry/polar_plot.hpp"
 #include "app/ui/spot_plot.hpp"
+#include "app/views/inspection.hpp"
 #include "app/views/light_plots.hpp"
+#include "lightlab/photometry/polar_plot.hpp"
 
 namespace lightlab::lab::ui {
 
@@ -131,7 +131,8 @@ void drawPolar(AppContext& ctx, const GoniometricLight& light, ImVec2 origin, fl
     curve(b, kPlaneColour[1]);
     curve(a, kPlaneColour[0]);
     ctx.overlays.tableMarksDrawn = 0;
-    for (int i = 1; i >= 0; --i) drawTableMarks(dl, ctx, light.table, ctx.photometry.planeDeg + 90 * i, c, scale, kPlaneColour[i]);
+    for (int i = 1; i >= 0; --i)
+        drawTableMarks(dl, ctx, light.table, ctx.photometry.planeDeg + 90 * i, c, scale, kPlaneColour[i]);
     dl->AddCircleFilled(c, 3, IM_COL32(255, 255, 255, 255));
     // Legend: which curve is which plane pair.
     for (int i = 0; i < 2; ++i) {

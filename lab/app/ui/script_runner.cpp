@@ -8,10 +8,10 @@
 #include "app/state/scene_session.hpp"
 #include "app/ui/draw_helpers.hpp"
 #include "app/ui/photometry_view.hpp"
-#include "app/ui/views_dump.hpp"
 #include "app/ui/preset_actions.hpp"
 #include "app/ui/state_dump.hpp"
 #include "app/ui/student_panel.hpp"
+#include "app/ui/views_dump.hpp"
 #include "app/views/view_camera.hpp"
 
 namespace lightlab::lab {

@@ -49,8 +49,8 @@ void drawSpotPart(AppContext& ctx, int light, ImVec2 size) {
     const auto pinned = pin ? inspectPin(scene, *pin) : std::nullopt;
     const SpotFalloff f = spotFalloff(scene, light, pinned ? &*pinned : nullptr, 181);
     if (f.light < 0) return;
-    ImGui::Text("%s", format(ctx.tr("spot.heading"), {scene.lights[std::size_t(light)].name, numShort(f.exponent),
-                                                     degreesText(f.cutoffDeg)})
+    ImGui::Text("%s", format(ctx.tr("spot.heading"),
+                             {scene.lights[std::size_t(light)].name, numShort(f.exponent), degreesText(f.cutoffDeg)})
                           .c_str());
     const ImVec2 start = ImGui::GetCursorScreenPos();
     const float h = std::max(80.0f, size.y - ImGui::GetTextLineHeightWithSpacing() * 3.2f);
@@ -65,7 +65,9 @@ void drawSpotPart(AppContext& ctx, int light, ImVec2 size) {
     // The cutoff Θ: beyond it the spot gives nothing.
     const ImVec2 cut = ax.at(f.cutoffDeg, 1);
     drawDashedLine(dl, cut, ImVec2(cut.x, ax.max.y), kCutoff, 1.5f);
-    drawLabel(dl, ImVec2(cut.x + 3, ax.min.y + 2), kCutoff, "Θ=" + degreesText(f.cutoffDeg));
+    // Low beside the line, where the curve has dropped to 0 and the pin's label (above its mark) is not.
+    drawLabel(dl, ImVec2(cut.x + 4, ax.max.y - ImGui::GetTextLineHeight() - 6), kCutoff,
+              "Θ=" + degreesText(f.cutoffDeg));
     SpotPlotDrawn& drawn = ctx.overlays.spotPlot;
     drawn.light = light;
     drawn.cutoffX = cut.x;

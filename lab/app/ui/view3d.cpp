@@ -324,9 +324,9 @@ void drawView3D(AppContext& ctx, const Rect& area) {
     }
     drawPhotometryOverlays(dl, ctx);  // area-light samples of the pin, the goniometric solid
     if (ctx.overlays.inset && pinned) drawPinInset(dl, ctx, *pinned, img);
-    drawPins(dl, ctx);
-    drawGizmos(dl, ctx, gizmos);  // above the inset: a light there can still be grabbed
     drawLocalModelNote(dl, ctx, step, img);
+    drawPins(dl, ctx);
+    drawGizmos(dl, ctx, gizmos);  // above the inset and the note: a light there can still be seen and grabbed
     // What the image is right now: a preview while moving, refining when still.
     if (!m.image.refined() && m.image.width() > 0) {
         const std::string note = format(ctx.tr("view3d.preview"),

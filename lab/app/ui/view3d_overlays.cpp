@@ -23,8 +23,7 @@ void drawVectorField(ImDrawList* dl, AppContext& ctx) {
     const Scene& scene = ctx.state.scene;
     if (scene.lights.empty()) return;
     const int light = std::clamp(ctx.state.selectedLight, 0, int(scene.lights.size()) - 1);
-    const VectorField field =
-        sampleVectorField(scene, light, ctx.overlays.fieldColumns, ctx.overlays.fieldRows);
+    const VectorField field = sampleVectorField(scene, light, ctx.overlays.fieldColumns, ctx.overlays.fieldRows);
     // Shorter than the pin's arrows, so that neighbouring points' arrows do not cross.
     const double share = 0.4 * double(ctx.overlays.arrowScale);
     int drawn = 0;
@@ -134,12 +133,13 @@ void drawLocalModelNote(ImDrawList* dl, AppContext& ctx, const Step* step, const
     const Pin* pin = ctx.state.selected();
     const bool onPlane = pin && pin->hit.hit() && pin->hit.object < int(scene.objects.size()) &&
                          std::holds_alternative<Plane>(scene.objects[std::size_t(pin->hit.object)].shape);
-    ctx.overlays.localModelNote = (step && step->id == "ambient") || onPlane;
+    ctx.overlays.localModelNote = ((step && step->id == "ambient") || onPlane) && !ctx.state.falseColour;
     if (!ctx.overlays.localModelNote) return;
-    const float width = std::min(image.size.x - 12, 560.0f);
-    const char* text = ctx.tr("view3d.local_model");
-    const float height = ImGui::CalcTextSize(text, nullptr, false, width).y;
-    drawLabel(dl, ImVec2(image.min.x + 6, image.max().y - height - 28), IM_COL32(235, 235, 200, 255), text, width);
+    // Top left, clear of the inset (top right) and of the pinned point's arrows in most pictures.
+    const float inset = ctx.overlays.inset ? std::floor(std::min(image.size.x, image.size.y) * 0.3f) + 16 : 0.0f;
+    const float width = std::max(120.0f, std::min(image.size.x - inset - 12, 460.0f));
+    drawLabel(dl, ImVec2(image.min.x + 6, image.min.y + 6), IM_COL32(235, 235, 200, 255), ctx.tr("view3d.local_model"),
+              width);
 }
 
 void drawOverlaySwitches(AppContext& ctx) {

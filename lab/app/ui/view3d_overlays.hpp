@@ -17,7 +17,7 @@ void drawVectorField(ImDrawList*, AppContext&);
 /// The inset in the image's top-right corner: n, e, l, r, h of the pinned point seen from the side;
 /// dragging inside it turns its view (not the scene's camera).
 void drawPinInset(ImDrawList*, AppContext&, const ShadeResult&, const Rect& image);
-/// What the local model leaves out and why the ambient term exists, at the image's bottom: while the
+/// What the local model leaves out and why the ambient term exists, at the image's top left: while the
 /// step-through is at the ambient step, and while the pin lies on a plane (a floor lit without a shadow).
 void drawLocalModelNote(ImDrawList*, AppContext&, const Step*, const Rect& image);
 /// The switches under the 3D view: vector field, inset, arrow length.

@@ -77,7 +77,8 @@ Json insetJson(const AppContext& ctx, const std::optional<ShadeResult>& pinned) 
 Json lobeJson(const std::vector<LobeSample>& lobe) {
     Json j = Json::array();
     for (std::size_t k = 0; k < lobe.size(); k += 10)
-        j.push_back({{"angle_deg", lobe[k].angleDeg}, {"direction", vec(lobe[k].direction)}, {"specular", lobe[k].specular}});
+        j.push_back(
+            {{"angle_deg", lobe[k].angleDeg}, {"direction", vec(lobe[k].direction)}, {"specular", lobe[k].specular}});
     return j;
 }
 
@@ -116,11 +117,12 @@ Json spotJson(const AppContext& ctx, const std::optional<ShadeResult>& pinned) {
             {"samples", samples},
             {"pin_alpha_deg", f.pinAlphaDeg ? Json(*f.pinAlphaDeg) : Json(nullptr)},
             {"pin_factor", f.pinFactor ? Json(*f.pinFactor) : Json(nullptr)},
-            {"drawn", {{"light", d.light},
-                       {"rect", Json::array({d.min.x, d.min.y, d.max.x, d.max.y})},
-                       {"cutoff_x", d.cutoffX},
-                       {"pin_x", d.pinX},
-                       {"pin_marked", d.pinMarked}}}};
+            {"drawn",
+             {{"light", d.light},
+              {"rect", Json::array({d.min.x, d.min.y, d.max.x, d.max.y})},
+              {"cutoff_x", d.cutoffX},
+              {"pin_x", d.pinX},
+              {"pin_marked", d.pinMarked}}}};
 }
 
 Json tableMarksJson(const AppContext& ctx) {
@@ -133,7 +135,8 @@ Json tableMarksJson(const AppContext& ctx) {
         const double c = ctx.photometry.planeDeg + 90 * i;
         Json marks = Json::array();
         for (const TableMark& m : tableMarks(table, lightFramePhiOfCPlane(c)))
-            marks.push_back({{"angle_deg", m.angleDeg}, {"intensity", m.intensity}, {"on_table_plane", m.onTablePlane}});
+            marks.push_back(
+                {{"angle_deg", m.angleDeg}, {"intensity", m.intensity}, {"on_table_plane", m.onTablePlane}});
         planes.push_back({{"c_plane_deg", c}, {"marks", marks}});
     }
     return {{"light", g}, {"drawn", ctx.overlays.tableMarksDrawn}, {"planes", planes}};
@@ -146,9 +149,8 @@ nlohmann::ordered_json viewsDump(const AppContext& ctx) {
     const auto pinned = pin ? inspectPin(ctx.state.scene, *pin) : std::nullopt;
     Json labels = Json::array();
     for (const DrawnLabel& l : ov.pinLabels)
-        labels.push_back({{"text", l.text},
-                          {"tip", vec2(l.tip)},
-                          {"rect", Json::array({l.min.x, l.min.y, l.max.x, l.max.y})}});
+        labels.push_back(
+            {{"text", l.text}, {"tip", vec2(l.tip)}, {"rect", Json::array({l.min.x, l.min.y, l.max.x, l.max.y})}});
     Json j;
     j["arrow_scale"] = ov.arrowScale;
     j["pin_labels"] = labels;

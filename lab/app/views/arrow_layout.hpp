@@ -22,10 +22,10 @@ struct PlacedArrow {
 };
 
 struct ArrowLayoutRules {
-    float parallelDeg = 12;   ///< arrows closer than this on the screen count as nearly parallel
-    float shorten = 0.72f;    ///< the later of two nearly parallel arrows is drawn this much shorter
-    float gap = 5;            ///< pixels between a tip and its label
-    float ringRadius = 12;    ///< the pin's ring around `from`: labels stay outside it
+    float parallelDeg = 12;  ///< arrows closer than this on the screen count as nearly parallel
+    float shorten = 0.72f;   ///< the later of two nearly parallel arrows is drawn this much shorter
+    float gap = 5;           ///< pixels between a tip and its label
+    float ringRadius = 12;   ///< the pin's ring around `from`: labels stay outside it
 };
 
 /// Lay out arrows in the given order (earlier ones keep their length).

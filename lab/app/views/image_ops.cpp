@@ -36,8 +36,8 @@ DifferenceImage differenceImage(const std::vector<Color>& a, const std::vector<C
     return differenceOf(a, b, gain, same, same);
 }
 
-DifferenceImage displayedDifferenceImage(const std::vector<Color>& a, DisplayMode displayA,
-                                         const std::vector<Color>& b, DisplayMode displayB, double gain) {
+DifferenceImage displayedDifferenceImage(const std::vector<Color>& a, DisplayMode displayA, const std::vector<Color>& b,
+                                         DisplayMode displayB, double gain) {
     using Display = Color (*)(const Color&);
     // Two plain functions (not lambdas of different types), so that one Transform type serves both sides.
     static const Display clamp = [](const Color& c) { return applyDisplay(DisplayMode::Clamp, c); };

@@ -25,8 +25,8 @@ DifferenceImage differenceImage(const std::vector<Color>& a, const std::vector<C
 
 /// |D_A(A) − D_B(B)| after each side's display step (core's applyDisplay: clamp E18 or preserve-hue
 /// E19), in displayed values 0…1: the difference the screen shows.
-DifferenceImage displayedDifferenceImage(const std::vector<Color>& a, DisplayMode displayA,
-                                         const std::vector<Color>& b, DisplayMode displayB, double gain);
+DifferenceImage displayedDifferenceImage(const std::vector<Color>& a, DisplayMode displayA, const std::vector<Color>& b,
+                                         DisplayMode displayB, double gain);
 
 /// Whether two scenes differ in their display step and in nothing else (their scene files with the
 /// same display mode are equal): then only the difference after the display step shows anything.

@@ -35,8 +35,8 @@ SpotFalloff spotFalloff(const Scene&, int light, const ShadeResult* pin, int cou
 /// A table entry's direction on the polar diagram's section (the plane through the axis containing
 /// the light-frame half-planes φ and φ + 180°).
 struct TableMark {
-    double angleDeg = 0;   ///< signed as in PolarPoint: θ on the φ side, −θ on the φ + 180° side
-    double intensity = 0;  ///< the table (as the renderer samples it) in that direction
+    double angleDeg = 0;        ///< signed as in PolarPoint: θ on the φ side, −θ on the φ + 180° side
+    double intensity = 0;       ///< the table (as the renderer samples it) in that direction
     bool onTablePlane = false;  ///< the half-plane is one of the table's φ entries: the value is a table entry
 };
 

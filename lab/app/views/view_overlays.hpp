@@ -18,15 +18,15 @@ const char* differenceStageName(DifferenceStage);
 /// A label drawn next to an arrowhead this frame (screen coordinates; for the dump and the tests).
 struct DrawnLabel {
     std::string text;
-    glm::vec2 tip{0, 0};       ///< the arrowhead
+    glm::vec2 tip{0, 0};             ///< the arrowhead
     glm::vec2 min{0, 0}, max{0, 0};  ///< the label's rectangle
 };
 
 /// Where the Light tab's spot plot put its marks this frame (screen coordinates).
 struct SpotPlotDrawn {
-    int light = -1;           ///< -1: no spot plot this frame
-    float cutoffX = 0;        ///< the vertical line at α = Θ
-    float pinX = 0;           ///< the pin's α (0 when no pin)
+    int light = -1;     ///< -1: no spot plot this frame
+    float cutoffX = 0;  ///< the vertical line at α = Θ
+    float pinX = 0;     ///< the pin's α (0 when no pin)
     bool pinMarked = false;
     glm::vec2 min{0, 0}, max{0, 0};  ///< the plot's frame
 };
@@ -35,8 +35,8 @@ struct ViewOverlays {
     bool vectorField = false;  ///< l, e, h (and r) on a grid of surface points across the 3D view
     bool fieldShowsR = false;
     int fieldColumns = 10, fieldRows = 7;
-    float arrowScale = 1.0f;   ///< the arrows' length, relative to 16 % of the view's height
-    bool inset = true;         ///< the pinned point's vectors seen from the side
+    float arrowScale = 1.0f;                      ///< the arrows' length, relative to 16 % of the view's height
+    bool inset = true;                            ///< the pinned point's vectors seen from the side
     double insetYawDeg = 90, insetPitchDeg = 10;  ///< the inset's own view, relative to the 3D camera
     bool lobeComparison = true;  ///< Phong (p) and Blinn-Phong (q = 4p) lobes together in the cross-section
     DifferenceStage difference = DifferenceStage::Auto;
@@ -46,10 +46,10 @@ struct ViewOverlays {
     int fieldArrowsDrawn = 0;
     bool insetDrawn = false;
     glm::vec2 insetMin{0, 0}, insetMax{0, 0};
-    DifferenceStage differenceShown = DifferenceStage::Linear;  ///< Displayed or Linear
+    DifferenceStage differenceShown = DifferenceStage::Linear;     ///< Displayed or Linear
     DifferenceStage differenceChoiceUsed = DifferenceStage::Auto;  ///< `difference` when the image was made
     bool localModelNote = false;  ///< the note on what the local model leaves out is shown
-    int tableMarksDrawn = 0;  ///< goniometric table directions marked on the polar diagram
+    int tableMarksDrawn = 0;      ///< goniometric table directions marked on the polar diagram
     SpotPlotDrawn spotPlot;
 };
 
