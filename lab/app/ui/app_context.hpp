@@ -17,6 +17,7 @@
 #include "app/ui/style.hpp"
 #include "app/views/cross_section.hpp"
 #include "app/views/steps.hpp"
+#include "app/views/view_overlays.hpp"
 #include "lightlab/presets.hpp"
 
 namespace lightlab::lab {
@@ -111,6 +112,7 @@ struct ViewState {
     int stepScrolledTo = -1;  ///< the step list follows the current step
     PhotometryUi
         photometry;  ///< the Light tab and the 3D view's photometry overlays (docs/lab.md#goniometric-and-area-lights)
+    ViewOverlays overlays;  ///< vector fields, the side inset, arrow length, lobe comparison, difference stage
 };
 
 /// This frame's and this gesture's: the layout, where the 3D view and the cross-section's handles

@@ -11,6 +11,7 @@
 #include "app/ui/preset_actions.hpp"
 #include "app/ui/state_dump.hpp"
 #include "app/ui/student_panel.hpp"
+#include "app/ui/views_dump.hpp"
 #include "app/views/view_camera.hpp"
 
 namespace lightlab::lab {
@@ -266,6 +267,8 @@ bool ScriptRunner::runViewAction(const ScriptAction& a, AppContext& ctx, FramePl
         if (j.contains("gain")) st.compare.gain = float(number(j, "gain"));
         ctx.bottomTab = BottomTab::Compare;
         ctx.bottomTabForced = true;
+    } else if (name == "views") {
+        viewsAction(ctx, j);
     } else if (name == "cross_plane") {
         const std::string plane = text(j, "plane");
         if (plane == "n-l")
