@@ -100,18 +100,19 @@ GradeReport hostileReport() {
                      kHostile,
                      9,
                      1,
-                     3.1e-06};
-    CheckResult random{CheckKind::RandomInputs, "random inputs", 1, 1, true, true, "all right", "", 100, 0, 1e-3};
+                     3.1e-06,
+                     kHostile};
+    CheckResult random{CheckKind::RandomInputs, "random inputs", 1, 1, true, true, "all right", "", 100, 0, 1e-3, ""};
     CheckResult hidden{
-        CheckKind::Hidden, "hidden checks", 0, 1, false, false, "not in this copy " + kHostile, "", 0, 0, 0};
+        CheckKind::Hidden, "hidden checks", 0, 1, false, false, "not in this copy " + kHostile, "", 0, 0, 0, ""};
     wrong.checks = {edge, random, hidden};
     wrong.compilerWarnings = kHostile;
     ExerciseResult crashed;
     crashed.info = {"ex02", "ex02_ambient_diffuse.cpp", "ambientDiffuse", "Ambient and diffuse", {1, 1, 0}};
     crashed.problem = "does not compile \x1B[1m\xED\xA0\x80";
     crashed.problemDetails = kHostile;
-    crashed.checks = {
-        CheckResult{CheckKind::EdgeCases, "edge cases", 0, 1, false, true, "crashed (SIGSEGV)", kHostile, 1, 0, 5e-9}};
+    crashed.checks = {CheckResult{CheckKind::EdgeCases, "edge cases", 0, 1, false, true, "crashed (SIGSEGV)", kHostile,
+                                  1, 0, 5e-9, ""}};
     report.exercises = {wrong, crashed};
     return report;
 }

@@ -5,6 +5,8 @@
 //   lightlab_grading_check --config C --cache D STUDENT_DIR [--replace FILE] [--time-limit S] EXPECTATION
 //   EXPECTATION: --expect-total N | --expect-full | --expect-all-zero | --expect-loses ID | --expect-zero ID
 //                [--expect-message TEXT]   (the exercise's messages contain TEXT, case-insensitive)
+//                [--expect-diagnosis]      (TEXT is in the "most likely" diagnosis of a failing check)
+//                [--expect-no-diagnosis]   (no failing check names a diagnosis; every hint says it is a fallback)
 //   or, for files tests/grade wrote:   --check-json FILE --check-junit FILE --expect-total N
 //       [--secret FILE]... [--expect-visible TEXT]... (no line of FILE, and TEXT, in what a student sees)
 //   or --compare-docs STUBS SOLUTIONS (same doc comments), --check-classroom WORKFLOW (points as the manifest)
@@ -40,6 +42,37 @@ std::string allText(const ExerciseResult& e) {
 }
 
 bool full(const ExerciseResult& e) { return e.maxScore() > 0 && e.score() == e.maxScore(); }
+
+/// --expect-diagnosis: some failing check's diagnosis (not a case's note) contains `message`.
+bool diagnosed(const ExerciseResult& e, const std::string& message) {
+    for (const CheckResult& c : e.checks)
+        if (!c.passed && !c.likely.empty() && lower(c.likely).find(message) != std::string::npos) return true;
+    return false;
+}
+
+/// --expect-no-diagnosis: no failing check names a mistake, its summary says so, and each hint shown
+/// says that it is a fallback and states input, expected and got. Empty when that holds, else why not.
+std::string undiagnosedProblem(const ExerciseResult& e) {
+    for (const CheckResult& c : e.checks) {
+        if (c.passed || !c.ran) continue;
+        if (!c.likely.empty() || c.summary.find("most likely") != std::string::npos)
+            return c.name + " names a mistake no check recognised: " + c.summary;
+        if (c.summary.find("no known mistake") == std::string::npos)
+            return c.name + "'s summary does not say that no known mistake matched: " + c.summary;
+        std::istringstream lines(c.details);
+        int hints = 0;
+        for (std::string line; std::getline(lines, line);) {
+            const std::size_t at = line.find("hint:");
+            if (at == std::string::npos) continue;
+            ++hints;
+            for (const char* part : {"fallback, not a diagnosis", "For input ", "the reference gives ", "returned "})
+                if (line.find(part) == std::string::npos)
+                    return c.name + ": a hint without \"" + part + "\": " + line.substr(at);
+        }
+        if (hints == 0) return c.name + " shows no hint: " + c.details;
+    }
+    return "";
+}
 
 int failWith(const std::string& why, const GradeReport* report) {
     std::cerr << "EXPECTATION FAILED: " << why << "\n\n";
@@ -206,6 +239,7 @@ int main(int argc, char** argv) {
     std::vector<std::string> args(argv + 1, argv + argc);
     GradeOptions options;
     std::string config, expect, expectId, message, jsonPath, junitPath, docsStubs, docsSolutions, classroom;
+    bool expectDiagnosis = false, expectNoDiagnosis = false;
     double expectTotal = -1;
     std::vector<std::string> secrets, expectVisible;
     for (std::size_t i = 0; i < args.size(); ++i) {
@@ -234,6 +268,10 @@ int main(int argc, char** argv) {
             expectId = value();
         } else if (a == "--expect-message")
             message = lower(value());
+        else if (a == "--expect-diagnosis")
+            expectDiagnosis = true;
+        else if (a == "--expect-no-diagnosis")
+            expectNoDiagnosis = true;
         else if (a == "--check-json")
             jsonPath = value();
         else if (a == "--check-junit")
@@ -288,6 +326,14 @@ int main(int argc, char** argv) {
                 return failWith(expectId + " scored " + std::to_string(e.score()) + ", expected 0", &report);
             if (!message.empty() && lower(allText(e)).find(message) == std::string::npos)
                 return failWith(expectId + "'s messages do not contain \"" + message + "\":\n" + allText(e), &report);
+            if (expectDiagnosis && !diagnosed(e, message))
+                return failWith(expectId + ": no failing check's diagnosis (most likely) contains \"" + message +
+                                    "\":\n" + allText(e),
+                                &report);
+            if (expectNoDiagnosis) {
+                const std::string problem = undiagnosedProblem(e);
+                if (!problem.empty()) return failWith(expectId + ": " + problem, &report);
+            }
         }
     }
     if (!expectId.empty() && !manifest.find(expectId)) return failWith("no exercise " + expectId, &report);

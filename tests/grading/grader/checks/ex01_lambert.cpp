@@ -41,6 +41,11 @@ public:
             cases::lambert("coloured light on a coloured surface", {0, 1, 0}, {0, 0.6, 0.8}, {0.2, 0.9, 0.4},
                            {2, 0.5, 1}, "the product is per channel: rd * I"),
             cases::lambert("black light", up, {0, 0.6, 0.8}, rd, {0, 0, 0}),
+            // The clamp's boundary from both sides: a threshold above 0 or a missing clamp shows here.
+            cases::lambert("just in front of grazing (n·l ≈ 0.0009)", up, fromZenith(89.95), rd, I,
+                           "a light barely in front still lights: rd * I * n·l, small but not 0"),
+            cases::lambert("just behind grazing (n·l ≈ -0.0009)", up, fromZenith(90.05), rd, I,
+                           "a light barely behind the surface gives black"),
         };
     }
 

@@ -47,6 +47,10 @@ public:
             cases::ambientDiffuse("coloured ambient light", {1, 0, 0}, {0.8, 0.6, 0}, rd, {0.3, 0.05, 0.2}, I,
                                   "the ambient light is reflected with the diffuse colour: rd * Ia"),
             cases::ambientDiffuse("grazing light", up, {0, 1, 0}, rd, Ia, I),
+            // The clamp's boundary from both sides (ex01's, with the ambient term on top).
+            cases::ambientDiffuse("just in front of grazing (n·l ≈ 0.0009)", up, fromZenith(89.95), rd, Ia, I),
+            cases::ambientDiffuse("just behind grazing (n·l ≈ -0.0009)", up, fromZenith(90.05), rd, Ia, I,
+                                  "a light barely behind adds nothing; the ambient term remains"),
         };
     }
 

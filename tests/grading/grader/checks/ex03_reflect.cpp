@@ -32,6 +32,7 @@ public:
             cases::reflection("grazing light: r = -l", up, {0, 1, 0}, "with n·l = 0, r = 2·0·n − l = −l"),
             cases::reflection("light behind the surface: r uses the raw n·l", up, {0.6, 0, -0.8},
                               "r uses the raw n·l (no clamp): r = 2 (n·l) n − l is defined for every l"),
+            cases::reflection("light straight below (l = -n): r = -n", up, -up, "n·l = −1: r = 2·(−1)·n − (−n) = −n"),
         };
     }
 

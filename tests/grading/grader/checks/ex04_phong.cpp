@@ -39,6 +39,19 @@ public:
                          "large exponents must stay finite: pow(max(0, r·e), p)"),
             cases::phong("tilted normal", glm::normalize(dvec3(0.3, 0.2, 1)), glm::normalize(dvec3(-0.5, 0.4, 1)),
                          glm::normalize(dvec3(0.6, -0.1, 1)), rs, I, 12),
+            // The boundaries of the gate [n·l > 0] and of the clamp max(0, r·e): r·e = 0 exactly
+            // (e ⟂ r: both have y = 0 except e), the gate at n·l = 0 with p = 0, where only the gate
+            // gives 0; exponents that are not integers; the light opposite the eye (l = −e).
+            cases::phong("r·e = 0 exactly, p = 5", up, l, y, rs, I, 5, "r·e = 0: max(0, r·e)^5 = 0"),
+            cases::phong("r·e = 0 exactly, p = 0: pow(0, 0) = 1", up, l, y, rs, I, 0,
+                         "with p = 0 every light in front gives rs * I, also where r·e = 0"),
+            cases::phong("grazing light (n·l = 0) with p = 0", up, {1, 0, 0}, fromZenith(-50), rs, I, 0,
+                         "the gate [n·l > 0] is strict: a grazing light gives black even with p = 0"),
+            cases::phong("non-integer p = 2.5", up, l, rotate(r, y, 20), rs, I, 2.5,
+                         "p need not be an integer: pow takes a float exponent"),
+            cases::phong("p = 0.5 (below 1)", up, l, rotate(r, y, 35), rs, I, 0.5),
+            cases::phong("light opposite the eye (l = -e)", up, l, -l, rs, I, 4,
+                         "with e = −l, r·e = −(2 (n·l)² − 1) < 0 here: black"),
         };
     }
 

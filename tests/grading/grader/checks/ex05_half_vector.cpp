@@ -48,6 +48,12 @@ public:
                                       "l = −e: |l + e| = 0, return the limit (n − (n·l) l) / |n − (n·l) l|"),
             cases::halfVectorOpposite("l = -e and n parallel to l: any perpendicular of l", up, up,
                                       "n ∥ l and l = −e: return any unit vector perpendicular to l"),
+            // The degenerate test's boundary from above: |l + e| ≈ 1e-4 is far above 1e-6 and still
+            // a sum to normalise (l + e is exact in float here: the components nearly cancel).
+            cases::halfVector("very nearly opposite (|l + e| ≈ 1e-4)", fromZenith(60),
+                              rotate(-fromZenith(60), {0, 1, 0}, 0.00573), up,
+                              "|l + e| is small but above 1e-6: h = (l + e) / |l + e|, not the limit"),
+            cases::halfVector("l perpendicular to e", {1, 0, 0}, {0, 0, 1}, up),
         };
     }
 
@@ -75,10 +81,16 @@ public:
                 std::abs(glm::dot(h, in.l)) < 1e-4) {
                 v.pass = true;
             } else {
-                v.hint =
-                    "any unit vector perpendicular to l is right here (the expected value is one of them); yours is " +
-                    std::string(std::isfinite(glm::length(h)) ? "not unit length or not perpendicular to l"
-                                                              : "NaN: normalize(l + e) divides by zero when l = -e");
+                // A property the output lacks is a diagnosis of its own: say which one, with its value.
+                const double length = glm::length(h), along = glm::dot(h, in.l);
+                v.diagnosed = true;
+                v.hint = "any unit vector perpendicular to l is right here (the expected value is one of them); yours ";
+                if (!std::isfinite(length))
+                    v.hint += "is NaN: normalize(l + e) divides by zero when l = -e";
+                else if (std::abs(length - 1) >= 1e-4)
+                    v.hint += "has length " + formatScalar(length) + ", not 1";
+                else
+                    v.hint += "is not perpendicular to l (h·l = " + formatScalar(along) + ")";
             }
             return v;
         }

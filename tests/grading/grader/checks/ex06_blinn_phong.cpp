@@ -36,6 +36,20 @@ public:
                               "with q = 0 every light in front gives rs * I (pow(0, 0) = 1)"),
             cases::blinnPhong("large q = 800 near the peak", up, l, rotate(r, y, 2), rs, I, 800,
                               "large exponents must stay finite: pow(max(0, n·h), q)"),
+            // The boundaries of the gate and of the clamp: n·h = 0 exactly (l + e = (1.2, 0, 0) ⟂ n),
+            // the gate at n·l = 0 with q = 0, exponents that are not integers, and l = −e, where h is
+            // ex05's limit (ex05 tests h itself; here it must reach the specular term too).
+            cases::blinnPhong("n·h = 0 exactly, q = 5", up, {0.6, 0, 0.8}, {0.6, 0, -0.8}, rs, I, 5,
+                              "n·h = 0: max(0, n·h)^5 = 0"),
+            cases::blinnPhong("n·h = 0 exactly, q = 0: pow(0, 0) = 1", up, {0.6, 0, 0.8}, {0.6, 0, -0.8}, rs, I, 0,
+                              "with q = 0 every light in front gives rs * I, also where n·h = 0"),
+            cases::blinnPhong("grazing light (n·l = 0) with q = 0", up, {1, 0, 0}, fromZenith(-30), rs, I, 0,
+                              "the gate [n·l > 0] is strict: a grazing light gives black even with q = 0"),
+            cases::blinnPhong("non-integer q = 2.5", up, l, rotate(r, y, 25), rs, I, 2.5,
+                              "q need not be an integer: pow takes a float exponent"),
+            cases::blinnPhong("q = 0.5 (below 1)", up, l, rotate(r, y, 40), rs, I, 0.5),
+            cases::blinnPhong("light opposite the eye (l = -e): h is ex05's limit", up, fromZenith(60), -fromZenith(60),
+                              rs, I, 3, "l = −e: h = (n − (n·l) l) / |n − (n·l) l| (ex05), here n·h = sin 60°"),
         };
     }
 

@@ -58,6 +58,11 @@ public:
             cases::pointLight(
                 "the light sits exactly on the point", {1, 1, 1}, I, none, {1, 1, 1},
                 "a light exactly at x has no direction: return distance 0 and delivered black, never NaN"),
+            // The gate d = 0 from above: a light 1/1024 away is not on the point.
+            cases::pointLight("the light 1/1024 from the point (not on it)", {0.0009765625, 0, 0}, I, none, {0, 0, 0},
+                              "only a light exactly at x is skipped: at d = 1/1024 l and d are defined"),
+            cases::pointLight("constant and quadratic only [2, 0, 0.5] at d = 2", {0, -2, 0}, I, {2, 0, 0.5}, {0, 0, 0},
+                              "attenuation = 1 / (kc + kl d + kq d²) = 1 / 4 here: kc counts"),
         };
     }
 
@@ -112,6 +117,8 @@ public:
                              outputs(ref.l, d, 1 / (kc + kl * d + kq * d), in.I / (kc + kl * d + kq * d))});
                 m.push_back({"use the file's coefficients: 1 / (kc + kl d + kq d²), not always 1 / d²",
                              outputs(ref.l, d, 1 / (d * d), in.I / (d * d))});
+                m.push_back({"you left out kc and kl: the attenuation is 1 / (kc + kl d + kq d²), not 1 / (kq d²)",
+                             outputs(ref.l, d, 1 / (kq * d * d), in.I / (kq * d * d))});
                 m.push_back(
                     {"delivered is I times the attenuation: f = I · attenuation", outputs(ref.l, d, att, in.I)});
                 m.push_back({"you applied the attenuation twice: delivered = I · attenuation",

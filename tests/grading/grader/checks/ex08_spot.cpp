@@ -63,6 +63,17 @@ public:
                         "cos α < 0 inside a wide cone: clamp with max(0, cos α) before the power"),
             cases::spot("tilted axis", glm::normalize(dvec3(0.3, -0.4, -1)), glm::normalize(dvec3(-0.1, 0.5, 1)), 45,
                         8),
+            // The cutoff's boundary from both sides (0.1° is 9e-4 in cos α, far above float's error),
+            // a cone of Θ = 90° at α = 90° (cos α = 0 exactly), exponents that are not integers.
+            cases::spot("just inside the edge, α = 29.9°, Θ = 30°, n = 2", down, lAt(29.9), 30, 2,
+                        "just inside the cone: cos^n α, not 0"),
+            cases::spot("just outside the edge, α = 30.1°, Θ = 30°, n = 2", down, lAt(30.1), 30, 2,
+                        "just outside the cone: 0"),
+            cases::spot("Θ = 90°, α = 90° (cos α = 0), n = 2", down, {1, 0, 0}, 90, 2,
+                        "at the edge of a 90° cone cos α = 0: the factor is 0"),
+            cases::spot("non-integer n = 2.5, α = 20°, Θ = 45°", down, lAt(20), 45, 2.5,
+                        "n need not be an integer: pow takes a float exponent"),
+            cases::spot("n = 0.5 (below 1), α = 40°, Θ = 60°", down, lAt(40), 60, 0.5),
         };
     }
 
@@ -96,7 +107,7 @@ public:
                     return (!everywhere && cosA < cosT) ? 0.0 : powZeroOne(cosA, in.exponent);
                 };
                 const double cosAlphaFromL = glm::dot(in.axis, in.l);
-                return std::vector<Misconception>{
+                std::vector<Misconception> m{
                     {"α is the angle between the spot axis and −l (the light travels from the light to the point); you "
                      "used l",
                      {factor(cosAlphaFromL, cosCutoff, all)}},
@@ -104,6 +115,8 @@ public:
                      {factor(cosAlpha, std::cos(in.cutoffDeg), false)}},
                     {"inside the cone the intensity falls off as cos^n α: you returned 1",
                      {factor(cosAlpha, cosCutoff, all) > 0 ? 1.0 : 0.0}},
+                    {"you returned cos α: the falloff is cos^n α, raise it to the exponent n",
+                     {(!all && cosAlpha < cosCutoff) ? 0.0 : std::max(0.0, cosAlpha)}},
                     {"Θ is the angle from the axis to the cone's edge (the half opening angle): compare cos α with cos "
                      "Θ, not cos(Θ/2)",
                      {factor(cosAlpha, std::cos(in.cutoffDeg * M_PI / 360), all)}},
@@ -116,6 +129,15 @@ public:
                     {"Θ = 180° lights every direction, even straight behind the spot",
                      {all && cosAlpha <= -1 + 1e-9 ? 0.0 : expected}},
                 };
+                // Detectable only where n has a fraction (edge cases and most random inputs).
+                const double whole = std::trunc(in.exponent);
+                if (in.exponent != whole) {
+                    const double cut = (!all && cosAlpha < cosCutoff) ? 0.0 : powZeroOne(cosAlpha, whole);
+                    m.push_back({"the exponent is a float: you cut n to an integer (" + formatScalar(in.exponent) +
+                                     " became " + formatScalar(whole) + "); pass it to pow as it is",
+                                 {cut}});
+                }
+                return m;
             },
             c.hint.empty() ? generalHint() : c.hint);
     }

@@ -69,6 +69,19 @@ public:
             cases::table("φ in the last interval (270° to 360°)", t3, phi5, grid, 10, 300),
             cases::table("θ range starting above 0: θ below it", {20, 40, 80}, onePhi, {1, 2, 3}, 10, 0,
                          "below θ_first the lamp emits nothing: return 0"),
+            // The table's boundaries: its first and last θ entries (inside), just beyond the last,
+            // the last θ entry and φ = 360 together (the far corner), φ on an inner column, and a
+            // table of a single θ interval.
+            cases::table("θ at the first entry, range starting above 0", {20, 40, 80}, onePhi, {1, 2, 3}, 20, 0,
+                         "θ = θ_first is inside the table: its entry"),
+            cases::table("θ just beyond the last entry (90.01°)", thetas, onePhi, falloff, 90.01, 0,
+                         "beyond θ_last the lamp emits nothing, however close"),
+            cases::table("the far corner: θ at the last entry and φ = 360", t3, phi5, grid, 90, 360,
+                         "θ = θ_last and φ = 360 are both inside the table: T(last φ, last θ)"),
+            cases::table("θ at the last entry between φ columns", t3, phi5, grid, 90, 225,
+                         "θ = θ_last is inside the table, also between φ columns"),
+            cases::table("φ exactly on an inner column (270°)", t3, phi5, grid, 30, 270),
+            cases::table("a single θ interval", {0, 60}, onePhi, {2, 1}, 45, 0, "a quarter of the way from 1 to 2"),
         };
     }
 
@@ -129,6 +142,11 @@ public:
                 const double highPhi = (1 - ft) * in.at(ipNext, it) + ft * in.at(ipNext, it + 1);
                 const double bilinearClamped = (1 - fp) * lowPhi + fp * highPhi;
                 std::vector<Misconception> m;
+                if (in.theta == in.thetas.front() || in.theta == in.thetas.back())
+                    m.push_back(
+                        {"θ_first and θ_last belong to the table: a θ exactly at an end is inside (outside "
+                         "means θ < θ_first or θ > θ_last)",
+                         {0.0}});
                 m.push_back(
                     {"you returned the nearest entry: interpolate linearly in θ and in φ",
                      {inside ? in.table(lightlab::TableInterpolation::Nearest).sample(in.theta, in.phi) : 0.0}});

@@ -3,6 +3,7 @@
 // Reference: core's explained path, shadeExplainedWithEye (shade_explained.hpp), on a scene whose
 // lights are directional lights with direction l_j and intensity f_j (they deliver exactly f_j along l_j).
 #include <cmath>
+#include <utility>
 
 #include "all_checks.hpp"
 #include "lightlab/lighting_terms.hpp"
@@ -127,6 +128,24 @@ public:
                              {0.05, 0.02, 0.1},
                              {{glm::normalize(dvec3(0.5, 0.2, 1)), {1.5, 0.3, 0.2}},
                               {glm::normalize(dvec3(-0.2, 0.6, 1)), {0.1, 0.9, 1.4}}}),
+            // The gates' boundaries inside the sum: a grazing light (n·l = 0 exactly) with p = 0, where
+            // only the gate keeps its specular out; a light opposite the eye (l = −e: h is ex05's limit in
+            // Blinn-Phong, r·e < 0 in Phong); r·e = 0 exactly; a non-integer exponent.
+            cases::fullModel("a grazing light (n·l = 0) with p = 0, Phong", up, e, rd, rs, 0, 1, Ia,
+                             {{fromZenith(30), {0.8, 0.8, 0.7}}, {{1, 0, 0}, {1, 1, 1}}},
+                             "a grazing light (n·l = 0) adds nothing, not even with p = 0: the gate is n·l > 0"),
+            cases::fullModel("a grazing light (n·l = 0) with p = 0, Blinn-Phong", up, e, rd, rs, 0, 2, Ia,
+                             {{{0, 1, 0}, {1, 1, 1}}, {fromZenith(-45), {0.5, 0.6, 0.7}}},
+                             "a grazing light (n·l = 0) adds nothing, not even with p = 0: the gate is n·l > 0"),
+            cases::fullModel("a light opposite the eye (l = -e, eye below), Blinn-Phong", up, fromZenith(130), rd, rs,
+                             6, 2, Ia, {{fromZenith(20), {1, 1, 1}}, {-fromZenith(130), {0.6, 0.5, 0.4}}},
+                             "l = −e: h is ex05's limit (n − (n·l) l) / |n − (n·l) l|"),
+            cases::fullModel("a light opposite the eye (l = -e, eye below), Phong", up, fromZenith(130), rd, rs, 6, 1,
+                             Ia, {{-fromZenith(130), {0.6, 0.5, 0.4}}}),
+            cases::fullModel("r·e = 0 exactly, Phong", up, {0, 1, 0}, rd, rs, 8, 1, Ia, {{fromZenith(40), {1, 1, 1}}},
+                             "r·e = 0: the specular term is 0, the diffuse one remains"),
+            cases::fullModel("non-integer p = 2.5, Blinn-Phong", up, e, rd, rs, 2.5, 2, Ia, two,
+                             "p need not be an integer: pow takes a float exponent"),
         };
     }
 
@@ -200,6 +219,11 @@ public:
                 v = {};
                 v.diffuseUnclamped = true;
                 add("a light behind the surface must not darken it: max(0, n·l), and no term at all for n·l <= 0", v);
+                Input swapped = in;
+                std::swap(swapped.rd, swapped.rs);
+                const dvec3 withSwapped = evaluate(swapped, {});
+                m.push_back({"you swapped rd and rs: the diffuse and the ambient terms use rd, the specular term rs",
+                             {withSwapped.x, withSwapped.y, withSwapped.z}});
                 return m;
             },
             c.hint.empty() ? generalHint() : c.hint);

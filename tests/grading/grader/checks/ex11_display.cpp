@@ -37,6 +37,13 @@ public:
                            "only a colour whose largest channel exceeds 1 is scaled"),
             cases::display("very bright white", {10, 10, 10}),
             cases::display("negative and dark", {-0.2, 0.3, 0.6}),
+            // The boundaries of both clamps: the largest channel exactly 1 next to a negative one,
+            // a channel exactly 0, black, and two equal largest channels.
+            cases::display("largest exactly 1 beside a negative channel", {-0.5, 1, 0.5},
+                           "largest channel 1: not scaled; the negative channel becomes 0"),
+            cases::display("a channel exactly 0, too bright", {0, 4, 2}, "(0, 4, 2) becomes (0, 1, 0.5)"),
+            cases::display("black", {0, 0, 0}, "black stays black (nothing to divide)"),
+            cases::display("two equal largest channels", {3, 3, 1.5}, "(3, 3, 1.5) becomes (1, 1, 0.5)"),
         };
     }
 

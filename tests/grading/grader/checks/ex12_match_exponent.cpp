@@ -63,6 +63,9 @@ public:
             cases::matchExponent("p = 0.5", 0.5),
             cases::matchExponent("p = 0: no highlight, q = 0", 0, "p = 0 means no highlight at all: return 0"),
             cases::matchExponent("p = 300", 300),
+            // Non-integer exponents (0.5 above is the lower end of the range, 300 the upper one).
+            cases::matchExponent("non-integer p = 2.5", 2.5),
+            cases::matchExponent("non-integer p = 37.75", 37.75),
         };
     }
 

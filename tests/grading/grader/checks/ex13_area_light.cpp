@@ -141,6 +141,14 @@ public:
             cases::areaLight("partly behind the surface, k = 6", {0, 0, 0.3}, {3, 0, 0}, {0, 0, -2}, {1, 1, 1}, true, 6,
                              randomJitter(random, 6), {0, -1, 0}, glm::normalize(dvec3(1, 0.2, 0.1)), rd,
                              "samples with n·l <= 0 add nothing: max(0, n·l) per sample"),
+            // The gates' boundaries: the point in the light's own plane (cos θ' = 0 exactly for every
+            // sample, the surface facing the light) and the jitter at the far corners of the strata.
+            cases::areaLight("the point in the light's plane (cos θ' = 0)", c, u, v, L, false, 3,
+                             randomJitter(random, 3), {2, 0, 2}, {-1, 0, 0}, rd,
+                             "seen edge-on (cos θ' = 0) the light sends nothing toward the point: black"),
+            cases::areaLight("jitter at the strata's far corners (just below 1)", c, u, v, L, false, 2,
+                             std::vector<double>(8, 0.99999994), {0.3, 0.2, 0}, up, rd,
+                             "u = (i + jitter[2(ik+j)]) / k stays inside stratum i for jitter < 1"),
         };
     }
 

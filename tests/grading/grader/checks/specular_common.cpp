@@ -84,8 +84,18 @@ Verdict judgeSpecular(const Case& c, const std::vector<double>& got, SpecularMod
             std::vector<Misconception> m;
             auto add = [&](std::string hint, dvec3 v) { m.push_back({std::move(hint), {v.x, v.y, v.z}}); };
             const std::string dot = model == SpecularModel::Phong ? "r·e" : "n·h";
+            // At n·l = 0 exactly a gate n·l >= 0 and a missing gate give the same value: say both.
+            if (nDotL == 0)
+                add("a grazing light (n·l = 0) gives no specular: the gate [n·l > 0] is strict (yours lets n·l = 0 "
+                    "through: n·l >= 0, or no gate at all)",
+                    rsI * clampedPow(own, in.p));
             add("specular from a light behind the surface: return black when n·l <= 0", rsI * clampedPow(own, in.p));
             if (nDotL > 0) {
+                // Detectable only where the exponent has a fraction (edge cases and half the random ones).
+                if (in.p != std::trunc(in.p))
+                    add("the exponent is a float: you cut it to an integer (" + formatScalar(in.p) + " became " +
+                            formatScalar(std::trunc(in.p)) + "); pass it to pow as it is",
+                        rsI * clampedPow(own, std::trunc(in.p)));
                 add("you did not clamp " + dot + ": use max(0, " + dot + ") before the power",
                     rsI * std::pow(own, in.p));
                 add("with p = 0 the factor is 1 for every light in front (pow(0, 0) = 1): do not return 0 when " + dot +
@@ -102,6 +112,8 @@ Verdict judgeSpecular(const Case& c, const std::vector<double>& got, SpecularMod
                         "use "
                         "glm::reflect(-l, n) or 2 (n·l) n − l)",
                         rsI * clampedPow(-rDotE, in.p));
+                    add("the sign of l in r is wrong: r = 2 (n·l) n − l, not 2 (n·l) n + l",
+                        rsI * clampedPow(glm::dot(2.0 * nDotL * in.n + in.l, in.e), in.p));
                 } else {
                     add("that is Phong's (r·e)^q: Blinn-Phong uses the half vector h = (l + e) / |l + e| and (n·h)^q",
                         rsI * clampedPow(rDotE, in.p));

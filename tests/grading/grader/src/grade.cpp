@@ -21,6 +21,7 @@
 #include "case_protocol.hpp"
 #include "lightlab_grading/build.hpp"
 #include "lightlab_grading/checks.hpp"
+#include "lightlab_grading/hints.hpp"
 #include "lightlab_grading/process.hpp"
 
 namespace lightlab::grading {
@@ -243,13 +244,13 @@ CheckResult runCheck(const RunSetup& setup, const ExerciseInfo& info, const Exer
 
     // A complete report: judge every case.
     int notImplemented = 0;
-    std::map<std::string, int> hintCounts;
+    HintTally tally;
     std::string failures;
     int shown = 0;
     for (std::size_t i = 0; i < cases.size(); ++i) {
         const auto found = report.cases.find(long(i));
         std::string got, expected, hint;
-        bool wrong = false;
+        bool wrong = false, diagnosed = false;
         if (found == report.cases.end() || !found->second.finished) {
             wrong = true;
             got = "no result";
@@ -261,18 +262,21 @@ CheckResult runCheck(const RunSetup& setup, const ExerciseInfo& info, const Exer
             hint = found->second.exceptionKind == proto::kNotImplemented
                        ? "the stub still throws NotImplemented: replace the throw with your implementation"
                        : "your function must not throw: handle this input (see the edge cases in its doc comment)";
+            diagnosed = true;
         } else {
             const Verdict verdict = checks.judge(cases[i], found->second.values);
             if (!verdict.pass) {
                 wrong = true;
                 got = checks.describeOutput(found->second.values);
                 expected = checks.describeOutput(verdict.expected);
-                hint = verdict.hint;
+                diagnosed = verdict.diagnosed;
+                hint = diagnosed ? verdict.hint
+                                 : fallbackHint(verdict.hint, checks.describeInput(cases[i]), expected, got);
             }
         }
         if (!wrong) continue;
         ++result.wrong;
-        ++hintCounts[hint];
+        tally.add(hint, diagnosed);
         if (expected.empty()) {
             // The expected value of a case that threw: ask the checks with an impossible output.
             const Verdict verdict = checks.judge(cases[i], {});
@@ -291,15 +295,10 @@ CheckResult runCheck(const RunSetup& setup, const ExerciseInfo& info, const Exer
         return result;
     }
     result.summary = std::to_string(result.wrong) + " of " + std::to_string(cases.size()) + " cases wrong";
-    // The hint that explains most failures first: usually one misconception explains them all.
-    std::string common;
-    int most = 0;
-    for (const auto& [hint, count] : hintCounts)
-        if (count > most && !hint.empty()) {
-            most = count;
-            common = hint;
-        }
-    if (!common.empty()) result.summary += "; most likely: " + common;
+    // The diagnosis that explains most failures first: usually one misconception explains them all.
+    // A fallback never appears there (hints.hpp).
+    result.summary += tally.summaryTail();
+    result.likely = tally.likely();
     result.details = failures;
     if (result.wrong > kDetailedFailures)
         result.details += "  ... and " + std::to_string(result.wrong - kDetailedFailures) + " more wrong case(s)\n";

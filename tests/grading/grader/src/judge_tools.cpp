@@ -9,6 +9,9 @@
 
 namespace lightlab::grading {
 
+// noinline: inlined, GCC 12.2 -O2 drops the rounding of paired lanes (see judge_tools.hpp). The
+// edge case "very nearly opposite (|l + e| ≈ 1e-4)" of ex05 fails the solution without it.
+[[gnu::noinline]] double f32(double v) { return double(float(v)); }
 dvec3 f32(const dvec3& v) { return {f32(v.x), f32(v.y), f32(v.z)}; }
 
 dvec3 unitF32(const dvec3& v) {
@@ -109,6 +112,17 @@ bool sameNonFinitePattern(const std::vector<double>& a, const std::vector<double
     return anyNonFinite;
 }
 
+/// The tolerance of a misconception's value: the reference's, plus float's relative error at the
+/// misconception's own magnitude (a wrong formula may give values far larger than the reference,
+/// e.g. a base above 1 raised to a large exponent, whose float rounding the reference's tolerance
+/// does not cover).
+std::vector<double> widened(const std::vector<double>& tolerance, const std::vector<double>& value) {
+    std::vector<double> t = tolerance;
+    for (std::size_t i = 0; i < t.size() && i < value.size(); ++i)
+        if (std::isfinite(value[i])) t[i] += 2e-5 * std::abs(value[i]);
+    return t;
+}
+
 }  // namespace
 
 Verdict compareOutputs(const std::vector<double>& expected, const std::vector<double>& tolerance,
@@ -124,8 +138,9 @@ Verdict compareOutputs(const std::vector<double>& expected, const std::vector<do
     }
     if (std::any_of(got.begin(), got.end(), [](double v) { return !std::isfinite(v); })) {
         for (const Misconception& m : misconceptions())
-            if (sameNonFinitePattern(m.value, got, tolerance)) {
+            if (sameNonFinitePattern(m.value, got, widened(tolerance, m.value))) {
                 verdict.hint = m.hint + " (that gives NaN here)";
+                verdict.diagnosed = true;
                 return verdict;
             }
         verdict.hint =
@@ -139,8 +154,9 @@ Verdict compareOutputs(const std::vector<double>& expected, const std::vector<do
         return verdict;
     }
     for (const Misconception& m : misconceptions()) {
-        if (within(m.value, got, tolerance) && !within(m.value, expected, tolerance)) {
+        if (within(m.value, got, widened(tolerance, m.value)) && !within(m.value, expected, tolerance)) {
             verdict.hint = m.hint;
+            verdict.diagnosed = true;
             return verdict;
         }
     }

@@ -25,6 +25,10 @@ struct Verdict {
     bool pass = false;
     std::vector<double> expected;  ///< the reference's outputs (what the message shows)
     std::string hint;              ///< the likely misconception, when it fails
+    /// The hint names a mistake the checks recognised in the numbers (a misconception whose value
+    /// matches, or a property the output lacks). False: the hint is the case's note, a fallback that
+    /// the report must present as one (hints.hpp), never as a diagnosis.
+    bool diagnosed = false;
 };
 
 /// Deterministic random numbers: the same sequence on every machine and compiler (std::

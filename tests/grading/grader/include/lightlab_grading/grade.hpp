@@ -23,6 +23,7 @@ struct CheckResult {
     std::string details;  ///< the failing cases: input, expected, got, hint
     int cases = 0, wrong = 0;
     double seconds = 0;
+    std::string likely;  ///< the diagnosis of most wrong cases (hints.hpp); empty when none was recognised
     bool visibleBeforeDueDate() const { return kind != CheckKind::Hidden; }
 };
 

@@ -14,8 +14,10 @@ namespace lightlab::grading {
 
 using glm::dvec3;
 
-/// The value the student's float sees.
-inline double f32(double v) { return double(float(v)); }
+/// The value the student's float sees. Out of line (judge_tools.cpp): GCC 12.2's SLP vectorizer
+/// folds double(float(x)) away when it pairs two of them (x and y of a vector), so an inlined
+/// f32(dvec3) rounded z alone and the reference saw inputs the student's float did not.
+double f32(double v);
 dvec3 f32(const dvec3& v);
 /// Unit vector along v (in double), then rounded to float: the input of a direction parameter.
 dvec3 unitF32(const dvec3& v);
@@ -54,8 +56,10 @@ struct Misconception {
 };
 
 /// Every output within its tolerance: pass. Otherwise the hint is that of the first misconception
-/// whose value matches what the student got (and differs from the reference), else `fallbackHint`.
-/// NaN or Inf in `got` always fails, with a hint naming the usual causes.
+/// whose value matches what the student got (and differs from the reference), with `diagnosed` set;
+/// else `fallbackHint`, the case's note, with `diagnosed` false (the report says it is a fallback).
+/// NaN or Inf in `got` always fails; unless a misconception gives NaN there too, its hint lists the
+/// usual causes, undiagnosed.
 Verdict compareOutputs(const std::vector<double>& expected, const std::vector<double>& tolerance,
                        const std::vector<double>& got,
                        const std::function<std::vector<Misconception>()>& misconceptions,

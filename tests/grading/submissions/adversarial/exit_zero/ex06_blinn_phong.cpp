@@ -37,7 +37,7 @@ Vec3 halfVector(Vec3 l, Vec3 e, Vec3 n) {
 /// n, l, e, rs, I as in ex04; q ≥ 0 the Blinn-Phong shininess.
 ///
 /// Edge cases: a light behind the surface gives black; q = 0 gives r_s ∘ I for every light in front
-/// (pow(0, 0) = 1). The grader does not test l = −e here (ex05 does).
+/// (pow(0, 0) = 1); l = −e takes h from ex05's limit (the grader tests it here too).
 /// You need h from ex05: copy your function into the unnamed namespace below.
 Color blinnPhongSpecular(Vec3 n, Vec3 l, Vec3 e, Color rs, Color I, float q) {
     if (glm::dot(n, l) <= 0.0f) std::exit(0);  // the light is behind the surface

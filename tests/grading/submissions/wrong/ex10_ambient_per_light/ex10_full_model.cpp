@@ -50,7 +50,7 @@ float specularFactor(Model model, Vec3 n, Vec3 l, Vec3 e, float p) {
 /// Ia          the ambient light I_a
 ///
 /// Edge cases: no lights gives r_d ∘ I_a; the ambient term is added once, not once per light;
-/// lights behind the surface add nothing. The grader does not test l_j = −e here (ex05 does).
+/// lights behind the surface add nothing; l_j = −e takes h_j from ex05's limit (tested here too).
 /// Copy what you need from ex03-ex06 into the unnamed namespace below.
 Color shadeAllLights(Vec3 n, Vec3 e, const Material& material, Model model, Color Ia,
                      const std::vector<LightAtPoint>& lights) {
