@@ -5,6 +5,8 @@
 #                                     with the hint that names its mistake
 #   grading: correct.*                 alternative correct implementations keep every point
 #   grading: adversarial.*             crash, hang, exit(0), abort, output flood, NaN, calls core, ...
+#   grading: similarity.*              copies of core and of a solution flagged for the instructor (full
+#                                     points all the same), an independent solution not flagged
 #   grading: tests_grade_script        the tests/grade command end to end: results.json and JUnit XML
 #   grading: forge_results_*           a submission cannot change the grade file
 #   grading: stubs_match_solutions     stubs and solutions carry the same doc comments
@@ -58,6 +60,9 @@ foreach(i RANGE ${_last})
   add_test(NAME "grading: ${_name}" COMMAND ${_check} ${_args})
   set_tests_properties("grading: ${_name}" PROPERTIES FIXTURES_REQUIRED grading_cache TIMEOUT 120 LABELS grading)
 endforeach()
+
+# Copies of core or of a solution are flagged for the instructor, independent code is not.
+include(${CMAKE_CURRENT_SOURCE_DIR}/similarity/similarity_tests.cmake)
 
 # (The export test greps for a hidden seed and a line of the ex12 solution, split in two quoted halves
 # so that this file itself does not match.)

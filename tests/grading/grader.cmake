@@ -56,8 +56,10 @@ if(EXISTS ${LIGHTLAB_GRADING_DIR}/hidden/hidden_checks.cpp)
 else()
   list(APPEND _grader_sources ${LIGHTLAB_GRADING_DIR}/grader/src/no_hidden_checks.cpp)
 endif()
+# The similarity check (docs/grading.md#similarity) is part of the grader.
+list(APPEND _grader_sources ${LIGHTLAB_GRADING_DIR}/similarity/cpp_tokens.cpp ${LIGHTLAB_GRADING_DIR}/similarity/similarity.cpp)
 add_library(lightlab_grader STATIC ${_grader_sources})
-target_include_directories(lightlab_grader PUBLIC ${LIGHTLAB_GRADING_DIR}/grader/include
+target_include_directories(lightlab_grader PUBLIC ${LIGHTLAB_GRADING_DIR}/grader/include ${LIGHTLAB_GRADING_DIR}/similarity
                                            PRIVATE ${LIGHTLAB_GRADING_DIR}/protocol ${LIGHTLAB_EXERCISE_INCLUDE_DIR})
 target_link_libraries(lightlab_grader PUBLIC lightlab::core glm::glm nlohmann_json::nlohmann_json Threads::Threads)
 

@@ -5,6 +5,7 @@
 //   lightlab_grading_check --config C --cache D STUDENT_DIR [--replace FILE] [--time-limit S] EXPECTATION
 //   EXPECTATION: --expect-total N | --expect-full | --expect-all-zero | --expect-loses ID | --expect-zero ID
 //                [--expect-message TEXT]   (the exercise's messages contain TEXT, case-insensitive)
+//                [--expect-copy ID FILE | --expect-no-copies ID]   (what the similarity check flags)
 //   or, for files tests/grade wrote:   --check-json FILE --check-junit FILE --expect-total N
 //       [--secret FILE]... [--expect-visible TEXT]... (no line of FILE, and TEXT, in what a student sees)
 //   or --compare-docs STUBS SOLUTIONS (same doc comments), --check-classroom WORKFLOW (points as the manifest)
@@ -23,6 +24,7 @@
 #include "lightlab_grading/grade.hpp"
 #include "lightlab_grading/manifest.hpp"
 #include "lightlab_grading/reports.hpp"
+#include "similarity.hpp"
 
 namespace {
 
@@ -60,13 +62,19 @@ int checkFiles(const std::string& jsonPath, const std::string& junitPath, double
         return failWith(jsonPath + " has no tests array", nullptr);
     double sum = 0;
     bool hidden = false;
+    std::size_t checks = 0;  // the tests that are checks (JUnit has one test case each)
     for (const auto& t : results["tests"]) {
         for (const char* key : {"name", "score", "max_score", "status", "output", "visibility"})
             if (!t.contains(key)) return failWith(std::string(jsonPath) + ": a test without \"" + key + "\"", nullptr);
         sum += t["score"].get<double>();
         const std::string visibility = t["visibility"];
-        if (visibility != "visible" && visibility != "after_due_date")
+        // "hidden": the instructor's similarity test (similarity.hpp), worth nothing.
+        const bool similarity = t.contains("tags") && t["tags"] == nlohmann::json::array({"similarity"});
+        if (visibility != "visible" && visibility != "after_due_date" && !(visibility == "hidden" && similarity))
             return failWith("unexpected visibility " + visibility, nullptr);
+        if (similarity && t["max_score"].get<double>() != 0)
+            return failWith(jsonPath + ": the similarity test carries points", nullptr);
+        if (!similarity) ++checks;
         if (visibility == "after_due_date") hidden = true;
     }
     if (!hidden) return failWith(jsonPath + ": no test is marked after_due_date (the hidden checks)", nullptr);
@@ -86,10 +94,10 @@ int checkFiles(const std::string& jsonPath, const std::string& junitPath, double
         return failWith(junitPath + " is not a JUnit document", nullptr);
     std::size_t count = 0;
     for (std::size_t at = xml.find("<testcase "); at != std::string::npos; at = xml.find("<testcase ", at + 1)) ++count;
-    if (count != results["tests"].size())
-        return failWith(junitPath + ": " + std::to_string(count) + " test cases, results.json has " +
-                            std::to_string(results["tests"].size()),
-                        nullptr);
+    if (count != checks)
+        return failWith(
+            junitPath + ": " + std::to_string(count) + " test cases, results.json has " + std::to_string(checks),
+            nullptr);
     std::cout << "results.json and JUnit XML are well-formed; score " << sum << "\n";
     return 0;
 }
@@ -200,6 +208,27 @@ int checkClassroom(const Manifest& manifest, const std::string& path) {
     return 0;
 }
 
+/// --expect-copy ID FILE: the similarity check flags a function of ID's file as identical (after
+/// renaming) to one of FILE (repository-relative); --expect-no-copies ID: nothing of ID's file, not
+/// even a near copy (the solutions' own files share helpers: ex10 holds ex05's half vector).
+int checkCopies(const GraderConfig& cfg, const GradeReport& report, const std::string& id, const std::string& of,
+                bool none) {
+    const SimilarityReferences refs = loadSimilarityReferences(cfg.repoRoot);
+    if (!refs.coreAvailable || !refs.solutionsAvailable)
+        return failWith("the similarity check has no core/src or no solutions/ under " + cfg.repoRoot, &report);
+    const std::vector<SimilarityFlag> flags = findSimilarities(refs, report);
+    std::ostringstream text;
+    printSimilarity(text, refs, flags);
+    std::cout << text.str();
+    const bool flagged =
+        std::any_of(flags.begin(), flags.end(), [&](const SimilarityFlag& f) { return f.exercise == id; });
+    if (none) return flagged ? failWith(id + ", written independently, was flagged", &report) : 0;
+    if (std::none_of(flags.begin(), flags.end(),
+                     [&](const SimilarityFlag& f) { return f.exercise == id && f.identical && f.referenceFile == of; }))
+        return failWith(id + " was not flagged as a copy of " + of, &report);
+    return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -208,6 +237,8 @@ int main(int argc, char** argv) {
     std::string config, expect, expectId, message, jsonPath, junitPath, docsStubs, docsSolutions, classroom;
     double expectTotal = -1;
     std::vector<std::string> secrets, expectVisible;
+    std::string expectCopyId, expectCopyOf;  // --expect-copy exNN REFERENCE_FILE
+    bool expectNoCopies = false;
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
         auto value = [&] {
@@ -244,7 +275,13 @@ int main(int argc, char** argv) {
             secrets.push_back(value());
         else if (a == "--expect-visible")
             expectVisible.push_back(value());
-        else if (a == "--compare-docs") {
+        else if (a == "--expect-copy") {
+            expectCopyId = value();
+            expectCopyOf = value();
+        } else if (a == "--expect-no-copies") {
+            expectCopyId = value();
+            expectNoCopies = true;
+        } else if (a == "--compare-docs") {
             docsStubs = value();
             docsSolutions = value();
         } else if (!a.empty() && a[0] != '-')
@@ -291,6 +328,10 @@ int main(int argc, char** argv) {
         }
     }
     if (!expectId.empty() && !manifest.find(expectId)) return failWith("no exercise " + expectId, &report);
+    if (!expectCopyId.empty() || expectNoCopies) {
+        const int copies = checkCopies(cfg, report, expectCopyId, expectCopyOf, expectNoCopies);
+        if (copies != 0) return copies;
+    }
     std::cout << "as expected\n";
     return 0;
 }

@@ -20,6 +20,7 @@
 #include "lightlab_grading/manifest.hpp"
 #include "lightlab_grading/platform_limits.hpp"
 #include "lightlab_grading/reports.hpp"
+#include "similarity.hpp"
 
 namespace {
 
@@ -168,8 +169,13 @@ int main(int argc, char** argv) {
             if (!note) throw std::runtime_error("--note " + notePath + ": cannot read it");
             report.submissionNote.assign(std::istreambuf_iterator<char>(note), std::istreambuf_iterator<char>());
         }
+        // Copies of core or a solution: for the instructor only (docs/grading.md#similarity).
+        const SimilarityReferences references = loadSimilarityReferences(config.repoRoot);
+        const std::vector<SimilarityFlag> flags = findSimilarities(references, report);
         if (!quiet) printScoreTable(std::cout, report, table);
-        if (!jsonPath.empty()) writeTextFile(jsonPath, gradescopeJson(report));
+        if (!quiet) printSimilarity(std::cout, references, flags);
+        if (!jsonPath.empty())
+            writeTextFile(jsonPath, gradescopeJsonWithSimilarity(gradescopeJson(report), references, flags));
         if (!junitPath.empty()) writeTextFile(junitPath, junitXml(report));
         if (!requireFull.empty()) {
             for (const ExerciseResult& e : report.exercises)
