@@ -11,7 +11,10 @@
 #   grading: forge_results_*           a submission cannot change the grade file
 #   grading: stubs_match_solutions     stubs and solutions carry the same doc comments
 #   grading: classroom_workflow_points the GitHub Classroom workflow gives the manifest's visible points
-#   grading: export_handout            the handout has no solutions, no hidden checks, a workflow
+#   grading: export_handout            the handout has no solutions, no hidden checks, a workflow, and
+#                                     no source of a graded formula (core prebuilt: selfcheck/handout_scan.sh)
+#   grading: handout_builds            the handout builds lightlab, student mode and tests/grade against the
+#                                     prebuilt core; its grader gives the solutions every visible point
 #   grading: junit_schema              hostile output: JUnit valid against junit/ant-junit.xsd (xmllint)
 #   grading: sandbox_closes_descriptors  no grader descriptor reaches a program, also without close_range
 #   grading: gradescope_flow           run_autograder at emulated paths: a repository-shaped submission
@@ -125,16 +128,25 @@ add_test(NAME "grading: classroom_workflow_points"
 set_tests_properties("grading: classroom_workflow_points" PROPERTIES TIMEOUT 60 LABELS grading)
 
 set(_handout ${_out}/handout)
+# The default handout ships core prebuilt (docs/grading.md#the-handout-without-core-source): this
+# build's libraries (--core-libs, no second build of core), then scanned for formula sources and built.
 add_test(NAME "grading: export_handout"
-         COMMAND bash -c "rm -rf '${_handout}' && '${CMAKE_CURRENT_SOURCE_DIR}/export-handout' '${_handout}' && \
+         COMMAND bash -c "rm -rf '${_handout}' && '${CMAKE_CURRENT_SOURCE_DIR}/export-handout' '${_handout}' \
+--core-libs '$<TARGET_FILE_DIR:lightlab_core>' && \
 test -f '${_handout}/exercises/ex01_lambert.cpp' && test -f '${_handout}/tests/grade' && \
 test -f '${_handout}/.github/workflows/classroom.yml' && test ! -e '${_handout}/solutions' && \
 test ! -e '${_handout}/tests/grading/hidden' && test ! -e '${_handout}/tests/grading/submissions' && \
 ! grep -rlq -e '51ED''5EED' -e 'std::log(std::cos(half''Width' '${_handout}' && \
 grep -q 'tests/grade --only ex04' '${_handout}/README.md' && \
 ! grep -q -e 'solutions/' -e 'make-autograder-zip' -e 'lightlab bench' -e 'export-handout' '${_handout}/README.md' && \
-echo 'the handout is complete, holds neither the hidden seeds nor the solutions, and has the students README'")
-set_tests_properties("grading: export_handout" PROPERTIES TIMEOUT 120 LABELS grading)
+echo 'the handout is complete, holds neither the hidden seeds nor the solutions, and has the students README' && \
+bash '${CMAKE_CURRENT_SOURCE_DIR}/selfcheck/handout_scan.sh' '${_handout}' '$<TARGET_FILE:lightlab_grading_check>' '${_config}'")
+set_tests_properties("grading: export_handout" PROPERTIES TIMEOUT 120 LABELS grading FIXTURES_SETUP handout_export)
+# The exported handout builds the program, student mode and its grader against the prebuilt core and
+# grades the solutions with every visible point (compiles the lab's headless part and the grader).
+add_test(NAME "grading: handout_builds"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/selfcheck/handout_builds.sh ${_handout} ${_solutions} ${_out}/handout-build)
+set_tests_properties("grading: handout_builds" PROPERTIES TIMEOUT 1800 LABELS grading FIXTURES_REQUIRED handout_export)
 
 # Student mode's bridge with three sets of exercise files (student_mode/student_mode_tests.cpp, compiled
 # once; each program links a one-line file naming its set).

@@ -8,15 +8,18 @@
 //                [--expect-copy ID FILE | --expect-no-copies ID]   (what the similarity check flags)
 //   or, for files tests/grade wrote:   --check-json FILE --check-junit FILE --expect-total N
 //       [--secret FILE]... [--expect-visible TEXT]... (no line of FILE, and TEXT, in what a student sees)
-//   or --compare-docs STUBS SOLUTIONS (same doc comments), --check-classroom WORKFLOW (points as the manifest)
+//   or --compare-docs STUBS SOLUTIONS (same doc comments), --check-classroom WORKFLOW (points as the manifest),
+//   --scan-handout DIR (no body of core's formulas or of a solution in an exported handout)
 // Exit 0 when every expectation holds; else 1 with the reason and the score table.
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -229,6 +232,76 @@ int checkCopies(const GraderConfig& cfg, const GradeReport& report, const std::s
     return 0;
 }
 
+/// --scan-handout DIR: no function body of a text file under DIR is, token for token as written, one
+/// of core's formula sources, of core's second implementation in the unit tests or of a solution: the
+/// export ships none of their code (docs/grading.md#the-handout-without-core-source). As written, not
+/// after renaming: renaming makes short helpers (`{ return {v.x, v.y, v.z}; }`) all alike.
+int scanHandout(const GraderConfig& cfg, const std::string& handout) {
+    namespace fs = std::filesystem;
+    const fs::path repo(cfg.repoRoot);
+    std::vector<fs::path> sources = {
+        repo / "core/include/lightlab/lighting_terms.hpp", repo / "core/include/lightlab/display.hpp",
+        repo / "core/include/lightlab/lights/incident.hpp", repo / "tests/unit/independent_model.hpp"};
+    // core/src's sources of the graded formulas: the explained path, the lights, the area lights'
+    // photometry (the rest, scene files and the like, shares JSON helpers with the lab verbatim).
+    for (const char* file : {"core/src/shade_explained.cpp", "core/src/shade_angles.cpp"})
+        sources.push_back(repo / file);
+    for (const char* folder : {"core/src/lights", "core/src/photometry", "solutions"})
+        for (const auto& entry : fs::recursive_directory_iterator(repo / folder))
+            if (entry.is_regular_file()) sources.push_back(entry.path());
+    auto read = [](const fs::path& p) {
+        std::ifstream in(p, std::ios::binary);
+        std::stringstream text;
+        text << in.rdbuf();
+        return text.str();
+    };
+    // Twelve tokens: `{ return a; }` and the like are everywhere; E12's reflection has 16.
+    constexpr std::size_t kMinTokens = 12;
+    // Of the public headers only the formulas: their other functions (Attenuation::isNone, toLevel8)
+    // are shipped on purpose.
+    const std::set<std::string> headerFormulas = {"clampedDot",
+                                                  "clampedCosine",
+                                                  "cosinePower",
+                                                  "reflectAboutNormal",
+                                                  "halfVector",
+                                                  "lambertFactor",
+                                                  "phongSpecularFactor",
+                                                  "blinnPhongSpecularFactor",
+                                                  "insideSpotCone",
+                                                  "spotFactor",
+                                                  "attenuationFactor",
+                                                  "applyDisplay",
+                                                  "incidentTowardPosition"};
+    std::map<std::vector<std::string>, std::string> references;
+    for (const fs::path& p : sources) {
+        const bool publicHeader = p.parent_path().string().find("core/include") != std::string::npos;
+        for (const FunctionBody& b : functionBodies(read(p), fs::relative(p, repo).string()))
+            if (b.text.size() >= kMinTokens && (!publicHeader || headerFormulas.count(b.name)))
+                references.emplace(b.text, b.file + ":" + std::to_string(b.line) + " " + b.name);
+    }
+    std::size_t files = 0, found = 0;
+    for (const auto& entry : fs::recursive_directory_iterator(handout)) {
+        const std::string ext = entry.path().extension().string();
+        if (!entry.is_regular_file() ||
+            !(ext == ".cpp" || ext == ".hpp" || ext == ".h" || ext == ".md" || ext == ".inc"))
+            continue;
+        ++files;
+        for (const FunctionBody& b : functionBodies(read(entry.path()), entry.path().string())) {
+            const auto hit = references.find(b.text);
+            if (hit == references.end()) continue;
+            std::cerr << "the handout holds " << hit->second << ": " << b.file << ":" << b.line << " " << b.name
+                      << "\n";
+            ++found;
+        }
+    }
+    if (found > 0)
+        return failWith(std::to_string(found) + " function bodies of core's formulas or the solutions in " + handout,
+                        nullptr);
+    std::cout << files << " files of " << handout << " hold none of the " << references.size()
+              << " function bodies of core's formula sources, core's unit-test model and the solutions\n";
+    return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -239,6 +312,7 @@ int main(int argc, char** argv) {
     std::vector<std::string> secrets, expectVisible;
     std::string expectCopyId, expectCopyOf;  // --expect-copy exNN REFERENCE_FILE
     bool expectNoCopies = false;
+    std::string scan;  // --scan-handout DIR
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
         auto value = [&] {
@@ -278,7 +352,9 @@ int main(int argc, char** argv) {
         else if (a == "--expect-copy") {
             expectCopyId = value();
             expectCopyOf = value();
-        } else if (a == "--expect-no-copies") {
+        } else if (a == "--scan-handout")
+            scan = value();
+        else if (a == "--expect-no-copies") {
             expectCopyId = value();
             expectNoCopies = true;
         } else if (a == "--compare-docs") {
@@ -300,6 +376,7 @@ int main(int argc, char** argv) {
     const Manifest manifest = loadManifest(cfg.manifest);
     if (!docsStubs.empty()) return compareDocs(manifest, docsStubs, docsSolutions);
     if (!classroom.empty()) return checkClassroom(manifest, classroom);
+    if (!scan.empty()) return scanHandout(cfg, scan);
     const GradeReport report = gradeSubmission(cfg, manifest, options);
     std::cout << "graded " << options.studentDir;
     for (const std::string& r : options.replacements) std::cout << " with " << r;

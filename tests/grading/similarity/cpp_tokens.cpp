@@ -251,7 +251,9 @@ std::vector<FunctionBody> functionBodies(const std::string& source, const std::s
             --depth;
             if (bodyDepth >= 0 && depth == bodyDepth) {
                 const std::vector<CppToken> body(tokens.begin() + long(bodyStart), tokens.begin() + long(k) + 1);
-                out.push_back({file, tokens[nameAt].text, tokens[nameAt].line, normalizedBody(body)});
+                std::vector<std::string> text;
+                for (const CppToken& t : body) text.push_back(t.text);
+                out.push_back({file, tokens[nameAt].text, tokens[nameAt].line, normalizedBody(body), std::move(text)});
                 bodyDepth = -1;
             }
         }

@@ -23,6 +23,7 @@ struct FunctionBody {
     std::string name;
     int line = 0;                     ///< of the name
     std::vector<std::string> tokens;  ///< normalizedBody() of the body
+    std::vector<std::string> text;    ///< the body's tokens as written (a verbatim copy has the same)
 };
 
 /// Every outermost function body of `source` (a lambda or local class inside a body belongs to it).
