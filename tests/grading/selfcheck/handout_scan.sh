@@ -13,9 +13,10 @@ for gone in solutions tests/grading/hidden tests/grading/submissions core/src te
 done
 found=$(find "$handout" -name independent_model.hpp -o -name 'formula_instances.cpp' | head -1)
 [ -z "$found" ] || fail "$found is in the handout"
-for lib in core/lib/liblightlab_core.a core/CMakeLists.txt \
-           core/include/lightlab/scene.hpp exercises/ex01_lambert.cpp tests/grade; do
-    [ -f "$handout/$lib" ] || fail "$lib is missing"
+prebuilt="$handout/core/lib"  # what the export installs: the library and the importing CMakeLists.txt
+[ -f "$prebuilt/liblightlab_core.a" ] || fail "liblightlab_core.a is missing in $prebuilt"
+for f in core/CMakeLists.txt core/include/lightlab/scene.hpp exercises/ex01_lambert.cpp tests/grade; do
+    [ -f "$handout/$f" ] || fail "$f is missing"
 done
 # The declaration-only headers: a "{" after a ")" opens a body; the one allowed is Attenuation::isNone.
 for h in lighting_terms.hpp display.hpp lights/incident.hpp; do

@@ -1,7 +1,7 @@
 #pragma once
 /// \file lighting_terms.hpp
 /// The handout's form of core's lighting terms: declarations only. The formulas are what the
-/// exercises ask for, so their code is in the prebuilt library (core/lib/liblightlab_core.a, for
+/// exercises ask for, so their code is in the prebuilt library (liblightlab_core.a, for
 /// double and float), not here (docs/grading.md#the-handout-without-core-source). Vectors are unit and
 /// point away from the surface (conventions.hpp).
 #include <algorithm>
