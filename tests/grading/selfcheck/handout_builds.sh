@@ -31,6 +31,8 @@ step build cmake --build "$handout/build" --target lightlab -j "${LIGHTLAB_HANDO
 export LIGHTLAB_SCENES="$handout/scenes"
 step render-core "$handout/build/bin/lightlab" render phong-table -o "$scratch/core.png"
 step render-student "$handout/build/bin/lightlab" render phong-table -o "$scratch/student.png" --impl student
+grep -q "every exercise is implemented" "$scratch/render-student.log" ||
+    { echo "handout_builds: student mode did not take every exercise from the solutions:" >&2; cat "$scratch/render-student.log" >&2; exit 1; }
 cmp -s "$scratch/core.png" "$scratch/student.png" ||
     { echo "handout_builds: the solutions in student mode do not draw phong-table as core does" >&2; exit 1; }
 # tests/grade configures its own build; CMake takes the compiler launcher from the environment.
