@@ -7,17 +7,21 @@
 //                [--expect-message TEXT]   (the exercise's messages contain TEXT, case-insensitive)
 //                [--expect-diagnosis]      (TEXT is in the "most likely" diagnosis of a failing check)
 //                [--expect-no-diagnosis]   (no failing check names a diagnosis; every hint says it is a fallback)
+//                [--expect-copy ID FILE | --expect-no-copies ID]   (what the similarity check flags)
 //   or, for files tests/grade wrote:   --check-json FILE --check-junit FILE --expect-total N
 //       [--secret FILE]... [--expect-visible TEXT]... (no line of FILE, and TEXT, in what a student sees)
-//   or --compare-docs STUBS SOLUTIONS (same doc comments), --check-classroom WORKFLOW (points as the manifest)
+//   or --compare-docs STUBS SOLUTIONS (same doc comments), --check-classroom WORKFLOW (points as the manifest),
+//   --scan-handout DIR (no body of core's formulas or of a solution in an exported handout)
 // Exit 0 when every expectation holds; else 1 with the reason and the score table.
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -25,6 +29,7 @@
 #include "lightlab_grading/grade.hpp"
 #include "lightlab_grading/manifest.hpp"
 #include "lightlab_grading/reports.hpp"
+#include "similarity.hpp"
 
 namespace {
 
@@ -93,13 +98,19 @@ int checkFiles(const std::string& jsonPath, const std::string& junitPath, double
         return failWith(jsonPath + " has no tests array", nullptr);
     double sum = 0;
     bool hidden = false;
+    std::size_t checks = 0;  // the tests that are checks (JUnit has one test case each)
     for (const auto& t : results["tests"]) {
         for (const char* key : {"name", "score", "max_score", "status", "output", "visibility"})
             if (!t.contains(key)) return failWith(std::string(jsonPath) + ": a test without \"" + key + "\"", nullptr);
         sum += t["score"].get<double>();
         const std::string visibility = t["visibility"];
-        if (visibility != "visible" && visibility != "after_due_date")
+        // "hidden": the instructor's similarity test (similarity.hpp), worth nothing.
+        const bool similarity = t.contains("tags") && t["tags"] == nlohmann::json::array({"similarity"});
+        if (visibility != "visible" && visibility != "after_due_date" && !(visibility == "hidden" && similarity))
             return failWith("unexpected visibility " + visibility, nullptr);
+        if (similarity && t["max_score"].get<double>() != 0)
+            return failWith(jsonPath + ": the similarity test carries points", nullptr);
+        if (!similarity) ++checks;
         if (visibility == "after_due_date") hidden = true;
     }
     if (!hidden) return failWith(jsonPath + ": no test is marked after_due_date (the hidden checks)", nullptr);
@@ -119,10 +130,10 @@ int checkFiles(const std::string& jsonPath, const std::string& junitPath, double
         return failWith(junitPath + " is not a JUnit document", nullptr);
     std::size_t count = 0;
     for (std::size_t at = xml.find("<testcase "); at != std::string::npos; at = xml.find("<testcase ", at + 1)) ++count;
-    if (count != results["tests"].size())
-        return failWith(junitPath + ": " + std::to_string(count) + " test cases, results.json has " +
-                            std::to_string(results["tests"].size()),
-                        nullptr);
+    if (count != checks)
+        return failWith(
+            junitPath + ": " + std::to_string(count) + " test cases, results.json has " + std::to_string(checks),
+            nullptr);
     std::cout << "results.json and JUnit XML are well-formed; score " << sum << "\n";
     return 0;
 }
@@ -233,6 +244,97 @@ int checkClassroom(const Manifest& manifest, const std::string& path) {
     return 0;
 }
 
+/// --expect-copy ID FILE: the similarity check flags a function of ID's file as identical (after
+/// renaming) to one of FILE (repository-relative); --expect-no-copies ID: nothing of ID's file, not
+/// even a near copy (the solutions' own files share helpers: ex10 holds ex05's half vector).
+int checkCopies(const GraderConfig& cfg, const GradeReport& report, const std::string& id, const std::string& of,
+                bool none) {
+    const SimilarityReferences refs = loadSimilarityReferences(cfg.repoRoot);
+    if (!refs.coreAvailable || !refs.solutionsAvailable)
+        return failWith("the similarity check has no core/src or no solutions/ under " + cfg.repoRoot, &report);
+    const std::vector<SimilarityFlag> flags = findSimilarities(refs, report);
+    std::ostringstream text;
+    printSimilarity(text, refs, flags);
+    std::cout << text.str();
+    const bool flagged =
+        std::any_of(flags.begin(), flags.end(), [&](const SimilarityFlag& f) { return f.exercise == id; });
+    if (none) return flagged ? failWith(id + ", written independently, was flagged", &report) : 0;
+    if (std::none_of(flags.begin(), flags.end(),
+                     [&](const SimilarityFlag& f) { return f.exercise == id && f.identical && f.referenceFile == of; }))
+        return failWith(id + " was not flagged as a copy of " + of, &report);
+    return 0;
+}
+
+/// --scan-handout DIR: no function body of a text file under DIR is, token for token as written, one
+/// of core's formula sources, of core's second implementation in the unit tests or of a solution: the
+/// export ships none of their code (docs/grading.md#the-handout-without-core-source). As written, not
+/// after renaming: renaming makes short helpers (`{ return {v.x, v.y, v.z}; }`) all alike.
+int scanHandout(const GraderConfig& cfg, const std::string& handout) {
+    namespace fs = std::filesystem;
+    const fs::path repo(cfg.repoRoot);
+    std::vector<fs::path> sources = {
+        repo / "core/include/lightlab/lighting_terms.hpp", repo / "core/include/lightlab/display.hpp",
+        repo / "core/include/lightlab/lights/incident.hpp", repo / "tests/unit/independent_model.hpp"};
+    // core/src's sources of the graded formulas: the explained path, the lights, the area lights'
+    // photometry (the rest, scene files and the like, shares JSON helpers with the lab verbatim).
+    for (const char* file : {"core/src/shade_explained.cpp", "core/src/shade_angles.cpp"})
+        sources.push_back(repo / file);
+    for (const char* folder : {"core/src/lights", "core/src/photometry", "solutions"})
+        for (const auto& entry : fs::recursive_directory_iterator(repo / folder))
+            if (entry.is_regular_file()) sources.push_back(entry.path());
+    auto read = [](const fs::path& p) {
+        std::ifstream in(p, std::ios::binary);
+        std::stringstream text;
+        text << in.rdbuf();
+        return text.str();
+    };
+    // Twelve tokens: `{ return a; }` and the like are everywhere; E12's reflection has 16.
+    constexpr std::size_t kMinTokens = 12;
+    // Of the public headers only the formulas: their other functions (Attenuation::isNone, toLevel8)
+    // are shipped on purpose.
+    const std::set<std::string> headerFormulas = {"clampedDot",
+                                                  "clampedCosine",
+                                                  "cosinePower",
+                                                  "reflectAboutNormal",
+                                                  "halfVector",
+                                                  "lambertFactor",
+                                                  "phongSpecularFactor",
+                                                  "blinnPhongSpecularFactor",
+                                                  "insideSpotCone",
+                                                  "spotFactor",
+                                                  "attenuationFactor",
+                                                  "applyDisplay",
+                                                  "incidentTowardPosition"};
+    std::map<std::vector<std::string>, std::string> references;
+    for (const fs::path& p : sources) {
+        const bool publicHeader = p.parent_path().string().find("core/include") != std::string::npos;
+        for (const FunctionBody& b : functionBodies(read(p), fs::relative(p, repo).string()))
+            if (b.text.size() >= kMinTokens && (!publicHeader || headerFormulas.count(b.name)))
+                references.emplace(b.text, b.file + ":" + std::to_string(b.line) + " " + b.name);
+    }
+    std::size_t files = 0, found = 0;
+    for (const auto& entry : fs::recursive_directory_iterator(handout)) {
+        const std::string ext = entry.path().extension().string();
+        if (!entry.is_regular_file() ||
+            !(ext == ".cpp" || ext == ".hpp" || ext == ".h" || ext == ".md" || ext == ".inc"))
+            continue;
+        ++files;
+        for (const FunctionBody& b : functionBodies(read(entry.path()), entry.path().string())) {
+            const auto hit = references.find(b.text);
+            if (hit == references.end()) continue;
+            std::cerr << "the handout holds " << hit->second << ": " << b.file << ":" << b.line << " " << b.name
+                      << "\n";
+            ++found;
+        }
+    }
+    if (found > 0)
+        return failWith(std::to_string(found) + " function bodies of core's formulas or the solutions in " + handout,
+                        nullptr);
+    std::cout << files << " files of " << handout << " hold none of the " << references.size()
+              << " function bodies of core's formula sources, core's unit-test model and the solutions\n";
+    return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -242,6 +344,9 @@ int main(int argc, char** argv) {
     bool expectDiagnosis = false, expectNoDiagnosis = false;
     double expectTotal = -1;
     std::vector<std::string> secrets, expectVisible;
+    std::string expectCopyId, expectCopyOf;  // --expect-copy exNN REFERENCE_FILE
+    bool expectNoCopies = false;
+    std::string scan;  // --scan-handout DIR
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
         auto value = [&] {
@@ -282,7 +387,15 @@ int main(int argc, char** argv) {
             secrets.push_back(value());
         else if (a == "--expect-visible")
             expectVisible.push_back(value());
-        else if (a == "--compare-docs") {
+        else if (a == "--expect-copy") {
+            expectCopyId = value();
+            expectCopyOf = value();
+        } else if (a == "--scan-handout")
+            scan = value();
+        else if (a == "--expect-no-copies") {
+            expectCopyId = value();
+            expectNoCopies = true;
+        } else if (a == "--compare-docs") {
             docsStubs = value();
             docsSolutions = value();
         } else if (!a.empty() && a[0] != '-')
@@ -301,6 +414,7 @@ int main(int argc, char** argv) {
     const Manifest manifest = loadManifest(cfg.manifest);
     if (!docsStubs.empty()) return compareDocs(manifest, docsStubs, docsSolutions);
     if (!classroom.empty()) return checkClassroom(manifest, classroom);
+    if (!scan.empty()) return scanHandout(cfg, scan);
     const GradeReport report = gradeSubmission(cfg, manifest, options);
     std::cout << "graded " << options.studentDir;
     for (const std::string& r : options.replacements) std::cout << " with " << r;
@@ -337,6 +451,10 @@ int main(int argc, char** argv) {
         }
     }
     if (!expectId.empty() && !manifest.find(expectId)) return failWith("no exercise " + expectId, &report);
+    if (!expectCopyId.empty() || expectNoCopies) {
+        const int copies = checkCopies(cfg, report, expectCopyId, expectCopyOf, expectNoCopies);
+        if (copies != 0) return copies;
+    }
     std::cout << "as expected\n";
     return 0;
 }
