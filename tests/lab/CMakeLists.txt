@@ -3,7 +3,7 @@
 # the program end to end under xvfb-run (one lab start per test case, RESOURCE_LOCK xvfb).
 add_executable(lightlab_lab_tests
   test_adapter.cpp test_i18n_script_options.cpp test_explain.cpp test_geometry_views.cpp test_images_session.cpp
-  test_photometry_view.cpp)
+  test_photometry_view.cpp test_legibility.cpp)
 target_link_libraries(lightlab_lab_tests PRIVATE lightlab_app lightlab::core lightlab_catch_main)
 if(TARGET lightlab_student)
   target_link_libraries(lightlab_lab_tests PRIVATE lightlab_student)  # lightlab_app calls into student mode
@@ -28,6 +28,17 @@ if(XVFB_RUN)
                                                              LIGHTLAB_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
   add_dependencies(lightlab_lab_xvfb_tests lightlab)
   catch_discover_tests(lightlab_lab_xvfb_tests TEST_PREFIX "lab xvfb: "
+                       PROPERTIES LABELS lab RESOURCE_LOCK xvfb TIMEOUT 400
+                                  ENVIRONMENT "${LIGHTLAB_TEST_ENVIRONMENT}")
+  # The lab's legibility at projector sizes (docs/lab.md#layout-and-legibility): one lab per window size.
+  add_executable(lightlab_legibility_xvfb_tests test_legibility_xvfb.cpp lab_process.cpp)
+  target_link_libraries(lightlab_legibility_xvfb_tests PRIVATE lightlab::core lightlab_catch_main
+                                                               nlohmann_json::nlohmann_json PkgConfig::LAB_TEST_STB)
+  target_compile_definitions(lightlab_legibility_xvfb_tests PRIVATE LIGHTLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                                    LIGHTLAB_BIN="$<TARGET_FILE:lightlab>"
+                                                                    LIGHTLAB_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
+  add_dependencies(lightlab_legibility_xvfb_tests lightlab)
+  catch_discover_tests(lightlab_legibility_xvfb_tests TEST_PREFIX "lab xvfb: "
                        PROPERTIES LABELS lab RESOURCE_LOCK xvfb TIMEOUT 400
                                   ENVIRONMENT "${LIGHTLAB_TEST_ENVIRONMENT}")
 else()

@@ -24,13 +24,8 @@ int run(const std::string& command) {
 
 namespace {
 std::string environment() { return "LIGHTLAB_SCENES=" + quote(LIGHTLAB_SOURCE_DIR "/scenes") + " "; }
-}  // namespace
-
-int runLab(const std::string& args, const std::string& stderrFile) {
-    return runLabWith(LIGHTLAB_BIN, args, stderrFile);
-}
-
-int runLabWith(const std::string& binary, const std::string& args, const std::string& stderrFile) {
+int runOnScreen(const std::string& binary, const std::string& screen, const std::string& args,
+                const std::string& stderrFile) {
     // xvfb-run -a takes the first free display number from 99 on; several test runs starting at the
     // same moment on one machine can collide there (Xvfb fails to start, or the display vanishes
     // under the lab). So each attempt starts its search somewhere else, and an attempt that failed
@@ -39,17 +34,31 @@ int runLabWith(const std::string& binary, const std::string& args, const std::st
     int status = 0;
     for (int attempt = 0; attempt < 8; ++attempt) {
         const int firstDisplay = 100 + int((unsigned(getpid()) * 7u + unsigned(attempt) * 131u) % 800u);
-        status = run(environment() + "xvfb-run -a -n " + std::to_string(firstDisplay) + " -s '-screen 0 1600x900x24' " +
-                     quote(binary) + " " + args + " 2>" + quote(err) + " >/dev/null");
+        status = run(environment() + "xvfb-run -a -n " + std::to_string(firstDisplay) + " -s '-screen 0 " + screen +
+                     "' " + quote(binary) + " " + args + " 2>" + quote(err) + " >/dev/null");
         if (status == 0) break;
         const std::string output = readText(err);
         const bool displayTrouble = output.find("Xvfb failed to start") != std::string::npos ||
                                     output.find("xvfb-run: error") != std::string::npos ||
-                                    output.find("Failed to open X11 display") != std::string::npos;
+                                    output.find("Failed to open X11 display") != std::string::npos ||
+                                    output.find("cannot open the X display") != std::string::npos;
         if (!displayTrouble) break;
         run("sleep " + std::to_string(2 * (attempt + 1)));
     }
     return status;
+}
+}  // namespace
+
+int runLab(const std::string& args, const std::string& stderrFile) {
+    return runLabWith(LIGHTLAB_BIN, args, stderrFile);
+}
+
+int runLabWith(const std::string& binary, const std::string& args, const std::string& stderrFile) {
+    return runOnScreen(binary, "1600x900x24", args, stderrFile);
+}
+
+int runLabOnScreen(const std::string& screen, const std::string& args, const std::string& stderrFile) {
+    return runOnScreen(LIGHTLAB_BIN, screen, args, stderrFile);
 }
 
 int runCli(const std::string& args, const std::string& stdoutFile) {

@@ -16,6 +16,8 @@ std::string quote(const std::string& s);
 int run(const std::string& command);
 /// `lightlab ARGS` under xvfb-run (a 1600x900x24 screen); stderr goes to `stderrFile` if given.
 int runLab(const std::string& args, const std::string& stderrFile = "");
+/// The same on a screen of another size ("1920x1080x24"), for windows larger than 1600x900.
+int runLabOnScreen(const std::string& screen, const std::string& args, const std::string& stderrFile = "");
 /// The same with another build of the lab (student mode's test program with a wrong exercise).
 int runLabWith(const std::string& binary, const std::string& args, const std::string& stderrFile = "");
 /// `lightlab ARGS` without a display (render, shade, ...); stdout to `stdoutFile`.

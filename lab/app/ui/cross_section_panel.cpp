@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "app/ui/draw_helpers.hpp"
+#include "app/ui/legibility_flow.hpp"
 #include "app/ui/panels.hpp"
 #include "app/views/inspection.hpp"
 
@@ -112,7 +113,12 @@ void drawCrossSection(AppContext& ctx) {
 
     const ImVec2 avail(std::max(40.0f, ImGui::GetContentRegionAvail().x), ImGui::GetContentRegionAvail().y);
     const ImVec2 topLeft = ImGui::GetCursorScreenPos();
-    const float legendHeight = ImGui::GetTextLineHeightWithSpacing() * 2;
+    // The lobe's legend and note flow onto more lines where the panel is narrow.
+    const std::vector<LegendEntry> legend = {{diffuseLobeColor(), ctx.tr("cross.lobe_diffuse")},
+                                             {specularLobeColor(), ctx.tr("cross.lobe_specular")},
+                                             {totalLobeColor(), ctx.tr("cross.lobe_total")}};
+    const LegendLook look{16, 1.5f, 0.5f, 18, 2, 12};
+    const float legendHeight = flowingLegendHeight(legend, ctx.tr("cross.lobe_note"), avail.x, look);
     const float h = std::max(60.0f, avail.y - legendHeight);
     Canvas c{ImVec2(std::floor(topLeft.x + avail.x * 0.5f), std::floor(topLeft.y + h * 0.70f)),
              std::min(avail.x * 0.30f, h * 0.46f)};
@@ -248,20 +254,7 @@ void drawCrossSection(AppContext& ctx) {
     if (ImGui::IsItemDeactivated()) ctx.crossDrag.kind = CrossSectionDrag::Kind::None;
 
     // Legend of the lobe.
-    auto swatch = [&](ImU32 col, const char* key) {
-        const ImVec2 p = ImGui::GetCursorScreenPos();
-        const float lh = ImGui::GetTextLineHeight();
-        dl->AddRectFilled(ImVec2(p.x, p.y + lh * 0.5f - 1.5f), ImVec2(p.x + 16, p.y + lh * 0.5f + 1.5f), col);
-        ImGui::Dummy(ImVec2(18, lh));
-        ImGui::SameLine(0, 2);
-        ImGui::TextUnformatted(ctx.tr(key));
-        ImGui::SameLine(0, 12);
-    };
-    swatch(diffuseLobeColor(), "cross.lobe_diffuse");
-    swatch(specularLobeColor(), "cross.lobe_specular");
-    swatch(totalLobeColor(), "cross.lobe_total");
-    ImGui::NewLine();
-    ImGui::TextDisabled("%s", ctx.tr("cross.lobe_note"));
+    drawFlowingLegend(legend, ctx.tr("cross.lobe_note"), avail.x, look);
     ImGui::End();
 }
 

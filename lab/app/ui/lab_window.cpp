@@ -19,6 +19,7 @@
 #include "app/ui/preset_actions.hpp"
 #include "app/ui/script_runner.hpp"
 #include "app/ui/student_panel.hpp"
+#include "app/ui/x_display.hpp"
 
 namespace lightlab::lab {
 
@@ -83,6 +84,7 @@ void buildUi(AppContext& ctx) {
     ctx.state.hover.reset();
     ctx.student.bannerRect = ctx.student.heatRect = {};  // set again by whatever draws them this frame
     ui::handleShortcuts(ctx);
+    ctx.fonts.useZoom(ImGui::GetIO().DisplaySize);
     if (!ctx.state.presentation) ui::drawMenuBar(ctx);
     ctx.layout = computeLayout(ImGui::GetIO().DisplaySize, ctx.layout.menuHeight, ctx.state.presentation);
     ui::drawMainArea(ctx);
@@ -117,6 +119,10 @@ bool saveWindow(sf::RenderWindow& window, const std::string& path) {
 }  // namespace
 
 int runLabWindow(const LabOptions& opt, std::vector<ScriptAction> script) {
+    if (const auto problem = ui::xDisplayProblem()) {
+        std::cerr << *problem << "\n";
+        return 1;
+    }
     const sf::VideoMode desktop = sf::VideoMode::getDesktopMode();
     const unsigned width = opt.windowWidth > 0 ? unsigned(opt.windowWidth) : std::min(1600u, desktop.width);
     const unsigned height = opt.windowHeight > 0 ? unsigned(opt.windowHeight) : std::min(900u, desktop.height);

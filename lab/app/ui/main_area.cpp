@@ -1,8 +1,10 @@
-// The big area at the top left (all of the window in presentation mode): the 3D view, the table of
-// term images per variant (the Phong table), or the side-by-side comparison.
+// The big area at the top left (all of the window in presentation mode): the preset's card, and
+// below it the 3D view, the table of term images per variant (the Phong table), or the side-by-side
+// comparison.
 #include "app/ui/draw_helpers.hpp"
 #include "app/ui/panels.hpp"
 #include "app/ui/photometry_panels.hpp"
+#include "app/ui/preset_card.hpp"
 #include "app/ui/student_panel.hpp"
 
 namespace lightlab::lab::ui {
@@ -13,6 +15,7 @@ constexpr ImGuiWindowFlags kFixed = kFixedPanel;
 
 void drawMainArea(AppContext& ctx) {
     const Rect& area = ctx.layout.mainArea;
+    const bool presentation = ctx.state.presentation;
     ImGui::SetNextWindowPos(area.min);
     ImGui::SetNextWindowSize(area.size);
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
@@ -21,36 +24,43 @@ void drawMainArea(AppContext& ctx) {
         kFixed | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
     const ImVec2 inner = ImGui::GetContentRegionAvail();
     const Rect content{ImGui::GetCursorScreenPos(), inner};
+    // The card on top, presentation mode's formula at the bottom, the view in between: nothing of
+    // the card or the formula lies over the view (docs/lab.md#layout-and-legibility).
+    const float card = drawPresetCard(ctx, content);
+    const float formula = presentationFormulaHeight(ctx);
+    const Rect view{{content.min.x, content.min.y + card},
+                    {content.size.x, std::max(16.0f, content.size.y - card - formula)}};
+    ImGui::SetCursorScreenPos(view.min);
+    // Presentation mode's labels over the views (vector names, lights) are zoomed with its text.
+    if (presentation) ImGui::PushFont(ctx.fonts.medium);
     switch (ctx.mainView) {
-        case MainView::Scene3D: drawView3D(ctx, content); break;
+        case MainView::Scene3D: drawView3D(ctx, view); break;
         case MainView::TermTable:
         case MainView::Compare:
         case MainView::StudentDifference: {
             // The big versions of the image panels, with the usual padding.
             ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(10, 10));
-            ImGui::BeginChild("##mainpanel", inner, false,
+            ImGui::BeginChild("##mainpanel", view.size, false,
                               ImGuiWindowFlags_AlwaysUseWindowPadding | ImGuiWindowFlags_NoScrollbar);
             const ImVec2 avail = ImGui::GetContentRegionAvail();
-            if (ctx.state.presentation) ImGui::Dummy(ImVec2(1, 90));  // below the presentation title
-            const ImVec2 rest = ImGui::GetContentRegionAvail();
             if (ctx.mainView == MainView::TermTable)
-                drawTermTable(ctx, ctx.state.presentation ? rest : avail);
+                drawTermTable(ctx, avail);
             else if (ctx.mainView == MainView::StudentDifference)
-                drawStudentDifference(ctx, ctx.state.presentation ? rest : avail);
+                drawStudentDifference(ctx, avail);
             else
-                drawComparison(ctx, ctx.state.presentation ? rest : avail);
+                drawComparison(ctx, avail);
             ImGui::EndChild();
             ImGui::PopStyleVar();
             break;
         }
     }
-    if (ctx.state.presentation) drawPresentationOverlay(ctx);
+    if (presentation) ImGui::PopFont();
+    if (presentation) drawPresentationOverlay(ctx);
     ImGui::End();
     ImGui::PopStyleVar();
     // Student mode's banner first; the error banner (when there is one) goes below it.
-    const float studentBanner = drawStudentBanner(ctx, content);
-    drawErrorBanner(ctx,
-                    {{content.min.x, content.min.y + studentBanner}, {content.size.x, content.size.y - studentBanner}});
+    const float studentBanner = drawStudentBanner(ctx, view);
+    drawErrorBanner(ctx, {{view.min.x, view.min.y + studentBanner}, {view.size.x, view.size.y - studentBanner}});
 }
 
 void drawBottomPanel(AppContext& ctx) {

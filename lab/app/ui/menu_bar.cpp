@@ -19,6 +19,19 @@ std::string presetKey(int index) {
     return "Shift+" + std::to_string(index - 9);
 }
 
+/// `text` shortened at a character boundary and ended with "…" to fit `width` (empty when not even
+/// that fits).
+std::string elideToWidth(const std::string& text, float width) {
+    if (ImGui::CalcTextSize(text.c_str()).x <= width) return text;
+    const char* ellipsis = "…";
+    for (std::size_t n = text.size(); n > 0; --n) {
+        if ((static_cast<unsigned char>(text[n]) & 0xC0) == 0x80) continue;  // inside a UTF-8 sequence
+        const std::string shorter = text.substr(0, n) + ellipsis;
+        if (ImGui::CalcTextSize(shorter.c_str()).x <= width) return n >= 4 ? shorter : std::string();
+    }
+    return {};
+}
+
 void presetMenu(AppContext& ctx) {
     const std::string lang(langCode(ctx.tr.lang()));
     for (int i = 0; i < int(ctx.presets.size()); ++i) {
@@ -98,24 +111,38 @@ void drawMenuBar(AppContext& ctx) {
         if (ImGui::IsItemHovered())
             ImGui::SetTooltip("%s  [%s]", ctx.presets[std::size_t(i)].title.get(lang).c_str(), presetKey(i).c_str());
     }
-    ImGui::TextUnformatted(st.scene.title.get(lang).c_str());
-
-    // Frame time, render resolution, core path.
-    char status[200];
+    // Frame time, render resolution, core path -- the longest of these that fits in what the menus
+    // and buttons leave; the title in the room between, shortened with "…" when it does not fit (the
+    // preset card below shows what the preset is about in full).
     const double ms = ctx.frames.medianMs();
+    const double fps = ms > 0 ? 1000.0 / ms : 0.0;
     // The 3D view's resolution only while it is shown (else its image is not kept up to date).
     const ManagedImage* main = ctx.mainView == MainView::Scene3D ? ctx.images.find("main") : nullptr;
     const char* impl = toString(ctx.student.on() ? ShadingImpl::Student : preferredShadingImpl()).data();
+    char full[200], withImpl[120], timeOnly[60];
     if (main && !main->image.refined())
-        std::snprintf(status, sizeof status, "%.1f ms (%.0f fps) · %d×%d · 1/%d · %s", ms, ms > 0 ? 1000.0 / ms : 0.0,
-                      main->image.width(), main->image.height(), main->image.previewScale(), impl);
+        std::snprintf(full, sizeof full, "%.1f ms (%.0f fps) · %d×%d · 1/%d · %s", ms, fps, main->image.width(),
+                      main->image.height(), main->image.previewScale(), impl);
     else if (main)
-        std::snprintf(status, sizeof status, "%.1f ms (%.0f fps) · %d×%d · %s", ms, ms > 0 ? 1000.0 / ms : 0.0,
-                      main->image.width(), main->image.height(), impl);
+        std::snprintf(full, sizeof full, "%.1f ms (%.0f fps) · %d×%d · %s", ms, fps, main->image.width(),
+                      main->image.height(), impl);
     else
-        std::snprintf(status, sizeof status, "%.1f ms (%.0f fps) · %s", ms, ms > 0 ? 1000.0 / ms : 0.0, impl);
+        std::snprintf(full, sizeof full, "%.1f ms (%.0f fps) · %s", ms, fps, impl);
+    std::snprintf(withImpl, sizeof withImpl, "%.1f ms (%.0f fps) · %s", ms, fps, impl);
+    std::snprintf(timeOnly, sizeof timeOnly, "%.1f ms (%.0f fps)", ms, fps);
+    const float spacing = ImGui::GetStyle().ItemSpacing.x;
+    const float room = ImGui::GetWindowWidth() - ImGui::GetCursorPosX() - 12;
+    const char* status = timeOnly;
+    for (const char* candidate : {full, withImpl})
+        if (ImGui::CalcTextSize(candidate).x + 2 * spacing + 60 <= room) {
+            status = candidate;
+            break;
+        }
     const float w = ImGui::CalcTextSize(status).x;
-    ImGui::SameLine(ImGui::GetWindowWidth() - w - 12);
+    const float statusX = ImGui::GetWindowWidth() - w - 12;
+    const std::string title = elideToWidth(st.scene.title.get(lang), room - w - 2 * spacing);
+    if (!title.empty()) ImGui::TextUnformatted(title.c_str());
+    ImGui::SetCursorPosX(statusX);  // the menu bar lays its items out on one line
     ImGui::TextUnformatted(status);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("menu.status_tip"));
     ImGui::EndMainMenuBar();

@@ -27,7 +27,7 @@ void drawValueTable(AppContext&, const std::vector<ValueRow>& rows, const std::v
 void drawPinsTab(AppContext&);                        ///< steps_panel.cpp
 void drawSceneEditor(AppContext&);                    ///< scene_editor_panel.cpp
 void drawCrossSection(AppContext&);                   ///< cross_section_panel.cpp
-void drawPresentationOverlay(AppContext&);            ///< presentation.cpp: title, formula, key hints
+void drawPresentationOverlay(AppContext&);            ///< presentation.cpp: the formula along the bottom
 void drawErrorBanner(AppContext&, const Rect& area);  ///< main_area.cpp
 void drawFileDialogs(AppContext&);                    ///< file_dialogs.cpp
 void drawHelpWindow(AppContext&);                     ///< menu_bar.cpp

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "app/state/scene_session.hpp"
+#include "app/ui/legibility_probe.hpp"
 #include "app/ui/panels.hpp"
 #include "app/ui/photometry_view.hpp"
 #include "app/ui/preset_actions.hpp"
@@ -215,6 +216,8 @@ nlohmann::ordered_json stateDump(const AppContext& ctx) {
     Json missing = Json::array();
     for (const auto& m : ctx.tr.missing()) missing.push_back(m);
     j["missing_translations"] = missing;
+    // What the frame drew, measured from its draw lists (docs/lab.md#layout-and-legibility).
+    j["legibility"] = ui::legibilityJson(ui::measureLegibility(ctx));
     return j;
 }
 

@@ -52,23 +52,48 @@ const ImWchar* glyphRanges() {
 }
 }  // namespace
 
+namespace {
+constexpr float kTextSize = 16, kMonoSize = 15, kTitleSize = 20;  // the title: presentation mode's only
+}
+
+float presentationZoom(ImVec2 display) { return display.y >= 850 ? kZoomLarge : kZoomSmall; }
+
+void Fonts::useZoom(ImVec2 display) {
+    zoom = presentationZoom(display);
+    const ZoomedFonts& z = zoom == kZoomLarge ? zoomLarge : zoomSmall;
+    medium = z.text;
+    large = z.title;
+    largeMono = z.mono;
+}
+
 Fonts loadFonts(ImGuiIO& io) {
     Fonts fonts;
     const std::string sans = findFont("DejaVuSans.ttf");
-    const std::string mono = findFont("DejaVuSansMono.ttf");
+    const std::string monoFile = findFont("DejaVuSansMono.ttf");
+    const std::string mono = monoFile.empty() ? sans : monoFile;
     if (sans.empty()) {
         fonts.normal = fonts.mono = io.Fonts->AddFontDefault();
-        ImFontConfig big;
-        big.SizePixels = 26;
-        fonts.large = fonts.largeMono = fonts.medium = io.Fonts->AddFontDefault(&big);
+        for (ZoomedFonts* z : {&fonts.zoomSmall, &fonts.zoomLarge}) {
+            ImFontConfig big;
+            big.SizePixels = 13 * (z == &fonts.zoomSmall ? kZoomSmall : kZoomLarge);
+            z->text = z->mono = z->title = io.Fonts->AddFontDefault(&big);
+        }
+        fonts.useZoom(ImVec2(0, 0));
         return fonts;
     }
     fonts.hasUnicode = true;
-    fonts.normal = io.Fonts->AddFontFromFileTTF(sans.c_str(), 16.0f, nullptr, glyphRanges());
-    fonts.mono = io.Fonts->AddFontFromFileTTF((mono.empty() ? sans : mono).c_str(), 15.0f, nullptr, glyphRanges());
-    fonts.medium = io.Fonts->AddFontFromFileTTF(sans.c_str(), 22.0f, nullptr, glyphRanges());
-    fonts.large = io.Fonts->AddFontFromFileTTF(sans.c_str(), 30.0f, nullptr, glyphRanges());
-    fonts.largeMono = io.Fonts->AddFontFromFileTTF((mono.empty() ? sans : mono).c_str(), 26.0f, nullptr, glyphRanges());
+    auto font = [&](const std::string& file, float size) {
+        return io.Fonts->AddFontFromFileTTF(file.c_str(), size, nullptr, glyphRanges());
+    };
+    fonts.normal = font(sans, kTextSize);
+    fonts.mono = font(mono, kMonoSize);
+    for (const float zoom : {kZoomSmall, kZoomLarge}) {
+        ZoomedFonts& z = zoom == kZoomSmall ? fonts.zoomSmall : fonts.zoomLarge;
+        z.text = font(sans, kTextSize * zoom);
+        z.mono = font(mono, kMonoSize * zoom);
+        z.title = font(sans, kTitleSize * zoom);
+    }
+    fonts.useZoom(ImVec2(0, 0));
     return fonts;
 }
 

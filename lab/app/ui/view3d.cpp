@@ -6,6 +6,7 @@
 
 #include "app/state/scene_session.hpp"
 #include "app/ui/draw_helpers.hpp"
+#include "app/ui/legibility_flow.hpp"
 #include "app/ui/panels.hpp"
 #include "app/ui/photometry_panels.hpp"
 #include "app/views/inspection.hpp"
@@ -236,25 +237,13 @@ void handleMouse(AppContext& ctx, const Rect& img, const std::vector<Gizmo>& giz
     }
 }
 
-void drawLegend(AppContext& ctx) {
+std::vector<LegendEntry> legendEntries(const AppContext& ctx) {
     const auto& tr = ctx.tr;
-    const std::pair<VectorTag, const char*> items[] = {{VectorTag::N, "legend.n"},
-                                                       {VectorTag::E, "legend.e"},
-                                                       {VectorTag::L, "legend.l"},
-                                                       {VectorTag::R, "legend.r"},
-                                                       {VectorTag::H, "legend.h"}};
-    ImDrawList* dl = ImGui::GetWindowDrawList();
-    for (const auto& [tag, key] : items) {
-        const ImVec2 p = ImGui::GetCursorScreenPos();
-        const float h = ImGui::GetTextLineHeight();
-        dl->AddRectFilled(ImVec2(p.x, p.y + h * 0.45f - 2), ImVec2(p.x + 18, p.y + h * 0.45f + 2), vectorColor(tag));
-        ImGui::Dummy(ImVec2(22, h));
-        ImGui::SameLine(0, 2);
-        ImGui::TextUnformatted(tr(key));
-        ImGui::SameLine(0, 14);
-    }
-    ImGui::NewLine();
-    ImGui::TextDisabled("%s", tr("view3d.hints"));
+    return {{vectorColor(VectorTag::N), tr("legend.n")},
+            {vectorColor(VectorTag::E), tr("legend.e")},
+            {vectorColor(VectorTag::L), tr("legend.l")},
+            {vectorColor(VectorTag::R), tr("legend.r")},
+            {vectorColor(VectorTag::H), tr("legend.h")}};
 }
 
 }  // namespace
@@ -263,7 +252,10 @@ void drawView3D(AppContext& ctx, const Rect& area) {
     LabState& st = ctx.state;
     Scene& scene = st.scene;
     const bool presentation = st.presentation;
-    const float legendHeight = presentation ? 0.0f : ImGui::GetTextLineHeightWithSpacing() * 2.2f;
+    // The legend and the mouse hints flow onto more lines where the view is narrow.
+    const float legendWidth = area.size.x - 12;
+    const float legendHeight =
+        presentation ? 0.0f : flowingLegendHeight(legendEntries(ctx), ctx.tr("view3d.hints"), legendWidth, {}) + 2;
     const Rect imageArea{area.min, {area.size.x, std::max(16.0f, area.size.y - legendHeight)}};
     const Rect img = fitImage(imageArea, scene.width, scene.height);
     ctx.view = {img, int(img.size.x), int(img.size.y)};
@@ -312,7 +304,7 @@ void drawView3D(AppContext& ctx, const Rect& area) {
 
     if (!presentation) {
         ImGui::SetCursorScreenPos(ImVec2(area.min.x + 6, imageArea.max().y + 2));
-        drawLegend(ctx);
+        drawFlowingLegend(legendEntries(ctx), ctx.tr("view3d.hints"), legendWidth, {});
     }
 }
 

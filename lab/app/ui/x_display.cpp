@@ -1,0 +1,23 @@
+#include "app/ui/x_display.hpp"
+
+#include <cstdlib>
+
+// Xlib's macros (None, Bool, Status) clash with the lab's names, so it is included here only.
+#include <X11/Xlib.h>
+
+namespace lightlab::lab::ui {
+
+std::optional<std::string> xDisplayProblem() {
+    const char* name = std::getenv("DISPLAY");
+    Display* display = XOpenDisplay(nullptr);
+    if (display) {
+        XCloseDisplay(display);
+        return std::nullopt;
+    }
+    const std::string shown = name && *name ? "\"" + std::string(name) + "\"" : "(DISPLAY is not set)";
+    return "error: cannot open the X display " + shown +
+           ": the lab needs a graphical display (a desktop session, or xvfb-run lightlab ...); "
+           "the headless commands (lightlab render, shade, check, presets) need none";
+}
+
+}  // namespace lightlab::lab::ui

@@ -1,0 +1,171 @@
+// The lab in front of a class (docs/lab.md#layout-and-legibility): at the common projector and laptop sizes, in
+// both layouts and both languages, every preset's text is whole, apart from other text, and off the
+// pinned pixel and the lights' handles -- measured by the lab itself (the state dump's
+// "legibility"). Also the preset card, and what the lab does without an X display.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+
+#include "lab_process.hpp"
+
+using namespace lab_process;
+using nlohmann::json;
+
+namespace {
+struct Preset {
+    std::string stem;
+    int width = 0, height = 0;
+};
+
+std::vector<Preset> presets() {
+    std::vector<Preset> all;
+    for (const auto& e : std::filesystem::directory_iterator(LIGHTLAB_SOURCE_DIR "/scenes")) {
+        if (e.path().extension() != ".json") continue;
+        const json scene = readJson(e.path().string());
+        all.push_back({e.path().stem().string(), scene["image"]["width"].get<int>(), scene["image"]["height"].get<int>()});
+    }
+    std::sort(all.begin(), all.end(), [](const Preset& a, const Preset& b) { return a.stem < b.stem; });
+    return all;
+}
+
+std::string line(const json& j) { return j.dump() + "\n"; }
+
+/// Every fault of one dump, one per line, for the failure message.
+std::string faults(const json& legibility) {
+    std::string out;
+    for (const auto& c : legibility["clipped"]) out += "  clipped: " + c.dump() + "\n";
+    for (const auto& c : legibility["cut_off_windows"]) out += "  cut off: " + c.dump() + "\n";
+    for (const auto& o : legibility["overlapping"]) out += "  overlapping: " + o.dump() + "\n";
+    for (const auto& c : legibility["covered_marks"]) out += "  covering a mark: " + c.dump() + "\n";
+    return out;
+}
+
+std::string withoutSpaces(const std::string& s) {
+    std::string out;
+    for (char c : s)
+        if (!std::isspace(static_cast<unsigned char>(c))) out += c;
+    return out;
+}
+}  // namespace
+
+TEST_CASE("legibility: at 1024x768, 1280x720, 1600x900 and 1920x1080, in both layouts and languages, no preset's "
+          "text is clipped, over other text, or over the pinned pixel or a light's handle",
+          "[lab][xvfb][legibility]") {
+    const auto all = presets();
+    REQUIRE(all.size() >= 15);
+    const std::vector<std::pair<int, int>> sizes = {{1024, 768}, {1280, 720}, {1600, 900}, {1920, 1080}};
+    for (const auto& [w, h] : sizes) {
+        // One lab per size: it steps through the languages, layouts and presets itself.
+        const std::string tag = std::to_string(w) + "x" + std::to_string(h);
+        std::string script;
+        std::vector<std::string> combos;
+        for (const char* lang : {"en", "de"})
+            for (const bool presentation : {false, true})
+                for (const Preset& p : all) {
+                    const std::string combo = tag + " " + lang + (presentation ? " presentation " : " normal ") + p.stem;
+                    const std::string dump = tempPath("legibility_" + std::to_string(combos.size()) + "_" + tag + ".json");
+                    script += line({{"action", "set_preset"}, {"name", p.stem}});
+                    script += line({{"action", "set_lang"}, {"lang", lang}});
+                    script += line({{"action", "presentation"}, {"on", presentation}});
+                    script += line({{"action", "main_view"}, {"view", "3d"}});
+                    // A pin low in the middle of the picture: the floor or the object (area-light's floor).
+                    script += line({{"action", "pin"}, {"x", p.width / 2}, {"y", p.height * 3 / 4}});
+                    script += line({{"action", "wait_frames"}, {"n", 3}});
+                    script += line({{"action", "dump_state"}, {"file", dump}});
+                    combos.push_back(combo + "\t" + dump);
+                }
+        script += line({{"action", "quit"}});
+        const std::string scriptFile = tempPath("legibility_" + tag + ".jsonl");
+        writeText(scriptFile, script);
+        const std::string screen = std::to_string(w) + "x" + std::to_string(h) + "x24";
+        REQUIRE(runLabOnScreen(screen, "--window " + tag + " --script " + quote(scriptFile)) == 0);
+        for (const std::string& c : combos) {
+            const std::string combo = c.substr(0, c.find('\t'));
+            const json st = readJson(c.substr(c.find('\t') + 1));
+            const json& l = st["legibility"];
+            INFO(combo << "\n" << faults(l));
+            // The measure saw the frame's text and the pin (else it could not fail).
+            CHECK(l["text_items"].get<int>() > 10);
+            CHECK(l["marks"].get<int>() >= 1);
+            CHECK(l["clipped"].empty());
+            CHECK(l["cut_off_windows"].empty());
+            CHECK(l["overlapping"].empty());
+            CHECK(l["covered_marks"].empty());
+        }
+    }
+}
+
+TEST_CASE("legibility: a window too small for the panels is reported with its clipped text", "[lab][xvfb][legibility]") {
+    const std::string dump = tempPath("legibility_small.json");
+    writeText(tempPath("legibility_small.jsonl"),
+              line({{"action", "wait_frames"}, {"n", 3}}) + line({{"action", "dump_state"}, {"file", dump}}) +
+                  line({{"action", "quit"}}));
+    REQUIRE(runLab("--preset area-light --window 480x360 --script " + quote(tempPath("legibility_small.jsonl"))) == 0);
+    const json l = readJson(dump)["legibility"];
+    // 480 px leave the inspector about 200 px: its value rows cannot fit.
+    CHECK(l["clipped"].size() >= 3);
+    bool inspector = false;
+    for (const auto& c : l["clipped"]) {
+        const auto rect = c["rect"], clip = c["clip"];
+        // What is reported reaches past its clip rectangle (x + width beyond the clip's).
+        if (rect[0].get<double>() + rect[2].get<double>() > clip[0].get<double>() + clip[2].get<double>() + 0.5)
+            inspector = true;
+    }
+    CHECK(inspector);
+}
+
+TEST_CASE("legibility: the preset card shows what to look at above the 3D view, in both layouts and languages",
+          "[lab][xvfb][legibility]") {
+    std::string script;
+    std::vector<std::string> dumps;
+    for (const char* lang : {"en", "de"})
+        for (const bool presentation : {false, true}) {
+            dumps.push_back(tempPath(std::string("card_") + lang + (presentation ? "_p" : "_n") + ".json"));
+            script += line({{"action", "set_lang"}, {"lang", lang}}) +
+                      line({{"action", "presentation"}, {"on", presentation}}) +
+                      line({{"action", "wait_frames"}, {"n", 2}}) + line({{"action", "dump_state"}, {"file", dumps.back()}});
+        }
+    writeText(tempPath("card.jsonl"), script + line({{"action", "quit"}}));
+    REQUIRE(runLab("--preset phong-vs-blinn-phong --window 1024x768 --script " + quote(tempPath("card.jsonl"))) == 0);
+    const json scene = readJson(LIGHTLAB_SOURCE_DIR "/scenes/05-phong-vs-blinn-phong.json");
+    for (std::size_t i = 0; i < dumps.size(); ++i) {
+        const json st = readJson(dumps[i]);
+        const std::string lang = st["lang"];
+        const bool presentation = st["presentation"];
+        INFO(lang << (presentation ? " presentation" : " normal"));
+        // The scene file's description (not the dump's copy of it) is what must be drawn.
+        const std::string description = scene["description"][lang];
+        REQUIRE(!description.empty());
+        const double viewTop = st["view"]["image_rect"][1];
+        std::string drawn;  // the big area's text above the 3D picture, line after line
+        float lowest = 0;
+        for (const auto& t : st["legibility"]["texts"]) {
+            if (t["window"] != "##main") continue;
+            const double bottom = t["rect"][1].get<double>() + t["rect"][3].get<double>();
+            if (bottom > viewTop) continue;
+            drawn += t["text"].get<std::string>();
+            lowest = std::max(lowest, float(bottom));
+        }
+        CHECK(withoutSpaces(drawn).find(withoutSpaces(description)) != std::string::npos);
+        CHECK(lowest > 0);
+        if (presentation) {  // the title is there too, above the picture
+            const std::string title = scene["title"][lang];
+            CHECK(withoutSpaces(drawn).find(withoutSpaces(title)) != std::string::npos);
+        }
+    }
+}
+
+TEST_CASE("no X display: the lab says so on stderr and exits with 1 instead of aborting", "[lab][xvfb]") {
+    const std::string err = tempPath("no_display_stderr.txt");
+    for (const std::string env : {"DISPLAY=:4711", "-u DISPLAY"}) {
+        INFO(env);
+        const int rc = run("env " + env + " LIGHTLAB_SCENES=" + quote(LIGHTLAB_SOURCE_DIR "/scenes") + " " +
+                           quote(LIGHTLAB_BIN) + " --preset area-light --frames 2 2>" + quote(err) + " >/dev/null");
+        CHECK(rc == 1);
+        const std::string message = readText(err);
+        CHECK(message.find("cannot open the X display") != std::string::npos);
+        CHECK(message.find("xvfb-run") != std::string::npos);
+    }
+}
