@@ -41,8 +41,8 @@ TEST_CASE("legibility: glyphs one advance apart form one item, a space gap keeps
           "[lab][legibility]") {
     // "ab c" on one line (the space draws nothing: c sits one advance further), then "d" back at the
     // start of the line (another item drawn over it), then "e" on the next line.
-    const auto items = groupGlyphs({glyph('a', 10, 0), glyph('b', 19, 0), glyph('c', 37, 0), glyph('d', 10, 0),
-                                    glyph('e', 10, 16)});
+    const auto items =
+        groupGlyphs({glyph('a', 10, 0), glyph('b', 19, 0), glyph('c', 37, 0), glyph('d', 10, 0), glyph('e', 10, 16)});
     REQUIRE(items.size() == 3);
     CHECK(items[0].text == "ab c");
     CHECK(items[0].box.x0 == 11);
@@ -55,8 +55,8 @@ TEST_CASE("legibility: glyphs one advance apart form one item, a space gap keeps
 TEST_CASE("legibility: another draw list, another clip rectangle or a gap wider than an em ends an item",
           "[lab][legibility]") {
     const Box otherClip{0, 0, 100, 100};
-    const auto items = groupGlyphs({glyph('a', 0, 0), glyph('b', 9, 0, 1), glyph('c', 18, 0, 1, otherClip),
-                                    glyph('d', 27 + 17, 0, 1, otherClip)});
+    const auto items = groupGlyphs(
+        {glyph('a', 0, 0), glyph('b', 9, 0, 1), glyph('c', 18, 0, 1, otherClip), glyph('d', 27 + 17, 0, 1, otherClip)});
     REQUIRE(items.size() == 4);
     // Non-ASCII glyphs come back as UTF-8.
     CHECK(groupGlyphs({glyph(U'φ', 0, 0), glyph(U'≤', 9, 0)})[0].text == "φ≤");

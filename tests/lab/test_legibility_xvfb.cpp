@@ -24,7 +24,8 @@ std::vector<Preset> presets() {
     for (const auto& e : std::filesystem::directory_iterator(LIGHTLAB_SOURCE_DIR "/scenes")) {
         if (e.path().extension() != ".json") continue;
         const json scene = readJson(e.path().string());
-        all.push_back({e.path().stem().string(), scene["image"]["width"].get<int>(), scene["image"]["height"].get<int>()});
+        all.push_back(
+            {e.path().stem().string(), scene["image"]["width"].get<int>(), scene["image"]["height"].get<int>()});
     }
     std::sort(all.begin(), all.end(), [](const Preset& a, const Preset& b) { return a.stem < b.stem; });
     return all;
@@ -48,60 +49,62 @@ std::string withoutSpaces(const std::string& s) {
         if (!std::isspace(static_cast<unsigned char>(c))) out += c;
     return out;
 }
-}  // namespace
 
-TEST_CASE("legibility: at 1024x768, 1280x720, 1600x900 and 1920x1080, in both layouts and languages, no preset's "
-          "text is clipped, over other text, or over the pinned pixel or a light's handle",
-          "[lab][xvfb][legibility]") {
+/// One lab at w × h steps through both languages, both layouts and every preset with a pin, and
+/// every dump must report no fault.
+void checkEveryPresetAt(int w, int h) {
     const auto all = presets();
     REQUIRE(all.size() >= 15);
-    const std::vector<std::pair<int, int>> sizes = {{1024, 768}, {1280, 720}, {1600, 900}, {1920, 1080}};
-    for (const auto& [w, h] : sizes) {
-        // One lab per size: it steps through the languages, layouts and presets itself.
-        const std::string tag = std::to_string(w) + "x" + std::to_string(h);
-        std::string script;
-        std::vector<std::string> combos;
-        for (const char* lang : {"en", "de"})
-            for (const bool presentation : {false, true})
-                for (const Preset& p : all) {
-                    const std::string combo = tag + " " + lang + (presentation ? " presentation " : " normal ") + p.stem;
-                    const std::string dump = tempPath("legibility_" + std::to_string(combos.size()) + "_" + tag + ".json");
-                    script += line({{"action", "set_preset"}, {"name", p.stem}});
-                    script += line({{"action", "set_lang"}, {"lang", lang}});
-                    script += line({{"action", "presentation"}, {"on", presentation}});
-                    script += line({{"action", "main_view"}, {"view", "3d"}});
-                    // A pin low in the middle of the picture: the floor or the object (area-light's floor).
-                    script += line({{"action", "pin"}, {"x", p.width / 2}, {"y", p.height * 3 / 4}});
-                    script += line({{"action", "wait_frames"}, {"n", 3}});
-                    script += line({{"action", "dump_state"}, {"file", dump}});
-                    combos.push_back(combo + "\t" + dump);
-                }
-        script += line({{"action", "quit"}});
-        const std::string scriptFile = tempPath("legibility_" + tag + ".jsonl");
-        writeText(scriptFile, script);
-        const std::string screen = std::to_string(w) + "x" + std::to_string(h) + "x24";
-        REQUIRE(runLabOnScreen(screen, "--window " + tag + " --script " + quote(scriptFile)) == 0);
-        for (const std::string& c : combos) {
-            const std::string combo = c.substr(0, c.find('\t'));
-            const json st = readJson(c.substr(c.find('\t') + 1));
-            const json& l = st["legibility"];
-            INFO(combo << "\n" << faults(l));
-            // The measure saw the frame's text and the pin (else it could not fail).
-            CHECK(l["text_items"].get<int>() > 10);
-            CHECK(l["marks"].get<int>() >= 1);
-            CHECK(l["clipped"].empty());
-            CHECK(l["cut_off_windows"].empty());
-            CHECK(l["overlapping"].empty());
-            CHECK(l["covered_marks"].empty());
-        }
+    const std::string tag = std::to_string(w) + "x" + std::to_string(h);
+    std::string script;
+    std::vector<std::string> combos;
+    for (const char* lang : {"en", "de"})
+        for (const bool presentation : {false, true})
+            for (const Preset& p : all) {
+                const std::string combo = tag + " " + lang + (presentation ? " presentation " : " normal ") + p.stem;
+                const std::string dump = tempPath("legibility_" + std::to_string(combos.size()) + "_" + tag + ".json");
+                script += line({{"action", "set_preset"}, {"name", p.stem}});
+                script += line({{"action", "set_lang"}, {"lang", lang}});
+                script += line({{"action", "presentation"}, {"on", presentation}});
+                script += line({{"action", "main_view"}, {"view", "3d"}});
+                // A pin low in the middle of the picture: the floor or the object (area-light's floor).
+                script += line({{"action", "pin"}, {"x", p.width / 2}, {"y", p.height * 3 / 4}});
+                script += line({{"action", "wait_frames"}, {"n", 3}});
+                script += line({{"action", "dump_state"}, {"file", dump}});
+                combos.push_back(combo + "\t" + dump);
+            }
+    script += line({{"action", "quit"}});
+    const std::string scriptFile = tempPath("legibility_" + tag + ".jsonl");
+    writeText(scriptFile, script);
+    REQUIRE(runLabOnScreen(tag + "x24", "--window " + tag + " --script " + quote(scriptFile)) == 0);
+    for (const std::string& c : combos) {
+        const std::string combo = c.substr(0, c.find('\t'));
+        const json st = readJson(c.substr(c.find('\t') + 1));
+        const json& l = st["legibility"];
+        INFO(combo << "\n" << faults(l));
+        // The measure saw the frame's text and the pin (else it could not fail).
+        CHECK(l["text_items"].get<int>() > 10);
+        CHECK(l["marks"].get<int>() >= 1);
+        CHECK(l["clipped"].empty());
+        CHECK(l["cut_off_windows"].empty());
+        CHECK(l["overlapping"].empty());
+        CHECK(l["covered_marks"].empty());
     }
 }
+}  // namespace
 
-TEST_CASE("legibility: a window too small for the panels is reported with its clipped text", "[lab][xvfb][legibility]") {
+// The sweep, one test per window size (tests/lab/CMakeLists.txt runs each as its own ctest test).
+TEST_CASE("legibility sweep at 1024x768", "[.][lab][xvfb][legibility]") { checkEveryPresetAt(1024, 768); }
+TEST_CASE("legibility sweep at 1280x720", "[.][lab][xvfb][legibility]") { checkEveryPresetAt(1280, 720); }
+TEST_CASE("legibility sweep at 1600x900", "[.][lab][xvfb][legibility]") { checkEveryPresetAt(1600, 900); }
+TEST_CASE("legibility sweep at 1920x1080", "[.][lab][xvfb][legibility]") { checkEveryPresetAt(1920, 1080); }
+
+TEST_CASE("legibility: a window too small for the panels is reported with its clipped text",
+          "[lab][xvfb][legibility]") {
     const std::string dump = tempPath("legibility_small.json");
-    writeText(tempPath("legibility_small.jsonl"),
-              line({{"action", "wait_frames"}, {"n", 3}}) + line({{"action", "dump_state"}, {"file", dump}}) +
-                  line({{"action", "quit"}}));
+    writeText(tempPath("legibility_small.jsonl"), line({{"action", "wait_frames"}, {"n", 3}}) +
+                                                      line({{"action", "dump_state"}, {"file", dump}}) +
+                                                      line({{"action", "quit"}}));
     REQUIRE(runLab("--preset area-light --window 480x360 --script " + quote(tempPath("legibility_small.jsonl"))) == 0);
     const json l = readJson(dump)["legibility"];
     // 480 px leave the inspector about 200 px: its value rows cannot fit.
@@ -125,7 +128,8 @@ TEST_CASE("legibility: the preset card shows what to look at above the 3D view, 
             dumps.push_back(tempPath(std::string("card_") + lang + (presentation ? "_p" : "_n") + ".json"));
             script += line({{"action", "set_lang"}, {"lang", lang}}) +
                       line({{"action", "presentation"}, {"on", presentation}}) +
-                      line({{"action", "wait_frames"}, {"n", 2}}) + line({{"action", "dump_state"}, {"file", dumps.back()}});
+                      line({{"action", "wait_frames"}, {"n", 2}}) +
+                      line({{"action", "dump_state"}, {"file", dumps.back()}});
         }
     writeText(tempPath("card.jsonl"), script + line({{"action", "quit"}}));
     REQUIRE(runLab("--preset phong-vs-blinn-phong --window 1024x768 --script " + quote(tempPath("card.jsonl"))) == 0);

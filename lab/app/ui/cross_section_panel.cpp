@@ -93,10 +93,18 @@ void drawCrossSection(AppContext& ctx) {
                     st.selectedLight = j;
             ImGui::EndCombo();
         }
+        // The checkbox goes to the next line where the panel is too narrow for it beside the combos.
+        const float checkbox = ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x +
+                               ImGui::CalcTextSize(ctx.tr("cross.all_lights")).x;
         ImGui::SameLine();
+        if (ImGui::GetCursorPosX() + checkbox > ImGui::GetWindowContentRegionMax().x) ImGui::NewLine();
         ImGui::Checkbox(ctx.tr("cross.all_lights"), &st.lobeAllLights);
     }
     ImGui::SameLine();
+    if (ImGui::GetCursorPosX() + ImGui::CalcTextSize("(?)").x > ImGui::GetWindowContentRegionMax().x) {
+        ImGui::NewLine();
+        ImGui::Dummy(ImVec2(0, 0));  // helpMarker goes on the same line as the item before it: this one
+    }
     helpMarker(ctx.tr("cross.help"));
     if (scene.lights.empty()) {
         ImGui::TextWrapped("%s", ctx.tr("cross.no_lights"));
@@ -209,10 +217,12 @@ void drawCrossSection(AppContext& ctx) {
     for (const auto& [v, name] : {std::pair<Vec3, const char*>{t.l, "l"}, std::pair<Vec3, const char*>{r.e, "e"}}) {
         const double out = std::abs(outOfPlane(frame, v));
         if (out <= std::sin(3 * std::numbers::pi / 180)) continue;
-        drawLabel(dl, ImVec2(topLeft.x + 6, noteY), IM_COL32(220, 220, 220, 255),
-                  format(ctx.tr("cross.out_of_plane"),
-                         {name, degreesText(std::asin(std::min(out, 1.0)) * 180 / std::numbers::pi)}));
-        noteY += ImGui::GetTextLineHeight() + 2;
+        // Wrapped to the plot's width, so that the German sentence is not cut at the panel's edge.
+        const std::string note = format(ctx.tr("cross.out_of_plane"),
+                                        {name, degreesText(std::asin(std::min(out, 1.0)) * 180 / std::numbers::pi)});
+        const float wrap = avail.x - 12;
+        drawLabel(dl, ImVec2(topLeft.x + 6, noteY), IM_COL32(220, 220, 220, 255), note, wrap);
+        noteY += ImGui::CalcTextSize(note.c_str(), nullptr, false, wrap).y + 2;
     }
     dl->Flags = savedFlags;
     dl->PopClipRect();

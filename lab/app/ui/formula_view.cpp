@@ -1,5 +1,9 @@
 // The formula of the current model with the pixel's numbers, segment by segment, so the
 // step-through can highlight its term (formula.hpp builds the segments from core's ShadeResult).
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "app/ui/panels.hpp"
 
 namespace lightlab::lab::ui {
@@ -12,8 +16,24 @@ void drawFormula(AppContext& ctx, const Formula& formula, const Step* highlight,
         const FormulaLine& line = formula.lines[li];
         const float lineStart = ImGui::GetCursorScreenPos().x;
         bool first = true;
+        // A segment too long for a line of its own is broken at its spaces, so that it wraps too.
+        std::vector<std::pair<const FormulaSegment*, std::string>> pieces;
         for (const auto& seg : line.segments) {
-            const ImVec2 size = ImGui::CalcTextSize(seg.text.c_str());
+            if (ImGui::CalcTextSize(seg.text.c_str()).x <= right - lineStart - 24) {
+                pieces.emplace_back(&seg, seg.text);
+                continue;
+            }
+            std::size_t from = 0;
+            while (from < seg.text.size()) {
+                const std::size_t space = seg.text.find(' ', from);
+                const std::size_t to = space == std::string::npos ? seg.text.size() : space + 1;
+                pieces.emplace_back(&seg, seg.text.substr(from, to - from));
+                from = to;
+            }
+        }
+        for (const auto& [segment, text] : pieces) {
+            const FormulaSegment& seg = *segment;
+            const ImVec2 size = ImGui::CalcTextSize(text.c_str());
             if (!first) {
                 ImGui::SameLine(0, 0);
                 // Wrap before a segment that would run past the panel's edge.
@@ -34,7 +54,7 @@ void drawFormula(AppContext& ctx, const Formula& formula, const Step* highlight,
             } else {
                 ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_Text));
             }
-            ImGui::TextUnformatted(seg.text.c_str());
+            ImGui::TextUnformatted(text.c_str());
             ImGui::PopStyleColor();
         }
         if (li == 0) ImGui::Separator();

@@ -29,8 +29,7 @@ float flowingLegendHeight(const std::vector<LegendEntry>& entries, const char* n
     return float(lines) * ImGui::GetTextLineHeightWithSpacing() + noteHeight + ImGui::GetStyle().ItemSpacing.y;
 }
 
-void drawFlowingLegend(const std::vector<LegendEntry>& entries, const char* note, float width,
-                       const LegendLook& look) {
+void drawFlowingLegend(const std::vector<LegendEntry>& entries, const char* note, float width, const LegendLook& look) {
     ImDrawList* dl = ImGui::GetWindowDrawList();
     const float left = ImGui::GetCursorScreenPos().x;
     const auto starts = lineStarts(entries, width, look);

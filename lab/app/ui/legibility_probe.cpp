@@ -196,9 +196,9 @@ nlohmann::ordered_json legibilityJson(const LegibilityReport& r) {
     }
     Json texts = Json::array();
     for (int i = 0; i < int(r.items.size()); ++i) texts.push_back(itemJson(r, i));
-    return {{"text_items", r.items.size()}, {"marks", r.marks.size()}, {"clipped", clipped},
-            {"cut_off_windows", cutOff},    {"overlapping", overlapping},  {"covered_marks", covered},
-            {"texts", texts}};
+    return {
+        {"text_items", r.items.size()}, {"marks", r.marks.size()},  {"clipped", clipped}, {"cut_off_windows", cutOff},
+        {"overlapping", overlapping},   {"covered_marks", covered}, {"texts", texts}};
 }
 
 }  // namespace lightlab::lab::ui

@@ -1,6 +1,8 @@
 // Presentation mode: the main view fills the window below the preset's card (preset_card.cpp: the
 // title, the description and the key hints); the formula of the hovered or pinned pixel in large
 // type along the bottom, in the room the big area keeps free for it (presentationFormulaHeight).
+#include <imgui_internal.h>
+
 #include "app/ui/draw_helpers.hpp"
 #include "app/ui/panels.hpp"
 #include "app/views/inspection.hpp"
@@ -24,21 +26,38 @@ void drawPresentationOverlay(AppContext& ctx) {
                  ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
                      ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoInputs);
     ImGui::PopStyleVar();
+    // A formula too long for the zoomed type at this size (many lights, small display) is shown in
+    // the normal type instead of being cut off. The window knows from the last frame how tall the
+    // zoomed formula got; the choice holds while the formula and the display stay the same.
+    static std::string shownKey;
+    static bool zoomed = true;
+    const std::string key =
+        (result
+             ? buildFormula(st.scene, st.scene.objects[std::size_t(pin->hit.object)].material, *result, ctx.tr).text()
+             : symbolicFormula(st.scene.model).text()) +
+        std::to_string(display.x) + "x" + std::to_string(display.y);
+    if (key != shownKey) {
+        shownKey = key;
+        zoomed = true;
+    } else if (const ImGuiWindow* last = ImGui::FindWindowByName("##presentation_formula");
+               zoomed && last && last->ContentSizeIdeal.y > display.y * 0.45f - 16) {
+        zoomed = false;
+    }
     if (result) {
         const auto steps = currentSteps(ctx);
         const Step* step = ctx.inspectingHover() ? nullptr : currentStep(ctx, steps);
         const Formula f =
             buildFormula(st.scene, st.scene.objects[std::size_t(pin->hit.object)].material, *result, ctx.tr);
-        drawFormula(ctx, f, step, true);
+        drawFormula(ctx, f, step, zoomed);
         if (step) {
-            ImGui::PushFont(ctx.fonts.medium);
+            ImGui::PushFont(zoomed ? ctx.fonts.medium : ctx.fonts.normal);
             ImGui::PushTextWrapPos(display.x - 40);
             ImGui::TextUnformatted(step->sentence.c_str());
             ImGui::PopTextWrapPos();
             ImGui::PopFont();
         }
     } else {
-        ImGui::PushFont(ctx.fonts.largeMono);
+        ImGui::PushFont(zoomed ? ctx.fonts.largeMono : ctx.fonts.mono);
         ImGui::PushTextWrapPos(display.x - 40);
         ImGui::TextUnformatted(symbolicFormula(st.scene.model).text().c_str());
         ImGui::PopTextWrapPos();

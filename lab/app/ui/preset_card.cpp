@@ -64,7 +64,8 @@ float drawPresetCard(AppContext& ctx, const Rect& area) {
             paragraph(ctx.fonts.normal, kKeysColour, keys, ImVec2(x + width - keysWidth, area.min.y + kPad), keysWidth);
         else
             y += paragraph(ctx.fonts.normal, kKeysColour, keys, ImVec2(x, y + 2), width) + 2;
-        if (!description.empty()) y += 4 + paragraph(ctx.fonts.medium, kDescriptionColour, description, ImVec2(x, y + 4), width);
+        if (!description.empty())
+            y += 4 + paragraph(ctx.fonts.medium, kDescriptionColour, description, ImVec2(x, y + 4), width);
     } else {
         if (description.empty()) return 0;
         y += paragraph(ctx.fonts.normal, kDescriptionColour, description, ImVec2(x, y), width);

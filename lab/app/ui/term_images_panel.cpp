@@ -1,6 +1,7 @@
 // Term images: ambient, diffuse, specular and total side by side (core's renderImage with
 // --term), and the table of them per variant -- for the phong-table preset, the lecture's Phong table
 // (rows φ = 60°, 25°, 0°; columns ambient, diffuse, specular, total).
+#include <algorithm>
 #include <cmath>
 
 #include "app/ui/draw_helpers.hpp"
@@ -28,15 +29,23 @@ void hoverToInspect(AppContext& ctx, const Rect& drawn) {
 void drawTermImages(AppContext& ctx, ImVec2 size) {
     const Scene& scene = ctx.state.scene;
     const float spacing = ImGui::GetStyle().ItemSpacing.x;
-    const float labelHeight = ImGui::GetTextLineHeightWithSpacing() * 2;
     const float cellWidth = std::floor((size.x - 3 * spacing) / 4);
+    // Each caption wraps within its column; the images start below the tallest.
+    float formulaHeight = 0;
+    for (const char* key : kTermFormulaKeys)
+        formulaHeight = std::max(formulaHeight, ImGui::CalcTextSize(ctx.tr(key), nullptr, false, cellWidth).y);
+    const float labelHeight = ImGui::GetTextLineHeightWithSpacing() + formulaHeight + ImGui::GetStyle().ItemSpacing.y;
     const ImVec2 box(cellWidth, std::max(20.0f, size.y - labelHeight - 4));
     const Rect fitted = fitImage({{0, 0}, box}, scene.width, scene.height);
     for (int k = 0; k < 4; ++k) {
         if (k) ImGui::SameLine();
         ImGui::BeginGroup();
+        const ImVec2 top = ImGui::GetCursorScreenPos();
         ImGui::TextUnformatted(ctx.tr(kTermKeys[k]));
+        ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + cellWidth);
         ImGui::TextDisabled("%s", ctx.tr(kTermFormulaKeys[k]));
+        ImGui::PopTextWrapPos();
+        ImGui::SetCursorScreenPos(ImVec2(top.x, top.y + labelHeight));
         ManagedImage& m =
             ctx.images.request(std::string("term.") + std::string(toString(kTerms[k])),
                                sceneRequest(ctx, int(fitted.size.x), int(fitted.size.y), kTerms[k]), 10 + k);

@@ -51,7 +51,9 @@ bool reachesPastClip(const TextItem& t, const DrawnWindow* w) {
 }
 
 bool cutsOff(const DrawnWindow& w) {
-    constexpr float slack = 0.5f;
+    // A view filling its window to the last pixel reaches past the clip rectangle, which keeps off
+    // the window's 1 px border: that is no cut-off content.
+    constexpr float slack = 1.5f;
     if (w.laidOut.empty() || w.visible.empty()) return false;
     return (!w.scrollsX && w.laidOut.x1 > w.visible.x1 + slack) || (!w.scrollsY && w.laidOut.y1 > w.visible.y1 + slack);
 }
@@ -67,9 +69,7 @@ Box Box::intersection(const Box& o) const {
     return r;
 }
 
-Box TextItem::core() const {
-    return {box.x0, lineY + 0.25f * fontSize, box.x1, lineY + 0.75f * fontSize};
-}
+Box TextItem::core() const { return {box.x0, lineY + 0.25f * fontSize, box.x1, lineY + 0.75f * fontSize}; }
 
 std::vector<TextItem> groupGlyphs(const std::vector<GlyphQuad>& glyphs) {
     std::vector<TextItem> items;
