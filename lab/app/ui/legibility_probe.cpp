@@ -61,9 +61,7 @@ bool transient(const ImGuiWindow* win) {
 
 DrawnWindow windowOf(const ImDrawList* list) {
     DrawnWindow w;
-    const ImGuiContext& g = *GImGui;
-    for (const ImGuiWindow* win : g.Windows) {
-        if (win->DrawList != list) continue;
+    if (const ImGuiWindow* win = ownerOf(list)) {
         w.name = win->Name;
         w.rect = {win->Pos.x, win->Pos.y, win->Pos.x + win->Size.x, win->Pos.y + win->Size.y};
         w.scrollsX = win->ScrollbarX;
