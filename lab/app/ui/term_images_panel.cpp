@@ -66,10 +66,15 @@ void drawTermTable(AppContext& ctx, ImVec2 size) {
     // Large type when it fills the window in presentation mode.
     const bool large = st.presentation && ctx.mainView == MainView::TermTable;
     if (large) ImGui::PushFont(ctx.fonts.medium);
-    ImGui::TextUnformatted(phongTable ? ctx.tr("table.phong_title") : ctx.tr("table.title"));
+    // The title wraps where the panel is narrow; the rows share what is left below it.
+    const char* title = phongTable ? ctx.tr("table.phong_title") : ctx.tr("table.title");
+    ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + size.x);
+    ImGui::TextUnformatted(title);
+    ImGui::PopTextWrapPos();
     const float rowLabelWidth = std::min(170.0f, size.x * 0.18f);
     const float spacing = ImGui::GetStyle().ItemSpacing.x;
-    const float headerHeight = ImGui::GetTextLineHeightWithSpacing() * 2;
+    const float headerHeight = ImGui::CalcTextSize(title, nullptr, false, size.x).y + ImGui::GetStyle().ItemSpacing.y +
+                               ImGui::GetTextLineHeightWithSpacing();
     const int rows = int(variants.size());
     const float cellWidth = std::floor((size.x - rowLabelWidth - 4 * spacing) / 4);
     const float cellHeight =
