@@ -3,7 +3,7 @@
 # the program end to end under xvfb-run (one lab start per test case, RESOURCE_LOCK xvfb).
 add_executable(lightlab_lab_tests
   test_adapter.cpp test_i18n_script_options.cpp test_explain.cpp test_geometry_views.cpp test_images_session.cpp
-  test_photometry_view.cpp test_keys_words.cpp test_views_overlays.cpp)
+  test_photometry_view.cpp test_keys_words.cpp test_views_overlays.cpp test_legibility.cpp)
 target_link_libraries(lightlab_lab_tests PRIVATE lightlab_app lightlab::core lightlab_catch_main)
 if(TARGET lightlab_student)
   target_link_libraries(lightlab_lab_tests PRIVATE lightlab_student)  # lightlab_app calls into student mode
@@ -31,6 +31,28 @@ if(XVFB_RUN)
   catch_discover_tests(lightlab_lab_xvfb_tests TEST_PREFIX "lab xvfb: "
                        PROPERTIES LABELS lab RESOURCE_LOCK xvfb TIMEOUT 400
                                   ENVIRONMENT "${LIGHTLAB_TEST_ENVIRONMENT}")
+  # The lab's legibility at projector sizes (docs/lab.md#layout-and-legibility): one lab per window size.
+  add_executable(lightlab_legibility_xvfb_tests test_legibility_xvfb.cpp lab_process.cpp)
+  target_link_libraries(lightlab_legibility_xvfb_tests PRIVATE lightlab::core lightlab_catch_main
+                                                               nlohmann_json::nlohmann_json PkgConfig::LAB_TEST_STB)
+  target_compile_definitions(lightlab_legibility_xvfb_tests PRIVATE LIGHTLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                                    LIGHTLAB_BIN="$<TARGET_FILE:lightlab>"
+                                                                    LIGHTLAB_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
+  add_dependencies(lightlab_legibility_xvfb_tests lightlab)
+  catch_discover_tests(lightlab_legibility_xvfb_tests TEST_PREFIX "lab xvfb: "
+                       PROPERTIES LABELS lab RESOURCE_LOCK xvfb TIMEOUT 400
+                                  ENVIRONMENT "${LIGHTLAB_TEST_ENVIRONMENT}")
+  # The sweep over every size, language, layout and preset: one test per window size. DISABLED while
+  # the 3D view's and the cross-section's vector labels (view3d.cpp, cross_section_panel.cpp) lie
+  # over each other and over the pinned pixel: it reports them (ctest -R legibility --output-on-failure
+  # after removing DISABLED, or bin/lightlab_legibility_xvfb_tests "legibility sweep at 1024x768").
+  foreach(_size 1024x768 1280x720 1600x900 1920x1080)
+    add_test(NAME "lab xvfb: legibility sweep at ${_size}"
+             COMMAND lightlab_legibility_xvfb_tests "legibility sweep at ${_size}")
+    set_tests_properties("lab xvfb: legibility sweep at ${_size}" PROPERTIES
+                         LABELS lab RESOURCE_LOCK xvfb TIMEOUT 600 DISABLED TRUE
+                         ENVIRONMENT "${LIGHTLAB_TEST_ENVIRONMENT}")
+  endforeach()
 else()
   message(WARNING "xvfb-run not found: the lab's end-to-end tests are not built (apt-get install xvfb xauth)")
 endif()

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "app/ui/draw_helpers.hpp"
+#include "app/ui/legibility_flow.hpp"
 #include "app/ui/panels.hpp"
 #include "app/views/inspection.hpp"
 
@@ -89,7 +90,11 @@ bool drawControls(AppContext& ctx) {
                     st.selectedLight = j;
             ImGui::EndCombo();
         }
+        // The checkbox goes to the next line where the panel is too narrow for it beside the combos.
+        const float checkbox = ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x +
+                               ImGui::CalcTextSize(ctx.tr("cross.all_lights")).x;
         ImGui::SameLine();
+        if (ImGui::GetCursorPosX() + checkbox > ImGui::GetWindowContentRegionMax().x) ImGui::NewLine();
         ImGui::Checkbox(ctx.tr("cross.all_lights"), &st.lobeAllLights);
         if (scene.model != LightingModel::Lambert) {
             ImGui::SameLine();
@@ -97,6 +102,10 @@ bool drawControls(AppContext& ctx) {
         }
     }
     ImGui::SameLine();
+    if (ImGui::GetCursorPosX() + ImGui::CalcTextSize("(?)").x > ImGui::GetWindowContentRegionMax().x) {
+        ImGui::NewLine();
+        ImGui::Dummy(ImVec2(0, 0));  // helpMarker goes on the same line as the item before it: this one
+    }
     helpMarker(ctx.tr("cross.help"));
     if (scene.lights.empty()) {
         ImGui::TextWrapped("%s", ctx.tr("cross.no_lights"));
@@ -231,10 +240,12 @@ void drawOutOfPlaneNotes(ImDrawList* dl, const AppContext& ctx, const CrossPlot&
     for (const auto& [v, name] : {std::pair<Vec3, const char*>{t.l, "l"}, std::pair<Vec3, const char*>{p.r.e, "e"}}) {
         const double out = std::abs(outOfPlane(p.frame, v));
         if (out <= std::sin(3 * std::numbers::pi / 180)) continue;
-        drawLabel(dl, ImVec2(p.topLeft.x + 6, noteY), IM_COL32(220, 220, 220, 255),
-                  format(ctx.tr("cross.out_of_plane"),
-                         {name, degreesText(std::asin(std::min(out, 1.0)) * 180 / std::numbers::pi)}));
-        noteY += ImGui::GetTextLineHeight() + 2;
+        // Wrapped to the plot's width, so that the German sentence is not cut at the panel's edge.
+        const std::string note = format(ctx.tr("cross.out_of_plane"),
+                                        {name, degreesText(std::asin(std::min(out, 1.0)) * 180 / std::numbers::pi)});
+        const float wrap = p.size.x - 12;
+        drawLabel(dl, ImVec2(p.topLeft.x + 6, noteY), IM_COL32(220, 220, 220, 255), note, wrap);
+        noteY += ImGui::CalcTextSize(note.c_str(), nullptr, false, wrap).y + 2;
     }
 }
 
@@ -279,23 +290,6 @@ void handleDrag(AppContext& ctx, const CrossPlot& p) {
     if (ImGui::IsItemDeactivated()) ctx.crossDrag.kind = CrossSectionDrag::Kind::None;
 }
 
-/// Legend of the lobe (and of the two compared lobes with their exponents).
-void drawLegend(ImDrawList* dl, const AppContext& ctx, bool comparing) {
-    auto swatch = [&](ImU32 col, const std::string& text) {
-        const ImVec2 q = ImGui::GetCursorScreenPos();
-        const float lh = ImGui::GetTextLineHeight();
-        dl->AddRectFilled(ImVec2(q.x, q.y + lh * 0.5f - 1.5f), ImVec2(q.x + 16, q.y + lh * 0.5f + 1.5f), col);
-        ImGui::Dummy(ImVec2(18, lh));
-        ImGui::SameLine(0, 2);
-        ImGui::TextUnformatted(text.c_str());
-        ImGui::SameLine(0, 12);
-    };
-    swatch(diffuseLobeColor(), ctx.tr("cross.lobe_diffuse"));
-    swatch(specularLobeColor(), ctx.tr("cross.lobe_specular"));
-    swatch(totalLobeColor(), ctx.tr("cross.lobe_total"));
-    ImGui::NewLine();
-    ImGui::TextDisabled("%s", ctx.tr(comparing ? "cross.compare_note" : "cross.lobe_note"));
-}
 }  // namespace
 
 void drawCrossSection(AppContext& ctx) {
@@ -334,11 +328,17 @@ void drawCrossSection(AppContext& ctx) {
         ctx.crossDrag.kind != CrossSectionDrag::Kind::None ? ctx.crossDrag.frame : makePlaneFrame(p.r.x, p.r.n, along);
     const ImVec2 avail(std::max(40.0f, ImGui::GetContentRegionAvail().x), ImGui::GetContentRegionAvail().y);
     p.topLeft = ImGui::GetCursorScreenPos();
-    const float legendHeight = ImGui::GetTextLineHeightWithSpacing() * 2;
+    const bool comparing = ctx.overlays.lobeComparison && scene.model != LightingModel::Lambert;
+    // The lobe's legend and note flow onto more lines where the panel is narrow.
+    const std::vector<LegendEntry> legend = {{diffuseLobeColor(), ctx.tr("cross.lobe_diffuse")},
+                                             {specularLobeColor(), ctx.tr("cross.lobe_specular")},
+                                             {totalLobeColor(), ctx.tr("cross.lobe_total")}};
+    const LegendLook look{16, 1.5f, 0.5f, 18, 2, 12};
+    const char* note = ctx.tr(comparing ? "cross.compare_note" : "cross.lobe_note");
+    const float legendHeight = flowingLegendHeight(legend, note, avail.x, look);
     p.size = ImVec2(avail.x, std::max(60.0f, avail.y - legendHeight));
     p.c = Canvas{ImVec2(std::floor(p.topLeft.x + avail.x * 0.5f), std::floor(p.topLeft.y + p.size.y * 0.70f)),
                  std::min(avail.x * 0.30f, p.size.y * 0.46f)};
-    const bool comparing = ctx.overlays.lobeComparison && scene.model != LightingModel::Lambert;
 
     ImDrawList* dl = ImGui::GetWindowDrawList();
     dl->PushClipRect(p.topLeft, ImVec2(p.topLeft.x + p.size.x, p.topLeft.y + p.size.y), true);
@@ -356,7 +356,7 @@ void drawCrossSection(AppContext& ctx) {
     dl->PopClipRect();
 
     handleDrag(ctx, p);
-    drawLegend(dl, ctx, comparing);
+    drawFlowingLegend(legend, note, avail.x, look);
     ImGui::End();
 }
 

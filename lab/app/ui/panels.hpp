@@ -29,7 +29,7 @@ void drawValueTable(const Services&, const std::vector<ValueRow>& rows, const st
 void drawPinsTab(LabState&, const Services&);         ///< steps_panel.cpp
 void drawSceneEditor(AppContext&);                    ///< scene_editor_panel.cpp
 void drawCrossSection(AppContext&);                   ///< cross_section_panel.cpp
-void drawPresentationOverlay(AppContext&);            ///< presentation.cpp: title, formula, key hints
+void drawPresentationOverlay(AppContext&);            ///< presentation.cpp: the formula along the bottom
 void drawErrorBanner(AppContext&, const Rect& area);  ///< main_area.cpp
 void drawFileDialogs(AppContext&);                    ///< file_dialogs.cpp
 void drawHelpWindow(AppContext&);                     ///< menu_bar.cpp
