@@ -18,10 +18,13 @@
 #include "bench_report.hpp"
 #include "bench_scenes.hpp"
 #include "fma_peak.hpp"
+#include "lightlab/display.hpp"
 #include "lightlab/errors.hpp"
 #include "lightlab/fast/fast_renderer.hpp"
 #include "lightlab/parallel.hpp"
 #include "lightlab/presets.hpp"
+#include "lightlab/spectral/ciede2000.hpp"
+#include "lightlab/spectral/spectral_shading.hpp"
 #include "lightlab/render.hpp"
 #include "lightlab/scene_io.hpp"
 #include "lightlab/shade_explained.hpp"
@@ -233,7 +236,9 @@ void measureScene(const BenchScene& bs, const Options& o, Report& report, Progre
     row("explained", "double", "scalar", threads, t, reference, referenceRgba);
 
     progress.step(bs.name + ": explained, float");
-    if ((!o.quick && benchScene) || bs.name == "S1") {
+    // The float instantiation and the naive loop know RGB only: a scene with spectra has no such rows.
+    if (isSpectral(scene)) report.notes.push_back(bs.name + ": no explained-float or naive row: they shade RGB only");
+    if (((!o.quick && benchScene) || bs.name == "S1") && !isSpectral(scene)) {
         t = timeFrames(
             [&] {
                 shadeBufferExplainedFloat(scene, hits, linear, threads);
@@ -244,7 +249,8 @@ void measureScene(const BenchScene& bs, const Options& o, Report& report, Progre
     }
 
     progress.step(bs.name + ": naive");
-    if (naiveSupports(scene)) {
+    if (isSpectral(scene)) {
+    } else if (naiveSupports(scene)) {
         t = timeFrames(
             [&] {
                 shadeNaive(scene, hits, linear);
@@ -278,6 +284,42 @@ void measureScene(const BenchScene& bs, const Options& o, Report& report, Progre
         const std::size_t pairs = stats.lightSpansShaded + stats.lightSpansCulled;
         r.culledFraction = pairs ? double(stats.lightSpansCulled) / double(pairs) : 0;
         if (bs.name == "S1" && v.name == "exact") report.planLines = renderer.lastPlan().describe(scene);
+    }
+}
+
+/// CIELAB of a linear sRGB colour against sRGB's white (D65, Y = 1): inverse of E29.
+Lab labOfLinearSrgb(const Color& c) {
+    static const Mat3 toXyz = inverse(xyzToLinearSrgbMatrix());
+    const Xyz xyz = toXyz.apply({c.r, c.g, c.b});
+    return labFromXyz(xyz, toXyz.apply({1, 1, 1}));
+}
+
+/// S1-spectral at each band width against 1 nm (the explained path per wavelength): the mean and the
+/// largest ΔE00 over the covered pixels, of the linear colours clamped to [0, 1] (what is shown).
+void measureBandWidths(const Options& o, Report& report, Progress& progress) {
+    progress.step("S1-spectral: band widths against 1 nm");
+    Scene scene = loadScene((std::filesystem::path(benchDirectory()) / "S1-spectral.json").string());
+    const int size = o.smoke ? 64 : 256;
+    const HitBuffer hits = traceHitBuffer(scene, size, size);
+    std::vector<Color> reference, other;
+    shadeBufferExplained(scene, hits, Term::Total, reference);
+    for (const BandWidth band : {BandWidth::Nm1, BandWidth::Nm5, BandWidth::Nm10, BandWidth::Nm20}) {
+        scene.spectral->band = band;
+        shadeBufferExplained(scene, hits, Term::Total, other);
+        double sum = 0, largest = 0;
+        std::size_t n = 0;
+        for (std::size_t i = 0; i < hits.pixels.size(); ++i) {
+            if (!hits.pixels[i].hit()) continue;
+            const double d = deltaE2000(labOfLinearSrgb(applyDisplay(DisplayMode::Clamp, other[i])),
+                                        labOfLinearSrgb(applyDisplay(DisplayMode::Clamp, reference[i])));
+            sum += d;
+            largest = std::max(largest, d);
+            ++n;
+        }
+        char line[160];
+        std::snprintf(line, sizeof line, "S1-spectral at %2d nm against 1 nm (%dx%d): dE00 mean %.3f, max %.3f",
+                      int(band), size, size, n ? sum / double(n) : 0.0, largest);
+        report.bandWidthLines.push_back(line);
     }
 }
 
@@ -438,6 +480,8 @@ int benchCommand(const std::vector<std::string>& args) {
               << budgetFor(o).slowSamples << " (naive), " << budgetFor(o).explainedSamples << " (explained)\n";
     for (const BenchScene& s : scenes) measureScene(s, o, report, progress);
     if (o.growth) measureGrowth(o, report, progress);
+    progress.addSteps(1);
+    measureBandWidths(o, report, progress);
     progress.step("arithmetic bound: peak FMA throughput");
     const FmaPeak peak = measureFmaPeak(o.threads ? o.threads : workerThreadCount(), o.smoke ? 0.02 : 0.3);
     report.peakFlopsPerSecond = peak.flopsPerSecond;

@@ -103,6 +103,13 @@ void Report::printTable(std::ostream& out) const {
     figure("S1", "exact-noculling", "S1, exact, without tile culling:", 3.0);
     figure("S1-matte", "exact", "r_s = 0 (S1-matte), exact:", 5.0);
     figure("S1-directional", "exact", "directional + infinite viewer, exact:", 7.5);
+    if (const Row* spectral = find("S1-spectral", "fast", "exact"), *rgb = find("S1", "fast", "exact"); spectral && rgb)
+        out << "  " << pad("spectral S1 (S1-spectral), exact:", 44) << giga(spectral->pixelLightsPerSecond())
+            << " G pixel-light/s = " << format("%.1f", 100 * spectral->pixelLightsPerSecond() / rgb->pixelLightsPerSecond())
+            << "% of S1's in this run (target >= 95%); "
+            << "largest 8-bit difference from the explained path per wavelength: " << spectral->accuracy.maxLevelDiff
+            << " (target <= 1)\n";
+    for (const std::string& line : bandWidthLines) out << "  " << line << "\n";
     if (const Row* naive = find("S1", "naive", "float"))
         out << "  " << pad("S1, naive loop (1 thread):", 44) << giga(naive->pixelLightsPerSecond())
             << " G pixel-light/s\n";

@@ -50,6 +50,7 @@ struct Report {
     std::vector<Row> rows;
     std::vector<GrowthRow> growth;
     std::vector<std::string> notes, planLines;
+    std::vector<std::string> bandWidthLines;  ///< S1-spectral: ΔE00 of each band width against 1 nm
     double peakFlopsPerSecond = 0, peakFlopsOneThread = 0;
     unsigned peakThreads = 1;
     std::string peakTarget;

@@ -40,6 +40,8 @@ std::vector<BenchScene> benchmarkScenes() {
         {"S1-matte", at("S1-matte"), "r_s = 0: the plan skips the specular term"},
         {"S1-directional", at("S1-directional"), "only directional lights and an infinite viewer: h once per frame"},
         {"S1-fractional", at("S1-fractional"), "q = 32.5, spot n = 20.5: no repeated squaring, exp/log powers"},
+        {"S1-spectral", at("S1-spectral"),
+         "S1 with spectra (each light's I(lambda), r_d of TCS02, 1 nm): colours integrated once per frame (E34)"},
     };
 }
 

@@ -7,6 +7,7 @@
 #include "lightlab/display.hpp"
 #include "lightlab/parallel.hpp"
 #include "lightlab/shade_explained.hpp"
+#include "lightlab/spectral/spectral_shading.hpp"
 
 namespace lightlab {
 
@@ -23,6 +24,7 @@ template ColorT<float> termOf(const ShadeResultT<float>&, Term);
 template ColorT<double> termOf(const ShadeResultT<double>&, Term);
 
 void shadeBufferExplained(const Scene& scene, const HitBuffer& hits, Term term, std::vector<Color>& out) {
+    if (isSpectral(scene)) return shadeBufferSpectral(scene, hits, term, out);  // per wavelength (E34)
     out.assign(hits.pixels.size(), scene.background);
     parallelFor(hits.pixels.size(), 4096, [&](std::size_t begin, std::size_t end) {
         for (std::size_t i = begin; i < end; ++i) {

@@ -6,6 +6,8 @@
 
 #include "lightlab/display.hpp"
 #include "lightlab/shade_angles.hpp"
+#include "lightlab/shade_explained.hpp"
+#include "lightlab/spectral/spectral_shading.hpp"
 
 namespace lightlab {
 
@@ -17,6 +19,44 @@ Json rgb(const Color& c) { return Json::array({c.r, c.g, c.b}); }
 /// Infinite distance (directional light) is not JSON: write null.
 Json number(double d) { return std::isfinite(d) ? Json(d) : Json(nullptr); }
 Json reason(SkipReason r) { return r == SkipReason::None ? Json(nullptr) : Json(std::string(skipReasonId(r))); }
+Json xyz(const Xyz& c) { return Json::array({c.X, c.Y, c.Z}); }
+Json levels(const Color& c) { return Json::array({toLevel8(c.r), toLevel8(c.g), toLevel8(c.b)}); }
+
+/// The point shaded per wavelength (E34): the geometric weights of each light, each term's XYZ and
+/// linear sRGB, the total after the display step. The fields above it are the RGB model's.
+Json spectralJson(const Scene& scene, const ShadeResult& result, int object) {
+    const SpectralFrame frame(scene);
+    const Scene geometric = geometricScene(scene);
+    const SurfacePointT<double> point{result.x, result.n, geometric.objects[std::size_t(object)].material};
+    const ShadeResult weights = shadeExplainedWithEye(geometric, point, result.e);
+    const SpectralShade s = shadeSpectral(frame, weights, object);
+    Json j;
+    j["band_nm"] = static_cast<int>(frame.band());
+    const WhiteBalance wb = scene.spectral->whiteBalance;
+    j["white_balance"] = wb == WhiteBalance::None ? "none" : wb == WhiteBalance::VonKries ? "von-kries" : "bradford";
+    Json lights = Json::array();
+    for (const auto& t : weights.lights) {
+        Json l;
+        l["name"] = scene.lights[std::size_t(t.lightIndex)].name;
+        l["diffuse_weight"] = t.diffuse.r;    // w_dj = attenuation · spot · max(0, n·l)
+        l["specular_weight"] = t.specular.r;  // w_sj = attenuation · spot · the specular factor
+        lights.push_back(l);
+    }
+    j["lights"] = lights;
+    j["ambient_weight"] = weights.ambient.r;
+    j["xyz_ambient"] = xyz(s.xyzAmbient);
+    j["xyz_diffuse"] = xyz(s.xyzDiffuse);
+    j["xyz_specular"] = xyz(s.xyzSpecular);
+    j["xyz"] = xyz(s.xyzTotal);
+    j["ambient"] = rgb(s.rgbAmbient);
+    j["diffuse"] = rgb(s.rgbDiffuse);
+    j["specular"] = rgb(s.rgbSpecular);
+    j["total"] = rgb(s.rgbTotal);
+    const Color shown = applyDisplay(scene.display, s.rgbTotal);
+    j["display"] = rgb(shown);
+    j["display_8bit"] = levels(shown);
+    return j;
+}
 }  // namespace
 
 std::string shadeResultToJson(const Scene& scene, const ShadeResult& result, const ShadeOrigin& origin) {
@@ -72,6 +112,8 @@ std::string shadeResultToJson(const Scene& scene, const ShadeResult& result, con
     j["display_8bit"] =
         Json::array({toLevel8(result.displayed.r), toLevel8(result.displayed.g), toLevel8(result.displayed.b)});
     j["over_range"] = Json::array({result.total.r > 1, result.total.g > 1, result.total.b > 1});
+    if (isSpectral(scene) && origin.object >= 0 && std::size_t(origin.object) < scene.objects.size())
+        j["spectral"] = spectralJson(scene, result, origin.object);
     return j.dump(2);
 }
 

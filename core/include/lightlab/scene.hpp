@@ -4,6 +4,7 @@
 /// (the file format is docs/scene-format.md; docs/design.md#scene-json).
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,8 @@ struct Scene {
     std::vector<Light> lights;
     std::vector<SceneObject> objects;
     std::vector<SceneVariant> variants;
+    /// Present in a scene with spectra: it is then shaded per wavelength (E34, docs/spectral.md#scenes).
+    std::optional<SpectralSettings> spectral;
     std::string sourceFile;  ///< where it was loaded from (for messages)
 
     /// The variant with this name, or nullptr.

@@ -15,6 +15,7 @@
 #include "kernel_interface.hpp"
 #include "lightlab/display.hpp"
 #include "lightlab/parallel.hpp"
+#include "lightlab/spectral/spectral_shading.hpp"
 #include "scalar_fallback.hpp"
 #include "span_setup.hpp"
 #include "worker_pool.hpp"
@@ -63,6 +64,10 @@ struct FastRenderer::Impl {
     FastGeometry geometry;
     ShadingPlan plan;
     FrameLights frameLights;  // the plan's lights in the kernel's form, once per frame
+    // A scene with spectra (E34): its geometric twin is shaded, with each (light, object, term)
+    // pair's colour integrated once per frame into the palette.
+    Scene geometricTwin;
+    std::optional<SpectralPalette> palette;
     kernel::Target target;
     std::unique_ptr<WorkerPool> pool;
     std::vector<Scratch> scratch;
@@ -91,10 +96,11 @@ struct FastRenderer::Impl {
             s.packed.resize(n);
         }
         s.packedReady = s.packedInImage = false;
-        setupSpan(scene, plan, frameLights, span, s.work);
+        const SpectralPalette* colours = palette ? &*palette : nullptr;
+        setupSpan(scene, plan, frameLights, span, s.work, colours);
         if (s.work.scalarOnly) {
             s.scalarPixelLights +=
-                shadeSpanScalar(scene, plan, *hitsInUse, geometry, span, s.r.data(), s.g.data(), s.b.data());
+                shadeSpanScalar(scene, plan, *hitsInUse, geometry, span, s.r.data(), s.g.data(), s.b.data(), colours);
             return;
         }
         kernel::SpanJob& k = s.work.kernel;
@@ -121,7 +127,7 @@ struct FastRenderer::Impl {
         s.shaded += s.work.lights.size();
         s.culled += std::size_t(s.work.culled);
         s.scalarPixelLights += addScalarLights(scene, plan, *hitsInUse, geometry, span, s.work.scalarLights, s.r.data(),
-                                               s.g.data(), s.b.data());
+                                               s.g.data(), s.b.data(), colours);
     }
 
     /// One frame: the plan, then on the workers `extraTasks` calls extra(t) (work that is not a span,
@@ -140,8 +146,15 @@ struct FastRenderer::Impl {
                                             std::to_string(span.object) + ", the scene has " +
                                             std::to_string(scene.objects.size()));
         const auto t0 = std::chrono::steady_clock::now();
-        plan = makeShadingPlan(scene, term, options);
-        prepareFrameLights(scene, plan, frameLights);
+        palette.reset();
+        const Scene* shaded = &scene;
+        if (isSpectral(scene)) {
+            palette.emplace(SpectralFrame(scene));
+            geometricTwin = geometricScene(scene);
+            shaded = &geometricTwin;
+        }
+        plan = makeShadingPlan(*shaded, term, options);
+        prepareFrameLights(*shaded, plan, frameLights);
         stats.planSeconds = secondsSince(t0);
         const auto t1 = std::chrono::steady_clock::now();
         for (Scratch& s : scratch) s.shaded = s.culled = s.scalarPixelLights = 0;
@@ -149,7 +162,7 @@ struct FastRenderer::Impl {
             if (i < extraTasks) return extra(i);
             const Span& span = geometry.spans[i - extraTasks];
             Scratch& s = scratch[worker];
-            shadeSpan(scene, span, s, display, image);
+            shadeSpan(*shaded, span, s, display, image);
             output(span, s);
         });
         stats.shadeSeconds = secondsSince(t1);

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "lightlab/shade_explained.hpp"
+#include "lightlab/spectral/spectral_shading.hpp"
 
 namespace lightlab::fast {
 
@@ -35,7 +36,7 @@ Vec3 eyeFor(const Scene& scene, const ShadingPlan& plan, const Point3& x) {
 
 std::size_t addScalarLights(const Scene& scene, const ShadingPlan& plan, const HitBuffer& hits,
                             const FastGeometry& geometry, const Span& span, const std::vector<int>& lights, float* r,
-                            float* g, float* b) {
+                            float* g, float* b, const SpectralPalette* palette) {
     if (lights.empty()) return 0;
     const Material& material = scene.objects[std::size_t(span.object)].material;
     const bool specular = plan.materials[std::size_t(span.object)].specular;
@@ -45,6 +46,11 @@ std::size_t addScalarLights(const Scene& scene, const ShadingPlan& plan, const H
         Color sum(0, 0, 0);
         for (int j : lights) {
             const LightTermsT<double> terms = shadeOneLight<double>(scene, j, px.position, n, e, material);
+            if (palette) {  // the geometric weights times the integrated colours (E34)
+                if (plan.diffuse) sum += palette->diffuse(j, span.object) * terms.diffuse.r;
+                if (specular) sum += palette->specular(j, span.object) * terms.specular.r;
+                continue;
+            }
             if (plan.diffuse) sum += terms.diffuse;
             if (specular) sum += terms.specular;
         }
@@ -56,11 +62,13 @@ std::size_t addScalarLights(const Scene& scene, const ShadingPlan& plan, const H
 }
 
 std::size_t shadeSpanScalar(const Scene& scene, const ShadingPlan& plan, const HitBuffer& hits,
-                            const FastGeometry& geometry, const Span& span, float* r, float* g, float* b) {
+                            const FastGeometry& geometry, const Span& span, float* r, float* g, float* b,
+                            const SpectralPalette* palette) {
     const Material& material = scene.objects[std::size_t(span.object)].material;
     forEachPixel(hits, geometry, span, [&](std::uint32_t k, const PixelHit& px) {
         const SurfacePointT<double> point{px.position, px.normal, material};
-        const Color c = termOf(shadeExplainedWithEye(scene, point, eyeFor(scene, plan, px.position)), plan.term);
+        const ShadeResult result = shadeExplainedWithEye(scene, point, eyeFor(scene, plan, px.position));
+        const Color c = palette ? paletteTerm(*palette, result, span.object, plan.term) : termOf(result, plan.term);
         r[k] = saturatedFloat(c.r);
         g[k] = saturatedFloat(c.g);
         b[k] = saturatedFloat(c.b);

@@ -6,6 +6,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "lightlab/spectral/spectral_shading.hpp"
+
 namespace lightlab::fast {
 
 namespace {
@@ -60,10 +62,19 @@ float toFloat(double v) { return float(v); }
 /// 180°): cos α ≥ −1.01 holds for every direction, even with float's rounding of cos α ≈ −1.
 constexpr float kConeContainingEverything = -1.01f;
 
-void setColors(kernel::SpanLight& k, const Color& intensity, const ShadingPlan& plan, const MaterialPlan& mp,
-               const Material& material) {
-    const Color diffuse = plan.diffuse ? intensity * material.diffuse : Color(0, 0, 0);
-    const Color specular = mp.specular ? intensity * material.specular : Color(0, 0, 0);
+/// I ∘ r_d and I ∘ r_s, or a light's integrated colours on the span's object (E34).
+struct LightColours {
+    Color diffuse, specular;
+};
+LightColours lightColours(const Color& intensity, const Material& material, const SpectralPalette* palette,
+                          int light, int object) {
+    if (palette) return {palette->diffuse(light, object), palette->specular(light, object)};
+    return {intensity * material.diffuse, intensity * material.specular};
+}
+
+void setColors(kernel::SpanLight& k, const LightColours& colours, const ShadingPlan& plan, const MaterialPlan& mp) {
+    const Color diffuse = plan.diffuse ? colours.diffuse : Color(0, 0, 0);
+    const Color specular = mp.specular ? colours.specular : Color(0, 0, 0);
     for (int c = 0; c < 3; ++c) {
         k.diffuseColor[c] = toFloat(diffuse[c]);
         k.specularColor[c] = toFloat(specular[c]);
@@ -194,8 +205,8 @@ void prepareFrameLights(const Scene& scene, const ShadingPlan& plan, FrameLights
         if (lp.path == LightPath::Scalar) frame.scalarLights.push_back(lp.lightIndex);
 }
 
-void setupSpan(const Scene& scene, const ShadingPlan& plan, const FrameLights& frame, const Span& span,
-               SpanWork& work) {
+void setupSpan(const Scene& scene, const ShadingPlan& plan, const FrameLights& frame, const Span& span, SpanWork& work,
+               const SpectralPalette* palette) {
     work.lights.clear();
     work.scalarLights.clear();
     work.culled = 0;
@@ -220,10 +231,12 @@ void setupSpan(const Scene& scene, const ShadingPlan& plan, const FrameLights& f
             return;
         }
     }
+    // r_d ∘ I_a (E10), or the object's integrated ambient colour (E34).
+    const Color ambient = palette ? palette->ambient(span.object) : material.diffuse * scene.ambient;
     for (int c = 0; c < 3; ++c) {
         k.eye[c] = toFloat(eye[c]);
         k.fallbackEye[c] = toFloat(backward[c]);
-        k.ambient[c] = plan.ambient ? toFloat(material.diffuse[c] * scene.ambient[c]) : 0.0f;
+        k.ambient[c] = plan.ambient ? toFloat(ambient[c]) : 0.0f;
     }
     k.specular = !mp.specular                         ? kernel::SpecularModel::None
                  : plan.model == LightingModel::Phong ? kernel::SpecularModel::Phong
@@ -236,7 +249,7 @@ void setupSpan(const Scene& scene, const ShadingPlan& plan, const FrameLights& f
     // times its attenuation bound; and the largest light colour I ∘ r the kernels hold.
     double largestSum = 0, largestColours = 0;
     for (int c = 0; c < 3; ++c)
-        largestSum = std::max(largestSum, plan.ambient ? material.diffuse[c] * scene.ambient[c] : 0.0);
+        largestSum = std::max(largestSum, plan.ambient ? std::abs(ambient[c]) : 0.0);
     const double reflectance =
         std::max({material.diffuse.r + material.specular.r, material.diffuse.g + material.specular.g,
                   material.diffuse.b + material.specular.b});
@@ -262,11 +275,14 @@ void setupSpan(const Scene& scene, const ShadingPlan& plan, const FrameLights& f
             }
         }
         // The kernels hold I ∘ r_d and I ∘ r_s as floats before attenuating them: those must fit too.
-        const double colours = maxChannel(e.intensity) * reflectance;
+        const LightColours lc = lightColours(e.intensity, material, palette, e.lightIndex, span.object);
+        double colours = maxChannel(e.intensity) * reflectance;
+        if (palette)  // integrated colours can be negative (outside sRGB's gamut)
+            for (int c = 0; c < 3; ++c) colours = std::max(colours, std::abs(lc.diffuse[c]) + std::abs(lc.specular[c]));
         largestColours = std::max(largestColours, colours);
         largestSum += colours * (directional ? 1.0 : attenuationBound(e.attenuation));
         kernel::SpanLight& kl = work.lights.emplace_back(e.kernel);
-        setColors(kl, e.intensity, plan, mp, material);
+        setColors(kl, lc, plan, mp);
         if (!directional) {
             for (int c = 0; c < 3; ++c) kl.position[c] = toFloat(e.position[c] - span.origin[c]);
             if (!floatSafe(e.position, e.attenuation, span)) {

@@ -8,6 +8,10 @@
 #include "lightlab/fast/fast_geometry.hpp"
 #include "lightlab/fast/shading_plan.hpp"
 
+namespace lightlab {
+class SpectralPalette;
+}
+
 namespace lightlab::fast {
 
 struct SpanWork {
@@ -37,8 +41,11 @@ struct FrameLights {
 };
 void prepareFrameLights(const Scene&, const ShadingPlan&, FrameLights&);
 
-/// Fill `work` for one span. Keeps the vectors' capacity (one SpanWork per worker thread).
-void setupSpan(const Scene&, const ShadingPlan&, const FrameLights&, const Span&, SpanWork& work);
+/// Fill `work` for one span. Keeps the vectors' capacity (one SpanWork per worker thread). With a
+/// palette (a scene with spectra: `scene` is its geometricScene()), the light colours I ∘ r_d, I ∘ r_s
+/// and r_d ∘ I_a are the palette's integrated colours of the span's object (E34).
+void setupSpan(const Scene&, const ShadingPlan&, const FrameLights&, const Span&, SpanWork& work,
+               const SpectralPalette* palette = nullptr);
 
 /// The kernel's form of a power plan; `ofSquare`: the base will be (n·h)², so halve the exponent.
 kernel::Power kernelPower(const PowerPlan&, bool ofSquare);

@@ -9,6 +9,7 @@
 
 #include "field_reader.hpp"
 #include "lights/light_type.hpp"
+#include "spectrum_fields.hpp"
 
 namespace lightlab {
 
@@ -81,7 +82,8 @@ Light readLight(const Json& json, const std::string& file, const std::string& pa
     if (!lightType) r.fail("type", "\"" + type + "\" is not a light type, expected " + lightTypeNamesForMessage());
     std::string fields;
     light.source = lightType->parse(r, file, fields);  // the type's own fields: lights/<type>.cpp
-    r.finish("type, name, enabled, " + fields);
+    light.spectrum = detail::readSpectrum(r, "spectrum", SpectrumUse::Emission);
+    r.finish("type, name, enabled, " + fields + ", spectrum");
     return light;
 }
 
@@ -90,7 +92,9 @@ Material readMaterial(FieldReader& r) {
     m.diffuse = r.color("diffuse", m.diffuse);
     m.specular = r.color("specular", m.specular);
     m.shininess = r.numberInRange("shininess", m.shininess, 0, 1e9, false, "[0, 1e9]");
-    r.finish("diffuse, specular, shininess");
+    m.diffuseSpectrum = detail::readSpectrum(r, "diffuse_spectrum", SpectrumUse::Reflectance);
+    m.specularSpectrum = detail::readSpectrum(r, "specular_spectrum", SpectrumUse::Reflectance);
+    r.finish("diffuse, specular, shininess, diffuse_spectrum, specular_spectrum");
     return m;
 }
 
@@ -175,7 +179,10 @@ Scene readScene(const Json& root, const std::string& file, const std::string& pa
     readArray(r, "objects", [&](const Json& j, const std::string& path, int i) {
         scene.objects.push_back(readObject(j, file, path, i));
     });
-    std::string fields = "title, description, camera, image, model, display, ambient, background, lights, objects";
+    scene.spectral = detail::readSpectralSettings(r);
+    detail::finishSpectralScene(scene, r);
+    std::string fields =
+        "title, description, camera, image, model, display, ambient, background, lights, objects, spectral";
     if (allowVariants) {
         fields += ", variants";
         Json base = root;

@@ -5,6 +5,7 @@
 
 #include "lightlab/scene_io.hpp"
 #include "lights/light_type.hpp"
+#include "spectrum_fields.hpp"
 
 namespace lightlab {
 
@@ -27,6 +28,7 @@ Json lightJson(const Light& light) {
     j["name"] = light.name;
     if (!light.enabled) j["enabled"] = false;
     detail::lightTypeOf(light.source).write(light.source, j);  // the type's own fields: lights/<type>.cpp
+    if (light.spectrum) j["spectrum"] = detail::spectrumJson(*light.spectrum);
     return j;
 }
 
@@ -53,6 +55,9 @@ Json objectJson(const SceneObject& o) {
     j["material"] = Json{{"diffuse", rgb(o.material.diffuse)},
                          {"specular", rgb(o.material.specular)},
                          {"shininess", o.material.shininess}};
+    if (o.material.diffuseSpectrum) j["material"]["diffuse_spectrum"] = detail::spectrumJson(*o.material.diffuseSpectrum);
+    if (o.material.specularSpectrum)
+        j["material"]["specular_spectrum"] = detail::spectrumJson(*o.material.specularSpectrum);
     return j;
 }
 }  // namespace
@@ -78,6 +83,7 @@ std::string sceneToJson(const Scene& scene) {
     for (const auto& l : scene.lights) j["lights"].push_back(lightJson(l));
     j["objects"] = Json::array();
     for (const auto& o : scene.objects) j["objects"].push_back(objectJson(o));
+    if (scene.spectral) j["spectral"] = detail::spectralSettingsJson(*scene.spectral);
     return j.dump(2) + "\n";
 }
 

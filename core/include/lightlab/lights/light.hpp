@@ -13,6 +13,7 @@
 #include "lightlab/lights/goniometric_light.hpp"
 #include "lightlab/lights/point_light.hpp"
 #include "lightlab/lights/spot_light.hpp"
+#include "lightlab/spectral/scene_spectrum.hpp"
 
 namespace lightlab {
 
@@ -23,6 +24,8 @@ struct Light {
     std::string name;
     LightSource source;   ///< the light itself: its type and parameters
     bool enabled = true;  ///< the lab can switch a light off without removing it
+    /// I(λ) of a scene with spectra, scaled to the luminance of the intensity (E34); none: D65.
+    SceneSpectrumPtr spectrum;
 };
 
 /// "point", "directional", "spot", "goniometric", "area" (the scene file's `type`).
