@@ -105,7 +105,8 @@ void Report::printTable(std::ostream& out) const {
     figure("S1-directional", "exact", "directional + infinite viewer, exact:", 7.5);
     if (const Row* spectral = find("S1-spectral", "fast", "exact"), *rgb = find("S1", "fast", "exact"); spectral && rgb)
         out << "  " << pad("spectral S1 (S1-spectral), exact:", 44) << giga(spectral->pixelLightsPerSecond())
-            << " G pixel-light/s = " << format("%.1f", 100 * spectral->pixelLightsPerSecond() / rgb->pixelLightsPerSecond())
+            << " G pixel-light/s = "
+            << format("%.1f", 100 * spectral->pixelLightsPerSecond() / rgb->pixelLightsPerSecond())
             << "% of S1's in this run (target >= 95%); "
             << "largest 8-bit difference from the explained path per wavelength: " << spectral->accuracy.maxLevelDiff
             << " (target <= 1)\n";

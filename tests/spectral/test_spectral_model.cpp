@@ -21,7 +21,8 @@ Color publishedSrgb(double X, double Y, double Z) {
 
 }  // namespace
 
-TEST_CASE("the model per wavelength: the equal-energy illuminant on a constant reflectance gives its white point", "[model]") {
+TEST_CASE("the model per wavelength: the equal-energy illuminant on a constant reflectance gives its white point",
+          "[model]") {
     // E has x = y = 1/3: XYZ = ρ (1, 1, 1) with the light's Y = 1 (E34's normalisation), so that
     // RGB = ρ times the row sums of the sRGB matrix (1.2048, 0.9484, 0.9087).
     for (const char* band : {"1", "5", "10", "20"}) {
@@ -42,7 +43,8 @@ TEST_CASE("the model per wavelength: the equal-energy illuminant on a constant r
     }
 }
 
-TEST_CASE("the model per wavelength: D65 at 60 degrees on a grey surface is grey, cos 60 times the reflectance", "[model]") {
+TEST_CASE("the model per wavelength: D65 at 60 degrees on a grey surface is grey, cos 60 times the reflectance",
+          "[model]") {
     // D65 is sRGB's white: (1, 1, 1) within 1e-3 (docs/spectral.md#srgb); Lambert's cos θ = 0.5.
     const Scene s = parse(oneLightScene(R"("spectrum": "D65", "intensity": [2, 2, 2])", R"("diffuse": [0.8, 0.8, 0.8])",
                                         "[0, 0.8660254037844386, 0.5]"));
@@ -51,7 +53,9 @@ TEST_CASE("the model per wavelength: D65 at 60 degrees on a grey surface is grey
     CHECK(r.xyzTotal.Y == Approx(0.8).epsilon(1e-12));
 }
 
-TEST_CASE("the model per wavelength: one light on a TCS equals the surface colour of colorimetry times Lambert's factor", "[model]") {
+TEST_CASE(
+    "the model per wavelength: one light on a TCS equals the surface colour of colorimetry times Lambert's factor",
+    "[model]") {
     // surfaceXyz (colorimetry.hpp) sums r S x̄ with the white under S at Y = 100; the light of
     // luminance 1 at cos θ = 0.6 gives 0.6 of it (E34 for one light, w_d = cos θ).
     for (const char* light : {"F2", "A", "F11"}) {
@@ -59,11 +63,10 @@ TEST_CASE("the model per wavelength: one light on a TCS equals the surface colou
             INFO(light << " at " << int(band) << " nm");
             const std::string bandNm = std::to_string(int(band));
             const Scene s = parse(oneLightScene(std::string(R"("spectrum": ")") + light + "\"",
-                                                R"("diffuse_spectrum": "TCS09", "specular": [0, 0, 0])", "[0, 0.8, 0.6]",
-                                                R"(, "spectral": {"band_nm": )" + bandNm + "}"));
+                                                R"("diffuse_spectrum": "TCS09", "specular": [0, 0, 0])",
+                                                "[0, 0.8, 0.6]", R"(, "spectral": {"band_nm": )" + bandNm + "}"));
             const SampledObserver observer(colord().cmf(), band);
-            const Xyz xyz =
-                surfaceXyz(colord().testColourSample("TCS09"), colord().illuminant(light), observer);
+            const Xyz xyz = surfaceXyz(colord().testColourSample("TCS09"), colord().illuminant(light), observer);
             const LinearRgb expected = linearSrgbFromXyz(xyz);
             const SpectralShade r = shadeFront(s);
             CHECK(r.xyzTotal.Y == Approx(0.6 * xyz.Y / 100).epsilon(1e-9));
@@ -80,13 +83,14 @@ TEST_CASE("the model per wavelength: a light's spectrum is scaled to the luminan
     CHECK(shadeFront(s).xyzTotal.Y == Approx(0.58464).epsilon(2e-4));
 }
 
-TEST_CASE("the model per wavelength: with a white balance to the light itself, a white surface is sRGB white", "[model]") {
+TEST_CASE("the model per wavelength: with a white balance to the light itself, a white surface is sRGB white",
+          "[model]") {
     // The adaptation takes the adapted white to D65's (E30), and D65's white is R = G = B = 1 (E29).
     for (const char* method : {"von-kries", "bradford"}) {
         INFO(method);
-        const Scene s = parse(oneLightScene(R"("spectrum": "A")", R"("diffuse": [1, 1, 1])", "[0, 0, 1]",
-                                            std::string(R"(, "spectral": {"white_balance": ")") + method +
-                                                R"(", "adapted_to": "A"})"));
+        const Scene s = parse(
+            oneLightScene(R"("spectrum": "A")", R"("diffuse": [1, 1, 1])", "[0, 0, 1]",
+                          std::string(R"(, "spectral": {"white_balance": ")") + method + R"(", "adapted_to": "A"})"));
         const SpectralShade r = shadeFront(s);
         for (int c = 0; c < 3; ++c) CHECK(r.rgbTotal[c] == Approx(1.0).epsilon(1e-9));
     }
@@ -107,8 +111,9 @@ TEST_CASE("the model per wavelength: the terms add up per wavelength, the ambien
     for (int c = 0; c < 3; ++c) CHECK(r.rgbTotal[c] == Approx(0.05).margin(1e-4));
 }
 
-TEST_CASE("the model per wavelength: the integrated colours equal the sum per wavelength (the linearity the fast path uses)",
-          "[model]") {
+TEST_CASE(
+    "the model per wavelength: the integrated colours equal the sum per wavelength (the linearity the fast path uses)",
+    "[model]") {
     const Scene s = parse(R"({"model": "blinn-phong", "camera": {"position": [0, 0, 8]}, "ambient": [0.05, 0.05, 0.05],
       "lights": [{"type": "point", "position": [2, 1.5, 2], "intensity": [0.6, 0.2, 0.2], "spectrum": "blackbody:2000",
                   "attenuation": [1, 0.2, 0.1]},
@@ -132,9 +137,10 @@ TEST_CASE("the model per wavelength: the band width's error shrinks toward the 1
     // ΔE00 of TCS01-TCS08 lit by F11 (a line spectrum), each band width against 1 nm: 0 at 1 nm
     // itself, and smaller at 5 nm than at 20 nm, where the sums miss F11's lines.
     auto xyzOf = [](const std::string& material, int band) {
-        return shadeFront(parseScene(oneLightScene(R"("spectrum": "F11")", material + R"(, "specular": [0, 0, 0])",
-                                                   "[0, 0, 1]", R"(, "spectral": {"band_nm": )" + std::to_string(band) + "}"),
-                                     "s.json"))
+        return shadeFront(
+                   parseScene(oneLightScene(R"("spectrum": "F11")", material + R"(, "specular": [0, 0, 0])",
+                                            "[0, 0, 1]", R"(, "spectral": {"band_nm": )" + std::to_string(band) + "}"),
+                              "s.json"))
             .xyzTotal;
     };
     auto meanDeltaE = [&](int band) {

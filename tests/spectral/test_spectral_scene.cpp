@@ -61,13 +61,16 @@ TEST_CASE("scene files: a spectrum from a CGATS file next to the scene, by sampl
     const Scene s = loadScene((dir / "s.json").string());
     CHECK(s.objects[0].material.diffuseSpectrum->spectrum.at(680) == Approx(0.75).epsilon(1e-12));
     // Without "sample" a file of two sets is ambiguous; an unknown sample is named.
-    writeFile(dir / "a.json", R"({"objects": [{"shape": "sphere", "material": {"diffuse_spectrum": {"file": "two.sp"}}}]})");
+    writeFile(dir / "a.json",
+              R"({"objects": [{"shape": "sphere", "material": {"diffuse_spectrum": {"file": "two.sp"}}}]})");
     const std::string ambiguous = errorOf([&] { loadScene((dir / "a.json").string()); });
     CHECK(ambiguous.find("objects[0].material.diffuse_spectrum.file") != std::string::npos);
     CHECK(ambiguous.find("flat, ramp") != std::string::npos);
-    writeFile(dir / "b.json",
-              R"({"objects": [{"shape": "sphere", "material": {"diffuse_spectrum": {"file": "two.sp", "sample": "x"}}}]})");
-    CHECK(errorOf([&] { loadScene((dir / "b.json").string()); }).find("\"x\" is not in \"two.sp\"") != std::string::npos);
+    writeFile(
+        dir / "b.json",
+        R"({"objects": [{"shape": "sphere", "material": {"diffuse_spectrum": {"file": "two.sp", "sample": "x"}}}]})");
+    CHECK(errorOf([&] { loadScene((dir / "b.json").string()); }).find("\"x\" is not in \"two.sp\"") !=
+          std::string::npos);
 }
 
 TEST_CASE("scene files: bad spectra are errors naming file, field and value", "[scene][malformed]") {
@@ -80,16 +83,25 @@ TEST_CASE("scene files: bad spectra are errors naming file, field and value", "[
                 {"lights[0].spectrum", "blackbody:hot"});
     expectError(R"({"lights": [{"type": "directional", "direction": [0, 0, 1], "spectrum": 3}])" + sphere,
                 {"lights[0].spectrum", "3 is a number"});
-    expectError(R"({"lights": [{"type": "directional", "direction": [0, 0, 1], "spectrum": {"nm": [380, 780], "values": [1]}}])" + sphere,
-                {"lights[0].spectrum.values", "1 values for 2 wavelengths"});
-    expectError(R"({"lights": [{"type": "directional", "direction": [0, 0, 1], "spectrum": {"nm": [400, 780], "values": [1, 1]}}])" + sphere,
-                {"s.json", "lights[0].spectrum", "380"});
-    expectError(R"({"lights": [{"type": "directional", "direction": [0, 0, 1], "spectrum": {"nm": [380, 780], "values": [1, "a"]}}])" + sphere,
-                {"lights[0].spectrum.values", "\"a\""});
-    expectError(R"({"lights": [{"type": "directional", "direction": [0, 0, 1], "spectrum": {"nm": [380, 780], "values": [1, -1]}}])" + sphere,
-                {"lights[0].spectrum", "negative"});
-    expectError(R"({"lights": [{"type": "directional", "direction": [0, 0, 1], "spectrum": {"file": "no-such.sp"}}])" + sphere,
-                {"lights[0].spectrum.file", "no-such.sp"});
+    expectError(
+        R"({"lights": [{"type": "directional", "direction": [0, 0, 1], "spectrum": {"nm": [380, 780], "values": [1]}}])" +
+            sphere,
+        {"lights[0].spectrum.values", "1 values for 2 wavelengths"});
+    expectError(
+        R"({"lights": [{"type": "directional", "direction": [0, 0, 1], "spectrum": {"nm": [400, 780], "values": [1, 1]}}])" +
+            sphere,
+        {"s.json", "lights[0].spectrum", "380"});
+    expectError(
+        R"({"lights": [{"type": "directional", "direction": [0, 0, 1], "spectrum": {"nm": [380, 780], "values": [1, "a"]}}])" +
+            sphere,
+        {"lights[0].spectrum.values", "\"a\""});
+    expectError(
+        R"({"lights": [{"type": "directional", "direction": [0, 0, 1], "spectrum": {"nm": [380, 780], "values": [1, -1]}}])" +
+            sphere,
+        {"lights[0].spectrum", "negative"});
+    expectError(
+        R"({"lights": [{"type": "directional", "direction": [0, 0, 1], "spectrum": {"file": "no-such.sp"}}])" + sphere,
+        {"lights[0].spectrum.file", "no-such.sp"});
     expectError(R"({"lights": [{"type": "directional", "direction": [0, 0, 1], "spectrum": {"colour": 1}}])" + sphere,
                 {"lights[0].spectrum.colour", "unknown field"});
     expectError(R"({"objects": [{"shape": "sphere", "material": {"diffuse_spectrum": "TCS99"}}]})",
@@ -118,7 +130,8 @@ TEST_CASE("scene files: with spectra, a colour without a spectrum must be grey",
 }
 
 TEST_CASE("scene files: spectra and spectral settings survive the scene writer", "[scene]") {
-    const std::string json = R"({"spectral": {"band_nm": 10, "white_balance": "von-kries", "adapted_to": "blackbody:3200.5",
+    const std::string json =
+        R"({"spectral": {"band_nm": 10, "white_balance": "von-kries", "adapted_to": "blackbody:3200.5",
         "ambient": "F11"},
       "ambient": [0.05, 0.05, 0.05],
       "lights": [{"type": "spot", "position": [0, 3, 0], "axis": [0, -1, 0], "intensity": [0.8, 0.6, 0.9], "spectrum": "F2"},

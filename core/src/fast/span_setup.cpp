@@ -66,8 +66,8 @@ constexpr float kConeContainingEverything = -1.01f;
 struct LightColours {
     Color diffuse, specular;
 };
-LightColours lightColours(const Color& intensity, const Material& material, const SpectralPalette* palette,
-                          int light, int object) {
+LightColours lightColours(const Color& intensity, const Material& material, const SpectralPalette* palette, int light,
+                          int object) {
     if (palette) return {palette->diffuse(light, object), palette->specular(light, object)};
     return {intensity * material.diffuse, intensity * material.specular};
 }
@@ -248,8 +248,7 @@ void setupSpan(const Scene& scene, const ShadingPlan& plan, const FrameLights& f
     // The largest value any pixel's sum could reach in float: ambient plus, per light, I · (r_d + r_s)
     // times its attenuation bound; and the largest light colour I ∘ r the kernels hold.
     double largestSum = 0, largestColours = 0;
-    for (int c = 0; c < 3; ++c)
-        largestSum = std::max(largestSum, plan.ambient ? std::abs(ambient[c]) : 0.0);
+    for (int c = 0; c < 3; ++c) largestSum = std::max(largestSum, plan.ambient ? std::abs(ambient[c]) : 0.0);
     const double reflectance =
         std::max({material.diffuse.r + material.specular.r, material.diffuse.g + material.specular.g,
                   material.diffuse.b + material.specular.b});

@@ -55,7 +55,8 @@ Json objectJson(const SceneObject& o) {
     j["material"] = Json{{"diffuse", rgb(o.material.diffuse)},
                          {"specular", rgb(o.material.specular)},
                          {"shininess", o.material.shininess}};
-    if (o.material.diffuseSpectrum) j["material"]["diffuse_spectrum"] = detail::spectrumJson(*o.material.diffuseSpectrum);
+    if (o.material.diffuseSpectrum)
+        j["material"]["diffuse_spectrum"] = detail::spectrumJson(*o.material.diffuseSpectrum);
     if (o.material.specularSpectrum)
         j["material"]["specular_spectrum"] = detail::spectrumJson(*o.material.specularSpectrum);
     return j;

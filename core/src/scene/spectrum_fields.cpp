@@ -48,7 +48,8 @@ SceneSpectrum named(FieldReader& r, const std::string& key, const std::string& t
         double kelvin = 0;
         const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), kelvin);
         if (ec != std::errc() || end != t.data() + t.size() || !(kelvin >= kMinKelvin && kelvin <= kMaxKelvin))
-            r.fail(key, "\"" + text + "\" is not a blackbody, expected \"blackbody:T\" with T in [1000, 100000] kelvin");
+            r.fail(key,
+                   "\"" + text + "\" is not a blackbody, expected \"blackbody:T\" with T in [1000, 100000] kelvin");
         s.source.kind = SpectrumSource::Kind::Blackbody;
         s.source.kelvin = kelvin;
         s.spectrum = blackbodySpectrum(kelvin);
@@ -110,8 +111,8 @@ SceneSpectrum fromObject(FieldReader& r, const std::string& key, SpectrumUse use
             if (s.source.sample.empty())
                 o.fail("file", "\"" + s.source.file + "\" holds " + std::to_string(sets.size()) +
                                    " spectra, expected \"sample\" naming one of " + joined(names));
-            o.fail("sample", "\"" + s.source.sample + "\" is not in \"" + s.source.file + "\", expected one of " +
-                                 joined(names));
+            o.fail("sample",
+                   "\"" + s.source.sample + "\" is not in \"" + s.source.file + "\", expected one of " + joined(names));
         }
         return s;
     }
@@ -122,7 +123,8 @@ SceneSpectrum fromObject(FieldReader& r, const std::string& key, SpectrumUse use
         o.finish("nm, values");
         if (s.source.nm.size() != s.source.values.size())
             o.fail("values", std::to_string(s.source.values.size()) + " values for " +
-                                 std::to_string(s.source.nm.size()) + " wavelengths, expected one value per wavelength");
+                                 std::to_string(s.source.nm.size()) +
+                                 " wavelengths, expected one value per wavelength");
         // The same checks as a file's samples; the message names the scene file and the field.
         s.spectrum = checkedSpectrum(s.source.nm, s.source.values, use, r.file(), r.pathOf(key));
         return s;
@@ -174,9 +176,11 @@ std::optional<SpectralSettings> readSpectralSettings(FieldReader& root) {
     s.whiteBalance = readWhiteBalance(r);
     s.adaptedTo = readSpectrum(r, "adapted_to", SpectrumUse::Emission);
     if (s.whiteBalance != WhiteBalance::None && !s.adaptedTo)
-        r.fail("adapted_to", "missing, expected the illuminant the white balance adapts to (\"A\", \"blackbody:3000\", ...)");
+        r.fail("adapted_to",
+               "missing, expected the illuminant the white balance adapts to (\"A\", \"blackbody:3000\", ...)");
     if (s.whiteBalance == WhiteBalance::None && s.adaptedTo)
-        r.fail("adapted_to", "has no effect without a white balance, expected \"white_balance\": \"von-kries\" or \"bradford\"");
+        r.fail("adapted_to",
+               "has no effect without a white balance, expected \"white_balance\": \"von-kries\" or \"bradford\"");
     s.ambient = readSpectrum(r, "ambient", SpectrumUse::Emission);
     r.finish("band_nm, white_balance, adapted_to, ambient");
     return s;
@@ -185,8 +189,7 @@ std::optional<SpectralSettings> readSpectralSettings(FieldReader& root) {
 void finishSpectralScene(Scene& scene, const FieldReader& r) {
     bool any = scene.spectral.has_value();
     for (const Light& l : scene.lights) any = any || l.spectrum;
-    for (const SceneObject& o : scene.objects)
-        any = any || o.material.diffuseSpectrum || o.material.specularSpectrum;
+    for (const SceneObject& o : scene.objects) any = any || o.material.diffuseSpectrum || o.material.specularSpectrum;
     if (!any) return;
     if (!scene.spectral) scene.spectral = SpectralSettings{};
     const std::string why = " has no spectrum in a scene with spectra, expected a grey colour ";
@@ -195,18 +198,22 @@ void finishSpectralScene(Scene& scene, const FieldReader& r) {
         if (l.spectrum) continue;
         const bool area = std::holds_alternative<AreaLight>(l.source);
         const Color c = std::visit(
-            Overloaded{[](const AreaLight& a) { return a.radiance; }, [](const auto& x) { return x.intensity; }}, l.source);
+            Overloaded{[](const AreaLight& a) { return a.radiance; }, [](const auto& x) { return x.intensity; }},
+            l.source);
         if (!isGrey(c))
-            throw InputError(r.file(), r.pathOf("lights") + "[" + std::to_string(i) + "]." + (area ? "radiance" : "intensity"),
+            throw InputError(r.file(),
+                             r.pathOf("lights") + "[" + std::to_string(i) + "]." + (area ? "radiance" : "intensity"),
                              rgbText(c) + why + "(it is then D65, the white of sRGB) or a \"spectrum\"");
     }
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const Material& m = scene.objects[i].material;
         const std::string path = r.pathOf("objects") + "[" + std::to_string(i) + "].material.";
         if (!m.diffuseSpectrum && !isGrey(m.diffuse))
-            throw InputError(r.file(), path + "diffuse", rgbText(m.diffuse) + why + "(a constant reflectance) or a \"diffuse_spectrum\"");
+            throw InputError(r.file(), path + "diffuse",
+                             rgbText(m.diffuse) + why + "(a constant reflectance) or a \"diffuse_spectrum\"");
         if (!m.specularSpectrum && !isGrey(m.specular))
-            throw InputError(r.file(), path + "specular", rgbText(m.specular) + why + "(a constant reflectance) or a \"specular_spectrum\"");
+            throw InputError(r.file(), path + "specular",
+                             rgbText(m.specular) + why + "(a constant reflectance) or a \"specular_spectrum\"");
     }
     if (!scene.spectral->ambient && !isGrey(scene.ambient))
         throw InputError(r.file(), r.pathOf("ambient"),

@@ -16,8 +16,9 @@ template <class... Ts> Overloaded(Ts...) -> Overloaded<Ts...>;
 
 /// The colour of a light: intensity (point, directional, spot, goniometric) or radiance (area).
 Color lightColour(const Light& light) {
-    return std::visit(Overloaded{[](const AreaLight& a) { return a.radiance; }, [](const auto& l) { return l.intensity; }},
-                      light.source);
+    return std::visit(
+        Overloaded{[](const AreaLight& a) { return a.radiance; }, [](const auto& l) { return l.intensity; }},
+        light.source);
 }
 void setLightColour(Light& light, const Color& c) {
     std::visit(Overloaded{[&](AreaLight& a) { a.radiance = c; }, [&](auto& l) { l.intensity = c; }}, light.source);
@@ -82,7 +83,8 @@ SpectralFrame::SpectralFrame(const Scene& scene) {
         const double k = luminanceOf(lightColour(light));
         lights_.push_back(normalisedLight(light.spectrum ? light.spectrum->spectrum : d65(), k, nm_, y_));
     }
-    ambient_ = normalisedLight(settings.ambient ? settings.ambient->spectrum : d65(), luminanceOf(scene.ambient), nm_, y_);
+    ambient_ =
+        normalisedLight(settings.ambient ? settings.ambient->spectrum : d65(), luminanceOf(scene.ambient), nm_, y_);
     for (const SceneObject& o : scene.objects) {
         diffuse_.push_back(reflectance(o.material.diffuseSpectrum, o.material.diffuse, nm_));
         specular_.push_back(reflectance(o.material.specularSpectrum, o.material.specular, nm_));
