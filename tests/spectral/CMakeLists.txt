@@ -27,8 +27,13 @@ catch_discover_tests(lightlab_spectral_tests TEST_PREFIX "spectral: " PROPERTIES
 
 # Spectra in scenes and the model per wavelength (E34), on both paths: a second executable, since it
 # needs the fast path too.
-add_executable(lightlab_spectral_scene_tests test_spectral_scene.cpp test_spectral_model.cpp test_spectral_fast.cpp)
+add_executable(lightlab_spectral_scene_tests test_spectral_scene.cpp test_spectral_model.cpp test_spectral_fast.cpp
+  test_spectral_cli.cpp)
 target_include_directories(lightlab_spectral_scene_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lightlab_spectral_scene_tests PRIVATE lightlab::core lightlab::fast lightlab_catch_main)
+target_link_libraries(lightlab_spectral_scene_tests PRIVATE lightlab::core lightlab::fast lightlab_catch_main
+                      nlohmann_json::nlohmann_json)
 target_compile_definitions(lightlab_spectral_scene_tests PRIVATE LIGHTLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(TARGET lightlab)
+  target_compile_definitions(lightlab_spectral_scene_tests PRIVATE LIGHTLAB_EXECUTABLE="$<TARGET_FILE:lightlab>")
+endif()
 catch_discover_tests(lightlab_spectral_scene_tests TEST_PREFIX "spectral: " PROPERTIES LABELS photometry)
