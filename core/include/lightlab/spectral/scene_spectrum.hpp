@@ -22,10 +22,10 @@ struct SpectrumSource {
         Inline      ///< {"nm": [...], "values": [...]}
     };
     Kind kind = Kind::Named;
-    std::string name;    ///< Named
-    double kelvin = 0;   ///< Blackbody
-    std::string file;    ///< File: as written in the scene (relative to the scene file's folder)
-    std::string sample;  ///< File: the set's SAMPLE_ID ("" when the file has one set)
+    std::string name;                ///< Named
+    double kelvin = 0;               ///< Blackbody
+    std::string file;                ///< File: as written in the scene (relative to the scene file's folder)
+    std::string sample;              ///< File: the set's SAMPLE_ID ("" when the file has one set)
     std::vector<double> nm, values;  ///< Inline
 };
 
