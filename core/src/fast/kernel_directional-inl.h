@@ -108,7 +108,10 @@ HWY_INLINE void StartGroup(const SpanJob& span, const Pixels& px, Group& grp) {
 
 /// A directional light with a per-pixel e (a local viewer): for Blinn-Phong one division per pixel.
 template <SpecularModel kSpecular, bool kApproximate>
-HWY_INLINE void DirectionalLight(const SpanLight& light, const Power& power, const Pixels& px, Group& grp) {
+HWY_INLINE void DirectionalLight(const SpanLight& shared, const Power& sharedPower, const Pixels& px, Group& grp) {
+    // Copies the group's stores cannot alias, as in PositionalLight.
+    const SpanLight light = shared;
+    const Power power = sharedPower;
     const DF d;
     const std::size_t N = hn::Lanes(d);
     const VF zero = hn::Zero(d);

@@ -52,28 +52,33 @@ HWY_INLINE hn::Vec<hn::RebindToUnsigned<DF>> PackRgba8(VF cr, VF cg, VF cb, Disp
     return hn::Or(hn::Or(lr, hn::ShiftLeft<8>(lg)), hn::Or(hn::ShiftLeft<16>(lb), hn::Set(du, 0xFF000000u)));
 }
 
-/// The output of one block: packed 8-bit RGBA after the display step, or linear RGB.
-HWY_INLINE void StoreBlock(const SpanJob& span, std::size_t i, VF r, VF g, VF b) {
-    const DF d;
-    if (span.packed != nullptr) {
-        // A block never straddles two rows: a row is at least kMaxLanes pixels, a power of two.
-        const std::size_t at = span.packedStride == 0 ? i
-                                                      : (i >> span.packedRowShift) * span.packedStride +
-                                                            (i & ((std::size_t(1) << span.packedRowShift) - 1));
-        hn::StoreU(PackRgba8(r, g, b, span.display), hn::RebindToUnsigned<DF>(), span.packed + at);
-    } else {
-        hn::StoreU(r, d, span.outR + i);
-        hn::StoreU(g, d, span.outG + i);
-        hn::StoreU(b, d, span.outB + i);
-    }
-}
-
-/// The group's colour sums out of the kernel; g0 is the group's first entry in the span.
+/// The group's colour sums out of the kernel (g0 is the group's first entry in the span): packed
+/// 8-bit RGBA after the display step, or linear RGB. The span's fields are read into locals first:
+/// a packed pixel is a uint32 like packedStride, so the compiler would load them again per block.
 HWY_INLINE void StoreGroup(const SpanJob& span, const Pixels& px, const Group& grp, std::size_t g0) {
     const DF d;
     const std::size_t N = hn::Lanes(d);
-    for (std::size_t j = 0; j < px.count; j += N)
-        StoreBlock(span, g0 + j, hn::Load(d, grp.r + j), hn::Load(d, grp.g + j), hn::Load(d, grp.b + j));
+    if (std::uint32_t* const packed = span.packed) {
+        const std::size_t stride = span.packedStride, shift = span.packedRowShift;
+        const std::size_t rowMask = (std::size_t(1) << shift) - 1;
+        const DisplayMode display = span.display;
+        for (std::size_t j = 0; j < px.count; j += N) {
+            // A block never straddles two rows: a row is at least kMaxLanes pixels, a power of two.
+            const std::size_t i = g0 + j;
+            const std::size_t at = stride == 0 ? i : (i >> shift) * stride + (i & rowMask);
+            hn::StoreU(PackRgba8(hn::Load(d, grp.r + j), hn::Load(d, grp.g + j), hn::Load(d, grp.b + j), display),
+                       hn::RebindToUnsigned<DF>(), packed + at);
+        }
+    } else {
+        float* const outR = span.outR + g0;
+        float* const outG = span.outG + g0;
+        float* const outB = span.outB + g0;
+        for (std::size_t j = 0; j < px.count; j += N) {
+            hn::StoreU(hn::Load(d, grp.r + j), d, outR + j);
+            hn::StoreU(hn::Load(d, grp.g + j), d, outG + j);
+            hn::StoreU(hn::Load(d, grp.b + j), d, outB + j);
+        }
+    }
 }
 
 }  // namespace HWY_NAMESPACE

@@ -198,7 +198,10 @@ HWY_INLINE void LightSums(const SpanLight& light, const Power& specularPower, co
     const DF d;
     const std::size_t N = hn::Lanes(d);
     const VF zero = hn::Zero(d);
-    if constexpr (kSpot) RaiseAll<kApproximate>(light.spotPower, st.cosAlpha, st.active, px.count);
+    if constexpr (kSpot) {
+        const Power spotPower = light.spotPower;  // passed on by address: the copy keeps `light` unescaped
+        RaiseAll<kApproximate>(spotPower, st.cosAlpha, st.active, px.count);
+    }
     if constexpr (kSpecular != SpecularModel::None) RaiseAll<kApproximate>(specularPower, st.base, st.active, px.count);
     for (std::size_t j = 0, blk = 0; j < px.count; j += N, ++blk) {
         if (!st.active[blk]) continue;
@@ -217,8 +220,12 @@ HWY_INLINE void LightSums(const SpanLight& light, const Power& specularPower, co
 
 /// A point or spot light over the group, in three phases: one square root and one division per pixel.
 template <SpecularModel kSpecular, bool kApproximate, bool kSpot>
-HWY_INLINE void PositionalLight(const SpanLight& light, const Power& specularPower, const Pixels& px, Group& grp,
+HWY_INLINE void PositionalLight(const SpanLight& shared, const Power& specularPower, const Pixels& px, Group& grp,
                                 LightStage& st) {
+    // The phases store floats into the group's arrays, and the compiler cannot tell those stores from
+    // the light's float fields in the span's array: it would load every field again after each store.
+    // A local copy whose address does not escape keeps them in registers.
+    const SpanLight light = shared;
     if (!LightGeometry<kSpecular, kApproximate, kSpot>(light, px, st)) return;
     LightTerms<kSpecular, kApproximate, kSpot>(light, px, grp, st);
     LightSums<kSpecular, kApproximate, kSpot>(light, specularPower, px, grp, st);
@@ -227,8 +234,9 @@ HWY_INLINE void PositionalLight(const SpanLight& light, const Power& specularPow
 /// Two point or spot lights over the group: phase 1 of both, their divisions shared, phase 3 of
 /// both. The square roots cannot be shared; the division for two costs one and three products.
 template <SpecularModel kSpecular, bool kApproximate, bool kSpotA, bool kSpotB>
-HWY_INLINE void PositionalPair(const SpanLight& a, const SpanLight& b, const Power& specularPower, const Pixels& px,
-                               Group& grp, LightStage& sa, LightStage& sb) {
+HWY_INLINE void PositionalPair(const SpanLight& sharedA, const SpanLight& sharedB, const Power& specularPower,
+                               const Pixels& px, Group& grp, LightStage& sa, LightStage& sb) {
+    const SpanLight a = sharedA, b = sharedB;  // copies, as in PositionalLight
     const bool anyA = LightGeometry<kSpecular, kApproximate, kSpotA>(a, px, sa);
     const bool anyB = LightGeometry<kSpecular, kApproximate, kSpotB>(b, px, sb);
     if (!anyA && !anyB) return;

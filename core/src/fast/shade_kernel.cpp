@@ -48,7 +48,10 @@ namespace HWY_NAMESPACE {
 
 /// The whole span, group by group: e, the ambient term, every light, the output.
 template <SpecularModel kSpecular, bool kApproximate>
-LIGHTLAB_NO_IVOPTS HWY_NOINLINE void ShadeSpanFor(const SpanJob& span) {
+LIGHTLAB_NO_IVOPTS HWY_NOINLINE void ShadeSpanFor(const SpanJob& job) {
+    // A copy the group's stores cannot alias (the eye, the ambient colour and the output pointers are
+    // read per block), as the light loops copy their light (PositionalLight).
+    const SpanJob span = job;
     const SpanLight* directional = span.lightsOf(LightPath::Directional);
     const SpanLight* point = span.lightsOf(LightPath::Point);
     const SpanLight* spot = span.lightsOf(LightPath::Spot);
