@@ -78,6 +78,24 @@ void writeText(const std::string& path, const std::string& text) {
     if (!out) throw std::runtime_error("cannot write " + path);
 }
 
+nlohmann::json act(const std::string& action, nlohmann::json fields) {
+    fields["action"] = action;
+    return fields;
+}
+
+std::string writeScript(const std::string& name, const std::vector<nlohmann::json>& actions) {
+    std::string text;
+    for (const auto& a : actions) text += a.dump() + "\n";
+    const std::string path = tempPath(name + ".jsonl");
+    writeText(path, text);
+    return path;
+}
+
+int runScript(const std::string& name, const std::vector<nlohmann::json>& actions, const std::string& extraArgs,
+              const std::string& stderrFile) {
+    return runLab("--script " + quote(writeScript(name, actions)) + " " + extraArgs, stderrFile);
+}
+
 std::string readText(const std::string& path) {
     std::ifstream in(path);
     if (!in) throw std::runtime_error("cannot read " + path);

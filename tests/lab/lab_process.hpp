@@ -29,6 +29,14 @@ void writeText(const std::string& path, const std::string& text);
 std::string readText(const std::string& path);
 nlohmann::json readJson(const std::string& path);
 
+/// One action of a lab script (docs/lab.md, "Scripts"): {"action": action, ...fields}.
+nlohmann::json act(const std::string& action, nlohmann::json fields = nlohmann::json::object());
+/// The actions as a script file (one JSON object per line) in the test's temporary folder; its path.
+std::string writeScript(const std::string& name, const std::vector<nlohmann::json>& actions);
+/// The lab run on that script (runLab with --script and `extraArgs`).
+int runScript(const std::string& name, const std::vector<nlohmann::json>& actions, const std::string& extraArgs = "",
+              const std::string& stderrFile = "");
+
 struct Image {
     int width = 0, height = 0;
     std::vector<std::uint8_t> rgba;

@@ -18,20 +18,6 @@ using Json = nlohmann::json;
 namespace {
 
 /// Run a script (lines of JSON) in the lab; returns the exit status.
-int runScript(const std::string& name, const std::vector<Json>& actions, const std::string& extraArgs = "",
-              const std::string& stderrFile = "") {
-    std::string text;
-    for (const auto& a : actions) text += a.dump() + "\n";
-    const std::string path = tempPath(name + ".jsonl");
-    writeText(path, text);
-    return runLab("--script " + quote(path) + " " + extraArgs, stderrFile);
-}
-
-Json act(const std::string& action, Json fields = Json::object()) {
-    fields["action"] = action;
-    return fields;
-}
-
 /// Compare every number the dump's inspector rows share with `lightlab shade`'s JSON.
 int compareWithShade(const Json& values, const Json& shade) {
     int compared = 0;

@@ -14,19 +14,6 @@ using namespace lab_process;
 using Json = nlohmann::json;
 
 namespace {
-int runActions(const std::string& name, const std::vector<Json>& actions) {
-    std::string text;
-    for (const auto& a : actions) text += a.dump() + "\n";
-    const std::string path = tempPath(name + ".jsonl");
-    writeText(path, text);
-    return runLab("--script " + quote(path));
-}
-
-Json act(const std::string& action, Json fields = Json::object()) {
-    fields["action"] = action;
-    return fields;
-}
-
 const Json* stepWithId(const Json& steps, const std::string& id) {
     for (const auto& s : steps["all"])
         if (s["id"] == id) return &s;
@@ -57,7 +44,7 @@ TEST_CASE("with Follow the mouse on every panel shows the hovered pixel, and the
         act("dump_state", {{"file", tempPath("pixel_pinned.json")}}),
         act("quit"),
     };
-    REQUIRE(runActions("pixel", script) == 0);
+    REQUIRE(runScript("pixel", script) == 0);
     for (const auto& [file, source] :
          {std::pair{"pixel_follow.json", "hover"}, std::pair{"pixel_pinned.json", "pin"}}) {
         INFO(file);
@@ -90,11 +77,11 @@ TEST_CASE("Shift+3 pressed and released within one frame opens the thirteenth pr
     const auto presets = lightlab::listPresets();
     REQUIRE(presets.size() >= 13);
     // The script's key action sends Shift down, 3 down, 3 up, Shift up in one frame.
-    REQUIRE(runActions("shift3",
-                       {act("set_preset", {{"name", presets[0].name}}), act("key", {{"key", "3"}, {"shift", true}}),
-                        act("wait_frames", {{"n", 1}}), act("dump_state", {{"file", tempPath("shift3.json")}}),
-                        act("key", {{"key", "3"}}), act("wait_frames", {{"n", 1}}),
-                        act("dump_state", {{"file", tempPath("plain3.json")}}), act("quit")}) == 0);
+    REQUIRE(runScript("shift3",
+                      {act("set_preset", {{"name", presets[0].name}}), act("key", {{"key", "3"}, {"shift", true}}),
+                       act("wait_frames", {{"n", 1}}), act("dump_state", {{"file", tempPath("shift3.json")}}),
+                       act("key", {{"key", "3"}}), act("wait_frames", {{"n", 1}}),
+                       act("dump_state", {{"file", tempPath("plain3.json")}}), act("quit")}) == 0);
     CHECK(readJson(tempPath("shift3.json"))["preset"] == presets[12].name);
     CHECK(readJson(tempPath("plain3.json"))["preset"] == presets[2].name);
 }

@@ -21,19 +21,6 @@ using Json = nlohmann::json;
 
 namespace {
 
-int runScript(const std::string& name, const std::vector<Json>& actions) {
-    std::string text;
-    for (const auto& a : actions) text += a.dump() + "\n";
-    const std::string path = tempPath(name + ".jsonl");
-    writeText(path, text);
-    return runLab("--script " + quote(path));
-}
-
-Json act(const std::string& action, Json fields = Json::object()) {
-    fields["action"] = action;
-    return fields;
-}
-
 /// The file's own value at (C, V), multipliers applied (C a listed angle, or its mirror image for the
 /// bilateral file: I(360° − C) = I(C)); 0 beyond the listed vertical angles.
 double rawCandela(const lightlab::IesFile& f, double c, double v) {

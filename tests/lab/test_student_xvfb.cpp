@@ -16,18 +16,10 @@ using Json = nlohmann::json;
 
 namespace {
 
-Json act(const std::string& action, Json fields = Json::object()) {
-    fields["action"] = action;
-    return fields;
-}
-
 int runScriptWith(const std::string& binary, const std::string& name, const std::vector<Json>& actions,
                   const std::string& extraArgs = "") {
-    std::string text;
-    for (const auto& a : actions) text += a.dump() + "\n";
-    const std::string path = tempPath(name + ".jsonl");
-    writeText(path, text);
-    return runLabWith(binary, "--script " + quote(path) + " " + extraArgs, tempPath(name + "_stderr.txt"));
+    return runLabWith(binary, "--script " + quote(writeScript(name, actions)) + " " + extraArgs,
+                      tempPath(name + "_stderr.txt"));
 }
 
 std::vector<std::string> manifestIds() {

@@ -18,19 +18,6 @@ using Json = nlohmann::json;
 
 namespace {
 
-int runScript(const std::string& name, const std::vector<Json>& actions) {
-    std::string text;
-    for (const auto& a : actions) text += a.dump() + "\n";
-    const std::string path = tempPath(name + ".jsonl");
-    writeText(path, text);
-    return runLab("--script " + quote(path));
-}
-
-Json act(const std::string& action, Json fields = Json::object()) {
-    fields["action"] = action;
-    return fields;
-}
-
 glm::dvec3 v3(const Json& j) { return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()}; }
 
 double angleDeg(const glm::dvec3& a, const glm::dvec3& b) {

@@ -275,10 +275,10 @@ void drawView3D(AppContext& ctx, const Rect& area) {
     // The legend and the mouse hints flow onto more lines where the view is narrow; the overlay
     // switches take one line below them.
     const float legendWidth = area.size.x - 12;
-    const float legendHeight =
-        presentation ? 0.0f
-                     : flowingLegendHeight(legendEntries(ctx), ctx.tr("view3d.hints"), legendWidth, {}) + 2 +
-                           ImGui::GetFrameHeightWithSpacing();
+    const float legendHeight = presentation
+                                   ? 0.0f
+                                   : flowingLegendHeight(legendEntries(ctx), ctx.tr("view3d.hints"), legendWidth, {}) +
+                                         2 + ImGui::GetFrameHeightWithSpacing();
     const Rect imageArea{area.min, {area.size.x, std::max(16.0f, area.size.y - legendHeight)}};
     const Rect img = fitImage(imageArea, scene.width, scene.height);
     ctx.view = {img, int(img.size.x), int(img.size.y)};
