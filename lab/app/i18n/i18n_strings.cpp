@@ -681,6 +681,7 @@ const std::vector<TranslationEntry>& translationTable() {
         {"help.title", "Keys and mouse", "Tasten und Maus"},
         {"help.preset_keys", "{0}: presets {1} to {2}", "{0}: Presets {1} bis {2}"},
         {"key.shift", "Shift", "Umschalt"},
+        {"key.ctrl", "Ctrl", "Strg"},
         {"help.keys",
          "{0}\nPageDown / PageUp: next / previous preset   "
          "↓ / ↑: next / previous variant   → / ←: next / previous step (presentation mode: next / previous preset; N / "

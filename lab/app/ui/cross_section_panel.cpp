@@ -234,16 +234,17 @@ void drawHandles(ImDrawList* dl, AppContext& ctx, const CrossPlot& p) {
 }
 
 /// Say which vector leaves the plane (e in the n-l plane, l in the n-e plane) and by how much.
-void drawOutOfPlaneNotes(ImDrawList* dl, const AppContext& ctx, const CrossPlot& p) {
+void drawOutOfPlaneNotes(ImDrawList* dl, const AppContext& ctx, const CrossPlot& p, bool comparing) {
     const LightTermsT<double>& t = p.r.lights[std::size_t(p.light)];
     float noteY = p.topLeft.y + 4;
     for (const auto& [v, name] : {std::pair<Vec3, const char*>{t.l, "l"}, std::pair<Vec3, const char*>{p.r.e, "e"}}) {
         const double out = std::abs(outOfPlane(p.frame, v));
         if (out <= std::sin(3 * std::numbers::pi / 180)) continue;
-        // Wrapped to the plot's width, so that the German sentence is not cut at the panel's edge.
+        // Wrapped, so that the German sentence is not cut at the panel's edge.
         const std::string note = format(ctx.tr("cross.out_of_plane"),
                                         {name, degreesText(std::asin(std::min(out, 1.0)) * 180 / std::numbers::pi)});
-        const float wrap = p.size.x - 12;
+        // With the lobe comparison its names take the top right: the note keeps to the left half.
+        const float wrap = comparing ? p.size.x * 0.5f - 12 : p.size.x - 12;
         drawLabel(dl, ImVec2(p.topLeft.x + 6, noteY), IM_COL32(220, 220, 220, 255), note, wrap);
         noteY += ImGui::CalcTextSize(note.c_str(), nullptr, false, wrap).y + 2;
     }
@@ -299,8 +300,11 @@ void drawCrossSection(AppContext& ctx) {
     const Scene& scene = st.scene;
     ImGui::SetNextWindowPos(area.min);
     ImGui::SetNextWindowSize(area.size);
-    ImGui::Begin((std::string(ctx.tr("panel.cross_section")) + "###cross").c_str(), nullptr,
-                 kFixed | ImGuiWindowFlags_NoScrollbar);
+    // The title names the pixel, in the words the steps and values tabs use (the same pixel in every
+    // panel); in the title it takes none of the plot's height.
+    const std::string caption = ctx.inspectedCaption();
+    const std::string title = std::string(ctx.tr("panel.cross_section")) + (caption.empty() ? "" : " · " + caption);
+    ImGui::Begin((title + "###cross").c_str(), nullptr, kFixed | ImGuiWindowFlags_NoScrollbar);
 
     ctx.crossLightHandle.reset();
     ctx.crossEyeHandle.reset();
@@ -335,7 +339,10 @@ void drawCrossSection(AppContext& ctx) {
                                              {totalLobeColor(), ctx.tr("cross.lobe_total")}};
     const LegendLook look{16, 1.5f, 0.5f, 18, 2, 12};
     const char* note = ctx.tr(comparing ? "cross.compare_note" : "cross.lobe_note");
-    const float legendHeight = flowingLegendHeight(legend, note, avail.x, look);
+    // Where the note would leave the plot too little height (1024×768), it moves into a (?) tooltip.
+    constexpr float kSmallestPlot = 180;
+    const bool noteInTooltip = avail.y - flowingLegendHeight(legend, note, avail.x, look) < kSmallestPlot;
+    const float legendHeight = flowingLegendHeight(legend, noteInTooltip ? nullptr : note, avail.x, look);
     p.size = ImVec2(avail.x, std::max(60.0f, avail.y - legendHeight));
     p.c = Canvas{ImVec2(std::floor(p.topLeft.x + avail.x * 0.5f), std::floor(p.topLeft.y + p.size.y * 0.70f)),
                  std::min(avail.x * 0.30f, p.size.y * 0.46f)};
@@ -351,12 +358,13 @@ void drawCrossSection(AppContext& ctx) {
     if (comparing) drawLobeComparison(dl, ctx, p);
     drawVectorsAndAngles(dl, ctx, p);
     drawHandles(dl, ctx, p);
-    drawOutOfPlaneNotes(dl, ctx, p);
+    drawOutOfPlaneNotes(dl, ctx, p, comparing);
     dl->Flags = savedFlags;
     dl->PopClipRect();
 
     handleDrag(ctx, p);
-    drawFlowingLegend(legend, note, avail.x, look);
+    drawFlowingLegend(legend, noteInTooltip ? nullptr : note, avail.x, look);
+    if (noteInTooltip) helpMarker(note);
     ImGui::End();
 }
 

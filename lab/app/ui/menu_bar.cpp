@@ -51,12 +51,13 @@ void drawMenuBar(AppContext& ctx) {
     if (!ImGui::BeginMainMenuBar()) return;
     ctx.layout.menuHeight = ImGui::GetWindowSize().y;
     if (ImGui::BeginMenu((std::string(tr("menu.file")) + "###file").c_str())) {
-        if (ImGui::MenuItem(tr("menu.open"), "Ctrl+O")) ctx.openFileDialog = true;
-        if (ImGui::MenuItem(tr("menu.save"), "Ctrl+S")) ctx.saveFileDialog = true;
+        const std::string ctrl = std::string(tr("key.ctrl")) + "+";  // "Strg" on German keyboards
+        if (ImGui::MenuItem(tr("menu.open"), (ctrl + "O").c_str())) ctx.openFileDialog = true;
+        if (ImGui::MenuItem(tr("menu.save"), (ctrl + "S").c_str())) ctx.saveFileDialog = true;
         if (ImGui::MenuItem(tr("menu.reset_scene"))) selectVariant(st, st.variant);
         if (ImGui::MenuItem(tr("menu.reset_camera"))) resetCamera(st);
         ImGui::Separator();
-        if (ImGui::MenuItem(tr("menu.quit"), "Ctrl+Q")) ctx.requestQuit = true;
+        if (ImGui::MenuItem(tr("menu.quit"), (ctrl + "Q").c_str())) ctx.requestQuit = true;
         ImGui::EndMenu();
     }
     if (ImGui::BeginMenu((std::string(tr("menu.presets")) + "###presets").c_str())) {

@@ -7,6 +7,7 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include "app/i18n/labels.hpp"
 #include "app/state/scene_edits.hpp"
 #include "app/state/scene_session.hpp"
 #include "app/ui/draw_helpers.hpp"
@@ -154,7 +155,11 @@ void lightEditor(AppContext& ctx, Light& light, bool& changed) {
                     changed = true;
                 }
                 // Diffuse may use the closed form; specular is always sampled.
-                const char* estimators[] = {"closed-form", "stratified", "uniform", "solid-angle"};
+                // In the order of AreaEstimator, which the combos' indices are.
+                const std::string names[] = {
+                    lab::label(AreaEstimator::ClosedForm, tr), lab::label(AreaEstimator::Stratified, tr),
+                    lab::label(AreaEstimator::UniformArea, tr), lab::label(AreaEstimator::SolidAngle, tr)};
+                const char* estimators[] = {names[0].c_str(), names[1].c_str(), names[2].c_str(), names[3].c_str()};
                 int diffuse = int(l.diffuseEstimator);
                 if (ImGui::Combo(tr("editor.diffuse_estimator"), &diffuse, estimators, 4)) {
                     l.diffuseEstimator = AreaEstimator(diffuse);
