@@ -62,14 +62,14 @@ Light readLight(ByteReader& in) {
             DirectionalLight d;
             d.direction = direction(in);
             d.intensity = color(in);
-            return {"directional", d, true};
+            return {"directional", d, true, {}};
         }
         case 1: {
             PointLight p;
             p.position = position(in);
             p.intensity = color(in);
             p.attenuation = attenuation(in);
-            return {"point", p, true};
+            return {"point", p, true, {}};
         }
         default: {
             SpotLight s;
@@ -80,7 +80,7 @@ Light readLight(ByteReader& in) {
             s.exponent = nonNegativeWithin(in, 1e9);
             s.intensity = color(in);
             s.attenuation = attenuation(in);
-            return {"spot", s, true};
+            return {"spot", s, true, {}};
         }
     }
 }

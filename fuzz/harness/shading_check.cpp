@@ -29,14 +29,14 @@ Light readLight(ByteReader& in) {
             DirectionalLight d;
             d.direction = vec(in);
             d.intensity = color(in);
-            return {"directional", d, true};
+            return {"directional", d, true, {}};
         }
         case 1: {
             PointLight p;
             p.position = vec(in);
             p.intensity = color(in);
             p.attenuation = attenuation(in);
-            return {"point", p, true};
+            return {"point", p, true, {}};
         }
         case 2: {
             SpotLight s;
@@ -46,7 +46,7 @@ Light readLight(ByteReader& in) {
             s.exponent = in.finiteFloat();
             s.intensity = color(in);
             s.attenuation = attenuation(in);
-            return {"spot", s, true};
+            return {"spot", s, true, {}};
         }
         case 3: {
             GoniometricLight g;
@@ -61,7 +61,7 @@ Light readLight(ByteReader& in) {
             for (int i = 0; i < nPhi; ++i) g.table.phiDeg.push_back(nPhi == 1 ? 0.0 : 360.0 * i / (nPhi - 1));
             for (int i = 0; i < nTheta * nPhi; ++i) g.table.values.push_back(std::abs(double(in.finiteFloat())));
             g.table.interpolation = TableInterpolation(in.choice(3));
-            return {"goniometric", g, true};
+            return {"goniometric", g, true, {}};
         }
         default: {
             AreaLight a;
@@ -71,7 +71,7 @@ Light readLight(ByteReader& in) {
             a.radiance = color(in);
             a.samples = 1 + in.choice(16);
             a.twoSided = in.choice(2) == 1;
-            return {"area", a, true};
+            return {"area", a, true, {}};
         }
     }
 }

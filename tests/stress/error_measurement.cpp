@@ -211,13 +211,13 @@ Sample drawSample(std::mt19937_64& rng, Scene& scene) {
         DirectionalLight d;
         d.direction = floatValued(Vec3(l));
         d.intensity = randomColor(rng, 2);
-        scene.lights.assign(1, Light{"measured", d, true});
+        scene.lights.assign(1, Light{"measured", d, true, {}});
     } else if (type == 1) {
         PointLight p;
         p.position = lightPosition;
         p.intensity = randomColor(rng, 2);
         p.attenuation = randomAttenuation(rng);
-        scene.lights.assign(1, Light{"measured", p, true});
+        scene.lights.assign(1, Light{"measured", p, true, {}});
     } else {
         SpotLight sp;
         sp.position = lightPosition;
@@ -231,7 +231,7 @@ Sample drawSample(std::mt19937_64& rng, Scene& scene) {
         sp.axis = floatValued(Vec3(sp.axis));
         sp.intensity = randomColor(rng, 2);
         sp.attenuation = randomAttenuation(rng);
-        scene.lights.assign(1, Light{"measured", sp, true});
+        scene.lights.assign(1, Light{"measured", sp, true, {}});
     }
     // e: at the specular peak (aimed) or anywhere, mostly in front.
     const Vec3 mirror = 2 * glm::dot(n, glm::normalize(l)) * n - glm::normalize(l);
@@ -437,7 +437,7 @@ void measureEdgeCases(ErrorTable& table) {
                     DirectionalLight d;
                     d.direction = floatValued(Vec3(glm::normalize(Vec3(1, 0, 0) + g * nUnit)));
                     d.intensity = {1, 1, 1};
-                    scene.lights.assign(1, Light{"edge", d, true});
+                    scene.lights.assign(1, Light{"edge", d, true, {}});
                     for (double eg : grazing) {
                         s.e = floatValued(
                             Vec3(glm::normalize(Vec3(-1, 0.0, 0) + eg * nUnit)));  // near the mirror direction

@@ -16,13 +16,13 @@ inline Light point(Vec3 position, Color intensity = {1, 1, 1}, Attenuation a = {
     p.position = position;
     p.intensity = intensity;
     p.attenuation = a;
-    return {"point", p, true};
+    return {"point", p, true, {}};
 }
 inline Light directional(Vec3 towardLight, Color intensity = {1, 1, 1}) {
     DirectionalLight d;
     d.direction = towardLight;  // not normalised on purpose: core must cope (docs/numerics.md)
     d.intensity = intensity;
-    return {"sun", d, true};
+    return {"sun", d, true, {}};
 }
 inline Light spot(Vec3 position, Vec3 axis, double cutoffDeg, double exponent, Color intensity = {1, 1, 1},
                   Attenuation a = {}) {
@@ -33,7 +33,7 @@ inline Light spot(Vec3 position, Vec3 axis, double cutoffDeg, double exponent, C
     s.exponent = exponent;
     s.intensity = intensity;
     s.attenuation = a;
-    return {"spot", s, true};
+    return {"spot", s, true, {}};
 }
 inline Material material(Color rd = {0.7, 0.5, 0.3}, Color rs = {0.5, 0.5, 0.5}, double shininess = 32) {
     Material m;

@@ -10,13 +10,13 @@ inline lightlab::Light pointLight(const std::string& name, lightlab::Vec3 p, lig
     light.position = p;
     light.intensity = I;
     light.attenuation = a;
-    return {name, light, true};
+    return {name, light, true, {}};
 }
 inline lightlab::Light directionalLight(const std::string& name, lightlab::Vec3 towardLight, lightlab::Color I) {
     lightlab::DirectionalLight light;
     light.direction = glm::normalize(towardLight);
     light.intensity = I;
-    return {name, light, true};
+    return {name, light, true, {}};
 }
 inline lightlab::Light spotLight(const std::string& name, lightlab::Vec3 p, lightlab::Vec3 axis, double cutoffDeg,
                                  double exponent, lightlab::Color I, lightlab::Attenuation a = {}) {
@@ -27,7 +27,7 @@ inline lightlab::Light spotLight(const std::string& name, lightlab::Vec3 p, ligh
     light.exponent = exponent;
     light.intensity = I;
     light.attenuation = a;
-    return {name, light, true};
+    return {name, light, true, {}};
 }
 inline lightlab::Material material(lightlab::Color rd, lightlab::Color rs, double shininess) {
     lightlab::Material m;

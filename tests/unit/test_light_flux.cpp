@@ -137,9 +137,9 @@ TEST_CASE("area light: Φ = π L A one-sided, 2π L A two-sided, as its irradian
 }
 
 TEST_CASE("directional light: no finite flux", "[lights][flux]") {
-    Light sun{"sun", DirectionalLight{{0, 0, 1}, {1, 1, 1}}, true};
+    Light sun{"sun", DirectionalLight{{0, 0, 1}, {1, 1, 1}}, true, {}};
     CHECK_FALSE(emittedFlux(sun).has_value());
-    Light bulb{"bulb", PointLight{{0, 0, 1}, {1, 1, 1}, {}}, true};
+    Light bulb{"bulb", PointLight{{0, 0, 1}, {1, 1, 1}, {}}, true, {}};
     REQUIRE(emittedFlux(bulb).has_value());
     CHECK(emittedFlux(bulb)->r == Approx(4 * kPi));
 }

@@ -14,10 +14,15 @@ std::optional<std::string> xDisplayProblem() {
         XCloseDisplay(display);
         return std::nullopt;
     }
-    const std::string shown = name && *name ? "\"" + std::string(name) + "\"" : "(DISPLAY is not set)";
-    return "error: cannot open the X display " + shown +
-           ": the lab needs a graphical display (a desktop session, or xvfb-run lightlab ...); "
-           "the headless commands (lightlab render, shade, check, presets) need none";
+    std::string message = "error: cannot open the X display ";
+    if (name && *name)
+        message.append("\"").append(name).append("\"");
+    else
+        message.append("(DISPLAY is not set)");
+    message.append(
+        ": the lab needs a graphical display (a desktop session, or xvfb-run lightlab ...); "
+        "the headless commands (lightlab render, shade, check, presets) need none");
+    return message;
 }
 
 }  // namespace lightlab::lab::ui

@@ -57,7 +57,7 @@ struct DrawnWindow {
     bool overlay = false;                     ///< a floating window over the views (banner, formula)
     /// Where the window shows its content, and how far what it laid out reaches. ImGui does not draw
     /// an item wholly outside the window, so only this tells of text cut off entirely.
-    Box visible, laidOut;
+    Box visible{}, laidOut{};  // {}: a window given by name, rect and flags alone has them empty
 };
 
 /// A point that must stay visible: a pinned pixel or a light's handle, in window pixels.

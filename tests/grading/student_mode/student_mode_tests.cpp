@@ -107,7 +107,7 @@ TEST_CASE("a wrong exercise is found where it first departs from core", "[studen
     scene.camera.target = {0, 0, 0};
     DirectionalLight behind;
     behind.direction = glm::normalize(Vec3(0.8, 0, -0.2));
-    scene.lights.push_back({"behind", behind, true});
+    scene.lights.push_back({"behind", behind, true, {}});
     SurfacePointT<double> point;
     point.n = {0, 0, 1};
     point.material.specular = {1, 1, 1};

@@ -55,7 +55,7 @@ dvec3 reference(const Input& in) {
         lightlab::DirectionalLight directional;
         directional.direction = in.lights[j].l;
         directional.intensity = color(in.lights[j].f);
-        scene.lights.push_back({"light" + std::to_string(j), directional, true});
+        scene.lights.push_back({"light" + std::to_string(j), directional, true, {}});
     }
     lightlab::SurfacePointT<double> point;
     point.n = in.n;

@@ -56,7 +56,7 @@ dvec3 reference(const Input& in) {
                 emitter.exponent = 1;
                 emitter.intensity = color(in.radiance * (area / (in.k * in.k)));
                 emitter.attenuation = {0, 0, 1};
-                scene.lights.push_back({"sample", emitter, true});
+                scene.lights.push_back({"sample", emitter, true, {}});
             }
     lightlab::SurfacePointT<double> point;
     point.x = in.x;
