@@ -36,36 +36,48 @@ bool rectanglesOverlap(glm::vec2 aMin, glm::vec2 aMax, glm::vec2 bMin, glm::vec2
 }
 
 std::vector<PlacedArrow> layoutArrows(const std::vector<ScreenArrow>& arrows, const ArrowLayoutRules& rules) {
-    std::vector<PlacedArrow> placed;
     const float cosParallel = std::cos(rules.parallelDeg * std::numbers::pi_v<float> / 180.0f);
+    // First every arrow's drawn tip (an arrow nearly parallel to an earlier one is shortened), so that
+    // a label can keep clear of the heads of arrows placed after it too.
+    std::vector<PlacedArrow> placed(arrows.size());
     for (std::size_t i = 0; i < arrows.size(); ++i) {
         const ScreenArrow& a = arrows[i];
         glm::vec2 v = a.to - a.from;
         const float len = glm::length(v);
-        // An arrow seen nearly end-on (e toward a local viewer) has no direction on the screen: its
-        // label goes up and to the right, outside the pin's ring.
-        const glm::vec2 dir = len > 1e-3f ? v / len : glm::normalize(glm::vec2(1, -1));
         for (std::size_t k = 0; k < i && len > rules.ringRadius; ++k) {
             const glm::vec2 w = arrows[k].to - arrows[k].from;
             const float wl = glm::length(w);
             if (wl > 1e-3f && glm::dot(v, w) / (len * wl) > cosParallel) v *= rules.shorten;
         }
-        PlacedArrow p;
-        p.tip = a.from + v;
+        placed[i].tip = a.from + v;
+    }
+    auto coversAHead = [&](std::size_t self, glm::vec2 min, glm::vec2 max) {
+        for (std::size_t k = 0; k < placed.size(); ++k)
+            if (k != self && touchesCircle(min, max, placed[k].tip, 3)) return true;
+        return false;
+    };
+    for (std::size_t i = 0; i < arrows.size(); ++i) {
+        const ScreenArrow& a = arrows[i];
+        PlacedArrow& p = placed[i];
+        const float len = glm::length(a.to - a.from);
+        // An arrow seen nearly end-on (e toward a local viewer) has no direction on the screen: its
+        // label goes up and to the right, outside the pin's ring.
+        const glm::vec2 dir = len > 1e-3f ? (a.to - a.from) / len : glm::normalize(glm::vec2(1, -1));
         const glm::vec2 anchor = len > rules.ringRadius ? p.tip : a.from + dir * rules.ringRadius;
         besideTip(anchor, dir, a.labelSize, rules.gap, p.labelMin, p.labelMax);
         // Push the label along the arrow's perpendicular, alternately to either side, until it is
-        // clear of the labels placed so far and of the pin's ring.
+        // clear of the labels placed so far, of every other arrowhead and of the pin's ring.
+        const std::vector<PlacedArrow> before(placed.begin(), placed.begin() + std::ptrdiff_t(i));
         const glm::vec2 side(-dir.y, dir.x);
         const glm::vec2 min0 = p.labelMin, max0 = p.labelMax;
-        for (int step = 1; step <= 12 && (overlapsAny(placed, p.labelMin, p.labelMax) ||
-                                          touchesCircle(p.labelMin, p.labelMax, a.from, rules.ringRadius));
+        for (int step = 1;
+             step <= 16 && (overlapsAny(before, p.labelMin, p.labelMax) || coversAHead(i, p.labelMin, p.labelMax) ||
+                            touchesCircle(p.labelMin, p.labelMax, a.from, rules.ringRadius));
              ++step) {
             const float shift = float((step + 1) / 2) * 0.6f * a.labelSize.y * (step % 2 ? 1.0f : -1.0f);
             p.labelMin = min0 + side * shift;
             p.labelMax = max0 + side * shift;
         }
-        placed.push_back(p);
     }
     return placed;
 }
