@@ -154,9 +154,13 @@ bash '${CMAKE_CURRENT_SOURCE_DIR}/selfcheck/handout_scan.sh' '${_handout}' '$<TA
 set_tests_properties("grading: export_handout" PROPERTIES TIMEOUT 120 LABELS grading FIXTURES_SETUP handout_export)
 # The exported handout builds the program, student mode and its grader against the prebuilt core and
 # grades the solutions with every visible point (compiles the lab's headless part and the grader).
-add_test(NAME "grading: handout_builds"
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/selfcheck/handout_builds.sh ${_handout} ${_solutions} ${_out}/handout-build)
-set_tests_properties("grading: handout_builds" PROPERTIES TIMEOUT 1800 LABELS grading FIXTURES_REQUIRED handout_export)
+# Not in a sanitizer build: the handout is built as students build it, without the sanitizers, and
+# cannot link this build's instrumented core libraries (the Release build runs it).
+if(NOT LIGHTLAB_SANITIZE)
+  add_test(NAME "grading: handout_builds"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/selfcheck/handout_builds.sh ${_handout} ${_solutions} ${_out}/handout-build)
+  set_tests_properties("grading: handout_builds" PROPERTIES TIMEOUT 1800 LABELS grading FIXTURES_REQUIRED handout_export)
+endif()
 
 # Student mode's bridge with three sets of exercise files (student_mode/student_mode_tests.cpp, compiled
 # once; each program links a one-line file naming its set).
