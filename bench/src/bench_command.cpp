@@ -31,6 +31,7 @@
 #include "measure.hpp"
 #include "naive_shader.hpp"
 #include "photometry_section.hpp"
+#include "spectral_rate.hpp"
 
 namespace lightlab::bench {
 
@@ -482,6 +483,13 @@ int benchCommand(const std::vector<std::string>& args) {
     if (o.growth) measureGrowth(o, report, progress);
     progress.addSteps(1);
     measureBandWidths(o, report, progress);
+    progress.addSteps(1);
+    progress.step("S1-spectral against S1: fast exact, timed in alternating pairs");
+    report.spectralRate = measureSpectralRate(benchDirectory(), o.smoke ? 64 : 0, o.threads,
+                                              o.smoke   ? 2
+                                              : o.quick ? 15
+                                                        : 31,
+                                              o.smoke ? 0 : 0.1);
     progress.step("arithmetic bound: peak FMA throughput");
     const FmaPeak peak = measureFmaPeak(o.threads ? o.threads : workerThreadCount(), o.smoke ? 0.02 : 0.3);
     report.peakFlopsPerSecond = peak.flopsPerSecond;

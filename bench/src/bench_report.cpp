@@ -107,9 +107,16 @@ void Report::printTable(std::ostream& out) const {
         out << "  " << pad("spectral S1 (S1-spectral), exact:", 44) << giga(spectral->pixelLightsPerSecond())
             << " G pixel-light/s = "
             << format("%.1f", 100 * spectral->pixelLightsPerSecond() / rgb->pixelLightsPerSecond())
-            << "% of S1's in this run (target >= 95%); "
+            << "% of S1's, timed apart from it; "
             << "largest 8-bit difference from the explained path per wavelength: " << spectral->accuracy.maxLevelDiff
             << " (target <= 1)\n";
+    if (spectralRate)
+        out << "  " << pad("spectral S1 against S1, in pairs:", 44) << format("%.1f", 100 * spectralRate->median)
+            << "% of S1's rate, median of " << spectralRate->rounds << " A-B-B-A rounds (quartiles "
+            << format("%.1f", 100 * spectralRate->lowerQuartile) << "-"
+            << format("%.1f", 100 * spectralRate->upperQuartile) << "%; "
+            << format("%.2f", 1e3 * spectralRate->rgbSecondsPerFrame) << " ms against "
+            << format("%.2f", 1e3 * spectralRate->spectralSecondsPerFrame) << " ms per frame; target >= 95%)\n";
     for (const std::string& line : bandWidthLines) out << "  " << line << "\n";
     if (const Row* naive = find("S1", "naive", "float"))
         out << "  " << pad("S1, naive loop (1 thread):", 44) << giga(naive->pixelLightsPerSecond())

@@ -99,6 +99,15 @@ TEST_CASE("lightlab bench --smoke writes the contract CSV, the growth CSV and bo
     CHECK(dividerLine.find("G pixel-light/s") != std::string::npos);
     CHECK(dividerLine.find(" 0.000 G") == std::string::npos);  // every rate was measured
     CHECK(text.find("conditions: ") != std::string::npos);
+    // The spectral S1 timed in pairs with S1: a measured, positive share of S1's rate.
+    const std::size_t paired = text.find("spectral S1 against S1, in pairs:");
+    REQUIRE(paired != std::string::npos);
+    const std::string pairedLine = text.substr(paired, text.find('\n', paired) - paired);
+    CHECK(pairedLine.find("median of 2 A-B-B-A rounds") != std::string::npos);
+    const std::size_t percent = pairedLine.find('%');
+    REQUIRE(percent != std::string::npos);
+    const std::size_t number = pairedLine.find_last_of(' ', percent) + 1;
+    CHECK(std::stod(pairedLine.substr(number, percent - number)) > 0);
 }
 
 TEST_CASE("lightlab bench rejects what it does not know", "[fast][bench]") {
