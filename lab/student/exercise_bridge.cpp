@@ -55,6 +55,17 @@ bool probe(Exercise e) {
                 ex::areaLightDiffuse(light, 1, {0.5f, 0.5f}, ex::Vec3(0.0f), up, white);
                 break;
             }
+            case Exercise::SpectralColour: {
+                // Either of its two functions counts: each falls back to core where it throws.
+                bool any = false;
+                try {
+                    ex::spectrumToXyz({1, 1}, {1, 1}, ex::ColourMatching{{1, 1}, {1, 1}, {1, 1}}, 5);
+                    any = true;
+                } catch (const ex::NotImplemented&) {
+                }
+                if (!any) ex::xyzToLinearSrgb(ex::Vec3(95.047f, 100.0f, 108.883f));
+                break;
+            }
         }
     } catch (const ex::NotImplemented&) {
         return false;

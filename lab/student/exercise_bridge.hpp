@@ -29,9 +29,10 @@ enum class Exercise {
     FullModel,
     PreserveHue,
     MatchExponent,
-    AreaLight
+    AreaLight,
+    SpectralColour
 };
-inline constexpr std::size_t kExerciseCount = 13;
+inline constexpr std::size_t kExerciseCount = 14;
 inline std::size_t indexOf(Exercise e) { return static_cast<std::size_t>(e); }
 
 bool isImplemented(Exercise);
@@ -44,6 +45,7 @@ inline Color toColor(const exercise::Color& c) { return {c.r, c.g, c.b}; }
 
 inline bool finite(float v) { return std::isfinite(v); }
 inline bool finite(const exercise::Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+inline bool finite(const exercise::SurfaceXyz& s) { return std::isfinite(s.lightY) && finite(s.xyz); }
 inline bool finite(const exercise::PointLightIncident& in) {
     return finite(in.l) && std::isfinite(in.distance) && std::isfinite(in.attenuation) && finite(in.delivered);
 }

@@ -1,6 +1,6 @@
 #pragma once
 /// \file exercises.hpp
-/// The thirteen exercise functions, in the lecture's order. Each is defined in its own file
+/// The fourteen exercises' functions (ex14 has two), in the lecture's order. Each is defined in its own file
 /// (exercises/exNN_*.cpp), whose doc comment states the formula, the conventions and the edge cases.
 /// The grader, the lab's student mode and `lightlab render --impl student` call exactly these.
 #include <vector>
@@ -36,5 +36,10 @@ Color displayPreserveHue(Color c);
 float blinnPhongExponentMatchingPhong(float p);
 /// ex13: a stratified k × k estimate of an area light's diffuse term (jitter: 2 k² numbers in [0, 1)).
 Color areaLightDiffuse(const RectangleLight& light, int k, const std::vector<float>& jitter, Vec3 x, Vec3 n, Color rd);
+/// ex14: a reflectance under a sampled light to XYZ, the perfect white at Y = 100 (band width Δλ in nm).
+SurfaceXyz spectrumToXyz(const std::vector<float>& light, const std::vector<float>& reflectance,
+                         const ColourMatching& cmf, float bandNm);
+/// ex14: XYZ (white Y = 100) to linear sRGB (IEC 61966-2-1 primaries, D65 white), no transfer curve.
+Color xyzToLinearSrgb(Vec3 xyz);
 
 }  // namespace lightlab::exercise

@@ -86,4 +86,17 @@ struct RectangleLight {
     bool twoSided = false;  ///< true: both faces emit (use |cos θ'|)
 };
 
+/// The CIE colour-matching functions x̄, ȳ, z̄ (ex14), sampled at the same wavelengths as the spectra
+/// they are summed with: xBar[i], yBar[i], zBar[i] at λ_i.
+struct ColourMatching {
+    std::vector<float> xBar, yBar, zBar;
+};
+
+/// A surface's colour under a light (ex14): the light's ∫ ȳ S dλ and the surface's XYZ on the scale
+/// where the perfect white (reflectance 1) under that light has Y = 100.
+struct SurfaceXyz {
+    float lightY = 0;  ///< Σ_i S(λ_i) ȳ(λ_i) Δλ: the integral ∫ ȳ S dλ that normalises
+    Vec3 xyz{0.0f};    ///< (X, Y, Z) = 100 / ∫ ȳ S dλ · Σ_i r(λ_i) S(λ_i) (x̄, ȳ, z̄)(λ_i) Δλ
+};
+
 }  // namespace lightlab::exercise

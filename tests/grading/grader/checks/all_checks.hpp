@@ -1,5 +1,5 @@
 #pragma once
-// The thirteen exercise checks, one file each; checksFor() (src/checks_registry.cpp) lists them.
+// The fourteen exercise checks, one file each; checksFor() (src/checks_registry.cpp) lists them.
 #include <memory>
 
 #include "lightlab_grading/checks.hpp"
@@ -19,5 +19,6 @@ std::unique_ptr<ExerciseChecks> makeFullModelChecks();       // ex10
 std::unique_ptr<ExerciseChecks> makeDisplayChecks();         // ex11
 std::unique_ptr<ExerciseChecks> makeMatchExponentChecks();   // ex12
 std::unique_ptr<ExerciseChecks> makeAreaLightChecks();       // ex13
+std::unique_ptr<ExerciseChecks> makeSpectralColourChecks();  // ex14
 
 }  // namespace lightlab::grading

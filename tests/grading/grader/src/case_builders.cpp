@@ -1,5 +1,8 @@
 #include "lightlab_grading/case_builders.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace lightlab::grading::cases {
 
 namespace {
@@ -145,6 +148,47 @@ Case areaLight(std::string name, dvec3 center, dvec3 edgeU, dvec3 edgeV, dvec3 r
     push(c.in, f32(x));
     push(c.in, unitF32(n));
     push(c.in, f32(rd));
+    return c;
+}
+
+dvec3 cieLikeCmf(double nm) {
+    // g(λ; μ, σ1, σ2) = exp(−(λ − μ)² / (2σ²)), σ = σ1 below μ and σ2 above.
+    auto g = [nm](double mu, double below, double above) {
+        const double t = (nm - mu) / (nm < mu ? below : above);
+        return std::exp(-0.5 * t * t);
+    };
+    const double x = 1.056 * g(599.8, 37.9, 31.0) + 0.362 * g(442.0, 16.0, 26.7) - 0.065 * g(501.1, 20.4, 26.2);
+    const double y = 0.821 * g(568.8, 46.9, 40.5) + 0.286 * g(530.9, 16.3, 31.1);
+    const double z = 1.217 * g(437.0, 11.8, 36.0) + 0.681 * g(459.0, 26.0, 13.8);
+    return {std::max(0.0, x), y, z};
+}
+
+Case spectralColour(std::string name, double bandNm, const std::function<double(double)>& light,
+                    const std::function<double(double)>& reflectance, dvec3 xyzIn, std::string hint) {
+    std::vector<double> s, r;
+    std::vector<dvec3> cmf;
+    const int n = int(std::lround(400.0 / bandNm)) + 1;
+    for (int i = 0; i < n; ++i) {
+        const double nm = 380.0 + i * bandNm;
+        s.push_back(light(nm));
+        r.push_back(reflectance(nm));
+        cmf.push_back(cieLikeCmf(nm));
+    }
+    return spectralColourSamples(std::move(name), bandNm, s, r, cmf, xyzIn, std::move(hint));
+}
+
+Case spectralColourSamples(std::string name, double bandNm, const std::vector<double>& light,
+                           const std::vector<double>& reflectance, const std::vector<dvec3>& cmf, dvec3 xyzIn,
+                           std::string hint) {
+    Case c = start(std::move(name), std::move(hint));
+    push(c.in, double(light.size()));
+    push(c.in, f32(bandNm));
+    for (double v : light) push(c.in, f32(v));
+    for (double v : reflectance) push(c.in, f32(v));
+    for (const dvec3& v : cmf) push(c.in, f32(v.x));
+    for (const dvec3& v : cmf) push(c.in, f32(v.y));
+    for (const dvec3& v : cmf) push(c.in, f32(v.z));
+    push(c.in, f32(xyzIn));
     return c;
 }
 

@@ -10,7 +10,7 @@ const ExerciseChecks* checksFor(const std::string& id) {
         for (auto make :
              {makeLambertChecks, makeAmbientDiffuseChecks, makeReflectionChecks, makePhongChecks, makeHalfVectorChecks,
               makeBlinnPhongChecks, makePointLightChecks, makeSpotChecks, makeTableChecks, makeFullModelChecks,
-              makeDisplayChecks, makeMatchExponentChecks, makeAreaLightChecks}) {
+              makeDisplayChecks, makeMatchExponentChecks, makeAreaLightChecks, makeSpectralColourChecks}) {
             auto checks = make();
             const std::string id = checks->id();
             m.emplace(id, std::move(checks));

@@ -101,7 +101,7 @@ jobs:
           test-name: "ex09 Goniometric table lookup"
           command: "tests/grade --only ex09 --require-full ex09"
           timeout: 10
-          max-score: 6
+          max-score: 5
       - name: "ex10 Full model, several lights"
         id: ex10
         uses: classroom-resources/autograding-command-grader@v1
@@ -125,7 +125,7 @@ jobs:
           test-name: "ex12 Match Blinn-Phong q to Phong p"
           command: "tests/grade --only ex12 --require-full ex12"
           timeout: 10
-          max-score: 6
+          max-score: 4
       - name: "ex13 Area light: stratified diffuse"
         id: ex13
         uses: classroom-resources/autograding-command-grader@v1
@@ -134,6 +134,14 @@ jobs:
           command: "tests/grade --only ex13 --require-full ex13"
           timeout: 10
           max-score: 6
+      - name: "ex14 Spectrum to XYZ and linear sRGB"
+        id: ex14
+        uses: classroom-resources/autograding-command-grader@v1
+        with:
+          test-name: "ex14 Spectrum to XYZ and linear sRGB"
+          command: "tests/grade --only ex14 --require-full ex14"
+          timeout: 10
+          max-score: 4
       - name: Autograding Reporter
         uses: classroom-resources/autograding-grading-reporter@v1
         env:
@@ -150,5 +158,6 @@ jobs:
           EX11_RESULTS: "${{steps.ex11.outputs.result}}"
           EX12_RESULTS: "${{steps.ex12.outputs.result}}"
           EX13_RESULTS: "${{steps.ex13.outputs.result}}"
+          EX14_RESULTS: "${{steps.ex14.outputs.result}}"
         with:
-          runners: ex01,ex02,ex03,ex04,ex05,ex06,ex07,ex08,ex09,ex10,ex11,ex12,ex13
+          runners: ex01,ex02,ex03,ex04,ex05,ex06,ex07,ex08,ex09,ex10,ex11,ex12,ex13,ex14

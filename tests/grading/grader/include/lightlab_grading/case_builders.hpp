@@ -3,6 +3,7 @@
 /// One builder per exercise: a named case from the exercise's inputs, in its adapter's layout.
 /// Directions are normalised, then every number is rounded to float. The checks' edge cases, their
 /// random cases and the hidden checks (hidden/hidden_checks.cpp) all build cases with these.
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -32,5 +33,16 @@ Case matchExponent(std::string name, double p, std::string hint = "");
 /// jitter: 2 k² numbers in [0, 1) (u, v per stratum, i-major); empty: every sample at its stratum's centre.
 Case areaLight(std::string name, dvec3 center, dvec3 edgeU, dvec3 edgeV, dvec3 radiance, bool twoSided, int k,
                std::vector<double> jitter, dvec3 x, dvec3 n, dvec3 rd, std::string hint = "");
+/// A smooth analytic stand-in for the CIE 1931 2° colour-matching functions (Wyman, Sloan and Shirley's
+/// multi-lobe fit, 2013), clamped at 0: ex14's cases need no data files.
+dvec3 cieLikeCmf(double nm);
+/// ex14 on the grid λ_i = 380 + i Δλ up to 780 nm: the light and the reflectance as functions of λ,
+/// the colour-matching functions cieLikeCmf; xyzIn is the input of xyzToLinearSrgb.
+Case spectralColour(std::string name, double bandNm, const std::function<double(double)>& light,
+                    const std::function<double(double)>& reflectance, dvec3 xyzIn, std::string hint = "");
+/// ex14 with every sample given, any count n >= 1 (cmf: x̄, ȳ, z̄ per sample).
+Case spectralColourSamples(std::string name, double bandNm, const std::vector<double>& light,
+                           const std::vector<double>& reflectance, const std::vector<dvec3>& cmf, dvec3 xyzIn,
+                           std::string hint = "");
 
 }  // namespace lightlab::grading::cases
