@@ -34,8 +34,11 @@ SurfaceXyz spectrumToXyz(const std::vector<float>& light, const std::vector<floa
 ///                                            | −0.9689   1.8758   0.0415 |
 ///                                            |  0.0557  −0.2040   1.0570 |
 ///
-/// M is IEC 61966-2-1's matrix (row by row: R = 3.2406 X − 1.5372 Y − 0.4986 Z, …); the grader accepts
-/// it and the matrix made from the sRGB primaries and the D65 white (they differ by at most 4e-4).
+/// M (row by row: R = 3.2406 X − 1.5372 Y − 0.4986 Z, …) is made from the sRGB primaries R (0.64, 0.33),
+/// G (0.30, 0.60), B (0.15, 0.06) and the D65 white (0.3127, 0.3290); IEC 61966-2-1 prints it to four
+/// decimals (above), which the grader accepts. To eight digits it is (3.2409699, −1.5373832, −0.4986108),
+/// (−0.9692436, 1.8759675, 0.0415551), (0.0556301, −0.2039770, 1.0569715): with these the lab's images of
+/// scenes with spectra are core's to the last 8-bit level (four decimals may differ by one level).
 /// The result is linear: no transfer curve (that belongs to the display step), no clamping, so
 /// colours outside the sRGB gamut have negative channels. D65's white (95.047, 100, 108.883) gives
 /// (1, 1, 1).

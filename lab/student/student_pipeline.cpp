@@ -260,7 +260,8 @@ std::vector<LightPlan> planLights(const Scene& scene) {
 }
 
 StudentShade evaluateWithStudent(const Scene& scene, const std::vector<LightPlan>& plans,
-                                 const SurfacePointT<double>& point, IssueLog& log, Trace* trace) {
+                                 const SurfacePointT<double>& point, IssueLog& log, Trace* trace,
+                                 const SpectralPlan* spectral, int object) {
     const Material& m = point.material;
     const Vec3 n = normalizeOr(point.n, Vec3(0, 0, 1));
     const Vec3 x = point.x;
@@ -269,6 +270,27 @@ StudentShade evaluateWithStudent(const Scene& scene, const std::vector<LightPlan
     const exercise::Vec3 nf = toFloat(n), ef = toFloat(e);
     const float shininess = float(m.shininess);
     StudentShade shade;
+    const exercise::Model model = scene.model == LightingModel::Lambert ? exercise::Model::Lambert
+                                  : scene.model == LightingModel::Phong ? exercise::Model::Phong
+                                                                        : exercise::Model::BlinnPhong;
+
+    // A scene with spectra (E34): light j's terms with r_d = D_jm and r_s = S_jm, the ambient term with
+    // r_d = A_m, from ex14 (student_spectral.hpp); the total is ex10 per light, since r_d differs by light.
+    const bool spectralScene = spectral && spectral->active && object >= 0;
+    auto materialFor = [&](int j) {
+        Material mj = m;
+        if (spectralScene) {
+            mj.diffuse = spectral->diffuseOf(j, object);
+            mj.specular = spectral->specularOf(j, object);
+        }
+        return mj;
+    };
+    Color spectralTotal;
+    bool spectralTotalFromStudent = true;
+    if (spectralScene && ref)
+        record(trace, "ambient colour A of r_d I_a(λ)", "spectral colour", Exercise::SpectralColour, -1,
+               spectral->fromStudent, spectral->ambient[std::size_t(object)],
+               spectral->coreAmbient[std::size_t(object)]);
 
     std::vector<exercise::LightAtPoint> forFullModel;
     Color areaTotal;
@@ -278,15 +300,23 @@ StudentShade evaluateWithStudent(const Scene& scene, const std::vector<LightPlan
         const LightTermsT<double>* refLight = ref ? &ref->lights[std::size_t(j)] : nullptr;
         const std::string prefix =
             refLight ? "lights[" + std::to_string(j) + "] '" + light.name + "': " : std::string();
+        const Material mj = materialFor(j);
+        if (spectralScene && refLight) {
+            const std::size_t k = spectral->index(j, object);
+            record(trace, prefix + "colour D of r_d I(λ)", "spectral colour", Exercise::SpectralColour, j,
+                   spectral->fromStudent, spectral->diffuse[k], spectral->coreDiffuse[k]);
+            record(trace, prefix + "colour S of r_s I(λ)", "spectral colour", Exercise::SpectralColour, j,
+                   spectral->fromStudent, spectral->specular[k], spectral->coreSpecular[k]);
+        }
         if (const auto* area = std::get_if<AreaLight>(&light.source)) {
             // Area light: core's sampled specular; the diffuse from ex13 where it applies.
-            const LightTermsT<double> core = shadeOneLight<double>(scene, j, x, n, e, m);
+            const LightTermsT<double> core = shadeOneLight<double>(scene, j, x, n, e, mj);
             std::optional<exercise::Color> diffuse;
             if (plans[std::size_t(j)].areaExercise)
                 diffuse = attempt(Exercise::AreaLight, log, [&] {
                     const LightPlan& plan = plans[std::size_t(j)];
                     return exercise::areaLightDiffuse(rectangleOf(*area), plan.areaStrata, plan.areaJitter, toFloat(x),
-                                                      nf, toFloat(m.diffuse));
+                                                      nf, toFloat(mj.diffuse));
                 });
             const Color d = diffuse ? toColor(*diffuse) : core.diffuse;
             if (refLight)
@@ -302,6 +332,19 @@ StudentShade evaluateWithStudent(const Scene& scene, const std::vector<LightPlan
         const exercise::Vec3 lf = toFloat(in.l);
         const exercise::Color ff = toFloat(in.delivered);
         forFullModel.push_back({lf, ff});
+        if (spectralScene) {
+            exercise::Material own;
+            own.diffuse = toFloat(mj.diffuse);
+            own.specular = toFloat(mj.specular);
+            own.shininess = shininess;
+            const auto part = attempt(Exercise::FullModel, log, [&] {
+                return exercise::shadeAllLights(nf, ef, own, model, exercise::Color(0.0f), {{lf, ff}});
+            });
+            if (part)
+                spectralTotal += toColor(*part);
+            else
+                spectralTotalFromStudent = false;
+        }
 
         // r (ex03) and h (ex05): shown in the inspector; the terms below compute their own.
         const auto r = attempt(Exercise::Reflection, log, [&] { return exercise::reflectionVector(nf, lf); });
@@ -314,8 +357,8 @@ StudentShade evaluateWithStudent(const Scene& scene, const std::vector<LightPlan
         }
         // diffuse_j (ex01).
         const auto diffuse =
-            attempt(Exercise::Lambert, log, [&] { return exercise::lambertDiffuse(nf, lf, toFloat(m.diffuse), ff); });
-        const Color d = diffuse ? toColor(*diffuse) : in.delivered * m.diffuse * lambertFactor(glm::dot(n, in.l));
+            attempt(Exercise::Lambert, log, [&] { return exercise::lambertDiffuse(nf, lf, toFloat(mj.diffuse), ff); });
+        const Color d = diffuse ? toColor(*diffuse) : in.delivered * mj.diffuse * lambertFactor(glm::dot(n, in.l));
         if (refLight)
             record(trace, prefix + "diffuse", "diffuse", Exercise::Lambert, j, bool(diffuse), d, refLight->diffuse);
         shade.diffuse += d;
@@ -324,8 +367,8 @@ StudentShade evaluateWithStudent(const Scene& scene, const std::vector<LightPlan
             const bool phong = scene.model == LightingModel::Phong;
             const Exercise which = phong ? Exercise::Phong : Exercise::BlinnPhong;
             const auto specular = attempt(which, log, [&] {
-                return phong ? exercise::phongSpecular(nf, lf, ef, toFloat(m.specular), ff, shininess)
-                             : exercise::blinnPhongSpecular(nf, lf, ef, toFloat(m.specular), ff, shininess);
+                return phong ? exercise::phongSpecular(nf, lf, ef, toFloat(mj.specular), ff, shininess)
+                             : exercise::blinnPhongSpecular(nf, lf, ef, toFloat(mj.specular), ff, shininess);
             });
             Color s;
             if (specular) {
@@ -335,7 +378,7 @@ StudentShade evaluateWithStudent(const Scene& scene, const std::vector<LightPlan
                 const double factor =
                     phong ? phongSpecularFactor(nDotL, reflectAboutNormal(n, in.l), e, m.shininess)
                           : blinnPhongSpecularFactor(nDotL, n, lightlab::halfVector(in.l, e, n), m.shininess);
-                s = in.delivered * m.specular * factor;
+                s = in.delivered * mj.specular * factor;
             }
             if (refLight)
                 record(trace, prefix + "specular", "specular", which, j, bool(specular), s, refLight->specular);
@@ -343,11 +386,13 @@ StudentShade evaluateWithStudent(const Scene& scene, const std::vector<LightPlan
         }
     }
 
-    // Ambient r_d ∘ I_a: ex02 with a light that delivers nothing.
+    // Ambient r_d ∘ I_a: ex02 with a light that delivers nothing (with spectra r_d = A_m).
+    const Color ambientColour = spectralScene ? spectral->ambient[std::size_t(object)] : m.diffuse;
     const auto ambient = attempt(Exercise::AmbientDiffuse, log, [&] {
-        return exercise::ambientPlusDiffuse(nf, nf, toFloat(m.diffuse), toFloat(scene.ambient), exercise::Color(0.0f));
+        return exercise::ambientPlusDiffuse(nf, nf, toFloat(ambientColour), toFloat(scene.ambient),
+                                            exercise::Color(0.0f));
     });
-    shade.ambient = ambient ? toColor(*ambient) : m.diffuse * scene.ambient;
+    shade.ambient = ambient ? toColor(*ambient) : ambientColour * scene.ambient;
     if (ref)
         record(trace, "ambient", "ambient", Exercise::AmbientDiffuse, -1, bool(ambient), shade.ambient, ref->ambient);
 
@@ -356,13 +401,20 @@ StudentShade evaluateWithStudent(const Scene& scene, const std::vector<LightPlan
     material.diffuse = toFloat(m.diffuse);
     material.specular = toFloat(m.specular);
     material.shininess = shininess;
-    const exercise::Model model = scene.model == LightingModel::Lambert ? exercise::Model::Lambert
-                                  : scene.model == LightingModel::Phong ? exercise::Model::Phong
-                                                                        : exercise::Model::BlinnPhong;
-    const auto full = attempt(Exercise::FullModel, log, [&] {
-        return exercise::shadeAllLights(nf, ef, material, model, toFloat(scene.ambient), forFullModel);
-    });
-    shade.total = full ? toColor(*full) + areaTotal : shade.ambient + shade.diffuse + shade.specular;
+    std::optional<Color> full;
+    if (spectralScene) {
+        material.diffuse = toFloat(ambientColour);
+        material.specular = exercise::Color(0.0f);
+        const auto ambientPart = attempt(Exercise::FullModel, log, [&] {
+            return exercise::shadeAllLights(nf, ef, material, model, toFloat(scene.ambient), {});
+        });
+        if (ambientPart && spectralTotalFromStudent) full = toColor(*ambientPart) + spectralTotal;
+    } else if (const auto all = attempt(Exercise::FullModel, log, [&] {
+                   return exercise::shadeAllLights(nf, ef, material, model, toFloat(scene.ambient), forFullModel);
+               })) {
+        full = toColor(*all);
+    }
+    shade.total = full ? *full + areaTotal : shade.ambient + shade.diffuse + shade.specular;
     if (ref)
         record(trace, "total (before the display step)", "total", Exercise::FullModel, -1, bool(full), shade.total,
                ref->total);

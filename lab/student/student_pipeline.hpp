@@ -5,6 +5,7 @@
 
 #include "exercise_bridge.hpp"
 #include "lightlab/scene.hpp"
+#include "student_spectral.hpp"
 
 namespace lightlab::student {
 
@@ -27,7 +28,9 @@ struct Trace {
     const ShadeResult* reference = nullptr;
 };
 
+/// For a scene with spectra pass its SpectralPlan, the plan's geometric twin as the scene, the twin's
+/// material at the point and the point's object (student_spectral.hpp).
 StudentShade evaluateWithStudent(const Scene&, const std::vector<LightPlan>&, const SurfacePointT<double>&, IssueLog&,
-                                 Trace* trace = nullptr);
+                                 Trace* trace = nullptr, const SpectralPlan* spectral = nullptr, int object = -1);
 
 }  // namespace lightlab::student

@@ -162,15 +162,18 @@ if(NOT LIGHTLAB_SANITIZE)
   set_tests_properties("grading: handout_builds" PROPERTIES TIMEOUT 1800 LABELS grading FIXTURES_REQUIRED handout_export)
 endif()
 
-# Student mode's bridge with three sets of exercise files (student_mode/student_mode_tests.cpp, compiled
+# Student mode's bridge with four sets of exercise files (student_mode/student_mode_tests.cpp, compiled
 # once; each program links a one-line file naming its set).
 if(TARGET lightlab_student_bridge)
   add_library(lightlab_student_mode_tests_common OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/student_mode/student_mode_tests.cpp)
   target_link_libraries(lightlab_student_mode_tests_common PRIVATE lightlab_student_bridge Catch2::Catch2)
+  # Scenes with spectra besides the presets (student_mode/scenes/): ex14 where the model integrates colours.
+  target_compile_definitions(lightlab_student_mode_tests_common
+                             PRIVATE LIGHTLAB_STUDENT_MODE_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/student_mode/scenes")
   file(READ ${LIGHTLAB_REPO_ROOT}/exercises/manifest.json _manifest_json)
   string(JSON _count LENGTH "${_manifest_json}" exercises)
   math(EXPR _last "${_count} - 1")
-  foreach(set solutions stubs wrong-ex04)
+  foreach(set solutions stubs wrong-ex04 wrong-ex14)
     set(_files "")
     foreach(i RANGE ${_last})
       string(JSON _file GET "${_manifest_json}" exercises ${i} file)
@@ -178,6 +181,8 @@ if(TARGET lightlab_student_bridge)
         list(APPEND _files ${PROJECT_SOURCE_DIR}/exercises/${_file})
       elseif(set STREQUAL "wrong-ex04" AND _file STREQUAL "ex04_phong_specular.cpp")
         list(APPEND _files ${CMAKE_CURRENT_SOURCE_DIR}/submissions/wrong/ex04_specular_from_behind/${_file})
+      elseif(set STREQUAL "wrong-ex14" AND _file STREQUAL "ex14_spectral_colour.cpp")
+        list(APPEND _files ${CMAKE_CURRENT_SOURCE_DIR}/submissions/wrong/ex14_transposed_matrix/${_file})
       else()
         list(APPEND _files ${_solutions}/${_file})
       endif()

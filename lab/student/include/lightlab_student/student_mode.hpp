@@ -88,6 +88,9 @@ struct PointComparison {
     ShadeResult reference;  ///< core's explained result at the point
 };
 PointComparison compareAtPoint(const Scene&, const SurfacePointT<double>&);
+/// The same for a point of the given object (a scene with spectra needs it for the object's colours;
+/// −1: the first object with the point's material).
+PointComparison compareAtPoint(const Scene&, const SurfacePointT<double>&, int object);
 /// The same for one pixel of a hit buffer; nothing for a background pixel.
 std::optional<PointComparison> compareAtPixel(const Scene&, const HitBuffer&, int px, int py);
 /// The comparison as JSON (for a headless `shade --impl student`): {"first_difference": label or null,
