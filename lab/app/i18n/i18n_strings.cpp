@@ -677,6 +677,7 @@ const std::vector<TranslationEntry>& translationTable() {
         {"exercise.ex11", "Hue-preserving display", "Anzeige mit erhaltenem Farbton"},
         {"exercise.ex12", "Match Blinn-Phong q to Phong p", "Blinn-Phong-q an Phong-p anpassen"},
         {"exercise.ex13", "Area light: stratified diffuse", "Flächenlichtquelle: diffus, geschichtet"},
+        {"exercise.ex14", "Spectrum to XYZ and linear sRGB", "Spektrum zu XYZ und linearem sRGB"},
 
         {"help.title", "Keys and mouse", "Tasten und Maus"},
         {"help.preset_keys", "{0}: presets {1} to {2}", "{0}: Presets {1} bis {2}"},
