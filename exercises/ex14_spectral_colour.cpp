@@ -25,7 +25,8 @@ namespace {
 /// so it grows with Δλ when the same values are summed at a wider band width.
 SurfaceXyz spectrumToXyz(const std::vector<float>& light, const std::vector<float>& reflectance,
                          const ColourMatching& cmf, float bandNm) {
-    throw NotImplemented("ex14", "lightY = sum of S ybar dlambda; XYZ = 100 / lightY * sum of r S (xbar, ybar, zbar) dlambda");
+    throw NotImplemented("ex14",
+                         "lightY = sum of S ybar dlambda; XYZ = 100 / lightY * sum of r S (xbar, ybar, zbar) dlambda");
 }
 
 /// XYZ on the scale "white Y = 100" to linear sRGB (E29, docs/spectral.md#srgb):

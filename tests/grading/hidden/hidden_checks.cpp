@@ -81,14 +81,13 @@ std::vector<Case> hiddenEdgeCases(const std::string& id) {
             cases::areaLight("hidden: two-sided, seen from its back, k = 2", {0, 0, 1}, {1, 0, 0}, {0, 1, 0}, {2, 2, 2},
                              true, 2, {0.1, 0.9, 0.7, 0.2, 0.4, 0.4, 0.95, 0.05}, {0, 0, 0}, up, {0.5, 0.5, 0.5})};
     if (id == "ex14")
-        return {
-            cases::spectralColourSamples("hidden: a single band where ȳ = 0", 5, {3}, {0.7}, {{0.2, 0, 0.9}},
-                                         {10, 10, 10}, "S > 0, but ȳ = 0: no luminous power, so no colour"),
-            cases::spectralColourSamples("hidden: two bands", 20, {1, 2}, {0.25, 0.75}, {{0.3, 0.6, 0.1}, {1, 0.6, 0}},
-                                         {-5, 20, 40}),
-            cases::spectralColour(
-                "hidden: blue light only, 1 nm", 1, [](double nm) { return nm < 480 ? 2.0 : 0.0; },
-                [](double nm) { return nm < 450 ? 0.9 : 0.3; }, {12, 5, 60})};
+        return {cases::spectralColourSamples("hidden: a single band where ȳ = 0", 5, {3}, {0.7}, {{0.2, 0, 0.9}},
+                                             {10, 10, 10}, "S > 0, but ȳ = 0: no luminous power, so no colour"),
+                cases::spectralColourSamples("hidden: two bands", 20, {1, 2}, {0.25, 0.75},
+                                             {{0.3, 0.6, 0.1}, {1, 0.6, 0}}, {-5, 20, 40}),
+                cases::spectralColour(
+                    "hidden: blue light only, 1 nm", 1, [](double nm) { return nm < 480 ? 2.0 : 0.0; },
+                    [](double nm) { return nm < 450 ? 0.9 : 0.3; }, {12, 5, 60})};
     return {};
 }
 

@@ -249,7 +249,8 @@ public:
                 break;
             }
             default: {
-                const double mu1 = random.uniform(420, 680), mu2 = random.uniform(420, 680), base = random.uniform(0.05, 0.5);
+                const double mu1 = random.uniform(420, 680), mu2 = random.uniform(420, 680),
+                             base = random.uniform(0.05, 0.5);
                 light = [=](double nm) { return scale * (base + 3 * gauss(nm, mu1, 3) + 2 * gauss(nm, mu2, 3)); };
             }
         }
@@ -287,8 +288,8 @@ public:
         return "n = " + std::to_string(in.n) + " bands of " + formatScalar(in.bandNm) + " nm" +
                (in.onCoreGrid() ? " (380 to 780 nm)" : "") + ", light = " + formatList(in.light) +
                ", reflectance = " + formatList(in.reflectance) + ", xBar = " + formatList(in.xBar) +
-               ", yBar = " + formatList(in.yBar) + ", zBar = " + formatList(in.zBar) +
-               "; xyzToLinearSrgb of " + formatVec(in.xyzIn);
+               ", yBar = " + formatList(in.yBar) + ", zBar = " + formatList(in.zBar) + "; xyzToLinearSrgb of " +
+               formatVec(in.xyzIn);
     }
 
     std::string describeOutput(const std::vector<double>& v) const override {
