@@ -33,8 +33,8 @@ TEST_CASE("the session checks the whole image at the scene's size and with the s
     StudentSession session;
     REQUIRE(StudentSession::available());
     REQUIRE(session.setOn(true));
-    CHECK(session.exercises().size() == 13);
-    CHECK(session.missing().size() == 13);  // the stubs
+    CHECK(session.exercises().size() == 14);
+    CHECK(session.missing().size() == 14);  // the stubs
 
     LabState st;
     st.scene = lab_tests::sphereWithSun(LightingModel::Phong);
