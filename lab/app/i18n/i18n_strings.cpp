@@ -710,6 +710,23 @@ const std::vector<TranslationEntry>& translationTable() {
 
         // Goniometric and area lights (docs/lab.md#goniometric-and-area-lights): the Light tab, the 3D view's samples, the area rows.
         {"tab.light", "Light distribution", "Lichtverteilung"},
+        {"tab.spectrum", "Spectrum", "Spektrum"},
+        // The Spectrum tab (scenes with spectra, docs/spectral.md#in-the-lab).
+        {"spectrum.not_spectral", "This scene has no spectra: it is shaded in RGB.",
+         "Diese Szene hat keine Spektren: sie wird in RGB schattiert."},
+        {"spectrum.no_pixel", "Pin a pixel on an object to see its spectra.",
+         "Ein Pixel auf einem Objekt anheften, um seine Spektren zu sehen."},
+        {"spectrum.plot_lights", "Lights I(λ)", "Lichtquellen I(λ)"},
+        {"spectrum.plot_reflected", "r_d, r_s and r·I", "r_d, r_s und r·I"},
+        {"spectrum.plot_cmf", "x̄ ȳ z̄ (CIE 1931)", "x̄ ȳ z̄ (CIE 1931)"},
+        {"spectrum.pixel", "Object '{0}', summed every {1} nm (E34):", "Objekt '{0}', summiert alle {1} nm (E34):"},
+        {"spectrum.rgb_spectral", "linear sRGB, per wavelength", "lineares sRGB, pro Wellenlänge"},
+        {"spectrum.rgb_model", "linear sRGB, RGB model", "lineares sRGB, RGB-Modell"},
+        {"spectrum.light_colour", "x {0}, y {1}, CCT {2} K", "x {0}, y {1}, ähnlichste Farbtemperatur {2} K"},
+        {"spectrum.legend",
+         "Lights scaled to their peak. Solid: r_d and r_d·I, dashed: r_s and r_s·I (in the light's colour).",
+         "Lichtquellen auf ihr Maximum skaliert. Durchgezogen: r_d und r_d·I, gestrichelt: r_s und r_s·I (in der "
+         "Farbe der Lichtquelle)."},
         {"editor.polygon_scale", "size (drag)", "Größe (ziehen)"},
         {"editor.polygon_scale_tip", "Drag to scale the polygon about its centre; its shape and plane stay.",
          "Ziehen skaliert das Polygon um seine Mitte; Form und Ebene bleiben."},

@@ -21,7 +21,8 @@ const std::vector<std::pair<std::string, std::string>>& scriptActions() {
         {"presentation", "on: true|false"},
         {"main_view", "view: 3d|table|compare|student-difference"},
         {"tab",
-         "name: steps|values|pins|editor (inspector) or terms|table|compare|light (images); student, difference in "
+         "name: steps|values|pins|editor (inspector) or terms|table|compare|light|spectrum (images); student, "
+         "difference in "
          "student mode"},
         {"compare", "a, b: variant names (or null for the edited scene)"},
         {"pin", "x, y (scene pixels), add: bool"},

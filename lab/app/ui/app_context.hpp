@@ -16,6 +16,7 @@
 #include "app/ui/student_session.hpp"
 #include "app/ui/style.hpp"
 #include "app/views/cross_section.hpp"
+#include "app/views/spectrum_view.hpp"
 #include "app/views/steps.hpp"
 #include "app/views/view_overlays.hpp"
 #include "lightlab/presets.hpp"
@@ -24,7 +25,7 @@ namespace lightlab::lab {
 
 /// What fills the big area: the 3D view, the table of term images per variant, or the comparison.
 enum class MainView { Scene3D, TermTable, Compare, StudentDifference };
-enum class BottomTab { Terms, Table, Compare, StudentDifference, Light };
+enum class BottomTab { Terms, Table, Compare, StudentDifference, Light, Spectrum };
 enum class SideTab { Steps, Values, Pins, Editor, Student };
 
 struct Rect {
@@ -112,7 +113,8 @@ struct ViewState {
     int stepScrolledTo = -1;  ///< the step list follows the current step
     PhotometryUi
         photometry;  ///< the Light tab and the 3D view's photometry overlays (docs/lab.md#goniometric-and-area-lights)
-    ViewOverlays overlays;  ///< vector fields, the side inset, arrow length, lobe comparison, difference stage
+    SpectrumPanelUi spectrum;  ///< what the Spectrum tab drew (docs/spectral.md#in-the-lab)
+    ViewOverlays overlays;     ///< vector fields, the side inset, arrow length, lobe comparison, difference stage
 };
 
 /// This frame's and this gesture's: the layout, where the 3D view and the cross-section's handles

@@ -5,7 +5,9 @@
 #include "app/ui/panels.hpp"
 #include "app/ui/photometry_panels.hpp"
 #include "app/ui/preset_card.hpp"
+#include "app/ui/spectrum_panel.hpp"
 #include "app/ui/student_panel.hpp"
+#include "lightlab/spectral/spectral_shading.hpp"
 
 namespace lightlab::lab::ui {
 
@@ -92,6 +94,8 @@ void drawBottomPanel(AppContext& ctx) {
                     drawStudentDifference(ctx, avail);
                 else if (which == BottomTab::Light)
                     drawLightTab(ctx, avail);
+                else if (which == BottomTab::Spectrum)
+                    drawSpectrumTab(ctx, avail);
                 else
                     drawComparison(ctx, avail);
                 ImGui::EndTabItem();
@@ -102,6 +106,7 @@ void drawBottomPanel(AppContext& ctx) {
         tab(BottomTab::Compare, "tab.compare");
         if (ctx.student.on()) tab(BottomTab::StudentDifference, "tab.student_diff");
         tab(BottomTab::Light, "tab.light");
+        if (isSpectral(ctx.state.scene)) tab(BottomTab::Spectrum, "tab.spectrum");
         ctx.bottomTabForced = false;
         ImGui::EndTabBar();
     }

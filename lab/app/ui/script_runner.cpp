@@ -112,11 +112,9 @@ void selectTab(AppContext& ctx, const std::string& t) {
                                                         {"pins", SideTab::Pins},
                                                         {"editor", SideTab::Editor},
                                                         {"student", SideTab::Student}};
-    static const std::map<std::string, BottomTab> bottom = {{"terms", BottomTab::Terms},
-                                                            {"table", BottomTab::Table},
-                                                            {"compare", BottomTab::Compare},
-                                                            {"light", BottomTab::Light},
-                                                            {"difference", BottomTab::StudentDifference}};
+    static const std::map<std::string, BottomTab> bottom = {
+        {"terms", BottomTab::Terms}, {"table", BottomTab::Table},       {"compare", BottomTab::Compare},
+        {"light", BottomTab::Light}, {"spectrum", BottomTab::Spectrum}, {"difference", BottomTab::StudentDifference}};
     if (auto it = side.find(t); it != side.end()) {
         ctx.sideTab = it->second;
         ctx.sideTabForced = true;
@@ -125,7 +123,8 @@ void selectTab(AppContext& ctx, const std::string& t) {
         ctx.bottomTabForced = true;
     } else {
         throw std::invalid_argument(
-            "\"name\" must be steps, values, pins, editor, student, terms, table, compare, light or difference");
+            "\"name\" must be steps, values, pins, editor, student, terms, table, compare, light, spectrum or "
+            "difference");
     }
 }
 

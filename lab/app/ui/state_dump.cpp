@@ -15,6 +15,7 @@
 #include "app/views/cross_section.hpp"
 #include "app/views/formula.hpp"
 #include "app/views/inspection.hpp"
+#include "app/views/spectrum_view.hpp"
 
 namespace lightlab::lab {
 
@@ -210,6 +211,7 @@ nlohmann::ordered_json stateDump(const AppContext& ctx) {
     j["photometry"] = photometryDump(ctx);
     j["student"] = studentDump(ctx);
     j["views"] = viewsDump(ctx);
+    j["spectrum"] = spectrumJson(spectrumView(scene, ctx.inspected()), ctx.spectrum);
     j["compare"] = {{"a", variantLabel(st, st.compare.a, ctx.tr)},
                     {"b", variantLabel(st, st.compare.b, ctx.tr)},
                     {"ready", ctx.compareReady},

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "app/views/spectrum_view.hpp"
+
 namespace lightlab::lab {
 
 std::optional<SurfacePointT<double>> surfacePointOf(const Scene& scene, const Pin& pin) {
@@ -14,6 +16,8 @@ std::optional<SurfacePointT<double>> surfacePointOf(const Scene& scene, const Pi
 std::optional<ShadeResult> inspectPin(const Scene& scene, const Pin& pin) {
     const auto point = surfacePointOf(scene, pin);
     if (!point) return std::nullopt;
+    // A scene with spectra is shaded per wavelength (E34): the inspector shows that model's colours.
+    if (auto spectral = spectralShadeResult(scene, *point, pin.hit.object)) return spectral;
     return shadeExplained(scene, *point);
 }
 

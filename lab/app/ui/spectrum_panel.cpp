@@ -1,0 +1,193 @@
+// The spectrum tab: three plots over 380-780 nm and the numbers of the pinned pixel and its lights
+// (docs/spectral.md#in-the-lab). Every number comes from app/views/spectrum_view.hpp (core's).
+#include "app/ui/spectrum_panel.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "app/views/spectrum_view.hpp"
+
+namespace lightlab::lab::ui {
+
+namespace {
+
+/// Colours of the curves: lights warm, reflectances cool, the colour-matching functions as their names.
+ImU32 lightColour(int j) {
+    static const ImU32 palette[] = {IM_COL32(255, 200, 80, 255), IM_COL32(255, 120, 200, 255),
+                                    IM_COL32(120, 230, 255, 255), IM_COL32(200, 255, 120, 255)};
+    return palette[std::size_t(j) % 4];
+}
+constexpr ImU32 kDiffuse = IM_COL32(235, 235, 235, 255);
+constexpr ImU32 kSpecular = IM_COL32(150, 150, 160, 255);
+ImU32 curveColour(const SpectrumCurve& c) {
+    switch (c.kind) {
+        case SpectrumCurve::Kind::Light:
+        case SpectrumCurve::Kind::DiffuseProduct:
+        case SpectrumCurve::Kind::SpecularProduct: return lightColour(c.light);
+        case SpectrumCurve::Kind::Diffuse: return kDiffuse;
+        case SpectrumCurve::Kind::Specular: return kSpecular;
+        case SpectrumCurve::Kind::ColourMatching:
+            return c.key == "x_bar"   ? IM_COL32(255, 90, 90, 255)
+                   : c.key == "y_bar" ? IM_COL32(90, 230, 90, 255)
+                                      : IM_COL32(100, 140, 255, 255);
+    }
+    return kDiffuse;
+}
+
+ImVec4 swatch(const Color& c) {
+    auto f = [](double v) { return float(std::clamp(v, 0.0, 1.0)); };
+    return ImVec4(f(c.r), f(c.g), f(c.b), 1);
+}
+
+/// One plot: a frame, the wavelength axis 380-780 nm and the given curves, each scaled by its own
+/// factor (lights to their peak, products by the light's peak so that they lie below r_d).
+struct PlotCurve {
+    const SpectrumCurve* curve;
+    double scale;
+    bool dashed;
+};
+
+void drawPlot(AppContext& ctx, SpectrumPanelUi& ui, const char* title, const SpectrumView& v,
+              const std::vector<PlotCurve>& curves, double top, ImVec2 size) {
+    ImGui::BeginGroup();
+    ImGui::TextUnformatted(title);
+    const ImVec2 p0 = ImGui::GetCursorScreenPos();
+    const float axisText = ImGui::GetTextLineHeight();
+    const ImVec2 box(size.x, std::max(30.0f, size.y - 2 * axisText - 6));
+    ImGui::Dummy(box);
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    dl->AddRect(p0, ImVec2(p0.x + box.x, p0.y + box.y), IM_COL32(110, 110, 120, 255));
+    auto at = [&](double nm, double value) {
+        return ImVec2(p0.x + float((nm - 380) / 400) * box.x,
+                      p0.y + box.y - float(std::clamp(value / top, 0.0, 1.0)) * (box.y - 2));
+    };
+    for (double nm = 400; nm < 780; nm += 100)
+        dl->AddLine(at(nm, 0), ImVec2(at(nm, 0).x, p0.y), IM_COL32(60, 60, 66, 255));
+    for (const PlotCurve& pc : curves) {
+        const auto& values = pc.curve->values;
+        if (values.size() != v.nm.size() || values.empty()) continue;
+        std::vector<ImVec2> points;
+        for (std::size_t i = 0; i < values.size(); ++i) points.push_back(at(v.nm[i], values[i] * pc.scale));
+        const ImU32 colour = curveColour(*pc.curve);
+        if (pc.dashed) {
+            for (std::size_t i = 0; i + 1 < points.size(); i += 2) dl->AddLine(points[i], points[i + 1], colour, 1.5f);
+        } else {
+            dl->AddPolyline(points.data(), int(points.size()), colour, ImDrawFlags_None, 1.5f);
+        }
+        ui.curvesDrawn.push_back(pc.curve->key);
+    }
+    ImGui::TextDisabled("380");
+    ImGui::SameLine(std::max(0.0f, box.x - ImGui::CalcTextSize("780 nm").x));
+    ImGui::TextDisabled("780 nm");
+    ImGui::EndGroup();
+    ++ui.plots;
+    (void)ctx;
+}
+
+double peakOf(const std::vector<double>& v) {
+    double m = 0;
+    for (double x : v) m = std::max(m, x);
+    return m > 0 ? m : 1;
+}
+
+void drawNumbers(AppContext& ctx, const SpectrumView& v) {
+    const Translator& tr = ctx.tr;
+    char buf[200];
+    ImGui::TextWrapped("%s", format(tr("spectrum.pixel"), {v.objectName, num(v.bandNm)}).c_str());
+    std::snprintf(buf, sizeof buf, "X %.4f  Y %.4f  Z %.4f", v.xyz.X, v.xyz.Y, v.xyz.Z);
+    ImGui::TextUnformatted(buf);
+    auto rgbLine = [&](const char* key, const Color& c) {
+        ImGui::ColorButton((std::string("##") + key).c_str(), swatch(c), ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));
+        ImGui::SameLine();
+        ImGui::TextWrapped("%s %s", tr(key), vec3Text(c.r, c.g, c.b).c_str());
+    };
+    rgbLine("spectrum.rgb_spectral", v.rgbSpectral);
+    rgbLine("spectrum.rgb_model", v.rgbModel);
+    ImGui::Separator();
+    for (const LightColour& l : v.lights) {
+        ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(lightColour(l.light)), "%s", l.name.c_str());
+        if (!l.known) {
+            ImGui::TextWrapped("%s", l.error.c_str());
+            continue;
+        }
+        const auto& s = l.summary;
+        char x[16], y[16];
+        std::snprintf(x, sizeof x, "%.4f", s.xy5.x);
+        std::snprintf(y, sizeof y, "%.4f", s.xy5.y);
+        ImGui::TextWrapped(
+            "%s", format(tr("spectrum.light_colour"), {x, y, std::to_string(int(s.cct1.kelvin + 0.5))}).c_str());
+        std::snprintf(buf, sizeof buf, "Ra %.1f", s.rendering.ra);
+        ImGui::TextUnformatted(buf);
+        std::string r;
+        for (int i = 0; i < 14; ++i) {
+            std::snprintf(buf, sizeof buf, "R%d %.0f%s", i + 1, s.rendering.special[std::size_t(i)],
+                          i < 13 ? "  " : "");
+            r += buf;
+        }
+        ImGui::TextWrapped("%s", r.c_str());
+    }
+    ImGui::Separator();
+    ImGui::TextWrapped("%s", tr("spectrum.legend"));
+}
+
+}  // namespace
+
+void drawSpectrumTab(AppContext& ctx, ImVec2 size) {
+    SpectrumPanelUi& ui = ctx.spectrum;
+    ui = SpectrumPanelUi{};
+    const ImVec2 origin = ImGui::GetCursorScreenPos();
+    ui.rect[0] = origin.x;
+    ui.rect[1] = origin.y;
+    ui.rect[2] = size.x;
+    ui.rect[3] = size.y;
+    const Pin* pin = ctx.inspected();
+    const SpectrumView v = spectrumView(ctx.state.scene, pin);
+    if (!v.spectral) {
+        ImGui::TextWrapped("%s", ctx.tr("spectrum.not_spectral"));
+        return;
+    }
+    if (!v.hasPoint) {
+        ImGui::TextWrapped("%s", ctx.tr("spectrum.no_pixel"));
+        return;
+    }
+    ui.drawn = true;
+    const float gap = ImGui::GetStyle().ItemSpacing.x;
+    const float plotsWidth = std::floor(size.x * 0.64f);
+    const float plotWidth = std::max(40.0f, (plotsWidth - 3 * gap) / 3);
+    ImGui::BeginChild("##spectrum_plots", ImVec2(plotsWidth, size.y), false, ImGuiWindowFlags_NoScrollbar);
+    const ImVec2 plotSize(plotWidth, ImGui::GetContentRegionAvail().y);
+    std::vector<PlotCurve> lights, reflected, cmf;
+    double cmfTop = 0;
+    auto lightPeak = [&](int light) {
+        for (const SpectrumCurve& c : v.curves)
+            if (c.kind == SpectrumCurve::Kind::Light && c.light == light) return peakOf(c.values);
+        return 1.0;
+    };
+    for (const SpectrumCurve& c : v.curves) {
+        switch (c.kind) {
+            case SpectrumCurve::Kind::Light: lights.push_back({&c, 1 / peakOf(c.values), false}); break;
+            case SpectrumCurve::Kind::Diffuse:
+            case SpectrumCurve::Kind::Specular:
+                reflected.push_back({&c, 1, c.kind == SpectrumCurve::Kind::Specular});
+                break;
+            case SpectrumCurve::Kind::DiffuseProduct: reflected.push_back({&c, 1 / lightPeak(c.light), false}); break;
+            case SpectrumCurve::Kind::SpecularProduct: reflected.push_back({&c, 1 / lightPeak(c.light), true}); break;
+            case SpectrumCurve::Kind::ColourMatching:
+                cmf.push_back({&c, 1, false});
+                cmfTop = std::max(cmfTop, peakOf(c.values));
+                break;
+        }
+    }
+    drawPlot(ctx, ui, ctx.tr("spectrum.plot_lights"), v, lights, 1.05, plotSize);
+    ImGui::SameLine();
+    drawPlot(ctx, ui, ctx.tr("spectrum.plot_reflected"), v, reflected, 1.05, plotSize);
+    ImGui::SameLine();
+    drawPlot(ctx, ui, ctx.tr("spectrum.plot_cmf"), v, cmf, cmfTop * 1.05, plotSize);
+    ImGui::EndChild();
+    ImGui::SameLine();
+    ImGui::BeginChild("##spectrum_numbers", ImVec2(0, size.y), true);
+    drawNumbers(ctx, v);
+    ImGui::EndChild();
+}
+
+}  // namespace lightlab::lab::ui
