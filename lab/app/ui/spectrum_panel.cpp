@@ -47,13 +47,18 @@ struct PlotCurve {
     bool dashed;
 };
 
-void drawPlot(AppContext& ctx, SpectrumPanelUi& ui, const char* title, const SpectrumView& v,
+void drawPlot(SpectrumPanelUi& ui, const char* title, float titleHeight, const SpectrumView& v,
               const std::vector<PlotCurve>& curves, double top, ImVec2 size) {
     ImGui::BeginGroup();
-    ImGui::TextUnformatted(title);
+    // The title wraps within the plot's width; every plot reserves the tallest title's height.
+    const float titleTop = ImGui::GetCursorPosY();
+    ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + size.x);
+    ImGui::TextWrapped("%s", title);
+    ImGui::PopTextWrapPos();
+    ImGui::SetCursorPosY(titleTop + titleHeight);
     const ImVec2 p0 = ImGui::GetCursorScreenPos();
     const float axisText = ImGui::GetTextLineHeight();
-    const ImVec2 box(size.x, std::max(30.0f, size.y - 2 * axisText - 6));
+    const ImVec2 box(size.x, std::max(30.0f, size.y - titleHeight - axisText - 3 * ImGui::GetStyle().ItemSpacing.y));
     ImGui::Dummy(box);
     ImDrawList* dl = ImGui::GetWindowDrawList();
     dl->AddRect(p0, ImVec2(p0.x + box.x, p0.y + box.y), IM_COL32(110, 110, 120, 255));
@@ -81,7 +86,6 @@ void drawPlot(AppContext& ctx, SpectrumPanelUi& ui, const char* title, const Spe
     ImGui::TextDisabled("780 nm");
     ImGui::EndGroup();
     ++ui.plots;
-    (void)ctx;
 }
 
 double peakOf(const std::vector<double>& v) {
@@ -93,9 +97,9 @@ double peakOf(const std::vector<double>& v) {
 void drawNumbers(AppContext& ctx, const SpectrumView& v) {
     const Translator& tr = ctx.tr;
     char buf[200];
-    ImGui::TextWrapped("%s", format(tr("spectrum.pixel"), {v.objectName, num(v.bandNm)}).c_str());
+    ImGui::TextWrapped("%s", format(tr("spectrum.pixel"), {v.objectName, numShort(v.bandNm)}).c_str());
     std::snprintf(buf, sizeof buf, "X %.4f  Y %.4f  Z %.4f", v.xyz.X, v.xyz.Y, v.xyz.Z);
-    ImGui::TextUnformatted(buf);
+    ImGui::TextWrapped("%s", buf);
     auto rgbLine = [&](const char* key, const Color& c) {
         ImGui::ColorButton((std::string("##") + key).c_str(), swatch(c), ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));
         ImGui::SameLine();
@@ -117,7 +121,7 @@ void drawNumbers(AppContext& ctx, const SpectrumView& v) {
         ImGui::TextWrapped(
             "%s", format(tr("spectrum.light_colour"), {x, y, std::to_string(int(s.cct1.kelvin + 0.5))}).c_str());
         std::snprintf(buf, sizeof buf, "Ra %.1f", s.rendering.ra);
-        ImGui::TextUnformatted(buf);
+        ImGui::TextWrapped("%s", buf);
         std::string r;
         for (int i = 0; i < 14; ++i) {
             std::snprintf(buf, sizeof buf, "R%d %.0f%s", i + 1, s.rendering.special[std::size_t(i)],
@@ -178,11 +182,17 @@ void drawSpectrumTab(AppContext& ctx, ImVec2 size) {
                 break;
         }
     }
-    drawPlot(ctx, ui, ctx.tr("spectrum.plot_lights"), v, lights, 1.05, plotSize);
+    const char* titles[3] = {ctx.tr("spectrum.plot_lights"), ctx.tr("spectrum.plot_reflected"),
+                             ctx.tr("spectrum.plot_cmf")};
+    float titleHeight = 0;
+    for (const char* t : titles)
+        titleHeight = std::max(titleHeight, ImGui::CalcTextSize(t, nullptr, false, plotWidth).y);
+    titleHeight += ImGui::GetStyle().ItemSpacing.y;
+    drawPlot(ui, titles[0], titleHeight, v, lights, 1.05, plotSize);
     ImGui::SameLine();
-    drawPlot(ctx, ui, ctx.tr("spectrum.plot_reflected"), v, reflected, 1.05, plotSize);
+    drawPlot(ui, titles[1], titleHeight, v, reflected, 1.05, plotSize);
     ImGui::SameLine();
-    drawPlot(ctx, ui, ctx.tr("spectrum.plot_cmf"), v, cmf, cmfTop * 1.05, plotSize);
+    drawPlot(ui, titles[2], titleHeight, v, cmf, cmfTop * 1.05, plotSize);
     ImGui::EndChild();
     ImGui::SameLine();
     ImGui::BeginChild("##spectrum_numbers", ImVec2(0, size.y), true);
