@@ -718,11 +718,11 @@ const std::vector<TranslationEntry>& translationTable() {
          "Ein Pixel auf einem Objekt anheften, um seine Spektren zu sehen."},
         {"spectrum.plot_lights", "Lights I(λ)", "Lichtquellen I(λ)"},
         {"spectrum.plot_reflected", "r_d, r_s and r·I", "r_d, r_s und r·I"},
-        {"spectrum.plot_cmf", "Colour matching x, y, z", "Normspektralwerte x, y, z"},
+        {"spectrum.plot_cmf", "CIE curves x, y, z", "CIE-Kurven x, y, z"},
         {"spectrum.pixel", "Object '{0}', summed every {1} nm (E34):", "Objekt '{0}', summiert alle {1} nm (E34):"},
         {"spectrum.rgb_spectral", "linear sRGB, per wavelength", "lineares sRGB, pro Wellenlänge"},
         {"spectrum.rgb_model", "linear sRGB, RGB model", "lineares sRGB, RGB-Modell"},
-        {"spectrum.light_colour", "x {0}, y {1}, CCT {2} K", "x {0}, y {1}, ähnlichste Farbtemperatur {2} K"},
+        {"spectrum.light_colour", "CCT {0} K", "ähnlichste Farbtemperatur {0} K"},
         {"spectrum.legend",
          "Lights scaled to their peak. Solid: r_d and r_d·I, dashed: r_s and r_s·I (in the light's colour). "
          "Red, green, blue: the CIE 1931 colour-matching functions x, y, z.",

@@ -94,16 +94,36 @@ double peakOf(const std::vector<double>& v) {
     return m > 0 ? m : 1;
 }
 
+/// Numbers such as "(0.371, 0.312, 0.146)": on one line where they fit, else one per line (ImGui's
+/// word wrap would break them at the decimal point).
+void numbersText(const std::vector<std::string>& parts) {
+    std::string line;
+    for (std::size_t i = 0; i < parts.size(); ++i) line += (i ? "  " : "") + parts[i];
+    if (ImGui::CalcTextSize(line.c_str()).x <= ImGui::GetContentRegionAvail().x) {
+        ImGui::TextUnformatted(line.c_str());
+        return;
+    }
+    for (const std::string& p : parts) ImGui::TextUnformatted(p.c_str());
+}
+
+std::vector<std::string> triple(const char* a, double x, const char* b, double y, const char* c, double z) {
+    char buf[3][48];
+    std::snprintf(buf[0], sizeof buf[0], "%s%.4f", a, x);
+    std::snprintf(buf[1], sizeof buf[1], "%s%.4f", b, y);
+    std::snprintf(buf[2], sizeof buf[2], "%s%.4f", c, z);
+    return {buf[0], buf[1], buf[2]};
+}
+
 void drawNumbers(AppContext& ctx, const SpectrumView& v) {
     const Translator& tr = ctx.tr;
     char buf[200];
     ImGui::TextWrapped("%s", format(tr("spectrum.pixel"), {v.objectName, numShort(v.bandNm)}).c_str());
-    std::snprintf(buf, sizeof buf, "X %.4f  Y %.4f  Z %.4f", v.xyz.X, v.xyz.Y, v.xyz.Z);
-    ImGui::TextWrapped("%s", buf);
+    numbersText(triple("X ", v.xyz.X, "Y ", v.xyz.Y, "Z ", v.xyz.Z));
     auto rgbLine = [&](const char* key, const Color& c) {
         ImGui::ColorButton((std::string("##") + key).c_str(), swatch(c), ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));
         ImGui::SameLine();
-        ImGui::TextWrapped("%s %s", tr(key), vec3Text(c.r, c.g, c.b).c_str());
+        ImGui::TextWrapped("%s", tr(key));
+        numbersText(triple("R ", c.r, "G ", c.g, "B ", c.b));
     };
     rgbLine("spectrum.rgb_spectral", v.rgbSpectral);
     rgbLine("spectrum.rgb_model", v.rgbModel);
@@ -115,11 +135,11 @@ void drawNumbers(AppContext& ctx, const SpectrumView& v) {
             continue;
         }
         const auto& s = l.summary;
-        char x[16], y[16];
-        std::snprintf(x, sizeof x, "%.4f", s.xy5.x);
-        std::snprintf(y, sizeof y, "%.4f", s.xy5.y);
-        ImGui::TextWrapped(
-            "%s", format(tr("spectrum.light_colour"), {x, y, std::to_string(int(s.cct1.kelvin + 0.5))}).c_str());
+        std::vector<std::string> xy = triple("x ", s.xy5.x, "y ", s.xy5.y, "", 0);
+        xy.pop_back();
+        numbersText(xy);
+        ImGui::TextWrapped("%s",
+                           format(tr("spectrum.light_colour"), {std::to_string(int(s.cct1.kelvin + 0.5))}).c_str());
         std::snprintf(buf, sizeof buf, "Ra %.1f", s.rendering.ra);
         ImGui::TextWrapped("%s", buf);
         std::string r;
