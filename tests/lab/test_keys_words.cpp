@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <filesystem>
 #include <map>
 #include <regex>
 #include <set>
@@ -113,7 +114,11 @@ TEST_CASE("preset keys: 1 … 9, 0 open presets 1 to 10, Shift+1 … Shift+9 pre
 
 TEST_CASE("the help names the key of every preset and each named key opens that preset", "[lab][keys]") {
     const int count = int(listPresets().size());
-    CHECK(count == 15);  // scenes/: twelve lecture presets and three photometry presets
+    int files = 0;  // every scene file of scenes/ is a preset
+    for (const auto& e : std::filesystem::directory_iterator(LIGHTLAB_SOURCE_DIR "/scenes"))
+        files += e.path().extension() == ".json";
+    CHECK(count == files);
+    CHECK(count >= 15);
     for (Lang lang : {Lang::En, Lang::De}) {
         const Translator tr(lang);
         const std::string help = format(tr("help.keys"), {presetKeysHelp(count, tr)});
@@ -133,7 +138,8 @@ TEST_CASE("the help names the key of every preset and each named key opens that 
             opened.insert(presetIndexForKey(digit, shift));
         }
         CHECK(int(opened.size()) == count);
-        CHECK(help.find(lang == Lang::En ? "presets 11 to 15" : "Presets 11 bis 15") != std::string::npos);
+        const std::string last = std::to_string(count);
+        CHECK(help.find(lang == Lang::En ? "presets 11 to " + last : "Presets 11 bis " + last) != std::string::npos);
     }
 }
 
