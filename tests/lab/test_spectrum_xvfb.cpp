@@ -58,12 +58,14 @@ TEST_CASE("the spectrum tab draws the pinned chip's curves and the model per wav
         CHECK(s["pixel"]["rgb_model"][0].get<double>() == Approx(0.3).margin(1e-9));
         CHECK(s["lights"][0]["cct_k"].get<double>() == Approx(6504).margin(5));
         CHECK(d["missing_translations"].empty());
-        // The tab's own text (the Images panel, "###bottom", and its children) is whole and apart; the
+        // The tab's own text (the Images panel, "###bottom", and its children) and the inspector's note on
+        // the model per wavelength ("###inspector") are whole and apart; the
         // vector labels of the 3D view and the cross-section are the legibility sweep's.
         const Json& leg = d["legibility"];
         auto inImages = [](const Json& item) {
             const Json& first = item.is_array() ? item[0] : item;
-            return first["window"].get<std::string>().find("###bottom") != std::string::npos;
+            const std::string window = first["window"].get<std::string>();
+            return window.find("###bottom") != std::string::npos || window.find("###inspector") != std::string::npos;
         };
         for (const char* fault : {"clipped", "cut_off_windows", "overlapping"})
             for (const Json& item : leg[fault]) {

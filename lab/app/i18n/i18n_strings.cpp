@@ -720,6 +720,12 @@ const std::vector<TranslationEntry>& translationTable() {
         {"spectrum.plot_reflected", "r_d, r_s and r·I", "r_d, r_s und r·I"},
         {"spectrum.plot_cmf", "CIE curves x, y, z", "CIE-Kurven x, y, z"},
         {"spectrum.pixel", "Object '{0}', summed every {1} nm (E34):", "Objekt '{0}', summiert alle {1} nm (E34):"},
+        {"spectrum.inspector_badge", "Colours per wavelength (E34)", "Farben pro Wellenlänge (E34)"},
+        {"spectrum.inspector_note",
+         "Per wavelength (E34): every result is summed over λ; r_d, r_s and I in the formula are the file's RGB "
+         "values (Spectrum tab).",
+         "Pro Wellenlänge (E34): jedes Ergebnis ist über λ summiert; r_d, r_s und I in der Formel sind die "
+         "RGB-Werte der Datei (Tab Spektrum)."},
         {"spectrum.rgb_spectral", "linear sRGB, per wavelength", "lineares sRGB, pro Wellenlänge"},
         {"spectrum.rgb_model", "linear sRGB, RGB model", "lineares sRGB, RGB-Modell"},
         {"spectrum.light_colour", "CCT {0} K", "ähnlichste Farbtemperatur {0} K"},

@@ -7,6 +7,7 @@
 #include "app/ui/student_panel.hpp"
 #include "app/ui/value_rows.hpp"
 #include "app/views/inspection.hpp"
+#include "lightlab/spectral/spectral_shading.hpp"
 
 namespace lightlab::lab::ui {
 
@@ -183,6 +184,17 @@ void drawInspector(AppContext& ctx) {
     }
     ImGui::Checkbox(ctx.tr("inspector.follow_mouse"), &ctx.followMouse);
     helpMarker(ctx.tr("inspector.follow_mouse_tip"));
+    if (isSpectral(st.scene)) {
+        // A scene with spectra: the numbers are E34's, the formula's colours the file's RGB values.
+        // Beside the switch where it fits, else on a line of its own.
+        const ImGuiStyle& style = ImGui::GetStyle();
+        const float needed = 16 + ImGui::CalcTextSize(ctx.tr("spectrum.inspector_badge")).x + style.ItemSpacing.x +
+                             ImGui::CalcTextSize("(?)").x;
+        const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+        if (ImGui::GetItemRectMax().x + needed <= right) ImGui::SameLine(0, 16);
+        ImGui::TextDisabled("%s", ctx.tr("spectrum.inspector_badge"));
+        helpMarker(ctx.tr("spectrum.inspector_note"));
+    }
 
     if (ImGui::BeginTabBar("##sidetabs")) {
         auto tab = [&](SideTab which, const char* key, void (*draw)(AppContext&)) {
