@@ -711,6 +711,30 @@ const std::vector<TranslationEntry>& translationTable() {
 
         // Goniometric and area lights (docs/lab.md#goniometric-and-area-lights): the Light tab, the 3D view's samples, the area rows.
         {"tab.light", "Light distribution", "Lichtverteilung"},
+        {"tab.spectrum", "Spectrum", "Spektrum"},
+        // The Spectrum tab (scenes with spectra, docs/spectral.md#in-the-lab).
+        {"spectrum.not_spectral", "This scene has no spectra: it is shaded in RGB.",
+         "Diese Szene hat keine Spektren: sie wird in RGB schattiert."},
+        {"spectrum.no_pixel", "Pin a pixel on an object to see its spectra.",
+         "Ein Pixel auf einem Objekt anheften, um seine Spektren zu sehen."},
+        {"spectrum.plot_lights", "Lights I(λ)", "Lichtquellen I(λ)"},
+        {"spectrum.plot_reflected", "r_d, r_s and r·I", "r_d, r_s und r·I"},
+        {"spectrum.plot_cmf", "CIE curves x, y, z", "CIE-Kurven x, y, z"},
+        {"spectrum.pixel", "Object '{0}', summed every {1} nm (E34):", "Objekt '{0}', summiert alle {1} nm (E34):"},
+        {"spectrum.inspector_badge", "Colours per wavelength (E34)", "Farben pro Wellenlänge (E34)"},
+        {"spectrum.inspector_note",
+         "Per wavelength (E34): every result is summed over λ; r_d, r_s and I in the formula are the file's RGB "
+         "values (Spectrum tab).",
+         "Pro Wellenlänge (E34): jedes Ergebnis ist über λ summiert; r_d, r_s und I in der Formel sind die "
+         "RGB-Werte der Datei (Tab Spektrum)."},
+        {"spectrum.rgb_spectral", "linear sRGB, per wavelength", "lineares sRGB, pro Wellenlänge"},
+        {"spectrum.rgb_model", "linear sRGB, RGB model", "lineares sRGB, RGB-Modell"},
+        {"spectrum.light_colour", "CCT {0} K", "ähnlichste Farbtemperatur {0} K"},
+        {"spectrum.legend",
+         "Lights scaled to their peak. Solid: r_d and r_d·I, dashed: r_s and r_s·I (in the light's colour). "
+         "Red, green, blue: the CIE 1931 colour-matching functions x, y, z.",
+         "Lichtquellen auf ihr Maximum skaliert. Durchgezogen: r_d und r_d·I, gestrichelt: r_s und r_s·I (in der "
+         "Farbe der Lichtquelle). Rot, Grün, Blau: die Normspektralwertfunktionen x, y, z (CIE 1931)."},
         {"editor.polygon_scale", "size (drag)", "Größe (ziehen)"},
         {"editor.polygon_scale_tip", "Drag to scale the polygon about its centre; its shape and plane stay.",
          "Ziehen skaliert das Polygon um seine Mitte; Form und Ebene bleiben."},
