@@ -10,6 +10,7 @@
 #   photometry/ IES files, goniometric and area lights                          label photometry
 #   spectral/   spectra, CIE colorimetry and colour rendering (colord-data)    label photometry
 #   cli/        the exit-code contract of every command and script             label unit
+#   global/     beyond the local model: shadows, interreflection, furnace      label global
 # Test names: "<kind>: <what it checks>" (the lab's end-to-end tests: "lab xvfb: ...").
 find_package(Catch2 2 REQUIRED)
 include(Catch)
@@ -21,7 +22,7 @@ target_link_libraries(lightlab_catch_main PUBLIC Catch2::Catch2)
 # The presets of this source tree, for every test that loads one by name.
 set(LIGHTLAB_TEST_ENVIRONMENT "LIGHTLAB_SCENES=${PROJECT_SOURCE_DIR}/scenes")
 
-set(_parts unit repo architecture grading fast stress photometry spectral cli)
+set(_parts unit repo architecture grading fast stress photometry spectral cli global)
 if(LIGHTLAB_BUILD_LAB)
   list(APPEND _parts lab)
 endif()

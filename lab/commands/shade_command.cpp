@@ -1,18 +1,27 @@
 // lightlab shade SCENE.json --pixel X,Y
 // lightlab shade SCENE.json --at X,Y,Z --normal X,Y,Z [--object NAME]
 // Prints every vector and term of the explained double path as JSON (README.md, "The `lightlab` command").
+#include <algorithm>
 #include <iostream>
 
 #include "command_line.hpp"
 #include "commands.hpp"
 #include "lightlab/display.hpp"
 #include "lightlab/errors.hpp"
+#include "lightlab/global/global_json.hpp"
 #include "lightlab/hit_buffer.hpp"
 #include "lightlab/shade_explained.hpp"
 #include "lightlab/shade_json.hpp"
 #include "scene_argument.hpp"
 
 namespace lightlab::cli {
+
+namespace {
+/// The paths of a headless render of the pixel (passes × samples), at most global::kMaxSamples.
+int pathsOf(const global::GlobalSettings& s) {
+    return int(std::min<long long>(global::kMaxSamples, (long long)s.passes * s.samples));
+}
+}  // namespace
 
 int shadeCommand(const std::vector<std::string>& argv) {
     Arguments args(argv);
@@ -61,6 +70,15 @@ int shadeCommand(const std::vector<std::string>& argv) {
         if (origin.object >= 0) point.material = scene.objects[std::size_t(origin.object)].material;
     }
     const ShadeResult result = shadeExplained(scene, point);
+    if (scene.global && pixel) {  // the terms beyond the local model (docs/global.md#shade)
+        const global::GlobalSettings& settings = *scene.global;
+        int width = scene.width, height = scene.height;
+        if (size) parseSize("--size", *size, width, height);
+        const global::GlobalPixel g =
+            global::estimatePixel(scene, settings, origin.pixelX, origin.pixelY, pathsOf(settings), width, height);
+        std::cout << global::shadeJsonWithGlobal(scene, result, origin, settings, g) << "\n";
+        return 0;
+    }
     std::cout << shadeResultToJson(scene, result, origin) << "\n";
     return 0;
 }

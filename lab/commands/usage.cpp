@@ -15,7 +15,7 @@ constexpr const char* kLab =
     "                                       open the lab (a window)\n";
 constexpr const char* kRender =
     "  lightlab render SCENE -o OUT.png [--size WxH] [--term ambient|diffuse|specular|total]\n"
-    "                  [--impl explained|fast|student] [--variant NAME]\n";
+    "                  [--impl explained|fast|student] [--variant NAME] [--passes N]\n";
 constexpr const char* kShade =
     "  lightlab shade SCENE --pixel X,Y [--size WxH] [--variant NAME]\n"
     "  lightlab shade SCENE --at X,Y,Z --normal X,Y,Z [--object NAME] [--variant NAME]\n";

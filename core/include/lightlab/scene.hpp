@@ -10,6 +10,7 @@
 
 #include "lightlab/camera.hpp"
 #include "lightlab/geometry.hpp"
+#include "lightlab/global/global_settings.hpp"
 #include "lightlab/lighting_model.hpp"
 #include "lightlab/lights/light.hpp"
 
@@ -44,6 +45,9 @@ struct Scene {
     std::vector<SceneVariant> variants;
     /// Present in a scene with spectra: it is then shaded per wavelength (E34, docs/spectral.md#scenes).
     std::optional<SpectralSettings> spectral;
+    /// Present in a scene that goes beyond the local model: shadows, interreflection (docs/global.md).
+    /// Only the global renderer reads it; every local result ignores it.
+    std::optional<::lightlab::global::GlobalSettings> global;
     std::string sourceFile;  ///< where it was loaded from (for messages)
 
     /// The variant with this name, or nullptr.

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "field_reader.hpp"
+#include "global_fields.hpp"
 #include "lights/light_type.hpp"
 #include "spectrum_fields.hpp"
 
@@ -181,8 +182,14 @@ Scene readScene(const Json& root, const std::string& file, const std::string& pa
     });
     scene.spectral = detail::readSpectralSettings(r);
     detail::finishSpectralScene(scene, r);
+    scene.global = detail::readGlobalSettings(r);
+    // The global estimator shades in RGB (docs/global.md#conventions); per wavelength it is not defined.
+    if (scene.global && scene.spectral)
+        r.fail("global",
+               "cannot be combined with spectra (a spectrum or a `spectral` object): the light beyond the "
+               "local model is computed in RGB only");
     std::string fields =
-        "title, description, camera, image, model, display, ambient, background, lights, objects, spectral";
+        "title, description, camera, image, model, display, ambient, background, lights, objects, spectral, global";
     if (allowVariants) {
         fields += ", variants";
         Json base = root;

@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "global_fields.hpp"
 #include "lightlab/scene_io.hpp"
 #include "lights/light_type.hpp"
 #include "spectrum_fields.hpp"
@@ -85,6 +86,7 @@ std::string sceneToJson(const Scene& scene) {
     j["objects"] = Json::array();
     for (const auto& o : scene.objects) j["objects"].push_back(objectJson(o));
     if (scene.spectral) j["spectral"] = detail::spectralSettingsJson(*scene.spectral);
+    if (scene.global) j["global"] = detail::globalSettingsJson(*scene.global);
     return j.dump(2) + "\n";
 }
 
