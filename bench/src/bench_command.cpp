@@ -30,6 +30,7 @@
 #include "lightlab/spectral/spectral_shading.hpp"
 #include "measure.hpp"
 #include "naive_shader.hpp"
+#include "global_section.hpp"
 #include "photometry_section.hpp"
 
 namespace lightlab::bench {
@@ -58,7 +59,9 @@ void usage(std::ostream& out) {
            "  --smoke      tiny images, one sample: checks that everything runs (figures meaningless)\n"
            "  SCENE.json   more scenes to measure (exact variants, naive, explained)\n"
            "The run ends with the photometry studies (docs/photometry.md): their CSVs beside --csv FILE\n"
-           "(FILE-photometry-*.csv), their pictures beside --plot FILE.png (FILE-photometry-*.png).\n";
+           "(FILE-photometry-*.csv), their pictures beside --plot FILE.png (FILE-photometry-*.png);\n"
+           "then the estimator beyond the local model (docs/global.md#bench): FILE-global-convergence.csv\n"
+           "and FILE-global-convergence.png (of --plot FILE.png).\n";
 }
 
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
@@ -499,6 +502,9 @@ int benchCommand(const std::vector<std::string>& args) {
     progress.addSteps(1);
     progress.step("photometry: area-light estimators and table interpolation");
     const auto photometry = measurePhotometrySection({o.quick, o.smoke, o.csv, o.plot});
+    progress.addSteps(1);
+    progress.step("global: the estimator's error against paths and time");
+    const auto globalSection = measureGlobalSection({o.quick, o.smoke, o.threads, o.csv, o.plot});
     progress.finish();
 
     report.computeSpeedups();
@@ -513,6 +519,7 @@ int benchCommand(const std::vector<std::string>& args) {
     report.writePlots(o.plot, stemWith(o.plot, "-growth"));
     std::cout << "wrote " << o.plot << (report.growth.empty() ? "" : " and " + stemWith(o.plot, "-growth")) << "\n";
     printPhotometrySection(*photometry, std::cout);
+    printGlobalSection(*globalSection, std::cout);
     return 0;
 }
 

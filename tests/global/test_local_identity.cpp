@@ -39,8 +39,8 @@ std::vector<Scene> everyPresetScene(bool withGlobalField) {
         std::vector<Scene> all{scene};
         for (const SceneVariant& v : scene.variants) all.push_back(*v.scene);
         for (Scene& s : all) {
-            s.width = std::min(s.width, 96);
-            s.height = std::min(s.height, 96);
+            s.width = std::min(s.width, 40);
+            s.height = std::min(s.height, 40);
             scenes.push_back(std::move(s));
         }
     }

@@ -43,8 +43,10 @@ TEST_CASE("open scene: a single plane has no light from other surfaces, and its 
     render.addPasses(3);
     const HitBuffer hits = traceHitBuffer(scene, scene.width, scene.height);
     const RenderedImage local = renderImage(scene, hits, Term::Total);
-    // Every bounce off an infinite plane leaves into the empty half-space: nothing comes back.
-    REQUIRE(render.mean() == local.linear);
+    // Every bounce off an infinite plane leaves into the empty half-space: nothing comes back, and
+    // the mean of 12 equal paths is the local value (up to the rounding of their sum).
+    for (std::size_t i = 0; i < local.linear.size(); ++i)
+        for (int c = 0; c < 3; ++c) REQUIRE(render.mean()[i][c] == Approx(local.linear[i][c]).epsilon(1e-14));
     const global::GlobalPixel p = global::estimatePixel(scene, settings, 12, 20, 50);
     REQUIRE(p.hit);
     REQUIRE(isBlack(p.indirect));
@@ -108,7 +110,9 @@ TEST_CASE("colour bleeding: light from a red ball makes the white floor beside i
     global::GlobalSettings settings;
     settings.bounces = 1;
     settings.ambient = false;
-    const global::GlobalPixel p = global::estimatePixel(scene, settings, 14, 20, 400);
+    double px = 0, py = 0;  // the floor just beside the ball, which fills much of its sky
+    REQUIRE(scene.camera.projectToPixel({0.8, 0, 0.2}, scene.width, scene.height, px, py));
+    const global::GlobalPixel p = global::estimatePixel(scene, settings, int(px), int(py), 2000);
     REQUIRE(p.hit);
     // The floor's r_d is grey; what it gets back from the ball has the ball's r_d (0.8, 0.1, 0.1).
     REQUIRE(p.indirect.r > p.indirect.g + 3 * (p.indirectStdError.r + p.indirectStdError.g));
