@@ -18,6 +18,7 @@
 #include "bench_report.hpp"
 #include "bench_scenes.hpp"
 #include "fma_peak.hpp"
+#include "global_section.hpp"
 #include "lightlab/display.hpp"
 #include "lightlab/errors.hpp"
 #include "lightlab/fast/fast_renderer.hpp"
@@ -30,7 +31,6 @@
 #include "lightlab/spectral/spectral_shading.hpp"
 #include "measure.hpp"
 #include "naive_shader.hpp"
-#include "global_section.hpp"
 #include "photometry_section.hpp"
 
 namespace lightlab::bench {

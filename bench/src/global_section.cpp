@@ -168,10 +168,10 @@ std::shared_ptr<const GlobalSection> measureGlobalSection(const GlobalSectionOpt
     section->files.push_back(csv);
 
     const report::Rgb colours[2] = {{31, 119, 180}, {214, 39, 40}};
-    report::Chart bySamples{"Global estimator: RMS error against paths per pixel", "paths per pixel", "RMS error", {}, {},
-                            true};
-    report::Chart byTime{"Global estimator: RMS error against run time", "seconds (all cores)", "RMS error", {}, {},
-                         true};
+    report::Chart bySamples{
+        "Global estimator: RMS error against paths per pixel", "paths per pixel", "RMS error", {}, {}, true};
+    report::Chart byTime{
+        "Global estimator: RMS error against run time", "seconds (all cores)", "RMS error", {}, {}, true};
     for (std::size_t i = 0; i < section->curves.size(); ++i) {
         const GlobalCurve& c = section->curves[i];
         report::Series s, t;
@@ -186,8 +186,8 @@ std::shared_ptr<const GlobalSection> measureGlobalSection(const GlobalSectionOpt
         bySamples.series.push_back(s);
         byTime.series.push_back(t);
         if (!c.runs.empty())
-            bySamples.series.push_back(report::slopeLine("N^-1/2", -0.5, 1, c.runs.front().rmsError, 1,
-                                                         c.runs.back().samples, colours[i]));
+            bySamples.series.push_back(
+                report::slopeLine("N^-1/2", -0.5, 1, c.runs.front().rmsError, 1, c.runs.back().samples, colours[i]));
     }
     bySamples.notes.push_back("furnace: against its closed form; ball-on-floor: against 16x the most paths");
     report::writeChartsPng({bySamples, byTime}, 2, png);
@@ -196,11 +196,11 @@ std::shared_ptr<const GlobalSection> measureGlobalSection(const GlobalSectionOpt
 }
 
 void printGlobalSection(const GlobalSection& s, std::ostream& out) {
-    out << "\nglobal: the estimator beyond the local model, RMS error against paths per pixel (one pass, "
-        << s.threads << " threads; slope of log error against log N, expected -0.5)\n";
+    out << "\nglobal: the estimator beyond the local model, RMS error against paths per pixel (one pass, " << s.threads
+        << " threads; slope of log error against log N, expected -0.5)\n";
     char line[200];
-    std::snprintf(line, sizeof line, "  %-14s %-26s %10s %10s %6s %10s %8s\n", "scene", "reference", "N = 1", "largest N",
-                  "N", "seconds", "slope");
+    std::snprintf(line, sizeof line, "  %-14s %-26s %10s %10s %6s %10s %8s\n", "scene", "reference", "N = 1",
+                  "largest N", "N", "seconds", "slope");
     out << line;
     for (const GlobalCurve& c : s.curves) {
         if (c.runs.empty()) continue;

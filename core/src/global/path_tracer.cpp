@@ -54,9 +54,9 @@ std::optional<SurfaceHit> closestHit(const Scene& scene, const Ray& ray) {
 struct ShadowedTerms {
     Color diffuse, specular;
 };
-ShadowedTerms shadowedDirect(const Scene& scene, const GlobalSettings& settings, const ShadeResult& local,
-                             const Point3& x, const Vec3& n, const std::vector<double>* fixed, SampleSequence& random,
-                             std::vector<double>* visibility) {
+ShadowedTerms shadowedDirect(const Scene& scene, const GlobalSettings& settings, int areaSamples,
+                             const ShadeResult& local, const Point3& x, const Vec3& n, const std::vector<double>* fixed,
+                             SampleSequence& random, std::vector<double>* visibility) {
     ShadowedTerms sum;
     if (visibility) visibility->assign(local.lights.size(), 1.0);
     for (std::size_t j = 0; j < local.lights.size(); ++j) {
@@ -66,7 +66,7 @@ ShadowedTerms shadowedDirect(const Scene& scene, const GlobalSettings& settings,
             if (fixed && (*fixed)[j] >= 0)
                 v = (*fixed)[j];
             else if (!isBlack(terms.diffuse) || !isBlack(terms.specular) || visibility)
-                v = lightVisibility(scene, int(j), x, n, settings.areaShadowSamples, random);
+                v = lightVisibility(scene, int(j), x, n, areaSamples, random);
         }
         if (visibility) (*visibility)[j] = v;
         sum.diffuse = saturateOverflow(sum.diffuse + terms.diffuse * v);
@@ -81,8 +81,10 @@ Color emittedAndDirect(const Scene& scene, const GlobalSettings& settings, const
                        SampleSequence& random) {
     const SurfacePointT<double> point{s.hit.position, s.hit.normal, s.object->material};
     const ShadeResult local = shadeExplainedWithEye(scene, point, Vec3(-direction));
+    // One point per area light: a single jittered point is already an unbiased estimate of E36's
+    // fraction, and the path's other random numbers average it over the passes.
     const ShadowedTerms direct =
-        shadowedDirect(scene, settings, local, s.hit.position, local.n, nullptr, random, nullptr);
+        shadowedDirect(scene, settings, 1, local, s.hit.position, local.n, nullptr, random, nullptr);
     return settings.surfaceEmission + direct.diffuse + direct.specular;
 }
 
@@ -140,8 +142,8 @@ PathSample samplePath(const Scene& scene, const GlobalSettings& settings, const 
                       std::vector<double>* visibility) {
     PathSample p;
     if (!c.hit) return p;
-    const ShadowedTerms direct =
-        shadowedDirect(scene, settings, c.local, c.x, c.n, &c.fixedVisibility, random, visibility);
+    const ShadowedTerms direct = shadowedDirect(scene, settings, settings.areaShadowSamples, c.local, c.x, c.n,
+                                                &c.fixedVisibility, random, visibility);
     p.diffuseShadowed = direct.diffuse;
     p.specularShadowed = direct.specular;
     p.directShadowed = direct.diffuse + direct.specular;
