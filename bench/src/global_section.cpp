@@ -1,5 +1,6 @@
 #include "global_section.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -80,15 +81,25 @@ struct Run {
     double seconds = 0, rmsError = 0;
 };
 
+/// One pass of `samples` paths per pixel. `seconds` is the fastest of repeated runs (at least one,
+/// more while they take under 0.2 s together): a run of milliseconds is dominated by whatever else
+/// the machine does, and the fastest is the least disturbed. Each repetition draws the same paths.
 std::vector<Color> render(const Scene& scene, int samples, std::uint64_t seed, unsigned threads, double& seconds) {
     global::GlobalSettings g = *scene.global;
     g.samples = samples;
     g.seed = seed;
     global::ProgressiveRender r(scene, g);
     r.setThreadCount(threads);
-    const auto start = std::chrono::steady_clock::now();
-    r.addPasses(1);
-    seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    double total = 0;
+    seconds = 1e300;
+    do {
+        r.reset();
+        const auto start = std::chrono::steady_clock::now();
+        r.addPasses(1);
+        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        seconds = std::min(seconds, s);
+        total += s;
+    } while (total < 0.2);
     std::vector<Color> image = r.mean();
     for (std::size_t i = 0; i < image.size(); ++i)
         if (!r.hits().pixels[i].hit()) image[i] = Color{-1, -1, -1};  // marks background for rmsAgainst
@@ -123,7 +134,9 @@ struct GlobalSection {
 std::shared_ptr<const GlobalSection> measureGlobalSection(const GlobalSectionOptions& o) {
     auto section = std::make_shared<GlobalSection>();
     section->threads = o.threads ? o.threads : workerThreadCount();
-    const int maxSamples = o.smoke ? 4 : (o.quick ? 64 : 256);
+    // The reference of the lit scene has 8 times the paths of the largest run: its own noise adds
+    // 1/8 of that run's variance, which flattens the fitted slope by about 0.01.
+    const int maxSamples = o.smoke ? 4 : (o.quick ? 32 : 128);
     for (int which = 0; which < 2; ++which) {
         const Scene scene = which == 0 ? furnace() : ballOnFloor();
         GlobalCurve curve;
@@ -134,7 +147,7 @@ std::shared_ptr<const GlobalSection> measureGlobalSection(const GlobalSectionOpt
             curve.reference = "closed form 2.5 (E40)";
             reference.assign(std::size_t(scene.width * scene.height), Color::gray(2.5));
         } else {
-            const int refSamples = 16 * maxSamples;
+            const int refSamples = 8 * maxSamples;
             curve.reference = std::to_string(refSamples) + " paths per pixel";
             reference = render(scene, refSamples, 1000003, section->threads, unused);  // a seed no run below uses
         }
@@ -169,7 +182,7 @@ std::shared_ptr<const GlobalSection> measureGlobalSection(const GlobalSectionOpt
 
     const report::Rgb colours[2] = {{31, 119, 180}, {214, 39, 40}};
     report::Chart bySamples{
-        "Global estimator: RMS error against paths per pixel", "paths per pixel", "RMS error", {}, {}, true};
+        "Global estimator: RMS error against paths per pixel", "paths per pixel", "RMS error", {}, {}, false};
     report::Chart byTime{
         "Global estimator: RMS error against run time", "seconds (all cores)", "RMS error", {}, {}, true};
     for (std::size_t i = 0; i < section->curves.size(); ++i) {
@@ -186,10 +199,11 @@ std::shared_ptr<const GlobalSection> measureGlobalSection(const GlobalSectionOpt
         bySamples.series.push_back(s);
         byTime.series.push_back(t);
         if (!c.runs.empty())
-            bySamples.series.push_back(
-                report::slopeLine("N^-1/2", -0.5, 1, c.runs.front().rmsError, 1, c.runs.back().samples, colours[i]));
+            bySamples.series.push_back(report::slopeLine("N^-1/2 (" + c.scene + ")", -0.5, 1, c.runs.front().rmsError,
+                                                         1, c.runs.back().samples, colours[i]));
     }
-    bySamples.notes.push_back("furnace: against its closed form; ball-on-floor: against 16x the most paths");
+    bySamples.notes.push_back("furnace: against its closed form");
+    bySamples.notes.push_back("ball-on-floor: against 8x the most paths");
     report::writeChartsPng({bySamples, byTime}, 2, png);
     section->files.push_back(png);
     return section;

@@ -2,7 +2,7 @@
 // The benchmark's section on the estimator beyond the local model (docs/global.md#bench,
 // docs/performance.md#global): RMS error against paths per pixel and against run time, on all cores,
 // for the white furnace (against its closed form, E40) and a lit ball on a floor (against a run with
-// 16 times the largest number of paths), with the fitted slope of log error against log paths
+// 8 times the largest number of paths), with the fitted slope of log error against log paths
 // (expected -1/2, E39).
 #include <memory>
 #include <ostream>
