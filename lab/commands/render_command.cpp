@@ -49,7 +49,8 @@ int renderGlobal(const Scene& scene, const std::string& out, int width, int heig
 
 int renderCommand(const std::vector<std::string>& argv) {
     Arguments args(argv);
-    const auto out = args.take("-o");
+    auto out = args.take("-o");
+    if (const auto longForm = args.take("--out"); longForm && !out) out = longForm;  // docs/global.md#headless
     const auto size = args.take("--size");
     const std::string termName = args.take("--term").value_or("total");
     const std::string implName = args.take("--impl").value_or("explained");

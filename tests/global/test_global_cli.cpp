@@ -59,7 +59,7 @@ TEST_CASE("cli: render of a scene with global writes its image; --passes overrid
     REQUIRE(r.exitCode == 0);
     CHECK_THAT(r.output, Contains("3 passes x 2 paths"));
     CHECK(std::filesystem::file_size(out) > 100);
-    const Run more = runLightlab("render " + scene + " -o " + out + " --passes 5 --size 16x16");
+    const Run more = runLightlab("render " + scene + " --out " + out + " --passes 5 --size 16x16");
     INFO(more.output);
     REQUIRE(more.exitCode == 0);
     CHECK_THAT(more.output, Contains("16x16") && Contains("5 passes"));
