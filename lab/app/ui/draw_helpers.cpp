@@ -39,13 +39,14 @@ void drawLabel(ImDrawList* dl, ImVec2 at, ImU32 color, const std::string& text, 
     dl->AddText(nullptr, 0, at, color, text.c_str(), nullptr, wrapWidth);
 }
 
-void drawOutlinedLabel(ImDrawList* dl, ImVec2 at, ImU32 color, const std::string& text) {
-    const ImU32 outline = IM_COL32(0, 0, 0, 255);
-    const ImU32 opaque = color | IM_COL32_A_MASK;
-    for (const ImVec2 d : {ImVec2(-1, 0), ImVec2(1, 0), ImVec2(0, -1), ImVec2(0, 1), ImVec2(-1, -1), ImVec2(1, 1),
-                           ImVec2(-1, 1), ImVec2(1, -1)})
-        dl->AddText(ImVec2(at.x + d.x, at.y + d.y), outline, text.c_str());
-    dl->AddText(at, opaque, text.c_str());
+void drawVectorLabel(ImDrawList* dl, ImVec2 at, ImU32 color, const std::string& text) {
+    // An opaque dark plate, not an outline of shifted copies: it reads on any image just as well, is
+    // one quad instead of eight more runs of glyphs under llvmpipe, and leaves one text item for the
+    // legibility measure (docs/lab.md#layout-and-legibility) instead of nine that lie on each other.
+    const ImVec2 size = ImGui::CalcTextSize(text.c_str());
+    dl->AddRectFilled(ImVec2(at.x - 2, at.y - 1), ImVec2(at.x + size.x + 2, at.y + size.y + 1), IM_COL32(0, 0, 0, 215),
+                      2);
+    dl->AddText(at, color | IM_COL32_A_MASK, text.c_str());
 }
 
 std::optional<ImVec2> projectToScreen(const Camera& camera, const Point3& p, const ViewGeometry& view) {

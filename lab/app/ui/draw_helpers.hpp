@@ -22,12 +22,12 @@ inline constexpr float kPanelBackground[3] = {0.09f, 0.09f, 0.10f};
 
 void drawArrow(ImDrawList*, ImVec2 from, ImVec2 to, ImU32 color, float thickness);
 void drawDashedLine(ImDrawList*, ImVec2 from, ImVec2 to, ImU32 color, float thickness, float dash = 6);
-/// Text with a dark outline, readable on any image.
+/// Text on a translucent dark plate, readable on any image.
 void drawLabel(ImDrawList*, ImVec2 at, ImU32 color, const std::string& text, float wrapWidth = 0);
 
-/// A vector's label: its colour at full strength, the text outlined in black (readable on any image
-/// and on the panels, whatever the vector's colour), top-left corner at `at`.
-void drawOutlinedLabel(ImDrawList*, ImVec2 at, ImU32 color, const std::string& text);
+/// A vector's label: its colour at full strength on an opaque dark plate (readable on any image and
+/// on the panels, whatever the vector's colour), top-left corner at `at`.
+void drawVectorLabel(ImDrawList*, ImVec2 at, ImU32 color, const std::string& text);
 
 /// A world point on the screen, through the view's image rectangle; nullopt when behind the camera.
 std::optional<ImVec2> projectToScreen(const Camera&, const Point3&, const ViewGeometry&);

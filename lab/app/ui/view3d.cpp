@@ -158,7 +158,7 @@ void drawPointArrows(ImDrawList* dl, const AppContext& ctx, const ShadeResult& r
     }
     dl->AddCircleFilled(*origin, 3.5f, IM_COL32(255, 255, 255, int(255 * alpha)));
     for (std::size_t k = 0; k < items.size(); ++k) {
-        drawOutlinedLabel(dl, ImVec2(placed[k].labelMin.x, placed[k].labelMin.y), vectorColor(items[k].tag),
+        drawVectorLabel(dl, ImVec2(placed[k].labelMin.x, placed[k].labelMin.y), vectorColor(items[k].tag),
                           items[k].label);
         if (drawn) drawn->push_back({items[k].label, placed[k].tip, placed[k].labelMin, placed[k].labelMax});
     }

@@ -106,7 +106,7 @@ void drawPinInset(ImDrawList* dl, AppContext& ctx, const ShadeResult& r, const R
     }
     dl->AddCircleFilled(c, 3, IM_COL32(255, 255, 255, 255));
     for (std::size_t k = 0; k < items.size(); ++k)
-        drawOutlinedLabel(dl, ImVec2(placed[k].labelMin.x, placed[k].labelMin.y), vectorColor(items[k].tag),
+        drawVectorLabel(dl, ImVec2(placed[k].labelMin.x, placed[k].labelMin.y), vectorColor(items[k].tag),
                           items[k].label);
     drawLabel(dl, ImVec2(min.x + 5, max.y - ImGui::GetTextLineHeight() - 4), IM_COL32(200, 200, 200, 255),
               ctx.tr("view3d.inset_caption"), side - 10);
