@@ -81,6 +81,7 @@ const std::vector<TranslationEntry>& translationTable() {
          "Das lokale Modell: Es zählt nur Licht, das direkt von einer Quelle kommt. Keine Sekundäreffekte: keine "
          "Schatten (der Boden ist auch unter der Kugel beleuchtet), kein von anderen Flächen reflektiertes Licht. "
          "Der ambiente Term steht als eine Konstante für all dieses indirekte Licht."},
+        {"view3d.local_model_folded", "(?) what the local model leaves out", "(?) was das lokale Modell weglässt"},
         {"view3d.hints",
          "hover: inspect · click: pin (Shift: one more) · right click: unpin · drag: orbit · wheel: zoom · drag a "
          "light: move it",

@@ -12,6 +12,7 @@
 #include "app/ui/view3d_overlays.hpp"
 #include "app/views/arrow_layout.hpp"
 #include "app/views/inspection.hpp"
+#include "app/views/legibility.hpp"
 #include "app/views/view_camera.hpp"
 
 namespace lightlab::lab::ui {
@@ -20,6 +21,8 @@ namespace {
 
 constexpr float kGizmoPickRadius = 12.0f;
 constexpr float kClickSlop = 4.0f;
+/// How far from a pin or a light's marker other drawing keeps (the legibility measure's radius and a pixel).
+constexpr float kMarkClearance = kMarkRadius + 1;
 
 std::vector<Gizmo> gizmoPositions(const AppContext& ctx) {
     std::vector<Gizmo> g;
@@ -41,6 +44,50 @@ int gizmoUnder(const std::vector<Gizmo>& gizmos, ImVec2 mouse) {
     return best;
 }
 
+ScreenBox boxAround(ImVec2 c, float radius) { return {{c.x - radius, c.y - radius}, {c.x + radius, c.y + radius}}; }
+
+/// Where a light's name goes: beside its marker (inward of an edge marker), moved inside the image
+/// so that it is not cut at the image's edge.
+ImVec2 gizmoLabelAt(const Gizmo& g, const std::string& name, const Rect& img) {
+    const ImVec2 size = ImGui::CalcTextSize(name.c_str());
+    ImVec2 at = g.offscreen ? ImVec2(g.at.x - g.outward.x * 30 - 10, g.at.y - g.outward.y * 22 - 8)
+                            : ImVec2(g.at.x + 12, g.at.y - 18);
+    at.x = std::clamp(at.x, img.min.x + 3, std::max(img.min.x + 3, img.max().x - size.x - 3));
+    at.y = std::clamp(at.y, img.min.y + 2, std::max(img.min.y + 2, img.max().y - size.y - 2));
+    // A name pushed back over its own marker goes to the marker's other side.
+    if (!g.offscreen && at.x < g.at.x + 10 && at.x + size.x > g.at.x - 10 && at.y < g.at.y + 10 &&
+        at.y + size.y > g.at.y - 10)
+        at.x = g.at.x - 12 - size.x;
+    return at;
+}
+
+std::string pinLabel(int index);
+std::optional<ImVec2> pinOnScreen(const AppContext& ctx, const Pin& pin) {
+    const Scene& scene = ctx.state.scene;
+    return pin.hit.hit() ? projectToScreen(scene.camera, pin.hit.position, ctx.view)
+                         : std::optional<ImVec2>(screenOfScenePixel(scene, ctx.view.image, pin.px, pin.py));
+}
+
+/// Everything in the 3D view that an overlay or a label must keep clear of: every light's marker and
+/// name, every pin and its number.
+std::vector<ScreenBox> marksAndNames(const AppContext& ctx, const std::vector<Gizmo>& gizmos) {
+    std::vector<ScreenBox> taken;
+    for (const auto& g : gizmos) {
+        taken.push_back(boxAround(g.at, 10 + kMarkClearance));
+        const std::string& name = ctx.state.scene.lights[std::size_t(g.light)].name;
+        const ImVec2 at = gizmoLabelAt(g, name, ctx.view.image), size = ImGui::CalcTextSize(name.c_str());
+        taken.push_back({{at.x - 2, at.y - 1}, {at.x + size.x + 2, at.y + size.y + 1}});
+    }
+    for (int i = 0; i < int(ctx.state.pins.size()); ++i) {
+        const auto at = pinOnScreen(ctx, ctx.state.pins[std::size_t(i)]);
+        if (!at) continue;
+        taken.push_back(boxAround(*at, 9 + kMarkClearance));
+        const ImVec2 size = ImGui::CalcTextSize(pinLabel(i).c_str());
+        taken.push_back({{at->x + 6, at->y + 1}, {at->x + 10 + size.x, at->y + 3 + size.y}});
+    }
+    return taken;
+}
+
 void drawGizmos(ImDrawList* dl, const AppContext& ctx, const std::vector<Gizmo>& gizmos) {
     const Scene& scene = ctx.state.scene;
     for (const auto& g : gizmos) {
@@ -54,8 +101,7 @@ void drawGizmos(ImDrawList* dl, const AppContext& ctx, const std::vector<Gizmo>&
                                   ImVec2(g.at.x + side.x * 7, g.at.y + side.y * 7),
                                   ImVec2(g.at.x - side.x * 7, g.at.y - side.y * 7), col);
             dl->AddCircle(g.at, 6, selected ? highlightColor() : IM_COL32(0, 0, 0, 255), 0, 1.5f);
-            drawLabel(dl, ImVec2(g.at.x - o.x * 30 - 10, g.at.y - o.y * 22 - 8), IM_COL32(235, 235, 235, 255),
-                      light.name);
+            drawLabel(dl, gizmoLabelAt(g, light.name, ctx.view.image), IM_COL32(235, 235, 235, 255), light.name);
             continue;
         }
         if (auto* d = std::get_if<DirectionalLight>(&light.source)) {
@@ -101,7 +147,7 @@ void drawGizmos(ImDrawList* dl, const AppContext& ctx, const std::vector<Gizmo>&
         dl->AddCircleFilled(g.at, 7, col);
         dl->AddCircle(g.at, selected ? 10.0f : 8.0f, selected ? highlightColor() : IM_COL32(0, 0, 0, 255), 0,
                       selected ? 2.5f : 1.5f);
-        drawLabel(dl, ImVec2(g.at.x + 12, g.at.y - 18), IM_COL32(235, 235, 235, 255), light.name);
+        drawLabel(dl, gizmoLabelAt(g, light.name, ctx.view.image), IM_COL32(235, 235, 235, 255), light.name);
     }
 }
 
@@ -109,7 +155,7 @@ void drawGizmos(ImDrawList* dl, const AppContext& ctx, const std::vector<Gizmo>&
 /// arrowhead and drawn after all arrows, so no head covers a label (app/views/arrow_layout.hpp).
 /// `drawn`: where the labels went, or nullptr.
 void drawPointArrows(ImDrawList* dl, const AppContext& ctx, const ShadeResult& r, const Step* step, float alpha,
-                     std::vector<DrawnLabel>* drawn) {
+                     const ArrowSurroundings& around, std::vector<DrawnLabel>* drawn) {
     const Scene& scene = ctx.state.scene;
     const auto origin = projectToScreen(scene.camera, r.x, ctx.view);
     if (!origin) return;
@@ -148,7 +194,7 @@ void drawPointArrows(ImDrawList* dl, const AppContext& ctx, const ShadeResult& r
         const ImVec2 size = ImGui::CalcTextSize(it.label.c_str());
         screen.push_back({{origin->x, origin->y}, {it.tip.x, it.tip.y}, {size.x, size.y}});
     }
-    const auto placed = layoutArrows(screen);
+    const auto placed = layoutArrows(screen, {}, around);
     for (std::size_t k = items.size(); k-- > 0;) {  // the first (n) on top
         const Item& it = items[k];
         const ImVec2 tip(placed[k].tip.x, placed[k].tip.y);
@@ -164,6 +210,31 @@ void drawPointArrows(ImDrawList* dl, const AppContext& ctx, const ShadeResult& r
     }
 }
 
+/// The screen rectangle the pinned point's arrows cover (their full length, before any shortening).
+std::optional<ScreenBox> arrowsExtent(const AppContext& ctx, const ShadeResult& r) {
+    const Scene& scene = ctx.state.scene;
+    const auto origin = projectToScreen(scene.camera, r.x, ctx.view);
+    if (!origin) return std::nullopt;
+    const double len = arrowWorldLength(scene.camera, r.x) * double(ctx.overlays.arrowScale);
+    ScreenBox box{{origin->x - 12, origin->y - 12}, {origin->x + 12, origin->y + 12}};
+    auto add = [&](const Vec3& v) {
+        if (const auto tip = projectToScreen(scene.camera, r.x + v * len, ctx.view)) {
+            box.min = glm::min(box.min, glm::vec2(tip->x - 4, tip->y - 4));
+            box.max = glm::max(box.max, glm::vec2(tip->x + 4, tip->y + 4));
+        }
+    };
+    add(r.n);
+    add(r.e);
+    for (const auto& t : r.lights) {
+        add(t.l);
+        if (r.model != LightingModel::Lambert) {
+            add(t.r);
+            add(t.h);
+        }
+    }
+    return box;
+}
+
 std::string pinLabel(int index) {
     std::string s = "#";
     s += std::to_string(index + 1);
@@ -171,12 +242,8 @@ std::string pinLabel(int index) {
 }
 
 void drawPins(ImDrawList* dl, const AppContext& ctx) {
-    const Scene& scene = ctx.state.scene;
     for (int i = 0; i < int(ctx.state.pins.size()); ++i) {
-        const Pin& pin = ctx.state.pins[std::size_t(i)];
-        std::optional<ImVec2> at =
-            pin.hit.hit() ? projectToScreen(scene.camera, pin.hit.position, ctx.view)
-                          : std::optional<ImVec2>(screenOfScenePixel(scene, ctx.view.image, pin.px, pin.py));
+        const std::optional<ImVec2> at = pinOnScreen(ctx, ctx.state.pins[std::size_t(i)]);
         if (!at) continue;
         const bool selected = i == ctx.state.selectedPin;
         dl->AddCircle(*at, selected ? 9.0f : 7.0f, selected ? highlightColor() : IM_COL32(255, 255, 255, 230), 0, 2.0f);
@@ -307,16 +374,32 @@ void drawView3D(AppContext& ctx, const Rect& area) {
     if (ctx.overlays.vectorField) drawVectorField(dl, ctx);
     std::optional<ShadeResult> pinned;
     if (const Pin* pin = st.selected()) pinned = inspectPin(scene, *pin);
+    // The overlays go where they cover nothing: first the marks and names, then the inset in a corner
+    // clear of them and of the pinned point's arrows, then the arrows' labels clear of all that, then
+    // the local model's note in what is left (docs/lab.md#layout-and-legibility).
+    std::vector<ScreenBox> taken = marksAndNames(ctx, gizmos);
+    const std::optional<ScreenBox> arrows = pinned && st.showArrows ? arrowsExtent(ctx, *pinned) : std::nullopt;
+    std::optional<ScreenBox> inset;
+    if (ctx.overlays.inset && pinned) {
+        std::vector<ScreenBox> around = taken;
+        if (arrows) around.push_back(*arrows);
+        inset = pinInsetBox(img, around);
+        if (inset) taken.push_back(*inset);
+    }
+    ArrowSurroundings surroundings{taken, true, {{img.min.x, img.min.y}, {img.max().x, img.max().y}}};
     if (st.showArrows) {
         if (pinned)
-            drawPointArrows(dl, ctx, *pinned, step, ctx.inspectingHover() ? 0.6f : 1.0f, &ctx.overlays.pinLabels);
+            drawPointArrows(dl, ctx, *pinned, step, ctx.inspectingHover() ? 0.6f : 1.0f, surroundings,
+                            &ctx.overlays.pinLabels);
         if (st.hover && ctx.followMouse) {
-            if (auto r = inspectPin(scene, *st.hover)) drawPointArrows(dl, ctx, *r, nullptr, 1.0f, nullptr);
+            if (auto r = inspectPin(scene, *st.hover)) drawPointArrows(dl, ctx, *r, nullptr, 1.0f, surroundings, nullptr);
         }
     }
     drawPhotometryOverlays(dl, ctx);  // area-light samples of the pin, the goniometric solid
-    if (ctx.overlays.inset && pinned) drawPinInset(dl, ctx, *pinned, img);
-    drawLocalModelNote(dl, ctx, step, img);
+    if (inset) drawPinInset(dl, ctx, *pinned, *inset);
+    if (arrows) taken.push_back(*arrows);
+    for (const DrawnLabel& l : ctx.overlays.pinLabels) taken.push_back({l.min, l.max});
+    drawLocalModelNote(dl, ctx, step, img, taken);
     drawPins(dl, ctx);
     drawGizmos(dl, ctx, gizmos);  // above the inset and the note: a light there can still be seen and grabbed
     // What the image is right now: a preview while moving, refining when still.

@@ -62,16 +62,35 @@ void drawTangentDisc(ImDrawList* dl, const InsetView& view, const Vec3& n, ImVec
 }
 }  // namespace
 
-void drawPinInset(ImDrawList* dl, AppContext& ctx, const ShadeResult& r, const Rect& image) {
-    ViewOverlays& ov = ctx.overlays;
+std::optional<ScreenBox> pinInsetBox(const Rect& image, const std::vector<ScreenBox>& taken) {
     const float side = std::floor(std::min(image.size.x, image.size.y) * 0.3f);
-    if (side < 60) return;
-    const ImVec2 min(image.max().x - side - 8, image.min.y + 8), max(image.max().x - 8, image.min.y + 8 + side);
+    if (side < 60) return std::nullopt;
+    const float x0 = image.min.x + 8, x1 = image.max().x - side - 8;
+    const float y0 = image.min.y + 8, y1 = image.max().y - side - 8;
+    std::vector<ScreenBox> corners;
+    for (const glm::vec2 at : {glm::vec2(x1, y0), glm::vec2(x0, y0), glm::vec2(x1, y1), glm::vec2(x0, y1)})
+        corners.push_back({at, at + glm::vec2(side, side)});
+    const int free =
+        firstFreeBox(corners, taken, {{image.min.x, image.min.y}, {image.max().x, image.max().y}});
+    if (free < 0) return std::nullopt;
+    return corners[std::size_t(free)];
+}
+
+void drawPinInset(ImDrawList* dl, AppContext& ctx, const ShadeResult& r, const ScreenBox& box) {
+    ViewOverlays& ov = ctx.overlays;
+    const ImVec2 min(box.min.x, box.min.y), max(box.max.x, box.max.y);
+    const float side = max.x - min.x;
     dl->AddRectFilled(min, max, IM_COL32(12, 12, 16, 225), 4);
     dl->AddRect(min, max, IM_COL32(120, 120, 130, 255), 4);
     const InsetView view = insetView(ctx.state.scene.camera, ov.insetYawDeg, ov.insetPitchDeg);
-    const ImVec2 c(std::floor((min.x + max.x) / 2), std::floor((min.y + max.y) / 2 + side * 0.04f));
-    const float scale = side * 0.36f;
+    // The caption at the bottom (wrapped to the inset's width), the vectors in the square above it,
+    // short enough that their labels stay inside.
+    const char* caption = ctx.tr("view3d.inset_caption");
+    const float captionHeight = ImGui::CalcTextSize(caption, nullptr, false, side - 10).y;
+    const float labelReach = ImGui::CalcTextSize("h").x + ImGui::GetTextLineHeight() + 5;
+    const float above = side - captionHeight - 8;
+    const ImVec2 c(std::floor(min.x + side / 2), std::floor(min.y + above / 2));
+    const float scale = std::max(8.0f, std::min(side / 2, above / 2) - labelReach);
     drawTangentDisc(dl, view, r.n, c, scale);
 
     struct Item {
@@ -97,7 +116,9 @@ void drawPinInset(ImDrawList* dl, AppContext& ctx, const ShadeResult& r, const R
     }
     ArrowLayoutRules rules;
     rules.ringRadius = 6;
-    const auto placed = layoutArrows(screen, rules);
+    const ScreenBox inside{{min.x + 2, min.y + 2}, {max.x - 2, max.y - captionHeight - 6}};
+    const ScreenBox captionBox{{min.x, max.y - captionHeight - 6}, {max.x, max.y}};
+    const auto placed = layoutArrows(screen, rules, {{captionBox}, true, inside});
     dl->PushClipRect(min, max, true);
     for (std::size_t k = items.size(); k-- > 0;) {
         // Away from the inset's viewer: fainter, so the picture reads in depth.
@@ -108,8 +129,7 @@ void drawPinInset(ImDrawList* dl, AppContext& ctx, const ShadeResult& r, const R
     for (std::size_t k = 0; k < items.size(); ++k)
         drawVectorLabel(dl, ImVec2(placed[k].labelMin.x, placed[k].labelMin.y), vectorColor(items[k].tag),
                           items[k].label);
-    drawLabel(dl, ImVec2(min.x + 5, max.y - ImGui::GetTextLineHeight() - 4), IM_COL32(200, 200, 200, 255),
-              ctx.tr("view3d.inset_caption"), side - 10);
+    drawLabel(dl, ImVec2(min.x + 5, max.y - captionHeight - 4), IM_COL32(200, 200, 200, 255), caption, side - 10);
     dl->PopClipRect();
 
     // Its own orbit: dragging inside turns the inset's view only.
@@ -128,18 +148,48 @@ void drawPinInset(ImDrawList* dl, AppContext& ctx, const ShadeResult& r, const R
     ov.insetMax = {max.x, max.y};
 }
 
-void drawLocalModelNote(ImDrawList* dl, AppContext& ctx, const Step* step, const Rect& image) {
+void drawLocalModelNote(ImDrawList* dl, AppContext& ctx, const Step* step, const Rect& image,
+                        const std::vector<ScreenBox>& taken) {
     const Scene& scene = ctx.state.scene;
     const Pin* pin = ctx.state.selected();
     const bool onPlane = pin && pin->hit.hit() && pin->hit.object < int(scene.objects.size()) &&
                          std::holds_alternative<Plane>(scene.objects[std::size_t(pin->hit.object)].shape);
     ctx.overlays.localModelNote = ((step && step->id == "ambient") || onPlane) && !ctx.state.falseColour;
     if (!ctx.overlays.localModelNote) return;
-    // Top left, clear of the inset (top right) and of the pinned point's arrows in most pictures.
-    const float inset = ctx.overlays.inset ? std::floor(std::min(image.size.x, image.size.y) * 0.3f) + 16 : 0.0f;
-    const float width = std::max(120.0f, std::min(image.size.x - inset - 12, 460.0f));
-    drawLabel(dl, ImVec2(image.min.x + 6, image.min.y + 6), IM_COL32(235, 235, 200, 255), ctx.tr("view3d.local_model"),
-              width);
+    const ScreenBox bounds{{image.min.x, image.min.y}, {image.max().x, image.max().y}};
+    // The four corners for a box of this size (its plate reaches 2 px beyond the text).
+    auto corners = [&](ImVec2 size) {
+        const float x0 = image.min.x + 6, x1 = image.max().x - size.x - 6;
+        const float y0 = image.min.y + 6, y1 = image.max().y - size.y - 6;
+        std::vector<ScreenBox> c;
+        for (const glm::vec2 at : {glm::vec2(x0, y0), glm::vec2(x0, y1), glm::vec2(x1, y0), glm::vec2(x1, y1)})
+            c.push_back({at - glm::vec2(3, 2), at + glm::vec2(size.x + 3, size.y + 2)});
+        return c;
+    };
+    const char* text = ctx.tr("view3d.local_model");
+    for (const float width : {460.0f, 340.0f, 240.0f}) {
+        const float w = std::min(width, image.size.x - 12);
+        const ImVec2 size = ImGui::CalcTextSize(text, nullptr, false, w);
+        const auto c = corners(size);
+        if (const int i = firstFreeBox(c, taken, bounds); i >= 0) {
+            drawLabel(dl, ImVec2(c[std::size_t(i)].min.x + 3, c[std::size_t(i)].min.y + 2), IM_COL32(235, 235, 200, 255),
+                      text, w);
+            ctx.overlays.localModelFolded = false;
+            return;
+        }
+    }
+    // Nowhere free for the whole note: one short line, the note as its tooltip.
+    ctx.overlays.localModelFolded = true;
+    const char* folded = ctx.tr("view3d.local_model_folded");
+    const ImVec2 size = ImGui::CalcTextSize(folded);
+    const auto c = corners(size);
+    const int i = firstFreeBox(c, taken, bounds);
+    if (i < 0) return;
+    const ImVec2 at(c[std::size_t(i)].min.x + 3, c[std::size_t(i)].min.y + 2);
+    drawLabel(dl, at, IM_COL32(235, 235, 200, 255), folded);
+    const ImVec2 mouse = ImGui::GetIO().MousePos;
+    if (mouse.x >= at.x && mouse.y >= at.y && mouse.x < at.x + size.x && mouse.y < at.y + size.y)
+        ImGui::SetTooltip("%s", text);
 }
 
 void drawOverlaySwitches(AppContext& ctx) {

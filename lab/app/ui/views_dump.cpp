@@ -160,6 +160,7 @@ nlohmann::ordered_json viewsDump(const AppContext& ctx) {
     j["spot_plot"] = spotJson(ctx, pinned);
     j["table_marks"] = tableMarksJson(ctx);
     j["local_model_note"] = ov.localModelNote;
+    j["local_model_note_folded"] = ov.localModelFolded;
     j["difference"] = {{"choice", differenceStageName(ov.difference)},
                        {"shown", differenceStageName(ov.differenceShown)},
                        {"max_diff", ctx.compareMaxDiff},

@@ -35,7 +35,21 @@ bool rectanglesOverlap(glm::vec2 aMin, glm::vec2 aMax, glm::vec2 bMin, glm::vec2
     return aMin.x < bMax.x && bMin.x < aMax.x && aMin.y < bMax.y && bMin.y < aMax.y;
 }
 
-std::vector<PlacedArrow> layoutArrows(const std::vector<ScreenArrow>& arrows, const ArrowLayoutRules& rules) {
+int firstFreeBox(const std::vector<ScreenBox>& candidates, const std::vector<ScreenBox>& obstacles,
+                 const ScreenBox& bounds) {
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+        const ScreenBox& c = candidates[i];
+        if (c.min.x < bounds.min.x || c.min.y < bounds.min.y || c.max.x > bounds.max.x || c.max.y > bounds.max.y)
+            continue;
+        bool free = true;
+        for (const ScreenBox& o : obstacles) free = free && !rectanglesOverlap(c.min, c.max, o.min, o.max);
+        if (free) return int(i);
+    }
+    return -1;
+}
+
+std::vector<PlacedArrow> layoutArrows(const std::vector<ScreenArrow>& arrows, const ArrowLayoutRules& rules,
+                                      const ArrowSurroundings& around) {
     const float cosParallel = std::cos(rules.parallelDeg * std::numbers::pi_v<float> / 180.0f);
     // First every arrow's drawn tip (an arrow nearly parallel to an earlier one is shortened), so that
     // a label can keep clear of the heads of arrows placed after it too.
@@ -56,6 +70,23 @@ std::vector<PlacedArrow> layoutArrows(const std::vector<ScreenArrow>& arrows, co
             if (k != self && touchesCircle(min, max, placed[k].tip, 3)) return true;
         return false;
     };
+    auto hitsSurroundings = [&](glm::vec2 min, glm::vec2 max) {
+        for (const ScreenBox& o : around.obstacles)
+            if (rectanglesOverlap(min, max, o.min, o.max)) return true;
+        return false;
+    };
+    // A label reaching out of the bounds is moved back inside them (it would be cut at the edge).
+    auto keepInside = [&](glm::vec2& min, glm::vec2& max) {
+        if (!around.bounded) return;
+        glm::vec2 shift(0, 0);
+        for (int axis = 0; axis < 2; ++axis) {
+            if (max[axis] - min[axis] > around.bounds.max[axis] - around.bounds.min[axis]) continue;
+            if (min[axis] < around.bounds.min[axis]) shift[axis] = around.bounds.min[axis] - min[axis];
+            if (max[axis] > around.bounds.max[axis]) shift[axis] = around.bounds.max[axis] - max[axis];
+        }
+        min += shift;
+        max += shift;
+    };
     for (std::size_t i = 0; i < arrows.size(); ++i) {
         const ScreenArrow& a = arrows[i];
         PlacedArrow& p = placed[i];
@@ -70,13 +101,21 @@ std::vector<PlacedArrow> layoutArrows(const std::vector<ScreenArrow>& arrows, co
         const std::vector<PlacedArrow> before(placed.begin(), placed.begin() + std::ptrdiff_t(i));
         const glm::vec2 side(-dir.y, dir.x);
         const glm::vec2 min0 = p.labelMin, max0 = p.labelMax;
-        for (int step = 1;
-             step <= 16 && (overlapsAny(before, p.labelMin, p.labelMax) || coversAHead(i, p.labelMin, p.labelMax) ||
-                            touchesCircle(p.labelMin, p.labelMax, a.from, rules.ringRadius));
-             ++step) {
-            const float shift = float((step + 1) / 2) * 0.6f * a.labelSize.y * (step % 2 ? 1.0f : -1.0f);
-            p.labelMin = min0 + side * shift;
-            p.labelMax = max0 + side * shift;
+        keepInside(p.labelMin, p.labelMax);
+        auto blocked = [&] {
+            return overlapsAny(before, p.labelMin, p.labelMax) || coversAHead(i, p.labelMin, p.labelMax) ||
+                   touchesCircle(p.labelMin, p.labelMax, a.from, rules.ringRadius) ||
+                   hitsSurroundings(p.labelMin, p.labelMax);
+        };
+        // First along the arrow's perpendicular, then (where that side is crowded) also further out
+        // along the arrow: 16 positions on each of 3 rings.
+        const float step0 = 0.6f * a.labelSize.y;
+        for (int ring = 0, step = 1; ring < 3 && blocked(); step = step == 16 ? (++ring, 1) : step + 1) {
+            const float shift = float((step + 1) / 2) * step0 * (step % 2 ? 1.0f : -1.0f);
+            const glm::vec2 out = dir * (float(ring) * (a.labelSize.y + rules.gap));
+            p.labelMin = min0 + side * shift + out;
+            p.labelMax = max0 + side * shift + out;
+            keepInside(p.labelMin, p.labelMax);
         }
     }
     return placed;

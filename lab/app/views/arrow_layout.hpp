@@ -28,8 +28,27 @@ struct ArrowLayoutRules {
     float ringRadius = 12;   ///< the pin's ring around `from`: labels stay outside it
 };
 
+/// A rectangle on the screen (pixels), min inclusive, max exclusive.
+struct ScreenBox {
+    glm::vec2 min{0, 0}, max{0, 0};
+};
+
+/// What else is on the screen: rectangles a label must keep clear of (other text, the inset, marks
+/// such as the light handles) and the rectangle every label must stay inside (the image).
+struct ArrowSurroundings {
+    std::vector<ScreenBox> obstacles;
+    bool bounded = false;
+    ScreenBox bounds;
+};
+
 /// Lay out arrows in the given order (earlier ones keep their length).
-std::vector<PlacedArrow> layoutArrows(const std::vector<ScreenArrow>&, const ArrowLayoutRules& = {});
+std::vector<PlacedArrow> layoutArrows(const std::vector<ScreenArrow>&, const ArrowLayoutRules& = {},
+                                      const ArrowSurroundings& = {});
+
+/// The first of the candidate rectangles (in order of preference) that lies inside `bounds` and meets
+/// none of the obstacles, or -1: where an overlay can go without covering anything.
+int firstFreeBox(const std::vector<ScreenBox>& candidates, const std::vector<ScreenBox>& obstacles,
+                 const ScreenBox& bounds);
 
 /// Whether two rectangles overlap.
 bool rectanglesOverlap(glm::vec2 aMin, glm::vec2 aMax, glm::vec2 bMin, glm::vec2 bMax);
