@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "app/ui/draw_helpers.hpp"
+#include "app/views/arrow_layout.hpp"
 #include "app/ui/legibility_flow.hpp"
 #include "app/ui/panels.hpp"
 #include "app/views/inspection.hpp"
@@ -25,7 +26,12 @@ struct Canvas {
     glm::dvec2 from(ImVec2 s) const { return {(s.x - origin.x) / scale, -(s.y - origin.y) / scale}; }
 };
 
-void drawAngleArc(ImDrawList* dl, const Canvas& c, glm::dvec2 a, glm::dvec2 b, float radius, ImU32 col,
+struct CrossPlot;
+ImVec2 placeLabel(CrossPlot& p, const std::vector<ImVec2>& candidates, const std::string& text);
+
+/// The arc from a to b at `radius`, its label outside the arc's middle (or further out, or beside it,
+/// where that is taken).
+void drawAngleArc(ImDrawList* dl, CrossPlot& p, const Canvas& c, glm::dvec2 a, glm::dvec2 b, float radius, ImU32 col,
                   const std::string& label) {
     if (glm::length(a) < 1e-6 || glm::length(b) < 1e-6) return;
     double t0 = std::atan2(a.y, a.x), t1 = std::atan2(b.y, b.x);
@@ -39,11 +45,16 @@ void drawAngleArc(ImDrawList* dl, const Canvas& c, glm::dvec2 a, glm::dvec2 b, f
         pts[i] = ImVec2(c.origin.x + radius * float(std::cos(t)), c.origin.y - radius * float(std::sin(t)));
     }
     dl->AddPolyline(pts, n + 1, col, 0, 1.5f);
-    const double tm = t0 + d / 2;
-    drawLabel(dl,
-              ImVec2(c.origin.x + (radius + 6) * float(std::cos(tm)) - 8,
-                     c.origin.y - (radius + 6) * float(std::sin(tm)) - 8),
-              col, label);
+    const ImVec2 size = ImGui::CalcTextSize(label.c_str());
+    std::vector<ImVec2> at;
+    for (const double f : {0.5, 0.3, 0.7, 0.15, 0.85})
+        for (const float out : {6.0f, 6.0f + size.y, 6.0f + 2 * size.y}) {
+            const double tm = t0 + d * f;
+            const float cx = c.origin.x + (radius + out + size.x / 2) * float(std::cos(tm));
+            const float cy = c.origin.y - (radius + out + size.y / 2) * float(std::sin(tm));
+            at.push_back(ImVec2(cx - size.x / 2, cy - size.y / 2));
+        }
+    drawLabel(dl, placeLabel(p, at, label), col, label);
 }
 
 /// Move light j so that, seen from x, it lies in direction `l` (its distance from x is kept).
@@ -69,7 +80,27 @@ struct CrossPlot {
     PlaneFrame frame;
     Canvas c;
     ImVec2 topLeft, size;
+    /// What the plot's text covers so far: each later label is placed clear of it.
+    std::vector<ScreenBox> taken;
+    ImVec2 lightLabel, eyeLabel;  ///< where the handles' names go
+    ScreenBox bounds() const { return {{topLeft.x, topLeft.y}, {topLeft.x + size.x, topLeft.y + size.y}}; }
 };
+
+ScreenBox textBox(ImVec2 at, const std::string& text, float wrap = -1.0f) {
+    const ImVec2 size = ImGui::CalcTextSize(text.c_str(), nullptr, false, wrap);
+    return {{at.x - 2, at.y - 1}, {at.x + size.x + 2, at.y + size.y + 1}};
+}
+
+/// The first of the positions whose text box lies in the plot clear of everything placed so far
+/// (then recorded as taken), or the first position when none is free.
+ImVec2 placeLabel(CrossPlot& p, const std::vector<ImVec2>& candidates, const std::string& text) {
+    std::vector<ScreenBox> boxes;
+    for (const ImVec2 at : candidates) boxes.push_back(textBox(at, text));
+    const int free = firstFreeBox(boxes, p.taken, p.bounds());
+    const std::size_t i = free < 0 ? 0 : std::size_t(free);
+    p.taken.push_back(boxes[i]);
+    return candidates[i];
+}
 
 /// The plane and light selectors. Returns false when there is no light to show.
 bool drawControls(AppContext& ctx) {
@@ -144,7 +175,7 @@ void drawLobe(ImDrawList* dl, const AppContext& ctx, const CrossPlot& p) {
 
 /// Phong's (r·e)^p and Blinn-Phong's (n·h)^q, q = 4p, specular lobes on one common scale: where they
 /// agree and where (grazing light) the Blinn-Phong lobe is stretched.
-void drawLobeComparison(ImDrawList* dl, const AppContext& ctx, const CrossPlot& p) {
+void drawLobeComparison(ImDrawList* dl, const AppContext& ctx, CrossPlot& p) {
     const LabState& st = ctx.state;
     const LobeComparison cmp = compareLobes(st.scene, p.point, p.frame, st.lobeAllLights ? -1 : p.light, 91);
     double peak = 0;
@@ -169,17 +200,26 @@ void drawLobeComparison(ImDrawList* dl, const AppContext& ctx, const CrossPlot& 
         const float x = p.topLeft.x + p.size.x - w - 8;
         dl->AddLine(ImVec2(x - 20, y + 8), ImVec2(x - 4, y + 8), colour, 3.0f);
         drawLabel(dl, ImVec2(x, y), colour, text);
+        p.taken.push_back(textBox(ImVec2(x - 20, y), text));
         y += ImGui::GetTextLineHeight() + 3;
     }
 }
 
 /// Vectors (in-plane parts; dashed when they leave the plane by more than 3°) and the angles φ and Θ.
-void drawVectorsAndAngles(ImDrawList* dl, const AppContext& ctx, const CrossPlot& p) {
+void drawVectorsAndAngles(ImDrawList* dl, const AppContext& ctx, CrossPlot& p) {
     const auto& r = p.r;
     const LightTermsT<double>& t = r.lights[std::size_t(p.light)];
     const auto steps = currentSteps(ctx);
     const Step* step = ctx.inspectingHover() ? nullptr : currentStep(ctx, steps);
     const Canvas& c = p.c;
+    // The labels laid out together, beside their heads and clear of the other text
+    // (app/views/arrow_layout.hpp); the arrows keep their full length here, as the angles need.
+    struct Label {
+        ImVec2 tip;
+        VectorTag tag;
+        std::string text;
+    };
+    std::vector<Label> labels;
     auto vector = [&](const Vec3& v, VectorTag tag, const std::string& label, bool forLight) {
         const glm::dvec2 q = toPlane(p.frame, v);
         const bool lit = step && step->vector == tag && (!forLight || step->light < 0 || step->light == p.light);
@@ -193,7 +233,7 @@ void drawVectorsAndAngles(ImDrawList* dl, const AppContext& ctx, const CrossPlot
         } else {
             drawArrow(dl, c.origin, tip, vectorColor(tag), lit ? 4.0f : 2.0f);
         }
-        drawLabel(dl, ImVec2(tip.x + 4, tip.y - 10), vectorColor(tag), label);
+        labels.push_back({tip, tag, label});
     };
     const bool front = t.nDotL > 0;
     vector(r.n, VectorTag::N, "n", false);
@@ -203,38 +243,75 @@ void drawVectorsAndAngles(ImDrawList* dl, const AppContext& ctx, const CrossPlot
         vector(t.r, VectorTag::R, "r", true);
         vector(t.h, VectorTag::H, "h", true);
     }
+    std::vector<ScreenArrow> screen;
+    for (const Label& l : labels) {
+        const ImVec2 size = ImGui::CalcTextSize(l.text.c_str());
+        screen.push_back({{c.origin.x, c.origin.y}, {l.tip.x, l.tip.y}, {size.x, size.y}});
+    }
+    ArrowLayoutRules rules;
+    rules.parallelDeg = 0;  // no shortening: in the plot the lengths are the vectors' in-plane parts
+    rules.ringRadius = 6;
+    const auto placed = layoutArrows(screen, rules, {p.taken, true, p.bounds()});
+    for (std::size_t k = 0; k < labels.size(); ++k) {
+        drawLabel(dl, ImVec2(placed[k].labelMin.x, placed[k].labelMin.y), vectorColor(labels[k].tag), labels[k].text);
+        p.taken.push_back({{placed[k].labelMin.x - 2, placed[k].labelMin.y - 1},
+                           {placed[k].labelMax.x + 2, placed[k].labelMax.y + 1}});
+        p.taken.push_back({{labels[k].tip.x - 4, labels[k].tip.y - 4}, {labels[k].tip.x + 4, labels[k].tip.y + 4}});
+    }
     // Angles, from core's vectors.
-    drawAngleArc(dl, c, toPlane(p.frame, r.n), toPlane(p.frame, t.l), c.scale * 0.28f, vectorColor(VectorTag::L),
+    drawAngleArc(dl, p, c, toPlane(p.frame, r.n), toPlane(p.frame, t.l), c.scale * 0.28f, vectorColor(VectorTag::L),
                  "φ=" + degreesText(phiDegrees(r, t)));
     if (front && r.model == LightingModel::Phong)
-        drawAngleArc(dl, c, toPlane(p.frame, t.r), toPlane(p.frame, r.e), c.scale * 0.42f, vectorColor(VectorTag::R),
+        drawAngleArc(dl, p, c, toPlane(p.frame, t.r), toPlane(p.frame, r.e), c.scale * 0.42f, vectorColor(VectorTag::R),
                      "Θ=" + degreesText(thetaDegrees(r, t)));
     else if (front && r.model == LightingModel::BlinnPhong)
-        drawAngleArc(dl, c, toPlane(p.frame, r.n), toPlane(p.frame, t.h), c.scale * 0.42f, vectorColor(VectorTag::H),
+        drawAngleArc(dl, p, c, toPlane(p.frame, r.n), toPlane(p.frame, t.h), c.scale * 0.42f, vectorColor(VectorTag::H),
                      "θ/2=" + degreesText(thetaDegrees(r, t)));
+}
+
+ImVec2 lightHandleAt(const CrossPlot& p) {
+    const LightTermsT<double>& t = p.r.lights[std::size_t(p.light)];
+    return p.c.at(glm::normalize(toPlane(p.frame, t.l) + glm::dvec2(1e-12)) * 1.25);
+}
+ImVec2 eyeHandleAt(const CrossPlot& p) {
+    return p.c.at(glm::normalize(toPlane(p.frame, p.r.e) + glm::dvec2(1e-12)) * 1.25);
+}
+
+/// The handles' discs and names, before the vectors' labels are placed: to the right of each handle,
+/// else to its left, above or below.
+void placeHandleLabels(const AppContext& ctx, CrossPlot& p) {
+    const ImVec2 handles[2] = {lightHandleAt(p), eyeHandleAt(p)};
+    for (const ImVec2 h : handles) p.taken.push_back({{h.x - 11, h.y - 11}, {h.x + 11, h.y + 11}});
+    const std::string names[2] = {ctx.state.scene.lights[std::size_t(p.light)].name, ctx.tr("cross.eye")};
+    ImVec2* out[2] = {&p.lightLabel, &p.eyeLabel};
+    for (int i = 0; i < 2; ++i) {
+        const ImVec2 h = handles[i], size = ImGui::CalcTextSize(names[i].c_str());
+        *out[i] = placeLabel(p,
+                             {ImVec2(h.x + 13, h.y - size.y / 2), ImVec2(h.x - 13 - size.x, h.y - size.y / 2),
+                              ImVec2(h.x - size.x / 2, h.y - 13 - size.y), ImVec2(h.x - size.x / 2, h.y + 13)},
+                             names[i]);
+    }
 }
 
 /// Handles: the light and the eye, at 1.25 units along l and e.
 void drawHandles(ImDrawList* dl, AppContext& ctx, const CrossPlot& p) {
     const Scene& scene = ctx.state.scene;
-    const LightTermsT<double>& t = p.r.lights[std::size_t(p.light)];
-    const ImVec2 lightHandle = p.c.at(glm::normalize(toPlane(p.frame, t.l) + glm::dvec2(1e-12)) * 1.25);
-    const ImVec2 eyeHandle = p.c.at(glm::normalize(toPlane(p.frame, p.r.e) + glm::dvec2(1e-12)) * 1.25);
+    const ImVec2 lightHandle = lightHandleAt(p);
+    const ImVec2 eyeHandle = eyeHandleAt(p);
     ctx.crossLightHandle = lightHandle;
     ctx.crossEyeHandle = eyeHandle;
     ctx.crossOrigin = p.c.origin;
     dl->AddCircleFilled(lightHandle, 9, lightGizmoColor(scene.lights[std::size_t(p.light)]));
     dl->AddCircle(lightHandle, 10, IM_COL32(0, 0, 0, 255), 0, 1.5f);
-    drawLabel(dl, ImVec2(lightHandle.x + 12, lightHandle.y - 8), IM_COL32(255, 255, 255, 255),
-              scene.lights[std::size_t(p.light)].name);
+    drawLabel(dl, p.lightLabel, IM_COL32(255, 255, 255, 255), scene.lights[std::size_t(p.light)].name);
     dl->AddCircleFilled(eyeHandle, 8, vectorColor(VectorTag::E));
     dl->AddCircleFilled(eyeHandle, 3, IM_COL32(0, 0, 0, 255));
-    drawLabel(dl, ImVec2(eyeHandle.x + 12, eyeHandle.y - 8), IM_COL32(255, 255, 255, 255), ctx.tr("cross.eye"));
+    drawLabel(dl, p.eyeLabel, IM_COL32(255, 255, 255, 255), ctx.tr("cross.eye"));
     dl->AddCircleFilled(p.c.origin, 3.5f, IM_COL32(255, 255, 255, 255));
 }
 
 /// Say which vector leaves the plane (e in the n-l plane, l in the n-e plane) and by how much.
-void drawOutOfPlaneNotes(ImDrawList* dl, const AppContext& ctx, const CrossPlot& p, bool comparing) {
+void drawOutOfPlaneNotes(ImDrawList* dl, const AppContext& ctx, CrossPlot& p, bool comparing) {
     const LightTermsT<double>& t = p.r.lights[std::size_t(p.light)];
     float noteY = p.topLeft.y + 4;
     for (const auto& [v, name] : {std::pair<Vec3, const char*>{t.l, "l"}, std::pair<Vec3, const char*>{p.r.e, "e"}}) {
@@ -246,6 +323,7 @@ void drawOutOfPlaneNotes(ImDrawList* dl, const AppContext& ctx, const CrossPlot&
         // With the lobe comparison its names take the top right: the note keeps to the left half.
         const float wrap = comparing ? p.size.x * 0.5f - 12 : p.size.x - 12;
         drawLabel(dl, ImVec2(p.topLeft.x + 6, noteY), IM_COL32(220, 220, 220, 255), note, wrap);
+        p.taken.push_back(textBox(ImVec2(p.topLeft.x + 6, noteY), note, wrap));
         noteY += ImGui::CalcTextSize(note.c_str(), nullptr, false, wrap).y + 2;
     }
 }
@@ -343,7 +421,9 @@ void drawCrossSection(AppContext& ctx) {
     constexpr float kSmallestPlot = 180;
     const bool noteInTooltip = avail.y - flowingLegendHeight(legend, note, avail.x, look) < kSmallestPlot;
     const float legendHeight = flowingLegendHeight(legend, noteInTooltip ? nullptr : note, avail.x, look);
-    p.size = ImVec2(avail.x, std::max(60.0f, avail.y - legendHeight));
+    // The (?) takes a line of its own under the legend.
+    const float markerHeight = noteInTooltip ? ImGui::GetTextLineHeightWithSpacing() : 0.0f;
+    p.size = ImVec2(avail.x, std::max(60.0f, avail.y - legendHeight - markerHeight));
     p.c = Canvas{ImVec2(std::floor(p.topLeft.x + avail.x * 0.5f), std::floor(p.topLeft.y + p.size.y * 0.70f)),
                  std::min(avail.x * 0.30f, p.size.y * 0.46f)};
 
@@ -356,9 +436,10 @@ void drawCrossSection(AppContext& ctx) {
     drawSurface(dl, ctx, p);
     drawLobe(dl, ctx, p);
     if (comparing) drawLobeComparison(dl, ctx, p);
+    drawOutOfPlaneNotes(dl, ctx, p, comparing);
+    placeHandleLabels(ctx, p);
     drawVectorsAndAngles(dl, ctx, p);
     drawHandles(dl, ctx, p);
-    drawOutOfPlaneNotes(dl, ctx, p, comparing);
     dl->Flags = savedFlags;
     dl->PopClipRect();
 
