@@ -26,37 +26,6 @@ struct Canvas {
     glm::dvec2 from(ImVec2 s) const { return {(s.x - origin.x) / scale, -(s.y - origin.y) / scale}; }
 };
 
-struct CrossPlot;
-ImVec2 placeLabel(CrossPlot& p, const std::vector<ImVec2>& candidates, const std::string& text);
-
-/// The arc from a to b at `radius`, its label outside the arc's middle (or further out, or beside it,
-/// where that is taken).
-void drawAngleArc(ImDrawList* dl, CrossPlot& p, const Canvas& c, glm::dvec2 a, glm::dvec2 b, float radius, ImU32 col,
-                  const std::string& label) {
-    if (glm::length(a) < 1e-6 || glm::length(b) < 1e-6) return;
-    double t0 = std::atan2(a.y, a.x), t1 = std::atan2(b.y, b.x);
-    double d = t1 - t0;
-    while (d > std::numbers::pi) d -= 2 * std::numbers::pi;
-    while (d < -std::numbers::pi) d += 2 * std::numbers::pi;
-    const int n = 24;
-    ImVec2 pts[n + 1];
-    for (int i = 0; i <= n; ++i) {
-        const double t = t0 + d * i / n;
-        pts[i] = ImVec2(c.origin.x + radius * float(std::cos(t)), c.origin.y - radius * float(std::sin(t)));
-    }
-    dl->AddPolyline(pts, n + 1, col, 0, 1.5f);
-    const ImVec2 size = ImGui::CalcTextSize(label.c_str());
-    std::vector<ImVec2> at;
-    for (const double f : {0.5, 0.3, 0.7, 0.15, 0.85})
-        for (const float out : {6.0f, 6.0f + size.y, 6.0f + 2 * size.y}) {
-            const double tm = t0 + d * f;
-            const float cx = c.origin.x + (radius + out + size.x / 2) * float(std::cos(tm));
-            const float cy = c.origin.y - (radius + out + size.y / 2) * float(std::sin(tm));
-            at.push_back(ImVec2(cx - size.x / 2, cy - size.y / 2));
-        }
-    drawLabel(dl, placeLabel(p, at, label), col, label);
-}
-
 /// Move light j so that, seen from x, it lies in direction `l` (its distance from x is kept).
 void placeLight(Light& light, const Point3& x, const Vec3& l, double distance) {
     if (std::holds_alternative<DirectionalLight>(light.source))
@@ -101,6 +70,42 @@ ImVec2 placeLabel(CrossPlot& p, const std::vector<ImVec2>& candidates, const std
     p.taken.push_back(boxes[i]);
     return candidates[i];
 }
+
+/// The arc from a to b at `radius`, its label outside the arc's middle (or further out, or beside it,
+/// where that is taken).
+void drawAngleArc(ImDrawList* dl, CrossPlot& p, const Canvas& c, glm::dvec2 a, glm::dvec2 b, float radius, ImU32 col,
+                  const std::string& label) {
+    if (glm::length(a) < 1e-6 || glm::length(b) < 1e-6) return;
+    double t0 = std::atan2(a.y, a.x), t1 = std::atan2(b.y, b.x);
+    double d = t1 - t0;
+    while (d > std::numbers::pi) d -= 2 * std::numbers::pi;
+    while (d < -std::numbers::pi) d += 2 * std::numbers::pi;
+    const int n = 24;
+    ImVec2 pts[n + 1];
+    for (int i = 0; i <= n; ++i) {
+        const double t = t0 + d * i / n;
+        pts[i] = ImVec2(c.origin.x + radius * float(std::cos(t)), c.origin.y - radius * float(std::sin(t)));
+    }
+    dl->AddPolyline(pts, n + 1, col, 0, 1.5f);
+    const ImVec2 size = ImGui::CalcTextSize(label.c_str());
+    std::vector<ImVec2> at;
+    for (const double f : {0.5, 0.3, 0.7, 0.15, 0.85})
+        for (const float out : {6.0f, 6.0f + size.y, 6.0f + 2 * size.y}) {
+            const double tm = t0 + d * f;
+            const float cx = c.origin.x + (radius + out + size.x / 2) * float(std::cos(tm));
+            const float cy = c.origin.y - (radius + out + size.y / 2) * float(std::sin(tm));
+            at.push_back(ImVec2(cx - size.x / 2, cy - size.y / 2));
+        }
+    // Where the arc is crowded, a corner of the plot (the label names its angle and has its colour).
+    const ImVec2 tl = p.topLeft, br(p.topLeft.x + p.size.x, p.topLeft.y + p.size.y);
+    for (float row = 0; row < 3; ++row) {
+        const float dy = row * (size.y + 3);
+        at.push_back(ImVec2(tl.x + 5, br.y - size.y - 4 - dy));
+        at.push_back(ImVec2(br.x - size.x - 5, br.y - size.y - 4 - dy));
+    }
+    drawLabel(dl, placeLabel(p, at, label), col, label);
+}
+
 
 /// The plane and light selectors. Returns false when there is no light to show.
 bool drawControls(AppContext& ctx) {
@@ -174,10 +179,9 @@ void drawLobe(ImDrawList* dl, const AppContext& ctx, const CrossPlot& p) {
 }
 
 /// Phong's (r·e)^p and Blinn-Phong's (n·h)^q, q = 4p, specular lobes on one common scale: where they
-/// agree and where (grazing light) the Blinn-Phong lobe is stretched.
-void drawLobeComparison(ImDrawList* dl, const AppContext& ctx, CrossPlot& p) {
-    const LabState& st = ctx.state;
-    const LobeComparison cmp = compareLobes(st.scene, p.point, p.frame, st.lobeAllLights ? -1 : p.light, 91);
+/// agree and where (grazing light) the Blinn-Phong lobe is stretched. Their names are in the legend
+/// under the plot, which has room for them at every panel size.
+void drawLobeComparison(ImDrawList* dl, const LobeComparison& cmp, const CrossPlot& p) {
     double peak = 0;
     for (const auto* lobe : {&cmp.phong, &cmp.blinnPhong})
         for (const auto& s : *lobe) peak = std::max(peak, s.specular);
@@ -190,19 +194,6 @@ void drawLobeComparison(ImDrawList* dl, const AppContext& ctx, CrossPlot& p) {
     };
     curve(cmp.phong, kPhongLobe);
     curve(cmp.blinnPhong, kBlinnPhongLobe);
-    // Their names and exponents in the plot's top-right corner (the legend line below has no room).
-    float y = p.topLeft.y + 4;
-    for (const auto& [colour, text] :
-         {std::pair<ImU32, std::string>{kPhongLobe, format(ctx.tr("cross.lobe_phong"), {numShort(cmp.p)})},
-          std::pair<ImU32, std::string>{kBlinnPhongLobe,
-                                        format(ctx.tr("cross.lobe_blinn_phong"), {numShort(cmp.q)})}}) {
-        const float w = ImGui::CalcTextSize(text.c_str()).x;
-        const float x = p.topLeft.x + p.size.x - w - 8;
-        dl->AddLine(ImVec2(x - 20, y + 8), ImVec2(x - 4, y + 8), colour, 3.0f);
-        drawLabel(dl, ImVec2(x, y), colour, text);
-        p.taken.push_back(textBox(ImVec2(x - 20, y), text));
-        y += ImGui::GetTextLineHeight() + 3;
-    }
 }
 
 /// Vectors (in-plane parts; dashed when they leave the plane by more than 3°) and the angles φ and Θ.
@@ -310,22 +301,19 @@ void drawHandles(ImDrawList* dl, AppContext& ctx, const CrossPlot& p) {
     dl->AddCircleFilled(p.c.origin, 3.5f, IM_COL32(255, 255, 255, 255));
 }
 
-/// Say which vector leaves the plane (e in the n-l plane, l in the n-e plane) and by how much.
-void drawOutOfPlaneNotes(ImDrawList* dl, const AppContext& ctx, CrossPlot& p, bool comparing) {
+/// Which vector leaves the plane (e in the n-l plane, l in the n-e plane) and by how much; empty when
+/// none does. Said in the legend under the plot, where it takes none of the plot's room.
+std::string outOfPlaneNote(const AppContext& ctx, const CrossPlot& p) {
     const LightTermsT<double>& t = p.r.lights[std::size_t(p.light)];
-    float noteY = p.topLeft.y + 4;
+    std::string out;
     for (const auto& [v, name] : {std::pair<Vec3, const char*>{t.l, "l"}, std::pair<Vec3, const char*>{p.r.e, "e"}}) {
-        const double out = std::abs(outOfPlane(p.frame, v));
-        if (out <= std::sin(3 * std::numbers::pi / 180)) continue;
-        // Wrapped, so that the German sentence is not cut at the panel's edge.
-        const std::string note = format(ctx.tr("cross.out_of_plane"),
-                                        {name, degreesText(std::asin(std::min(out, 1.0)) * 180 / std::numbers::pi)});
-        // With the lobe comparison its names take the top right: the note keeps to the left half.
-        const float wrap = comparing ? p.size.x * 0.5f - 12 : p.size.x - 12;
-        drawLabel(dl, ImVec2(p.topLeft.x + 6, noteY), IM_COL32(220, 220, 220, 255), note, wrap);
-        p.taken.push_back(textBox(ImVec2(p.topLeft.x + 6, noteY), note, wrap));
-        noteY += ImGui::CalcTextSize(note.c_str(), nullptr, false, wrap).y + 2;
+        const double o = std::abs(outOfPlane(p.frame, v));
+        if (o <= std::sin(3 * std::numbers::pi / 180)) continue;
+        out += (out.empty() ? "" : " · ") +
+               format(ctx.tr("cross.out_of_plane"),
+                      {name, degreesText(std::asin(std::min(o, 1.0)) * 180 / std::numbers::pi)});
     }
+    return out;
 }
 
 /// Dragging the handles moves the light or the camera in the scene.
@@ -415,12 +403,26 @@ void drawCrossSection(AppContext& ctx) {
     const std::vector<LegendEntry> legend = {{diffuseLobeColor(), ctx.tr("cross.lobe_diffuse")},
                                              {specularLobeColor(), ctx.tr("cross.lobe_specular")},
                                              {totalLobeColor(), ctx.tr("cross.lobe_total")}};
+    std::optional<LobeComparison> lobes;
+    std::string phongName, blinnPhongName;  // the legend keeps pointers to them
+    std::vector<LegendEntry> entries = legend;
+    if (comparing) {
+        lobes = compareLobes(scene, p.point, p.frame, st.lobeAllLights ? -1 : p.light, 91);
+        phongName = format(ctx.tr("cross.lobe_phong"), {numShort(lobes->p)});
+        blinnPhongName = format(ctx.tr("cross.lobe_blinn_phong"), {numShort(lobes->q)});
+        entries.push_back({kPhongLobe, phongName.c_str()});
+        entries.push_back({kBlinnPhongLobe, blinnPhongName.c_str()});
+    }
     const LegendLook look{16, 1.5f, 0.5f, 18, 2, 12};
     const char* note = ctx.tr(comparing ? "cross.compare_note" : "cross.lobe_note");
     // Where the note would leave the plot too little height (1024×768), it moves into a (?) tooltip.
     constexpr float kSmallestPlot = 180;
-    const bool noteInTooltip = avail.y - flowingLegendHeight(legend, note, avail.x, look) < kSmallestPlot;
-    const float legendHeight = flowingLegendHeight(legend, noteInTooltip ? nullptr : note, avail.x, look);
+    const std::string planeNote = outOfPlaneNote(ctx, p);
+    const std::string fullNote = planeNote.empty() ? std::string(note) : planeNote + " · " + note;
+    const bool noteInTooltip = avail.y - flowingLegendHeight(entries, fullNote.c_str(), avail.x, look) < kSmallestPlot;
+    const std::string shownNote = noteInTooltip ? planeNote : fullNote;
+    const char* legendNote = shownNote.empty() ? nullptr : shownNote.c_str();
+    const float legendHeight = flowingLegendHeight(entries, legendNote, avail.x, look);
     // The (?) takes a line of its own under the legend.
     const float markerHeight = noteInTooltip ? ImGui::GetTextLineHeightWithSpacing() : 0.0f;
     p.size = ImVec2(avail.x, std::max(60.0f, avail.y - legendHeight - markerHeight));
@@ -435,8 +437,7 @@ void drawCrossSection(AppContext& ctx) {
     dl->AddRect(p.topLeft, ImVec2(p.topLeft.x + p.size.x, p.topLeft.y + p.size.y), IM_COL32(45, 45, 52, 255));
     drawSurface(dl, ctx, p);
     drawLobe(dl, ctx, p);
-    if (comparing) drawLobeComparison(dl, ctx, p);
-    drawOutOfPlaneNotes(dl, ctx, p, comparing);
+    if (lobes) drawLobeComparison(dl, *lobes, p);
     placeHandleLabels(ctx, p);
     drawVectorsAndAngles(dl, ctx, p);
     drawHandles(dl, ctx, p);
@@ -444,7 +445,7 @@ void drawCrossSection(AppContext& ctx) {
     dl->PopClipRect();
 
     handleDrag(ctx, p);
-    drawFlowingLegend(legend, noteInTooltip ? nullptr : note, avail.x, look);
+    drawFlowingLegend(entries, legendNote, avail.x, look);
     if (noteInTooltip) helpMarker(note);
     ImGui::End();
 }
