@@ -64,7 +64,8 @@ void drawTangentDisc(ImDrawList* dl, const InsetView& view, const Vec3& n, ImVec
 
 std::optional<ScreenBox> pinInsetBox(const Rect& image, const std::vector<ScreenBox>& taken) {
     const float side = std::floor(std::min(image.size.x, image.size.y) * 0.3f);
-    if (side < 60) return std::nullopt;
+    // Too small for its vectors' labels to lie apart: folded away (the switch stays).
+    if (side < std::max(60.0f, 5 * ImGui::GetTextLineHeight())) return std::nullopt;
     const float x0 = image.min.x + 8, x1 = image.max().x - side - 8;
     const float y0 = image.min.y + 8, y1 = image.max().y - side - 8;
     std::vector<ScreenBox> corners;
@@ -85,8 +86,11 @@ void drawPinInset(ImDrawList* dl, AppContext& ctx, const ShadeResult& r, const S
     const InsetView view = insetView(ctx.state.scene.camera, ov.insetYawDeg, ov.insetPitchDeg);
     // The caption at the bottom (wrapped to the inset's width), the vectors in the square above it,
     // short enough that their labels stay inside.
+    // Where the caption does not fit on one line (presentation mode's type at 1024×768), it is left
+    // out: the inset's tooltip says the same, and wrapped it would leave the vectors no room.
     const char* caption = ctx.tr("view3d.inset_caption");
-    const float captionHeight = ImGui::CalcTextSize(caption, nullptr, false, side - 10).y;
+    const bool withCaption = ImGui::CalcTextSize(caption).x <= side - 10;
+    const float captionHeight = withCaption ? ImGui::GetTextLineHeight() : 0.0f;
     const float labelReach = ImGui::CalcTextSize("h").x + ImGui::GetTextLineHeight() + 5;
     const float above = side - captionHeight - 8;
     const ImVec2 c(std::floor(min.x + side / 2), std::floor(min.y + above / 2));
@@ -129,7 +133,7 @@ void drawPinInset(ImDrawList* dl, AppContext& ctx, const ShadeResult& r, const S
     for (std::size_t k = 0; k < items.size(); ++k)
         drawVectorLabel(dl, ImVec2(placed[k].labelMin.x, placed[k].labelMin.y), vectorColor(items[k].tag),
                           items[k].label);
-    drawLabel(dl, ImVec2(min.x + 5, max.y - captionHeight - 4), IM_COL32(200, 200, 200, 255), caption, side - 10);
+    if (withCaption) drawLabel(dl, ImVec2(min.x + 5, max.y - captionHeight - 4), IM_COL32(200, 200, 200, 255), caption);
     dl->PopClipRect();
 
     // Its own orbit: dragging inside turns the inset's view only.
