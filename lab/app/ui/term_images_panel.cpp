@@ -92,24 +92,38 @@ void drawTermTable(AppContext& ctx, ImVec2 size) {
         ImGui::SetCursorScreenPos(ImVec2(std::floor(cellX(k) + (cellWidth - w) / 2), origin.y));
         ImGui::TextUnformatted(ctx.tr(kTermKeys[k]));
     }
-    float y = origin.y + ImGui::GetTextLineHeightWithSpacing();
+    // The rows in a child window of their own: a row is as tall as its wrapped name where that is
+    // taller than the images (many variants in a small panel), and the rows then scroll.
+    const float headingsHeight = ImGui::GetTextLineHeightWithSpacing();
+    ImGui::SetCursorScreenPos(ImVec2(origin.x, origin.y + headingsHeight));
+    const ImVec2 rowsSize(size.x, std::max(16.0f, size.y - (headerHeight - ImGui::GetTextLineHeightWithSpacing()) -
+                                                  headingsHeight));
+    ImGui::BeginChild("##term_rows", rowsSize, false, ImGuiWindowFlags_NoBackground);
+    const ImVec2 rowsOrigin = ImGui::GetCursorScreenPos();
+    auto rowCellX = [&](int k) { return cellX(k) - origin.x + rowsOrigin.x; };
+    float y = rowsOrigin.y;
     for (int v = 0; v < rows; ++v) {
         const Scene& variant = *variants[std::size_t(v)].scene;
         const Rect fitted = fitImage({{0, 0}, box}, variant.width, variant.height);
-        ImGui::SetCursorScreenPos(ImVec2(origin.x, y + box.y * 0.4f));
+        const std::string& label = variants[std::size_t(v)].label.get(langCode(ctx.tr.lang()));
+        const float labelHeight = ImGui::CalcTextSize(label.c_str(), nullptr, false, rowLabelWidth).y;
+        const float rowHeight = std::max(box.y, labelHeight);
+        ImGui::SetCursorScreenPos(ImVec2(rowsOrigin.x, std::floor(y + (rowHeight - labelHeight) / 2)));
         ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + rowLabelWidth);
-        ImGui::TextUnformatted(variants[std::size_t(v)].label.get(langCode(ctx.tr.lang())).c_str());
+        ImGui::TextUnformatted(label.c_str());
         ImGui::PopTextWrapPos();
         for (int k = 0; k < 4; ++k) {
-            ImGui::SetCursorScreenPos(ImVec2(cellX(k), y));
+            ImGui::SetCursorScreenPos(ImVec2(rowCellX(k), y));
             ManagedImage& m = ctx.images.request(
                 "table." + std::to_string(v) + "." + std::string(toString(kTerms[k])),
                 variantRequest(ctx, variant, int(fitted.size.x), int(fitted.size.y), kTerms[k]), 30 + 4 * v + k);
             drawBankImage(m, box, variant.width, variant.height);
         }
-        y += box.y + ImGui::GetStyle().ItemSpacing.y;
+        y += rowHeight + ImGui::GetStyle().ItemSpacing.y;
     }
-    ImGui::SetCursorScreenPos(ImVec2(origin.x, y));
+    ImGui::SetCursorScreenPos(ImVec2(rowsOrigin.x, y));
+    ImGui::Dummy(ImVec2(1, 0));
+    ImGui::EndChild();
     if (large) ImGui::PopFont();
 }
 
