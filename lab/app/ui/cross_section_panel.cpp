@@ -133,7 +133,10 @@ bool drawControls(AppContext& ctx) {
         if (ImGui::GetCursorPosX() + checkbox > ImGui::GetWindowContentRegionMax().x) ImGui::NewLine();
         ImGui::Checkbox(ctx.tr("cross.all_lights"), &st.lobeAllLights);
         if (scene.model != LightingModel::Lambert) {
+            const float compare = ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x +
+                                  ImGui::CalcTextSize(ctx.tr("cross.compare_lobes")).x;
             ImGui::SameLine();
+            if (ImGui::GetCursorPosX() + compare > ImGui::GetWindowContentRegionMax().x) ImGui::NewLine();
             ImGui::Checkbox(ctx.tr("cross.compare_lobes"), &ctx.overlays.lobeComparison);
         }
     }

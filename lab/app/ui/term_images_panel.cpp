@@ -80,7 +80,9 @@ void drawTermTable(AppContext& ctx, ImVec2 size) {
     const float headerHeight = ImGui::CalcTextSize(title, nullptr, false, size.x).y + ImGui::GetStyle().ItemSpacing.y +
                                ImGui::GetTextLineHeightWithSpacing();
     const int rows = int(variants.size());
-    const float cellWidth = std::floor((size.x - rowLabelWidth - 4 * spacing) / 4);
+    // The rows' scrollbar (where they scroll) takes its width from the cells, not from the last column.
+    const float cellWidth =
+        std::floor((size.x - rowLabelWidth - 4 * spacing - ImGui::GetStyle().ScrollbarSize) / 4);
     const float cellHeight =
         std::floor((size.y - headerHeight - float(rows) * ImGui::GetStyle().ItemSpacing.y) / float(rows));
     const ImVec2 box(cellWidth, std::max(16.0f, cellHeight));
