@@ -44,6 +44,37 @@ TEST_CASE("arrow layout: labels lie beyond their heads, clear of each other and 
     CHECK(placed[0].labelMax.y == Approx(200 - 80 - 5));
 }
 
+TEST_CASE("arrow layout: labels keep clear of the other text on the screen and inside the image", "[lab][views]") {
+    // One arrow pointing right from (100, 100), 50 long: its 10 × 10 label would sit at x 155..165,
+    // y 95..105 (5 px beyond the tip, centred on the arrow's line).
+    const glm::vec2 o(100, 100), size(10, 10);
+    const std::vector<ScreenArrow> arrows = {{o, o + glm::vec2(50, 0), size}};
+    const auto free = layoutArrows(arrows);
+    CHECK(free[0].labelMin.x == Approx(155));
+    CHECK(free[0].labelMin.y == Approx(95));
+    // A light's name lies there: the label moves off it, along the arrow's perpendicular.
+    const ScreenBox name{{150, 90}, {190, 108}};
+    const auto moved = layoutArrows(arrows, {}, {{name}, false, {}});
+    CHECK_FALSE(rectanglesOverlap(moved[0].labelMin, moved[0].labelMax, name.min, name.max));
+    CHECK(moved[0].labelMin.x == Approx(155));  // still beyond the tip, only shifted sideways
+    // An image whose right edge is at x = 160: the label is moved back inside it, whole.
+    const auto inside = layoutArrows(arrows, {}, {{}, true, {{0, 0}, {160, 200}}});
+    CHECK(inside[0].labelMax.x == Approx(160));
+    CHECK(inside[0].labelMax.x - inside[0].labelMin.x == Approx(10));
+}
+
+TEST_CASE("overlay placement: the first candidate inside the bounds that meets nothing", "[lab][views]") {
+    const ScreenBox bounds{{0, 0}, {100, 100}};
+    const std::vector<ScreenBox> corners = {
+        {{60, 0}, {100, 40}}, {{0, 0}, {40, 40}}, {{60, 60}, {100, 100}}, {{90, 90}, {130, 130}}};
+    // A pin's box in the top right corner: the top left is the first free one.
+    CHECK(firstFreeBox(corners, {{{70, 10}, {80, 20}}}, bounds) == 1);
+    // Boxes that only touch do not meet (max is exclusive).
+    CHECK(firstFreeBox(corners, {{{40, 0}, {60, 40}}}, bounds) == 0);
+    // Everything inside the bounds taken, and the last candidate reaches out of them: none.
+    CHECK(firstFreeBox(corners, {{{0, 0}, {100, 100}}}, bounds) == -1);
+}
+
 TEST_CASE("inset view: 90° aside, the camera's backward axis has its full length", "[lab][views]") {
     Camera camera;
     camera.position = {0, 0, 5};
