@@ -66,6 +66,26 @@ TEST_CASE("a bad script line is an error naming the file and the line and what w
     CHECK_THROWS_AS(loadScript("/nonexistent/script.jsonl"), lightlab::InputError);
 }
 
+TEST_CASE("the views action refuses a key it does not know, naming it", "[lab][script]") {
+    // Every key the action documents is accepted.
+    CHECK(parseScript("{\"action\": \"views\", \"vector_field\": true, \"field_grid\": [4, 3], \"field_r\": true, "
+                      "\"arrow_scale\": 2, \"inset\": false, \"inset_orbit\": [0, 0], \"lobe_comparison\": true, "
+                      "\"difference\": \"linear\"}\n",
+                      "v.jsonl")
+              .size() == 1);
+    try {
+        parseScript("{\"action\": \"wait_frames\", \"n\": 1}\n{\"action\": \"views\", \"vector_feild\": true}\n",
+                    "views.jsonl");
+        FAIL("no error");
+    } catch (const lightlab::InputError& e) {
+        const std::string m = e.what();
+        CHECK(m.find("views.jsonl") != std::string::npos);
+        CHECK(m.find("line 2.vector_feild") != std::string::npos);
+        CHECK(m.find("is not a key of \"views\"") != std::string::npos);
+        CHECK(m.find("vector_field") != std::string::npos);  // lists what exists
+    }
+}
+
 TEST_CASE("the lab's options", "[lab][options]") {
     const LabOptions o =
         parseLabOptions({"--preset", "phong-table", "--lang", "de", "--screenshot", "a.png", "--window", "1024x768"});

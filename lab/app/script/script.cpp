@@ -1,5 +1,6 @@
 #include "app/script/script.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -86,6 +87,18 @@ std::vector<ScriptAction> parseScript(const std::string& text, const std::string
         }
         if (!known)
             throw InputError(file, where + ".action", "\"" + name + "\" is not an action, expected one of: " + list);
+        if (name == "views") {
+            // Each of its keys switches one overlay; a misspelt one would otherwise be ignored silently.
+            static const std::vector<std::string> keys = {"vector_field", "field_grid",  "field_r",
+                                                          "arrow_scale",  "inset",       "inset_orbit",
+                                                          "lobe_comparison", "difference"};
+            for (const auto& [key, value] : j.items()) {
+                if (key == "action" || std::find(keys.begin(), keys.end(), key) != keys.end()) continue;
+                std::string expected;
+                for (const auto& k : keys) expected += (expected.empty() ? "" : ", ") + k;
+                throw InputError(file, where + "." + key, "is not a key of \"views\", expected one of: " + expected);
+            }
+        }
         actions.push_back({number, name, j});
     }
     return actions;
