@@ -311,3 +311,42 @@ TEST_CASE(
     CHECK(o["views"]["difference"]["shown"] == "linear");
     CHECK(o["compare"]["max_diff"].get<double>() > 0.05);
 }
+
+TEST_CASE("presentation mode draws the arrows, their heads, labels, the handles, the pins and the key hints at its zoom",
+          "[lab][xvfb][views]") {
+    // 1600×900: the zoom is 2 (a display of 850 rows and more, docs/lab.md#presets-and-presentation-mode).
+    const std::vector<Json> script = {
+        act("set_preset", {{"name", "spot-light"}}),
+        act("pin", {{"x", 320}, {"y", 360}}),
+        act("wait_frames", {{"n", 2}}),
+        act("dump_state", {{"file", tempPath("zoom_normal.json")}}),
+        act("presentation", {{"on", true}}),
+        act("wait_frames", {{"n", 2}}),
+        act("dump_state", {{"file", tempPath("zoom_presentation.json")}}),
+        act("quit"),
+    };
+    REQUIRE(runScript("zoom", script, "--window 1600x900") == 0);
+    const Json normal = readJson(tempPath("zoom_normal.json"))["views"]["drawing"];
+    const Json shown = readJson(tempPath("zoom_presentation.json"));
+    const Json& zoomed = shown["views"]["drawing"];
+    INFO(normal.dump() << "\n" << zoomed.dump());
+    CHECK(normal["scale"] == 1);
+    CHECK(zoomed["scale"] == 2);
+    // The normal layout's marks: 2 px arrows with 10 px heads, 7 px markers and rings, 16 px labels.
+    CHECK(normal["arrow_width"] == 2);
+    CHECK(normal["arrowhead"] == 10);
+    CHECK(normal["handle_radius"] == 7);
+    CHECK(normal["pin_ring"] == 7);
+    CHECK(normal["label_px"].get<double>() == Approx(16));
+    CHECK(normal["keys_px"] == 0);  // no key hints outside presentation mode
+    for (const char* size : {"arrow_width", "arrowhead", "handle_radius", "pin_ring", "label_px"})
+        CHECK(zoomed[size].get<double>() == Approx(2 * normal[size].get<double>()));
+    CHECK(zoomed["keys_px"].get<double>() == Approx(32));
+    // The key hints are drawn in that type and lie over no other text, the title included.
+    bool keys = false;
+    for (const auto& t : shown["legibility"]["texts"])
+        keys |= t["window"] == "##main" && t["rect"][3].get<double>() > 20 &&
+                t["text"].get<std::string>().find("Esc") != std::string::npos;
+    CHECK(keys);
+    CHECK(shown["legibility"]["overlapping"].empty());
+}

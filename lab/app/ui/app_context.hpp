@@ -158,6 +158,9 @@ struct AppContext : Services, ViewState, Interaction, DerivedImages {
     const Pin* inspected() const { return inspectedPin(state, *this); }
     bool inspectingHover() const { return lab::inspectingHover(state, *this); }
     std::string inspectedCaption() const { return lab::inspectedCaption(state, *this, tr); }
+    /// How much larger the views draw their arrows, handles and pins: presentation mode's zoom (as its
+    /// text), else 1 (docs/lab.md#presets-and-presentation-mode).
+    float drawingScale() const { return state.presentation ? fonts.zoom : 1.0f; }
 };
 
 }  // namespace lightlab::lab

@@ -7,13 +7,13 @@
 
 namespace lightlab::lab::ui {
 
-void drawArrow(ImDrawList* dl, ImVec2 a, ImVec2 b, ImU32 color, float thickness) {
+void drawArrow(ImDrawList* dl, ImVec2 a, ImVec2 b, ImU32 color, float thickness, float scale) {
     dl->AddLine(a, b, color, thickness);
     const float dx = b.x - a.x, dy = b.y - a.y;
     const float len = std::sqrt(dx * dx + dy * dy);
     if (len < 1) return;
     const float ux = dx / len, uy = dy / len;
-    const float head = std::min(len * 0.35f, 6.0f + 2.0f * thickness);
+    const float head = std::min(len * 0.35f, arrowheadLength(thickness, scale));
     const ImVec2 p1(b.x - ux * head + uy * head * 0.5f, b.y - uy * head - ux * head * 0.5f);
     const ImVec2 p2(b.x - ux * head - uy * head * 0.5f, b.y - uy * head + ux * head * 0.5f);
     dl->AddTriangleFilled(b, p1, p2, color);

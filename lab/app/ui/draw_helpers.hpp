@@ -20,7 +20,10 @@ inline constexpr ImGuiWindowFlags kFixedPanel = ImGuiWindowFlags_NoMove | ImGuiW
 /// The colour the window is cleared to (= the panels' background).
 inline constexpr float kPanelBackground[3] = {0.09f, 0.09f, 0.10f};
 
-void drawArrow(ImDrawList*, ImVec2 from, ImVec2 to, ImU32 color, float thickness);
+/// An arrow `thickness` wide; its head 6 · scale + 2 · thickness long (at most 35 % of the arrow).
+void drawArrow(ImDrawList*, ImVec2 from, ImVec2 to, ImU32 color, float thickness, float scale = 1);
+/// The head's length drawArrow gives a long arrow.
+inline float arrowheadLength(float thickness, float scale = 1) { return 6 * scale + 2 * thickness; }
 void drawDashedLine(ImDrawList*, ImVec2 from, ImVec2 to, ImU32 color, float thickness, float dash = 6);
 /// Text on a translucent dark plate, readable on any image.
 void drawLabel(ImDrawList*, ImVec2 at, ImU32 color, const std::string& text, float wrapWidth = 0);

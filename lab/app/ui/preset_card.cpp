@@ -56,17 +56,20 @@ float drawPresetCard(AppContext& ctx, const Rect& area) {
         // else on their own line below it -- never over it.
         const std::string title = presentationTitle(ctx, lang);
         const char* keys = ctx.tr("presentation.keys");
-        const float keysWidth = textWidth(ctx.fonts.normal, keys);
+        // The keys zoomed too: the presenter reads them from a step away.
+        const float keysWidth = textWidth(ctx.fonts.medium, keys);
+        ctx.overlays.drawing.keysPx = ctx.fonts.medium->FontSize;
         const float titleWidth = textWidth(ctx.fonts.large, title.c_str());
         const bool keysBeside = titleWidth + 24 + keysWidth <= width;
         y += paragraph(ctx.fonts.large, kTitleColour, title, ImVec2(x, y), keysBeside ? width - keysWidth - 24 : width);
         if (keysBeside)
-            paragraph(ctx.fonts.normal, kKeysColour, keys, ImVec2(x + width - keysWidth, area.min.y + kPad), keysWidth);
+            paragraph(ctx.fonts.medium, kKeysColour, keys, ImVec2(x + width - keysWidth, area.min.y + kPad), keysWidth);
         else
-            y += paragraph(ctx.fonts.normal, kKeysColour, keys, ImVec2(x, y + 2), width) + 2;
+            y += paragraph(ctx.fonts.medium, kKeysColour, keys, ImVec2(x, y + 2), width) + 2;
         if (!description.empty())
             y += 4 + paragraph(ctx.fonts.medium, kDescriptionColour, description, ImVec2(x, y + 4), width);
     } else {
+        ctx.overlays.drawing.keysPx = 0;
         if (description.empty()) return 0;
         y += paragraph(ctx.fonts.normal, kDescriptionColour, description, ImVec2(x, y), width);
     }

@@ -31,9 +31,9 @@ std::vector<Gizmo> gizmoPositions(const AppContext& ctx) {
     return g;
 }
 
-int gizmoUnder(const std::vector<Gizmo>& gizmos, ImVec2 mouse) {
+int gizmoUnder(const std::vector<Gizmo>& gizmos, ImVec2 mouse, float scale) {
     int best = -1;
-    float bestD = kGizmoPickRadius * kGizmoPickRadius;
+    float bestD = kGizmoPickRadius * kGizmoPickRadius * scale * scale;
     for (const auto& g : gizmos) {
         const float dx = g.at.x - mouse.x, dy = g.at.y - mouse.y;
         if (dx * dx + dy * dy <= bestD) {
@@ -48,16 +48,18 @@ ScreenBox boxAround(ImVec2 c, float radius) { return {{c.x - radius, c.y - radiu
 
 /// Where a light's name goes: beside its marker (inward of an edge marker), moved inside the image
 /// so that it is not cut at the image's edge.
-ImVec2 gizmoLabelAt(const Gizmo& g, const std::string& name, const Rect& img) {
+ImVec2 gizmoLabelAt(const Gizmo& g, const std::string& name, const Rect& img, float s) {
     const ImVec2 size = ImGui::CalcTextSize(name.c_str());
-    ImVec2 at = g.offscreen ? ImVec2(g.at.x - g.outward.x * 30 - 10, g.at.y - g.outward.y * 22 - 8)
-                            : ImVec2(g.at.x + 12, g.at.y - 18);
+    // An edge marker's name lies inward of it, its near side clear of the marker whatever the type's size.
+    const float reach = 14 * s + 0.5f * (std::abs(g.outward.x) * size.x + std::abs(g.outward.y) * size.y);
+    ImVec2 at = g.offscreen ? ImVec2(g.at.x - g.outward.x * reach - size.x / 2, g.at.y - g.outward.y * reach - size.y / 2)
+                            : ImVec2(g.at.x + 12 * s, g.at.y - 18 * s);
     at.x = std::clamp(at.x, img.min.x + 3, std::max(img.min.x + 3, img.max().x - size.x - 3));
     at.y = std::clamp(at.y, img.min.y + 2, std::max(img.min.y + 2, img.max().y - size.y - 2));
     // A name pushed back over its own marker goes to the marker's other side.
-    if (!g.offscreen && at.x < g.at.x + 10 && at.x + size.x > g.at.x - 10 && at.y < g.at.y + 10 &&
-        at.y + size.y > g.at.y - 10)
-        at.x = g.at.x - 12 - size.x;
+    const float ring = 10 * s;
+    if (at.x < g.at.x + ring && at.x + size.x > g.at.x - ring && at.y < g.at.y + ring && at.y + size.y > g.at.y - ring)
+        at.x = g.at.x - 12 * s - size.x;
     return at;
 }
 
@@ -72,24 +74,26 @@ std::optional<ImVec2> pinOnScreen(const AppContext& ctx, const Pin& pin) {
 /// name, every pin and its number.
 std::vector<ScreenBox> marksAndNames(const AppContext& ctx, const std::vector<Gizmo>& gizmos) {
     std::vector<ScreenBox> taken;
+    const float s = ctx.drawingScale();
     for (const auto& g : gizmos) {
-        taken.push_back(boxAround(g.at, 10 + kMarkClearance));
+        taken.push_back(boxAround(g.at, 10 * s + kMarkClearance));
         const std::string& name = ctx.state.scene.lights[std::size_t(g.light)].name;
-        const ImVec2 at = gizmoLabelAt(g, name, ctx.view.image), size = ImGui::CalcTextSize(name.c_str());
+        const ImVec2 at = gizmoLabelAt(g, name, ctx.view.image, s), size = ImGui::CalcTextSize(name.c_str());
         taken.push_back({{at.x - 2, at.y - 1}, {at.x + size.x + 2, at.y + size.y + 1}});
     }
     for (int i = 0; i < int(ctx.state.pins.size()); ++i) {
         const auto at = pinOnScreen(ctx, ctx.state.pins[std::size_t(i)]);
         if (!at) continue;
-        taken.push_back(boxAround(*at, 9 + kMarkClearance));
+        taken.push_back(boxAround(*at, 9 * s + kMarkClearance));
         const ImVec2 size = ImGui::CalcTextSize(pinLabel(i).c_str());
-        taken.push_back({{at->x + 6, at->y + 1}, {at->x + 10 + size.x, at->y + 3 + size.y}});
+        taken.push_back({{at->x + 8 * s - 2, at->y + 2 * s - 1}, {at->x + 8 * s + 2 + size.x, at->y + 2 * s + 1 + size.y}});
     }
     return taken;
 }
 
 void drawGizmos(ImDrawList* dl, const AppContext& ctx, const std::vector<Gizmo>& gizmos) {
     const Scene& scene = ctx.state.scene;
+    const float zs = ctx.drawingScale();
     for (const auto& g : gizmos) {
         const Light& light = scene.lights[std::size_t(g.light)];
         const ImU32 col = light.enabled ? lightGizmoColor(light) : IM_COL32(90, 90, 90, 255);
@@ -97,32 +101,32 @@ void drawGizmos(ImDrawList* dl, const AppContext& ctx, const std::vector<Gizmo>&
             g.light == ctx.state.selectedLight || (ctx.drag.kind == ViewDrag::Kind::Light && ctx.drag.light == g.light);
         if (g.offscreen) {
             const ImVec2 o = g.outward, side(-o.y, o.x);
-            dl->AddTriangleFilled(ImVec2(g.at.x + o.x * 10, g.at.y + o.y * 10),
-                                  ImVec2(g.at.x + side.x * 7, g.at.y + side.y * 7),
-                                  ImVec2(g.at.x - side.x * 7, g.at.y - side.y * 7), col);
-            dl->AddCircle(g.at, 6, selected ? highlightColor() : IM_COL32(0, 0, 0, 255), 0, 1.5f);
-            drawLabel(dl, gizmoLabelAt(g, light.name, ctx.view.image), IM_COL32(235, 235, 235, 255), light.name);
+            dl->AddTriangleFilled(ImVec2(g.at.x + o.x * 10 * zs, g.at.y + o.y * 10 * zs),
+                                  ImVec2(g.at.x + side.x * 7 * zs, g.at.y + side.y * 7 * zs),
+                                  ImVec2(g.at.x - side.x * 7 * zs, g.at.y - side.y * 7 * zs), col);
+            dl->AddCircle(g.at, 6 * zs, selected ? highlightColor() : IM_COL32(0, 0, 0, 255), 0, 1.5f * zs);
+            drawLabel(dl, gizmoLabelAt(g, light.name, ctx.view.image, zs), IM_COL32(235, 235, 235, 255), light.name);
             continue;
         }
         if (auto* d = std::get_if<DirectionalLight>(&light.source)) {
             // A sun: rays around a disc, and an arrow the way the light travels (−l).
             for (int k = 0; k < 8; ++k) {
                 const float a = float(k) * std::numbers::pi_v<float> / 4.0f;
-                dl->AddLine(ImVec2(g.at.x + 9 * std::cos(a), g.at.y + 9 * std::sin(a)),
-                            ImVec2(g.at.x + 14 * std::cos(a), g.at.y + 14 * std::sin(a)), col, 2);
+                dl->AddLine(ImVec2(g.at.x + 9 * zs * std::cos(a), g.at.y + 9 * zs * std::sin(a)),
+                            ImVec2(g.at.x + 14 * zs * std::cos(a), g.at.y + 14 * zs * std::sin(a)), col, 2 * zs);
             }
             const Point3 anchor = gizmoAnchor(scene.camera, light);
             if (auto tip = projectToScreen(
                     scene.camera, anchor - d->direction * (0.5 * glm::length(anchor - scene.camera.target)), ctx.view))
-                drawArrow(dl, g.at, *tip, col, 1.5f);
+                drawArrow(dl, g.at, *tip, col, 1.5f * zs, zs);
         } else if (auto* s = std::get_if<SpotLight>(&light.source)) {
             const double len = arrowWorldLength(scene.camera, s->position) * 1.5;
             if (auto tip = projectToScreen(scene.camera, s->position + s->axis * len, ctx.view))
-                drawArrow(dl, g.at, *tip, col, 1.5f);
+                drawArrow(dl, g.at, *tip, col, 1.5f * zs, zs);
         } else if (auto* gl = std::get_if<GoniometricLight>(&light.source)) {
             const double len = arrowWorldLength(scene.camera, gl->position) * 1.2;
             if (auto tip = projectToScreen(scene.camera, gl->position + gl->axis * len, ctx.view))
-                drawArrow(dl, g.at, *tip, col, 1.5f);
+                drawArrow(dl, g.at, *tip, col, 1.5f * zs, zs);
         } else if (auto* a = std::get_if<AreaLight>(&light.source)) {
             // The light's outline: its corners, or for a disk a polygon of 32 points on its rim.
             std::vector<Point3> outline = a->corners();
@@ -138,16 +142,16 @@ void drawGizmos(ImDrawList* dl, const AppContext& ctx, const std::vector<Gizmo>&
             for (const auto& corner : outline)
                 if (auto p = projectToScreen(scene.camera, corner, ctx.view)) pts.push_back(*p);
             if (pts.size() == outline.size() && pts.size() >= 3)
-                dl->AddPolyline(pts.data(), int(pts.size()), col, ImDrawFlags_Closed, 2);
+                dl->AddPolyline(pts.data(), int(pts.size()), col, ImDrawFlags_Closed, 2 * zs);
             // The front side's normal.
             const double len = arrowWorldLength(scene.camera, a->center);
             if (auto tip = projectToScreen(scene.camera, a->center + a->normal() * len, ctx.view))
-                drawArrow(dl, g.at, *tip, col, 1.5f);
+                drawArrow(dl, g.at, *tip, col, 1.5f * zs, zs);
         }
-        dl->AddCircleFilled(g.at, 7, col);
-        dl->AddCircle(g.at, selected ? 10.0f : 8.0f, selected ? highlightColor() : IM_COL32(0, 0, 0, 255), 0,
-                      selected ? 2.5f : 1.5f);
-        drawLabel(dl, gizmoLabelAt(g, light.name, ctx.view.image), IM_COL32(235, 235, 235, 255), light.name);
+        dl->AddCircleFilled(g.at, 7 * zs, col);
+        dl->AddCircle(g.at, (selected ? 10.0f : 8.0f) * zs, selected ? highlightColor() : IM_COL32(0, 0, 0, 255), 0,
+                      (selected ? 2.5f : 1.5f) * zs);
+        drawLabel(dl, gizmoLabelAt(g, light.name, ctx.view.image, zs), IM_COL32(235, 235, 235, 255), light.name);
     }
 }
 
@@ -194,15 +198,19 @@ void drawPointArrows(ImDrawList* dl, const AppContext& ctx, const ShadeResult& r
         const ImVec2 size = ImGui::CalcTextSize(it.label.c_str());
         screen.push_back({{origin->x, origin->y}, {it.tip.x, it.tip.y}, {size.x, size.y}});
     }
-    const auto placed = layoutArrows(screen, {}, around);
+    const float s = ctx.drawingScale();
+    ArrowLayoutRules rules;
+    rules.gap *= s;
+    rules.ringRadius *= s;
+    const auto placed = layoutArrows(screen, rules, around);
     for (std::size_t k = items.size(); k-- > 0;) {  // the first (n) on top
         const Item& it = items[k];
         const ImVec2 tip(placed[k].tip.x, placed[k].tip.y);
         const bool lit = step && step->vector == it.tag && (step->light < 0 || it.light < 0 || step->light == it.light);
-        if (lit) dl->AddLine(*origin, tip, IM_COL32(255, 255, 255, 70), 9.0f);
-        drawArrow(dl, *origin, tip, vectorColor(it.tag, it.a * alpha), lit ? 4.0f : 2.0f);
+        if (lit) dl->AddLine(*origin, tip, IM_COL32(255, 255, 255, 70), 9.0f * s);
+        drawArrow(dl, *origin, tip, vectorColor(it.tag, it.a * alpha), (lit ? 4.0f : 2.0f) * s, s);
     }
-    dl->AddCircleFilled(*origin, 3.5f, IM_COL32(255, 255, 255, int(255 * alpha)));
+    dl->AddCircleFilled(*origin, 3.5f * s, IM_COL32(255, 255, 255, int(255 * alpha)));
     for (std::size_t k = 0; k < items.size(); ++k) {
         drawVectorLabel(dl, ImVec2(placed[k].labelMin.x, placed[k].labelMin.y), vectorColor(items[k].tag),
                           items[k].label);
@@ -216,11 +224,12 @@ std::optional<ScreenBox> arrowsExtent(const AppContext& ctx, const ShadeResult& 
     const auto origin = projectToScreen(scene.camera, r.x, ctx.view);
     if (!origin) return std::nullopt;
     const double len = arrowWorldLength(scene.camera, r.x) * double(ctx.overlays.arrowScale);
-    ScreenBox box{{origin->x - 12, origin->y - 12}, {origin->x + 12, origin->y + 12}};
+    const float ring = 12 * ctx.drawingScale(), head = 4 * ctx.drawingScale();
+    ScreenBox box{{origin->x - ring, origin->y - ring}, {origin->x + ring, origin->y + ring}};
     auto add = [&](const Vec3& v) {
         if (const auto tip = projectToScreen(scene.camera, r.x + v * len, ctx.view)) {
-            box.min = glm::min(box.min, glm::vec2(tip->x - 4, tip->y - 4));
-            box.max = glm::max(box.max, glm::vec2(tip->x + 4, tip->y + 4));
+            box.min = glm::min(box.min, glm::vec2(tip->x - head, tip->y - head));
+            box.max = glm::max(box.max, glm::vec2(tip->x + head, tip->y + head));
         }
     };
     add(r.n);
@@ -246,8 +255,10 @@ void drawPins(ImDrawList* dl, const AppContext& ctx) {
         const std::optional<ImVec2> at = pinOnScreen(ctx, ctx.state.pins[std::size_t(i)]);
         if (!at) continue;
         const bool selected = i == ctx.state.selectedPin;
-        dl->AddCircle(*at, selected ? 9.0f : 7.0f, selected ? highlightColor() : IM_COL32(255, 255, 255, 230), 0, 2.0f);
-        drawLabel(dl, ImVec2(at->x + 8, at->y + 2), selected ? highlightColor() : IM_COL32(255, 255, 255, 230),
+        const float s = ctx.drawingScale();
+        dl->AddCircle(*at, (selected ? 9.0f : 7.0f) * s, selected ? highlightColor() : IM_COL32(255, 255, 255, 230), 0,
+                      2.0f * s);
+        drawLabel(dl, ImVec2(at->x + 8 * s, at->y + 2 * s), selected ? highlightColor() : IM_COL32(255, 255, 255, 230),
                   pinLabel(i));
     }
 }
@@ -268,7 +279,7 @@ void handleMouse(AppContext& ctx, const Rect& img, const std::vector<Gizmo>& giz
         }
     }
     if (ImGui::IsItemActivated() && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
-        const int g = gizmoUnder(gizmos, mouse);
+        const int g = gizmoUnder(gizmos, mouse, ctx.drawingScale());
         ctx.drag.kind = g >= 0 ? ViewDrag::Kind::Light : ViewDrag::Kind::Pending;
         ctx.drag.light = g;
         ctx.drag.start = ctx.drag.last = mouse;
@@ -369,6 +380,16 @@ void drawView3D(AppContext& ctx, const Rect& area) {
     const auto steps = currentSteps(ctx);
     const Step* step = currentStep(ctx, steps);
     ctx.overlays.pinLabels.clear();
+    {
+        const float s = ctx.drawingScale();
+        DrawingSizes& d = ctx.overlays.drawing;
+        d.scale = s;
+        d.arrowWidth = 2 * s;
+        d.arrowhead = arrowheadLength(2 * s, s);
+        d.handleRadius = 7 * s;
+        d.pinRing = 7 * s;
+        d.labelPx = ImGui::GetFontSize();
+    }
     ctx.overlays.fieldArrowsDrawn = 0;
     ctx.overlays.insetDrawn = false;
     if (ctx.overlays.vectorField) drawVectorField(dl, ctx);

@@ -26,6 +26,7 @@ void drawVectorField(ImDrawList* dl, AppContext& ctx) {
     const VectorField field = sampleVectorField(scene, light, ctx.overlays.fieldColumns, ctx.overlays.fieldRows);
     // Shorter than the pin's arrows, so that neighbouring points' arrows do not cross.
     const double share = 0.4 * double(ctx.overlays.arrowScale);
+    const float scale = ctx.drawingScale();
     int drawn = 0;
     for (const FieldPoint& p : field.points) {
         const auto origin = projectToScreen(scene.camera, p.x, ctx.view);
@@ -33,7 +34,7 @@ void drawVectorField(ImDrawList* dl, AppContext& ctx) {
         const double len = arrowWorldLength(scene.camera, p.x) * share;
         auto arrow = [&](const Vec3& v, VectorTag tag, float alpha) {
             if (const auto tip = projectToScreen(scene.camera, p.x + v * len, ctx.view)) {
-                drawArrow(dl, *origin, *tip, vectorColor(tag, alpha), 1.5f);
+                drawArrow(dl, *origin, *tip, vectorColor(tag, alpha), 1.5f * scale, scale);
                 ++drawn;
             }
         };
@@ -127,7 +128,8 @@ void drawPinInset(ImDrawList* dl, AppContext& ctx, const ShadeResult& r, const S
     for (std::size_t k = items.size(); k-- > 0;) {
         // Away from the inset's viewer: fainter, so the picture reads in depth.
         const bool away = glm::dot(items[k].v, view.forward) > 0.2;
-        drawArrow(dl, c, ImVec2(placed[k].tip.x, placed[k].tip.y), vectorColor(items[k].tag, away ? 0.6f : 1.0f), 2.0f);
+        drawArrow(dl, c, ImVec2(placed[k].tip.x, placed[k].tip.y), vectorColor(items[k].tag, away ? 0.6f : 1.0f),
+                  2.0f * ctx.drawingScale(), ctx.drawingScale());
     }
     dl->AddCircleFilled(c, 3, IM_COL32(255, 255, 255, 255));
     for (std::size_t k = 0; k < items.size(); ++k)

@@ -31,6 +31,17 @@ struct SpotPlotDrawn {
     glm::vec2 min{0, 0}, max{0, 0};  ///< the plot's frame
 };
 
+/// The sizes the 3D view drew its marks with this frame (pixels): presentation mode scales them with
+/// its text (docs/lab.md#presets-and-presentation-mode).
+struct DrawingSizes {
+    float scale = 1;
+    float arrowWidth = 0, arrowhead = 0;  ///< the pinned point's arrows (not the step's thick one)
+    float handleRadius = 0;               ///< a light's marker
+    float pinRing = 0;                    ///< an unselected pin's ring
+    float labelPx = 0;                    ///< the type of the vectors' and lights' labels
+    float keysPx = 0;                     ///< presentation mode's key hints (0 where not shown)
+};
+
 struct ViewOverlays {
     bool vectorField = false;  ///< l, e, h (and r) on a grid of surface points across the 3D view
     bool fieldShowsR = false;
@@ -52,6 +63,7 @@ struct ViewOverlays {
     bool localModelFolded = false;  ///< ... folded to one line (no free corner for all of it)
     int tableMarksDrawn = 0;      ///< goniometric table directions marked on the polar diagram
     SpotPlotDrawn spotPlot;
+    DrawingSizes drawing;
 };
 
 }  // namespace lightlab::lab
