@@ -312,8 +312,9 @@ TEST_CASE(
     CHECK(o["compare"]["max_diff"].get<double>() > 0.05);
 }
 
-TEST_CASE("presentation mode draws the arrows, their heads, labels, the handles, the pins and the key hints at its zoom",
-          "[lab][xvfb][views]") {
+TEST_CASE(
+    "presentation mode draws the arrows, their heads, labels, the handles, the pins and the key hints at its zoom",
+    "[lab][xvfb][views]") {
     // 1600×900: the zoom is 2 (a display of 850 rows and more, docs/lab.md#presets-and-presentation-mode).
     const std::vector<Json> script = {
         act("set_preset", {{"name", "spot-light"}}),

@@ -89,8 +89,8 @@ std::vector<ScriptAction> parseScript(const std::string& text, const std::string
             throw InputError(file, where + ".action", "\"" + name + "\" is not an action, expected one of: " + list);
         if (name == "views") {
             // Each of its keys switches one overlay; a misspelt one would otherwise be ignored silently.
-            static const std::vector<std::string> keys = {"vector_field", "field_grid",  "field_r",
-                                                          "arrow_scale",  "inset",       "inset_orbit",
+            static const std::vector<std::string> keys = {"vector_field",    "field_grid", "field_r",
+                                                          "arrow_scale",     "inset",      "inset_orbit",
                                                           "lobe_comparison", "difference"};
             for (const auto& [key, value] : j.items()) {
                 if (key == "action" || std::find(keys.begin(), keys.end(), key) != keys.end()) continue;

@@ -7,9 +7,9 @@
 #include <numbers>
 
 #include "app/ui/draw_helpers.hpp"
-#include "app/views/arrow_layout.hpp"
 #include "app/ui/legibility_flow.hpp"
 #include "app/ui/panels.hpp"
+#include "app/views/arrow_layout.hpp"
 #include "app/views/inspection.hpp"
 
 namespace lightlab::lab::ui {
@@ -105,7 +105,6 @@ void drawAngleArc(ImDrawList* dl, CrossPlot& p, const Canvas& c, glm::dvec2 a, g
     }
     drawLabel(dl, placeLabel(p, at, label), col, label);
 }
-
 
 /// The plane and light selectors. Returns false when there is no light to show.
 bool drawControls(AppContext& ctx) {

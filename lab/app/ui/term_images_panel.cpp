@@ -81,8 +81,7 @@ void drawTermTable(AppContext& ctx, ImVec2 size) {
                                ImGui::GetTextLineHeightWithSpacing();
     const int rows = int(variants.size());
     // The rows' scrollbar (where they scroll) takes its width from the cells, not from the last column.
-    const float cellWidth =
-        std::floor((size.x - rowLabelWidth - 4 * spacing - ImGui::GetStyle().ScrollbarSize) / 4);
+    const float cellWidth = std::floor((size.x - rowLabelWidth - 4 * spacing - ImGui::GetStyle().ScrollbarSize) / 4);
     const float cellHeight =
         std::floor((size.y - headerHeight - float(rows) * ImGui::GetStyle().ItemSpacing.y) / float(rows));
     const ImVec2 box(cellWidth, std::max(16.0f, cellHeight));
@@ -98,8 +97,8 @@ void drawTermTable(AppContext& ctx, ImVec2 size) {
     // taller than the images (many variants in a small panel), and the rows then scroll.
     const float headingsHeight = ImGui::GetTextLineHeightWithSpacing();
     ImGui::SetCursorScreenPos(ImVec2(origin.x, origin.y + headingsHeight));
-    const ImVec2 rowsSize(size.x, std::max(16.0f, size.y - (headerHeight - ImGui::GetTextLineHeightWithSpacing()) -
-                                                  headingsHeight));
+    const ImVec2 rowsSize(
+        size.x, std::max(16.0f, size.y - (headerHeight - ImGui::GetTextLineHeightWithSpacing()) - headingsHeight));
     ImGui::BeginChild("##term_rows", rowsSize, false, ImGuiWindowFlags_NoBackground);
     const ImVec2 rowsOrigin = ImGui::GetCursorScreenPos();
     auto rowCellX = [&](int k) { return cellX(k) - origin.x + rowsOrigin.x; };

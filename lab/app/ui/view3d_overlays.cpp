@@ -72,8 +72,7 @@ std::optional<ScreenBox> pinInsetBox(const Rect& image, const std::vector<Screen
     std::vector<ScreenBox> corners;
     for (const glm::vec2 at : {glm::vec2(x1, y0), glm::vec2(x0, y0), glm::vec2(x1, y1), glm::vec2(x0, y1)})
         corners.push_back({at, at + glm::vec2(side, side)});
-    const int free =
-        firstFreeBox(corners, taken, {{image.min.x, image.min.y}, {image.max().x, image.max().y}});
+    const int free = firstFreeBox(corners, taken, {{image.min.x, image.min.y}, {image.max().x, image.max().y}});
     if (free < 0) return std::nullopt;
     return corners[std::size_t(free)];
 }
@@ -134,7 +133,7 @@ void drawPinInset(ImDrawList* dl, AppContext& ctx, const ShadeResult& r, const S
     dl->AddCircleFilled(c, 3, IM_COL32(255, 255, 255, 255));
     for (std::size_t k = 0; k < items.size(); ++k)
         drawVectorLabel(dl, ImVec2(placed[k].labelMin.x, placed[k].labelMin.y), vectorColor(items[k].tag),
-                          items[k].label);
+                        items[k].label);
     if (withCaption) drawLabel(dl, ImVec2(min.x + 5, max.y - captionHeight - 4), IM_COL32(200, 200, 200, 255), caption);
     dl->PopClipRect();
 
@@ -178,8 +177,8 @@ void drawLocalModelNote(ImDrawList* dl, AppContext& ctx, const Step* step, const
         const ImVec2 size = ImGui::CalcTextSize(text, nullptr, false, w);
         const auto c = corners(size);
         if (const int i = firstFreeBox(c, taken, bounds); i >= 0) {
-            drawLabel(dl, ImVec2(c[std::size_t(i)].min.x + 3, c[std::size_t(i)].min.y + 2), IM_COL32(235, 235, 200, 255),
-                      text, w);
+            drawLabel(dl, ImVec2(c[std::size_t(i)].min.x + 3, c[std::size_t(i)].min.y + 2),
+                      IM_COL32(235, 235, 200, 255), text, w);
             ctx.overlays.localModelFolded = false;
             return;
         }

@@ -160,8 +160,9 @@ nlohmann::ordered_json viewsDump(const AppContext& ctx) {
     j["spot_plot"] = spotJson(ctx, pinned);
     j["table_marks"] = tableMarksJson(ctx);
     const DrawingSizes& d = ov.drawing;
-    j["drawing"] = {{"scale", d.scale},         {"arrow_width", d.arrowWidth}, {"arrowhead", d.arrowhead},
-                    {"handle_radius", d.handleRadius}, {"pin_ring", d.pinRing},   {"label_px", d.labelPx},
+    j["drawing"] = {{"scale", d.scale},         {"arrow_width", d.arrowWidth},
+                    {"arrowhead", d.arrowhead}, {"handle_radius", d.handleRadius},
+                    {"pin_ring", d.pinRing},    {"label_px", d.labelPx},
                     {"keys_px", d.keysPx}};
     j["local_model_note"] = ov.localModelNote;
     j["local_model_note_folded"] = ov.localModelFolded;

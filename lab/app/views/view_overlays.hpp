@@ -59,9 +59,9 @@ struct ViewOverlays {
     glm::vec2 insetMin{0, 0}, insetMax{0, 0};
     DifferenceStage differenceShown = DifferenceStage::Linear;     ///< Displayed or Linear
     DifferenceStage differenceChoiceUsed = DifferenceStage::Auto;  ///< `difference` when the image was made
-    bool localModelNote = false;  ///< the note on what the local model leaves out is shown
+    bool localModelNote = false;    ///< the note on what the local model leaves out is shown
     bool localModelFolded = false;  ///< ... folded to one line (no free corner for all of it)
-    int tableMarksDrawn = 0;      ///< goniometric table directions marked on the polar diagram
+    int tableMarksDrawn = 0;        ///< goniometric table directions marked on the polar diagram
     SpotPlotDrawn spotPlot;
     DrawingSizes drawing;
 };
