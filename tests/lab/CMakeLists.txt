@@ -42,15 +42,12 @@ if(XVFB_RUN)
   catch_discover_tests(lightlab_legibility_xvfb_tests TEST_PREFIX "lab xvfb: "
                        PROPERTIES LABELS lab RESOURCE_LOCK xvfb TIMEOUT 400
                                   ENVIRONMENT "${LIGHTLAB_TEST_ENVIRONMENT}")
-  # The sweep over every size, language, layout and preset: one test per window size. DISABLED while
-  # the 3D view's and the cross-section's vector labels (view3d.cpp, cross_section_panel.cpp) lie
-  # over each other and over the pinned pixel: it reports them (ctest -R legibility --output-on-failure
-  # after removing DISABLED, or bin/lightlab_legibility_xvfb_tests "legibility sweep at 1024x768").
+  # The sweep over every size, language, layout and preset (every scene of scenes/): one test per window size.
   foreach(_size 1024x768 1280x720 1600x900 1920x1080)
     add_test(NAME "lab xvfb: legibility sweep at ${_size}"
              COMMAND lightlab_legibility_xvfb_tests "legibility sweep at ${_size}")
     set_tests_properties("lab xvfb: legibility sweep at ${_size}" PROPERTIES
-                         LABELS lab RESOURCE_LOCK xvfb TIMEOUT 600 DISABLED TRUE
+                         LABELS lab RESOURCE_LOCK xvfb TIMEOUT 600
                          ENVIRONMENT "${LIGHTLAB_TEST_ENVIRONMENT}")
   endforeach()
 else()

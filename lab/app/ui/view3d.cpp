@@ -52,8 +52,9 @@ ImVec2 gizmoLabelAt(const Gizmo& g, const std::string& name, const Rect& img, fl
     const ImVec2 size = ImGui::CalcTextSize(name.c_str());
     // An edge marker's name lies inward of it, its near side clear of the marker whatever the type's size.
     const float reach = 14 * s + 0.5f * (std::abs(g.outward.x) * size.x + std::abs(g.outward.y) * size.y);
-    ImVec2 at = g.offscreen ? ImVec2(g.at.x - g.outward.x * reach - size.x / 2, g.at.y - g.outward.y * reach - size.y / 2)
-                            : ImVec2(g.at.x + 12 * s, g.at.y - 18 * s);
+    ImVec2 at = g.offscreen
+                    ? ImVec2(g.at.x - g.outward.x * reach - size.x / 2, g.at.y - g.outward.y * reach - size.y / 2)
+                    : ImVec2(g.at.x + 12 * s, g.at.y - 18 * s);
     at.x = std::clamp(at.x, img.min.x + 3, std::max(img.min.x + 3, img.max().x - size.x - 3));
     at.y = std::clamp(at.y, img.min.y + 2, std::max(img.min.y + 2, img.max().y - size.y - 2));
     // A name pushed back over its own marker goes to the marker's other side.
@@ -64,6 +65,35 @@ ImVec2 gizmoLabelAt(const Gizmo& g, const std::string& name, const Rect& img, fl
 }
 
 std::string pinLabel(int index);
+/// Every light's name, in the lights' order: each at gizmoLabelAt, or a line above or below that
+/// where an earlier name or another marker is in the way (lights close together on the screen).
+std::vector<ImVec2> gizmoLabelPositions(const AppContext& ctx, const std::vector<Gizmo>& gizmos) {
+    const float s = ctx.drawingScale();
+    const Rect& img = ctx.view.image;
+    const ScreenBox bounds{{img.min.x, img.min.y}, {img.max().x, img.max().y}};
+    std::vector<ScreenBox> taken;
+    for (const auto& g : gizmos) taken.push_back(boxAround(g.at, 10 * s + kMarkClearance));
+    std::vector<ImVec2> out;
+    for (const auto& g : gizmos) {
+        const std::string& name = ctx.state.scene.lights[std::size_t(g.light)].name;
+        const ImVec2 size = ImGui::CalcTextSize(name.c_str()), at = gizmoLabelAt(g, name, img, s);
+        std::vector<ScreenBox> candidates;
+        for (const float line : {0.0f, -1.0f, 1.0f, -2.0f, 2.0f}) {
+            const glm::vec2 c(at.x, at.y + line * (size.y + 3));
+            candidates.push_back({c - glm::vec2(2, 1), c + glm::vec2(size.x + 2, size.y + 1)});
+        }
+        // Its own marker is not in the way of its own name.
+        std::vector<ScreenBox> others;
+        for (std::size_t k = 0; k < taken.size(); ++k)
+            if (k != out.size()) others.push_back(taken[k]);
+        const int free = firstFreeBox(candidates, others, bounds);
+        const ScreenBox& chosen = candidates[std::size_t(std::max(free, 0))];
+        out.push_back(ImVec2(chosen.min.x + 2, chosen.min.y + 1));
+        taken.push_back(chosen);
+    }
+    return out;
+}
+
 std::optional<ImVec2> pinOnScreen(const AppContext& ctx, const Pin& pin) {
     const Scene& scene = ctx.state.scene;
     return pin.hit.hit() ? projectToScreen(scene.camera, pin.hit.position, ctx.view)
@@ -75,10 +105,12 @@ std::optional<ImVec2> pinOnScreen(const AppContext& ctx, const Pin& pin) {
 std::vector<ScreenBox> marksAndNames(const AppContext& ctx, const std::vector<Gizmo>& gizmos) {
     std::vector<ScreenBox> taken;
     const float s = ctx.drawingScale();
-    for (const auto& g : gizmos) {
+    const std::vector<ImVec2> names = gizmoLabelPositions(ctx, gizmos);
+    for (std::size_t k = 0; k < gizmos.size(); ++k) {
+        const Gizmo& g = gizmos[k];
         taken.push_back(boxAround(g.at, 10 * s + kMarkClearance));
-        const std::string& name = ctx.state.scene.lights[std::size_t(g.light)].name;
-        const ImVec2 at = gizmoLabelAt(g, name, ctx.view.image, s), size = ImGui::CalcTextSize(name.c_str());
+        const ImVec2 at = names[k];
+        const ImVec2 size = ImGui::CalcTextSize(ctx.state.scene.lights[std::size_t(g.light)].name.c_str());
         taken.push_back({{at.x - 2, at.y - 1}, {at.x + size.x + 2, at.y + size.y + 1}});
     }
     for (int i = 0; i < int(ctx.state.pins.size()); ++i) {
@@ -86,7 +118,8 @@ std::vector<ScreenBox> marksAndNames(const AppContext& ctx, const std::vector<Gi
         if (!at) continue;
         taken.push_back(boxAround(*at, 9 * s + kMarkClearance));
         const ImVec2 size = ImGui::CalcTextSize(pinLabel(i).c_str());
-        taken.push_back({{at->x + 8 * s - 2, at->y + 2 * s - 1}, {at->x + 8 * s + 2 + size.x, at->y + 2 * s + 1 + size.y}});
+        taken.push_back(
+            {{at->x + 8 * s - 2, at->y + 2 * s - 1}, {at->x + 8 * s + 2 + size.x, at->y + 2 * s + 1 + size.y}});
     }
     return taken;
 }
@@ -94,7 +127,9 @@ std::vector<ScreenBox> marksAndNames(const AppContext& ctx, const std::vector<Gi
 void drawGizmos(ImDrawList* dl, const AppContext& ctx, const std::vector<Gizmo>& gizmos) {
     const Scene& scene = ctx.state.scene;
     const float zs = ctx.drawingScale();
-    for (const auto& g : gizmos) {
+    const std::vector<ImVec2> names = gizmoLabelPositions(ctx, gizmos);
+    for (std::size_t gi = 0; gi < gizmos.size(); ++gi) {
+        const Gizmo& g = gizmos[gi];
         const Light& light = scene.lights[std::size_t(g.light)];
         const ImU32 col = light.enabled ? lightGizmoColor(light) : IM_COL32(90, 90, 90, 255);
         const bool selected =
@@ -105,7 +140,7 @@ void drawGizmos(ImDrawList* dl, const AppContext& ctx, const std::vector<Gizmo>&
                                   ImVec2(g.at.x + side.x * 7 * zs, g.at.y + side.y * 7 * zs),
                                   ImVec2(g.at.x - side.x * 7 * zs, g.at.y - side.y * 7 * zs), col);
             dl->AddCircle(g.at, 6 * zs, selected ? highlightColor() : IM_COL32(0, 0, 0, 255), 0, 1.5f * zs);
-            drawLabel(dl, gizmoLabelAt(g, light.name, ctx.view.image, zs), IM_COL32(235, 235, 235, 255), light.name);
+            drawLabel(dl, names[gi], IM_COL32(235, 235, 235, 255), light.name);
             continue;
         }
         if (auto* d = std::get_if<DirectionalLight>(&light.source)) {
@@ -151,7 +186,7 @@ void drawGizmos(ImDrawList* dl, const AppContext& ctx, const std::vector<Gizmo>&
         dl->AddCircleFilled(g.at, 7 * zs, col);
         dl->AddCircle(g.at, (selected ? 10.0f : 8.0f) * zs, selected ? highlightColor() : IM_COL32(0, 0, 0, 255), 0,
                       (selected ? 2.5f : 1.5f) * zs);
-        drawLabel(dl, gizmoLabelAt(g, light.name, ctx.view.image, zs), IM_COL32(235, 235, 235, 255), light.name);
+        drawLabel(dl, names[gi], IM_COL32(235, 235, 235, 255), light.name);
     }
 }
 
@@ -213,7 +248,7 @@ void drawPointArrows(ImDrawList* dl, const AppContext& ctx, const ShadeResult& r
     dl->AddCircleFilled(*origin, 3.5f * s, IM_COL32(255, 255, 255, int(255 * alpha)));
     for (std::size_t k = 0; k < items.size(); ++k) {
         drawVectorLabel(dl, ImVec2(placed[k].labelMin.x, placed[k].labelMin.y), vectorColor(items[k].tag),
-                          items[k].label);
+                        items[k].label);
         if (drawn) drawn->push_back({items[k].label, placed[k].tip, placed[k].labelMin, placed[k].labelMax});
     }
 }
@@ -413,7 +448,8 @@ void drawView3D(AppContext& ctx, const Rect& area) {
             drawPointArrows(dl, ctx, *pinned, step, ctx.inspectingHover() ? 0.6f : 1.0f, surroundings,
                             &ctx.overlays.pinLabels);
         if (st.hover && ctx.followMouse) {
-            if (auto r = inspectPin(scene, *st.hover)) drawPointArrows(dl, ctx, *r, nullptr, 1.0f, surroundings, nullptr);
+            if (auto r = inspectPin(scene, *st.hover))
+                drawPointArrows(dl, ctx, *r, nullptr, 1.0f, surroundings, nullptr);
         }
     }
     drawPhotometryOverlays(dl, ctx);  // area-light samples of the pin, the goniometric solid

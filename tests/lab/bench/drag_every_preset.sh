@@ -3,20 +3,23 @@
 # Not a test: run it by hand. One lab steps through every preset of scenes/: a pin in the middle of
 # the picture, then light 0's marker dragged to (0.7 w, 0.3 h) over 120 frames, and prints per preset
 # the median and 95th-percentile frame time of the drag and where the time went.
-#   tests/lab/bench/drag_every_preset.sh [BUILD_DIR] [WxH] [presentation|normal]
+#   tests/lab/bench/drag_every_preset.sh [BUILD_DIR] [WxH] [presentation|normal] [field|nofield]
+# (field: with the 3D view's vector field on)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../../.." && pwd)
 build=${1:-$root/build}
 size=${2:-1024x768}
 mode=${3:-presentation}
+field=${4:-nofield}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-python3 - "$root/scenes" "$work" "$mode" > "$work/script.jsonl" <<'PY'
+python3 - "$root/scenes" "$work" "$mode" "$field" > "$work/script.jsonl" <<'PY'
 import json, pathlib, sys
-scenes, work, mode = pathlib.Path(sys.argv[1]), sys.argv[2], sys.argv[3]
+scenes, work, mode, field = pathlib.Path(sys.argv[1]), sys.argv[2], sys.argv[3], sys.argv[4]
 def act(**kw): print(json.dumps(kw))
 act(action="presentation", on=(mode == "presentation"))
+act(action="views", vector_field=(field == "field"))
 for f in sorted(scenes.glob("*.json")):
     scene = json.loads(f.read_text())
     w, h = scene["image"]["width"], scene["image"]["height"]
@@ -30,9 +33,9 @@ for f in sorted(scenes.glob("*.json")):
 act(action="quit")
 PY
 
-LIGHTLAB_SCENES="$root/scenes" xvfb-run -a -s "-screen 0 1920x1080x24" "$build/bin/lightlab" --window "$size" \
+LIGHTLAB_SCENES="$root/scenes" xvfb-run -a -n $((300 + RANDOM % 500)) -s "-screen 0 1920x1080x24" "$build/bin/lightlab" --window "$size" \
     --script "$work/script.jsonl" > /dev/null
-echo "# $size $mode, $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg)"
+echo "# $size $mode $field, $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg)"
 python3 - "$root/scenes" "$work" <<'PY'
 import json, pathlib, sys
 print("| preset | median frame | p95 | images / frame | drawing + swap / frame |")
