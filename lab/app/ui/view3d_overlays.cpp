@@ -172,7 +172,11 @@ void drawLocalModelNote(ImDrawList* dl, AppContext& ctx, const Step* step, const
         return c;
     };
     const char* text = ctx.tr("view3d.local_model");
+    // In student mode its banner takes the image's top and the image is the student's to compare with
+    // core's: the note keeps to its folded line there.
+    const bool folding = ctx.student.on();
     for (const float width : {460.0f, 340.0f, 240.0f}) {
+        if (folding) break;
         const float w = std::min(width, image.size.x - 12);
         const ImVec2 size = ImGui::CalcTextSize(text, nullptr, false, w);
         const auto c = corners(size);
