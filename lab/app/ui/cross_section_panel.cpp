@@ -9,6 +9,7 @@
 #include "app/ui/draw_helpers.hpp"
 #include "app/ui/legibility_flow.hpp"
 #include "app/ui/panels.hpp"
+#include "app/views/arrow_layout.hpp"
 #include "app/views/inspection.hpp"
 
 namespace lightlab::lab::ui {
@@ -24,27 +25,6 @@ struct Canvas {
     }
     glm::dvec2 from(ImVec2 s) const { return {(s.x - origin.x) / scale, -(s.y - origin.y) / scale}; }
 };
-
-void drawAngleArc(ImDrawList* dl, const Canvas& c, glm::dvec2 a, glm::dvec2 b, float radius, ImU32 col,
-                  const std::string& label) {
-    if (glm::length(a) < 1e-6 || glm::length(b) < 1e-6) return;
-    double t0 = std::atan2(a.y, a.x), t1 = std::atan2(b.y, b.x);
-    double d = t1 - t0;
-    while (d > std::numbers::pi) d -= 2 * std::numbers::pi;
-    while (d < -std::numbers::pi) d += 2 * std::numbers::pi;
-    const int n = 24;
-    ImVec2 pts[n + 1];
-    for (int i = 0; i <= n; ++i) {
-        const double t = t0 + d * i / n;
-        pts[i] = ImVec2(c.origin.x + radius * float(std::cos(t)), c.origin.y - radius * float(std::sin(t)));
-    }
-    dl->AddPolyline(pts, n + 1, col, 0, 1.5f);
-    const double tm = t0 + d / 2;
-    drawLabel(dl,
-              ImVec2(c.origin.x + (radius + 6) * float(std::cos(tm)) - 8,
-                     c.origin.y - (radius + 6) * float(std::sin(tm)) - 8),
-              col, label);
-}
 
 /// Move light j so that, seen from x, it lies in direction `l` (its distance from x is kept).
 void placeLight(Light& light, const Point3& x, const Vec3& l, double distance) {
@@ -69,7 +49,62 @@ struct CrossPlot {
     PlaneFrame frame;
     Canvas c;
     ImVec2 topLeft, size;
+    /// What the plot's text covers so far: each later label is placed clear of it.
+    std::vector<ScreenBox> taken;
+    ImVec2 lightLabel, eyeLabel;  ///< where the handles' names go
+    ScreenBox bounds() const { return {{topLeft.x, topLeft.y}, {topLeft.x + size.x, topLeft.y + size.y}}; }
 };
+
+ScreenBox textBox(ImVec2 at, const std::string& text, float wrap = -1.0f) {
+    const ImVec2 size = ImGui::CalcTextSize(text.c_str(), nullptr, false, wrap);
+    return {{at.x - 2, at.y - 1}, {at.x + size.x + 2, at.y + size.y + 1}};
+}
+
+/// The first of the positions whose text box lies in the plot clear of everything placed so far
+/// (then recorded as taken), or the first position when none is free.
+ImVec2 placeLabel(CrossPlot& p, const std::vector<ImVec2>& candidates, const std::string& text) {
+    std::vector<ScreenBox> boxes;
+    for (const ImVec2 at : candidates) boxes.push_back(textBox(at, text));
+    const int free = firstFreeBox(boxes, p.taken, p.bounds());
+    const std::size_t i = free < 0 ? 0 : std::size_t(free);
+    p.taken.push_back(boxes[i]);
+    return candidates[i];
+}
+
+/// The arc from a to b at `radius`, its label outside the arc's middle (or further out, or beside it,
+/// where that is taken).
+void drawAngleArc(ImDrawList* dl, CrossPlot& p, const Canvas& c, glm::dvec2 a, glm::dvec2 b, float radius, ImU32 col,
+                  const std::string& label) {
+    if (glm::length(a) < 1e-6 || glm::length(b) < 1e-6) return;
+    double t0 = std::atan2(a.y, a.x), t1 = std::atan2(b.y, b.x);
+    double d = t1 - t0;
+    while (d > std::numbers::pi) d -= 2 * std::numbers::pi;
+    while (d < -std::numbers::pi) d += 2 * std::numbers::pi;
+    const int n = 24;
+    ImVec2 pts[n + 1];
+    for (int i = 0; i <= n; ++i) {
+        const double t = t0 + d * i / n;
+        pts[i] = ImVec2(c.origin.x + radius * float(std::cos(t)), c.origin.y - radius * float(std::sin(t)));
+    }
+    dl->AddPolyline(pts, n + 1, col, 0, 1.5f);
+    const ImVec2 size = ImGui::CalcTextSize(label.c_str());
+    std::vector<ImVec2> at;
+    for (const double f : {0.5, 0.3, 0.7, 0.15, 0.85})
+        for (const float out : {6.0f, 6.0f + size.y, 6.0f + 2 * size.y}) {
+            const double tm = t0 + d * f;
+            const float cx = c.origin.x + (radius + out + size.x / 2) * float(std::cos(tm));
+            const float cy = c.origin.y - (radius + out + size.y / 2) * float(std::sin(tm));
+            at.push_back(ImVec2(cx - size.x / 2, cy - size.y / 2));
+        }
+    // Where the arc is crowded, a corner of the plot (the label names its angle and has its colour).
+    const ImVec2 tl = p.topLeft, br(p.topLeft.x + p.size.x, p.topLeft.y + p.size.y);
+    for (float row = 0; row < 3; ++row) {
+        const float dy = row * (size.y + 3);
+        at.push_back(ImVec2(tl.x + 5, br.y - size.y - 4 - dy));
+        at.push_back(ImVec2(br.x - size.x - 5, br.y - size.y - 4 - dy));
+    }
+    drawLabel(dl, placeLabel(p, at, label), col, label);
+}
 
 /// The plane and light selectors. Returns false when there is no light to show.
 bool drawControls(AppContext& ctx) {
@@ -97,7 +132,10 @@ bool drawControls(AppContext& ctx) {
         if (ImGui::GetCursorPosX() + checkbox > ImGui::GetWindowContentRegionMax().x) ImGui::NewLine();
         ImGui::Checkbox(ctx.tr("cross.all_lights"), &st.lobeAllLights);
         if (scene.model != LightingModel::Lambert) {
+            const float compare = ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x +
+                                  ImGui::CalcTextSize(ctx.tr("cross.compare_lobes")).x;
             ImGui::SameLine();
+            if (ImGui::GetCursorPosX() + compare > ImGui::GetWindowContentRegionMax().x) ImGui::NewLine();
             ImGui::Checkbox(ctx.tr("cross.compare_lobes"), &ctx.overlays.lobeComparison);
         }
     }
@@ -143,10 +181,9 @@ void drawLobe(ImDrawList* dl, const AppContext& ctx, const CrossPlot& p) {
 }
 
 /// Phong's (r·e)^p and Blinn-Phong's (n·h)^q, q = 4p, specular lobes on one common scale: where they
-/// agree and where (grazing light) the Blinn-Phong lobe is stretched.
-void drawLobeComparison(ImDrawList* dl, const AppContext& ctx, const CrossPlot& p) {
-    const LabState& st = ctx.state;
-    const LobeComparison cmp = compareLobes(st.scene, p.point, p.frame, st.lobeAllLights ? -1 : p.light, 91);
+/// agree and where (grazing light) the Blinn-Phong lobe is stretched. Their names are in the legend
+/// under the plot, which has room for them at every panel size.
+void drawLobeComparison(ImDrawList* dl, const LobeComparison& cmp, const CrossPlot& p) {
     double peak = 0;
     for (const auto* lobe : {&cmp.phong, &cmp.blinnPhong})
         for (const auto& s : *lobe) peak = std::max(peak, s.specular);
@@ -159,27 +196,23 @@ void drawLobeComparison(ImDrawList* dl, const AppContext& ctx, const CrossPlot& 
     };
     curve(cmp.phong, kPhongLobe);
     curve(cmp.blinnPhong, kBlinnPhongLobe);
-    // Their names and exponents in the plot's top-right corner (the legend line below has no room).
-    float y = p.topLeft.y + 4;
-    for (const auto& [colour, text] :
-         {std::pair<ImU32, std::string>{kPhongLobe, format(ctx.tr("cross.lobe_phong"), {numShort(cmp.p)})},
-          std::pair<ImU32, std::string>{kBlinnPhongLobe,
-                                        format(ctx.tr("cross.lobe_blinn_phong"), {numShort(cmp.q)})}}) {
-        const float w = ImGui::CalcTextSize(text.c_str()).x;
-        const float x = p.topLeft.x + p.size.x - w - 8;
-        dl->AddLine(ImVec2(x - 20, y + 8), ImVec2(x - 4, y + 8), colour, 3.0f);
-        drawLabel(dl, ImVec2(x, y), colour, text);
-        y += ImGui::GetTextLineHeight() + 3;
-    }
 }
 
 /// Vectors (in-plane parts; dashed when they leave the plane by more than 3°) and the angles φ and Θ.
-void drawVectorsAndAngles(ImDrawList* dl, const AppContext& ctx, const CrossPlot& p) {
+void drawVectorsAndAngles(ImDrawList* dl, const AppContext& ctx, CrossPlot& p) {
     const auto& r = p.r;
     const LightTermsT<double>& t = r.lights[std::size_t(p.light)];
     const auto steps = currentSteps(ctx);
     const Step* step = ctx.inspectingHover() ? nullptr : currentStep(ctx, steps);
     const Canvas& c = p.c;
+    // The labels laid out together, beside their heads and clear of the other text
+    // (app/views/arrow_layout.hpp); the arrows keep their full length here, as the angles need.
+    struct Label {
+        ImVec2 tip;
+        VectorTag tag;
+        std::string text;
+    };
+    std::vector<Label> labels;
     auto vector = [&](const Vec3& v, VectorTag tag, const std::string& label, bool forLight) {
         const glm::dvec2 q = toPlane(p.frame, v);
         const bool lit = step && step->vector == tag && (!forLight || step->light < 0 || step->light == p.light);
@@ -193,7 +226,7 @@ void drawVectorsAndAngles(ImDrawList* dl, const AppContext& ctx, const CrossPlot
         } else {
             drawArrow(dl, c.origin, tip, vectorColor(tag), lit ? 4.0f : 2.0f);
         }
-        drawLabel(dl, ImVec2(tip.x + 4, tip.y - 10), vectorColor(tag), label);
+        labels.push_back({tip, tag, label});
     };
     const bool front = t.nDotL > 0;
     vector(r.n, VectorTag::N, "n", false);
@@ -203,51 +236,86 @@ void drawVectorsAndAngles(ImDrawList* dl, const AppContext& ctx, const CrossPlot
         vector(t.r, VectorTag::R, "r", true);
         vector(t.h, VectorTag::H, "h", true);
     }
+    std::vector<ScreenArrow> screen;
+    for (const Label& l : labels) {
+        const ImVec2 size = ImGui::CalcTextSize(l.text.c_str());
+        screen.push_back({{c.origin.x, c.origin.y}, {l.tip.x, l.tip.y}, {size.x, size.y}});
+    }
+    ArrowLayoutRules rules;
+    rules.parallelDeg = 0;  // no shortening: in the plot the lengths are the vectors' in-plane parts
+    rules.ringRadius = 6;
+    const auto placed = layoutArrows(screen, rules, {p.taken, true, p.bounds()});
+    for (std::size_t k = 0; k < labels.size(); ++k) {
+        drawLabel(dl, ImVec2(placed[k].labelMin.x, placed[k].labelMin.y), vectorColor(labels[k].tag), labels[k].text);
+        p.taken.push_back({{placed[k].labelMin.x - 2, placed[k].labelMin.y - 1},
+                           {placed[k].labelMax.x + 2, placed[k].labelMax.y + 1}});
+        p.taken.push_back({{labels[k].tip.x - 4, labels[k].tip.y - 4}, {labels[k].tip.x + 4, labels[k].tip.y + 4}});
+    }
     // Angles, from core's vectors.
-    drawAngleArc(dl, c, toPlane(p.frame, r.n), toPlane(p.frame, t.l), c.scale * 0.28f, vectorColor(VectorTag::L),
+    drawAngleArc(dl, p, c, toPlane(p.frame, r.n), toPlane(p.frame, t.l), c.scale * 0.28f, vectorColor(VectorTag::L),
                  "φ=" + degreesText(phiDegrees(r, t)));
     if (front && r.model == LightingModel::Phong)
-        drawAngleArc(dl, c, toPlane(p.frame, t.r), toPlane(p.frame, r.e), c.scale * 0.42f, vectorColor(VectorTag::R),
+        drawAngleArc(dl, p, c, toPlane(p.frame, t.r), toPlane(p.frame, r.e), c.scale * 0.42f, vectorColor(VectorTag::R),
                      "Θ=" + degreesText(thetaDegrees(r, t)));
     else if (front && r.model == LightingModel::BlinnPhong)
-        drawAngleArc(dl, c, toPlane(p.frame, r.n), toPlane(p.frame, t.h), c.scale * 0.42f, vectorColor(VectorTag::H),
+        drawAngleArc(dl, p, c, toPlane(p.frame, r.n), toPlane(p.frame, t.h), c.scale * 0.42f, vectorColor(VectorTag::H),
                      "θ/2=" + degreesText(thetaDegrees(r, t)));
+}
+
+ImVec2 lightHandleAt(const CrossPlot& p) {
+    const LightTermsT<double>& t = p.r.lights[std::size_t(p.light)];
+    return p.c.at(glm::normalize(toPlane(p.frame, t.l) + glm::dvec2(1e-12)) * 1.25);
+}
+ImVec2 eyeHandleAt(const CrossPlot& p) {
+    return p.c.at(glm::normalize(toPlane(p.frame, p.r.e) + glm::dvec2(1e-12)) * 1.25);
+}
+
+/// The handles' discs and names, before the vectors' labels are placed: to the right of each handle,
+/// else to its left, above or below.
+void placeHandleLabels(const AppContext& ctx, CrossPlot& p) {
+    const ImVec2 handles[2] = {lightHandleAt(p), eyeHandleAt(p)};
+    for (const ImVec2 h : handles) p.taken.push_back({{h.x - 11, h.y - 11}, {h.x + 11, h.y + 11}});
+    const std::string names[2] = {ctx.state.scene.lights[std::size_t(p.light)].name, ctx.tr("cross.eye")};
+    ImVec2* out[2] = {&p.lightLabel, &p.eyeLabel};
+    for (int i = 0; i < 2; ++i) {
+        const ImVec2 h = handles[i], size = ImGui::CalcTextSize(names[i].c_str());
+        *out[i] = placeLabel(p,
+                             {ImVec2(h.x + 13, h.y - size.y / 2), ImVec2(h.x - 13 - size.x, h.y - size.y / 2),
+                              ImVec2(h.x - size.x / 2, h.y - 13 - size.y), ImVec2(h.x - size.x / 2, h.y + 13)},
+                             names[i]);
+    }
 }
 
 /// Handles: the light and the eye, at 1.25 units along l and e.
 void drawHandles(ImDrawList* dl, AppContext& ctx, const CrossPlot& p) {
     const Scene& scene = ctx.state.scene;
-    const LightTermsT<double>& t = p.r.lights[std::size_t(p.light)];
-    const ImVec2 lightHandle = p.c.at(glm::normalize(toPlane(p.frame, t.l) + glm::dvec2(1e-12)) * 1.25);
-    const ImVec2 eyeHandle = p.c.at(glm::normalize(toPlane(p.frame, p.r.e) + glm::dvec2(1e-12)) * 1.25);
+    const ImVec2 lightHandle = lightHandleAt(p);
+    const ImVec2 eyeHandle = eyeHandleAt(p);
     ctx.crossLightHandle = lightHandle;
     ctx.crossEyeHandle = eyeHandle;
     ctx.crossOrigin = p.c.origin;
     dl->AddCircleFilled(lightHandle, 9, lightGizmoColor(scene.lights[std::size_t(p.light)]));
     dl->AddCircle(lightHandle, 10, IM_COL32(0, 0, 0, 255), 0, 1.5f);
-    drawLabel(dl, ImVec2(lightHandle.x + 12, lightHandle.y - 8), IM_COL32(255, 255, 255, 255),
-              scene.lights[std::size_t(p.light)].name);
+    drawLabel(dl, p.lightLabel, IM_COL32(255, 255, 255, 255), scene.lights[std::size_t(p.light)].name);
     dl->AddCircleFilled(eyeHandle, 8, vectorColor(VectorTag::E));
     dl->AddCircleFilled(eyeHandle, 3, IM_COL32(0, 0, 0, 255));
-    drawLabel(dl, ImVec2(eyeHandle.x + 12, eyeHandle.y - 8), IM_COL32(255, 255, 255, 255), ctx.tr("cross.eye"));
+    drawLabel(dl, p.eyeLabel, IM_COL32(255, 255, 255, 255), ctx.tr("cross.eye"));
     dl->AddCircleFilled(p.c.origin, 3.5f, IM_COL32(255, 255, 255, 255));
 }
 
-/// Say which vector leaves the plane (e in the n-l plane, l in the n-e plane) and by how much.
-void drawOutOfPlaneNotes(ImDrawList* dl, const AppContext& ctx, const CrossPlot& p, bool comparing) {
+/// Which vector leaves the plane (e in the n-l plane, l in the n-e plane) and by how much; empty when
+/// none does. Said in the legend under the plot, where it takes none of the plot's room.
+std::string outOfPlaneNote(const AppContext& ctx, const CrossPlot& p) {
     const LightTermsT<double>& t = p.r.lights[std::size_t(p.light)];
-    float noteY = p.topLeft.y + 4;
+    std::string out;
     for (const auto& [v, name] : {std::pair<Vec3, const char*>{t.l, "l"}, std::pair<Vec3, const char*>{p.r.e, "e"}}) {
-        const double out = std::abs(outOfPlane(p.frame, v));
-        if (out <= std::sin(3 * std::numbers::pi / 180)) continue;
-        // Wrapped, so that the German sentence is not cut at the panel's edge.
-        const std::string note = format(ctx.tr("cross.out_of_plane"),
-                                        {name, degreesText(std::asin(std::min(out, 1.0)) * 180 / std::numbers::pi)});
-        // With the lobe comparison its names take the top right: the note keeps to the left half.
-        const float wrap = comparing ? p.size.x * 0.5f - 12 : p.size.x - 12;
-        drawLabel(dl, ImVec2(p.topLeft.x + 6, noteY), IM_COL32(220, 220, 220, 255), note, wrap);
-        noteY += ImGui::CalcTextSize(note.c_str(), nullptr, false, wrap).y + 2;
+        const double o = std::abs(outOfPlane(p.frame, v));
+        if (o <= std::sin(3 * std::numbers::pi / 180)) continue;
+        out += (out.empty() ? "" : " · ") +
+               format(ctx.tr("cross.out_of_plane"),
+                      {name, degreesText(std::asin(std::min(o, 1.0)) * 180 / std::numbers::pi)});
     }
+    return out;
 }
 
 /// Dragging the handles moves the light or the camera in the scene.
@@ -337,13 +405,29 @@ void drawCrossSection(AppContext& ctx) {
     const std::vector<LegendEntry> legend = {{diffuseLobeColor(), ctx.tr("cross.lobe_diffuse")},
                                              {specularLobeColor(), ctx.tr("cross.lobe_specular")},
                                              {totalLobeColor(), ctx.tr("cross.lobe_total")}};
+    std::optional<LobeComparison> lobes;
+    std::string phongName, blinnPhongName;  // the legend keeps pointers to them
+    std::vector<LegendEntry> entries = legend;
+    if (comparing) {
+        lobes = compareLobes(scene, p.point, p.frame, st.lobeAllLights ? -1 : p.light, 91);
+        phongName = format(ctx.tr("cross.lobe_phong"), {numShort(lobes->p)});
+        blinnPhongName = format(ctx.tr("cross.lobe_blinn_phong"), {numShort(lobes->q)});
+        entries.push_back({kPhongLobe, phongName.c_str()});
+        entries.push_back({kBlinnPhongLobe, blinnPhongName.c_str()});
+    }
     const LegendLook look{16, 1.5f, 0.5f, 18, 2, 12};
     const char* note = ctx.tr(comparing ? "cross.compare_note" : "cross.lobe_note");
     // Where the note would leave the plot too little height (1024×768), it moves into a (?) tooltip.
     constexpr float kSmallestPlot = 180;
-    const bool noteInTooltip = avail.y - flowingLegendHeight(legend, note, avail.x, look) < kSmallestPlot;
-    const float legendHeight = flowingLegendHeight(legend, noteInTooltip ? nullptr : note, avail.x, look);
-    p.size = ImVec2(avail.x, std::max(60.0f, avail.y - legendHeight));
+    const std::string planeNote = outOfPlaneNote(ctx, p);
+    const std::string fullNote = planeNote.empty() ? std::string(note) : planeNote + " · " + note;
+    const bool noteInTooltip = avail.y - flowingLegendHeight(entries, fullNote.c_str(), avail.x, look) < kSmallestPlot;
+    const std::string shownNote = noteInTooltip ? planeNote : fullNote;
+    const char* legendNote = shownNote.empty() ? nullptr : shownNote.c_str();
+    const float legendHeight = flowingLegendHeight(entries, legendNote, avail.x, look);
+    // The (?) takes a line of its own under the legend.
+    const float markerHeight = noteInTooltip ? ImGui::GetTextLineHeightWithSpacing() : 0.0f;
+    p.size = ImVec2(avail.x, std::max(60.0f, avail.y - legendHeight - markerHeight));
     p.c = Canvas{ImVec2(std::floor(p.topLeft.x + avail.x * 0.5f), std::floor(p.topLeft.y + p.size.y * 0.70f)),
                  std::min(avail.x * 0.30f, p.size.y * 0.46f)};
 
@@ -355,15 +439,15 @@ void drawCrossSection(AppContext& ctx) {
     dl->AddRect(p.topLeft, ImVec2(p.topLeft.x + p.size.x, p.topLeft.y + p.size.y), IM_COL32(45, 45, 52, 255));
     drawSurface(dl, ctx, p);
     drawLobe(dl, ctx, p);
-    if (comparing) drawLobeComparison(dl, ctx, p);
+    if (lobes) drawLobeComparison(dl, *lobes, p);
+    placeHandleLabels(ctx, p);
     drawVectorsAndAngles(dl, ctx, p);
     drawHandles(dl, ctx, p);
-    drawOutOfPlaneNotes(dl, ctx, p, comparing);
     dl->Flags = savedFlags;
     dl->PopClipRect();
 
     handleDrag(ctx, p);
-    drawFlowingLegend(legend, noteInTooltip ? nullptr : note, avail.x, look);
+    drawFlowingLegend(entries, legendNote, avail.x, look);
     if (noteInTooltip) helpMarker(note);
     ImGui::End();
 }

@@ -20,14 +20,17 @@ inline constexpr ImGuiWindowFlags kFixedPanel = ImGuiWindowFlags_NoMove | ImGuiW
 /// The colour the window is cleared to (= the panels' background).
 inline constexpr float kPanelBackground[3] = {0.09f, 0.09f, 0.10f};
 
-void drawArrow(ImDrawList*, ImVec2 from, ImVec2 to, ImU32 color, float thickness);
+/// An arrow `thickness` wide; its head 6 · scale + 2 · thickness long (at most 35 % of the arrow).
+void drawArrow(ImDrawList*, ImVec2 from, ImVec2 to, ImU32 color, float thickness, float scale = 1);
+/// The head's length drawArrow gives a long arrow.
+inline float arrowheadLength(float thickness, float scale = 1) { return 6 * scale + 2 * thickness; }
 void drawDashedLine(ImDrawList*, ImVec2 from, ImVec2 to, ImU32 color, float thickness, float dash = 6);
-/// Text with a dark outline, readable on any image.
+/// Text on a translucent dark plate, readable on any image.
 void drawLabel(ImDrawList*, ImVec2 at, ImU32 color, const std::string& text, float wrapWidth = 0);
 
-/// A vector's label: its colour at full strength, the text outlined in black (readable on any image
-/// and on the panels, whatever the vector's colour), top-left corner at `at`.
-void drawOutlinedLabel(ImDrawList*, ImVec2 at, ImU32 color, const std::string& text);
+/// A vector's label: its colour at full strength on an opaque dark plate (readable on any image and
+/// on the panels, whatever the vector's colour), top-left corner at `at`.
+void drawVectorLabel(ImDrawList*, ImVec2 at, ImU32 color, const std::string& text);
 
 /// A world point on the screen, through the view's image rectangle; nullopt when behind the camera.
 std::optional<ImVec2> projectToScreen(const Camera&, const Point3&, const ViewGeometry&);

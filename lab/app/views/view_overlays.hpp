@@ -31,6 +31,17 @@ struct SpotPlotDrawn {
     glm::vec2 min{0, 0}, max{0, 0};  ///< the plot's frame
 };
 
+/// The sizes the 3D view drew its marks with this frame (pixels): presentation mode scales them with
+/// its text (docs/lab.md#presets-and-presentation-mode).
+struct DrawingSizes {
+    float scale = 1;
+    float arrowWidth = 0, arrowhead = 0;  ///< the pinned point's arrows (not the step's thick one)
+    float handleRadius = 0;               ///< a light's marker
+    float pinRing = 0;                    ///< an unselected pin's ring
+    float labelPx = 0;                    ///< the type of the vectors' and lights' labels
+    float keysPx = 0;                     ///< presentation mode's key hints (0 where not shown)
+};
+
 struct ViewOverlays {
     bool vectorField = false;  ///< l, e, h (and r) on a grid of surface points across the 3D view
     bool fieldShowsR = false;
@@ -48,9 +59,11 @@ struct ViewOverlays {
     glm::vec2 insetMin{0, 0}, insetMax{0, 0};
     DifferenceStage differenceShown = DifferenceStage::Linear;     ///< Displayed or Linear
     DifferenceStage differenceChoiceUsed = DifferenceStage::Auto;  ///< `difference` when the image was made
-    bool localModelNote = false;  ///< the note on what the local model leaves out is shown
-    int tableMarksDrawn = 0;      ///< goniometric table directions marked on the polar diagram
+    bool localModelNote = false;    ///< the note on what the local model leaves out is shown
+    bool localModelFolded = false;  ///< ... folded to one line (no free corner for all of it)
+    int tableMarksDrawn = 0;        ///< goniometric table directions marked on the polar diagram
     SpotPlotDrawn spotPlot;
+    DrawingSizes drawing;
 };
 
 }  // namespace lightlab::lab
