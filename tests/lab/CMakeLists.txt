@@ -3,7 +3,8 @@
 # the program end to end under xvfb-run (one lab start per test case, RESOURCE_LOCK xvfb).
 add_executable(lightlab_lab_tests
   test_adapter.cpp test_i18n_script_options.cpp test_explain.cpp test_geometry_views.cpp test_images_session.cpp
-  test_photometry_view.cpp test_keys_words.cpp test_views_overlays.cpp test_legibility.cpp)
+  test_photometry_view.cpp test_keys_words.cpp test_views_overlays.cpp test_legibility.cpp
+  test_global_image.cpp)
 target_link_libraries(lightlab_lab_tests PRIVATE lightlab_app lightlab::core lightlab_catch_main)
 if(TARGET lightlab_student)
   target_link_libraries(lightlab_lab_tests PRIVATE lightlab_student)  # lightlab_app calls into student mode
@@ -21,7 +22,7 @@ find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN)
   pkg_check_modules(LAB_TEST_STB REQUIRED IMPORTED_TARGET stb)
   add_executable(lightlab_lab_xvfb_tests test_lab_xvfb.cpp test_photometry_xvfb.cpp test_one_pixel_xvfb.cpp
-                 test_views_xvfb.cpp lab_process.cpp)
+                 test_views_xvfb.cpp test_global_xvfb.cpp lab_process.cpp)
   target_link_libraries(lightlab_lab_xvfb_tests PRIVATE lightlab::core lightlab_catch_main nlohmann_json::nlohmann_json
                                                         PkgConfig::LAB_TEST_STB)
   target_compile_definitions(lightlab_lab_xvfb_tests PRIVATE LIGHTLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

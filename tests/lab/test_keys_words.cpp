@@ -113,7 +113,7 @@ TEST_CASE("preset keys: 1 … 9, 0 open presets 1 to 10, Shift+1 … Shift+9 pre
 
 TEST_CASE("the help names the key of every preset and each named key opens that preset", "[lab][keys]") {
     const int count = int(listPresets().size());
-    CHECK(count == 15);  // scenes/: twelve lecture presets and three photometry presets
+    CHECK(count == 18);  // scenes/: twelve lecture presets, three beyond the local model, three photometry presets
     for (Lang lang : {Lang::En, Lang::De}) {
         const Translator tr(lang);
         const std::string help = format(tr("help.keys"), {presetKeysHelp(count, tr)});
@@ -133,7 +133,7 @@ TEST_CASE("the help names the key of every preset and each named key opens that 
             opened.insert(presetIndexForKey(digit, shift));
         }
         CHECK(int(opened.size()) == count);
-        CHECK(help.find(lang == Lang::En ? "presets 11 to 15" : "Presets 11 bis 15") != std::string::npos);
+        CHECK(help.find(lang == Lang::En ? "presets 11 to 18" : "Presets 11 bis 18") != std::string::npos);
     }
 }
 

@@ -87,8 +87,11 @@ TEST_CASE("every preset opens and screenshots and the 3D view shows core's image
         const int x0 = dump["view"]["image_rect"][0], y0 = dump["view"]["image_rect"][1];
         const int w = dump["view"]["render_size"][0], h = dump["view"]["render_size"][1];
         const std::string reference = tempPath("preset_ref_" + std::to_string(i) + ".png");
+        // Beyond the local model the view shows core's global image, which only the explained path renders.
+        const std::string impl =
+            dump["global"]["on"] == true ? "" : " --impl " + dump["render"]["impl"].get<std::string>();
         REQUIRE(runCli("render " + quote(list[i].path) + " -o " + quote(reference) + " --size " + std::to_string(w) +
-                       "x" + std::to_string(h) + " --impl " + dump["render"]["impl"].get<std::string>()) == 0);
+                       "x" + std::to_string(h) + impl) == 0);
         const Image ref = readPng(reference);
         REQUIRE(ref.width == w);
         // Light markers and labels cover a few percent; everything else is core's pixels.

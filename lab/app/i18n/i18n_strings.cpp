@@ -803,6 +803,78 @@ const std::vector<TranslationEntry>& translationTable() {
          "Wie die Punkte gezogen wurden: geschichtet (k × k verwackelte Schichten der Fläche), gleichverteilt (über "
          "die Fläche) oder Raumwinkel (gleichverteilt über die Richtungen der Lichtquelle). Für jedes Pixel dasselbe "
          "Muster."},
+
+        // Beyond the local model (global_lab.cpp, global_steps.cpp; docs/global.md).
+        {"global.switch", "Beyond the local model", "Über das lokale Modell hinaus"},
+        {"global.switch_tip",
+         "Shows the scene with shadows and the light other surfaces reflect (Monte Carlo path tracing, refined "
+         "pass by pass), as the scene's \"global\" settings say; without them: shadows and all bounces.",
+         "Zeigt die Szene mit Schatten und dem Licht, das andere Flächen reflektieren (Monte-Carlo-Pfadverfolgung, "
+         "Durchgang für Durchgang verfeinert), wie es die \"global\"-Einstellungen der Szene sagen; ohne sie: "
+         "Schatten und alle Reflexionen."},
+        {"global.caption", "Beyond the local model", "Über das lokale Modell hinaus"},
+        {"global.passes", "{0} passes", "{0} Durchgänge"},
+        {"global.preview", "(preview 1/{0} while moving)", "(Vorschau 1/{0} während der Bewegung)"},
+        {"global.std_error", "std. error {0}", "Standardfehler {0}"},
+        {"global.fit", "Best ambient I_a = {0}: RMS error {1} remains (without: {2})",
+         "Bestes ambientes I_a = {0}: RMS-Fehler {1} bleibt (ohne: {2})"},
+        {"global.local_side", "local model", "lokales Modell"},
+        {"global.values_heading", "Beyond the local model (this pixel)",
+         "Über das lokale Modell hinaus (dieses Pixel)"},
+        {"global.visibility_row", "visibility V of {0}: {1}", "Sichtbarkeit V von {0}: {1}"},
+        {"global.direct_row", "direct: {0}, with shadows: {1}", "direkt: {0}, mit Schatten: {1}"},
+        {"global.indirect_row", "indirect: {0} ± {1} (standard error, {2} paths)",
+         "indirekt: {0} ± {1} (Standardfehler, {2} Pfade)"},
+        {"global.ambient_row", "ambient term r_d ∘ I_a (local model): {0}",
+         "ambienter Term r_d ∘ I_a (lokales Modell): {0}"},
+        {"global.total_row", "total: {0} (local model: {1})", "gesamt: {0} (lokales Modell: {1})"},
+        {"step.title.visibility", "Beyond the local model: visibility", "Über das lokale Modell hinaus: Sichtbarkeit"},
+        {"step.title.indirect", "Beyond the local model: indirect light",
+         "Über das lokale Modell hinaus: indirektes Licht"},
+        {"step.title.global_sum", "Beyond the local model: the sum", "Über das lokale Modell hinaus: die Summe"},
+        {"step.visibility.full",
+         "Visibility of {0}: V = {1}. Nothing lies between x and the light; the lecture's model takes V = 1 for "
+         "every light, and here that is right.",
+         "Sichtbarkeit von {0}: V = {1}. Nichts liegt zwischen x und der Lichtquelle; das Modell der Vorlesung nimmt "
+         "für jede Lichtquelle V = 1 an, und hier stimmt das."},
+        {"step.visibility.none",
+         "Visibility of {0}: V = {1}. An object blocks the way from x to the light: x lies in its shadow, and its "
+         "diffuse and specular terms count 0 times. The lecture's model has no shadows: it adds them in full.",
+         "Sichtbarkeit von {0}: V = {1}. Ein Objekt versperrt den Weg von x zur Lichtquelle: x liegt in seinem "
+         "Schatten, sein diffuser und spekulärer Term zählen 0-mal. Das Modell der Vorlesung kennt keine Schatten: "
+         "es addiert sie ganz."},
+        {"step.visibility.part",
+         "Visibility of {0}: V = {1}. Part of the light's area is hidden from x (a soft shadow): its terms count "
+         "V times. The lecture's model adds them in full (V = 1).",
+         "Sichtbarkeit von {0}: V = {1}. Ein Teil der Fläche der Lichtquelle ist von x aus verdeckt (ein weicher "
+         "Schatten): ihre Terme zählen V-mal. Das Modell der Vorlesung addiert sie ganz (V = 1)."},
+        {"step.visibility.off",
+         "Visibility of {0}: V = {1}, but these settings have no shadows: its terms count in full, as in the "
+         "lecture's model.",
+         "Sichtbarkeit von {0}: V = {1}, aber diese Einstellungen haben keine Schatten: ihre Terme zählen ganz, wie "
+         "im Modell der Vorlesung."},
+        {"step.indirect",
+         "Light from other surfaces: r_d ∘ L_indirect = {0} ± {1} (standard error of {2} paths that bounce "
+         "diffusely off the scene's objects). The lecture's model leaves it out and adds the ambient term "
+         "r_d ∘ I_a = {3} in its place: one constant for every point, whatever surrounds it.",
+         "Licht von anderen Flächen: r_d ∘ L_indirekt = {0} ± {1} (Standardfehler aus {2} Pfaden, die diffus an "
+         "den Objekten der Szene reflektiert werden). Das Modell der Vorlesung lässt es weg und addiert an seiner "
+         "Stelle den ambienten Term r_d ∘ I_a = {3}: eine Konstante für jeden Punkt, gleich was ihn umgibt."},
+        {"step.indirect.off",
+         "Light from other surfaces: these settings follow no bounces (direct light only), so it is {0} ± {1} "
+         "({2} paths); the lecture's ambient term r_d ∘ I_a = {3} stands in for it.",
+         "Licht von anderen Flächen: diese Einstellungen verfolgen keine Reflexionen (nur direktes Licht), also ist "
+         "es {0} ± {1} ({2} Pfade); der ambiente Term der Vorlesung r_d ∘ I_a = {3} steht dafür."},
+        {"step.global_sum",
+         "Beyond the local model: I = direct light with visibility + indirect light = {0} + {1} = {2}, without "
+         "the ambient term. The local model gave {3}.",
+         "Über das lokale Modell hinaus: I = direktes Licht mit Sichtbarkeit + indirektes Licht = {0} + {1} = {2}, "
+         "ohne ambienten Term. Das lokale Modell ergab {3}."},
+        {"step.global_sum.ambient",
+         "Beyond the local model: I = direct light with visibility + indirect light + ambient term {4} = {2} "
+         "(direct {0}, indirect {1}). The local model gave {3}.",
+         "Über das lokale Modell hinaus: I = direktes Licht mit Sichtbarkeit + indirektes Licht + ambienter Term "
+         "{4} = {2} (direkt {0}, indirekt {1}). Das lokale Modell ergab {3}."},
     };
     return table;
 }

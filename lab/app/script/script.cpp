@@ -45,6 +45,7 @@ const std::vector<std::pair<std::string, std::string>>& scriptActions() {
         {"views",
          "vector_field, field_grid [c, r], field_r, arrow_scale, inset, inset_orbit [yaw, pitch], "
          "lobe_comparison, difference: auto|displayed|linear"},
+        {"global", "on: bool, passes, pixel_samples: beyond the local model (docs/lab.md#beyond-the-local-model)"},
         {"drag_pixel", "from [x, y], to [x, y] (scene pixels), frames: a mouse drag over the 3D view (orbits)"},
         {"key", "key: Left|Right|Up|Down|PageUp|PageDown|Space|Escape|F1|F11|A-Z|0-9, shift: bool"},
         {"wait_frames", "n"},

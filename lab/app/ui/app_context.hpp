@@ -11,6 +11,7 @@
 
 #include "app/i18n/i18n.hpp"
 #include "app/state/lab_state.hpp"
+#include "app/ui/global_lab.hpp"
 #include "app/ui/image_bank.hpp"
 #include "app/ui/photometry_view.hpp"
 #include "app/ui/student_session.hpp"
@@ -113,6 +114,7 @@ struct ViewState {
     PhotometryUi
         photometry;  ///< the Light tab and the 3D view's photometry overlays (docs/lab.md#goniometric-and-area-lights)
     ViewOverlays overlays;  ///< vector fields, the side inset, arrow length, lobe comparison, difference stage
+    GlobalLab global;       ///< beyond the local model: the switch, its images and estimates (global_lab.hpp)
 };
 
 /// This frame's and this gesture's: the layout, where the 3D view and the cross-section's handles

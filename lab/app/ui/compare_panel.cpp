@@ -100,6 +100,7 @@ void drawComparison(AppContext& ctx, ImVec2 size) {
                      std::max(16.0f, size.y - statsHeight - ImGui::GetFrameHeightWithSpacing()));
     const Rect fitted = fitImage({{0, 0}, box}, sceneA.width, sceneA.height);
     const int w = int(fitted.size.x), h = int(fitted.size.y);
+    if (drawGlobalComparison(ctx, box, w, h)) return;  // a side beyond the local model (global_lab.cpp)
     ManagedImage& ma = ctx.images.request("compare.a", sideRequest(ctx, sel.a, w, h), 20);
     ManagedImage& mb = ctx.images.request("compare.b", sideRequest(ctx, sel.b, w, h), 21);
 

@@ -128,13 +128,16 @@ void drawValuesTab(const AppContext& ctx) {
     } else {
         drawValueTable(ctx, rows, nullptr, nullptr);
     }
+    drawGlobalValues(ctx);  // visibility and indirect light beside the local terms (global_lab.cpp)
 }
 
 std::vector<Step> currentSteps(const LabState& st, const ViewState& view, const Translator& tr) {
     const Pin* pin = inspectedPin(st, view);
     if (!pin) return {};
     const auto result = inspectPin(st.scene, *pin);
-    return buildSteps(st.scene, *pin, result ? &*result : nullptr, tr);
+    auto steps = buildSteps(st.scene, *pin, result ? &*result : nullptr, tr);
+    addGlobalSteps(st, view, tr, steps);  // beyond the local model, when its switch is on (global_lab.cpp)
+    return steps;
 }
 
 std::vector<Step> currentSteps(const AppContext& ctx) { return currentSteps(ctx.state, ctx, ctx.tr); }

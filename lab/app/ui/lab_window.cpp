@@ -207,6 +207,8 @@ int runLabWindow(const LabOptions& opt, std::vector<ScriptAction> script) {
             const double interactiveBudget =
                 std::clamp(kTargetFrameMs - ctx.frames.overheadMs, kMinInteractiveBudgetMs, kMaxInteractiveBudgetMs);
             ctx.images.process(ctx.interacting(), ctx.interacting() ? interactiveBudget : kRefineBudgetMs, complete);
+            ui::processGlobal(ctx, ctx.interacting(), ctx.interacting() ? interactiveBudget : kRefineBudgetMs,
+                              complete);
             ui::updateDifferenceImage(ctx);
             // Student mode checks the whole image once everything shown is finished (it costs a full
             // student and reference render), or at once for a screenshot or state dump.

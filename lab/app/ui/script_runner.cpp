@@ -355,6 +355,8 @@ bool ScriptRunner::runEditAction(const ScriptAction& a, AppContext& ctx, FramePl
         st.revisions.geometryChanged();
     } else if (name == "photometry") {
         photometryAction(ctx, j);
+    } else if (name == "global") {
+        ui::globalAction(ctx, j);
     } else {
         return false;
     }

@@ -210,6 +210,7 @@ nlohmann::ordered_json stateDump(const AppContext& ctx) {
     j["photometry"] = photometryDump(ctx);
     j["student"] = studentDump(ctx);
     j["views"] = viewsDump(ctx);
+    j["global"] = ui::globalDump(ctx);
     j["compare"] = {{"a", variantLabel(st, st.compare.a, ctx.tr)},
                     {"b", variantLabel(st, st.compare.b, ctx.tr)},
                     {"ready", ctx.compareReady},

@@ -275,10 +275,10 @@ void drawView3D(AppContext& ctx, const Rect& area) {
     // The legend and the mouse hints flow onto more lines where the view is narrow; the overlay
     // switches take one line below them.
     const float legendWidth = area.size.x - 12;
-    const float legendHeight = presentation
-                                   ? 0.0f
-                                   : flowingLegendHeight(legendEntries(ctx), ctx.tr("view3d.hints"), legendWidth, {}) +
-                                         2 + ImGui::GetFrameHeightWithSpacing();
+    const float legendHeight =
+        presentation ? 0.0f
+                     : flowingLegendHeight(legendEntries(ctx), ctx.tr("view3d.hints"), legendWidth, {}) + 2 +
+                           ImGui::GetFrameHeightWithSpacing() + globalSwitchExtraHeight(ctx, legendWidth);
     const Rect imageArea{area.min, {area.size.x, std::max(16.0f, area.size.y - legendHeight)}};
     const Rect img = fitImage(imageArea, scene.width, scene.height);
     ctx.view = {img, int(img.size.x), int(img.size.y)};
@@ -286,10 +286,12 @@ void drawView3D(AppContext& ctx, const Rect& area) {
     ManagedImage& m = ctx.images.request(
         "main", sceneRequest(ctx, ctx.view.renderWidth, ctx.view.renderHeight, Term::Total, true), 0);
     ImDrawList* dl = ImGui::GetWindowDrawList();
-    if (m.texture.valid())
-        dl->AddImage(m.texture.id(), img.min, img.max());
-    else
-        dl->AddRectFilled(img.min, img.max(), IM_COL32(20, 20, 24, 255));
+    if (!drawGlobalView(ctx, img)) {  // with the switch on, the image beyond the local model (global_lab.cpp)
+        if (m.texture.valid())
+            dl->AddImage(m.texture.id(), img.min, img.max());
+        else
+            dl->AddRectFilled(img.min, img.max(), IM_COL32(20, 20, 24, 255));
+    }
 
     ImGui::SetCursorScreenPos(img.min);
     ImGui::InvisibleButton("##view3d", img.size, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
@@ -317,6 +319,7 @@ void drawView3D(AppContext& ctx, const Rect& area) {
     drawPhotometryOverlays(dl, ctx);  // area-light samples of the pin, the goniometric solid
     if (ctx.overlays.inset && pinned) drawPinInset(dl, ctx, *pinned, img);
     drawLocalModelNote(dl, ctx, step, img);
+    drawGlobalCaption(ctx, img);
     drawPins(dl, ctx);
     drawGizmos(dl, ctx, gizmos);  // above the inset and the note: a light there can still be seen and grabbed
     // What the image is right now: a preview while moving, refining when still.
@@ -336,6 +339,7 @@ void drawView3D(AppContext& ctx, const Rect& area) {
         drawFlowingLegend(legendEntries(ctx), ctx.tr("view3d.hints"), legendWidth, {});
         ImGui::SetCursorPosX(ImGui::GetCursorPosX() + 6);
         drawOverlaySwitches(ctx);
+        drawGlobalSwitch(ctx, legendWidth);
     }
 }
 
