@@ -818,7 +818,6 @@ const std::vector<TranslationEntry>& translationTable() {
         {"global.std_error", "std. error {0}", "Standardfehler {0}"},
         {"global.fit", "Best ambient I_a = {0}: RMS error {1} remains (without: {2})",
          "Bestes ambientes I_a = {0}: RMS-Fehler {1} bleibt (ohne: {2})"},
-        {"global.local_side", "local model", "lokales Modell"},
         {"global.values_heading", "Beyond the local model (this pixel)",
          "Über das lokale Modell hinaus (dieses Pixel)"},
         {"global.visibility_row", "visibility V of {0}: {1}", "Sichtbarkeit V von {0}: {1}"},

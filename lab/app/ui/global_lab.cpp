@@ -50,7 +50,10 @@ GlobalManagedImage& requestGlobal(AppContext& ctx, const std::string& name, cons
 
 std::string passesText(const AppContext& ctx, const GlobalImage& image) {
     std::string s = format(ctx.tr("global.passes"), {std::to_string(image.passes())});
-    if (image.scale() > 1) s += " " + format(ctx.tr("global.preview"), {std::to_string(image.scale())});
+    if (image.scale() > 1) {
+        s += ' ';
+        s += format(ctx.tr("global.preview"), {std::to_string(image.scale())});
+    }
     return s;
 }
 
@@ -175,17 +178,27 @@ void drawGlobalCaption(AppContext& ctx, const Rect& image) {
     const GlobalLab& g = ctx.global;
     const GlobalManagedImage* m = mainImage(ctx);
     if (!g.on || !m) return;
-    std::string text = ctx.tr("global.caption") + std::string(": ") + passesText(ctx, m->image);
-    if (m->image.passes() >= 2) text += ", " + format(ctx.tr("global.std_error"), {num(m->image.meanStandardError())});
-    if (g.fit)
-        text += "\n" + format(ctx.tr("global.fit"),
-                              {rgbText(g.fit->ambient), num(g.fit->rmsError), num(g.fit->rmsErrorWithoutAmbient)});
+    std::string text = ctx.tr("global.caption");
+    text += ": ";
+    text += passesText(ctx, m->image);
+    if (m->image.passes() >= 2) {
+        text += ", ";
+        text += format(ctx.tr("global.std_error"), {num(m->image.meanStandardError())});
+    }
+    if (g.fit) {
+        text += '\n';
+        text += format(ctx.tr("global.fit"),
+                       {rgbText(g.fit->ambient), num(g.fit->rmsError), num(g.fit->rmsErrorWithoutAmbient)});
+    }
     // Broken at spaces only, so that no number is split (views/steps.hpp).
     const auto lines = wrapAtSpaces(text, image.size.x - 20, [](std::string_view t) {
         return ImGui::CalcTextSize(t.data(), t.data() + t.size()).x;
     });
     std::string wrapped;
-    for (const auto& line : lines) wrapped += (wrapped.empty() ? "" : "\n") + line;
+    for (const auto& line : lines) {
+        if (!wrapped.empty()) wrapped += '\n';
+        wrapped += line;
+    }
     const float height = ImGui::GetTextLineHeight() * float(lines.size());
     drawLabel(ImGui::GetWindowDrawList(), ImVec2(image.min.x + 6, image.max().y - height - 26),
               IM_COL32(190, 230, 255, 255), wrapped);
@@ -202,27 +215,30 @@ bool drawGlobalComparison(AppContext& ctx, ImVec2 box, int w, int h) {
     struct Side {
         const std::vector<Color>* linear = nullptr;
         std::uint64_t version = 0;
-        std::string note;
     };
     auto side = [&](int which, const Scene& scene, const char* name, const std::string& label) {
         Side s;
         ImGui::BeginGroup();
-        ImGui::TextUnformatted(label.c_str());
         if (scene.global) {
             GlobalManagedImage& m = requestGlobal(ctx, name, scene, w, h, sideKey(ctx, which));
+            ImGui::TextUnformatted(label.c_str());
             const ImVec2 cursor = ImGui::GetCursorScreenPos();
             const Rect drawn = fitImage({cursor, box}, scene.width, scene.height);
             if (m.texture.valid())
                 ImGui::GetWindowDrawList()->AddImage(m.texture.id(), drawn.min, drawn.max());
             else
                 ImGui::GetWindowDrawList()->AddRectFilled(drawn.min, drawn.max(), IM_COL32(30, 30, 34, 255));
+            // Its passes inside the image, so that the row of three keeps its width.
+            drawLabel(ImGui::GetWindowDrawList(),
+                      ImVec2(drawn.min.x + 4, drawn.max().y - ImGui::GetTextLineHeight() - 4),
+                      IM_COL32(190, 230, 255, 255), passesText(ctx, m.image), drawn.size.x - 8);
             ImGui::Dummy(box);
             if (m.image.scale() == 1 && m.image.passes() > 0 && m.image.width() == w && m.image.height() == h) {
                 s.linear = &m.image.linear();
                 s.version = m.image.version();
             }
-            s.note = passesText(ctx, m.image);
         } else {
+            ImGui::TextUnformatted(label.c_str());
             RenderRequest r =
                 which < 0 ? sceneRequest(ctx, w, h, Term::Total) : variantRequest(ctx, scene, w, h, Term::Total);
             r.falseColour = false;
@@ -233,7 +249,6 @@ bool drawGlobalComparison(AppContext& ctx, ImVec2 box, int w, int h) {
                 s.linear = &m.image.linear();
                 s.version = m.image.version();
             }
-            s.note = ctx.tr("global.local_side");
         }
         ImGui::EndGroup();
         return s;
@@ -256,9 +271,7 @@ bool drawGlobalComparison(AppContext& ctx, ImVec2 box, int w, int h) {
     ImGui::EndGroup();
     if (ctx.compareReady)
         ImGui::TextWrapped(
-            "%s", (format(ctx.tr("compare.stats_linear"), {num(ctx.compareMaxDiff), num(ctx.compareMeanDiff)}) +
-                   "  A: " + a.note + ", B: " + b.note)
-                      .c_str());
+            "%s", format(ctx.tr("compare.stats_linear"), {num(ctx.compareMaxDiff), num(ctx.compareMeanDiff)}).c_str());
     else
         ImGui::TextDisabled("%s", ctx.tr("compare.rendering"));
     return true;
@@ -286,19 +299,20 @@ void drawGlobalValues(const AppContext& ctx) {
     if (!g.on || !g.pixel || !pin || g.pixel->px != pin->px || g.pixel->py != pin->py) return;
     const global::GlobalPixel& p = g.pixel->value;
     const Scene& scene = ctx.state.scene;
-    ImGui::Separator();
     ImGui::TextColored(ImVec4(0.75f, 0.9f, 1, 1), "%s", ctx.tr("global.values_heading"));
     for (std::size_t j = 0; j < p.visibility.size() && j < scene.lights.size(); ++j)
-        ImGui::Text("%s",
-                    format(ctx.tr("global.visibility_row"), {scene.lights[j].name, num(p.visibility[j])}).c_str());
-    ImGui::Text("%s", format(ctx.tr("global.direct_row"), {rgbText(p.direct), rgbText(p.directShadowed)}).c_str());
-    ImGui::Text("%s", format(ctx.tr("global.indirect_row"),
-                             {rgbText(p.indirect), rgbText(p.indirectStdError), std::to_string(p.samples)})
-                          .c_str());
-    ImGui::Text("%s", format(ctx.tr("global.ambient_row"), {rgbText(p.ambient)}).c_str());
+        ImGui::TextWrapped(
+            "%s", format(ctx.tr("global.visibility_row"), {scene.lights[j].name, num(p.visibility[j])}).c_str());
+    ImGui::TextWrapped("%s",
+                       format(ctx.tr("global.direct_row"), {rgbText(p.direct), rgbText(p.directShadowed)}).c_str());
+    ImGui::TextWrapped("%s", format(ctx.tr("global.indirect_row"),
+                                    {rgbText(p.indirect), rgbText(p.indirectStdError), std::to_string(p.samples)})
+                                 .c_str());
+    ImGui::TextWrapped("%s", format(ctx.tr("global.ambient_row"), {rgbText(p.ambient)}).c_str());
     if (const auto local = inspectPin(scene, *pin)) {
-        ImGui::Text("%s", format(ctx.tr("global.total_row"), {rgbText(p.total), rgbText(local->total)}).c_str());
+        ImGui::TextWrapped("%s", format(ctx.tr("global.total_row"), {rgbText(p.total), rgbText(local->total)}).c_str());
     }
+    ImGui::Separator();
 }
 
 void addGlobalSteps(const LabState& st, const ViewState& view, const Translator& tr, std::vector<Step>& steps) {

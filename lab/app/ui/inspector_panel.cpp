@@ -120,6 +120,7 @@ void drawValuesTab(const AppContext& ctx) {
             "%s", format(ctx.tr("inspector.background"), {std::to_string(pin->px), std::to_string(pin->py)}).c_str());
         return;
     }
+    drawGlobalValues(ctx);  // visibility and indirect light above the local terms (global_lab.cpp)
     const auto rows = valueRows(ctx.state.scene, *pin, *result, ctx.tr);
     if (ctx.student.on()) {
         // Student mode: your value of each vector and term in a third column (student_panel.cpp).
@@ -128,7 +129,6 @@ void drawValuesTab(const AppContext& ctx) {
     } else {
         drawValueTable(ctx, rows, nullptr, nullptr);
     }
-    drawGlobalValues(ctx);  // visibility and indirect light beside the local terms (global_lab.cpp)
 }
 
 std::vector<Step> currentSteps(const LabState& st, const ViewState& view, const Translator& tr) {
