@@ -92,8 +92,13 @@ TEST_CASE("every preset opens and screenshots and the 3D view shows core's image
             dump["global"]["on"] == true ? "" : " --impl " + dump["render"]["impl"].get<std::string>();
         REQUIRE(runCli("render " + quote(list[i].path) + " -o " + quote(reference) + " --size " + std::to_string(w) +
                        "x" + std::to_string(h) + impl) == 0);
-        const Image ref = readPng(reference);
+        Image ref = readPng(reference);
         REQUIRE(ref.width == w);
+        if (dump["global"]["on"] == true) {
+            // The caption beyond the local model (passes, the fitted ambient) covers the bottom rows.
+            ref.height = h * 3 / 4;
+            ref.rgba.resize(4 * std::size_t(w) * std::size_t(ref.height));
+        }
         // Light markers and labels cover a few percent; everything else is core's pixels.
         CHECK(matchingFraction(shot, x0, y0, ref, 1) > 0.95);
         // Shifted by 40 pixels the picture no longer lines up (so the check above can fail).
