@@ -119,6 +119,7 @@ TEST_CASE("the help names the key of every preset and each named key opens that 
         files += e.path().extension() == ".json";
     CHECK(count == files);
     CHECK(count >= 15);
+    const int keyed = std::min(count, kPresetKeyCount);  // the rest: the Presets menu and PageDown / PageUp
     for (Lang lang : {Lang::En, Lang::De}) {
         const Translator tr(lang);
         const std::string help = format(tr("help.keys"), {presetKeysHelp(count, tr)});
@@ -130,16 +131,23 @@ TEST_CASE("the help names the key of every preset and each named key opens that 
         for (auto it = std::sregex_iterator(keysPart.begin(), keysPart.end(), token); it != std::sregex_iterator();
              ++it)
             listed.push_back(it->str());
-        REQUIRE(int(listed.size()) == count);
+        REQUIRE(int(listed.size()) == keyed);
         std::set<int> opened;
-        for (int i = 0; i < count; ++i) {
+        for (int i = 0; i < keyed; ++i) {
             const auto [digit, shift] = parseKey(listed[std::size_t(i)]);
             CHECK(presetIndexForKey(digit, shift) == i);
             opened.insert(presetIndexForKey(digit, shift));
         }
-        CHECK(int(opened.size()) == count);
-        const std::string last = std::to_string(count);
+        CHECK(int(opened.size()) == keyed);
+        const std::string last = std::to_string(keyed);
         CHECK(help.find(lang == Lang::En ? "presets 11 to " + last : "Presets 11 bis " + last) != std::string::npos);
+        if (count > kPresetKeyCount) {
+            // The presets without a key are named with the way to them.
+            const std::string rest = std::to_string(kPresetKeyCount + 1) + (lang == Lang::En ? " to " : " bis ") +
+                                     std::to_string(count);
+            CHECK(keysPart.find(rest) != std::string::npos);
+            CHECK(keysPart.find(lang == Lang::En ? "Presets menu" : "Menü Presets") != std::string::npos);
+        }
     }
 }
 

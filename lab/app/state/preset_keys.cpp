@@ -31,6 +31,8 @@ std::string presetKeysHelp(int count, const Translator& tr) {
     std::string s;
     if (plain > 0) s = keyGroup(0, plain - 1, tr);
     if (withShift > 0) s += "   " + keyGroup(10, 9 + withShift, tr);
+    if (count > kPresetKeyCount)
+        s += "   " + format(tr("help.preset_menu_only"), {std::to_string(kPresetKeyCount + 1), std::to_string(count)});
     return s;
 }
 

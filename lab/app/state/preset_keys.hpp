@@ -1,7 +1,7 @@
 #pragma once
 /// \file preset_keys.hpp
 /// Which key opens which preset (docs/lab.md#presets-and-presentation-mode): 1 … 9 and 0 open the first ten, Shift+1 … Shift+9
-/// the eleventh to the nineteenth. The shortcuts, the Presets menu and the help all ask here, so the
+/// the eleventh to the nineteenth; the help names the Presets menu and PageDown / PageUp for the rest. The shortcuts, the Presets menu and the help all ask here, so the
 /// keys they name are the keys that work.
 #include <string>
 

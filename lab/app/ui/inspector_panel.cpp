@@ -121,6 +121,7 @@ void drawValuesTab(const AppContext& ctx) {
             "%s", format(ctx.tr("inspector.background"), {std::to_string(pin->px), std::to_string(pin->py)}).c_str());
         return;
     }
+    drawGlobalValues(ctx);  // visibility and indirect light above the local terms (global_lab.cpp)
     const auto rows = valueRows(ctx.state.scene, *pin, *result, ctx.tr);
     if (ctx.student.on()) {
         // Student mode: your value of each vector and term in a third column (student_panel.cpp).
@@ -135,7 +136,9 @@ std::vector<Step> currentSteps(const LabState& st, const ViewState& view, const 
     const Pin* pin = inspectedPin(st, view);
     if (!pin) return {};
     const auto result = inspectPin(st.scene, *pin);
-    return buildSteps(st.scene, *pin, result ? &*result : nullptr, tr);
+    auto steps = buildSteps(st.scene, *pin, result ? &*result : nullptr, tr);
+    addGlobalSteps(st, view, tr, steps);  // beyond the local model, when its switch is on (global_lab.cpp)
+    return steps;
 }
 
 std::vector<Step> currentSteps(const AppContext& ctx) { return currentSteps(ctx.state, ctx, ctx.tr); }

@@ -212,6 +212,7 @@ nlohmann::ordered_json stateDump(const AppContext& ctx) {
     j["student"] = studentDump(ctx);
     j["views"] = viewsDump(ctx);
     j["spectrum"] = spectrumJson(spectrumView(scene, ctx.inspected()), ctx.spectrum);
+    j["global"] = ui::globalDump(ctx);
     j["compare"] = {{"a", variantLabel(st, st.compare.a, ctx.tr)},
                     {"b", variantLabel(st, st.compare.b, ctx.tr)},
                     {"ready", ctx.compareReady},
