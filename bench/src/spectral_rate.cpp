@@ -37,8 +37,7 @@ PairedRate measureSpectralRate(const std::string& benchDir, int size, unsigned t
     options.threads = threads;
     fast::FastRenderer rgbRenderer(options), spectralRenderer(options);
     rgbRenderer.setGeometry(traceHitBuffer(rgb, size ? size : rgb.width, size ? size : rgb.height));
-    spectralRenderer.setGeometry(
-        traceHitBuffer(spectral, size ? size : spectral.width, size ? size : spectral.height));
+    spectralRenderer.setGeometry(traceHitBuffer(spectral, size ? size : spectral.width, size ? size : spectral.height));
     std::vector<std::uint8_t> rgba;
     auto time = [&](fast::FastRenderer& renderer, const Scene& scene) {
         return timeFrames([&] { renderer.shadeRgba8(scene, Term::Total, rgba); }, 1, minSampleSeconds, false)

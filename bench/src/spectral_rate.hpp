@@ -9,7 +9,7 @@ namespace lightlab::bench {
 /// (t_A1 + t_A2) / (t_B1 + t_B2), so a load that drifts during the round affects both alike.
 struct PairedRate {
     int rounds = 0;
-    double median = 0, lowerQuartile = 0, upperQuartile = 0;  ///< spectral rate / RGB rate
+    double median = 0, lowerQuartile = 0, upperQuartile = 0;     ///< spectral rate / RGB rate
     double rgbSecondsPerFrame = 0, spectralSecondsPerFrame = 0;  ///< medians over all the round's samples
 };
 

@@ -288,7 +288,7 @@ StudentShade evaluateWithStudent(const Scene& scene, const std::vector<LightPlan
     Color spectralTotal;
     bool spectralTotalFromStudent = true;
     if (spectralScene && ref)
-        record(trace, "ambient colour A of r_d I_a(λ)", "spectral colour", Exercise::SpectralColour, -1,
+        record(trace, "ambient colour A of r_d I_a(λ)", "spectral_colour", Exercise::SpectralColour, -1,
                spectral->fromStudent, spectral->ambient[std::size_t(object)],
                spectral->coreAmbient[std::size_t(object)]);
 
@@ -303,9 +303,9 @@ StudentShade evaluateWithStudent(const Scene& scene, const std::vector<LightPlan
         const Material mj = materialFor(j);
         if (spectralScene && refLight) {
             const std::size_t k = spectral->index(j, object);
-            record(trace, prefix + "colour D of r_d I(λ)", "spectral colour", Exercise::SpectralColour, j,
+            record(trace, prefix + "colour D of r_d I(λ)", "spectral_colour", Exercise::SpectralColour, j,
                    spectral->fromStudent, spectral->diffuse[k], spectral->coreDiffuse[k]);
-            record(trace, prefix + "colour S of r_s I(λ)", "spectral colour", Exercise::SpectralColour, j,
+            record(trace, prefix + "colour S of r_s I(λ)", "spectral_colour", Exercise::SpectralColour, j,
                    spectral->fromStudent, spectral->specular[k], spectral->coreSpecular[k]);
         }
         if (const auto* area = std::get_if<AreaLight>(&light.source)) {

@@ -143,8 +143,8 @@ TEST_CASE("the help names the key of every preset and each named key opens that 
         CHECK(help.find(lang == Lang::En ? "presets 11 to " + last : "Presets 11 bis " + last) != std::string::npos);
         if (count > kPresetKeyCount) {
             // The presets without a key are named with the way to them.
-            const std::string rest = std::to_string(kPresetKeyCount + 1) + (lang == Lang::En ? " to " : " bis ") +
-                                     std::to_string(count);
+            const std::string rest =
+                std::to_string(kPresetKeyCount + 1) + (lang == Lang::En ? " to " : " bis ") + std::to_string(count);
             CHECK(keysPart.find(rest) != std::string::npos);
             CHECK(keysPart.find(lang == Lang::En ? "Presets menu" : "Menü Presets") != std::string::npos);
         }

@@ -82,8 +82,10 @@ void checkEveryPresetAt(int w, int h) {
         const json st = readJson(c.substr(c.find('\t') + 1));
         const json& l = st["legibility"];
         INFO(combo << "\n" << faults(l));
-        // The measure saw the frame's text and the pin (else it could not fail).
-        CHECK(l["text_items"].get<int>() > 10);
+        // The measure saw the frame's text and the pin (else it could not fail): in presentation mode
+        // with the pin on the background (the spectral presets' chips leave it there) the card's
+        // number, title and description, the key hints and the formula are at least five items.
+        CHECK(l["text_items"].get<int>() >= 5);
         CHECK(l["marks"].get<int>() >= 1);
         CHECK(l["clipped"].empty());
         CHECK(l["cut_off_windows"].empty());

@@ -624,6 +624,7 @@ const std::vector<TranslationEntry>& translationTable() {
         {"student.q.diffuse", "diffuse", "diffus"},
         {"student.q.specular", "specular", "spekulär"},
         {"student.q.ambient", "ambient r_d ∘ I_a", "ambient r_d ∘ I_a"},
+        {"student.q.spectral_colour", "colour integrated over λ (ex14)", "über λ integrierte Farbe (ex14)"},
         {"student.q.total", "total (before the display step)", "gesamt (vor dem Anzeigeschritt)"},
         {"student.q.displayed", "displayed", "angezeigt"},
         {"student.hint.l", "l is the unit vector from the surface point TOWARD the light: (light position − x) / d.",
@@ -647,6 +648,11 @@ const std::vector<TranslationEntry>& translationTable() {
          "r = 2 (n·l) n − l mit dem rohen n·l; glm::reflect(I, N) erwartet die einfallende Richtung, also −l."},
         {"student.hint.h", "h = (l + e) / |l + e|, of unit length; for l = −e use the limit the exercise describes.",
          "h = (l + e) / |l + e|, Länge 1; für l = −e den in der Übung beschriebenen Grenzfall verwenden."},
+        {"student.hint.spectral_colour",
+         "XYZ = 100 / (Σ S ȳ Δλ) · Σ r S (x̄, ȳ, z̄) Δλ, then the linear sRGB matrix (rows times XYZ / 100), no transfer "
+         "curve.",
+         "XYZ = 100 / (Σ S ȳ Δλ) · Σ r S (x̄, ȳ, z̄) Δλ, dann die lineare sRGB-Matrix (Zeilen mal XYZ / 100), ohne "
+         "Übertragungskurve."},
         {"student.hint.diffuse", "r_d ∘ f · max(0, n·l): clamp n·l at 0 and multiply channel by channel.",
          "r_d ∘ f · max(0, n·l): n·l bei 0 abschneiden und kanalweise multiplizieren."},
         {"student.hint.specular",

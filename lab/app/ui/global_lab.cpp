@@ -172,36 +172,54 @@ bool drawGlobalView(AppContext& ctx, const Rect& image) {
     return true;
 }
 
-/// The caption over the global image (passes, standard error, the fitted ambient); drawn with the
-/// view's other notes, inside the image's clip rectangle.
-void drawGlobalCaption(AppContext& ctx, const Rect& image) {
+/// The caption over the global image (passes, standard error, the fitted ambient): in the first
+/// corner of the visible image that nothing in `taken` uses (pins, markers, arrows, the inset), its
+/// box then added to `taken`. Where no corner has room for it all, its first line alone; where none
+/// has room for that, it is left out (the state dump's `global.view` holds the same figures).
+void drawGlobalCaption(AppContext& ctx, const Rect& image, std::vector<ScreenBox>& taken) {
     const GlobalLab& g = ctx.global;
     const GlobalManagedImage* m = mainImage(ctx);
     if (!g.on || !m) return;
-    std::string text = ctx.tr("global.caption");
-    text += ": ";
-    text += passesText(ctx, m->image);
+    std::string first = ctx.tr("global.caption");
+    first += ": ";
+    first += passesText(ctx, m->image);
     if (m->image.passes() >= 2) {
-        text += ", ";
-        text += format(ctx.tr("global.std_error"), {num(m->image.meanStandardError())});
+        first += ", ";
+        first += format(ctx.tr("global.std_error"), {num(m->image.meanStandardError())});
     }
+    std::string text = first;
     if (g.fit) {
         text += '\n';
         text += format(ctx.tr("global.fit"),
                        {rgbText(g.fit->ambient), num(g.fit->rmsError), num(g.fit->rmsErrorWithoutAmbient)});
     }
-    // Broken at spaces only, so that no number is split (views/steps.hpp).
-    const auto lines = wrapAtSpaces(text, image.size.x - 20, [](std::string_view t) {
-        return ImGui::CalcTextSize(t.data(), t.data() + t.size()).x;
-    });
-    std::string wrapped;
-    for (const auto& line : lines) {
-        if (!wrapped.empty()) wrapped += '\n';
-        wrapped += line;
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    const ImVec2 clipMin = dl->GetClipRectMin(), clipMax = dl->GetClipRectMax();
+    const ScreenBox bounds{{std::max(image.min.x, clipMin.x), std::max(image.min.y, clipMin.y)},
+                           {std::min(image.max().x, clipMax.x), std::min(image.max().y, clipMax.y)}};
+    for (const std::string& candidate : {text, first}) {
+        // Broken at spaces only, so that no number is split (views/steps.hpp).
+        const auto lines = wrapAtSpaces(candidate, bounds.max.x - bounds.min.x - 20, [](std::string_view t) {
+            return ImGui::CalcTextSize(t.data(), t.data() + t.size()).x;
+        });
+        std::string wrapped;
+        for (const auto& line : lines) {
+            if (!wrapped.empty()) wrapped += '\n';
+            wrapped += line;
+        }
+        const ImVec2 size = ImGui::CalcTextSize(wrapped.c_str());
+        std::vector<ScreenBox> corners;
+        const float x0 = bounds.min.x + 6, x1 = bounds.max.x - size.x - 6;
+        const float y0 = bounds.min.y + 6, y1 = bounds.max.y - size.y - 6;
+        for (const glm::vec2 at : {glm::vec2(x0, y1), glm::vec2(x1, y1), glm::vec2(x0, y0), glm::vec2(x1, y0)})
+            corners.push_back({at - glm::vec2(3, 2), at + glm::vec2(size.x + 3, size.y + 2)});
+        if (const int i = firstFreeBox(corners, taken, bounds); i >= 0) {
+            const ScreenBox& box = corners[std::size_t(i)];
+            drawLabel(dl, ImVec2(box.min.x + 3, box.min.y + 2), IM_COL32(190, 230, 255, 255), wrapped);
+            taken.push_back(box);
+            return;
+        }
     }
-    const float height = ImGui::GetTextLineHeight() * float(lines.size());
-    drawLabel(ImGui::GetWindowDrawList(), ImVec2(image.min.x + 6, image.max().y - height - 26),
-              IM_COL32(190, 230, 255, 255), wrapped);
 }
 
 bool drawGlobalComparison(AppContext& ctx, ImVec2 box, int w, int h) {

@@ -14,6 +14,7 @@
 
 #include "app/state/lab_state.hpp"
 #include "app/ui/gpu_texture.hpp"
+#include "app/views/arrow_layout.hpp"
 #include "app/views/global_image.hpp"
 #include "lightlab/global/ambient_fit.hpp"
 #include "lightlab/global/pixel_estimate.hpp"
@@ -67,7 +68,7 @@ float globalSwitchExtraHeight(const AppContext&, float lineWidth);
 /// it drew (false: the local image stays).
 bool drawGlobalView(AppContext&, const Rect& image);
 /// Over the global image: its passes, standard error and fitted ambient (inside the view's clip).
-void drawGlobalCaption(AppContext&, const Rect& image);
+void drawGlobalCaption(AppContext&, const Rect& image, std::vector<ScreenBox>& taken);
 /// The step-through's steps beyond the local model for the shown pixel, appended (views/global_steps.hpp).
 void addGlobalSteps(const LabState&, const ViewState&, const Translator&, std::vector<Step>&);
 /// The comparison when one of its sides is beyond the local model: A, B and |A − B| with their

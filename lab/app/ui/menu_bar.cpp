@@ -96,17 +96,37 @@ void drawMenuBar(AppContext& ctx) {
         if (ImGui::MenuItem(tr("menu.keys"), "F1")) ctx.showHelp = true;
         ImGui::EndMenu();
     }
-    // One click per preset.
+    // One click per preset, as many as leave room for the frame time; the rest behind "…".
     ImGui::TextDisabled("|");
     const std::string lang(langCode(ctx.tr.lang()));
+    const float padding = 2 * ImGui::GetStyle().FramePadding.x + ImGui::GetStyle().ItemSpacing.x;
+    const float reserve = ImGui::CalcTextSize("000.0 ms (000 fps)").x + ImGui::CalcTextSize("…").x + 3 * padding + 12;
+    int shown = int(ctx.presets.size());
     for (int i = 0; i < int(ctx.presets.size()); ++i) {
+        const std::string label = std::to_string(i + 1);
+        if (ImGui::GetCursorPosX() + ImGui::CalcTextSize(label.c_str()).x + padding + reserve >
+            ImGui::GetWindowWidth()) {
+            shown = i;
+            break;
+        }
         const bool current = ctx.presets[std::size_t(i)].name == st.presetName;
         if (current) ImGui::PushStyleColor(ImGuiCol_Button, ImVec4(0.75f, 0.55f, 0.10f, 1));
-        if (ImGui::SmallButton((std::to_string(i + 1) + "##preset").c_str())) openPresetAt(ctx, i);
+        if (ImGui::SmallButton((label + "##preset").c_str())) openPresetAt(ctx, i);
         if (current) ImGui::PopStyleColor();
         if (ImGui::IsItemHovered())
             ImGui::SetTooltip("%s  [%s]", ctx.presets[std::size_t(i)].title.get(lang).c_str(),
                               presetKeyName(i, ctx.tr).c_str());
+    }
+    if (shown < int(ctx.presets.size())) {
+        if (ImGui::SmallButton("…##more_presets")) ImGui::OpenPopup("more_presets");
+        if (ImGui::BeginPopup("more_presets")) {
+            for (int i = shown; i < int(ctx.presets.size()); ++i) {
+                const std::string item = std::to_string(i + 1) + "  " + ctx.presets[std::size_t(i)].title.get(lang);
+                if (ImGui::Selectable(item.c_str(), ctx.presets[std::size_t(i)].name == st.presetName))
+                    openPresetAt(ctx, i);
+            }
+            ImGui::EndPopup();
+        }
     }
     // Frame time, render resolution, core path -- the longest of these that fits in what the menus
     // and buttons leave; the title in the room between, shortened with "…" when it does not fit (the

@@ -109,8 +109,10 @@ void drawTermTable(AppContext& ctx, ImVec2 size) {
         const std::string& label = variants[std::size_t(v)].label.get(langCode(ctx.tr.lang()));
         const float labelHeight = ImGui::CalcTextSize(label.c_str(), nullptr, false, rowLabelWidth).y;
         const float rowHeight = std::max(box.y, labelHeight);
-        ImGui::SetCursorScreenPos(ImVec2(rowsOrigin.x, std::floor(y + (rowHeight - labelHeight) / 2)));
-        ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + rowLabelWidth);
+        // One pixel in from the child's clip rectangle: a glyph such as T reaches left of its pen position.
+        const float labelX = std::ceil(std::max(rowsOrigin.x, ImGui::GetWindowDrawList()->GetClipRectMin().x)) + 1;
+        ImGui::SetCursorScreenPos(ImVec2(labelX, std::floor(y + (rowHeight - labelHeight) / 2)));
+        ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + rowLabelWidth - (labelX - rowsOrigin.x));
         ImGui::TextUnformatted(label.c_str());
         ImGui::PopTextWrapPos();
         for (int k = 0; k < 4; ++k) {

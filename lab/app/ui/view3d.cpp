@@ -458,8 +458,8 @@ void drawView3D(AppContext& ctx, const Rect& area) {
     if (inset) drawPinInset(dl, ctx, *pinned, *inset);
     if (arrows) taken.push_back(*arrows);
     for (const DrawnLabel& l : ctx.overlays.pinLabels) taken.push_back({l.min, l.max});
+    drawGlobalCaption(ctx, img, taken);
     drawLocalModelNote(dl, ctx, step, img, taken);
-    drawGlobalCaption(ctx, img);
     drawPins(dl, ctx);
     drawGizmos(dl, ctx, gizmos);  // above the inset and the note: a light there can still be seen and grabbed
     // What the image is right now: a preview while moving, refining when still.

@@ -201,7 +201,7 @@ TEST_CASE("ex14 in student mode: a wrong ex14 is found at its integrated colours
                 const student::ComparedValue& v = c->values[std::size_t(c->firstDifference)];
                 INFO(p->name << " pixel " << x << "," << y << ": " << v.label);
                 CHECK(v.exercise == "ex14");
-                CHECK(v.quantity == "spectral colour");
+                CHECK(v.quantity == "spectral_colour");
                 found = true;
             }
         INFO(p->name);
