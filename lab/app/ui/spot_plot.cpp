@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
+#include <string>
 
 #include "app/ui/draw_helpers.hpp"
 #include "app/views/inspection.hpp"
@@ -65,26 +67,49 @@ void drawSpotPart(AppContext& ctx, int light, ImVec2 size) {
     // The cutoff Θ: beyond it the spot gives nothing.
     const ImVec2 cut = ax.at(f.cutoffDeg, 1);
     drawDashedLine(dl, cut, ImVec2(cut.x, ax.max.y), kCutoff, 1.5f);
-    // Low beside the line, where the curve has dropped to 0 and the pin's label (above its mark) is not.
-    drawLabel(dl, ImVec2(cut.x + 4, ax.max.y - ImGui::GetTextLineHeight() - 6), kCutoff,
-              "Θ=" + degreesText(f.cutoffDeg));
     SpotPlotDrawn& drawn = ctx.overlays.spotPlot;
     drawn.light = light;
     drawn.cutoffX = cut.x;
     drawn.min = {ax.min.x, ax.min.y};
     drawn.max = {ax.max.x, ax.max.y};
+    const float right = ax.max.x + 8;  // the plot's backdrop
+    std::optional<ImVec4> pinBox;      // where the pin's label went (x0, y0, x1, y1)
     if (f.pinAlphaDeg && f.pinFactor) {
         const double a = std::min(*f.pinAlphaDeg, f.alphaMaxDeg);
         const ImVec2 p = ax.at(a, *f.pinFactor);
         dl->AddLine(ImVec2(p.x, ax.max.y), p, kPin, 1.5f);
         dl->AddCircleFilled(p, 4.5f, kPin);
-        drawLabel(dl, ImVec2(p.x + 6, p.y - 18), kPin,
-                  format(ctx.tr("spot.pin"), {degreesText(*f.pinAlphaDeg), num(*f.pinFactor)}));
+        const std::string label = format(ctx.tr("spot.pin"), {degreesText(*f.pinAlphaDeg), num(*f.pinFactor)});
+        const ImVec2 size = ImGui::CalcTextSize(label.c_str());
+        // Right of the mark, or left of it where the backdrop ends; above it, but inside the plot.
+        const float x = p.x + 6 + size.x <= right ? p.x + 6 : std::max(start.x + 2, p.x - 6 - size.x);
+        const float y = std::max(start.y + 2, p.y - 18);
+        drawLabel(dl, ImVec2(x, y), kPin, label);
+        pinBox = ImVec4(x - 3, y - 2, x + size.x + 3, y + size.y + 2);
         drawn.pinX = p.x;
         drawn.pinMarked = true;
     }
+    // Θ beside its line, low where the curve has dropped to 0; where the pin's label is there, at the
+    // top, and else left of the line.
+    const std::string theta = "Θ=" + degreesText(f.cutoffDeg);
+    const ImVec2 thetaSize = ImGui::CalcTextSize(theta.c_str());
+    auto clear = [&](ImVec2 at) {
+        return !pinBox || at.x + thetaSize.x + 3 < pinBox->x || at.x - 3 > pinBox->z ||
+               at.y + thetaSize.y + 2 < pinBox->y || at.y - 2 > pinBox->w;
+    };
+    const float rightOfLine = cut.x + 4 + thetaSize.x <= right ? cut.x + 4 : cut.x - 4 - thetaSize.x;
+    ImVec2 at(rightOfLine, ax.max.y - ImGui::GetTextLineHeight() - 6);
+    for (const ImVec2 candidate :
+         {at, ImVec2(rightOfLine, ax.min.y + 2), ImVec2(cut.x - 4 - thetaSize.x, ax.min.y + 2)})
+        if (clear(candidate)) {
+            at = candidate;
+            break;
+        }
+    drawLabel(dl, at, kCutoff, theta);
     ImGui::Dummy(ImVec2(w + 32, h + 24));
+    ImGui::PushTextWrapPos(0);  // the window's right edge
     ImGui::TextDisabled("%s", ctx.tr(pinned ? "spot.note" : "spot.no_pin"));
+    ImGui::PopTextWrapPos();
 }
 
 }  // namespace lightlab::lab::ui
