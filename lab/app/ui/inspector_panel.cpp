@@ -67,7 +67,9 @@ void drawValueTable(const Services& ctx, const std::vector<ValueRow>& rows, cons
         ImGui::TableSetColumnIndex(0);
         if (row.kind == ValueRow::Kind::Heading) {
             ImGui::PopFont();
+            ImGui::PushTextWrapPos(0.0f);  // within the column: a light's name and type can be long
             ImGui::TextColored(ImVec4(1, 0.85f, 0.4f, 1), "%s", row.label.c_str());
+            ImGui::PopTextWrapPos();
             ImGui::PushFont(ctx.fonts.mono);
             continue;
         }
