@@ -32,6 +32,7 @@
 #include "measure.hpp"
 #include "naive_shader.hpp"
 #include "photometry_section.hpp"
+#include "spectral_bands.hpp"
 #include "spectral_rate.hpp"
 
 namespace lightlab::bench {
@@ -291,42 +292,6 @@ void measureScene(const BenchScene& bs, const Options& o, Report& report, Progre
     }
 }
 
-/// CIELAB of a linear sRGB colour against sRGB's white (D65, Y = 1): inverse of E29.
-Lab labOfLinearSrgb(const Color& c) {
-    static const Mat3 toXyz = inverse(xyzToLinearSrgbMatrix());
-    const Xyz xyz = toXyz.apply({c.r, c.g, c.b});
-    return labFromXyz(xyz, toXyz.apply({1, 1, 1}));
-}
-
-/// S1-spectral at each band width against 1 nm (the explained path per wavelength): the mean and the
-/// largest ΔE00 over the covered pixels, of the linear colours clamped to [0, 1] (what is shown).
-void measureBandWidths(const Options& o, Report& report, Progress& progress) {
-    progress.step("S1-spectral: band widths against 1 nm");
-    Scene scene = loadScene((std::filesystem::path(benchDirectory()) / "S1-spectral.json").string());
-    const int size = o.smoke ? 64 : 256;
-    const HitBuffer hits = traceHitBuffer(scene, size, size);
-    std::vector<Color> reference, other;
-    shadeBufferExplained(scene, hits, Term::Total, reference);
-    for (const BandWidth band : {BandWidth::Nm1, BandWidth::Nm5, BandWidth::Nm10, BandWidth::Nm20}) {
-        scene.spectral->band = band;
-        shadeBufferExplained(scene, hits, Term::Total, other);
-        double sum = 0, largest = 0;
-        std::size_t n = 0;
-        for (std::size_t i = 0; i < hits.pixels.size(); ++i) {
-            if (!hits.pixels[i].hit()) continue;
-            const double d = deltaE2000(labOfLinearSrgb(applyDisplay(DisplayMode::Clamp, other[i])),
-                                        labOfLinearSrgb(applyDisplay(DisplayMode::Clamp, reference[i])));
-            sum += d;
-            largest = std::max(largest, d);
-            ++n;
-        }
-        char line[160];
-        std::snprintf(line, sizeof line, "S1-spectral at %2d nm against 1 nm (%dx%d): dE00 mean %.3f, max %.3f",
-                      int(band), size, size, n ? sum / double(n) : 0.0, largest);
-        report.bandWidthLines.push_back(line);
-    }
-}
-
 /// Seconds per frame against the number of lights and the resolution.
 void measureGrowth(const Options& o, Report& report, Progress& progress) {
     const Scene s1 = loadScene((std::filesystem::path(benchDirectory()) / "S1.json").string());
@@ -485,7 +450,9 @@ int benchCommand(const std::vector<std::string>& args) {
     for (const BenchScene& s : scenes) measureScene(s, o, report, progress);
     if (o.growth) measureGrowth(o, report, progress);
     progress.addSteps(1);
-    measureBandWidths(o, report, progress);
+    progress.step("S1-spectral: band widths and the RGB model against 1 nm");
+    report.bands = measureBandWidths((std::filesystem::path(benchDirectory()) / "S1-spectral.json").string(),
+                                     o.smoke ? 64 : 256, o.smoke ? 1 : 3);
     progress.addSteps(1);
     progress.step("S1-spectral against S1: fast exact, timed in alternating pairs");
     report.spectralRate = measureSpectralRate(benchDirectory(), o.smoke ? 64 : 0, o.threads,
@@ -525,6 +492,11 @@ int benchCommand(const std::vector<std::string>& args) {
     }
     std::cout << "\n";
     report.writePlots(o.plot, stemWith(o.plot, "-growth"));
+    writeBandCsv(stemWith(o.csv, "-spectral"), report.bands);
+    writeBandPlot(stemWith(o.plot, "-spectral"),
+                  "S1-spectral: band widths and the RGB model against 1 nm (" + report.conditions.substr(0, 10) + ")",
+                  report.bands);
+    std::cout << "wrote " << stemWith(o.csv, "-spectral") << " and " << stemWith(o.plot, "-spectral") << "\n";
     std::cout << "wrote " << o.plot << (report.growth.empty() ? "" : " and " + stemWith(o.plot, "-growth")) << "\n";
     printPhotometrySection(*photometry, std::cout);
     printGlobalSection(*globalSection, std::cout);

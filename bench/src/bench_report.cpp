@@ -116,8 +116,10 @@ void Report::printTable(std::ostream& out) const {
             << format("%.1f", 100 * spectralRate->lowerQuartile) << "-"
             << format("%.1f", 100 * spectralRate->upperQuartile) << "%; "
             << format("%.2f", 1e3 * spectralRate->rgbSecondsPerFrame) << " ms against "
-            << format("%.2f", 1e3 * spectralRate->spectralSecondsPerFrame) << " ms per frame; target >= 95%)\n";
-    for (const std::string& line : bandWidthLines) out << "  " << line << "\n";
+            << format("%.2f", 1e3 * spectralRate->spectralSecondsPerFrame) << " ms per frame, of that the set-up "
+            << format("%.3f", 1e3 * spectralRate->rgbPlanSeconds) << " ms against "
+            << format("%.3f", 1e3 * spectralRate->spectralPlanSeconds) << " ms; target >= 95%)\n";
+    for (const std::string& line : bandWidthLines(bands)) out << "  " << line << "\n";
     if (const Row* naive = find("S1", "naive", "float"))
         out << "  " << pad("S1, naive loop (1 thread):", 44) << giga(naive->pixelLightsPerSecond())
             << " G pixel-light/s\n";

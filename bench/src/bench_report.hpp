@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "measure.hpp"
+#include "spectral_bands.hpp"
 #include "spectral_rate.hpp"
 
 namespace lightlab::bench {
@@ -51,8 +52,8 @@ struct Report {
     std::vector<Row> rows;
     std::vector<GrowthRow> growth;
     std::vector<std::string> notes, planLines;
-    std::vector<std::string> bandWidthLines;  ///< S1-spectral: ΔE00 of each band width against 1 nm
-    std::optional<PairedRate> spectralRate;   ///< S1-spectral against S1, timed in alternating pairs
+    std::vector<BandRow> bands;              ///< S1-spectral: each band width and the RGB model against 1 nm
+    std::optional<PairedRate> spectralRate;  ///< S1-spectral against S1, timed in alternating pairs
     double peakFlopsPerSecond = 0, peakFlopsOneThread = 0;
     unsigned peakThreads = 1;
     std::string peakTarget;

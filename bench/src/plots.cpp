@@ -101,7 +101,8 @@ void placeLabel(Canvas& c, std::vector<Box>& placed, double x, double y, const s
 
 }  // namespace
 
-void writeParetoPlot(const std::string& file, const std::string& title, const std::vector<ParetoPoint>& points) {
+void writeParetoPlot(const std::string& file, const std::string& title, const std::vector<ParetoPoint>& points,
+                     const ParetoLabels& labels) {
     Canvas c(1500, 820, kPaper);
     std::vector<double> xs, ys;
     for (const auto& p : points) {
@@ -113,8 +114,7 @@ void writeParetoPlot(const std::string& file, const std::string& title, const st
     LogPanel::range(ys, panel.yLo, panel.yHi);
     panel.yLo -= 1;  // room for the reference's zero on the bottom edge
     c.text(130, 16, title, kInk, 2.5);
-    panel.draw(c, "time: nanoseconds per pixel-light (wall clock, all threads)",
-               "error: largest difference of a linear colour value from the double reference (log)");
+    panel.draw(c, labels.xAxis, labels.yAxis);
     const double floorError = std::pow(10.0, panel.yLo);
     auto yOf = [&](double e) { return e > 0 ? std::max(e, floorError) : floorError; };
 
@@ -177,15 +177,15 @@ void writeParetoPlot(const std::string& file, const std::string& title, const st
         ++number;
     }
     keyY += 12;
-    for (const char* path : {"naive", "explained", "fast"}) {
+    for (const auto& [path, name] : labels.legend) {
         c.disk(keyX + 6, keyY + 6, 6, colorFor(path));
-        c.text(keyX + 18, keyY, path, kInk);
+        c.text(keyX + 18, keyY, name, kInk);
         keyY += 22;
     }
     c.line(keyX, keyY + 6, keyX + 30, keyY + 6, frontColor, 3);
     c.text(keyX + 38, keyY, "Pareto front (filled, *): nothing", kInk, scale);
     c.text(keyX + 38, keyY + 18, "else is both faster and more accurate", kInk, scale);
-    c.text(130, 780, "Errors over covered pixels away from spot cone edges (bench/README.md). Log-log.", kInk);
+    c.text(130, 780, labels.footnote, kInk);
     c.savePng(file);
 }
 

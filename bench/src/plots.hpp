@@ -2,6 +2,7 @@
 // The benchmark's pictures: error against time (log-log) with the Pareto front, and how the cost
 // grows with the number of lights and the resolution.
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace lightlab::bench {
@@ -13,9 +14,19 @@ struct ParetoPoint {
     double error = 0;  ///< max abs error against the double reference (0 for the reference itself)
 };
 
+/// What the error-against-time picture says about its axes, its colours and its data.
+struct ParetoLabels {
+    std::string xAxis = "time: nanoseconds per pixel-light (wall clock, all threads)";
+    std::string yAxis = "error: largest difference of a linear colour value from the double reference (log)";
+    std::string footnote = "Errors over covered pixels away from spot cone edges (bench/README.md). Log-log.";
+    std::vector<std::pair<std::string, std::string>> legend = {
+        {"naive", "naive"}, {"explained", "explained"}, {"fast", "fast"}};  ///< path (colour), its name
+};
+
 /// Log-log scatter of error against time; the points no other point beats in both are the Pareto
 /// front, drawn filled and joined by a staircase. A zero error sits on the bottom edge, labelled.
-void writeParetoPlot(const std::string& file, const std::string& title, const std::vector<ParetoPoint>& points);
+void writeParetoPlot(const std::string& file, const std::string& title, const std::vector<ParetoPoint>& points,
+                     const ParetoLabels& labels = {});
 
 struct GrowthSeries {
     std::string label;

@@ -39,9 +39,12 @@ PairedRate measureSpectralRate(const std::string& benchDir, int size, unsigned t
     rgbRenderer.setGeometry(traceHitBuffer(rgb, size ? size : rgb.width, size ? size : rgb.height));
     spectralRenderer.setGeometry(traceHitBuffer(spectral, size ? size : spectral.width, size ? size : spectral.height));
     std::vector<std::uint8_t> rgba;
+    std::vector<double> rgbPlan, spectralPlan;
     auto time = [&](fast::FastRenderer& renderer, const Scene& scene) {
-        return timeFrames([&] { renderer.shadeRgba8(scene, Term::Total, rgba); }, 1, minSampleSeconds, false)
-            .medianSeconds;
+        const double t = timeFrames([&] { renderer.shadeRgba8(scene, Term::Total, rgba); }, 1, minSampleSeconds, false)
+                             .medianSeconds;
+        (&renderer == &rgbRenderer ? rgbPlan : spectralPlan).push_back(renderer.lastFrame().planSeconds);
+        return t;
     };
     time(rgbRenderer, rgb);  // warm both (thread pool, caches) before the first round
     time(spectralRenderer, spectral);
@@ -64,6 +67,8 @@ PairedRate measureSpectralRate(const std::string& benchDir, int size, unsigned t
     result.upperQuartile = quantile(ratios, 0.75);
     result.rgbSecondsPerFrame = quantile(rgbTimes, 0.5);
     result.spectralSecondsPerFrame = quantile(spectralTimes, 0.5);
+    result.rgbPlanSeconds = quantile(rgbPlan, 0.5);
+    result.spectralPlanSeconds = quantile(spectralPlan, 0.5);
     return result;
 }
 

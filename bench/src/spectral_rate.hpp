@@ -11,6 +11,7 @@ struct PairedRate {
     int rounds = 0;
     double median = 0, lowerQuartile = 0, upperQuartile = 0;     ///< spectral rate / RGB rate
     double rgbSecondsPerFrame = 0, spectralSecondsPerFrame = 0;  ///< medians over all the round's samples
+    double rgbPlanSeconds = 0, spectralPlanSeconds = 0;  ///< of that: the frame's set-up (plan, palette), medians
 };
 
 /// Times S1.json and S1-spectral.json of `benchDir` at size × size (0: the scenes' own size),

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
@@ -79,7 +80,28 @@ TEST_CASE("lightlab bench --smoke writes the contract CSV, the growth CSV and bo
     while (std::getline(growth, line)) ++growthRows;
     CHECK(growthRows >= 4);
 
-    for (const auto& picture : {dir / "out.png", dir / "out-growth.png"}) {
+    // S1-spectral's band widths and its RGB model against the spectral model at 1 nm (ΔE00, time).
+    std::ifstream bands((dir / "out-spectral.csv").string());
+    std::string bandHeader;
+    REQUIRE(std::getline(bands, bandHeader));
+    CHECK(bandHeader ==
+          "scene,model,band_nm,width,height,covered_pixels,lights,seconds_per_frame,ns_per_pixel_light,"
+          "mean_delta_e00,max_delta_e00");
+    std::map<std::string, double> meanDeltaE;
+    for (std::string line; std::getline(bands, line);) {
+        std::vector<std::string> cells;
+        std::stringstream ss(line);
+        for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
+        REQUIRE(cells.size() == 11);
+        CHECK(std::stod(cells[7]) > 0);  // timed
+        meanDeltaE[cells[1] + cells[2]] = std::stod(cells[9]);
+    }
+    REQUIRE(meanDeltaE.size() == 5);
+    CHECK(meanDeltaE.at("spectral1") == 0);  // the reference itself
+    // A line spectrum (the F2 and F11 spots) summed in coarser bands misses more of its lines.
+    CHECK(meanDeltaE.at("spectral5") < meanDeltaE.at("spectral20"));
+    CHECK(meanDeltaE.at("rgb0") > 0);
+    for (const auto& picture : {dir / "out.png", dir / "out-growth.png", dir / "out-spectral.png"}) {
         REQUIRE(std::filesystem::exists(picture));
         std::ifstream f(picture, std::ios::binary);
         char magic[8] = {};

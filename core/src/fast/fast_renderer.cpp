@@ -16,6 +16,7 @@
 #include "lightlab/display.hpp"
 #include "lightlab/parallel.hpp"
 #include "lightlab/spectral/spectral_shading.hpp"
+#include "palette_key.hpp"
 #include "scalar_fallback.hpp"
 #include "span_setup.hpp"
 #include "worker_pool.hpp"
@@ -68,6 +69,7 @@ struct FastRenderer::Impl {
     // pair's colour integrated once per frame into the palette.
     Scene geometricTwin;
     std::optional<SpectralPalette> palette;
+    std::optional<PaletteKey> paletteInputs;  // what `palette` was made from
     kernel::Target target;
     std::unique_ptr<WorkerPool> pool;
     std::vector<Scratch> scratch;
@@ -146,12 +148,18 @@ struct FastRenderer::Impl {
                                             std::to_string(span.object) + ", the scene has " +
                                             std::to_string(scene.objects.size()));
         const auto t0 = std::chrono::steady_clock::now();
-        palette.reset();
         const Scene* shaded = &scene;
         if (isSpectral(scene)) {
-            palette.emplace(SpectralFrame(scene));
+            PaletteKey inputs = paletteKeyOf(scene);
+            if (!palette || paletteInputs != inputs) {
+                palette.emplace(SpectralFrame(scene));
+                paletteInputs = std::move(inputs);
+            }
             geometricTwin = geometricScene(scene);
             shaded = &geometricTwin;
+        } else {
+            palette.reset();
+            paletteInputs.reset();
         }
         plan = makeShadingPlan(*shaded, term, options);
         prepareFrameLights(*shaded, plan, frameLights);
