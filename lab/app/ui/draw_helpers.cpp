@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "app/views/steps.hpp"
 #include "app/views/view_camera.hpp"
 
 namespace lightlab::lab::ui {
@@ -141,6 +142,18 @@ void endBannerWindow() {
     ImGui::End();
     ImGui::PopStyleVar();
     ImGui::PopStyleColor(2);
+}
+
+void textWrappedAtSpaces(const std::string& text) {
+    const float width = std::max(40.0f, ImGui::GetContentRegionAvail().x);
+    const auto lines = wrapAtSpaces(
+        text, width, [](std::string_view t) { return ImGui::CalcTextSize(t.data(), t.data() + t.size()).x; });
+    std::string joined;
+    for (const std::string& line : lines) {
+        if (!joined.empty()) joined += '\n';
+        joined += line;
+    }
+    ImGui::TextUnformatted(joined.c_str());
 }
 
 void helpMarker(const char* text) {

@@ -63,6 +63,10 @@ ImU32 lightGizmoColor(const Light&);
 void beginBannerWindow(const char* id, ImVec2 at, float width, ImVec4 background, ImVec4 border);
 void endBannerWindow();
 
+/// Text wrapped to the space left on the line, at spaces only (ImGui::TextWrapped also breaks after
+/// '.', which splits a number: "0." / "633"; wrapAtSpaces in views/steps.hpp).
+void textWrappedAtSpaces(const std::string& text);
+
 /// A (?) marker with a tooltip, e.g. the equation a widget edits.
 void helpMarker(const char* text);
 

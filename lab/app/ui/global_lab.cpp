@@ -288,8 +288,8 @@ bool drawGlobalComparison(AppContext& ctx, ImVec2 box, int w, int h) {
     ImGui::Dummy(box);
     ImGui::EndGroup();
     if (ctx.compareReady)
-        ImGui::TextWrapped(
-            "%s", format(ctx.tr("compare.stats_linear"), {num(ctx.compareMaxDiff), num(ctx.compareMeanDiff)}).c_str());
+        textWrappedAtSpaces(
+            format(ctx.tr("compare.stats_linear"), {num(ctx.compareMaxDiff), num(ctx.compareMeanDiff)}));
     else
         ImGui::TextDisabled("%s", ctx.tr("compare.rendering"));
     return true;
@@ -319,16 +319,14 @@ void drawGlobalValues(const AppContext& ctx) {
     const Scene& scene = ctx.state.scene;
     ImGui::TextColored(ImVec4(0.75f, 0.9f, 1, 1), "%s", ctx.tr("global.values_heading"));
     for (std::size_t j = 0; j < p.visibility.size() && j < scene.lights.size(); ++j)
-        ImGui::TextWrapped(
-            "%s", format(ctx.tr("global.visibility_row"), {scene.lights[j].name, num(p.visibility[j])}).c_str());
-    ImGui::TextWrapped("%s",
-                       format(ctx.tr("global.direct_row"), {rgbText(p.direct), rgbText(p.directShadowed)}).c_str());
-    ImGui::TextWrapped("%s", format(ctx.tr("global.indirect_row"),
-                                    {rgbText(p.indirect), rgbText(p.indirectStdError), std::to_string(p.samples)})
-                                 .c_str());
-    ImGui::TextWrapped("%s", format(ctx.tr("global.ambient_row"), {rgbText(p.ambient)}).c_str());
+        textWrappedAtSpaces(format(ctx.tr("global.visibility_row"), {scene.lights[j].name, num(p.visibility[j])}));
+    textWrappedAtSpaces(format(ctx.tr("global.direct_row"), {rgbText(p.direct), rgbText(p.directShadowed)}));
+    textWrappedAtSpaces(format(ctx.tr("global.indirect_row"),
+                               {rgbText(p.indirect), rgbText(p.indirectStdError), std::to_string(p.samples)})
+                            .c_str());
+    textWrappedAtSpaces(format(ctx.tr("global.ambient_row"), {rgbText(p.ambient)}));
     if (const auto local = inspectPin(scene, *pin)) {
-        ImGui::TextWrapped("%s", format(ctx.tr("global.total_row"), {rgbText(p.total), rgbText(local->total)}).c_str());
+        textWrappedAtSpaces(format(ctx.tr("global.total_row"), {rgbText(p.total), rgbText(local->total)}));
     }
     ImGui::Separator();
 }

@@ -40,7 +40,7 @@ void valueCell(const ValueRow& row) {
                 }
             }
             break;
-        case ValueRow::Kind::Text: ImGui::TextWrapped("%s", row.text.c_str()); break;
+        case ValueRow::Kind::Text: textWrappedAtSpaces(row.text); break;
         case ValueRow::Kind::Heading: break;
     }
 }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "app/ui/draw_helpers.hpp"
 #include "app/views/spectrum_view.hpp"
 
 namespace lightlab::lab::ui {
@@ -117,7 +118,7 @@ std::vector<std::string> triple(const char* a, double x, const char* b, double y
 void drawNumbers(AppContext& ctx, const SpectrumView& v) {
     const Translator& tr = ctx.tr;
     char buf[200];
-    ImGui::TextWrapped("%s", format(tr("spectrum.pixel"), {v.objectName, numShort(v.bandNm)}).c_str());
+    textWrappedAtSpaces(format(tr("spectrum.pixel"), {v.objectName, numShort(v.bandNm)}));
     numbersText(triple("X ", v.xyz.X, "Y ", v.xyz.Y, "Z ", v.xyz.Z));
     auto rgbLine = [&](const char* key, const Color& c) {
         ImGui::ColorButton((std::string("##") + key).c_str(), swatch(c), ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));
@@ -141,7 +142,7 @@ void drawNumbers(AppContext& ctx, const SpectrumView& v) {
         ImGui::TextWrapped("%s",
                            format(tr("spectrum.light_colour"), {std::to_string(int(s.cct1.kelvin + 0.5))}).c_str());
         std::snprintf(buf, sizeof buf, "Ra %.1f", s.rendering.ra);
-        ImGui::TextWrapped("%s", buf);
+        textWrappedAtSpaces(buf);
         std::string r;
         for (int i = 0; i < 14; ++i) {
             std::snprintf(buf, sizeof buf, "R%d %.0f%s", i + 1, s.rendering.special[std::size_t(i)],
