@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <regex>
 #include <sstream>
 
@@ -195,8 +196,11 @@ BuildOutcome inspectSymbols(const std::vector<Symbol>& symbols, const Manifest& 
 
 /// What the compiler is (its path and version), so that a new compiler does not reuse old objects.
 std::string compilerIdentity(const GraderConfig& config) {
+    // The exercises are built on several threads at once, and they share this cache.
+    static std::mutex mutex;
     static std::string identity;
     static std::string forCompiler;
+    const std::lock_guard<std::mutex> lock(mutex);
     if (forCompiler != config.compiler) {
         ProcessLimits limits;
         limits.wallSeconds = 30;
