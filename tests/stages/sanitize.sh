@@ -37,7 +37,10 @@ ctest --test-dir "$build" -j2 --output-on-failure -E '^lab xvfb:' || status=1
 # with dlopen and unloaded at exit, leaves two blocks of 56 bytes that LeakSanitizer reports with
 # stacks it cannot attribute (the driver is gone by then, so its frames show as addresses in whatever
 # module now occupies them), and no suppression can name them. Every memory error and every undefined
-# behaviour in the lab still fails its test.
-ASAN_OPTIONS=${ASAN_OPTIONS/detect_leaks=1/detect_leaks=0} ctest --test-dir "$build" -j2 --output-on-failure -R '^lab xvfb:' || status=1
+# behaviour in the lab still fails its test. Of the legibility sweeps (every preset, language and
+# mode at one window size each, minutes under the sanitizers) the 1024x768 one runs here; the Release
+# stage runs all four.
+ASAN_OPTIONS=${ASAN_OPTIONS/detect_leaks=1/detect_leaks=0} ctest --test-dir "$build" -j2 --output-on-failure \
+    -R '^lab xvfb:' -E 'legibility sweep at (1280x720|1600x900|1920x1080)' || status=1
 echo "sanitize: build $((built - start)) s, tests $((SECONDS - built)) s"
 exit $status
