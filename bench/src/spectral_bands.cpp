@@ -5,8 +5,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
-#include <type_traits>
-#include <variant>
 
 #include "lightlab/display.hpp"
 #include "lightlab/errors.hpp"
@@ -33,18 +31,6 @@ Lab labOfLinearSrgb(const Color& c) {
 
 Color toColor(const LinearRgb& c) { return {c.r, c.g, c.b}; }
 
-/// The intensity of a point, directional, spot or goniometric light, the radiance of an area light.
-Color& colourOf(Light& light) {
-    return std::visit(
-        [](auto& l) -> Color& {
-            if constexpr (std::is_same_v<std::decay_t<decltype(l)>, AreaLight>)
-                return l.radiance;
-            else
-                return l.intensity;
-        },
-        light.source);
-}
-
 }  // namespace
 
 double BandRow::nsPerPixelLight() const {
@@ -60,11 +46,10 @@ Scene rgbModelOf(const Scene& spectralScene) {
     rgb.spectral.reset();
     rgb.variants.clear();
     for (Light& light : rgb.lights) {
-        Color& c = colourOf(light);
         // lightXyz has Y = 100, which linear sRGB shows as luminance 1.
         const Color unit =
             toColor(linearSrgbFromXyz(lightXyz(light.spectrum ? light.spectrum->spectrum : d65, observer)));
-        c = unit * luminanceOf(c);
+        setLightColour(light, unit * luminanceOf(lightColour(light)));
         light.spectrum.reset();
     }
     const Spectrum& ambient =

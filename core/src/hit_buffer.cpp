@@ -10,7 +10,6 @@ std::size_t HitBuffer::coveredPixels() const {
     return std::size_t(std::count_if(pixels.begin(), pixels.end(), [](const PixelHit& p) { return p.hit(); }));
 }
 
-namespace {
 PixelHit traceRay(const Scene& scene, const Ray& ray) {
     PixelHit best;
     double bestT = std::numeric_limits<double>::infinity();
@@ -26,7 +25,6 @@ PixelHit traceRay(const Scene& scene, const Ray& ray) {
     }
     return best;
 }
-}  // namespace
 
 PixelHit tracePixel(const Scene& scene, int px, int py, int width, int height) {
     return traceRay(scene, scene.camera.rayThroughPixel(px + 0.5, py + 0.5, width, height));

@@ -289,8 +289,7 @@ StudentShade evaluateWithStudent(const Scene& scene, const std::vector<LightPlan
     bool spectralTotalFromStudent = true;
     if (spectralScene && ref)
         record(trace, "ambient colour A of r_d I_a(λ)", "spectral_colour", Exercise::SpectralColour, -1,
-               spectral->fromStudent, spectral->ambient[std::size_t(object)],
-               spectral->coreAmbient[std::size_t(object)]);
+               spectral->fromStudent, spectral->ambient[std::size_t(object)], spectral->core->ambient(object));
 
     std::vector<exercise::LightAtPoint> forFullModel;
     Color areaTotal;
@@ -304,9 +303,9 @@ StudentShade evaluateWithStudent(const Scene& scene, const std::vector<LightPlan
         if (spectralScene && refLight) {
             const std::size_t k = spectral->index(j, object);
             record(trace, prefix + "colour D of r_d I(λ)", "spectral_colour", Exercise::SpectralColour, j,
-                   spectral->fromStudent, spectral->diffuse[k], spectral->coreDiffuse[k]);
+                   spectral->fromStudent, spectral->diffuse[k], spectral->core->diffuse(j, object));
             record(trace, prefix + "colour S of r_s I(λ)", "spectral_colour", Exercise::SpectralColour, j,
-                   spectral->fromStudent, spectral->specular[k], spectral->coreSpecular[k]);
+                   spectral->fromStudent, spectral->specular[k], spectral->core->specular(j, object));
         }
         if (const auto* area = std::get_if<AreaLight>(&light.source)) {
             // Area light: core's sampled specular; the diffuse from ex13 where it applies.

@@ -1,7 +1,6 @@
 // Student mode's integrated colours of a scene with spectra (student_spectral.hpp, E34).
 #include "student_spectral.hpp"
 
-#include "lightlab/display.hpp"
 #include "lightlab/shade_explained.hpp"
 #include "lightlab/spectral/scene_spectrum.hpp"
 #include "lightlab/spectral/spectral_shading.hpp"
@@ -63,7 +62,7 @@ SpectralPlan planSpectral(const Scene& scene, IssueLog& log) {
     plan.active = true;
     plan.geometric = geometricScene(scene);
     const SpectralFrame frame(scene);
-    const SpectralPalette palette(frame);
+    plan.core.emplace(frame);
     const exercise::ColourMatching cmf = sampledCmf(frame);
     // frame.xyzToRgb() is E29's matrix after the white balance (E30): the balance alone is M⁻¹ · that.
     const bool balanced = scene.spectral->whiteBalance != WhiteBalance::None;
@@ -72,8 +71,6 @@ SpectralPlan planSpectral(const Scene& scene, IssueLog& log) {
     plan.objects = objects;
     plan.diffuse.resize(lights * objects);
     plan.specular.resize(lights * objects);
-    plan.coreDiffuse.resize(lights * objects);
-    plan.coreSpecular.resize(lights * objects);
     plan.fromStudent = true;
     auto take = [&](Color& to, const Integrated& c) {
         to = c.rgb;
@@ -84,7 +81,6 @@ SpectralPlan planSpectral(const Scene& scene, IssueLog& log) {
         plan.ambient.emplace_back();
         take(plan.ambient.back(),
              integrate(frame, cmf, whiteBalance, balanced, frame.diffuse(object), frame.ambient(), log));
-        plan.coreAmbient.push_back(palette.ambient(object));
         for (std::size_t j = 0; j < lights; ++j) {
             const int light = int(j);
             const std::size_t k = plan.index(light, object);
@@ -92,8 +88,6 @@ SpectralPlan planSpectral(const Scene& scene, IssueLog& log) {
                  integrate(frame, cmf, whiteBalance, balanced, frame.diffuse(object), frame.light(light), log));
             take(plan.specular[k],
                  integrate(frame, cmf, whiteBalance, balanced, frame.specular(object), frame.light(light), log));
-            plan.coreDiffuse[k] = palette.diffuse(light, object);
-            plan.coreSpecular[k] = palette.specular(light, object);
         }
     }
     return plan;
@@ -101,20 +95,8 @@ SpectralPlan planSpectral(const Scene& scene, IssueLog& log) {
 
 ShadeResult spectralReference(const SpectralPlan& plan, const SurfacePointT<double>& twinPoint, int object,
                               DisplayMode display) {
-    ShadeResult r = shadeExplained(plan.geometric, twinPoint);
     // The twin's terms are the weights w (the same in every channel): times core's colours (E34).
-    r.ambient = plan.coreAmbient[std::size_t(object)] * r.ambient.r;
-    r.diffuseSum = Color(0, 0, 0);
-    r.specularSum = Color(0, 0, 0);
-    for (LightTermsT<double>& t : r.lights) {
-        t.diffuse = plan.coreDiffuse[plan.index(t.lightIndex, object)] * t.diffuse.r;
-        t.specular = plan.coreSpecular[plan.index(t.lightIndex, object)] * t.specular.r;
-        r.diffuseSum += t.diffuse;
-        r.specularSum += t.specular;
-    }
-    r.total = r.ambient + r.diffuseSum + r.specularSum;
-    r.displayed = applyDisplay(display, r.total);
-    return r;
+    return withSpectralColours(shadeExplained(plan.geometric, twinPoint), *plan.core, object, display);
 }
 
 int objectWithMaterial(const Scene& scene, const Material& m) {

@@ -6,11 +6,13 @@
 // colours from the student's ex14 (spectrumToXyz, then xyzToLinearSrgb after core's white balance) and
 // the weights from the student's other exercises on the twin: light j's terms at object m are the RGB
 // model's with r_d = D_jm, r_s = S_jm and I_j = the twin's.
+#include <optional>
 #include <vector>
 
 #include "exercise_bridge.hpp"
 #include "lightlab/scene.hpp"
 #include "lightlab/shade_result.hpp"
+#include "lightlab/spectral/spectral_shading.hpp"
 
 namespace lightlab::student {
 
@@ -22,8 +24,8 @@ struct SpectralPlan {
     /// The colours the image uses, [j * objects + m] and [m]: the student's ex14 where it is
     /// implemented, else core's (SpectralPalette).
     std::vector<Color> diffuse, specular, ambient;
-    std::vector<Color> coreDiffuse, coreSpecular, coreAmbient;  ///< core's own, for the inspector
-    bool fromStudent = false;                                   ///< ex14 gave every colour
+    std::optional<SpectralPalette> core;  ///< core's own colours, for the inspector and the reference
+    bool fromStudent = false;             ///< ex14 gave every colour
     const Color& diffuseOf(int light, int object) const { return diffuse[index(light, object)]; }
     const Color& specularOf(int light, int object) const { return specular[index(light, object)]; }
     std::size_t index(int light, int object) const { return std::size_t(light) * objects + std::size_t(object); }

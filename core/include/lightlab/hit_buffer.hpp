@@ -27,5 +27,7 @@ struct HitBuffer {
 HitBuffer traceHitBuffer(const Scene&, int width, int height);
 /// One pixel only (for `shade --pixel` and the lab's hover).
 PixelHit tracePixel(const Scene&, int px, int py, int width, int height);
+/// The closest object the ray meets (t > 1e-9), or a miss: any ray, not only the camera's.
+PixelHit traceRay(const Scene&, const Ray&);
 
 }  // namespace lightlab

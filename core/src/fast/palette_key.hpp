@@ -2,8 +2,6 @@
 // What a scene's spectral palette (E34, docs/spectral.md#scenes) is made from: when a frame's inputs
 // equal the previous frame's, its palette is the same, and the fast path keeps it instead of sampling
 // every spectrum again (on S1-spectral that set-up is a few per cent of a 2 ms frame).
-#include <type_traits>
-#include <variant>
 #include <vector>
 
 #include "lightlab/scene.hpp"
@@ -33,14 +31,7 @@ inline PaletteKey paletteKeyOf(const Scene& scene) {
     k.ambient = scene.ambient;
     for (const Light& light : scene.lights) {
         k.lightSpectra.push_back(light.spectrum);
-        k.lightColours.push_back(std::visit(
-            [](const auto& l) {
-                if constexpr (std::is_same_v<std::decay_t<decltype(l)>, AreaLight>)
-                    return l.radiance;
-                else
-                    return l.intensity;
-            },
-            light.source));
+        k.lightColours.push_back(lightColour(light));
     }
     for (const SceneObject& o : scene.objects) {
         k.diffuseSpectra.push_back(o.material.diffuseSpectrum);

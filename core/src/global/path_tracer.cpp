@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <optional>
 
 #include "lightlab/global/visibility.hpp"
 #include "lightlab/shade_explained.hpp"
@@ -32,20 +31,6 @@ Vec3 cosineWeightedDirection(const Vec3& n, SampleSequence& random) {
     const Vec3 t = anyPerpendicular(n), b = glm::cross(n, t);
     const double z = std::sqrt(std::max(0.0, 1 - u1));
     return normalizeOr(r * std::cos(phi) * t + r * std::sin(phi) * b + z * n, n);
-}
-
-struct SurfaceHit {
-    Hit hit;
-    const SceneObject* object = nullptr;
-};
-
-std::optional<SurfaceHit> closestHit(const Scene& scene, const Ray& ray) {
-    std::optional<SurfaceHit> best;
-    for (const SceneObject& object : scene.objects) {
-        const auto hit = intersect(object.shape, ray);
-        if (hit && (!best || hit->t < best->hit.t)) best = SurfaceHit{*hit, &object};
-    }
-    return best;
 }
 
 /// Σ_j V_j diffuse_j and Σ_j V_j specular_j of the local terms (E37), summed like the local model's
@@ -77,14 +62,14 @@ ShadowedTerms shadowedDirect(const Scene& scene, const GlobalSettings& settings,
 
 /// The radiance the surface at `hit` sends back along the ray without its own indirect part:
 /// L_e + Σ_j V_j (diffuse_j + specular_j) with e = −direction (E37, E40).
-Color emittedAndDirect(const Scene& scene, const GlobalSettings& settings, const SurfaceHit& s, const Vec3& direction,
+Color emittedAndDirect(const Scene& scene, const GlobalSettings& settings, const PixelHit& s, const Vec3& direction,
                        SampleSequence& random) {
-    const SurfacePointT<double> point{s.hit.position, s.hit.normal, s.object->material};
+    const SurfacePointT<double> point{s.position, s.normal, scene.objects[std::size_t(s.object)].material};
     const ShadeResult local = shadeExplainedWithEye(scene, point, Vec3(-direction));
     // One point per area light: a single jittered point is already an unbiased estimate of E36's
     // fraction, and the path's other random numbers average it over the passes.
     const ShadowedTerms direct =
-        shadowedDirect(scene, settings, 1, local, s.hit.position, local.n, nullptr, random, nullptr);
+        shadowedDirect(scene, settings, 1, local, s.position, local.n, nullptr, random, nullptr);
     return settings.surfaceEmission + direct.diffuse + direct.specular;
 }
 
@@ -106,13 +91,13 @@ Color indirectAt(const Scene& scene, const GlobalSettings& settings, const Point
         if (isBlack(throughput)) break;
         const Vec3 direction = cosineWeightedDirection(normal, random);
         const Ray ray{offsetOrigin(position, normal, direction), direction};
-        const auto s = closestHit(scene, ray);
-        if (!s) break;  // nothing arrives from where no object is (docs/global.md#conventions)
-        result += throughput * emittedAndDirect(scene, settings, *s, direction, random);
-        leaving = s->object->material.diffuse;
+        const PixelHit s = traceRay(scene, ray);
+        if (!s.hit()) break;  // nothing arrives from where no object is (docs/global.md#conventions)
+        result += throughput * emittedAndDirect(scene, settings, s, direction, random);
+        leaving = scene.objects[std::size_t(s.object)].material.diffuse;
         throughput = throughput * leaving;
-        position = s->hit.position;
-        normal = s->hit.normal;
+        position = s.position;
+        normal = s.normal;
     }
     return result;
 }
@@ -159,18 +144,19 @@ Color pathValue(const GlobalSettings& settings, const PixelContext& c, const Pat
     return value;
 }
 
+double standardErrorOfMean(double sum, double sumSquares, double n) {
+    if (n < 2) return 0;
+    const double m = sum / n;
+    return std::sqrt(std::max(0.0, (sumSquares - n * m * m) / (n - 1)) / n);
+}
+
 std::uint64_t pixelPassSeed(std::uint64_t seed, int x, int y, int pass) {
-    // Each coordinate scrambled into the next (SplitMix64's finaliser, as in photometry/random.hpp),
-    // so that neighbouring pixels and passes get unrelated sequences.
-    auto mix = [](std::uint64_t z) {
-        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-        return z ^ (z >> 31);
-    };
-    std::uint64_t h = mix(seed + 0x9E3779B97F4A7C15ull);
-    h = mix(h ^ std::uint64_t(std::uint32_t(x)));
-    h = mix(h ^ (std::uint64_t(std::uint32_t(y)) << 1));
-    h = mix(h ^ (std::uint64_t(std::uint32_t(pass)) << 2));
+    // Each coordinate scrambled into the next, so that neighbouring pixels and passes get unrelated
+    // sequences.
+    std::uint64_t h = splitMix64(seed + 0x9E3779B97F4A7C15ull);
+    h = splitMix64(h ^ std::uint64_t(std::uint32_t(x)));
+    h = splitMix64(h ^ (std::uint64_t(std::uint32_t(y)) << 1));
+    h = splitMix64(h ^ (std::uint64_t(std::uint32_t(pass)) << 2));
     return h;
 }
 

@@ -40,6 +40,10 @@ PathSample samplePath(const Scene&, const GlobalSettings&, const PixelContext&, 
 /// total bit for bit.
 Color pathValue(const GlobalSettings&, const PixelContext&, const PathSample&);
 
+/// The standard error of the mean of n samples from their sum and their sum of squares (E39): the
+/// sample variance s² = (Σ v² − n m²) / (n − 1), then √(s² / n); 0 for fewer than two samples.
+double standardErrorOfMean(double sum, double sumSquares, double n);
+
 /// The seed of pixel (x, y) in pass `pass` (E39).
 std::uint64_t pixelPassSeed(std::uint64_t seed, int x, int y, int pass);
 

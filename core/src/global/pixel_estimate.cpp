@@ -1,7 +1,6 @@
 // One pixel's terms beyond the local model (E35-E39), for `lightlab shade` and the lab's inspector.
 #include "lightlab/global/pixel_estimate.hpp"
 
-#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -21,11 +20,7 @@ struct ColorStatistics {
     Color mean(int n) const { return sum / double(n); }
     Color standardError(int n) const {
         Color se;
-        if (n < 2) return se;
-        for (int c = 0; c < 3; ++c) {
-            const double m = sum[c] / n;
-            se[c] = std::sqrt(std::max(0.0, (sumSquares[c] - n * m * m) / (n - 1)) / n);
-        }
+        for (int c = 0; c < 3; ++c) se[c] = detail::standardErrorOfMean(sum[c], sumSquares[c], n);
         return se;
     }
 };

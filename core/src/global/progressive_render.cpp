@@ -1,7 +1,6 @@
 // Progressive accumulation of the estimator (E38) with its standard error per pixel (E39).
 #include "lightlab/global/progressive_render.hpp"
 
-#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -69,12 +68,7 @@ std::vector<Color> ProgressiveRender::standardError() const {
     if (count < 2) return se;
     for (std::size_t i = 0; i < se.size(); ++i) {
         if (!hits_.pixels[i].hit()) continue;
-        for (int c = 0; c < 3; ++c) {
-            // The sample variance s² = (Σ v² − n m²) / (n − 1), and the standard error of the mean √(s² / n) (E39).
-            const double m = sum_[i][c] / count;
-            const double variance = std::max(0.0, (sumSquares_[i][c] - count * m * m) / (count - 1));
-            se[i][c] = std::sqrt(variance / count);
-        }
+        for (int c = 0; c < 3; ++c) se[i][c] = detail::standardErrorOfMean(sum_[i][c], sumSquares_[i][c], count);
     }
     return se;
 }

@@ -2,6 +2,7 @@
 #include "lightlab/lights/light.hpp"
 
 #include <sstream>
+#include <type_traits>
 
 #include "light_type.hpp"
 
@@ -23,6 +24,28 @@ Vec3 lightPositionOrDirection(const Light& light) { return detail::lightTypeOf(l
 
 void setLightPositionOrDirection(Light& light, const Vec3& v) {
     detail::lightTypeOf(light.source).setPosition(light.source, v);
+}
+
+Color lightColour(const Light& light) {
+    return std::visit(
+        [](const auto& l) {
+            if constexpr (std::is_same_v<std::decay_t<decltype(l)>, AreaLight>)
+                return l.radiance;
+            else
+                return l.intensity;
+        },
+        light.source);
+}
+
+void setLightColour(Light& light, const Color& c) {
+    std::visit(
+        [&](auto& l) {
+            if constexpr (std::is_same_v<std::decay_t<decltype(l)>, AreaLight>)
+                l.radiance = c;
+            else
+                l.intensity = c;
+        },
+        light.source);
 }
 
 const Attenuation* attenuationOf(const Light& light) {

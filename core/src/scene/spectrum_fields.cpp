@@ -149,9 +149,6 @@ std::string rgbText(const Color& c) {
     return s;
 }
 
-template <class... Ts> struct Overloaded : Ts... { using Ts::operator()...; };
-template <class... Ts> Overloaded(Ts...) -> Overloaded<Ts...>;
-
 }  // namespace
 
 SceneSpectrumPtr readSpectrum(FieldReader& r, const std::string& key, SpectrumUse use) {
@@ -197,9 +194,7 @@ void finishSpectralScene(Scene& scene, const FieldReader& r) {
         const Light& l = scene.lights[i];
         if (l.spectrum) continue;
         const bool area = std::holds_alternative<AreaLight>(l.source);
-        const Color c = std::visit(
-            Overloaded{[](const AreaLight& a) { return a.radiance; }, [](const auto& x) { return x.intensity; }},
-            l.source);
+        const Color c = lightColour(l);
         if (!isGrey(c))
             throw InputError(r.file(),
                              r.pathOf("lights") + "[" + std::to_string(i) + "]." + (area ? "radiance" : "intensity"),

@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 
+#include "lightlab/display.hpp"
 #include "lightlab/parallel.hpp"
 #include "lightlab/shade_explained.hpp"
 #include "lightlab/spectral/scene_spectrum.hpp"
@@ -10,19 +11,6 @@
 namespace lightlab {
 
 namespace {
-
-template <class... Ts> struct Overloaded : Ts... { using Ts::operator()...; };
-template <class... Ts> Overloaded(Ts...) -> Overloaded<Ts...>;
-
-/// The colour of a light: intensity (point, directional, spot, goniometric) or radiance (area).
-Color lightColour(const Light& light) {
-    return std::visit(
-        Overloaded{[](const AreaLight& a) { return a.radiance; }, [](const auto& l) { return l.intensity; }},
-        light.source);
-}
-void setLightColour(Light& light, const Color& c) {
-    std::visit(Overloaded{[&](AreaLight& a) { a.radiance = c; }, [&](auto& l) { l.intensity = c; }}, light.source);
-}
 
 /// CIE D65, the white of sRGB: the spectrum of a light or ambient light given without one.
 const Spectrum& d65() {
@@ -159,6 +147,20 @@ SpectralPalette::SpectralPalette(const SpectralFrame& frame) {
             s_[j * objects + m] = frame.rgbOf(frame.xyzOfProduct(frame.specular(int(m)), frame.light(int(j))));
         }
     }
+}
+
+ShadeResult withSpectralColours(ShadeResult r, const SpectralPalette& palette, int object, DisplayMode display) {
+    r.ambient = palette.ambient(object) * r.ambient.r;
+    r.diffuseSum = r.specularSum = Color(0, 0, 0);
+    for (LightTermsT<double>& t : r.lights) {
+        t.diffuse = palette.diffuse(t.lightIndex, object) * t.diffuse.r;
+        t.specular = palette.specular(t.lightIndex, object) * t.specular.r;
+        r.diffuseSum += t.diffuse;
+        r.specularSum += t.specular;
+    }
+    r.total = r.ambient + r.diffuseSum + r.specularSum;
+    r.displayed = applyDisplay(display, r.total);
+    return r;
 }
 
 SpectralShade shadeSpectral(const SpectralFrame& frame, const ShadeResult& geometric, int object) {

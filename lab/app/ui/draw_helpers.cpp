@@ -144,16 +144,25 @@ void endBannerWindow() {
     ImGui::PopStyleColor(2);
 }
 
-void textWrappedAtSpaces(const std::string& text) {
-    const float width = std::max(40.0f, ImGui::GetContentRegionAvail().x);
-    const auto lines = wrapAtSpaces(
-        text, width, [](std::string_view t) { return ImGui::CalcTextSize(t.data(), t.data() + t.size()).x; });
+namespace {
+std::vector<std::string> linesAtSpaces(const std::string& text, float width) {
+    return wrapAtSpaces(text, width,
+                        [](std::string_view t) { return ImGui::CalcTextSize(t.data(), t.data() + t.size()).x; });
+}
+}  // namespace
+
+void textWrappedAtSpaces(const std::string& text, float width) {
+    if (width <= 0) width = std::max(40.0f, ImGui::GetContentRegionAvail().x);
+    for (const std::string& line : linesAtSpaces(text, width)) ImGui::TextUnformatted(line.c_str());
+}
+
+std::string wrappedAtSpaces(const std::string& text, float width) {
     std::string joined;
-    for (const std::string& line : lines) {
+    for (const std::string& line : linesAtSpaces(text, width)) {
         if (!joined.empty()) joined += '\n';
         joined += line;
     }
-    ImGui::TextUnformatted(joined.c_str());
+    return joined;
 }
 
 void helpMarker(const char* text) {

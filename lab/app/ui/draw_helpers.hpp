@@ -63,9 +63,12 @@ ImU32 lightGizmoColor(const Light&);
 void beginBannerWindow(const char* id, ImVec2 at, float width, ImVec4 background, ImVec4 border);
 void endBannerWindow();
 
-/// Text wrapped to the space left on the line, at spaces only (ImGui::TextWrapped also breaks after
-/// '.', which splits a number: "0." / "633"; wrapAtSpaces in views/steps.hpp).
-void textWrappedAtSpaces(const std::string& text);
+/// Text wrapped at spaces only, one item per line, `width` wide (0: the space left on the line):
+/// ImGui::TextWrapped also breaks after '.', which splits a number ("0." / "633"; wrapAtSpaces in
+/// views/steps.hpp).
+void textWrappedAtSpaces(const std::string& text, float width = 0);
+/// The same lines joined with '\n', for text drawn on a draw list (drawLabel).
+std::string wrappedAtSpaces(const std::string& text, float width);
 
 /// A (?) marker with a tooltip, e.g. the equation a widget edits.
 void helpMarker(const char* text);

@@ -9,6 +9,7 @@
 #include "app/state/scene_session.hpp"
 #include "app/ui/draw_helpers.hpp"
 #include "app/ui/panels.hpp"
+#include "app/ui/view3d_overlays.hpp"
 #include "app/views/global_steps.hpp"
 #include "app/views/image_ops.hpp"
 #include "app/views/inspection.hpp"
@@ -127,15 +128,10 @@ float switchWidth(const AppContext& ctx) {
            ImGui::CalcTextSize(ctx.tr("global.switch")).x;
 }
 
-/// Whether the switch goes on a line of its own below the overlay switches (view3d_overlays.cpp:
-/// two checkboxes and a 90-pixel slider, 10 and 14 pixels apart), because it does not fit after them.
+/// Whether the switch goes on a line of its own below the overlay switches (which start 6 pixels in),
+/// because it does not fit after them.
 bool switchOnOwnLine(const AppContext& ctx, float lineWidth) {
-    const ImGuiStyle& style = ImGui::GetStyle();
-    const float box = ImGui::GetFrameHeight() + style.ItemInnerSpacing.x;
-    const float overlays = 6 + 2 * box + ImGui::CalcTextSize(ctx.tr("view3d.vector_field")).x +
-                           ImGui::CalcTextSize(ctx.tr("view3d.inset")).x + 10 + 10 + 90 + style.ItemInnerSpacing.x +
-                           ImGui::CalcTextSize(ctx.tr("view3d.arrow_length")).x + 14;
-    return overlays + switchWidth(ctx) + 4 > lineWidth;
+    return 6 + overlaySwitchesWidth(ctx) + switchWidth(ctx) + 4 > lineWidth;
 }
 }  // namespace
 
@@ -198,21 +194,11 @@ void drawGlobalCaption(AppContext& ctx, const Rect& image, std::vector<ScreenBox
     const ScreenBox bounds{{std::max(image.min.x, clipMin.x), std::max(image.min.y, clipMin.y)},
                            {std::min(image.max().x, clipMax.x), std::min(image.max().y, clipMax.y)}};
     for (const std::string& candidate : {text, first}) {
-        // Broken at spaces only, so that no number is split (views/steps.hpp).
-        const auto lines = wrapAtSpaces(candidate, bounds.max.x - bounds.min.x - 20, [](std::string_view t) {
-            return ImGui::CalcTextSize(t.data(), t.data() + t.size()).x;
-        });
-        std::string wrapped;
-        for (const auto& line : lines) {
-            if (!wrapped.empty()) wrapped += '\n';
-            wrapped += line;
-        }
+        // Broken at spaces only, so that no number is split.
+        const std::string wrapped = wrappedAtSpaces(candidate, bounds.max.x - bounds.min.x - 20);
         const ImVec2 size = ImGui::CalcTextSize(wrapped.c_str());
-        std::vector<ScreenBox> corners;
-        const float x0 = bounds.min.x + 6, x1 = bounds.max.x - size.x - 6;
-        const float y0 = bounds.min.y + 6, y1 = bounds.max.y - size.y - 6;
-        for (const glm::vec2 at : {glm::vec2(x0, y1), glm::vec2(x1, y1), glm::vec2(x0, y0), glm::vec2(x1, y0)})
-            corners.push_back({at - glm::vec2(3, 2), at + glm::vec2(size.x + 3, size.y + 2)});
+        const auto corners = cornerBoxes(bounds, {size.x, size.y}, 6, {3, 2},
+                                         {Corner::BottomLeft, Corner::BottomRight, Corner::TopLeft, Corner::TopRight});
         if (const int i = firstFreeBox(corners, taken, bounds); i >= 0) {
             const ScreenBox& box = corners[std::size_t(i)];
             drawLabel(dl, ImVec2(box.min.x + 3, box.min.y + 2), IM_COL32(190, 230, 255, 255), wrapped);

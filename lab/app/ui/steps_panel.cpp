@@ -7,14 +7,6 @@
 
 namespace lightlab::lab::ui {
 
-namespace {
-/// A sentence wrapped at spaces only, so no number is broken across lines (wrapAtSpaces).
-void textWrappedAtSpaces(const std::string& text, float width) {
-    const auto measure = [](std::string_view s) { return ImGui::CalcTextSize(s.data(), s.data() + s.size()).x; };
-    for (const auto& line : wrapAtSpaces(text, width, measure)) ImGui::TextUnformatted(line.c_str());
-}
-}  // namespace
-
 void drawStepsTab(LabState& st, ViewState& view, const Services& ctx) {
     const auto steps = currentSteps(st, view, ctx.tr);
     if (steps.empty()) {

@@ -67,12 +67,10 @@ std::optional<ScreenBox> pinInsetBox(const Rect& image, const std::vector<Screen
     const float side = std::floor(std::min(image.size.x, image.size.y) * 0.3f);
     // Too small for its vectors' labels to lie apart: folded away (the switch stays).
     if (side < std::max(60.0f, 5 * ImGui::GetTextLineHeight())) return std::nullopt;
-    const float x0 = image.min.x + 8, x1 = image.max().x - side - 8;
-    const float y0 = image.min.y + 8, y1 = image.max().y - side - 8;
-    std::vector<ScreenBox> corners;
-    for (const glm::vec2 at : {glm::vec2(x1, y0), glm::vec2(x0, y0), glm::vec2(x1, y1), glm::vec2(x0, y1)})
-        corners.push_back({at, at + glm::vec2(side, side)});
-    const int free = firstFreeBox(corners, taken, {{image.min.x, image.min.y}, {image.max().x, image.max().y}});
+    const ScreenBox within{{image.min.x, image.min.y}, {image.max().x, image.max().y}};
+    const auto corners = cornerBoxes(within, {side, side}, 8, {0, 0},
+                                     {Corner::TopRight, Corner::TopLeft, Corner::BottomRight, Corner::BottomLeft});
+    const int free = firstFreeBox(corners, taken, within);
     if (free < 0) return std::nullopt;
     return corners[std::size_t(free)];
 }
@@ -164,12 +162,8 @@ void drawLocalModelNote(ImDrawList* dl, AppContext& ctx, const Step* step, const
     const ScreenBox bounds{{image.min.x, image.min.y}, {image.max().x, image.max().y}};
     // The four corners for a box of this size (its plate reaches 2 px beyond the text).
     auto corners = [&](ImVec2 size) {
-        const float x0 = image.min.x + 6, x1 = image.max().x - size.x - 6;
-        const float y0 = image.min.y + 6, y1 = image.max().y - size.y - 6;
-        std::vector<ScreenBox> c;
-        for (const glm::vec2 at : {glm::vec2(x0, y0), glm::vec2(x0, y1), glm::vec2(x1, y0), glm::vec2(x1, y1)})
-            c.push_back({at - glm::vec2(3, 2), at + glm::vec2(size.x + 3, size.y + 2)});
-        return c;
+        return cornerBoxes(bounds, {size.x, size.y}, 6, {3, 2},
+                           {Corner::TopLeft, Corner::BottomLeft, Corner::TopRight, Corner::BottomRight});
     };
     const char* text = ctx.tr("view3d.local_model");
     // In student mode its banner takes the image's top and the image is the student's to compare with
@@ -201,16 +195,28 @@ void drawLocalModelNote(ImDrawList* dl, AppContext& ctx, const Step* step, const
         ImGui::SetTooltip("%s", text);
 }
 
+namespace {
+constexpr float kSwitchGap = 10, kSliderWidth = 90, kAfterSwitches = 14;  // pixels
+}  // namespace
+
 void drawOverlaySwitches(AppContext& ctx) {
     ViewOverlays& ov = ctx.overlays;
     ImGui::Checkbox(ctx.tr("view3d.vector_field"), &ov.vectorField);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", ctx.tr("view3d.vector_field_tip"));
-    ImGui::SameLine(0, 10);
+    ImGui::SameLine(0, kSwitchGap);
     ImGui::Checkbox(ctx.tr("view3d.inset"), &ov.inset);
-    ImGui::SameLine(0, 10);
-    ImGui::SetNextItemWidth(90);
+    ImGui::SameLine(0, kSwitchGap);
+    ImGui::SetNextItemWidth(kSliderWidth);
     ImGui::SliderFloat(ctx.tr("view3d.arrow_length"), &ov.arrowScale, 0.4f, 3.0f, "×%.1f");
-    ImGui::SameLine(0, 14);
+    ImGui::SameLine(0, kAfterSwitches);
+}
+
+float overlaySwitchesWidth(const AppContext& ctx) {
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float box = ImGui::GetFrameHeight() + style.ItemInnerSpacing.x;  // a checkbox's square and gap
+    return 2 * box + ImGui::CalcTextSize(ctx.tr("view3d.vector_field")).x +
+           ImGui::CalcTextSize(ctx.tr("view3d.inset")).x + 2 * kSwitchGap + kSliderWidth + style.ItemInnerSpacing.x +
+           ImGui::CalcTextSize(ctx.tr("view3d.arrow_length")).x + kAfterSwitches;
 }
 
 }  // namespace lightlab::lab::ui

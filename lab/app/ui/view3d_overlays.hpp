@@ -31,5 +31,7 @@ void drawPinInset(ImDrawList*, AppContext&, const ShadeResult&, const ScreenBox&
 void drawLocalModelNote(ImDrawList*, AppContext&, const Step*, const Rect& image, const std::vector<ScreenBox>& taken);
 /// The switches under the 3D view: vector field, inset, arrow length.
 void drawOverlaySwitches(AppContext&);
+/// The width drawOverlaySwitches takes on its line, the space after it included.
+float overlaySwitchesWidth(const AppContext&);
 
 }  // namespace lightlab::lab::ui

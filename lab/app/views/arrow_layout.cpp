@@ -48,6 +48,19 @@ int firstFreeBox(const std::vector<ScreenBox>& candidates, const std::vector<Scr
     return -1;
 }
 
+std::vector<ScreenBox> cornerBoxes(const ScreenBox& within, glm::vec2 size, float margin, glm::vec2 pad,
+                                   std::initializer_list<Corner> order) {
+    std::vector<ScreenBox> boxes;
+    for (const Corner c : order) {
+        const bool left = c == Corner::TopLeft || c == Corner::BottomLeft;
+        const bool top = c == Corner::TopLeft || c == Corner::TopRight;
+        const glm::vec2 at(left ? within.min.x + margin : within.max.x - size.x - margin,
+                           top ? within.min.y + margin : within.max.y - size.y - margin);
+        boxes.push_back({at - pad, at + (size + pad)});
+    }
+    return boxes;
+}
+
 std::vector<PlacedArrow> layoutArrows(const std::vector<ScreenArrow>& arrows, const ArrowLayoutRules& rules,
                                       const ArrowSurroundings& around) {
     const float cosParallel = std::cos(rules.parallelDeg * std::numbers::pi_v<float> / 180.0f);

@@ -4,6 +4,7 @@
 /// beside its arrowhead (beyond the tip, never on the shaft or the head), nearly parallel arrows
 /// kept apart (the later one drawn shorter, so both heads and labels show), labels pushed off each
 /// other and off the pin's ring. Plain 2D geometry, no lighting and no UI.
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,13 @@ std::vector<PlacedArrow> layoutArrows(const std::vector<ScreenArrow>&, const Arr
 /// none of the obstacles, or -1: where an overlay can go without covering anything.
 int firstFreeBox(const std::vector<ScreenBox>& candidates, const std::vector<ScreenBox>& obstacles,
                  const ScreenBox& bounds);
+
+enum class Corner { TopLeft, TopRight, BottomLeft, BottomRight };
+
+/// Where an overlay of `size` may go, one candidate per corner of `within` in the order given: its
+/// text `margin` in from the edges, the box grown by `pad` on every side (the plate around a label).
+std::vector<ScreenBox> cornerBoxes(const ScreenBox& within, glm::vec2 size, float margin, glm::vec2 pad,
+                                   std::initializer_list<Corner> order);
 
 /// Whether two rectangles overlap.
 bool rectanglesOverlap(glm::vec2 aMin, glm::vec2 aMax, glm::vec2 bMin, glm::vec2 bMax);

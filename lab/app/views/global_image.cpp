@@ -31,14 +31,7 @@ const std::vector<Color>& GlobalImage::linear() const {
 
 int GlobalImage::passes() const { return render_ ? render_->passes() : 0; }
 
-double GlobalImage::meanStandardError() const {
-    if (!render_ || render_->passes() < 2) return 0;
-    const std::vector<Color> se = render_->standardError();
-    if (se.empty()) return 0;
-    double sum = 0;
-    for (const Color& c : se) sum += double(c.r) + double(c.g) + double(c.b);
-    return sum / (3.0 * double(se.size()));
-}
+double GlobalImage::meanStandardError() const { return meanStandardError_; }
 
 void GlobalImage::restart(const GlobalRequest& req, int scale) {
     scene_ = std::make_unique<Scene>(*req.scene);
@@ -53,6 +46,7 @@ void GlobalImage::restart(const GlobalRequest& req, int scale) {
     height_ = scene_->height;
     scale_ = scale;
     finished_ = false;
+    meanStandardError_ = 0;
 }
 
 void GlobalImage::addPasses(int n) {
@@ -66,6 +60,13 @@ void GlobalImage::addPasses(int n) {
 void GlobalImage::convert() {
     // Core's display step (E18 / E19) and 8-bit levels (E20): the pixels of `lightlab render`.
     rgba_ = toRgba8(*scene_, render_->hits(), render_->mean(), Term::Total);
+    meanStandardError_ = 0;
+    if (render_->passes() >= 2) {
+        const std::vector<Color> se = render_->standardError();
+        double sum = 0;
+        for (const Color& c : se) sum += double(c.r) + double(c.g) + double(c.b);
+        if (!se.empty()) meanStandardError_ = sum / (3.0 * double(se.size()));
+    }
     ++version_;
 }
 
@@ -117,7 +118,7 @@ global::GlobalSettings labGlobalSettings(const Scene& scene) {
     if (scene.global) return *scene.global;
     global::GlobalSettings s;
     s.shadows = true;
-    s.bounces = -1;
+    s.bounces = global::kUnlimitedBounces;
     s.ambient = false;
     return s;
 }

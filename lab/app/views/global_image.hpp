@@ -70,7 +70,8 @@ private:
     bool finished_ = false;
     std::vector<std::uint8_t> rgba_;
     std::uint64_t version_ = 0;
-    double fullPassMs_ = -1;  // unknown until measured
+    double fullPassMs_ = -1;        // unknown until measured
+    double meanStandardError_ = 0;  // of the pixels shown, worked out when they change
 };
 
 /// The settings of the lab's switch for a scene: its own `global` object when it has one, else

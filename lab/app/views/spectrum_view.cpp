@@ -69,22 +69,10 @@ std::optional<ShadeResult> spectralShadeResult(const Scene& scene, const Surface
     const SpectralFrame frame(scene);
     const Scene twin = geometricScene(scene);
     const SurfacePointT<double> twinPoint{point.x, point.n, twin.objects[std::size_t(object)].material};
-    ShadeResult r = shadeExplained(twin, twinPoint);
-    const std::vector<double>& rd = frame.diffuse(object);
-    const std::vector<double>& rs = frame.specular(object);
     // E34, term by term: the twin's red channel is the geometric factor (a, w_dj, w_sj, f_j).
-    r.ambient = frame.rgbOf(frame.xyzOfProduct(rd, frame.ambient())) * r.ambient.r;
-    r.diffuseSum = r.specularSum = Color(0, 0, 0);
-    for (LightTermsT<double>& t : r.lights) {
-        const std::vector<double>& ij = frame.light(t.lightIndex);
-        t.delivered = frame.rgbOf(frame.xyzOf(ij)) * t.delivered.r;
-        t.diffuse = frame.rgbOf(frame.xyzOfProduct(rd, ij)) * t.diffuse.r;
-        t.specular = frame.rgbOf(frame.xyzOfProduct(rs, ij)) * t.specular.r;
-        r.diffuseSum += t.diffuse;
-        r.specularSum += t.specular;
-    }
-    r.total = r.ambient + r.diffuseSum + r.specularSum;
-    r.displayed = applyDisplay(scene.display, r.total);
+    ShadeResult r = withSpectralColours(shadeExplained(twin, twinPoint), SpectralPalette(frame), object, scene.display);
+    for (LightTermsT<double>& t : r.lights)
+        t.delivered = frame.rgbOf(frame.xyzOf(frame.light(t.lightIndex))) * t.delivered.r;
     return r;
 }
 

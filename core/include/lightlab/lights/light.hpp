@@ -37,6 +37,9 @@ bool isAtInfinity(const Light&);
 /// The light's position (for gizmos and dragging); the direction itself for a directional light.
 Vec3 lightPositionOrDirection(const Light&);
 void setLightPositionOrDirection(Light&, const Vec3&);
+/// The light's colour: its intensity I (point, directional, spot, goniometric) or its radiance L (area).
+Color lightColour(const Light&);
+void setLightColour(Light&, const Color&);
 /// The light's distance attenuation [kc, kl, kq] (E6); nullptr for a type without one.
 const Attenuation* attenuationOf(const Light&);
 /// The light's total emitted flux Φ = ∫ I(ω) dω over all directions (E23), per channel, in the units of

@@ -90,6 +90,12 @@ struct SpectralShade {
     Color rgbAmbient, rgbDiffuse, rgbSpecular, rgbTotal;  ///< linear sRGB, before the display step
 };
 
+/// The explained path's result at a point of a scene with spectra, term by term (E34): `geometric` is
+/// the point shaded on geometricScene() (the weights a, w_dj, w_sj in its red channel); each term
+/// becomes its weight times the palette's integrated colour for `object`, then the sums, the total and
+/// the display step. A light's `delivered` stays the twin's.
+ShadeResult withSpectralColours(ShadeResult geometric, const SpectralPalette&, int object, DisplayMode);
+
 /// E34 for one point, from the explained path's result on geometricScene() (its weights).
 SpectralShade shadeSpectral(const SpectralFrame& frame, const ShadeResult& geometric, int object);
 /// One term of E34 for one point, per wavelength, as linear sRGB.
