@@ -29,7 +29,9 @@ int runOnScreen(const std::string& binary, const std::string& screen, const std:
     // xvfb-run -a takes the first free display number from 99 on; several test runs starting at the
     // same moment on one machine can collide there (Xvfb fails to start, or the display vanishes
     // under the lab). So each attempt starts its search somewhere else, and an attempt that failed
-    // for want of a display -- not the lab's failure -- is repeated, a few times.
+    // for want of a display -- not the lab's failure -- is repeated, a few times. SFML's own abort
+    // ("Failed to open X11 display") is not among them: the lab holds its first connection open
+    // (app/ui/x_display.cpp), so that abort would be the lab's failure.
     const std::string err = stderrFile.empty() ? tempPath("xvfb_run_stderr.txt") : stderrFile;
     int status = 0;
     for (int attempt = 0; attempt < 8; ++attempt) {
@@ -40,7 +42,6 @@ int runOnScreen(const std::string& binary, const std::string& screen, const std:
         const std::string output = readText(err);
         const bool displayTrouble = output.find("Xvfb failed to start") != std::string::npos ||
                                     output.find("xvfb-run: error") != std::string::npos ||
-                                    output.find("Failed to open X11 display") != std::string::npos ||
                                     output.find("cannot open the X display") != std::string::npos;
         if (!displayTrouble) break;
         run("sleep " + std::to_string(2 * (attempt + 1)));

@@ -1,6 +1,7 @@
 #include "app/ui/x_display.hpp"
 
 #include <cstdlib>
+#include <memory>
 
 // Xlib's macros (None, Bool, Status) clash with the lab's names, so it is included here only.
 #include <X11/Xlib.h>
@@ -9,11 +10,11 @@ namespace lightlab::lab::ui {
 
 std::optional<std::string> xDisplayProblem() {
     const char* name = std::getenv("DISPLAY");
-    Display* display = XOpenDisplay(nullptr);
-    if (display) {
-        XCloseDisplay(display);
-        return std::nullopt;
-    }
+    // The connection stays open until the program ends. An X server such as Xvfb resets itself when
+    // its last client disconnects, and a connection attempted during that reset fails: closing this
+    // one here would let SFML's own connection, opened a moment later, fail and abort the process.
+    static const std::unique_ptr<Display, int (*)(Display*)> held(XOpenDisplay(nullptr), XCloseDisplay);
+    if (held) return std::nullopt;
     std::string message = "error: cannot open the X display ";
     if (name && *name)
         message.append("\"").append(name).append("\"");

@@ -7,7 +7,9 @@
 
 namespace lightlab::lab::ui {
 
-/// nullopt when a connection to the X display named by $DISPLAY opens; else the message for stderr.
+/// nullopt when a connection to the X display named by $DISPLAY opens (held open until the program
+/// ends, so the server never sees its last client leave before the window opens); else the message
+/// for stderr.
 std::optional<std::string> xDisplayProblem();
 
 }  // namespace lightlab::lab::ui
