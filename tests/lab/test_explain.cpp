@@ -43,7 +43,7 @@ TEST_CASE("Phong: the steps follow the lecture's order and carry the pixel's num
     CHECK(stepWithId(steps, "light").light == 0);
     // cos φ = 0.5, φ = 60°; diffuse = 1 · 0.8 · 0.5 = 0.4; r·e = 0.5, 0.5^10 = 0.000977; specular = 0.5 · that.
     CHECK(contains(stepWithId(steps, "n_dot_l").sentence, "n·l = 0.500"));
-    CHECK(contains(stepWithId(steps, "n_dot_l").sentence, "60.000°"));
+    CHECK(contains(stepWithId(steps, "n_dot_l").sentence, "60.0°"));
     CHECK(contains(stepWithId(steps, "diffuse").sentence, "= (0.400, 0.400, 0.400)"));
     CHECK(contains(stepWithId(steps, "reflect").sentence, "(-0.866, 0, 0.500)"));
     CHECK(contains(stepWithId(steps, "specular_power").sentence, "0.500^10 = 0.000977"));

@@ -38,6 +38,12 @@ TEST_CASE("format fills numbered placeholders in any order and repeated", "[lab]
     CHECK(num(0) == "0");
     CHECK(numShort(16.0) == "16");
     CHECK(vec3Text(1, 0, -0.25) == "(1.000, 0, -0.250)");
+    // The parts of one vector alike: 3 decimals each, never a small one in 3 significant digits.
+    CHECK(vec3Text(-0.000755, 0.4834, 0.876) == "(-0.001, 0.483, 0.876)");
+    CHECK(vec3Text(-0.0001, 0.5, 0.5) == "(0.000, 0.500, 0.500)");
+    // Angles: one decimal.
+    CHECK(degreesText(35.9394) == "35.9°");
+    CHECK(numDegrees(-0.04) == "0.0");
 }
 
 TEST_CASE("a script is JSON lines and comments and blank lines are skipped", "[lab][script]") {

@@ -91,8 +91,20 @@ TEST_CASE("legibility: text over text overlaps, adjacent lines whose descenders 
     CHECK(r.overlapping[0].a == 0);
     CHECK(r.overlapping[0].b == 2);
     // Side by side on one line, 1 px apart: no overlap.
-    CHECK(findLegibilityFaults({item("a", {0, 3, 10, 17}, 0), item("b", {11, 3, 20, 17}, 0)}, oneWindow(), {})
+    CHECK(
+        findLegibilityFaults({item("a", {0, 3, 10, 17}, 0), item("b", {11, 3, 20, 17}, 0)}, oneWindow(), {})
+            .overlapping
+            .empty());  // A line scrolled out of its child window (below its clip rectangle) is not seen: it covers nothing;
+    // the same line half inside its clip rectangle still does.
+    const Box child{0, 0, 200, 12};
+    CHECK(findLegibilityFaults(
+              {item("title", {10, 13, 90, 27}, 10), item("scrolled away", {10, 13, 90, 27}, 10, 0, child)}, oneWindow(),
+              {})
               .overlapping.empty());
+    CHECK(findLegibilityFaults(
+              {item("title", {10, 3, 90, 17}, 0), item("half shown", {10, 3, 90, 17}, 0, 0, {0, 0, 200, 9})},
+              oneWindow(), {})
+              .overlapping.size() == 1);
 }
 
 TEST_CASE("legibility: text or an overlay window within the mark radius of a pin covers it, a fixed panel does not",

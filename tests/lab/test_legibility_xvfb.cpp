@@ -101,6 +101,132 @@ TEST_CASE("legibility sweep at 1280x720", "[.][lab][xvfb][legibility]") { checkE
 TEST_CASE("legibility sweep at 1600x900", "[.][lab][xvfb][legibility]") { checkEveryPresetAt(1600, 900); }
 TEST_CASE("legibility sweep at 1920x1080", "[.][lab][xvfb][legibility]") { checkEveryPresetAt(1920, 1080); }
 
+namespace {
+/// A pixel worth inspecting: where the sweep's one pin per preset does not go.
+struct Inspection {
+    std::string preset;
+    int x = 0, y = 0;
+    bool spectral = false;
+};
+
+/// The drawn numbers of one text that break the views' convention (docs/lab.md#numbers-on-screen):
+/// values with 3 decimals, angles (followed by °) with 1; a model's parameter as in the scene file
+/// (after "p = ", "q = ", "n = " or "^") and a lone value too small for 3 decimals (written in 3
+/// significant digits: 1.25e-05, 0.000755) are left to the parameter and small-value rules, and a
+/// plot's tick (a text that is one number with at most one decimal: "0.6") to the plot.
+std::vector<std::string> numbersOffConvention(const std::string& text) {
+    std::vector<std::string> off;
+    const bool tick = !text.empty() && text.size() <= 5 && std::all_of(text.begin(), text.end(), [](char c) {
+        return std::isdigit(static_cast<unsigned char>(c)) || c == '.';
+    }) && (text.find('.') == std::string::npos || text.find('.') + 2 == text.size());
+    if (tick) return off;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        if (!std::isdigit(static_cast<unsigned char>(text[i])) ||
+            (i > 0 && (std::isdigit(static_cast<unsigned char>(text[i - 1])) || text[i - 1] == '.')))
+            continue;
+        std::size_t end = i;
+        while (end < text.size() && std::isdigit(static_cast<unsigned char>(text[end]))) ++end;
+        if (end >= text.size() || text[end] != '.' || end + 1 >= text.size() ||
+            !std::isdigit(static_cast<unsigned char>(text[end + 1]))) {
+            i = end;
+            continue;
+        }
+        std::size_t fracEnd = end + 1;
+        while (fracEnd < text.size() && std::isdigit(static_cast<unsigned char>(text[fracEnd]))) ++fracEnd;
+        const std::string number = text.substr(i, fracEnd - i);
+        const std::size_t decimals = fracEnd - end - 1;
+        const bool angle = text.compare(fracEnd, 2, "°") == 0;
+        const std::string before = text.substr(i >= 4 ? i - 4 : 0, i >= 4 ? 4 : i);
+        const bool parameter = (before.size() >= 1 && before.back() == '^') ||
+                               (before.size() >= 4 && (before == "p = " || before == "q = " || before == "n = "));
+        const bool small = number.rfind("0.00", 0) == 0 || text.compare(fracEnd, 1, "e") == 0;
+        const bool ok = angle ? decimals == 1 : (decimals == 3 || parameter || small);
+        if (!ok) off.push_back(number + (angle ? "°" : "") + " in \"" + text + "\"");
+        i = fracEnd;
+    }
+    return off;
+}
+
+/// The windows whose numbers follow the convention: the inspector (formula, steps, values, pins),
+/// the cross-section and the bottom panel's tabs but the Spectrum tab (which writes colorimetry
+/// as CIE's tables do, XYZ and x, y with 4 decimals and Ra with 1: docs/spectral.md).
+bool convenedWindow(const std::string& window) {
+    return window.rfind("Inspector", 0) == 0 || window.rfind("Inspektor", 0) == 0 ||
+           window.find("###cross") != std::string::npos || window.find("###bottom") != std::string::npos;
+}
+}  // namespace
+
+TEST_CASE("legibility at 1024x768: every tab on pins where vectors crowd, and every view writes numbers one way",
+          "[lab][xvfb][legibility]") {
+    // l, e and n nearly together (a chip of the metamerism preset, seen from above with the lamp
+    // above it), the floor of local-vs-global below its lamp, and one pin per light type.
+    const std::vector<Inspection> pins = {
+        {"metamerism", 150, 200, true}, {"metamerism", 360, 200, true}, {"local-vs-global", 320, 440},
+        {"phong-table", 240, 170},      {"spot-light", 320, 330},       {"goniometric", 320, 330},
+        {"area-light", 320, 380},       {"superposition", 256, 300},    {"colour-rendering", 256, 256, true}};
+    const std::vector<std::pair<std::string, std::string>> tabs = {
+        {"steps", "terms"}, {"values", "table"}, {"pins", "compare"}, {"editor", "light"}, {"steps", "spectrum"}};
+    std::string script;
+    std::vector<std::string> combos;
+    for (const char* lang : {"en", "de"})
+        for (const Inspection& i : pins) {
+            script += line({{"action", "set_preset"}, {"name", i.preset}});
+            script += line({{"action", "set_lang"}, {"lang", lang}});
+            script += line({{"action", "main_view"}, {"view", "3d"}});
+            script += line({{"action", "pin"}, {"x", i.x}, {"y", i.y}});
+            for (const auto& [side, bottom] : tabs) {
+                if (bottom == "spectrum" && !i.spectral) continue;
+                const std::string dump = tempPath("legibility_tabs_" + std::to_string(combos.size()) + ".json");
+                script += line({{"action", "tab"}, {"name", side}});
+                script += line({{"action", "tab"}, {"name", bottom}});
+                script += line({{"action", "wait_frames"}, {"n", 2}});
+                script += line({{"action", "dump_state"}, {"file", dump}});
+                combos.push_back(std::string(lang) + " " + i.preset + " pin (" + std::to_string(i.x) + ", " +
+                                 std::to_string(i.y) + ") tabs " + side + " + " + bottom + "\t" + dump);
+            }
+        }
+    script += line({{"action", "quit"}});
+    writeText(tempPath("legibility_tabs.jsonl"), script);
+    REQUIRE(runLabOnScreen("1024x768x24", "--window 1024x768 --script " + quote(tempPath("legibility_tabs.jsonl"))) ==
+            0);
+    int numbersSeen = 0;
+    for (const std::string& c : combos) {
+        const std::string combo = c.substr(0, c.find('\t'));
+        const json st = readJson(c.substr(c.find('\t') + 1));
+        const json& l = st["legibility"];
+        INFO(combo << "\n" << faults(l));
+        CHECK(l["marks"].get<int>() >= 1);
+        CHECK(l["clipped"].empty());
+        CHECK(l["cut_off_windows"].empty());
+        CHECK(l["overlapping"].empty());
+        CHECK(l["covered_marks"].empty());
+        std::string off;
+        const bool spectrumTab = combo.find("+ spectrum") != std::string::npos;
+        for (const auto& t : l["texts"]) {
+            const std::string window = t["window"];
+            if (!convenedWindow(window) || (spectrumTab && window.find("###bottom") != std::string::npos)) continue;
+            const std::string text = t["text"];
+            for (const std::string& o : numbersOffConvention(text)) off += "  " + o + "\n";
+            numbersSeen += int(std::count(text.begin(), text.end(), '.'));
+        }
+        INFO("numbers off the convention:\n" << off);
+        CHECK(off.empty());
+    }
+    CHECK(numbersSeen > 1000);  // the check read the views' numbers (else it could not fail)
+}
+
+TEST_CASE("the numbers convention: 3 decimals for values, 1 for angles, parameters as written", "[lab][legibility]") {
+    CHECK(numbersOffConvention("n·l = 0.500, φ = 60.0°").empty());
+    CHECK(numbersOffConvention("0.810^20 = 0.015, p = 0.25, x^1.5").empty());
+    CHECK(numbersOffConvention("largest 3.58e-06, 0.000755").empty());
+    CHECK(numbersOffConvention("Θ = 35.939°").size() == 1);
+    CHECK(numbersOffConvention("(0.226, 0.16, 0.960)").size() == 1);
+    CHECK(numbersOffConvention("r·e = 0.81").size() == 1);
+    CHECK(numbersOffConvention("0.6").empty());    // a plot's tick
+    CHECK(numbersOffConvention("0.600").empty());  // a lone value
+    CHECK(numbersOffConvention("0.62").size() == 1);
+}
+
 TEST_CASE("legibility: a window too small for the panels is reported with its clipped text",
           "[lab][xvfb][legibility]") {
     const std::string dump = tempPath("legibility_small.json");

@@ -78,20 +78,34 @@ std::string numShort(double v) {
     return buf;
 }
 
-std::string degreesText(double deg) {
+std::string numDegrees(double deg) {
+    if (!std::isfinite(deg)) return num(deg);
     char buf[64];
-    std::snprintf(buf, sizeof buf, "%.1f°", deg);
-    return buf;
+    std::snprintf(buf, sizeof buf, "%.1f", deg);
+    return std::string(buf) == "-0.0" ? "0.0" : buf;
 }
+
+std::string degreesText(double deg) { return numDegrees(deg) + "°"; }
+
+namespace {
+/// One component of a vector or colour: 3 decimals ("-0.000" written as "0.000"); an exact 0 as "0",
+/// as num writes it (a term that max(0, ·) or a cutoff switched off).
+std::string component(double v) {
+    if (!std::isfinite(v) || v == 0 || std::abs(v) >= 1e4) return num(v);
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.3f", v);
+    return std::string(buf) == "-0.000" ? "0.000" : buf;
+}
+}  // namespace
 
 std::string vec3Text(double x, double y, double z) {
     // Appended piece by piece: GCC 12 warns (-Wrestrict, a known false positive) on "(" + std::string.
     std::string s = "(";
-    s += num(x);
+    s += component(x);
     s += ", ";
-    s += num(y);
+    s += component(y);
     s += ", ";
-    s += num(z);
+    s += component(z);
     s += ")";
     return s;
 }

@@ -46,13 +46,22 @@ private:
 std::string format(std::string_view pattern, std::initializer_list<std::string> args);
 std::string format(std::string_view pattern, const std::vector<std::string>& args);
 
-/// A number for people: 3 decimals, or 3 significant digits when very small or large.
+// How every view writes numbers (docs/lab.md#numbers-on-screen), the same in the formula, the steps,
+// the value and pin tables, the cross-section and the Light tab:
+//   values (dot products, factors, colours, coordinates)  3 decimals               num, vec3Text
+//   angles in degrees                                     1 decimal                degreesText, numDegrees
+//   a model's parameters (p, q, n, exponents, k_c, ...)   as in the scene file     numShort
+/// A value: 3 decimals; a lone value too small (< 0.001) or too large (≥ 10⁴) for that in 3
+/// significant digits, so that a difference of 3.6e-06 does not read as 0.
 std::string num(double v);
 /// A parameter without trailing zeros: 16, 0.2, 1.5 (exponents, attenuation coefficients).
 std::string numShort(double v);
-/// An angle for plots: one decimal.
+/// An angle in degrees with one decimal, without the degree sign (the sentence around it has one).
+std::string numDegrees(double deg);
+/// An angle in degrees with one decimal and its sign: "12.5°".
 std::string degreesText(double deg);
-/// "(0.123, 0.456, 0.789)"
+/// "(0.123, 0.456, 0.789)": every component with 3 decimals, so the parts of one vector or colour
+/// read alike ("(-0.001, 0.483, 0.876)", not "(-0.000755, 0.483, 0.876)"); an exact 0 as "0".
 std::string vec3Text(double x, double y, double z);
 /// The placeholders a pattern uses, sorted ("{0}", "{1}").
 std::vector<std::string> placeholdersOf(std::string_view pattern);

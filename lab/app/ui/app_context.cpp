@@ -19,7 +19,11 @@ Layout computeLayout(ImVec2 display, float menuHeight, bool presentation) {
     l.mainArea = {{0, top}, {leftWidth, mainHeight}};
     l.bottomLeft = {{0, top + mainHeight}, {leftWidth, h - mainHeight}};
     const float rightWidth = display.x - leftWidth;
-    const float inspectorHeight = std::floor(h * 0.62f);
+    // The cross-section below the inspector gets 38 % of the height, and at least 360 px where that
+    // leaves the inspector half: its plot (the lecture's figure) needs about 180 px beside its
+    // controls and legend, which 38 % of a 1024×768 projector's window does not leave.
+    const float crossHeight = std::max(std::floor(h * 0.38f), std::min(std::floor(h * 0.5f), 360.0f));
+    const float inspectorHeight = h - crossHeight;
     l.inspector = {{leftWidth, top}, {rightWidth, inspectorHeight}};
     l.crossSection = {{leftWidth, top + inspectorHeight}, {rightWidth, h - inspectorHeight}};
     return l;

@@ -1,5 +1,6 @@
 // Side-by-side comparison of two settings of one scene (the scene as edited, or any of the file's
 // variants: point vs directional, Phong vs Blinn-Phong, ...) with the difference image |A − B|.
+#include <algorithm>
 #include <cmath>
 
 #include "app/state/scene_session.hpp"
@@ -57,10 +58,12 @@ void compareTooltip(AppContext& ctx, const Rect& drawn) {
 }
 /// Which difference: after the display step, of the linear values, or the first where A and B differ
 /// only in the display step (app/views/image_ops.hpp).
-void differenceStageCombo(AppContext& ctx, float width) {
+void differenceStageCombo(AppContext& ctx) {
     const char* names[] = {ctx.tr("compare.stage_auto"), ctx.tr("compare.stage_displayed"),
                            ctx.tr("compare.stage_linear")};
     int stage = int(ctx.overlays.difference);
+    const float width = comboWidthFor({names[0], names[1], names[2]});
+    sameLineIfRoom(width + ImGui::GetStyle().ItemSpacing.x + ImGui::CalcTextSize("(?)").x);
     ImGui::SetNextItemWidth(width);
     if (ImGui::Combo("##stage", &stage, names, 3)) ctx.overlays.difference = DifferenceStage(stage);
     helpMarker(ctx.tr("compare.stage_tip"));
@@ -78,26 +81,43 @@ DifferenceStage stageToShow(const AppContext& ctx) {
 void drawComparison(AppContext& ctx, ImVec2 size) {
     LabState& st = ctx.state;
     CompareSelection& sel = st.compare;
+    // The controls in one row where the panel is wide, flowing onto more rows where it is narrow;
+    // each combo as wide as its longest entry, so no variant's name is cut.
+    std::vector<std::string> sides;
+    for (int k = -1; k < int(st.loaded.variants.size()); ++k) sides.push_back(variantLabel(st, k, ctx.tr));
+    const float spacing = ImGui::GetStyle().ItemSpacing.x;
+    const float comboWidth = std::min(comboWidthFor(sides), std::max(60.0f, size.x - 40));
     ImGui::TextUnformatted(ctx.tr("compare.a"));
     ImGui::SameLine();
-    ImGui::SetNextItemWidth(std::min(220.0f, size.x * 0.2f));
+    ImGui::SetNextItemWidth(comboWidth);
     sideCombo(ctx, "##a", sel.a);
-    ImGui::SameLine();
+    sameLineIfRoom(ImGui::CalcTextSize(ctx.tr("compare.b")).x + spacing + comboWidth);
     ImGui::TextUnformatted(ctx.tr("compare.b"));
     ImGui::SameLine();
-    ImGui::SetNextItemWidth(std::min(220.0f, size.x * 0.2f));
+    ImGui::SetNextItemWidth(comboWidth);
     sideCombo(ctx, "##b", sel.b);
-    ImGui::SameLine();
-    ImGui::SetNextItemWidth(std::min(160.0f, size.x * 0.14f));
+    constexpr float kGainWidth = 110;
+    sameLineIfRoom(kGainWidth + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::CalcTextSize(ctx.tr("compare.gain")).x);
+    ImGui::SetNextItemWidth(kGainWidth);
     ImGui::SliderFloat(ctx.tr("compare.gain"), &sel.gain, 1, 64, "×%.0f", ImGuiSliderFlags_Logarithmic);
-    ImGui::SameLine();
-    differenceStageCombo(ctx, std::min(220.0f, size.x * 0.22f));
+    differenceStageCombo(ctx);
 
     const Scene& sceneA = compareScene(st, sel.a);
-    const float spacing = ImGui::GetStyle().ItemSpacing.x;
-    const float statsHeight = ImGui::GetTextLineHeightWithSpacing() * 2.2f;
-    const ImVec2 box(std::floor((size.x - 2 * spacing) / 3),
-                     std::max(16.0f, size.y - statsHeight - ImGui::GetFrameHeightWithSpacing()));
+    // The images' labels wrap within their column; the row of images takes the height left.
+    const float boxWidth = std::floor((size.x - 2 * spacing) / 3);
+    int labelLines = 1;
+    std::vector<std::string> labels;
+    for (const std::string& l : sides) labels.push_back("A: " + l);
+    for (const char* key : {"compare.difference_displayed", "compare.difference_linear"})
+        labels.push_back(format(ctx.tr(key), {numShort(sel.gain)}));
+    for (const std::string& l : labels) {
+        const std::string wrapped = wrappedAtSpaces(l, boxWidth);
+        labelLines = std::max(labelLines, 1 + int(std::count(wrapped.begin(), wrapped.end(), '\n')));
+    }
+    const float statsHeight =
+        ImGui::GetTextLineHeightWithSpacing() * (2.2f + float(labelLines));  // stats: up to 2 lines
+    const float controlsHeight = ImGui::GetCursorPosY() - ImGui::GetCursorStartPos().y;
+    const ImVec2 box(boxWidth, std::max(16.0f, size.y - statsHeight - controlsHeight));
     const Rect fitted = fitImage({{0, 0}, box}, sceneA.width, sceneA.height);
     const int w = int(fitted.size.x), h = int(fitted.size.y);
     if (drawGlobalComparison(ctx, box, w, h)) return;  // a side beyond the local model (global_lab.cpp)
@@ -106,7 +126,12 @@ void drawComparison(AppContext& ctx, ImVec2 size) {
 
     auto labelled = [&](ManagedImage* m, const std::string& label, bool diff) {
         ImGui::BeginGroup();
-        ImGui::TextUnformatted(label.c_str());
+        // Each label takes as many lines as the longest, so the three images start at one height.
+        const std::string wrapped = wrappedAtSpaces(label, box.x);
+        textWrappedAtSpaces(label, box.x);
+        const int lines = 1 + int(std::count(wrapped.begin(), wrapped.end(), '\n'));
+        if (lines < labelLines)
+            ImGui::Dummy(ImVec2(1, ImGui::GetTextLineHeightWithSpacing() * float(labelLines - lines)));
         Rect drawn;
         if (diff) {
             const ImVec2 cursor = ImGui::GetCursorScreenPos();
@@ -133,9 +158,8 @@ void drawComparison(AppContext& ctx, ImVec2 size) {
         true);
 
     if (ctx.compareReady)
-        ImGui::Text("%s", format(ctx.tr(displayed ? "compare.stats_displayed" : "compare.stats_linear"),
-                                 {num(ctx.compareMaxDiff), num(ctx.compareMeanDiff)})
-                              .c_str());
+        textWrappedAtSpaces(format(ctx.tr(displayed ? "compare.stats_displayed" : "compare.stats_linear"),
+                                   {num(ctx.compareMaxDiff), num(ctx.compareMeanDiff)}));
     else
         ImGui::TextDisabled("%s", ctx.tr("compare.rendering"));
 }

@@ -72,6 +72,11 @@ std::string wrappedAtSpaces(const std::string& text, float width);
 
 /// A (?) marker with a tooltip, e.g. the equation a widget edits.
 void helpMarker(const char* text);
+/// ImGui::SameLine() when an item `width` wide still fits beside the last one in the window's
+/// content region; else the item starts the next line (a row of controls that wraps where narrow).
+void sameLineIfRoom(float width);
+/// The width a combo box needs to show the longest of `labels` whole.
+float comboWidthFor(const std::vector<std::string>& labels);
 
 /// The request for a scene image with the state's revisions (false colour only where asked: the 3D view).
 RenderRequest sceneRequest(const AppContext&, int width, int height, Term term, bool allowFalseColour = false);

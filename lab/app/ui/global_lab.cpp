@@ -225,7 +225,7 @@ bool drawGlobalComparison(AppContext& ctx, ImVec2 box, int w, int h) {
         ImGui::BeginGroup();
         if (scene.global) {
             GlobalManagedImage& m = requestGlobal(ctx, name, scene, w, h, sideKey(ctx, which));
-            ImGui::TextUnformatted(label.c_str());
+            textWrappedAtSpaces(label, box.x);
             const ImVec2 cursor = ImGui::GetCursorScreenPos();
             const Rect drawn = fitImage({cursor, box}, scene.width, scene.height);
             if (m.texture.valid())
@@ -233,16 +233,22 @@ bool drawGlobalComparison(AppContext& ctx, ImVec2 box, int w, int h) {
             else
                 ImGui::GetWindowDrawList()->AddRectFilled(drawn.min, drawn.max(), IM_COL32(30, 30, 34, 255));
             // Its passes inside the image, so that the row of three keeps its width.
-            drawLabel(ImGui::GetWindowDrawList(),
-                      ImVec2(drawn.min.x + 4, drawn.max().y - ImGui::GetTextLineHeight() - 4),
-                      IM_COL32(190, 230, 255, 255), passesText(ctx, m.image), drawn.size.x - 8);
+            // Wrapped within the image, its last line at the image's bottom edge; where the image is
+            // too small to hold it (the bottom panel at 1024×768), in the image's tooltip.
+            const std::string passes = passesText(ctx, m.image);
+            const float passesHeight = ImGui::CalcTextSize(passes.c_str(), nullptr, false, drawn.size.x - 8).y;
+            const bool passesFit = passesHeight <= drawn.size.y * 0.5f;
+            if (passesFit)
+                drawLabel(ImGui::GetWindowDrawList(), ImVec2(drawn.min.x + 4, drawn.max().y - passesHeight - 4),
+                          IM_COL32(190, 230, 255, 255), passes, drawn.size.x - 8);
             ImGui::Dummy(box);
+            if (!passesFit && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", passes.c_str());
             if (m.image.scale() == 1 && m.image.passes() > 0 && m.image.width() == w && m.image.height() == h) {
                 s.linear = &m.image.linear();
                 s.version = m.image.version();
             }
         } else {
-            ImGui::TextUnformatted(label.c_str());
+            textWrappedAtSpaces(label, box.x);
             RenderRequest r =
                 which < 0 ? sceneRequest(ctx, w, h, Term::Total) : variantRequest(ctx, scene, w, h, Term::Total);
             r.falseColour = false;
@@ -264,7 +270,7 @@ bool drawGlobalComparison(AppContext& ctx, ImVec2 box, int w, int h) {
     updateComparisonDifference(ctx, a.linear, b.linear, a.version, b.version, w, h);
     ctx.overlays.differenceShown = DifferenceStage::Linear;
     ImGui::BeginGroup();
-    ImGui::TextUnformatted(format(ctx.tr("compare.difference_linear"), {numShort(sel.gain)}).c_str());
+    textWrappedAtSpaces(format(ctx.tr("compare.difference_linear"), {numShort(sel.gain)}), box.x);
     const ImVec2 cursor = ImGui::GetCursorScreenPos();
     const Rect drawn = fitImage({cursor, box}, sceneA.width, sceneA.height);
     if (ctx.compareReady && ctx.global.diffTexture.valid())

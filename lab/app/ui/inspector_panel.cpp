@@ -24,7 +24,7 @@ void valueCell(const ValueRow& row) {
                 std::snprintf(buf, sizeof buf, "%s", num(row.values[0]).c_str());
             ImGui::TextUnformatted(buf);
             break;
-        case ValueRow::Kind::Angle: ImGui::Text("%s°", num(row.values[0]).c_str()); break;
+        case ValueRow::Kind::Angle: ImGui::TextUnformatted(degreesText(row.values[0]).c_str()); break;
         case ValueRow::Kind::Vector:
         case ValueRow::Kind::Colour:
             ImGui::TextUnformatted(vec3Text(row.values[0], row.values[1], row.values[2]).c_str());

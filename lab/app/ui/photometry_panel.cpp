@@ -97,6 +97,11 @@ void drawPolar(AppContext& ctx, const GoniometricLight& light, ImVec2 origin, fl
     const float scale = float(radius / (rings * step));
     dl->AddRectFilled(origin, ImVec2(origin.x + side, origin.y + side), IM_COL32(16, 16, 20, 255), 4);
     for (int k = 1; k <= rings; ++k) dl->AddCircle(c, float(k * step) * scale, kGrid, 64, 1.0f);
+    // The legend's right edge (top left of the box): 180°'s label keeps right of it.
+    float legendRight = origin.x + 6;
+    for (int i = 0; i < 2; ++i)
+        legendRight = std::max(
+            legendRight, origin.x + 26 + ImGui::CalcTextSize(planeName(ctx.photometry.planeDeg + 90 * i).c_str()).x);
     for (int deg = 0; deg < 360; deg += 30) {
         const float s = float(std::sin(deg * kDeg)), co = float(std::cos(deg * kDeg));
         const ImVec2 tip(c.x + s * radius, c.y + co * radius);  // 0° down the page, as on data sheets
@@ -109,7 +114,7 @@ void drawPolar(AppContext& ctx, const GoniometricLight& light, ImVec2 origin, fl
             std::snprintf(buf, sizeof buf, "%d°", label);
             const float w = ImGui::CalcTextSize(buf).x;
             const ImVec2 at = deg == 0     ? ImVec2(tip.x - w - 3, tip.y - 2)
-                              : deg == 180 ? ImVec2(tip.x + 3, tip.y - 12)
+                              : deg == 180 ? ImVec2(std::max(tip.x + 3, legendRight + 6), tip.y - 12)
                               : deg == 90  ? ImVec2(tip.x - w, tip.y - 16)
                                            : ImVec2(tip.x, tip.y - 16);
             dl->AddText(at, kGridText, buf);
@@ -122,7 +127,8 @@ void drawPolar(AppContext& ctx, const GoniometricLight& light, ImVec2 origin, fl
     }
     const bool candelaUnits = !light.sourceFile.empty();
     const char* unit = candelaUnits ? tr("photometry.unit_cd") : tr("photometry.unit_table");
-    dl->AddText(ImVec2(origin.x + side - 4 - ImGui::CalcTextSize(unit).x, origin.y + side - 16), kGridText, unit);
+    // Under the legend, top left: the bottom edge holds the 0° label, and a small box has no room beside it.
+    dl->AddText(ImVec2(origin.x + 6, origin.y + 4 + 16 * 2), kGridText, unit);
     auto curve = [&](const PolarSection& s, ImU32 colour) {
         std::vector<ImVec2> pts;
         pts.reserve(s.points.size());
@@ -226,7 +232,11 @@ void drawSolid(AppContext& ctx, const GoniometricLight& light, ImVec2 origin, fl
     axisArrow(Vec3(0, 0, 1), IM_COL32(255, 255, 255, 255), "θ=0");
     dl->AddCircleFilled(c, 3, IM_COL32(255, 255, 255, 255));
     const std::string caption = std::string(ctx.tr("photometry.solid")) + " · " + ctx.tr("photometry.solid_drag");
-    dl->AddText(ImVec2(origin.x + 4, origin.y + side - 16), kGridText, caption.c_str());
+    // Wrapped within the box, its last line on the box's bottom edge (beside it are the controls).
+    const float wrap = side - 8;
+    const float captionHeight = ImGui::CalcTextSize(caption.c_str(), nullptr, false, wrap).y;
+    dl->AddText(ImGui::GetFont(), ImGui::GetFontSize(), ImVec2(origin.x + 4, origin.y + side - captionHeight - 2),
+                kGridText, caption.c_str(), nullptr, wrap);
     if (hovered) ImGui::SetTooltip("%s", ctx.tr("photometry.solid_tip"));
     ui.solidCentre = c;
 }
@@ -274,33 +284,37 @@ void goniometricPart(AppContext& ctx, int index, ImVec2 size) {
     if (ImGui::SliderScalar(tr("photometry.plane"), ImGuiDataType_Double, &plane, &lo, &hi, "C%.0f°"))
         ctx.photometry.planeDeg = std::clamp(plane, lo, hi);
     helpMarker(tr("photometry.plane_tip"));
-    ImGui::Checkbox(tr("photometry.solid_in_view"), &ctx.photometry.solidInView);
     ImGui::PopItemWidth();
+    // The facts wrap within the column, at spaces only (so no number is split after its point).
+    const float column = std::max(120.0f, size.x - 2 * side - 24);
+    ImGui::Checkbox("##solid_in_view", &ctx.photometry.solidInView);
+    ImGui::SameLine(0, ImGui::GetStyle().ItemInnerSpacing.x);
+    textWrappedAtSpaces(tr("photometry.solid_in_view"), column - ImGui::GetFrameHeight() - 4);
 
     const FluxFacts& f = fluxFacts(ctx.photometry, st.scene, index);
-    ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + std::max(120.0f, size.x - 2 * side - 24));
+    ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + column);
     if (!f.file.empty())
-        ImGui::TextWrapped("%s", format(tr("photometry.file"), {f.file}).c_str());
+        textWrappedAtSpaces(format(tr("photometry.file"), {f.file}), column);
     else
-        ImGui::TextWrapped("%s", tr("photometry.inline_table"));
+        textWrappedAtSpaces(tr("photometry.inline_table"), column);
     if (!f.headline.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", f.headline.c_str());
     char buf[64];
     // An IES table holds candela, so its integral is in lumen; an inline table has units of its own.
     const bool candela = !g.sourceFile.empty();
     std::snprintf(buf, sizeof buf, candela ? "%.1f lm" : "%.4g", f.integratedLumens);
-    ImGui::TextWrapped("%s", format(tr("photometry.integrated"), {buf, lab::label(g.table.interpolation, tr)}).c_str());
+    textWrappedAtSpaces(format(tr("photometry.integrated"), {buf, lab::label(g.table.interpolation, tr)}), column);
     if (f.declaredLumens > 0) {
         char d[64], r[32];
         std::snprintf(d, sizeof d, "%.1f lm", f.declaredLumens);
         std::snprintf(r, sizeof r, "%.1f %%", 100 * f.integratedBilinear / f.declaredLumens);
-        ImGui::TextWrapped("%s", format(tr("photometry.declared"), {d, r}).c_str());
+        textWrappedAtSpaces(format(tr("photometry.declared"), {d, r}), column);
     } else if (!f.file.empty()) {
-        ImGui::TextWrapped("%s", tr("photometry.absolute"));
+        textWrappedAtSpaces(tr("photometry.absolute"), column);
     }
     std::snprintf(buf, sizeof buf, "%.1f", f.peakCandela);
     char k[64];
     std::snprintf(k, sizeof k, "%.4g", double(g.intensity.g));
-    ImGui::TextWrapped("%s", format(tr(candela ? "photometry.peak" : "photometry.peak_table"), {buf, k}).c_str());
+    textWrappedAtSpaces(format(tr(candela ? "photometry.peak" : "photometry.peak_table"), {buf, k}), column);
     if (!f.error.empty()) ImGui::TextColored(ImVec4(1, 0.5f, 0.4f, 1), "%s", f.error.c_str());
     ImGui::PopTextWrapPos();
     ImGui::EndGroup();
@@ -340,9 +354,9 @@ void areaPart(AppContext& ctx, int index) {
             ImGui::TextUnformatted(label);
             ImGui::TableSetColumnIndex(1);
             ImGui::PushFont(ctx.fonts.mono);
-            char text[96];  // five digits: a few samples are often right to the third
-            std::snprintf(text, sizeof text, "(%.5g, %.5g, %.5g)", double(v.r), double(v.g), double(v.b));
-            ImGui::TextUnformatted(text);
+            // 3 decimals as everywhere (app/i18n/i18n.hpp); the relative error below tells how far
+            // apart the estimate and the closed form are where these digits agree.
+            ImGui::TextUnformatted(vec3Text(v.r, v.g, v.b).c_str());
             ImGui::PopFont();
         };
         row(tr("values.diffuse_closed_form"), c->diffuseClosed);

@@ -2,6 +2,7 @@
 // each type's parameters); each object's material; load and save scene files. Widgets write straight
 // into LabState::scene and report what they changed (lighting or geometry) to Revisions. Values that
 // the scene format forbids (a zero axis, attenuation [0, 0, 0]) are not accepted: the old value stays.
+#include <algorithm>
 #include <cmath>
 
 #include <imgui.h>
@@ -141,6 +142,8 @@ void lightEditor(AppContext& ctx, Light& light, bool& changed) {
                         "%s", format(tr("editor.polygon_info"), {std::to_string(l.polygonOffsets.size())}).c_str());
                     // The vertices are edited as a whole: scaled about the centre (they stay convex and planar).
                     float factor = 1;
+                    ImGui::SetNextItemWidth(ImGui::CalcItemWidth() - ImGui::CalcTextSize("(?)").x -
+                                            ImGui::GetStyle().ItemSpacing.x);
                     if (ImGui::DragFloat(tr("editor.polygon_scale"), &factor, 0.005f, 0.5f, 2.0f, "× %.3f") &&
                         factor > 0 && factor != 1) {
                         scaleAreaLight(l, factor);
@@ -166,6 +169,9 @@ void lightEditor(AppContext& ctx, Light& light, bool& changed) {
                     changed = true;
                 }
                 int specular = int(l.specularEstimator) - 1;
+                // Narrower by the (?) after it, so that the row keeps within the panel.
+                ImGui::SetNextItemWidth(ImGui::CalcItemWidth() - ImGui::CalcTextSize("(?)").x -
+                                        ImGui::GetStyle().ItemSpacing.x);
                 if (ImGui::Combo(tr("editor.specular_estimator"), &specular, estimators + 1, 3)) {
                     l.specularEstimator = AreaEstimator(specular + 1);
                     changed = true;
@@ -185,12 +191,55 @@ void drawSceneEditor(AppContext& ctx) {
     const auto& tr = ctx.tr;
     bool lighting = false, geometry = false;
     ImGui::BeginChild("##editor");
-    ImGui::PushItemWidth(-150);
+    // The fields leave room for the widest label of this language and a (?) after it, so no row
+    // reaches past the panel (German labels are the longer ones); at most 45 % of the panel.
+    float labels = 0;
+    for (const char* key : {"editor.ambient",
+                            "editor.attenuation",
+                            "editor.axis",
+                            "editor.background",
+                            "editor.camera_position",
+                            "editor.camera_target",
+                            "editor.center",
+                            "editor.cutoff",
+                            "editor.diffuse_estimator",
+                            "editor.direction",
+                            "editor.disk_normal",
+                            "editor.display",
+                            "editor.edge_u",
+                            "editor.edge_v",
+                            "editor.exponent",
+                            "editor.fov",
+                            "editor.intensity",
+                            "editor.interpolation",
+                            "editor.model",
+                            "editor.name",
+                            "editor.polygon_scale",
+                            "editor.position",
+                            "editor.r_d",
+                            "editor.r_s",
+                            "editor.radiance",
+                            "editor.radius",
+                            "editor.samples",
+                            "editor.shape",
+                            "editor.shininess_p",
+                            "editor.shininess_q",
+                            "editor.specular_estimator",
+                            "editor.variant",
+                            "editor.viewer"})
+        labels = std::max(labels, ImGui::CalcTextSize(tr(key)).x);
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float reserved = labels + style.ItemInnerSpacing.x + style.ItemSpacing.x + ImGui::CalcTextSize("(?)").x + 4;
+    ImGui::PushItemWidth(-std::clamp(reserved, 150.0f, 0.45f * ImGui::GetContentRegionAvail().x));
 
     // Files.
     if (ImGui::CollapsingHeader(tr("editor.file"), ImGuiTreeNodeFlags_DefaultOpen)) {
         if (ctx.filePath.empty()) ctx.filePath = st.scenePath;
-        ImGui::InputText(tr("editor.path"), &ctx.filePath);
+        // The path on a line of its own, as wide as the panel (a scene's path is longer than a value).
+        ImGui::TextUnformatted(tr("editor.path"));
+        ImGui::SetNextItemWidth(-1);
+        ImGui::InputText("##path", &ctx.filePath);
+        if (ImGui::IsItemHovered() && !ImGui::IsItemActive()) ImGui::SetTooltip("%s", ctx.filePath.c_str());
         if (ImGui::Button(tr("editor.load"))) {
             openFile(ctx, ctx.filePath);
         }

@@ -72,7 +72,9 @@ void drawPinsTab(LabState& st, const Services& ctx) {
         return;
     }
     ImGui::SameLine();
+    ImGui::PushTextWrapPos(0);  // beside the button, wrapping within the panel (German is longer)
     ImGui::TextDisabled("%s", ctx.tr("pins.hint"));
+    ImGui::PopTextWrapPos();
     // One column per pin: the numbers that explain a colour, side by side.
     const int n = int(st.pins.size());
     if (!ImGui::BeginTable("##pins", n + 1,
@@ -123,15 +125,15 @@ void drawPinsTab(LabState& st, const Services& ctx) {
         for (int i = 0; i < n; ++i) {
             ImGui::TableSetColumnIndex(i + 1);
             if (results[std::size_t(i)])
-                ImGui::Text("%s°",
-                            num(phiDegrees(*results[std::size_t(i)], results[std::size_t(i)]->lights[j])).c_str());
+                ImGui::TextUnformatted(
+                    degreesText(phiDegrees(*results[std::size_t(i)], results[std::size_t(i)]->lights[j])).c_str());
         }
         rowLabel(format(ctx.tr("pins.theta_of"), {st.scene.lights[j].name}));
         for (int i = 0; i < n; ++i) {
             ImGui::TableSetColumnIndex(i + 1);
             if (results[std::size_t(i)])
-                ImGui::Text("%s°",
-                            num(thetaDegrees(*results[std::size_t(i)], results[std::size_t(i)]->lights[j])).c_str());
+                ImGui::TextUnformatted(
+                    degreesText(thetaDegrees(*results[std::size_t(i)], results[std::size_t(i)]->lights[j])).c_str());
         }
     }
     ImGui::PopFont();

@@ -43,7 +43,8 @@ bool continues(const TextItem& t, const GlyphQuad& last, const GlyphQuad& g) {
 
 /// Whether an item reaches past its clip rectangle along an axis its window does not scroll.
 bool reachesPastClip(const TextItem& t, const DrawnWindow* w) {
-    constexpr float slack = 0.5f;
+    // A glyph's quad may reach a pixel past its pen (its antialiased fringe) without any of its ink cut.
+    constexpr float slack = 1.0f;
     const bool scrollsX = w && w->scrollsX, scrollsY = w && w->scrollsY;
     if (!scrollsX && (t.box.x0 < t.clip.x0 - slack || t.box.x1 > t.clip.x1 + slack)) return true;
     if (!scrollsY && (t.box.y0 < t.clip.y0 - slack || t.box.y1 > t.clip.y1 + slack)) return true;
@@ -109,8 +110,13 @@ LegibilityReport findLegibilityFaults(std::vector<TextItem> items, std::vector<D
     for (int i = 0; i < int(r.items.size()); ++i) {
         const TextItem& t = r.items[std::size_t(i)];
         if (t.cut || reachesPastClip(t, windowOf(t))) r.clipped.push_back({i});
-        for (int j = i + 1; j < int(r.items.size()); ++j)
-            if (!t.core().intersection(r.items[std::size_t(j)].core()).empty()) r.overlapping.push_back({i, j});
+        // What is drawn of each: its core within its clip rectangle (a line scrolled out of its child
+        // window is not seen, so it lies over nothing).
+        const Box shown = t.core().intersection(t.clip);
+        for (int j = i + 1; j < int(r.items.size()); ++j) {
+            const TextItem& u = r.items[std::size_t(j)];
+            if (!shown.intersection(u.core().intersection(u.clip)).empty()) r.overlapping.push_back({i, j});
+        }
     }
     for (int w = 0; w < int(r.windows.size()); ++w)
         if (cutsOff(r.windows[std::size_t(w)])) r.cutOff.push_back({w});

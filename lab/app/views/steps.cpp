@@ -61,7 +61,7 @@ void lightSteps(const Scene& scene, const ShadeResult& result, const LightTerms&
         // The terms are sums over the light's samples (or, for diffuse, the closed form), so the
         // centre's n·l, r and h only show the way; the sentences say what was summed.
         add("n_dot_l", VectorTag::L, {TermTag::NDotL},
-            format(tr("step.ndotl.area"), {num(t.nDotL), num(phiDegrees(result, t))}));
+            format(tr("step.ndotl.area"), {num(t.nDotL), numDegrees(phiDegrees(result, t))}));
         const bool closed = area->diffuseEstimator == AreaEstimator::ClosedForm;
         add("diffuse", VectorTag::None, {TermTag::Diffuse, TermTag::NDotL},
             t.skippedDiffuse != SkipReason::None ? format(tr("step.diffuse.skipped"), {skipText(t.skippedDiffuse, tr)})
@@ -97,11 +97,12 @@ void lightSteps(const Scene& scene, const ShadeResult& result, const LightTerms&
         // place of the spot factor and with its term tag (the formula's factor is the same slot).
         if (t.skipped() == SkipReason::OutsideGoniometricTable) {
             add("table", VectorTag::L, {TermTag::Spot},
-                format(tr("step.spot.gonio.outside"), {num(degreesFromCosine(t.cosAlpha))}));
+                format(tr("step.spot.gonio.outside"), {numDegrees(degreesFromCosine(t.cosAlpha))}));
             return;
         }
         add("table", VectorTag::L, {TermTag::Spot, TermTag::Intensity},
-            format(tr("step.spot.gonio"), {num(t.spot), num(degreesFromCosine(t.cosAlpha)), rgbText(t.delivered)}));
+            format(tr("step.spot.gonio"),
+                   {num(t.spot), numDegrees(degreesFromCosine(t.cosAlpha)), rgbText(t.delivered)}));
     } else {
         add("spot", VectorTag::None, {TermTag::Spot, TermTag::Intensity},
             format(tr("step.spot.none"), {rgbText(t.delivered)}));
@@ -110,11 +111,11 @@ void lightSteps(const Scene& scene, const ShadeResult& result, const LightTerms&
     // n·l and its clamp (E2, E11).
     if (!(t.nDotL > 0)) {
         add("n_dot_l", VectorTag::L, {TermTag::NDotL},
-            format(tr("step.ndotl.behind"), {num(t.nDotL), num(phiDegrees(result, t))}));
+            format(tr("step.ndotl.behind"), {num(t.nDotL), numDegrees(phiDegrees(result, t))}));
         return;
     }
     add("n_dot_l", VectorTag::L, {TermTag::NDotL},
-        format(tr("step.ndotl.front"), {num(t.nDotL), num(phiDegrees(result, t)), num(t.lambert)}));
+        format(tr("step.ndotl.front"), {num(t.nDotL), numDegrees(phiDegrees(result, t)), num(t.lambert)}));
 
     // Diffuse (Lambert).
     if (t.skippedDiffuse != SkipReason::None) {
@@ -135,12 +136,12 @@ void lightSteps(const Scene& scene, const ShadeResult& result, const LightTerms&
     if (result.model == LightingModel::Phong) {
         add("reflect", VectorTag::R, {TermTag::SpecularBase}, format(tr("step.reflect"), {vecText(t.r)}));
         add("specular_power", VectorTag::R, {TermTag::SpecularPower, TermTag::SpecularBase},
-            format(tr("step.power.phong"), {num(t.rDotE), num(thetaDegrees(result, t)), num(t.specularBase),
+            format(tr("step.power.phong"), {num(t.rDotE), numDegrees(thetaDegrees(result, t)), num(t.specularBase),
                                             numShort(material.shininess), num(t.specularFactor)}));
     } else {
         add("half", VectorTag::H, {TermTag::SpecularBase}, format(tr("step.half"), {vecText(t.h)}));
         add("specular_power", VectorTag::H, {TermTag::SpecularPower, TermTag::SpecularBase},
-            format(tr("step.power.blinn"), {num(t.nDotH), num(thetaDegrees(result, t)), num(t.specularBase),
+            format(tr("step.power.blinn"), {num(t.nDotH), numDegrees(thetaDegrees(result, t)), num(t.specularBase),
                                             numShort(material.shininess), num(t.specularFactor)}));
     }
     add("specular", VectorTag::None, {TermTag::Specular, TermTag::SpecularPower},
