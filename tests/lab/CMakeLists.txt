@@ -1,6 +1,7 @@
 # The lab's tests. lightlab_lab_tests: its logic without a display (input adapter, steps, formula,
 # cross-section, camera moves, progressive images, scripts, translations). lightlab_lab_xvfb_tests:
-# the program end to end under xvfb-run (one lab start per test case, RESOURCE_LOCK xvfb).
+# the program end to end under xvfb-run (one lab start per test case, each on its own display:
+# lab_process.cpp picks a display number per process, so they run side by side under ctest -j).
 add_executable(lightlab_lab_tests
   test_adapter.cpp test_i18n_script_options.cpp test_explain.cpp test_geometry_views.cpp test_images_session.cpp
   test_photometry_view.cpp test_keys_words.cpp test_views_overlays.cpp test_legibility.cpp test_spectrum_view.cpp
@@ -31,7 +32,7 @@ if(XVFB_RUN)
                                                              LIGHTLAB_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
   add_dependencies(lightlab_lab_xvfb_tests lightlab)
   catch_discover_tests(lightlab_lab_xvfb_tests TEST_PREFIX "lab xvfb: "
-                       PROPERTIES LABELS lab RESOURCE_LOCK xvfb TIMEOUT 400
+                       PROPERTIES LABELS lab TIMEOUT 400
                                   ENVIRONMENT "${LIGHTLAB_TEST_ENVIRONMENT}")
   # The lab's legibility at projector sizes (docs/lab.md#layout-and-legibility): one lab per window size.
   add_executable(lightlab_legibility_xvfb_tests test_legibility_xvfb.cpp lab_process.cpp)
@@ -42,14 +43,14 @@ if(XVFB_RUN)
                                                                     LIGHTLAB_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
   add_dependencies(lightlab_legibility_xvfb_tests lightlab)
   catch_discover_tests(lightlab_legibility_xvfb_tests TEST_PREFIX "lab xvfb: "
-                       PROPERTIES LABELS lab RESOURCE_LOCK xvfb TIMEOUT 400
+                       PROPERTIES LABELS lab TIMEOUT 400
                                   ENVIRONMENT "${LIGHTLAB_TEST_ENVIRONMENT}")
   # The sweep over every size, language, layout and preset (every scene of scenes/): one test per window size.
   foreach(_size 1024x768 1280x720 1600x900 1920x1080)
     add_test(NAME "lab xvfb: legibility sweep at ${_size}"
              COMMAND lightlab_legibility_xvfb_tests "legibility sweep at ${_size}")
     set_tests_properties("lab xvfb: legibility sweep at ${_size}" PROPERTIES
-                         LABELS lab RESOURCE_LOCK xvfb TIMEOUT 600
+                         LABELS lab TIMEOUT 600
                          ENVIRONMENT "${LIGHTLAB_TEST_ENVIRONMENT}")
   endforeach()
 else()
@@ -103,6 +104,6 @@ if(XVFB_RUN)
     add_dependencies(lightlab_student_xvfb_tests lightlab_wrong_student)
   endif()
   catch_discover_tests(lightlab_student_xvfb_tests TEST_PREFIX "lab xvfb: "
-                       PROPERTIES LABELS lab RESOURCE_LOCK xvfb TIMEOUT 400
+                       PROPERTIES LABELS lab TIMEOUT 400
                                   ENVIRONMENT "${LIGHTLAB_TEST_ENVIRONMENT}")
 endif()

@@ -84,8 +84,9 @@ struct FrameStats {
     double lastMs() const { return recentMs.empty() ? 0 : recentMs.back(); }
 };
 
-// What the panels share, split by how long it lives (docs/design.md#lab). A panel takes the parts
-// it uses: the document (LabState) and one or more of these.
+// What the panels share, split by how long it lives (docs/design.md#lab, with the table of which
+// panel takes which part). A panel takes the parts it uses: the document (LabState) and one or more
+// of these; only what uses every part takes the whole AppContext.
 
 /// Made once when the lab starts and independent of the scene: the translator, fonts, the preset
 /// list, the student library's session, the frame statistics, the script runner's last message.

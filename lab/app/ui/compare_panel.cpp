@@ -28,7 +28,7 @@ bool sideCombo(AppContext& ctx, const char* id, int& side) {
 
 RenderRequest sideRequest(const AppContext& ctx, int side, int w, int h) {
     if (side < 0) {
-        RenderRequest r = sceneRequest(ctx, w, h, Term::Total);
+        RenderRequest r = sceneRequest(ctx.state, ctx, w, h, Term::Total);
         r.falseColour = false;
         r.impl.reset();  // variants are core's images: both sides from the same code, also in student mode
         return r;

@@ -17,6 +17,16 @@ namespace lightlab::lab::ui {
 namespace {
 constexpr ImGuiWindowFlags kFixed = kFixedPanel;
 
+/// What the cross-section uses of the lab: the document (the inspected point, the light, the plane;
+/// a dragged handle moves the light or the camera), the view's switches (follow the mouse; the lobe
+/// comparison, which it also switches), this frame's layout, handles and drag, and the translator.
+struct CrossParts {
+    LabState& state;
+    ViewState& view;
+    Interaction& interaction;
+    const Services& services;
+};
+
 struct Canvas {
     ImVec2 origin;
     float scale;  // pixels per scene unit (unit vectors are `scale` long)
@@ -107,12 +117,12 @@ void drawAngleArc(ImDrawList* dl, CrossPlot& p, const Canvas& c, glm::dvec2 a, g
 }
 
 /// The plane and light selectors. Returns false when there is no light to show.
-bool drawControls(AppContext& ctx) {
+bool drawControls(CrossParts& ctx) {
     LabState& st = ctx.state;
     const Scene& scene = st.scene;
     int plane = int(st.plane);
     ImGui::SetNextItemWidth(110);
-    const char* planes[] = {ctx.tr("cross.plane_ne"), ctx.tr("cross.plane_nl")};
+    const char* planes[] = {ctx.services.tr("cross.plane_ne"), ctx.services.tr("cross.plane_nl")};
     if (ImGui::Combo("##plane", &plane, planes, 2)) st.plane = CrossSectionPlane(plane);
     if (!scene.lights.empty()) {
         st.selectedLight = std::clamp(st.selectedLight, 0, int(scene.lights.size()) - 1);
@@ -127,16 +137,16 @@ bool drawControls(AppContext& ctx) {
         }
         // The checkbox goes to the next line where the panel is too narrow for it beside the combos.
         const float checkbox = ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x +
-                               ImGui::CalcTextSize(ctx.tr("cross.all_lights")).x;
+                               ImGui::CalcTextSize(ctx.services.tr("cross.all_lights")).x;
         ImGui::SameLine();
         if (ImGui::GetCursorPosX() + checkbox > ImGui::GetWindowContentRegionMax().x) ImGui::NewLine();
-        ImGui::Checkbox(ctx.tr("cross.all_lights"), &st.lobeAllLights);
+        ImGui::Checkbox(ctx.services.tr("cross.all_lights"), &st.lobeAllLights);
         if (scene.model != LightingModel::Lambert) {
             const float compare = ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x +
-                                  ImGui::CalcTextSize(ctx.tr("cross.compare_lobes")).x;
+                                  ImGui::CalcTextSize(ctx.services.tr("cross.compare_lobes")).x;
             ImGui::SameLine();
             if (ImGui::GetCursorPosX() + compare > ImGui::GetWindowContentRegionMax().x) ImGui::NewLine();
-            ImGui::Checkbox(ctx.tr("cross.compare_lobes"), &ctx.overlays.lobeComparison);
+            ImGui::Checkbox(ctx.services.tr("cross.compare_lobes"), &ctx.view.overlays.lobeComparison);
         }
     }
     ImGui::SameLine();
@@ -144,15 +154,15 @@ bool drawControls(AppContext& ctx) {
         ImGui::NewLine();
         ImGui::Dummy(ImVec2(0, 0));  // helpMarker goes on the same line as the item before it: this one
     }
-    helpMarker(ctx.tr("cross.help"));
+    helpMarker(ctx.services.tr("cross.help"));
     if (scene.lights.empty()) {
-        ImGui::TextWrapped("%s", ctx.tr("cross.no_lights"));
+        ImGui::TextWrapped("%s", ctx.services.tr("cross.no_lights"));
         return false;
     }
     return true;
 }
 
-void drawSurface(ImDrawList* dl, const AppContext& ctx, const CrossPlot& p) {
+void drawSurface(ImDrawList* dl, const CrossParts& ctx, const CrossPlot& p) {
     const Shape& shape = ctx.state.scene.objects[std::size_t(p.pin->hit.object)].shape;
     for (const auto& run : surfaceCurve(shape, p.frame, 2.2)) {
         std::vector<ImVec2> pts;
@@ -163,7 +173,7 @@ void drawSurface(ImDrawList* dl, const AppContext& ctx, const CrossPlot& p) {
 
 /// The reflection lobe (polar plot): distance from x = what the surface sends in that direction.
 /// 2° steps: smooth enough for exponents into the hundreds, and few enough lines for llvmpipe.
-void drawLobe(ImDrawList* dl, const AppContext& ctx, const CrossPlot& p) {
+void drawLobe(ImDrawList* dl, const CrossParts& ctx, const CrossPlot& p) {
     const LabState& st = ctx.state;
     const auto lobe = sampleLobe(st.scene, p.point, p.frame, st.lobeAllLights ? -1 : p.light, 91);
     double peak = 0;
@@ -199,11 +209,11 @@ void drawLobeComparison(ImDrawList* dl, const LobeComparison& cmp, const CrossPl
 }
 
 /// Vectors (in-plane parts; dashed when they leave the plane by more than 3°) and the angles φ and Θ.
-void drawVectorsAndAngles(ImDrawList* dl, const AppContext& ctx, CrossPlot& p) {
+void drawVectorsAndAngles(ImDrawList* dl, const CrossParts& ctx, CrossPlot& p) {
     const auto& r = p.r;
     const LightTermsT<double>& t = r.lights[std::size_t(p.light)];
-    const auto steps = currentSteps(ctx);
-    const Step* step = ctx.inspectingHover() ? nullptr : currentStep(ctx, steps);
+    const auto steps = currentSteps(ctx.state, ctx.view, ctx.services.tr);
+    const Step* step = inspectingHover(ctx.state, ctx.view) ? nullptr : currentStep(ctx.state, steps);
     const Canvas& c = p.c;
     // The labels laid out together, beside their heads and clear of the other text
     // (app/views/arrow_layout.hpp); the arrows keep their full length here, as the angles need.
@@ -272,10 +282,10 @@ ImVec2 eyeHandleAt(const CrossPlot& p) {
 
 /// The handles' discs and names, before the vectors' labels are placed: to the right of each handle,
 /// else to its left, above or below.
-void placeHandleLabels(const AppContext& ctx, CrossPlot& p) {
+void placeHandleLabels(const CrossParts& ctx, CrossPlot& p) {
     const ImVec2 handles[2] = {lightHandleAt(p), eyeHandleAt(p)};
     for (const ImVec2 h : handles) p.taken.push_back({{h.x - 11, h.y - 11}, {h.x + 11, h.y + 11}});
-    const std::string names[2] = {ctx.state.scene.lights[std::size_t(p.light)].name, ctx.tr("cross.eye")};
+    const std::string names[2] = {ctx.state.scene.lights[std::size_t(p.light)].name, ctx.services.tr("cross.eye")};
     ImVec2* out[2] = {&p.lightLabel, &p.eyeLabel};
     for (int i = 0; i < 2; ++i) {
         const ImVec2 h = handles[i], size = ImGui::CalcTextSize(names[i].c_str());
@@ -287,39 +297,39 @@ void placeHandleLabels(const AppContext& ctx, CrossPlot& p) {
 }
 
 /// Handles: the light and the eye, at 1.25 units along l and e.
-void drawHandles(ImDrawList* dl, AppContext& ctx, const CrossPlot& p) {
+void drawHandles(ImDrawList* dl, CrossParts& ctx, const CrossPlot& p) {
     const Scene& scene = ctx.state.scene;
     const ImVec2 lightHandle = lightHandleAt(p);
     const ImVec2 eyeHandle = eyeHandleAt(p);
-    ctx.crossLightHandle = lightHandle;
-    ctx.crossEyeHandle = eyeHandle;
-    ctx.crossOrigin = p.c.origin;
+    ctx.interaction.crossLightHandle = lightHandle;
+    ctx.interaction.crossEyeHandle = eyeHandle;
+    ctx.interaction.crossOrigin = p.c.origin;
     dl->AddCircleFilled(lightHandle, 9, lightGizmoColor(scene.lights[std::size_t(p.light)]));
     dl->AddCircle(lightHandle, 10, IM_COL32(0, 0, 0, 255), 0, 1.5f);
     drawLabel(dl, p.lightLabel, IM_COL32(255, 255, 255, 255), scene.lights[std::size_t(p.light)].name);
     dl->AddCircleFilled(eyeHandle, 8, vectorColor(VectorTag::E));
     dl->AddCircleFilled(eyeHandle, 3, IM_COL32(0, 0, 0, 255));
-    drawLabel(dl, p.eyeLabel, IM_COL32(255, 255, 255, 255), ctx.tr("cross.eye"));
+    drawLabel(dl, p.eyeLabel, IM_COL32(255, 255, 255, 255), ctx.services.tr("cross.eye"));
     dl->AddCircleFilled(p.c.origin, 3.5f, IM_COL32(255, 255, 255, 255));
 }
 
 /// Which vector leaves the plane (e in the n-l plane, l in the n-e plane) and by how much; empty when
 /// none does. Said in the legend under the plot, where it takes none of the plot's room.
-std::string outOfPlaneNote(const AppContext& ctx, const CrossPlot& p) {
+std::string outOfPlaneNote(const CrossParts& ctx, const CrossPlot& p) {
     const LightTermsT<double>& t = p.r.lights[std::size_t(p.light)];
     std::string out;
     for (const auto& [v, name] : {std::pair<Vec3, const char*>{t.l, "l"}, std::pair<Vec3, const char*>{p.r.e, "e"}}) {
         const double o = std::abs(outOfPlane(p.frame, v));
         if (o <= std::sin(3 * std::numbers::pi / 180)) continue;
         out += (out.empty() ? "" : " · ") +
-               format(ctx.tr("cross.out_of_plane"),
+               format(ctx.services.tr("cross.out_of_plane"),
                       {name, degreesText(std::asin(std::min(o, 1.0)) * 180 / std::numbers::pi)});
     }
     return out;
 }
 
 /// Dragging the handles moves the light or the camera in the scene.
-void handleDrag(AppContext& ctx, const CrossPlot& p) {
+void handleDrag(CrossParts& ctx, const CrossPlot& p) {
     LabState& st = ctx.state;
     Scene& scene = st.scene;
     const LightTermsT<double>& t = p.r.lights[std::size_t(p.light)];
@@ -330,39 +340,40 @@ void handleDrag(AppContext& ctx, const CrossPlot& p) {
         return q && (q->x - mouse.x) * (q->x - mouse.x) + (q->y - mouse.y) * (q->y - mouse.y) < 14 * 14;
     };
     if (ImGui::IsItemActivated()) {
-        ctx.crossDrag.frame = p.frame;
-        if (near(ctx.crossLightHandle)) {
-            ctx.crossDrag.kind = CrossSectionDrag::Kind::Light;
-            ctx.crossDrag.out = outOfPlane(p.frame, t.l);
-            ctx.crossDrag.distance = std::isfinite(t.distance) ? t.distance : 1.0;
-        } else if (near(ctx.crossEyeHandle)) {
-            ctx.crossDrag.kind = CrossSectionDrag::Kind::Eye;
-            ctx.crossDrag.out = outOfPlane(p.frame, p.r.e);
+        ctx.interaction.crossDrag.frame = p.frame;
+        if (near(ctx.interaction.crossLightHandle)) {
+            ctx.interaction.crossDrag.kind = CrossSectionDrag::Kind::Light;
+            ctx.interaction.crossDrag.out = outOfPlane(p.frame, t.l);
+            ctx.interaction.crossDrag.distance = std::isfinite(t.distance) ? t.distance : 1.0;
+        } else if (near(ctx.interaction.crossEyeHandle)) {
+            ctx.interaction.crossDrag.kind = CrossSectionDrag::Kind::Eye;
+            ctx.interaction.crossDrag.out = outOfPlane(p.frame, p.r.e);
             const Point3 anchor = scene.camera.viewer == ViewerMode::Infinite ? scene.camera.target : p.r.x;
-            ctx.crossDrag.distance = glm::length(scene.camera.position - anchor);
+            ctx.interaction.crossDrag.distance = glm::length(scene.camera.position - anchor);
         }
     }
-    if (ImGui::IsItemActive() && ctx.crossDrag.kind != CrossSectionDrag::Kind::None) {
+    if (ImGui::IsItemActive() && ctx.interaction.crossDrag.kind != CrossSectionDrag::Kind::None) {
         const glm::dvec2 d = p.c.from(mouse);
         if (glm::length(d) > 0.05) {
-            const Vec3 dir = fromPlane(ctx.crossDrag.frame, d, ctx.crossDrag.out);
-            if (ctx.crossDrag.kind == CrossSectionDrag::Kind::Light) {
-                placeLight(scene.lights[std::size_t(p.light)], p.r.x, dir, ctx.crossDrag.distance);
+            const Vec3 dir = fromPlane(ctx.interaction.crossDrag.frame, d, ctx.interaction.crossDrag.out);
+            if (ctx.interaction.crossDrag.kind == CrossSectionDrag::Kind::Light) {
+                placeLight(scene.lights[std::size_t(p.light)], p.r.x, dir, ctx.interaction.crossDrag.distance);
                 st.revisions.lightingChanged();
             } else {
                 const Point3 anchor = scene.camera.viewer == ViewerMode::Infinite ? scene.camera.target : p.r.x;
-                scene.camera.position = anchor + dir * ctx.crossDrag.distance;
+                scene.camera.position = anchor + dir * ctx.interaction.crossDrag.distance;
                 st.revisions.geometryChanged();
             }
         }
     }
-    if (ImGui::IsItemDeactivated()) ctx.crossDrag.kind = CrossSectionDrag::Kind::None;
+    if (ImGui::IsItemDeactivated()) ctx.interaction.crossDrag.kind = CrossSectionDrag::Kind::None;
 }
 
 }  // namespace
 
-void drawCrossSection(AppContext& ctx) {
-    const Rect& area = ctx.layout.crossSection;
+void drawCrossSection(LabState& state, ViewState& view, Interaction& interaction, const Services& services) {
+    CrossParts ctx{state, view, interaction, services};
+    const Rect& area = ctx.interaction.layout.crossSection;
     if (area.size.x <= 0) return;
     LabState& st = ctx.state;
     const Scene& scene = st.scene;
@@ -370,18 +381,20 @@ void drawCrossSection(AppContext& ctx) {
     ImGui::SetNextWindowSize(area.size);
     // The title names the pixel, in the words the steps and values tabs use (the same pixel in every
     // panel); in the title it takes none of the plot's height.
-    const std::string caption = ctx.inspectedCaption();
-    const std::string title = std::string(ctx.tr("panel.cross_section")) + (caption.empty() ? "" : " · " + caption);
+    const std::string caption = inspectedCaption(ctx.state, ctx.view, ctx.services.tr);
+    const std::string title =
+        std::string(ctx.services.tr("panel.cross_section")) + (caption.empty() ? "" : " · " + caption);
     ImGui::Begin((title + "###cross").c_str(), nullptr, kFixed | ImGuiWindowFlags_NoScrollbar);
 
-    ctx.crossLightHandle.reset();
-    ctx.crossEyeHandle.reset();
-    ctx.crossOrigin.reset();
+    ctx.interaction.crossLightHandle.reset();
+    ctx.interaction.crossEyeHandle.reset();
+    ctx.interaction.crossOrigin.reset();
     CrossPlot p;
-    p.pin = ctx.crossDrag.kind != CrossSectionDrag::Kind::None ? st.selected() : ctx.inspected();
+    p.pin = ctx.interaction.crossDrag.kind != CrossSectionDrag::Kind::None ? st.selected()
+                                                                           : inspectedPin(ctx.state, ctx.view);
     const auto point = p.pin ? surfacePointOf(scene, *p.pin) : std::nullopt;
     if (!point) {
-        ImGui::TextWrapped("%s", ctx.tr("cross.nothing"));
+        ImGui::TextWrapped("%s", ctx.services.tr("cross.nothing"));
         ImGui::End();
         return;
     }
@@ -396,27 +409,27 @@ void drawCrossSection(AppContext& ctx) {
 
     // The plane (frozen while a handle is dragged).
     const Vec3 along = st.plane == CrossSectionPlane::NormalEye ? p.r.e : t.l;
-    p.frame =
-        ctx.crossDrag.kind != CrossSectionDrag::Kind::None ? ctx.crossDrag.frame : makePlaneFrame(p.r.x, p.r.n, along);
+    p.frame = ctx.interaction.crossDrag.kind != CrossSectionDrag::Kind::None ? ctx.interaction.crossDrag.frame
+                                                                             : makePlaneFrame(p.r.x, p.r.n, along);
     const ImVec2 avail(std::max(40.0f, ImGui::GetContentRegionAvail().x), ImGui::GetContentRegionAvail().y);
     p.topLeft = ImGui::GetCursorScreenPos();
-    const bool comparing = ctx.overlays.lobeComparison && scene.model != LightingModel::Lambert;
+    const bool comparing = ctx.view.overlays.lobeComparison && scene.model != LightingModel::Lambert;
     // The lobe's legend and note flow onto more lines where the panel is narrow.
-    const std::vector<LegendEntry> legend = {{diffuseLobeColor(), ctx.tr("cross.lobe_diffuse")},
-                                             {specularLobeColor(), ctx.tr("cross.lobe_specular")},
-                                             {totalLobeColor(), ctx.tr("cross.lobe_total")}};
+    const std::vector<LegendEntry> legend = {{diffuseLobeColor(), ctx.services.tr("cross.lobe_diffuse")},
+                                             {specularLobeColor(), ctx.services.tr("cross.lobe_specular")},
+                                             {totalLobeColor(), ctx.services.tr("cross.lobe_total")}};
     std::optional<LobeComparison> lobes;
     std::string phongName, blinnPhongName;  // the legend keeps pointers to them
     std::vector<LegendEntry> entries = legend;
     if (comparing) {
         lobes = compareLobes(scene, p.point, p.frame, st.lobeAllLights ? -1 : p.light, 91);
-        phongName = format(ctx.tr("cross.lobe_phong"), {numShort(lobes->p)});
-        blinnPhongName = format(ctx.tr("cross.lobe_blinn_phong"), {numShort(lobes->q)});
+        phongName = format(ctx.services.tr("cross.lobe_phong"), {numShort(lobes->p)});
+        blinnPhongName = format(ctx.services.tr("cross.lobe_blinn_phong"), {numShort(lobes->q)});
         entries.push_back({kPhongLobe, phongName.c_str()});
         entries.push_back({kBlinnPhongLobe, blinnPhongName.c_str()});
     }
     const LegendLook look{16, 1.5f, 0.5f, 18, 2, 12};
-    const char* note = ctx.tr(comparing ? "cross.compare_note" : "cross.lobe_note");
+    const char* note = ctx.services.tr(comparing ? "cross.compare_note" : "cross.lobe_note");
     // Where the note would leave the plot too little height (1024×768), it moves into a (?) tooltip.
     constexpr float kSmallestPlot = 180;
     const std::string planeNote = outOfPlaneNote(ctx, p);

@@ -189,27 +189,28 @@ void helpMarker(const char* text) {
     }
 }
 
-RenderRequest sceneRequest(const AppContext& ctx, int width, int height, Term term, bool allowFalseColour) {
+RenderRequest sceneRequest(const LabState& st, const Services& services, int width, int height, Term term,
+                           bool allowFalseColour) {
     RenderRequest r;
-    r.scene = &ctx.state.scene;
+    r.scene = &st.scene;
     r.width = width;
     r.height = height;
     r.term = term;
-    r.geometryKey = ctx.state.revisions.geometry;
-    r.lightingKey = ctx.state.revisions.lighting;
-    r.falseColour = allowFalseColour && ctx.state.falseColour && term == Term::Total;
-    if (ctx.student.on()) r.impl = ShadingImpl::Student;  // the student's functions, core where missing
+    r.geometryKey = st.revisions.geometry;
+    r.lightingKey = st.revisions.lighting;
+    r.falseColour = allowFalseColour && st.falseColour && term == Term::Total;
+    if (services.student.on()) r.impl = ShadingImpl::Student;  // the student's functions, core where missing
     return r;
 }
 
-RenderRequest variantRequest(const AppContext& ctx, const Scene& variant, int width, int height, Term term) {
+RenderRequest variantRequest(const DerivedImages& images, const Scene& variant, int width, int height, Term term) {
     RenderRequest r;
     r.scene = &variant;
     r.width = width;
     r.height = height;
     r.term = term;
-    r.geometryKey = ctx.sceneGeneration;
-    r.lightingKey = ctx.sceneGeneration;
+    r.geometryKey = images.sceneGeneration;
+    r.lightingKey = images.sceneGeneration;
     r.falseColour = false;
     return r;
 }

@@ -79,8 +79,9 @@ void sameLineIfRoom(float width);
 float comboWidthFor(const std::vector<std::string>& labels);
 
 /// The request for a scene image with the state's revisions (false colour only where asked: the 3D view).
-RenderRequest sceneRequest(const AppContext&, int width, int height, Term term, bool allowFalseColour = false);
+RenderRequest sceneRequest(const LabState&, const Services&, int width, int height, Term term,
+                           bool allowFalseColour = false);
 /// The request for a variant's image (variants never change until another file is opened).
-RenderRequest variantRequest(const AppContext&, const Scene& variant, int width, int height, Term term);
+RenderRequest variantRequest(const DerivedImages&, const Scene& variant, int width, int height, Term term);
 
 }  // namespace lightlab::lab::ui

@@ -249,8 +249,8 @@ bool drawGlobalComparison(AppContext& ctx, ImVec2 box, int w, int h) {
             }
         } else {
             textWrappedAtSpaces(label, box.x);
-            RenderRequest r =
-                which < 0 ? sceneRequest(ctx, w, h, Term::Total) : variantRequest(ctx, scene, w, h, Term::Total);
+            RenderRequest r = which < 0 ? sceneRequest(ctx.state, ctx, w, h, Term::Total)
+                                        : variantRequest(ctx, scene, w, h, Term::Total);
             r.falseColour = false;
             r.impl.reset();  // both sides from core, also in student mode
             ManagedImage& m = ctx.images.request(name, r, 20);

@@ -4,6 +4,7 @@
 
 #include "app/ui/draw_helpers.hpp"
 #include "app/ui/panels.hpp"
+#include "app/ui/preset_actions.hpp"
 #include "app/ui/student_panel.hpp"
 #include "app/ui/value_rows.hpp"
 #include "app/views/inspection.hpp"
@@ -215,7 +216,9 @@ void drawInspector(AppContext& ctx) {
         tab(SideTab::Steps, "tab.steps", [](AppContext& c) { drawStepsTab(c.state, c, c); });
         tab(SideTab::Values, "tab.values", [](AppContext& c) { drawValuesTab(c); });
         tab(SideTab::Pins, "tab.pins", [](AppContext& c) { drawPinsTab(c.state, c); });
-        tab(SideTab::Editor, "tab.editor", drawSceneEditor);
+        tab(SideTab::Editor, "tab.editor", [](AppContext& c) {
+            if (const auto path = drawSceneEditor(c.state, c, c)) openFile(c, *path);
+        });
         if (StudentSession::available()) tab(SideTab::Student, "tab.student", drawStudentTab);
         ctx.sideTabForced = false;
         ImGui::EndTabBar();

@@ -91,10 +91,10 @@ void buildUi(AppContext& ctx) {
     if (!ctx.state.presentation) {
         ui::drawBottomPanel(ctx);
         ui::drawInspector(ctx);
-        ui::drawCrossSection(ctx);
+        ui::drawCrossSection(ctx.state, ctx, ctx, ctx);  // the document, the view, the interaction, the services
     }
-    ui::drawFileDialogs(ctx);
-    ui::drawHelpWindow(ctx);
+    if (const auto path = ui::drawFileDialogs(ctx.state, ctx, ctx)) openFile(ctx, *path);
+    ui::drawHelpWindow(ctx, ctx);
     // The step index stays within the selected pin's steps (a pixel passed over by the mouse may
     // have fewer; currentStep() clamps for it without losing the pin's place).
     if (!ctx.inspectingHover()) {

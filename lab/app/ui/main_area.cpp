@@ -28,8 +28,8 @@ void drawMainArea(AppContext& ctx) {
     const Rect content{ImGui::GetCursorScreenPos(), inner};
     // The card on top, presentation mode's formula at the bottom, the view in between: nothing of
     // the card or the formula lies over the view (docs/lab.md#layout-and-legibility).
-    const float card = drawPresetCard(ctx, content);
-    const float formula = presentationFormulaHeight(ctx);
+    const float card = drawPresetCard(ctx.state, ctx, ctx, content);
+    const float formula = presentationFormulaHeight(ctx.state, ctx);
     const Rect view{{content.min.x, content.min.y + card},
                     {content.size.x, std::max(16.0f, content.size.y - card - formula)}};
     ImGui::SetCursorScreenPos(view.min);
@@ -46,7 +46,7 @@ void drawMainArea(AppContext& ctx) {
                               ImGuiWindowFlags_AlwaysUseWindowPadding | ImGuiWindowFlags_NoScrollbar);
             const ImVec2 avail = ImGui::GetContentRegionAvail();
             if (ctx.mainView == MainView::TermTable)
-                drawTermTable(ctx, avail);
+                drawTermTable(ctx.state, ctx, ctx, ctx, avail);
             else if (ctx.mainView == MainView::StudentDifference)
                 drawStudentDifference(ctx, avail);
             else
@@ -57,12 +57,13 @@ void drawMainArea(AppContext& ctx) {
         }
     }
     if (presentation) ImGui::PopFont();
-    if (presentation) drawPresentationOverlay(ctx);
+    if (presentation) drawPresentationOverlay(ctx.state, ctx, ctx);
     ImGui::End();
     ImGui::PopStyleVar();
     // Student mode's banner first; the error banner (when there is one) goes below it.
     const float studentBanner = drawStudentBanner(ctx, view);
-    drawErrorBanner(ctx, {{view.min.x, view.min.y + studentBanner}, {view.size.x, view.size.y - studentBanner}});
+    drawErrorBanner(ctx.state, ctx,
+                    {{view.min.x, view.min.y + studentBanner}, {view.size.x, view.size.y - studentBanner}});
 }
 
 void drawBottomPanel(AppContext& ctx) {
@@ -87,15 +88,15 @@ void drawBottomPanel(AppContext& ctx) {
                 if (above)
                     ImGui::TextDisabled("%s", ctx.tr("panel.shown_above"));
                 else if (which == BottomTab::Terms)
-                    drawTermImages(ctx, avail);
+                    drawTermImages(ctx.state, ctx, ctx, avail);
                 else if (which == BottomTab::Table)
-                    drawTermTable(ctx, avail);
+                    drawTermTable(ctx.state, ctx, ctx, ctx, avail);
                 else if (which == BottomTab::StudentDifference)
                     drawStudentDifference(ctx, avail);
                 else if (which == BottomTab::Light)
-                    drawLightTab(ctx, avail);
+                    drawLightTab(ctx.state, ctx, ctx, avail);
                 else if (which == BottomTab::Spectrum)
-                    drawSpectrumTab(ctx, avail);
+                    drawSpectrumTab(ctx.state, ctx, ctx, avail);
                 else
                     drawComparison(ctx, avail);
                 ImGui::EndTabItem();
@@ -113,8 +114,8 @@ void drawBottomPanel(AppContext& ctx) {
     ImGui::End();
 }
 
-void drawErrorBanner(AppContext& ctx, const Rect& area) {
-    std::string& message = ctx.state.error;
+void drawErrorBanner(LabState& st, const Services& ctx, const Rect& area) {
+    std::string& message = st.error;
     if (message.empty()) return;
     // Its own window, submitted after the panels, so it lies above everything in the big area
     // (child windows like the term table's would otherwise cover a banner drawn in the parent).

@@ -165,12 +165,12 @@ void drawMenuBar(AppContext& ctx) {
     ImGui::EndMainMenuBar();
 }
 
-void drawHelpWindow(AppContext& ctx) {
-    if (!ctx.showHelp) return;
+void drawHelpWindow(ViewState& view, const Services& ctx) {
+    if (!view.showHelp) return;
     ImGui::SetNextWindowSize(ImVec2(560, 0), ImGuiCond_Appearing);
     ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x * 0.5f, ImGui::GetIO().DisplaySize.y * 0.5f),
                             ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
-    if (ImGui::Begin((std::string(ctx.tr("help.title")) + "###help").c_str(), &ctx.showHelp,
+    if (ImGui::Begin((std::string(ctx.tr("help.title")) + "###help").c_str(), &view.showHelp,
                      ImGuiWindowFlags_NoSavedSettings)) {
         ImGui::PushTextWrapPos(0);
         ImGui::TextUnformatted(format(ctx.tr("help.keys"), {presetKeysHelp(int(ctx.presets.size()), ctx.tr)}).c_str());

@@ -23,6 +23,14 @@
 namespace lightlab::lab::ui {
 
 namespace {
+/// What the Light tab uses of the lab: the document (the scene's lights; the interpolation it edits),
+/// the view state (the tab's C-plane, orbit and switches; what it drew, for the dump) and the
+/// translator and fonts.
+struct LightTabParts {
+    LabState& state;
+    ViewState& view;
+    const Services& services;
+};
 
 constexpr double kDeg = std::numbers::pi / 180;
 const ImU32 kPlaneColour[2] = {IM_COL32(255, 190, 70, 255), IM_COL32(110, 190, 255, 255)};
@@ -67,7 +75,7 @@ std::string planeName(double phi) {
 
 /// The table's own directions on a section: filled where the section is one of the table's planes
 /// (the mark is a table entry), hollow where the renderer interpolates between planes.
-void drawTableMarks(ImDrawList* dl, AppContext& ctx, const GoniometricTable& table, double cPlaneDeg, ImVec2 c,
+void drawTableMarks(ImDrawList* dl, LightTabParts& ctx, const GoniometricTable& table, double cPlaneDeg, ImVec2 c,
                     float scale, ImU32 colour) {
     for (const TableMark& m : tableMarks(table, lightFramePhiOfCPlane(cPlaneDeg))) {
         const PolarPoint p{m.angleDeg, m.intensity};
@@ -77,17 +85,17 @@ void drawTableMarks(ImDrawList* dl, AppContext& ctx, const GoniometricTable& tab
         else
             dl->AddCircle(at, 3.5f, colour, 8, 1.5f);
         dl->AddCircle(at, 4.5f, IM_COL32(0, 0, 0, 200), 8, 1.0f);
-        ++ctx.overlays.tableMarksDrawn;
+        ++ctx.view.overlays.tableMarksDrawn;
     }
 }
 
 /// The polar diagram: rings of equal intensity, spokes every 30° from the axis (0° points down),
 /// the two sections on top. Returns the centre and the pixels of the largest intensity.
-void drawPolar(AppContext& ctx, const GoniometricLight& light, ImVec2 origin, float side) {
+void drawPolar(LightTabParts& ctx, const GoniometricLight& light, ImVec2 origin, float side) {
     ImDrawList* dl = ImGui::GetWindowDrawList();
-    const auto& tr = ctx.tr;
-    const PolarSection a = polarSection(light.table, lightFramePhiOfCPlane(ctx.photometry.planeDeg), 360);
-    const PolarSection b = polarSection(light.table, lightFramePhiOfCPlane(ctx.photometry.planeDeg + 90), 360);
+    const auto& tr = ctx.services.tr;
+    const PolarSection a = polarSection(light.table, lightFramePhiOfCPlane(ctx.view.photometry.planeDeg), 360);
+    const PolarSection b = polarSection(light.table, lightFramePhiOfCPlane(ctx.view.photometry.planeDeg + 90), 360);
     const double peak = std::max({a.maxIntensity, b.maxIntensity, 1e-12});
     const ImVec2 c(origin.x + side / 2, origin.y + side / 2);
     const float radius = side / 2 - 16;
@@ -100,8 +108,9 @@ void drawPolar(AppContext& ctx, const GoniometricLight& light, ImVec2 origin, fl
     // The legend's right edge (top left of the box): 180°'s label keeps right of it.
     float legendRight = origin.x + 6;
     for (int i = 0; i < 2; ++i)
-        legendRight = std::max(
-            legendRight, origin.x + 26 + ImGui::CalcTextSize(planeName(ctx.photometry.planeDeg + 90 * i).c_str()).x);
+        legendRight =
+            std::max(legendRight,
+                     origin.x + 26 + ImGui::CalcTextSize(planeName(ctx.view.photometry.planeDeg + 90 * i).c_str()).x);
     for (int deg = 0; deg < 360; deg += 30) {
         const float s = float(std::sin(deg * kDeg)), co = float(std::cos(deg * kDeg));
         const ImVec2 tip(c.x + s * radius, c.y + co * radius);  // 0° down the page, as on data sheets
@@ -137,24 +146,24 @@ void drawPolar(AppContext& ctx, const GoniometricLight& light, ImVec2 origin, fl
     };
     curve(b, kPlaneColour[1]);
     curve(a, kPlaneColour[0]);
-    ctx.overlays.tableMarksDrawn = 0;
+    ctx.view.overlays.tableMarksDrawn = 0;
     for (int i = 1; i >= 0; --i)
-        drawTableMarks(dl, ctx, light.table, ctx.photometry.planeDeg + 90 * i, c, scale, kPlaneColour[i]);
+        drawTableMarks(dl, ctx, light.table, ctx.view.photometry.planeDeg + 90 * i, c, scale, kPlaneColour[i]);
     dl->AddCircleFilled(c, 3, IM_COL32(255, 255, 255, 255));
     // Legend: which curve is which plane pair.
     for (int i = 0; i < 2; ++i) {
         const ImVec2 at(origin.x + 6, origin.y + 4 + 16 * float(i));
         dl->AddLine(ImVec2(at.x, at.y + 7), ImVec2(at.x + 16, at.y + 7), kPlaneColour[i], 2.5f);
-        dl->AddText(ImVec2(at.x + 20, at.y), kPlaneColour[i], planeName(ctx.photometry.planeDeg + 90 * i).c_str());
+        dl->AddText(ImVec2(at.x + 20, at.y), kPlaneColour[i], planeName(ctx.view.photometry.planeDeg + 90 * i).c_str());
     }
-    ctx.photometry.polarCentre = c;
-    ctx.photometry.polarRadius = float(peak) * scale;
+    ctx.view.photometry.polarCentre = c;
+    ctx.view.photometry.polarRadius = float(peak) * scale;
 }
 
 /// The photometric solid in its own small orthographic view: at first as the 3D view's camera sees
 /// it (so it matches the light in the scene), turned by dragging.
-void drawSolid(AppContext& ctx, const GoniometricLight& light, ImVec2 origin, float side) {
-    PhotometryUi& ui = ctx.photometry;
+void drawSolid(LightTabParts& ctx, const GoniometricLight& light, ImVec2 origin, float side) {
+    PhotometryUi& ui = ctx.view.photometry;
     ImDrawList* dl = ImGui::GetWindowDrawList();
     ImGui::SetCursorScreenPos(origin);
     ImGui::InvisibleButton("##solid", ImVec2(side, side));
@@ -231,19 +240,20 @@ void drawSolid(AppContext& ctx, const GoniometricLight& light, ImVec2 origin, fl
     }
     axisArrow(Vec3(0, 0, 1), IM_COL32(255, 255, 255, 255), "θ=0");
     dl->AddCircleFilled(c, 3, IM_COL32(255, 255, 255, 255));
-    const std::string caption = std::string(ctx.tr("photometry.solid")) + " · " + ctx.tr("photometry.solid_drag");
+    const std::string caption =
+        std::string(ctx.services.tr("photometry.solid")) + " · " + ctx.services.tr("photometry.solid_drag");
     // Wrapped within the box, its last line on the box's bottom edge (beside it are the controls).
     const float wrap = side - 8;
     const float captionHeight = ImGui::CalcTextSize(caption.c_str(), nullptr, false, wrap).y;
     dl->AddText(ImGui::GetFont(), ImGui::GetFontSize(), ImVec2(origin.x + 4, origin.y + side - captionHeight - 2),
                 kGridText, caption.c_str(), nullptr, wrap);
-    if (hovered) ImGui::SetTooltip("%s", ctx.tr("photometry.solid_tip"));
+    if (hovered) ImGui::SetTooltip("%s", ctx.services.tr("photometry.solid_tip"));
     ui.solidCentre = c;
 }
 
-void goniometricPart(AppContext& ctx, int index, ImVec2 size) {
+void goniometricPart(LightTabParts& ctx, int index, ImVec2 size) {
     LabState& st = ctx.state;
-    const auto& tr = ctx.tr;
+    const auto& tr = ctx.services.tr;
     Light& light = st.scene.lights[std::size_t(index)];
     auto& g = std::get<GoniometricLight>(light.source);
     const float side = std::max(120.0f, std::min(size.y - 6, size.x * 0.3f));
@@ -279,19 +289,19 @@ void goniometricPart(AppContext& ctx, int index, ImVec2 size) {
         st.revisions.lightingChanged();
     }
     helpMarker(tr("photometry.interpolation_tip"));
-    double plane = ctx.photometry.planeDeg;
+    double plane = ctx.view.photometry.planeDeg;
     const double lo = 0, hi = 180;
     if (ImGui::SliderScalar(tr("photometry.plane"), ImGuiDataType_Double, &plane, &lo, &hi, "C%.0f°"))
-        ctx.photometry.planeDeg = std::clamp(plane, lo, hi);
+        ctx.view.photometry.planeDeg = std::clamp(plane, lo, hi);
     helpMarker(tr("photometry.plane_tip"));
     ImGui::PopItemWidth();
     // The facts wrap within the column, at spaces only (so no number is split after its point).
     const float column = std::max(120.0f, size.x - 2 * side - 24);
-    ImGui::Checkbox("##solid_in_view", &ctx.photometry.solidInView);
+    ImGui::Checkbox("##solid_in_view", &ctx.view.photometry.solidInView);
     ImGui::SameLine(0, ImGui::GetStyle().ItemInnerSpacing.x);
     textWrappedAtSpaces(tr("photometry.solid_in_view"), column - ImGui::GetFrameHeight() - 4);
 
-    const FluxFacts& f = fluxFacts(ctx.photometry, st.scene, index);
+    const FluxFacts& f = fluxFacts(ctx.view.photometry, st.scene, index);
     ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + column);
     if (!f.file.empty())
         textWrappedAtSpaces(format(tr("photometry.file"), {f.file}), column);
@@ -320,9 +330,9 @@ void goniometricPart(AppContext& ctx, int index, ImVec2 size) {
     ImGui::EndGroup();
 }
 
-void areaPart(AppContext& ctx, int index) {
+void areaPart(LightTabParts& ctx, int index) {
     LabState& st = ctx.state;
-    const auto& tr = ctx.tr;
+    const auto& tr = ctx.services.tr;
     const Light& light = st.scene.lights[std::size_t(index)];
     const auto& a = std::get<AreaLight>(light.source);
     ImGui::Text("%s",
@@ -353,7 +363,7 @@ void areaPart(AppContext& ctx, int index) {
             ImGui::TableSetColumnIndex(0);
             ImGui::TextUnformatted(label);
             ImGui::TableSetColumnIndex(1);
-            ImGui::PushFont(ctx.fonts.mono);
+            ImGui::PushFont(ctx.services.fonts.mono);
             // 3 decimals as everywhere (app/i18n/i18n.hpp); the relative error below tells how far
             // apart the estimate and the closed form are where these digits agree.
             ImGui::TextUnformatted(vec3Text(v.r, v.g, v.b).c_str());
@@ -371,10 +381,11 @@ void areaPart(AppContext& ctx, int index) {
 
 }  // namespace
 
-void drawLightTab(AppContext& ctx, ImVec2 size) {
+void drawLightTab(LabState& state, ViewState& view, const Services& services, ImVec2 size) {
+    LightTabParts ctx{state, view, services};
     const Scene& scene = ctx.state.scene;
-    ctx.photometry.polarCentre.reset();
-    ctx.photometry.solidCentre.reset();
+    ctx.view.photometry.polarCentre.reset();
+    ctx.view.photometry.solidCentre.reset();
     const int selected = ctx.state.selectedLight;
     const bool areaSelected = selected >= 0 && selected < int(scene.lights.size()) &&
                               std::holds_alternative<AreaLight>(scene.lights[std::size_t(selected)].source);
@@ -382,15 +393,15 @@ void drawLightTab(AppContext& ctx, ImVec2 size) {
     const int a = shownAreaLight(scene, selected);
     const int spot = shownSpotLight(scene, selected);
     const bool spotSelected = spot >= 0 && spot == selected;
-    ctx.overlays.spotPlot = SpotPlotDrawn{};
+    ctx.view.overlays.spotPlot = SpotPlotDrawn{};
     if (spotSelected || (spot >= 0 && g < 0 && a < 0))
-        drawSpotPart(ctx, spot, size);
+        drawSpotPart(ctx.state, ctx.view, ctx.services, spot, size);
     else if (!areaSelected && g >= 0)
         goniometricPart(ctx, g, size);
     else if (a >= 0)
         areaPart(ctx, a);
     else
-        ImGui::TextWrapped("%s", ctx.tr("photometry.none"));
+        ImGui::TextWrapped("%s", ctx.services.tr("photometry.none"));
 }
 
 }  // namespace lightlab::lab::ui

@@ -9,11 +9,10 @@
 
 namespace lightlab::lab::ui {
 
-void drawPresentationOverlay(AppContext& ctx) {
-    if (ctx.mainView != MainView::Scene3D) return;
-    const LabState& st = ctx.state;
+void drawPresentationOverlay(const LabState& st, const ViewState& view, const Services& ctx) {
+    if (view.mainView != MainView::Scene3D) return;
     const ImVec2 display = ImGui::GetIO().DisplaySize;
-    const Pin* pin = ctx.inspected();
+    const Pin* pin = inspectedPin(st, view);
     std::optional<ShadeResult> result = pin ? inspectPin(st.scene, *pin) : std::nullopt;
     // In a window so it can use the layout code of the inspector; it grows upward from the bottom
     // edge, up to 45 % of the window, and the view above makes room for it.
@@ -44,8 +43,8 @@ void drawPresentationOverlay(AppContext& ctx) {
         zoomed = false;
     }
     if (result) {
-        const auto steps = currentSteps(ctx);
-        const Step* step = ctx.inspectingHover() ? nullptr : currentStep(ctx, steps);
+        const auto steps = currentSteps(st, view, ctx.tr);
+        const Step* step = inspectingHover(st, view) ? nullptr : currentStep(st, steps);
         const Formula f =
             buildFormula(st.scene, st.scene.objects[std::size_t(pin->hit.object)].material, *result, ctx.tr);
         drawFormula(ctx, f, step, zoomed);

@@ -49,11 +49,13 @@ bool openFile(AppContext& ctx, const std::string& path) {
     return true;
 }
 
-int currentPresetIndex(const AppContext& ctx) {
-    for (int i = 0; i < int(ctx.presets.size()); ++i)
-        if (ctx.presets[std::size_t(i)].name == ctx.state.presetName) return i;
+int presetIndexOf(const std::vector<PresetInfo>& presets, const std::string& name) {
+    for (int i = 0; i < int(presets.size()); ++i)
+        if (presets[std::size_t(i)].name == name) return i;
     return -1;
 }
+
+int currentPresetIndex(const AppContext& ctx) { return presetIndexOf(ctx.presets, ctx.state.presetName); }
 
 void stepPreset(AppContext& ctx, int delta) {
     const int n = int(ctx.presets.size());

@@ -16,6 +16,8 @@ bool openPresetNamed(AppContext&, const std::string& name);
 bool openFile(AppContext&, const std::string& path);
 /// The index of the current preset in ctx.presets, or -1.
 int currentPresetIndex(const AppContext&);
+/// The index of the preset called `name` in `presets`, or -1.
+int presetIndexOf(const std::vector<PresetInfo>& presets, const std::string& name);
 /// Step through the presets (presentation mode's arrow keys): +1 next, −1 previous, wrapping.
 void stepPreset(AppContext&, int delta);
 /// Step through the variants of the file (−1 = base scene), wrapping.

@@ -10,10 +10,11 @@ namespace lightlab::lab::ui {
 
 /// Draw the card into the current window at the top of `area`; returns the height it took (0 when
 /// there is nothing to show).
-float drawPresetCard(AppContext&, const Rect& area);
+/// Records the key hints' size in the view state (for the state dump).
+float drawPresetCard(const LabState&, ViewState&, const Services&, const Rect& area);
 
 /// The height presentation mode keeps free at the bottom of the window for the formula (the
 /// formula window's height of the last frame, plus its margin); 0 outside the 3D view.
-float presentationFormulaHeight(const AppContext&);
+float presentationFormulaHeight(const LabState&, const ViewState&);
 
 }  // namespace lightlab::lab::ui

@@ -4,6 +4,8 @@
 // the scene format forbids (a zero axis, attenuation [0, 0, 0]) are not accepted: the old value stays.
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <string>
 
 #include <imgui.h>
 #include <imgui_stdlib.h>
@@ -14,7 +16,6 @@
 #include "app/ui/draw_helpers.hpp"
 #include "app/ui/panels.hpp"
 #include "app/ui/photometry_view.hpp"
-#include "app/ui/preset_actions.hpp"
 
 namespace lightlab::lab::ui {
 
@@ -60,7 +61,7 @@ bool editDouble(const char* label, double& v, double lo, double hi, const char* 
     return true;
 }
 
-bool editAttenuation(const AppContext& ctx, Attenuation& a) {
+bool editAttenuation(const Services& ctx, Attenuation& a) {
     double k[3] = {a.constant, a.linear, a.quadratic};
     const double zero = 0, big = 100;
     if (!ImGui::DragScalarN(ctx.tr("editor.attenuation"), ImGuiDataType_Double, k, 3, 0.01f, &zero, &big, "%.3f"))
@@ -76,7 +77,7 @@ bool editAttenuation(const AppContext& ctx, Attenuation& a) {
     return true;
 }
 
-void lightEditor(AppContext& ctx, Light& light, bool& changed) {
+void lightEditor(const Services& ctx, Light& light, bool& changed) {
     const auto& tr = ctx.tr;
     std::visit(
         [&](auto& l) {
@@ -185,14 +186,10 @@ void lightEditor(AppContext& ctx, Light& light, bool& changed) {
 
 }  // namespace
 
-void drawSceneEditor(AppContext& ctx) {
-    LabState& st = ctx.state;
-    Scene& scene = st.scene;
-    const auto& tr = ctx.tr;
-    bool lighting = false, geometry = false;
-    ImGui::BeginChild("##editor");
-    // The fields leave room for the widest label of this language and a (?) after it, so no row
-    // reaches past the panel (German labels are the longer ones); at most 45 % of the panel.
+namespace {
+/// The fields leave room for the widest label of this language and a (?) after it, so no row
+/// reaches past the panel (German labels are the longer ones); at most 45 % of the panel.
+float labelRoom(const Translator& tr) {
     float labels = 0;
     for (const char* key : {"editor.ambient",
                             "editor.attenuation",
@@ -230,147 +227,174 @@ void drawSceneEditor(AppContext& ctx) {
         labels = std::max(labels, ImGui::CalcTextSize(tr(key)).x);
     const ImGuiStyle& style = ImGui::GetStyle();
     const float reserved = labels + style.ItemInnerSpacing.x + style.ItemSpacing.x + ImGui::CalcTextSize("(?)").x + 4;
-    ImGui::PushItemWidth(-std::clamp(reserved, 150.0f, 0.45f * ImGui::GetContentRegionAvail().x));
+    return std::clamp(reserved, 150.0f, 0.45f * ImGui::GetContentRegionAvail().x);
+}
 
-    // Files.
-    if (ImGui::CollapsingHeader(tr("editor.file"), ImGuiTreeNodeFlags_DefaultOpen)) {
-        if (ctx.filePath.empty()) ctx.filePath = st.scenePath;
-        // The path on a line of its own, as wide as the panel (a scene's path is longer than a value).
-        ImGui::TextUnformatted(tr("editor.path"));
-        ImGui::SetNextItemWidth(-1);
-        ImGui::InputText("##path", &ctx.filePath);
-        if (ImGui::IsItemHovered() && !ImGui::IsItemActive()) ImGui::SetTooltip("%s", ctx.filePath.c_str());
-        if (ImGui::Button(tr("editor.load"))) {
-            openFile(ctx, ctx.filePath);
-        }
+/// The scene's file: its path, load, save, back to the file, and the file's variants. Returns the
+/// path to open when Load was pressed.
+std::optional<std::string> fileSection(LabState& st, ViewState& view, const Translator& tr) {
+    std::optional<std::string> open;
+    if (!ImGui::CollapsingHeader(tr("editor.file"), ImGuiTreeNodeFlags_DefaultOpen)) return open;
+    if (view.filePath.empty()) view.filePath = st.scenePath;
+    // The path on a line of its own, as wide as the panel (a scene's path is longer than a value).
+    ImGui::TextUnformatted(tr("editor.path"));
+    ImGui::SetNextItemWidth(-1);
+    ImGui::InputText("##path", &view.filePath);
+    if (ImGui::IsItemHovered() && !ImGui::IsItemActive()) ImGui::SetTooltip("%s", view.filePath.c_str());
+    if (ImGui::Button(tr("editor.load"))) open = view.filePath;  // a new file changes every part of the lab
+    ImGui::SameLine();
+    if (ImGui::Button(tr("editor.save"))) saveSceneFile(st, view.filePath);
+    ImGui::SameLine();
+    if (ImGui::Button(tr("editor.reset"))) selectVariant(st, st.variant);
+    helpMarker(tr("editor.save_tip"));
+    if (!st.status.empty())
+        ImGui::TextColored(ImVec4(0.5f, 1, 0.5f, 1), "%s", format(tr("editor.saved"), {st.status}).c_str());
+    if (st.loaded.variants.empty()) return open;
+    const std::string current = variantLabel(st, st.variant, tr);
+    if (ImGui::BeginCombo(tr("editor.variant"), st.variant < 0 ? tr("editor.base_scene") : current.c_str())) {
+        if (ImGui::Selectable(tr("editor.base_scene"), st.variant < 0)) selectVariant(st, -1);
+        for (int k = 0; k < int(st.loaded.variants.size()); ++k)
+            if (ImGui::Selectable((variantLabel(st, k, tr) + "##v" + std::to_string(k)).c_str(), k == st.variant))
+                selectVariant(st, k);
+        ImGui::EndCombo();
+    }
+    return open;
+}
+
+/// The lighting model, the viewer, the display step, false colour, ambient and background.
+/// Returns whether the lighting changed.
+bool modelSection(LabState& st, const Translator& tr) {
+    if (!ImGui::CollapsingHeader(tr("editor.model_section"), ImGuiTreeNodeFlags_DefaultOpen)) return false;
+    Scene& scene = st.scene;
+    bool lighting = false;
+    int model = int(scene.model);
+    const char* models[] = {tr("model.lambert"), tr("model.phong"), tr("model.blinn_phong")};
+    if (ImGui::Combo(tr("editor.model"), &model, models, 3)) {
+        scene.model = LightingModel(model);
+        lighting = true;
+    }
+    helpMarker(tr("editor.model_tip"));
+    int viewer = int(scene.camera.viewer);
+    const char* viewers[] = {tr("viewer.local"), tr("viewer.infinite")};
+    if (ImGui::Combo(tr("editor.viewer"), &viewer, viewers, 2)) {
+        scene.camera.viewer = ViewerMode(viewer);
+        lighting = true;
+    }
+    helpMarker(tr("editor.viewer_tip"));
+    int display = int(scene.display);
+    const char* displays[] = {tr("display.clamp"), tr("display.preserve_hue")};
+    if (ImGui::Combo(tr("editor.display"), &display, displays, 2)) {
+        scene.display = DisplayMode(display);
+        lighting = true;
+    }
+    helpMarker(tr("editor.display_tip"));
+    if (ImGui::Checkbox(tr("editor.false_colour"), &st.falseColour)) lighting = true;
+    helpMarker(tr("editor.false_colour_tip"));
+    lighting |= editColor(tr("editor.ambient"), scene.ambient);
+    helpMarker(tr("editor.ambient_tip"));
+    lighting |= editColor(tr("editor.background"), scene.background);
+    return lighting;
+}
+
+/// Each object's r_d, r_s and shininess. Returns whether the lighting changed.
+bool materialsSection(Scene& scene, const Translator& tr) {
+    if (!ImGui::CollapsingHeader(tr("editor.materials"), ImGuiTreeNodeFlags_DefaultOpen)) return false;
+    bool lighting = false;
+    for (int i = 0; i < int(scene.objects.size()); ++i) {
+        SceneObject& object = scene.objects[std::size_t(i)];
+        ImGui::PushID(i);
+        ImGui::TextColored(ImVec4(1, 0.85f, 0.4f, 1), "%s (%s)", object.name.c_str(),
+                           std::string(shapeName(object.shape)).c_str());
+        lighting |= editColor(tr("editor.r_d"), object.material.diffuse);
+        lighting |= editColor(tr("editor.r_s"), object.material.specular);
+        lighting |=
+            editDouble(scene.model == LightingModel::BlinnPhong ? tr("editor.shininess_q") : tr("editor.shininess_p"),
+                       object.material.shininess, 0, 2048, "%.1f", true);
+        ImGui::PopID();
+    }
+    return lighting;
+}
+
+/// Add a light, and per light: on/off, name, its type's parameters, remove. Returns whether the
+/// lighting changed.
+bool lightsSection(LabState& st, ViewState& view, const Services& ctx) {
+    const auto& tr = ctx.tr;
+    if (!ImGui::CollapsingHeader(tr("editor.lights"), ImGuiTreeNodeFlags_DefaultOpen)) return false;
+    Scene& scene = st.scene;
+    bool lighting = false;
+    int& addType = view.addLightType;
+    const char* types[] = {tr("light.point"), tr("light.directional"), tr("light.spot"), tr("light.goniometric"),
+                           tr("light.area")};
+    ImGui::SetNextItemWidth(140);
+    ImGui::Combo("##addtype", &addType, types, 5);
+    ImGui::SameLine();
+    if (ImGui::Button(tr("editor.add_light"))) {
+        scene.lights.push_back(newLight(LightType(addType), scene));
+        st.selectedLight = int(scene.lights.size()) - 1;
+        lighting = true;
+    }
+    int remove = -1;
+    for (int j = 0; j < int(scene.lights.size()); ++j) {
+        Light& light = scene.lights[std::size_t(j)];
+        ImGui::PushID(1000 + j);
+        lighting |= ImGui::Checkbox("##on", &light.enabled);
         ImGui::SameLine();
-        if (ImGui::Button(tr("editor.save"))) saveSceneFile(st, ctx.filePath);
-        ImGui::SameLine();
-        if (ImGui::Button(tr("editor.reset"))) {
-            selectVariant(st, st.variant);
+        const std::string header = std::to_string(j + 1) + ". " + light.name + "  (" +
+                                   tr(std::string("light.") + std::string(lightTypeName(light))) + ")###light";
+        const bool open = ImGui::TreeNodeEx(header.c_str(), j == st.selectedLight ? ImGuiTreeNodeFlags_DefaultOpen : 0);
+        if (ImGui::IsItemClicked()) st.selectedLight = j;
+        if (open) {
+            std::string name = light.name;
+            if (ImGui::InputText(tr("editor.name"), &name) && !name.empty()) light.name = name;
+            bool changed = false;
+            lightEditor(ctx, light, changed);
+            lighting |= changed;
+            if (ImGui::Button(tr("editor.remove_light"))) remove = j;
+            ImGui::TreePop();
         }
-        helpMarker(tr("editor.save_tip"));
-        if (!st.status.empty())
-            ImGui::TextColored(ImVec4(0.5f, 1, 0.5f, 1), "%s", format(tr("editor.saved"), {st.status}).c_str());
-        if (!st.loaded.variants.empty()) {
-            const std::string current = variantLabel(st, st.variant, tr);
-            if (ImGui::BeginCombo(tr("editor.variant"), st.variant < 0 ? tr("editor.base_scene") : current.c_str())) {
-                if (ImGui::Selectable(tr("editor.base_scene"), st.variant < 0)) selectVariant(st, -1);
-                for (int k = 0; k < int(st.loaded.variants.size()); ++k)
-                    if (ImGui::Selectable((variantLabel(st, k, tr) + "##v" + std::to_string(k)).c_str(),
-                                          k == st.variant))
-                        selectVariant(st, k);
-                ImGui::EndCombo();
-            }
-        }
+        ImGui::PopID();
     }
+    if (remove >= 0) {
+        scene.lights.erase(scene.lights.begin() + remove);
+        st.selectedLight = std::clamp(st.selectedLight, 0, std::max(0, int(scene.lights.size()) - 1));
+        st.step = 0;
+        lighting = true;
+    }
+    return lighting;
+}
 
-    // The model.
-    if (ImGui::CollapsingHeader(tr("editor.model_section"), ImGuiTreeNodeFlags_DefaultOpen)) {
-        int model = int(scene.model);
-        const char* models[] = {tr("model.lambert"), tr("model.phong"), tr("model.blinn_phong")};
-        if (ImGui::Combo(tr("editor.model"), &model, models, 3)) {
-            scene.model = LightingModel(model);
-            lighting = true;
-        }
-        helpMarker(tr("editor.model_tip"));
-        int viewer = int(scene.camera.viewer);
-        const char* viewers[] = {tr("viewer.local"), tr("viewer.infinite")};
-        if (ImGui::Combo(tr("editor.viewer"), &viewer, viewers, 2)) {
-            scene.camera.viewer = ViewerMode(viewer);
-            lighting = true;
-        }
-        helpMarker(tr("editor.viewer_tip"));
-        int display = int(scene.display);
-        const char* displays[] = {tr("display.clamp"), tr("display.preserve_hue")};
-        if (ImGui::Combo(tr("editor.display"), &display, displays, 2)) {
-            scene.display = DisplayMode(display);
-            lighting = true;
-        }
-        helpMarker(tr("editor.display_tip"));
-        if (ImGui::Checkbox(tr("editor.false_colour"), &st.falseColour)) lighting = true;
-        helpMarker(tr("editor.false_colour_tip"));
-        lighting |= editColor(tr("editor.ambient"), scene.ambient);
-        helpMarker(tr("editor.ambient_tip"));
-        lighting |= editColor(tr("editor.background"), scene.background);
-    }
+/// The camera's position, target and field of view. Returns whether the geometry changed.
+bool cameraSection(LabState& st, const Translator& tr) {
+    if (!ImGui::CollapsingHeader(tr("editor.camera"))) return false;
+    Camera& camera = st.scene.camera;
+    bool geometry = false;
+    geometry |= editVec3(tr("editor.camera_position"), camera.position);
+    geometry |= editVec3(tr("editor.camera_target"), camera.target);
+    geometry |= editDouble(tr("editor.fov"), camera.fovDeg, 1, 120, "%.1f°");
+    if (ImGui::Button(tr("editor.reset_camera"))) resetCamera(st);
+    return geometry;
+}
+}  // namespace
 
-    // Materials.
-    if (ImGui::CollapsingHeader(tr("editor.materials"), ImGuiTreeNodeFlags_DefaultOpen)) {
-        for (int i = 0; i < int(scene.objects.size()); ++i) {
-            SceneObject& object = scene.objects[std::size_t(i)];
-            ImGui::PushID(i);
-            ImGui::TextColored(ImVec4(1, 0.85f, 0.4f, 1), "%s (%s)", object.name.c_str(),
-                               std::string(shapeName(object.shape)).c_str());
-            lighting |= editColor(tr("editor.r_d"), object.material.diffuse);
-            lighting |= editColor(tr("editor.r_s"), object.material.specular);
-            lighting |= editDouble(
-                scene.model == LightingModel::BlinnPhong ? tr("editor.shininess_q") : tr("editor.shininess_p"),
-                object.material.shininess, 0, 2048, "%.1f", true);
-            ImGui::PopID();
-        }
-    }
-
-    // Lights.
-    if (ImGui::CollapsingHeader(tr("editor.lights"), ImGuiTreeNodeFlags_DefaultOpen)) {
-        int& addType = ctx.addLightType;
-        const char* types[] = {tr("light.point"), tr("light.directional"), tr("light.spot"), tr("light.goniometric"),
-                               tr("light.area")};
-        ImGui::SetNextItemWidth(140);
-        ImGui::Combo("##addtype", &addType, types, 5);
-        ImGui::SameLine();
-        if (ImGui::Button(tr("editor.add_light"))) {
-            scene.lights.push_back(newLight(LightType(addType), scene));
-            st.selectedLight = int(scene.lights.size()) - 1;
-            lighting = true;
-        }
-        int remove = -1;
-        for (int j = 0; j < int(scene.lights.size()); ++j) {
-            Light& light = scene.lights[std::size_t(j)];
-            ImGui::PushID(1000 + j);
-            lighting |= ImGui::Checkbox("##on", &light.enabled);
-            ImGui::SameLine();
-            const std::string header = std::to_string(j + 1) + ". " + light.name + "  (" +
-                                       tr(std::string("light.") + std::string(lightTypeName(light))) + ")###light";
-            const bool open =
-                ImGui::TreeNodeEx(header.c_str(), j == st.selectedLight ? ImGuiTreeNodeFlags_DefaultOpen : 0);
-            if (ImGui::IsItemClicked()) st.selectedLight = j;
-            if (open) {
-                std::string name = light.name;
-                if (ImGui::InputText(tr("editor.name"), &name) && !name.empty()) light.name = name;
-                bool changed = false;
-                lightEditor(ctx, light, changed);
-                lighting |= changed;
-                if (ImGui::Button(tr("editor.remove_light"))) remove = j;
-                ImGui::TreePop();
-            }
-            ImGui::PopID();
-        }
-        if (remove >= 0) {
-            scene.lights.erase(scene.lights.begin() + remove);
-            st.selectedLight = std::clamp(st.selectedLight, 0, std::max(0, int(scene.lights.size()) - 1));
-            st.step = 0;
-            lighting = true;
-        }
-    }
-
-    // Camera.
-    if (ImGui::CollapsingHeader(tr("editor.camera"))) {
-        geometry |= editVec3(tr("editor.camera_position"), scene.camera.position);
-        geometry |= editVec3(tr("editor.camera_target"), scene.camera.target);
-        geometry |= editDouble(tr("editor.fov"), scene.camera.fovDeg, 1, 120, "%.1f°");
-        if (ImGui::Button(tr("editor.reset_camera"))) resetCamera(st);
-    }
+std::optional<std::string> drawSceneEditor(LabState& st, ViewState& view, const Services& ctx) {
+    ImGui::BeginChild("##editor");
+    ImGui::PushItemWidth(-labelRoom(ctx.tr));
+    const std::optional<std::string> open = fileSection(st, view, ctx.tr);
+    bool lighting = modelSection(st, ctx.tr);
+    lighting |= materialsSection(st.scene, ctx.tr);
+    lighting |= lightsSection(st, view, ctx);
+    const bool geometry = cameraSection(st, ctx.tr);
     ImGui::PopItemWidth();
     ImGui::EndChild();
     if (geometry) {
         // A target at the camera's position would leave no viewing direction.
-        if (!tryNormalize(scene.camera.target - scene.camera.position))
-            scene.camera.target = scene.camera.position + Vec3(0, 0, -1);
+        Camera& camera = st.scene.camera;
+        if (!tryNormalize(camera.target - camera.position)) camera.target = camera.position + Vec3(0, 0, -1);
         st.revisions.geometryChanged();
     } else if (lighting) {
         st.revisions.lightingChanged();
     }
+    return open;
 }
 
 }  // namespace lightlab::lab::ui

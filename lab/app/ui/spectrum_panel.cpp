@@ -115,8 +115,7 @@ std::vector<std::string> triple(const char* a, double x, const char* b, double y
     return {buf[0], buf[1], buf[2]};
 }
 
-void drawNumbers(AppContext& ctx, const SpectrumView& v) {
-    const Translator& tr = ctx.tr;
+void drawNumbers(const Translator& tr, const SpectrumView& v) {
     char buf[200];
     textWrappedAtSpaces(format(tr("spectrum.pixel"), {v.objectName, numShort(v.bandNm)}));
     numbersText(triple("X ", v.xyz.X, "Y ", v.xyz.Y, "Z ", v.xyz.Z));
@@ -157,16 +156,16 @@ void drawNumbers(AppContext& ctx, const SpectrumView& v) {
 
 }  // namespace
 
-void drawSpectrumTab(AppContext& ctx, ImVec2 size) {
-    SpectrumPanelUi& ui = ctx.spectrum;
+void drawSpectrumTab(const LabState& st, ViewState& view, const Services& ctx, ImVec2 size) {
+    SpectrumPanelUi& ui = view.spectrum;
     ui = SpectrumPanelUi{};
     const ImVec2 origin = ImGui::GetCursorScreenPos();
     ui.rect[0] = origin.x;
     ui.rect[1] = origin.y;
     ui.rect[2] = size.x;
     ui.rect[3] = size.y;
-    const Pin* pin = ctx.inspected();
-    const SpectrumView v = spectrumView(ctx.state.scene, pin);
+    const Pin* pin = inspectedPin(st, view);
+    const SpectrumView v = spectrumView(st.scene, pin);
     if (!v.spectral) {
         ImGui::TextWrapped("%s", ctx.tr("spectrum.not_spectral"));
         return;
@@ -217,7 +216,7 @@ void drawSpectrumTab(AppContext& ctx, ImVec2 size) {
     ImGui::EndChild();
     ImGui::SameLine();
     ImGui::BeginChild("##spectrum_numbers", ImVec2(0, size.y), true);
-    drawNumbers(ctx, v);
+    drawNumbers(ctx.tr, v);
     ImGui::EndChild();
 }
 

@@ -10,6 +10,7 @@
 
 namespace lightlab::lab::ui {
 
-void drawSpectrumTab(AppContext&, ImVec2 size);
+/// Writes what it drew into the view state (SpectrumPanelUi: for the state dump).
+void drawSpectrumTab(const LabState&, ViewState&, const Services&, ImVec2 size);
 
 }  // namespace lightlab::lab::ui

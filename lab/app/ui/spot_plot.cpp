@@ -45,9 +45,9 @@ void drawAxes(ImDrawList* dl, const Axes& ax) {
 }
 }  // namespace
 
-void drawSpotPart(AppContext& ctx, int light, ImVec2 size) {
-    const Scene& scene = ctx.state.scene;
-    const Pin* pin = ctx.state.selected();
+void drawSpotPart(const LabState& st, ViewState& view, const Services& ctx, int light, ImVec2 size) {
+    const Scene& scene = st.scene;
+    const Pin* pin = st.selected();
     const auto pinned = pin ? inspectPin(scene, *pin) : std::nullopt;
     const SpotFalloff f = spotFalloff(scene, light, pinned ? &*pinned : nullptr, 181);
     if (f.light < 0) return;
@@ -67,7 +67,7 @@ void drawSpotPart(AppContext& ctx, int light, ImVec2 size) {
     // The cutoff Θ: beyond it the spot gives nothing.
     const ImVec2 cut = ax.at(f.cutoffDeg, 1);
     drawDashedLine(dl, cut, ImVec2(cut.x, ax.max.y), kCutoff, 1.5f);
-    SpotPlotDrawn& drawn = ctx.overlays.spotPlot;
+    SpotPlotDrawn& drawn = view.overlays.spotPlot;
     drawn.light = light;
     drawn.cutoffX = cut.x;
     drawn.min = {ax.min.x, ax.min.y};

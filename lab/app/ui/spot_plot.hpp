@@ -6,6 +6,7 @@
 
 namespace lightlab::lab::ui {
 
-void drawSpotPart(AppContext&, int light, ImVec2 size);
+/// Writes what it drew (the axes, the pin's mark) into the view state, for the state dump.
+void drawSpotPart(const LabState&, ViewState&, const Services&, int light, ImVec2 size);
 
 }  // namespace lightlab::lab::ui

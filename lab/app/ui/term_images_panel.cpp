@@ -16,18 +16,18 @@ const char* kTermFormulaKeys[4] = {"term.ambient_formula", "term.diffuse_formula
                                    "term.total_formula"};
 
 /// Hovering a term image inspects that pixel, as in the 3D view.
-void hoverToInspect(AppContext& ctx, const Rect& drawn) {
+void hoverToInspect(LabState& st, const Rect& drawn) {
     if (!ImGui::IsItemHovered()) return;
-    const Scene& scene = ctx.state.scene;
+    const Scene& scene = st.scene;
     if (auto p = scenePixelAt(scene, drawn, ImGui::GetIO().MousePos)) {
         Pin hover{p->first, p->second, tracePixel(scene, p->first, p->second, scene.width, scene.height)};
-        if (hover.hit.hit()) ctx.state.hover = hover;
+        if (hover.hit.hit()) st.hover = hover;
     }
 }
 }  // namespace
 
-void drawTermImages(AppContext& ctx, ImVec2 size) {
-    const Scene& scene = ctx.state.scene;
+void drawTermImages(LabState& st, DerivedImages& derived, const Services& ctx, ImVec2 size) {
+    const Scene& scene = st.scene;
     const float spacing = ImGui::GetStyle().ItemSpacing.x;
     const float cellWidth = std::floor((size.x - 3 * spacing) / 4);
     // Each caption wraps within its column; the images start below the tallest.
@@ -51,16 +51,16 @@ void drawTermImages(AppContext& ctx, ImVec2 size) {
         ImGui::PopTextWrapPos();
         ImGui::SetCursorScreenPos(ImVec2(top.x, top.y + labelHeight));
         ManagedImage& m =
-            ctx.images.request(std::string("term.") + std::string(toString(kTerms[k])),
-                               sceneRequest(ctx, int(fitted.size.x), int(fitted.size.y), kTerms[k]), 10 + k);
+            derived.images.request(std::string("term.") + std::string(toString(kTerms[k])),
+                                   sceneRequest(st, ctx, int(fitted.size.x), int(fitted.size.y), kTerms[k]), 10 + k);
         const Rect drawn = drawBankImage(m, box, scene.width, scene.height);
-        hoverToInspect(ctx, drawn);
+        hoverToInspect(st, drawn);
         ImGui::EndGroup();
     }
 }
 
-void drawTermTable(AppContext& ctx, ImVec2 size) {
-    const LabState& st = ctx.state;
+void drawTermTable(const LabState& st, const ViewState& view, DerivedImages& derived, const Services& ctx,
+                   ImVec2 size) {
     const auto& variants = st.loaded.variants;
     if (variants.empty()) {
         ImGui::TextWrapped("%s", ctx.tr("table.no_variants"));
@@ -68,7 +68,7 @@ void drawTermTable(AppContext& ctx, ImVec2 size) {
     }
     const bool phongTable = st.presetName == "phong-table";
     // Large type when it fills the window in presentation mode.
-    const bool large = st.presentation && ctx.mainView == MainView::TermTable;
+    const bool large = st.presentation && view.mainView == MainView::TermTable;
     if (large) ImGui::PushFont(ctx.fonts.medium);
     // The title wraps where the panel is narrow; the rows share what is left below it.
     const char* title = phongTable ? ctx.tr("table.phong_title") : ctx.tr("table.title");
@@ -117,9 +117,9 @@ void drawTermTable(AppContext& ctx, ImVec2 size) {
         ImGui::PopTextWrapPos();
         for (int k = 0; k < 4; ++k) {
             ImGui::SetCursorScreenPos(ImVec2(rowCellX(k), y));
-            ManagedImage& m = ctx.images.request(
+            ManagedImage& m = derived.images.request(
                 "table." + std::to_string(v) + "." + std::string(toString(kTerms[k])),
-                variantRequest(ctx, variant, int(fitted.size.x), int(fitted.size.y), kTerms[k]), 30 + 4 * v + k);
+                variantRequest(derived, variant, int(fitted.size.x), int(fitted.size.y), kTerms[k]), 30 + 4 * v + k);
             drawBankImage(m, box, variant.width, variant.height);
         }
         y += rowHeight + ImGui::GetStyle().ItemSpacing.y;

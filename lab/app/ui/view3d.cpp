@@ -397,7 +397,7 @@ void drawView3D(AppContext& ctx, const Rect& area) {
     ctx.view = {img, int(img.size.x), int(img.size.y)};
 
     ManagedImage& m = ctx.images.request(
-        "main", sceneRequest(ctx, ctx.view.renderWidth, ctx.view.renderHeight, Term::Total, true), 0);
+        "main", sceneRequest(ctx.state, ctx, ctx.view.renderWidth, ctx.view.renderHeight, Term::Total, true), 0);
     ImDrawList* dl = ImGui::GetWindowDrawList();
     if (!drawGlobalView(ctx, img)) {  // with the switch on, the image beyond the local model (global_lab.cpp)
         if (m.texture.valid())
