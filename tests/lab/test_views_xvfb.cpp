@@ -98,6 +98,36 @@ TEST_CASE(
     CHECK(fd["h_spread_deg"].get<double>() < 1e-9);
 }
 
+TEST_CASE("in presentation mode at 1024x768 the side inset goes beside a picture too small to hold it",
+          "[lab][xvfb][views]") {
+    const std::vector<Json> script = {
+        act("set_preset", {{"name", "infinite-viewer"}}),
+        act("presentation", {{"on", true}}),
+        act("pin", {{"x", 320}, {"y", 300}}),
+        act("wait_frames", {{"n", 2}}),
+        act("dump_state", {{"file", tempPath("inset_beside.json")}}),
+        act("quit"),
+    };
+    REQUIRE(runScript("inset_beside", script, "--window 1024x768") == 0);
+    const Json st = readJson(tempPath("inset_beside.json"));
+    REQUIRE(st["pins"][0]["hit"] == true);
+    const Json& inset = st["views"]["inset"];
+    const Json& img = st["view"]["image_rect"];  // x, y, w, h
+    const double side = std::min(img[2].get<double>(), img[3].get<double>());
+    INFO("image " << img.dump() << ", inset " << inset["rect"].dump());
+    // 30 % of the picture would be too small for the zoomed labels: the inset is drawn in the margin
+    // instead, right of the picture, level with its top, and larger than a corner of it could be.
+    REQUIRE(inset["drawn"] == true);
+    CHECK(inset["rect"][0].get<double>() >= img[0].get<double>() + img[2].get<double>());
+    CHECK(inset["rect"][1].get<double>() == Approx(img[1].get<double>()));
+    CHECK(inset["rect"][2].get<double>() - inset["rect"][0].get<double>() > 0.3 * side);
+    CHECK(inset["rect"][2].get<double>() <= 1024);
+    // And nothing of it over other text or the pin (the lab's own measure).
+    CHECK(st["legibility"]["overlapping"].empty());
+    CHECK(st["legibility"]["covered_marks"].empty());
+    CHECK(st["legibility"]["clipped"].empty());
+}
+
 TEST_CASE(
     "the side inset shows e at its length where the 3D view shows a dot, turns on its own, and "
     "the arrow labels sit beside their heads without overlapping",

@@ -441,7 +441,7 @@ void drawView3D(AppContext& ctx, const Rect& area) {
     if (ctx.overlays.inset && pinned) {
         std::vector<ScreenBox> around = taken;
         if (arrows) around.push_back(*arrows);
-        inset = pinInsetBox(img, around);
+        inset = pinInsetBox(img, imageArea, around);
         if (inset) taken.push_back(*inset);
     }
     ArrowSurroundings surroundings{taken, true, {{img.min.x, img.min.y}, {img.max().x, img.max().y}}};
@@ -455,7 +455,10 @@ void drawView3D(AppContext& ctx, const Rect& area) {
         }
     }
     drawPhotometryOverlays(dl, ctx);  // area-light samples of the pin, the goniometric solid
-    if (inset) drawPinInset(dl, ctx, *pinned, *inset);
+    // Inside the picture the inset lies under the lights' markers (drawn next); beside it, outside
+    // the picture's clip rectangle, after that is popped.
+    const bool insetInside = inset && inset->min.x >= img.min.x && inset->max.x <= img.max().x;
+    if (insetInside) drawPinInset(dl, ctx, *pinned, *inset);
     if (arrows) taken.push_back(*arrows);
     for (const DrawnLabel& l : ctx.overlays.pinLabels) taken.push_back({l.min, l.max});
     drawGlobalCaption(ctx, img, taken);
@@ -473,6 +476,7 @@ void drawView3D(AppContext& ctx, const Rect& area) {
         drawLabel(dl, ImVec2(img.min.x + 6, img.min.y + 6), IM_COL32(255, 150, 150, 255),
                   ctx.tr("view3d.false_colour_legend"), img.size.x - 12);
     dl->PopClipRect();
+    if (inset && !insetInside) drawPinInset(dl, ctx, *pinned, *inset);
 
     if (!presentation) {
         ImGui::SetCursorScreenPos(ImVec2(area.min.x + 6, imageArea.max().y + 2));

@@ -63,16 +63,25 @@ void drawTangentDisc(ImDrawList* dl, const InsetView& view, const Vec3& n, ImVec
 }
 }  // namespace
 
-std::optional<ScreenBox> pinInsetBox(const Rect& image, const std::vector<ScreenBox>& taken) {
+std::optional<ScreenBox> pinInsetBox(const Rect& image, const Rect& view, const std::vector<ScreenBox>& taken) {
+    // Smaller than this its vectors' labels cannot lie apart.
+    const float smallest = std::max(60.0f, 5 * ImGui::GetTextLineHeight());
     const float side = std::floor(std::min(image.size.x, image.size.y) * 0.3f);
-    // Too small for its vectors' labels to lie apart: folded away (the switch stays).
-    if (side < std::max(60.0f, 5 * ImGui::GetTextLineHeight())) return std::nullopt;
-    const ScreenBox within{{image.min.x, image.min.y}, {image.max().x, image.max().y}};
-    const auto corners = cornerBoxes(within, {side, side}, 8, {0, 0},
-                                     {Corner::TopRight, Corner::TopLeft, Corner::BottomRight, Corner::BottomLeft});
-    const int free = firstFreeBox(corners, taken, within);
-    if (free < 0) return std::nullopt;
-    return corners[std::size_t(free)];
+    if (side >= smallest) {
+        const ScreenBox within{{image.min.x, image.min.y}, {image.max().x, image.max().y}};
+        const auto corners = cornerBoxes(within, {side, side}, 8, {0, 0},
+                                         {Corner::TopRight, Corner::TopLeft, Corner::BottomRight, Corner::BottomLeft});
+        const int free = firstFreeBox(corners, taken, within);
+        if (free >= 0) return corners[std::size_t(free)];
+    }
+    // Beside the picture, level with its top, as large as the margin allows (up to the picture's
+    // height, half the view's and 260 px).
+    constexpr float kGap = 8;
+    const float right = view.max().x - image.max().x - 2 * kGap, left = image.min.x - view.min.x - 2 * kGap;
+    const float besideSide = std::floor(std::min({std::max(right, left), image.size.y, view.size.y * 0.5f, 260.0f}));
+    if (besideSide < smallest) return std::nullopt;
+    const float x = right >= left ? image.max().x + kGap : image.min.x - kGap - besideSide;
+    return ScreenBox{{x, image.min.y}, {x + besideSide, image.min.y + besideSide}};
 }
 
 void drawPinInset(ImDrawList* dl, AppContext& ctx, const ShadeResult& r, const ScreenBox& box) {
@@ -89,11 +98,8 @@ void drawPinInset(ImDrawList* dl, AppContext& ctx, const ShadeResult& r, const S
     const char* caption = ctx.tr("view3d.inset_caption");
     const bool withCaption = ImGui::CalcTextSize(caption).x <= side - 10;
     const float captionHeight = withCaption ? ImGui::GetTextLineHeight() : 0.0f;
-    const float labelReach = ImGui::CalcTextSize("h").x + ImGui::GetTextLineHeight() + 5;
+    const float labelReach = ImGui::GetTextLineHeight() + 4;  // a label beside a head (layoutArrows keeps it inside)
     const float above = side - captionHeight - 8;
-    const ImVec2 c(std::floor(min.x + side / 2), std::floor(min.y + above / 2));
-    const float scale = std::max(8.0f, std::min(side / 2, above / 2) - labelReach);
-    drawTangentDisc(dl, view, r.n, c, scale);
 
     struct Item {
         Vec3 v;
@@ -110,6 +116,26 @@ void drawPinInset(ImDrawList* dl, AppContext& ctx, const ShadeResult& r, const S
             items.push_back({t.h, VectorTag::H, "h"});
         }
     }
+    // The picture fitted into the square: what it spans (the point, the vectors' tips, the tangent
+    // disc of radius 0.8) scaled to the room left inside the labels' reach and centred there, so the
+    // vectors are as long as the inset allows wherever they point.
+    glm::dvec2 lo(0), hi(0);
+    auto span = [&](const glm::dvec2& p) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    };
+    for (const auto& it : items) span(projectInset(view, it.v));
+    const Vec3 t1 = anyPerpendicular(r.n), t2 = glm::cross(r.n, t1);
+    for (int k = 0; k < 16; ++k) {
+        const double phi = 2 * std::numbers::pi * k / 16;
+        span(projectInset(view, (t1 * std::cos(phi) + t2 * std::sin(phi)) * 0.8));
+    }
+    const float roomX = side - 2 * labelReach, roomY = above - 2 * labelReach;
+    const float scale = std::max(
+        8.0f, std::min(roomX / float(std::max(hi.x - lo.x, 1e-3)), roomY / float(std::max(hi.y - lo.y, 1e-3))));
+    const ImVec2 c(std::floor(min.x + labelReach + (roomX - float(hi.x - lo.x) * scale) / 2 - float(lo.x) * scale),
+                   std::floor(min.y + labelReach + (roomY - float(hi.y - lo.y) * scale) / 2 + float(hi.y) * scale));
+    drawTangentDisc(dl, view, r.n, c, scale);
     std::vector<ScreenArrow> screen;
     for (const auto& it : items) {
         const glm::dvec2 p = projectInset(view, it.v);

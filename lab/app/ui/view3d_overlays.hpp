@@ -19,9 +19,11 @@ double arrowWorldLength(const Camera&, const Point3& x);
 /// l, e, h (r if switched on) of the selected light at every grid point; thin, without labels.
 void drawVectorField(ImDrawList*, AppContext&);
 /// Where the inset goes: the first of the image's corners (top right, top left, bottom right, bottom
-/// left) clear of `taken` (marks, names, the pinned point's arrows); nullopt when the image is too
-/// small for it or no corner is free (then it folds away: the switch stays, and the dump says so).
-std::optional<ScreenBox> pinInsetBox(const Rect& image, const std::vector<ScreenBox>& taken);
+/// left) clear of `taken` (marks, names, the pinned point's arrows); where the image is too small for
+/// it or no corner is free, beside the image in the view's margin (right, then left: presentation
+/// mode at 1024×768 leaves wide margins beside a small picture), larger there; nullopt when neither
+/// fits (then it folds away: the switch stays, and the dump says so).
+std::optional<ScreenBox> pinInsetBox(const Rect& image, const Rect& view, const std::vector<ScreenBox>& taken);
 /// The inset in `box`: n, e, l, r, h of the pinned point seen from the side; dragging inside it turns
 /// its view (not the scene's camera).
 void drawPinInset(ImDrawList*, AppContext&, const ShadeResult&, const ScreenBox& box);
