@@ -43,6 +43,28 @@ std::string faults(const json& legibility) {
     return out;
 }
 
+/// Runs the lab at `size` (WxH) with `script`, then reads each combination's dump ("label\tdump path").
+std::vector<std::pair<std::string, json>> runAndRead(const std::string& size, const std::string& scriptName,
+                                                     const std::string& script,
+                                                     const std::vector<std::string>& combos) {
+    const std::string scriptFile = tempPath(scriptName);
+    writeText(scriptFile, script);
+    REQUIRE(runLabOnScreen(size + "x24", "--window " + size + " --script " + quote(scriptFile)) == 0);
+    std::vector<std::pair<std::string, json>> read;
+    for (const std::string& c : combos)
+        read.emplace_back(c.substr(0, c.find('\t')), readJson(c.substr(c.find('\t') + 1)));
+    return read;
+}
+
+/// No text clipped, cut off, over other text or over a mark, in one dump's legibility.
+void checkNoFaults(const json& l) {
+    CHECK(l["marks"].get<int>() >= 1);
+    CHECK(l["clipped"].empty());
+    CHECK(l["cut_off_windows"].empty());
+    CHECK(l["overlapping"].empty());
+    CHECK(l["covered_marks"].empty());
+}
+
 std::string withoutSpaces(const std::string& s) {
     std::string out;
     for (char c : s)
@@ -74,23 +96,14 @@ void checkEveryPresetAt(int w, int h) {
                 combos.push_back(combo + "\t" + dump);
             }
     script += line({{"action", "quit"}});
-    const std::string scriptFile = tempPath("legibility_" + tag + ".jsonl");
-    writeText(scriptFile, script);
-    REQUIRE(runLabOnScreen(tag + "x24", "--window " + tag + " --script " + quote(scriptFile)) == 0);
-    for (const std::string& c : combos) {
-        const std::string combo = c.substr(0, c.find('\t'));
-        const json st = readJson(c.substr(c.find('\t') + 1));
+    for (const auto& [combo, st] : runAndRead(tag, "legibility_" + tag + ".jsonl", script, combos)) {
         const json& l = st["legibility"];
         INFO(combo << "\n" << faults(l));
         // The measure saw the frame's text and the pin (else it could not fail): in presentation mode
         // with the pin on the background (the spectral presets' chips leave it there) the card's
         // number, title and description, the key hints and the formula are at least five items.
         CHECK(l["text_items"].get<int>() >= 5);
-        CHECK(l["marks"].get<int>() >= 1);
-        CHECK(l["clipped"].empty());
-        CHECK(l["cut_off_windows"].empty());
-        CHECK(l["overlapping"].empty());
-        CHECK(l["covered_marks"].empty());
+        checkNoFaults(l);
     }
 }
 }  // namespace
@@ -186,20 +199,11 @@ TEST_CASE("legibility at 1024x768: every tab on pins where vectors crowd, and ev
             }
         }
     script += line({{"action", "quit"}});
-    writeText(tempPath("legibility_tabs.jsonl"), script);
-    REQUIRE(runLabOnScreen("1024x768x24", "--window 1024x768 --script " + quote(tempPath("legibility_tabs.jsonl"))) ==
-            0);
     int numbersSeen = 0;
-    for (const std::string& c : combos) {
-        const std::string combo = c.substr(0, c.find('\t'));
-        const json st = readJson(c.substr(c.find('\t') + 1));
+    for (const auto& [combo, st] : runAndRead("1024x768", "legibility_tabs.jsonl", script, combos)) {
         const json& l = st["legibility"];
         INFO(combo << "\n" << faults(l));
-        CHECK(l["marks"].get<int>() >= 1);
-        CHECK(l["clipped"].empty());
-        CHECK(l["cut_off_windows"].empty());
-        CHECK(l["overlapping"].empty());
-        CHECK(l["covered_marks"].empty());
+        checkNoFaults(l);
         std::string off;
         const bool spectrumTab = combo.find("+ spectrum") != std::string::npos;
         for (const auto& t : l["texts"]) {
