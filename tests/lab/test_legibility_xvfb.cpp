@@ -126,7 +126,8 @@ struct Inspection {
 /// values with 3 decimals, angles (followed by °) with 1; a model's parameter as in the scene file
 /// (after "p = ", "q = ", "n = " or "^") and a lone value too small for 3 decimals (written in 3
 /// significant digits: 1.25e-05, 0.000755) are left to the parameter and small-value rules, and a
-/// plot's tick (a text that is one number with at most one decimal: "0.6") to the plot.
+/// plot's tick (a text that is one number with at most one decimal: "0.6") to the plot; digits in a
+/// word with a slash (a file's path) are no number.
 std::vector<std::string> numbersOffConvention(const std::string& text) {
     std::vector<std::string> off;
     const bool tick = !text.empty() && text.size() <= 5 && std::all_of(text.begin(), text.end(), [](char c) {
@@ -146,6 +147,14 @@ std::vector<std::string> numbersOffConvention(const std::string& text) {
         }
         std::size_t fracEnd = end + 1;
         while (fracEnd < text.size() && std::isdigit(static_cast<unsigned char>(text[fracEnd]))) ++fracEnd;
+        // Digits within a word that holds a slash are a file's path or a fraction, not a value.
+        const std::size_t wordStart =
+            text.find_last_of(' ', i) == std::string::npos ? 0 : text.find_last_of(' ', i) + 1;
+        const std::size_t wordEnd = std::min(text.find(' ', fracEnd), text.size());
+        if (text.substr(wordStart, wordEnd - wordStart).find('/') != std::string::npos) {
+            i = fracEnd;
+            continue;
+        }
         const std::string number = text.substr(i, fracEnd - i);
         const std::size_t decimals = fracEnd - end - 1;
         const bool angle = text.compare(fracEnd, 2, "°") == 0;
@@ -229,6 +238,8 @@ TEST_CASE("the numbers convention: 3 decimals for values, 1 for angles, paramete
     CHECK(numbersOffConvention("0.6").empty());    // a plot's tick
     CHECK(numbersOffConvention("0.600").empty());  // a lone value
     CHECK(numbersOffConvention("0.62").size() == 1);
+    CHECK(numbersOffConvention("/home/ci12.7A5e/scenes/01-point.json").empty());  // a path
+    CHECK(numbersOffConvention("file /srv/v1.2/a.ies, peak 0.61").size() == 1);
 }
 
 TEST_CASE("legibility: a window too small for the panels is reported with its clipped text",
