@@ -31,16 +31,22 @@ export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 # The error measurement in the stress tests on fewer samples: instrumented code is ~10× slower.
 export LIGHTLAB_STRESS_SAMPLES=${LIGHTLAB_STRESS_SAMPLES:-16384}
 status=0
-# Everything but the lab's windows, with LeakSanitizer.
-ctest --test-dir "$build" -j2 --output-on-failure -E '^lab xvfb:' || status=1
+# Left to the Release and no-lab stages, where they run as well: the grader's verdicts on its 48
+# sample submissions (grading: wrong.*, correct.*, similarity.*: the same grader code on other
+# student files, about 6.5 s each under the sanitizers, mostly g++ compiling the submission; the
+# grader's own code is run under the sanitizers by the solutions, stubs, adversarial and platform
+# tests), and the documentation's reference check (a shell script: nothing to instrument).
+skip='^(lab xvfb:|grading: (wrong|correct|similarity)\.|references\.)'
+# Everything else but the lab's windows, with LeakSanitizer.
+ctest --test-dir "$build" -j2 --output-on-failure -E "$skip" || status=1
 # The lab's windows (xvfb-run) under ASan + UBSan without LeakSanitizer: Mesa's OpenGL driver, loaded
 # with dlopen and unloaded at exit, leaves two blocks of 56 bytes that LeakSanitizer reports with
 # stacks it cannot attribute (the driver is gone by then, so its frames show as addresses in whatever
 # module now occupies them), and no suppression can name them. Every memory error and every undefined
-# behaviour in the lab still fails its test. Of the legibility sweeps (every preset, language and
-# mode at one window size each, minutes under the sanitizers) the 1024x768 one runs here; the Release
-# stage runs all four.
+# behaviour in the lab still fails its test. The legibility sweeps and the every-tab check (every
+# preset, language, layout and tab: minutes under the sanitizers, layout measured, not memory) run in
+# the Release stage; here every preset is still opened, pinned and drawn by the other lab tests.
 ASAN_OPTIONS=${ASAN_OPTIONS/detect_leaks=1/detect_leaks=0} ctest --test-dir "$build" -j2 --output-on-failure \
-    -R '^lab xvfb:' -E 'legibility sweep at (1280x720|1600x900|1920x1080)' || status=1
+    -R '^lab xvfb:' -E 'legibility sweep at|legibility at 1024x768: every tab' || status=1
 echo "sanitize: build $((built - start)) s, tests $((SECONDS - built)) s"
 exit $status
