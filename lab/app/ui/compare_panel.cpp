@@ -126,12 +126,11 @@ void drawComparison(AppContext& ctx, ImVec2 size) {
 
     auto labelled = [&](ManagedImage* m, const std::string& label, bool diff) {
         ImGui::BeginGroup();
-        // Each label takes as many lines as the longest, so the three images start at one height.
-        const std::string wrapped = wrappedAtSpaces(label, box.x);
-        textWrappedAtSpaces(label, box.x);
+        // Each label padded with empty lines to as many as the longest: the three images start at one height.
+        std::string wrapped = wrappedAtSpaces(label, box.x);
         const int lines = 1 + int(std::count(wrapped.begin(), wrapped.end(), '\n'));
-        if (lines < labelLines)
-            ImGui::Dummy(ImVec2(1, ImGui::GetTextLineHeightWithSpacing() * float(labelLines - lines)));
+        for (int k = lines; k < labelLines; ++k) wrapped += "\n ";  // (a last empty line would not count)
+        ImGui::TextUnformatted(wrapped.c_str());
         Rect drawn;
         if (diff) {
             const ImVec2 cursor = ImGui::GetCursorScreenPos();

@@ -50,12 +50,17 @@ void drawVectorField(ImDrawList* dl, AppContext& ctx) {
 
 namespace {
 /// The tangent plane's disc around x as an ellipse, so the side view shows where the surface is.
-void drawTangentDisc(ImDrawList* dl, const InsetView& view, const Vec3& n, ImVec2 c, float scale) {
+/// Point k of `count` on the tangent disc (radius 0.8 about the point, perpendicular to n).
+Vec3 tangentDiscPoint(const Vec3& n, int k, int count) {
     const Vec3 t1 = anyPerpendicular(n), t2 = glm::cross(n, t1);
+    const double phi = 2 * std::numbers::pi * k / count;
+    return (t1 * std::cos(phi) + t2 * std::sin(phi)) * 0.8;
+}
+
+void drawTangentDisc(ImDrawList* dl, const InsetView& view, const Vec3& n, ImVec2 c, float scale) {
     ImVec2 pts[33];
     for (int k = 0; k <= 32; ++k) {
-        const double phi = 2 * std::numbers::pi * k / 32;
-        const glm::dvec2 p = projectInset(view, (t1 * std::cos(phi) + t2 * std::sin(phi)) * 0.8);
+        const glm::dvec2 p = projectInset(view, tangentDiscPoint(n, k, 32));
         pts[k] = ImVec2(c.x + float(p.x) * scale, c.y - float(p.y) * scale);
     }
     dl->AddConvexPolyFilled(pts, 32, IM_COL32(150, 150, 150, 60));
@@ -125,11 +130,7 @@ void drawPinInset(ImDrawList* dl, AppContext& ctx, const ShadeResult& r, const S
         hi = glm::max(hi, p);
     };
     for (const auto& it : items) span(projectInset(view, it.v));
-    const Vec3 t1 = anyPerpendicular(r.n), t2 = glm::cross(r.n, t1);
-    for (int k = 0; k < 16; ++k) {
-        const double phi = 2 * std::numbers::pi * k / 16;
-        span(projectInset(view, (t1 * std::cos(phi) + t2 * std::sin(phi)) * 0.8));
-    }
+    for (int k = 0; k < 16; ++k) span(projectInset(view, tangentDiscPoint(r.n, k, 16)));
     const float roomX = side - 2 * labelReach, roomY = above - 2 * labelReach;
     const float scale = std::max(
         8.0f, std::min(roomX / float(std::max(hi.x - lo.x, 1e-3)), roomY / float(std::max(hi.y - lo.y, 1e-3))));

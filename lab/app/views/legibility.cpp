@@ -107,16 +107,16 @@ LegibilityReport findLegibilityFaults(std::vector<TextItem> items, std::vector<D
     auto windowOf = [&](const TextItem& t) -> const DrawnWindow* {
         return t.list >= 0 && t.list < int(r.windows.size()) ? &r.windows[std::size_t(t.list)] : nullptr;
     };
+    // What is drawn of each item: its core within its clip rectangle (a line scrolled out of its
+    // child window is not seen, so it lies over nothing).
+    std::vector<Box> shown;
+    shown.reserve(r.items.size());
+    for (const TextItem& t : r.items) shown.push_back(t.core().intersection(t.clip));
     for (int i = 0; i < int(r.items.size()); ++i) {
         const TextItem& t = r.items[std::size_t(i)];
         if (t.cut || reachesPastClip(t, windowOf(t))) r.clipped.push_back({i});
-        // What is drawn of each: its core within its clip rectangle (a line scrolled out of its child
-        // window is not seen, so it lies over nothing).
-        const Box shown = t.core().intersection(t.clip);
-        for (int j = i + 1; j < int(r.items.size()); ++j) {
-            const TextItem& u = r.items[std::size_t(j)];
-            if (!shown.intersection(u.core().intersection(u.clip)).empty()) r.overlapping.push_back({i, j});
-        }
+        for (int j = i + 1; j < int(r.items.size()); ++j)
+            if (!shown[std::size_t(i)].intersection(shown[std::size_t(j)]).empty()) r.overlapping.push_back({i, j});
     }
     for (int w = 0; w < int(r.windows.size()); ++w)
         if (cutsOff(r.windows[std::size_t(w)])) r.cutOff.push_back({w});
